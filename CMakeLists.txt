@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(taut VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TAUT_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(TAUT_BUILD_TESTS "Build the test tiers" ON)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for hand-written code; generated code gets none (see idl/).
+add_library(taut_warnings INTERFACE)
+target_compile_options(taut_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
+  -Wconversion -Wno-sign-conversion -Wnull-dereference -Wdouble-promotion -Wformat=2
+  -Wimplicit-fallthrough
+  # GCC 12 reports false -Wrestrict on std::string concatenation at -O2 (GCC bug 105329).
+  -Wno-restrict)
+if(TAUT_WERROR)
+  target_compile_options(taut_warnings INTERFACE -Werror)
+endif()
+add_library(taut::warnings ALIAS taut_warnings)
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(components)
+add_subdirectory(tools/taut)
+
+if(TAUT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

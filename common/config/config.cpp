@@ -1,0 +1,304 @@
+#include "common/config/config.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "common/util/text.hpp"
+
+namespace taut::config {
+
+namespace {
+std::string join_lines(const std::vector<std::string>& problems) {
+  std::string out;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    if (i) out += '\n';
+    out += problems[i];
+  }
+  return out;
+}
+
+std::string shown(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "nothing";
+}
+}  // namespace
+
+ConfigError::ConfigError(std::vector<std::string> problems)
+    : std::runtime_error(join_lines(problems)), problems_(std::move(problems)) {}
+
+int Source::line_of(std::string_view path) const {
+  // Fall back to the closest enclosing section that has a line.
+  std::string p(path);
+  while (true) {
+    auto it = lines.find(p);
+    if (it != lines.end()) return it->second;
+    const auto dot = p.find_last_of(".[");
+    if (dot == std::string::npos) return 1;
+    p.resize(dot);
+  }
+}
+
+void LoadState::problem(int line, std::string_view path, std::string_view message) {
+  std::string s = source.file + ":" + std::to_string(line) + ": ";
+  if (!path.empty()) {
+    s += path;
+    s += ": ";
+  }
+  s += message;
+  problems.push_back(std::move(s));
+}
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string describe_number(double min, double max) {
+  const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
+  if (has_min && has_max) return "a number in [" + format_number(min) + ", " + format_number(max) + "]";
+  if (has_min) return "a number >= " + format_number(min);
+  if (has_max) return "a number <= " + format_number(max);
+  return "a number";
+}
+
+std::string describe_integer(std::int64_t min, std::int64_t max) {
+  return "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+}
+
+std::string describe_choice(const std::vector<std::string>& choices) {
+  return "one of: " + util::join(choices, ", ");
+}
+
+Loader::Loader(YAML::Node map, std::string prefix, LoadState* state)
+    : map_(std::move(map)), prefix_(std::move(prefix)), state_(state) {
+  if (!prefix_.empty()) state_->source.lines.emplace(prefix_, line(map_));
+}
+
+std::string Loader::path(std::string_view key) const {
+  if (prefix_.empty()) return std::string(key);
+  return prefix_ + "." + std::string(key);
+}
+
+int Loader::line(const YAML::Node& n) { return n.Mark().line + 1; }
+
+YAML::Node Loader::find(std::string_view key, std::string_view expected) {
+  asked_.emplace_back(key);
+  YAML::Node n = map_[std::string(key)];
+  if (!n.IsDefined()) {
+    state_->problem(line(map_), path(key),
+                    "missing key; expected " + std::string(expected));
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+  state_->source.lines[path(key)] = line(n);
+  return n;
+}
+
+void Loader::wrong(const YAML::Node& n, std::string_view key, std::string_view expected) {
+  state_->problem(line(n), path(key), "expected " + std::string(expected) + ", got " + shown(n));
+}
+
+void Loader::number(std::string_view key, double& out, double min, double max,
+                    std::string_view /*doc*/) {
+  const std::string expected = describe_number(min, max);
+  YAML::Node n = find(key, expected);
+  if (!n) return;
+  double v = 0.0;
+  bool ok = n.IsScalar();
+  if (ok) {
+    const std::string& s = n.Scalar();
+    const char* first = s.data();
+    const char* last = s.data() + s.size();
+    if (!s.empty() && *first == '+') ++first;
+    auto [ptr, ec] = std::from_chars(first, last, v);
+    ok = ec == std::errc() && ptr == last && std::isfinite(v);
+  }
+  if (!ok || v < min || v > max) {
+    wrong(n, key, expected);
+    return;
+  }
+  out = v;
+}
+
+void Loader::integer_impl(std::string_view key, std::int64_t& out, std::int64_t min,
+                          std::int64_t max, std::string_view /*doc*/) {
+  const std::string expected = describe_integer(min, max);
+  YAML::Node n = find(key, expected);
+  if (!n) return;
+  std::int64_t v = 0;
+  bool ok = n.IsScalar();
+  if (ok) {
+    const std::string& s = n.Scalar();
+    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    ok = ec == std::errc() && ptr == s.data() + s.size();
+  }
+  if (!ok || v < min || v > max) {
+    wrong(n, key, expected);
+    return;
+  }
+  out = v;
+}
+
+void Loader::flag(std::string_view key, bool& out, std::string_view /*doc*/) {
+  YAML::Node n = find(key, "true or false");
+  if (!n) return;
+  if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) {
+    out = n.Scalar() == "true";
+    return;
+  }
+  wrong(n, key, "true or false");
+}
+
+void Loader::text(std::string_view key, std::string& out, std::string_view /*doc*/) {
+  YAML::Node n = find(key, "a string");
+  if (!n) return;
+  if (!n.IsScalar()) {
+    wrong(n, key, "a string");
+    return;
+  }
+  out = n.Scalar();
+}
+
+void Loader::choice(std::string_view key, std::string& out, const std::vector<std::string>& choices,
+                    std::string_view /*doc*/) {
+  const std::string expected = describe_choice(choices);
+  YAML::Node n = find(key, expected);
+  if (!n) return;
+  if (n.IsScalar()) {
+    for (const auto& c : choices) {
+      if (c == n.Scalar()) {
+        out = c;
+        return;
+      }
+    }
+  }
+  wrong(n, key, expected);
+}
+
+void Loader::numbers(std::string_view key, std::vector<double>& out, std::size_t min_len,
+                     std::size_t max_len, double min, double max, std::string_view /*doc*/) {
+  const std::string expected = "a list of " + std::to_string(min_len) +
+                               (max_len != min_len ? " to " + std::to_string(max_len) : "") +
+                               " numbers, each " + describe_number(min, max).substr(2);
+  YAML::Node n = find(key, expected);
+  if (!n) return;
+  if (!n.IsSequence() || n.size() < min_len || n.size() > max_len) {
+    wrong(n, key, expected);
+    return;
+  }
+  std::vector<double> values;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double v = 0.0;
+    bool ok = n[i].IsScalar();
+    if (ok) {
+      const std::string& s = n[i].Scalar();
+      auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+      ok = ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v);
+    }
+    if (!ok || v < min || v > max) {
+      state_->problem(line(n[i]), path(key) + "[" + std::to_string(i) + "]",
+                      "expected " + describe_number(min, max) + ", got " + shown(n[i]));
+      return;
+    }
+    values.push_back(v);
+  }
+  out = std::move(values);
+}
+
+void Loader::finish() {
+  for (auto it = map_.begin(); it != map_.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    bool known = false;
+    for (const auto& a : asked_) known = known || a == k;
+    if (known) continue;
+    std::string msg = "unknown key";
+    const std::string hint = util::closest(k, asked_);
+    if (!hint.empty()) msg += " (did you mean '" + hint + "'?)";
+    msg += "; known keys here: " + util::join(asked_, ", ");
+    state_->problem(line(it->first), path(k), msg);
+  }
+}
+
+void ExamplePrinter::comment(std::string_view doc) {
+  if (!doc.empty()) out_ << pad() << "# " << doc << "\n";
+}
+
+void ExamplePrinter::line(std::string_view key, const std::string& value, std::string_view doc,
+                          const std::string& expected) {
+  out_ << pad() << key << ": " << value << "  # ";
+  if (!doc.empty()) out_ << doc << "; ";
+  out_ << expected << "\n";
+}
+
+void ExamplePrinter::number(std::string_view key, double& v, double min, double max,
+                            std::string_view doc) {
+  line(key, format_number(v), doc, describe_number(min, max));
+}
+
+void ExamplePrinter::flag(std::string_view key, bool& v, std::string_view doc) {
+  line(key, v ? "true" : "false", doc, "true or false");
+}
+
+void ExamplePrinter::text(std::string_view key, std::string& v, std::string_view doc) {
+  line(key, "\"" + v + "\"", doc, "a string");
+}
+
+void ExamplePrinter::choice(std::string_view key, std::string& v,
+                            const std::vector<std::string>& choices, std::string_view doc) {
+  line(key, v, doc, describe_choice(choices));
+}
+
+void ExamplePrinter::numbers(std::string_view key, std::vector<double>& v, std::size_t min_len,
+                             std::size_t max_len, double min, double max, std::string_view doc) {
+  std::string value = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) value += (i ? ", " : "") + format_number(v[i]);
+  value += "]";
+  line(key, value, doc,
+       std::to_string(min_len) + (max_len != min_len ? " to " + std::to_string(max_len) : "") +
+           " numbers, each " + describe_number(min, max).substr(2));
+}
+
+std::string ExamplePrinter::dash_item(const std::string& body) const {
+  // Mark the first key line of a list item with "- ", two columns left of its keys.
+  std::string out;
+  bool marked = false;
+  std::size_t start = 0;
+  const std::string inner_pad(static_cast<std::size_t>(indent_) + 4, ' ');
+  while (start < body.size()) {
+    std::size_t end = body.find('\n', start);
+    if (end == std::string::npos) end = body.size();
+    std::string ln = body.substr(start, end - start);
+    const auto text_at = ln.find_first_not_of(' ');
+    if (!marked && text_at != std::string::npos && ln[text_at] != '#' &&
+        ln.compare(0, inner_pad.size(), inner_pad) == 0) {
+      ln = pad() + "  - " + ln.substr(inner_pad.size());
+      marked = true;
+    }
+    out += ln + "\n";
+    start = end + 1;
+  }
+  return out;
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& file_name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError({file_name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg});
+  }
+}
+
+YAML::Node parse_yaml_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError({path + ": cannot open the file for reading"});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_yaml(ss.str(), path);
+}
+
+}  // namespace taut::config

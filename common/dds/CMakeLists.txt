@@ -1,0 +1,7 @@
+# The only hand-written code that includes Fast DDS: participant, typed readers and writers,
+# QoS profiles, deadline and liveliness accounting, message reflection.
+add_library(taut_dds STATIC participant.cpp endpoints.cpp)
+add_library(taut::dds ALIAS taut_dds)
+target_include_directories(taut_dds PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(taut_dds PRIVATE TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(taut_dds PUBLIC taut::msgs taut::util fastrtps PRIVATE taut::warnings)

@@ -1,0 +1,255 @@
+#pragma once
+// Generic operations on IDL samples built on reflect.hpp: JSON and readable text, content
+// validation of samples received from the network, and deterministic test samples.
+
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <type_traits>
+
+#include "common/dds/reflect.hpp"
+#include "common/util/json.hpp"
+
+namespace taut::dds {
+
+namespace detail {
+
+class JsonVisitor {
+ public:
+  explicit JsonVisitor(util::JsonWriter& w) : w_(w) {}
+  template <class X>
+  void field(std::string_view name, X& x) {
+    w_.key(name);
+    value(x);
+  }
+  template <class X>
+  void value(X& x) {
+    if constexpr (std::is_same_v<X, bool>) {
+      w_.value(x);
+    } else if constexpr (std::is_enum_v<X>) {
+      w_.value(msg::enum_name(x));
+    } else if constexpr (std::is_floating_point_v<X>) {
+      w_.value(static_cast<double>(x));
+    } else if constexpr (std::is_integral_v<X> && std::is_signed_v<X>) {
+      w_.value(static_cast<std::int64_t>(x));
+    } else if constexpr (std::is_integral_v<X>) {
+      w_.value(static_cast<std::uint64_t>(x));
+    } else if constexpr (std::is_same_v<X, std::string>) {
+      w_.value(std::string_view(x));
+    } else if constexpr (IsVector<X>::value) {
+      w_.begin_array();
+      for (auto& e : x) value(e);
+      w_.end_array();
+    } else {
+      w_.begin_object();
+      msg::visit(*this, x);
+      w_.end_object();
+    }
+  }
+
+ private:
+  util::JsonWriter& w_;
+};
+
+// YAML-like indented text; long arrays are abbreviated.
+class TextVisitor {
+ public:
+  TextVisitor(std::ostringstream& out, int indent, std::size_t max_array)
+      : out_(out), indent_(indent), max_array_(max_array) {}
+  template <class X>
+  void field(std::string_view name, X& x) {
+    out_ << std::string(static_cast<std::size_t>(indent_), ' ') << name << ":";
+    if constexpr (is_scalar<X>()) {
+      out_ << ' ';
+      scalar(x);
+      out_ << '\n';
+    } else if constexpr (IsVector<X>::value) {
+      using E = typename X::value_type;
+      if constexpr (is_scalar<E>()) {
+        out_ << " [";
+        const std::size_t n = std::min(x.size(), max_array_);
+        for (std::size_t i = 0; i < n; ++i) {
+          if (i) out_ << ", ";
+          scalar(x[i]);
+        }
+        if (x.size() > n) out_ << ", ... (" << x.size() << " values)";
+        out_ << "]\n";
+      } else {
+        out_ << (x.empty() ? " []\n" : "\n");
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          if (i == max_array_) {
+            out_ << std::string(static_cast<std::size_t>(indent_ + 2), ' ') << "... ("
+                 << x.size() << " entries)\n";
+            break;
+          }
+          out_ << std::string(static_cast<std::size_t>(indent_ + 2), ' ') << "- [" << i << "]\n";
+          TextVisitor inner(out_, indent_ + 4, max_array_);
+          msg::visit(inner, x[i]);
+        }
+      }
+    } else {
+      out_ << '\n';
+      TextVisitor inner(out_, indent_ + 2, max_array_);
+      msg::visit(inner, x);
+    }
+  }
+
+ private:
+  template <class X>
+  static constexpr bool is_scalar() {
+    return std::is_arithmetic_v<X> || std::is_enum_v<X> || std::is_same_v<X, std::string>;
+  }
+  template <class X>
+  void scalar(const X& x) {
+    if constexpr (std::is_same_v<X, bool>) {
+      out_ << (x ? "true" : "false");
+    } else if constexpr (std::is_enum_v<X>) {
+      out_ << msg::enum_name(x);
+    } else if constexpr (std::is_same_v<X, std::string>) {
+      out_ << '"' << util::json_escape(x) << '"';
+    } else if constexpr (std::is_same_v<X, std::uint8_t> || std::is_same_v<X, char>) {
+      out_ << static_cast<unsigned>(x);
+    } else {
+      out_ << x;
+    }
+  }
+  std::ostringstream& out_;
+  int indent_;
+  std::size_t max_array_;
+};
+
+// Finds the first non-finite floating-point field or out-of-range enumerator.
+class ContentCheck {
+ public:
+  template <class X>
+  void field(std::string_view name, X& x) {
+    if (!problem.empty()) return;
+    const std::size_t mark = path_.size();
+    if (!path_.empty()) path_ += '.';
+    path_ += name;
+    check(x);
+    path_.resize(mark);
+  }
+  std::string problem;
+
+ private:
+  template <class X>
+  void check(X& x) {
+    if constexpr (std::is_floating_point_v<X>) {
+      if (!std::isfinite(x)) problem = path_ + " is not finite";
+    } else if constexpr (std::is_enum_v<X>) {
+      if (static_cast<std::size_t>(x) >= msg::enum_names(x).size()) {
+        problem = path_ + " has no enumerator " + std::to_string(static_cast<std::uint64_t>(x));
+      }
+    } else if constexpr (std::is_arithmetic_v<X> || std::is_same_v<X, std::string>) {
+    } else if constexpr (IsVector<X>::value) {
+      for (std::size_t i = 0; i < x.size() && problem.empty(); ++i) {
+        const std::size_t mark = path_.size();
+        path_ += "[" + std::to_string(i) + "]";
+        check(x[i]);
+        path_.resize(mark);
+      }
+    } else {
+      msg::visit(*this, x);
+    }
+  }
+  std::string path_;
+};
+
+// Gives every field a distinct value derived from a seed (vectors get 1 to 3 entries).
+class Filler {
+ public:
+  explicit Filler(std::uint64_t seed) : n_(seed) {}
+  template <class X>
+  void field(std::string_view /*name*/, X& x) {
+    fill(x);
+  }
+
+ private:
+  template <class X>
+  void fill(X& x) {
+    ++n_;
+    if constexpr (std::is_same_v<X, bool>) {
+      x = (n_ % 2) == 1;
+    } else if constexpr (std::is_enum_v<X>) {
+      x = static_cast<X>(n_ % msg::enum_names(x).size());
+    } else if constexpr (std::is_floating_point_v<X>) {
+      x = static_cast<X>(static_cast<double>(n_) * 0.25 - 3.0);
+    } else if constexpr (std::is_integral_v<X>) {
+      x = static_cast<X>(n_ % 250 + 1);
+    } else if constexpr (std::is_same_v<X, std::string>) {
+      x = "s" + std::to_string(n_);
+    } else if constexpr (IsVector<X>::value) {
+      x.resize(1 + n_ % 3);
+      for (auto& e : x) fill(e);
+    } else {
+      msg::visit(*this, x);
+    }
+  }
+  std::uint64_t n_;
+};
+
+}  // namespace detail
+
+template <class T>
+std::string to_json(T sample) {
+  util::JsonWriter w;
+  detail::JsonVisitor v(w);
+  v.value(sample);
+  return w.str();
+}
+
+template <class T>
+std::string to_text(T sample, std::size_t max_array = 16) {
+  std::ostringstream out;
+  detail::TextVisitor v(out, 0, max_array);
+  msg::visit(v, sample);
+  return out.str();
+}
+
+// Type-specific consistency checks beyond finiteness.
+inline std::string check_consistency(const msg::SonarImage& s) {
+  const std::uint64_t cells = static_cast<std::uint64_t>(s.beam_count()) * s.bin_count();
+  if (s.intensity().size() != cells) {
+    return "intensity has " + std::to_string(s.intensity().size()) + " cells, expected beam_count x bin_count = " +
+           std::to_string(cells);
+  }
+  if (s.beam_angles_rad().size() != s.beam_count()) {
+    return "beam_angles_rad has " + std::to_string(s.beam_angles_rad().size()) +
+           " entries, expected beam_count = " + std::to_string(s.beam_count());
+  }
+  return {};
+}
+template <class T>
+std::string check_consistency(const T&) {
+  return {};
+}
+
+// Why a received sample must be rejected, or empty when it is acceptable.
+template <class T>
+std::string validate_sample(const T& sample) {
+  detail::ContentCheck check;
+  msg::visit(check, const_cast<T&>(sample));  // visit is read-only here
+  if (!check.problem.empty()) return check.problem;
+  return check_consistency(sample);
+}
+
+inline void make_consistent(msg::SonarImage& s) {
+  s.beam_count(static_cast<std::uint32_t>(s.beam_angles_rad().size()));
+  s.intensity().resize(static_cast<std::size_t>(s.beam_count()) * s.bin_count(), 7);
+}
+template <class T>
+void make_consistent(T&) {}
+
+// A valid sample with every field set to a distinct value, for exchange tests.
+template <class T>
+T filled_sample(std::uint64_t seed) {
+  T s;
+  detail::Filler f(seed);
+  msg::visit(f, s);
+  make_consistent(s);
+  return s;
+}
+
+}  // namespace taut::dds

@@ -1,0 +1,148 @@
+#include "common/dds/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <unistd.h>
+
+namespace taut::dds {
+
+namespace {
+using eprosima::fastrtps::Duration_t;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+Duration_t scaled(const Duration_t& d, double warp) {
+  if (d == eprosima::fastrtps::c_TimeInfinite) return d;
+  const long double s = static_cast<long double>(d.seconds) +
+                        static_cast<long double>(d.nanosec) * 1e-9L;
+  return Duration_t(s / static_cast<long double>(warp));
+}
+
+std::filesystem::path exe_dir() {
+  std::error_code ec;
+  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path() : p.parent_path();
+}
+}  // namespace
+
+std::string default_qos_file() {
+  if (const char* env = std::getenv("TAUT_QOS_FILE"); env && *env) return env;
+  const auto dir = exe_dir();
+  // build/bin/<exe> -> <source>/deploy/qos; the build records its source dir.
+  const std::vector<std::filesystem::path> candidates = {
+      std::filesystem::path(TAUT_SOURCE_DIR) / "deploy/qos/taut_qos.xml",
+      dir / "../share/taut/qos/taut_qos.xml",
+  };
+  for (const auto& c : candidates) {
+    if (std::filesystem::exists(c)) return std::filesystem::weakly_canonical(c).string();
+  }
+  throw DdsError("no QoS profile file found: set TAUT_QOS_FILE or pass --qos FILE (looked in " +
+                 candidates[0].string() + " and " + candidates[1].string() + ")");
+}
+
+void load_qos_file(const std::string& path) {
+  static std::mutex m;
+  static std::set<std::string> loaded;
+  std::lock_guard lock(m);
+  if (loaded.count(path)) return;
+  if (!std::filesystem::exists(path)) throw DdsError(path + ": QoS profile file does not exist");
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(path) != ReturnCode::RETCODE_OK) {
+    throw DdsError(path + ": Fast DDS could not parse the QoS profile file");
+  }
+  loaded.insert(path);
+}
+
+Participant::Participant(ParticipantOptions options) : options_(std::move(options)) {
+  if (options_.domain_id < 0 || options_.domain_id > 232) {
+    throw DdsError("domain id must be in [0, 232], got " + std::to_string(options_.domain_id));
+  }
+  if (options_.qos_file.empty()) options_.qos_file = default_qos_file();
+  load_qos_file(options_.qos_file);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos pqos;
+  if (factory->get_participant_qos_from_profile(options_.profile, pqos) != ReturnCode::RETCODE_OK) {
+    throw DdsError(options_.qos_file + ": no participant profile '" + options_.profile + "'");
+  }
+  pqos.name(options_.name);
+  participant_ = factory->create_participant(
+      static_cast<fdds::DomainId_t>(options_.domain_id), pqos, options_.listener,
+      options_.listener ? fdds::StatusMask::none() : fdds::StatusMask::all());
+  if (!participant_) {
+    throw DdsError("could not create a DDS participant on domain " +
+                   std::to_string(options_.domain_id) + " with profile '" + options_.profile + "'");
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw DdsError("could not create a DDS publisher and subscriber");
+  }
+}
+
+Participant::~Participant() {
+  if (!participant_) return;
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
+  std::lock_guard lock(mutex_);
+  if (auto it = topics_.find(spec.name); it != topics_.end()) return it->second;
+  if (type.get_type_name() != spec.type_name) {
+    throw DdsError("topic " + std::string(spec.name) + " carries " + std::string(spec.type_name) +
+                   ", not " + type.get_type_name());
+  }
+  if (type.register_type(participant_) != ReturnCode::RETCODE_OK) {
+    throw DdsError("could not register type " + std::string(spec.type_name));
+  }
+  fdds::Topic* t = participant_->create_topic(std::string(spec.name), std::string(spec.type_name),
+                                              fdds::TOPIC_QOS_DEFAULT);
+  if (!t) throw DdsError("could not create topic " + std::string(spec.name));
+  topics_.emplace(std::string(spec.name), t);
+  return t;
+}
+
+fdds::DataWriterQos Participant::writer_qos(const TopicSpec& spec) const {
+  fdds::DataWriterQos q;
+  if (publisher_->get_datawriter_qos_from_profile(std::string(spec.qos_profile), q) !=
+      ReturnCode::RETCODE_OK) {
+    throw DdsError(options_.qos_file + ": no data_writer profile '" +
+                   std::string(spec.qos_profile) + "' for topic " + std::string(spec.name));
+  }
+  q.deadline().period = scaled(q.deadline().period, options_.warp);
+  q.liveliness().lease_duration = scaled(q.liveliness().lease_duration, options_.warp);
+  q.liveliness().announcement_period = scaled(q.liveliness().announcement_period, options_.warp);
+  return q;
+}
+
+fdds::DataReaderQos Participant::reader_qos(const TopicSpec& spec) const {
+  fdds::DataReaderQos q;
+  if (subscriber_->get_datareader_qos_from_profile(std::string(spec.qos_profile), q) !=
+      ReturnCode::RETCODE_OK) {
+    throw DdsError(options_.qos_file + ": no data_reader profile '" +
+                   std::string(spec.qos_profile) + "' for topic " + std::string(spec.name));
+  }
+  q.deadline().period = scaled(q.deadline().period, options_.warp);
+  q.liveliness().lease_duration = scaled(q.liveliness().lease_duration, options_.warp);
+  return q;
+}
+
+std::shared_ptr<EndpointCounters> Participant::add_endpoint(const TopicSpec& spec, bool is_writer) {
+  std::lock_guard lock(mutex_);
+  auto c = std::make_shared<EndpointCounters>(std::string(spec.name), is_writer);
+  endpoints_.push_back(c);
+  return c;
+}
+
+std::vector<std::shared_ptr<const EndpointCounters>> Participant::endpoints() const {
+  std::lock_guard lock(mutex_);
+  return {endpoints_.begin(), endpoints_.end()};
+}
+
+}  // namespace taut::dds

@@ -1,0 +1,84 @@
+#pragma once
+// A DDS domain participant built from the XML profile file (deploy/qos/taut_qos.xml), with
+// one publisher and one subscriber, a topic cache, and topic QoS chosen by profile name and
+// scaled to the time warp. Owns every entity it created; readers and writers made from it
+// must be destroyed before it (components hold it first, endpoints after).
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/dds/endpoint.hpp"
+#include "common/dds/topics.hpp"
+
+namespace taut::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ParticipantOptions {
+  int domain_id = 0;                            // 0..232
+  std::string qos_file;                         // empty: default_qos_file()
+  std::string profile = "taut.participant";     // participant profile in the XML file
+  std::string name = "taut";                    // participant name seen by others
+  double warp = 1.0;                            // deadlines and leases are divided by it
+  fdds::DomainParticipantListener* listener = nullptr;  // discovery events (tools)
+};
+
+// TAUT_QOS_FILE if set, else deploy/qos/taut_qos.xml next to the build tree of this
+// executable, else the installed copy. Throws DdsError when none exists.
+std::string default_qos_file();
+
+// Loads an XML profile file once per process; throws DdsError naming the file on failure.
+void load_qos_file(const std::string& path);
+
+class Participant {
+ public:
+  explicit Participant(ParticipantOptions options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  fdds::DomainParticipant* raw() const { return participant_; }
+  fdds::Publisher* publisher() const { return publisher_; }
+  fdds::Subscriber* subscriber() const { return subscriber_; }
+  const ParticipantOptions& options() const { return options_; }
+
+  // The topic for a spec, created on first use; checks that the type matches the spec.
+  fdds::Topic* topic(const TopicSpec& spec, fdds::TypeSupport type);
+
+  // QoS of the spec's profile, deadlines and liveliness leases divided by the warp.
+  fdds::DataWriterQos writer_qos(const TopicSpec& spec) const;
+  fdds::DataReaderQos reader_qos(const TopicSpec& spec) const;
+
+  // Counters of every endpoint made from this participant, for Health.
+  std::shared_ptr<EndpointCounters> add_endpoint(const TopicSpec& spec, bool is_writer);
+  std::vector<std::shared_ptr<const EndpointCounters>> endpoints() const;
+
+ private:
+  ParticipantOptions options_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, fdds::Topic*, std::less<>> topics_;
+  mutable std::mutex mutex_;
+  std::vector<std::shared_ptr<EndpointCounters>> endpoints_;
+};
+
+}  // namespace taut::dds

@@ -1,0 +1,75 @@
+#pragma once
+// A typed DDS writer that fills the common header (sequence number, stamps) and counts what
+// Health reports: matched readers, samples, offered deadline misses, liveliness lost.
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+
+#include <memory>
+#include <string>
+
+#include "common/dds/checked_type.hpp"
+#include "common/dds/participant.hpp"
+
+namespace taut::dds {
+
+class WriterListener : public fdds::DataWriterListener {
+ public:
+  explicit WriterListener(std::shared_ptr<EndpointCounters> c) : counters_(std::move(c)) {}
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus&) override;
+  void on_offered_deadline_missed(fdds::DataWriter*,
+                                  const fdds::OfferedDeadlineMissedStatus&) override;
+  void on_liveliness_lost(fdds::DataWriter*, const fdds::LivelinessLostStatus&) override;
+
+ private:
+  std::shared_ptr<EndpointCounters> counters_;
+};
+
+template <Message T>
+class Writer {
+ public:
+  Writer(Participant& p, const TopicSpec& spec, const fdds::DataWriterQos* qos = nullptr)
+      : participant_(p), spec_(spec), counters_(p.add_endpoint(spec, true)), listener_(counters_) {
+    fdds::Topic* topic = p.topic(spec, checked_type_support<T>());
+    writer_ = p.publisher()->create_datawriter(topic, qos ? *qos : p.writer_qos(spec), &listener_,
+                                               fdds::StatusMask::all());
+    if (!writer_) throw DdsError("could not create a writer for " + std::string(spec.name));
+  }
+  ~Writer() {
+    writer_->set_listener(nullptr);
+    participant_.publisher()->delete_datawriter(writer_);
+  }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // Stamps the header (next sequence number, stamp_s, source_stamp_s) and writes.
+  // Returns false if DDS refused the sample (counted as an error by the caller).
+  bool write(T& sample, double stamp_s, double source_stamp_s) {
+    auto& h = sample.header();
+    h.seq(++seq_);
+    h.stamp_s(stamp_s);
+    h.source_stamp_s(source_stamp_s);
+    return write_as_is(sample, stamp_s);
+  }
+  // Writes without touching the header (replay, tests).
+  bool write_as_is(T& sample, double now_s) {
+    if (!writer_->write(&sample)) return false;
+    ++counters_->samples;
+    counters_->last_sample_s = now_s;
+    return true;
+  }
+
+  const EndpointCounters& counters() const { return *counters_; }
+  fdds::DataWriter* raw() const { return writer_; }
+  std::uint64_t last_seq() const { return seq_; }
+
+ private:
+  Participant& participant_;
+  TopicSpec spec_;
+  std::shared_ptr<EndpointCounters> counters_;
+  WriterListener listener_;
+  fdds::DataWriter* writer_ = nullptr;
+  std::uint64_t seq_ = 0;
+};
+
+}  // namespace taut::dds

@@ -1,0 +1,161 @@
+#include "common/runtime/component.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "common/runtime/signals.hpp"
+
+namespace taut::runtime {
+
+void Context::trigger() {
+  triggered_ = true;
+  StopSignal::notify();
+}
+
+void Context::set_mode(std::string mode) {
+  std::lock_guard lock(mutex_);
+  mode_ = std::move(mode);
+}
+
+void Context::report_error(std::string message) {
+  std::lock_guard lock(mutex_);
+  ++errors_;
+  last_error_ = std::move(message);
+}
+
+std::string Context::mode() const {
+  std::lock_guard lock(mutex_);
+  return mode_;
+}
+
+std::string Context::last_error() const {
+  std::lock_guard lock(mutex_);
+  return last_error_;
+}
+
+namespace {
+std::string host_name() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+}  // namespace
+
+HealthReporter::HealthReporter(dds::Participant& p, std::string component_name)
+    : writer_(p, dds::topics::kHealth), participant_(p), name_(std::move(component_name)),
+      host_(host_name()) {}
+
+void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
+                             const util::Window& cycles) {
+  msg::Health h;
+  const double now = ctx.now();
+  h.component_name(name_);
+  h.host(host_);
+  h.pid(static_cast<std::uint32_t>(getpid()));
+  h.state(state);
+  h.mode(ctx.mode());
+  for (const auto& e : participant_.endpoints()) {
+    msg::TopicHealth t;
+    t.topic(e->topic);
+    t.is_writer(e->is_writer);
+    t.matched(e->matched);
+    t.samples(e->samples);
+    t.deadline_misses(e->deadline_misses);
+    t.liveliness_changes(e->liveliness_changes);
+    t.alive_writers(e->alive_writers);
+    t.lost(e->lost);
+    t.rejected(e->rejected);
+    const double last = e->last_sample_s;
+    t.last_sample_age_s(last < 0.0 ? -1.0 : std::max(0.0, now - last));
+    h.topics().push_back(std::move(t));
+  }
+  const auto s = cycles.summary();
+  h.cycles(cycles.total_count());
+  h.cycle_p50_s(s.p50);
+  h.cycle_p99_s(s.p99);
+  h.cycle_max_s(cycles.all_time_max());
+  h.errors(ctx.errors());
+  h.last_error(ctx.last_error());
+  writer_.write(h, now, now);
+}
+
+int run_component(const ComponentInfo& info, std::unique_ptr<Component> component,
+                  const ExecutorOptions& options) {
+  using std::chrono::system_clock;
+  const Clock clock(options.warp, options.epoch_unix_s);
+  dds::ParticipantOptions popts = options.participant;
+  popts.warp = options.warp;
+  if (popts.name.empty() || popts.name == "taut") popts.name = info.name;
+
+  int exit_code = 0;
+  {
+    dds::Participant participant(popts);
+    Context ctx(participant, clock);
+    HealthReporter health(participant, info.name);
+    util::Window cycles(1000);
+
+    health.publish(ctx, msg::STATE_UNCONFIGURED, cycles);
+    component->configure(ctx);
+    health.publish(ctx, msg::STATE_INACTIVE, cycles);
+    component->activate(ctx);
+
+    const Schedule sched = component->schedule();
+    const double period_s = sched.rate_hz > 0.0 ? 1.0 / sched.rate_hz : 0.0;
+    double next_cycle = clock.now();
+    double next_health = clock.now();
+    const auto started = std::chrono::steady_clock::now();
+    // With no rate, wake now and then anyway to publish Health and notice stop requests.
+    const double idle_s = 0.1 * options.warp;
+
+    while (!StopSignal::requested()) {
+      if (options.max_run_s > 0.0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >=
+              options.max_run_s) {
+        break;
+      }
+      double wake_at = next_health;
+      if (period_s > 0.0) wake_at = std::min(wake_at, next_cycle);
+      wake_at = std::min(wake_at, clock.now() + idle_s);
+      StopSignal::wait_until(clock.to_wall(wake_at),
+                             [&] { return sched.on_trigger && ctx.triggered(); });
+      if (StopSignal::requested()) break;
+
+      double now = clock.now();
+      const bool by_trigger = sched.on_trigger && ctx.consume_trigger();
+      const bool by_rate = period_s > 0.0 && now >= next_cycle;
+      if (by_trigger || by_rate) {
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+          component->cycle(ctx, now);
+        } catch (const std::exception& e) {
+          ctx.report_error(std::string("cycle: ") + e.what());
+        }
+        cycles.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        if (by_rate) {
+          next_cycle += period_s;
+          // Fell behind by more than a period: skip the missed ticks rather than burst.
+          if (next_cycle < now) next_cycle = now + period_s;
+        }
+      }
+      now = clock.now();
+      if (now >= next_health) {
+        health.publish(ctx, ctx.degraded() ? msg::STATE_DEGRADED : msg::STATE_ACTIVE, cycles);
+        next_health += options.health_period_s;
+        if (next_health < now) next_health = now + options.health_period_s;
+      }
+    }
+    component->deactivate(ctx);
+    health.publish(ctx, msg::STATE_FINALIZED, cycles);
+    component.reset();  // readers and writers go before the participant
+  }
+  if (StopSignal::signal_number() != 0) {
+    std::fprintf(stderr, "%s: stopped by signal %d\n", info.name.c_str(),
+                 StopSignal::signal_number());
+  }
+  return exit_code;
+}
+
+}  // namespace taut::runtime

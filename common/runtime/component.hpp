@@ -1,0 +1,104 @@
+#pragma once
+// The component lifecycle (PX4 modules, Nav2 lifecycle nodes): configure -> activate ->
+// run (at a rate, or on a trigger from a reader) -> deactivate. A Component is a thin shell:
+// it creates its readers and writers in configure() and hands samples to a pure library in
+// cycle(). The Executor owns the participant, the clock and the Health writer, publishes
+// Health at 1 Hz of sim time, and stops within a second of SIGINT or SIGTERM, deleting every
+// DDS entity on the way out.
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topics.hpp"
+#include "common/dds/writer.hpp"
+#include "common/runtime/clock.hpp"
+#include "common/util/stats.hpp"
+
+namespace taut::runtime {
+
+// What a component is, for --help, --print-interface and Health.
+struct ComponentInfo {
+  std::string name;                      // binary and Health name, e.g. "taut-planner"
+  std::string summary;                   // one line
+  std::vector<dds::TopicSpec> inputs;
+  std::vector<dds::TopicSpec> outputs;   // Health is added by the runtime
+};
+
+struct Schedule {
+  double rate_hz = 10.0;       // sim-time rate of cycle(); 0 = only on trigger
+  bool on_trigger = false;     // also run cycle() when a reader wakes the loop
+};
+
+class Context {
+ public:
+  Context(dds::Participant& p, const Clock& c) : participant_(p), clock_(c) {}
+  dds::Participant& participant() { return participant_; }
+  const Clock& clock() const { return clock_; }
+  double now() const { return clock_.now(); }
+
+  // Wakes the run loop (pass as a reader's on_event).
+  void trigger();
+  bool consume_trigger() { return triggered_.exchange(false); }
+  bool triggered() const { return triggered_.load(); }
+
+  // Component-specific mode shown in Health ("SAFE_HOLD", ...), and faults.
+  void set_mode(std::string mode);
+  void set_degraded(bool degraded) { degraded_ = degraded; }
+  void report_error(std::string message);
+
+  std::string mode() const;
+  bool degraded() const { return degraded_; }
+  std::uint64_t errors() const { return errors_; }
+  std::string last_error() const;
+
+ private:
+  dds::Participant& participant_;
+  const Clock& clock_;
+  std::atomic<bool> triggered_{false};
+  std::atomic<bool> degraded_{false};
+  std::atomic<std::uint64_t> errors_{0};
+  mutable std::mutex mutex_;
+  std::string mode_;
+  std::string last_error_;
+};
+
+class Component {
+ public:
+  virtual ~Component() = default;
+  virtual Schedule schedule() const = 0;
+  virtual void configure(Context& ctx) = 0;  // create readers and writers
+  virtual void activate(Context& /*ctx*/) {}
+  virtual void cycle(Context& ctx, double now_s) = 0;
+  virtual void deactivate(Context& /*ctx*/) {}
+};
+
+struct ExecutorOptions {
+  dds::ParticipantOptions participant;
+  double warp = 1.0;
+  double epoch_unix_s = 0.0;
+  double health_period_s = 1.0;  // sim time
+  double max_run_s = 0.0;        // wall seconds; 0 = until stopped
+};
+
+// Runs one component to completion; returns the process exit code.
+int run_component(const ComponentInfo& info, std::unique_ptr<Component> component,
+                  const ExecutorOptions& options);
+
+// Builds and publishes Health samples for a participant's endpoints.
+class HealthReporter {
+ public:
+  HealthReporter(dds::Participant& p, std::string component_name);
+  void publish(const Context& ctx, msg::ComponentState state, const util::Window& cycles);
+
+ private:
+  dds::Writer<msg::Health> writer_;
+  dds::Participant& participant_;
+  std::string name_;
+  std::string host_;
+};
+
+}  // namespace taut::runtime

@@ -1,0 +1,53 @@
+#pragma once
+// A small command-line parser: --name VALUE, --name=VALUE, boolean --flag, positionals.
+// Unknown options are errors with a "did you mean" hint; --help text is generated.
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace taut::util {
+
+class ArgError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Args {
+ public:
+  // value_name empty: a flag without value.
+  Args& option(std::string name, std::string value_name, std::string help,
+               std::string default_value = "");
+  Args& flag(std::string name, std::string help) { return option(std::move(name), "", std::move(help)); }
+  Args& positional(std::string name, std::string help, bool required = true);
+
+  // Parses argv[first..argc); throws ArgError.
+  void parse(int argc, char** argv, int first = 1);
+  void parse(const std::vector<std::string>& args);
+
+  bool has(const std::string& name) const;  // given on the command line (or a flag set)
+  std::string get(const std::string& name) const;  // value or default
+  double get_double(const std::string& name) const;
+  long get_int(const std::string& name) const;
+  const std::vector<std::string>& positionals() const { return positional_values_; }
+
+  std::string help() const;  // the options table
+
+ private:
+  struct Opt {
+    std::string value_name, help, default_value;
+  };
+  std::vector<std::string> order_;
+  std::map<std::string, Opt> opts_;
+  std::map<std::string, std::string> values_;
+  struct Pos {
+    std::string name, help;
+    bool required;
+  };
+  std::vector<Pos> pos_;
+  std::vector<std::string> positional_values_;
+};
+
+}  // namespace taut::util

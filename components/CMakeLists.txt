@@ -1,0 +1,5 @@
+add_subdirectory(shell)
+foreach(c sonar modeller planner autopilot vehicle)
+  add_executable(taut-${c} ${c}/main.cpp)
+  target_link_libraries(taut-${c} PRIVATE taut::component_shell taut::runtime taut::warnings)
+endforeach()

@@ -1,0 +1,13 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace taut::cli {
+
+// Each returns the process exit code: 0 ok, 1 nothing observed in time, 2 usage error.
+int topic_list(const std::vector<std::string>& args);
+int topic_echo(const std::vector<std::string>& args);
+int topic_hz(const std::vector<std::string>& args);
+int health(const std::vector<std::string>& args);
+
+}  // namespace taut::cli

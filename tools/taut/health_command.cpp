@@ -1,0 +1,163 @@
+// taut health: one line per component from the Health samples on the domain.
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "commands.hpp"
+#include "common/dds/msg_codec.hpp"
+#include "common/dds/reader.hpp"
+#include "common/runtime/signals.hpp"
+#include "tool_support.hpp"
+
+namespace taut::cli {
+
+namespace {
+struct Totals {
+  std::uint64_t deadline_misses = 0, liveliness = 0, lost = 0, rejected = 0;
+};
+
+Totals totals(const msg::Health& h) {
+  Totals t;
+  for (const auto& e : h.topics()) {
+    t.deadline_misses += e.deadline_misses();
+    t.liveliness += e.liveliness_changes();
+    t.lost += e.lost();
+    t.rejected += e.rejected();
+  }
+  return t;
+}
+
+std::string key_of(const msg::Health& h) {
+  return h.component_name() + "@" + h.host() + ":" + std::to_string(h.pid());
+}
+
+void print_table(const std::map<std::string, msg::Health>& latest, bool per_topic) {
+  std::printf("%-16s %-12s %7s %-12s %-16s %8s %8s %8s %8s %6s %5s %5s %5s %5s  %s\n",
+              "COMPONENT", "HOST", "PID", "STATE", "MODE", "CYCLES", "P50_MS", "P99_MS",
+              "MAX_MS", "DLMISS", "LIVE", "LOST", "REJ", "ERR", "LAST_ERROR");
+  for (const auto& [key, h] : latest) {
+    const Totals t = totals(h);
+    std::string state(msg::enum_name(h.state()));
+    if (state.rfind("STATE_", 0) == 0) state = state.substr(6);
+    std::printf("%-16s %-12s %7u %-12s %-16s %8llu %8.3f %8.3f %8.3f %6llu %5llu %5llu %5llu %5llu  %s\n",
+                h.component_name().c_str(), h.host().substr(0, 12).c_str(), h.pid(),
+                state.c_str(), h.mode().empty() ? "-" : h.mode().c_str(),
+                static_cast<unsigned long long>(h.cycles()), h.cycle_p50_s() * 1e3,
+                h.cycle_p99_s() * 1e3, h.cycle_max_s() * 1e3,
+                static_cast<unsigned long long>(t.deadline_misses),
+                static_cast<unsigned long long>(t.liveliness),
+                static_cast<unsigned long long>(t.lost), static_cast<unsigned long long>(t.rejected),
+                static_cast<unsigned long long>(h.errors()),
+                h.last_error().empty() ? "-" : h.last_error().c_str());
+    if (per_topic) {
+      for (const auto& e : h.topics()) {
+        std::printf("    %-6s %-24s matched %u samples %llu deadline_misses %llu liveliness %llu "
+                    "lost %llu rejected %llu age %.3fs\n",
+                    e.is_writer() ? "out" : "in", e.topic().c_str(), e.matched(),
+                    static_cast<unsigned long long>(e.samples()),
+                    static_cast<unsigned long long>(e.deadline_misses()),
+                    static_cast<unsigned long long>(e.liveliness_changes()),
+                    static_cast<unsigned long long>(e.lost()),
+                    static_cast<unsigned long long>(e.rejected()), e.last_sample_age_s());
+      }
+    }
+  }
+  std::fflush(stdout);
+}
+}  // namespace
+
+int health(const std::vector<std::string>& args) {
+  util::Args a;
+  a.option("wait", "S", "collect Health samples this long, seconds", "2.5")
+      .option("expect", "NAME[,NAME]", "return as soon as these components reported")
+      .flag("topics", "also show each component's per-topic counters")
+      .flag("json", "print the latest Health sample of each component as JSON lines")
+      .flag("watch", "reprint the table every second until stopped");
+  if (int rc = parse_or_exit(a, args, "taut health [options]",
+                             "Shows the latest Health sample of every component on the domain.");
+      rc >= 0) {
+    return rc;
+  }
+  try {
+    auto participant = tool_participant(a, "taut-health");
+    std::mutex mutex;
+    std::map<std::string, msg::Health> latest;
+    std::unique_ptr<dds::Reader<msg::Health>> reader;
+    auto on_event = [&] {
+      std::lock_guard lock(mutex);
+      if (!reader) return;
+      std::vector<msg::Health> samples;
+      reader->take(samples, 0.0);
+      for (auto& h : samples) latest[key_of(h)] = std::move(h);
+      runtime::StopSignal::notify();
+    };
+    dds::Reader<msg::Health>::Options opts;
+    opts.on_event = on_event;
+    {
+      // Created unlocked: matching may call on_event from this very thread.
+      auto created = std::make_unique<dds::Reader<msg::Health>>(*participant, dds::topics::kHealth, opts);
+      std::lock_guard lock(mutex);
+      reader = std::move(created);
+    }
+    on_event();
+    std::set<std::string> expected;
+    {
+      const std::string e = a.get("expect");
+      std::size_t start = 0;
+      while (!e.empty() && start <= e.size()) {
+        const auto c = e.find(',', start);
+        expected.insert(e.substr(start, c - start));
+        if (c == std::string::npos) break;
+        start = c + 1;
+      }
+    }
+    auto all_expected = [&] {
+      std::lock_guard lock(mutex);
+      if (expected.empty()) return false;
+      std::set<std::string> seen;
+      for (const auto& [k, h] : latest) seen.insert(h.component_name());
+      for (const auto& n : expected) {
+        if (!seen.count(n)) return false;
+      }
+      return true;
+    };
+    const auto deadline = std::chrono::system_clock::now() +
+                          std::chrono::milliseconds(static_cast<long>(a.get_double("wait") * 1e3));
+    runtime::StopSignal::wait_until(deadline, all_expected);
+    const bool ok = expected.empty() || all_expected();
+    do {
+      std::map<std::string, msg::Health> copy;
+      {
+        std::lock_guard lock(mutex);
+        copy = latest;
+      }
+      if (a.has("json")) {
+        for (const auto& [k, h] : copy) std::printf("%s\n", dds::to_json(h).c_str());
+        std::fflush(stdout);
+      } else {
+        print_table(copy, a.has("topics"));
+      }
+      if (!a.has("watch")) break;
+      runtime::StopSignal::wait_until(std::chrono::system_clock::now() + std::chrono::seconds(1),
+                                      nullptr);
+      if (!a.has("json")) std::printf("\n");
+    } while (!runtime::StopSignal::requested());
+    {
+      std::lock_guard lock(mutex);
+      reader.reset();
+    }
+    if (!ok) {
+      std::fprintf(stderr, "taut health: not every one of '%s' reported within %s s\n",
+                   a.get("expect").c_str(), a.get("wait").c_str());
+      return 1;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut health: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace taut::cli

@@ -1,0 +1,50 @@
+// taut: the Taut command line.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "common/runtime/signals.hpp"
+
+namespace {
+constexpr const char* kUsage = R"(usage: taut COMMAND [options]
+
+Monitoring (run from any machine on the DDS domain; every command takes --domain N and --help):
+  taut topic list              topics and types on the domain, with writer and reader counts
+  taut topic echo TOPIC        print samples as readable text or JSON lines (--json)
+  taut topic hz TOPIC          receive rate with min, max and standard deviation of the period
+  taut health                  a table of every component's Health sample
+
+Components are separate binaries: taut-sonar, taut-modeller, taut-planner, taut-autopilot,
+taut-vehicle (each with --help).
+)";
+}  // namespace
+
+int main(int argc, char** argv) {
+  taut::runtime::StopSignal::install();
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string cmd = args[0];
+  if (cmd == "topic") {
+    if (args.size() < 2) {
+      std::fprintf(stderr, "taut topic: expected list, echo or hz\n");
+      return 2;
+    }
+    const std::string sub = args[1];
+    std::vector<std::string> rest(args.begin() + 2, args.end());
+    if (sub == "list") return taut::cli::topic_list(rest);
+    if (sub == "echo") return taut::cli::topic_echo(rest);
+    if (sub == "hz") return taut::cli::topic_hz(rest);
+    std::fprintf(stderr, "taut topic: unknown subcommand '%s' (expected list, echo or hz)\n",
+                 sub.c_str());
+    return 2;
+  }
+  if (cmd == "health") return taut::cli::health({args.begin() + 1, args.end()});
+  std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);
+  return 2;
+}

@@ -1,0 +1,44 @@
+#pragma once
+// Shared pieces of the monitoring commands: option parsing and a participant for tools.
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/runtime/main.hpp"
+#include "common/util/args.hpp"
+
+namespace taut::cli {
+
+// Parses args; prints help or the error. Returns -1 to go on, else an exit code.
+inline int parse_or_exit(util::Args& a, const std::vector<std::string>& args, const char* usage,
+                         const char* what) {
+  a.flag("help", "show this help and exit");
+  runtime::add_runtime_options(a);
+  try {
+    a.parse(args);
+  } catch (const util::ArgError& e) {
+    if (std::find(args.begin(), args.end(), "--help") == args.end()) {
+      std::fprintf(stderr, "%s: %s\n", usage, e.what());
+      return 2;
+    }
+  }
+  if (a.has("help") || std::find(args.begin(), args.end(), "--help") != args.end()) {
+    std::printf("usage: %s\n%s\n\n%s", usage, what, a.help().c_str());
+    return 0;
+  }
+  return -1;
+}
+
+inline std::unique_ptr<dds::Participant> tool_participant(
+    const util::Args& a, const std::string& name,
+    dds::fdds::DomainParticipantListener* listener = nullptr) {
+  auto o = runtime::runtime_options(a);
+  o.participant.name = name;
+  o.participant.listener = listener;
+  return std::make_unique<dds::Participant>(o.participant);
+}
+
+}  // namespace taut::cli

@@ -1,0 +1,371 @@
+// taut topic list | echo | hz
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "commands.hpp"
+#include "common/dds/msg_codec.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/topics.hpp"
+#include "common/runtime/signals.hpp"
+#include "common/util/stats.hpp"
+#include "common/util/text.hpp"
+#include "tool_support.hpp"
+
+namespace taut::cli {
+
+namespace {
+using std::chrono::steady_clock;
+using eprosima::fastrtps::rtps::GUID_t;
+
+// Remote endpoints by topic, from the participant's discovery callbacks.
+class Discovery : public dds::fdds::DomainParticipantListener {
+ public:
+  struct Topic {
+    std::string type;
+    std::set<GUID_t> writers;
+    std::set<GUID_t> readers;
+  };
+
+  void on_publisher_discovery(dds::fdds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+    update(info.info.topicName().to_string(), info.info.typeName().to_string(),
+           info.info.guid(), true, info.status != S::REMOVED_WRITER);
+  }
+  void on_subscriber_discovery(dds::fdds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERY_STATUS;
+    update(info.info.topicName().to_string(), info.info.typeName().to_string(),
+           info.info.guid(), false, info.status != S::REMOVED_READER);
+  }
+
+  std::map<std::string, Topic> snapshot() const {
+    std::lock_guard lock(mutex_);
+    return topics_;
+  }
+  std::string type_of(const std::string& topic) const {
+    std::lock_guard lock(mutex_);
+    auto it = topics_.find(topic);
+    return it == topics_.end() || it->second.writers.empty() ? std::string() : it->second.type;
+  }
+
+ private:
+  void update(const std::string& topic, const std::string& type, const GUID_t& guid, bool writer,
+              bool present) {
+    {
+      std::lock_guard lock(mutex_);
+      auto& t = topics_[topic];
+      t.type = type;
+      auto& set = writer ? t.writers : t.readers;
+      if (present) {
+        set.insert(guid);
+      } else {
+        set.erase(guid);
+      }
+      if (t.writers.empty() && t.readers.empty()) topics_.erase(topic);
+    }
+    runtime::StopSignal::notify();
+  }
+  mutable std::mutex mutex_;
+  std::map<std::string, Topic> topics_;
+};
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size() && !s.empty()) {
+    const auto comma = s.find(',', start);
+    out.push_back(s.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// Waits until done() or the timeout; false on timeout or stop request.
+bool wait_for(double timeout_s, const std::function<bool()>& done) {
+  const auto deadline =
+      std::chrono::system_clock::now() +
+      std::chrono::duration_cast<std::chrono::system_clock::duration>(
+          std::chrono::duration<double>(timeout_s));
+  while (!done()) {
+    if (runtime::StopSignal::requested() || std::chrono::system_clock::now() >= deadline) {
+      return done();
+    }
+    runtime::StopSignal::wait_until(
+        std::min(deadline, std::chrono::system_clock::now() + std::chrono::milliseconds(100)), done);
+  }
+  return true;
+}
+
+// The type name on the wire for TOPIC: Taut's table first, else ask discovery.
+std::string resolve_type(const std::string& topic, const Discovery& discovery, double timeout_s) {
+  if (const auto* spec = dds::find_topic(topic)) return std::string(spec->type_name);
+  std::string type;
+  wait_for(timeout_s, [&] {
+    type = discovery.type_of(topic);
+    return !type.empty();
+  });
+  return type;
+}
+
+std::vector<std::string> known_topic_names() {
+  std::vector<std::string> names;
+  for (const auto& t : dds::topics::kAll) names.emplace_back(t.name);
+  return names;
+}
+
+dds::TopicSpec monitor_spec(const std::string& topic, const std::string& type) {
+  // Strings live as long as the process (names are few).
+  static std::vector<std::unique_ptr<std::string>> storage;
+  storage.push_back(std::make_unique<std::string>(topic));
+  const std::string_view name = *storage.back();
+  storage.push_back(std::make_unique<std::string>(type));
+  const std::string_view type_name = *storage.back();
+  return dds::TopicSpec{name, type_name, "taut.monitor", 0.0};
+}
+
+}  // namespace
+
+int topic_list(const std::vector<std::string>& args) {
+  util::Args a;
+  a.option("wait", "S", "listen for discovery this long, seconds", "1.5")
+      .option("expect", "TOPIC[,TOPIC]", "return as soon as these topics have writers")
+      .flag("all", "also list Fast DDS internal topics");
+  if (int rc = parse_or_exit(a, args, "taut topic list [options]",
+                             "Lists the topics on the DDS domain with writer and reader counts.");
+      rc >= 0) {
+    return rc;
+  }
+  Discovery discovery;
+  try {
+    auto participant = tool_participant(a, "taut-topic-list", &discovery);
+    const auto expected = split_commas(a.get("expect"));
+    const bool all_seen = wait_for(a.get_double("wait"), [&] {
+      if (expected.empty()) return false;
+      for (const auto& t : expected) {
+        if (discovery.type_of(t).empty()) return false;
+      }
+      return true;
+    });
+    const auto topics = discovery.snapshot();
+    std::size_t width = 5;
+    for (const auto& [name, t] : topics) width = std::max(width, name.size());
+    std::printf("%-*s  %-28s  %7s  %7s\n", static_cast<int>(width), "TOPIC", "TYPE", "WRITERS",
+                "READERS");
+    for (const auto& [name, t] : topics) {
+      if (!a.has("all") && name.rfind("_fastdds", 0) == 0) {
+        continue;
+      }
+      std::printf("%-*s  %-28s  %7zu  %7zu\n", static_cast<int>(width), name.c_str(),
+                  t.type.c_str(), t.writers.size(), t.readers.size());
+    }
+    if (!expected.empty() && !all_seen) {
+      std::fprintf(stderr, "taut topic list: not all of '%s' seen within %s s\n",
+                   a.get("expect").c_str(), a.get("wait").c_str());
+      return 1;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut topic list: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+int topic_echo(const std::vector<std::string>& args) {
+  util::Args a;
+  a.positional("TOPIC", "topic name, e.g. taut/vehicle_state")
+      .flag("json", "one JSON object per line instead of readable text")
+      .option("count", "N", "exit after N samples (0: run until stopped)", "0")
+      .option("timeout", "S", "give up (exit 1) if no sample arrives within S seconds (0: wait)",
+              "0")
+      .option("max-array", "N", "readable text: show at most N array elements", "16")
+      .option("qos-profile", "NAME", "data_reader profile for the subscription", "taut.monitor");
+  if (int rc = parse_or_exit(a, args, "taut topic echo TOPIC [options]",
+                             "Prints the samples of a topic as they arrive.");
+      rc >= 0) {
+    return rc;
+  }
+  const std::string topic = a.positionals().at(0);
+  Discovery discovery;
+  try {
+    auto participant = tool_participant(a, "taut-topic-echo", &discovery);
+    const double timeout = a.get_double("timeout");
+    const std::string type = resolve_type(topic, discovery, timeout > 0 ? timeout : 5.0);
+    if (type.empty()) {
+      const std::string hint = util::closest(topic, known_topic_names());
+      std::fprintf(stderr, "taut topic echo: no writer of '%s' found%s\n", topic.c_str(),
+                   hint.empty() ? "" : (" (did you mean " + hint + "?)").c_str());
+      return 1;
+    }
+    const long count = a.get_int("count");
+    const bool json = a.has("json");
+    const auto max_array = static_cast<std::size_t>(std::max(1L, a.get_int("max-array")));
+    std::atomic<long> printed{0};
+    std::atomic<bool> broken_pipe{false};
+    const bool known = dds::dispatch_type(type, [&]<class T>(std::type_identity<T>) {
+      dds::TopicSpec spec = monitor_spec(topic, type);
+      auto qos = participant->reader_qos(
+          dds::TopicSpec{spec.name, spec.type_name, a.get("qos-profile"), 0.0});
+      std::mutex print_mutex;
+      std::unique_ptr<dds::Reader<T>> reader;
+      auto on_event = [&] {
+        std::lock_guard lock(print_mutex);
+        if (!reader) return;
+        std::vector<T> samples;
+        reader->take(samples, 0.0);
+        for (auto& s : samples) {
+          if (count > 0 && printed >= count) break;
+          const std::string out = json ? dds::to_json(s) + "\n" : "---\n" + dds::to_text(s, max_array);
+          if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout)) {
+            broken_pipe = true;
+          }
+          ++printed;
+        }
+        runtime::StopSignal::notify();
+      };
+      typename dds::Reader<T>::Options opts;
+      opts.on_event = on_event;
+      opts.qos = &qos;
+      {
+        // Created unlocked: matching may call on_event from this very thread.
+        auto created = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
+        std::lock_guard lock(print_mutex);
+        reader = std::move(created);
+      }
+      on_event();
+      auto done = [&] { return broken_pipe || (count > 0 && printed >= count); };
+      if (timeout > 0) {
+        wait_for(timeout, [&] { return printed > 0 || done(); });
+      }
+      if (printed > 0 || timeout <= 0) {
+        wait_for(1e9, done);
+      }
+      std::lock_guard lock(print_mutex);
+      reader.reset();
+    });
+    if (!known) {
+      std::fprintf(stderr, "taut topic echo: %s carries %s, which is not a Taut type\n",
+                   topic.c_str(), type.c_str());
+      return 2;
+    }
+    if (printed == 0) {
+      std::fprintf(stderr, "taut topic echo: no sample on %s within %s s\n", topic.c_str(),
+                   a.get("timeout").c_str());
+      return 1;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut topic echo: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+int topic_hz(const std::vector<std::string>& args) {
+  util::Args a;
+  a.positional("TOPIC", "topic name, e.g. taut/sonar_image")
+      .option("window", "N", "periods in the statistics window", "100")
+      .option("count", "N", "exit after N reports (0: run until stopped)", "0")
+      .option("timeout", "S", "give up (exit 1) if no sample arrives within S seconds", "10")
+      .flag("sim-time", "measure periods between header stamps (sim time) instead of arrivals");
+  if (int rc = parse_or_exit(
+          a, args, "taut topic hz TOPIC [options]",
+          "Reports the receive rate of a topic once a second: average rate, and min, max and\n"
+          "standard deviation of the period over the window (like `ros2 topic hz`).");
+      rc >= 0) {
+    return rc;
+  }
+  const std::string topic = a.positionals().at(0);
+  Discovery discovery;
+  try {
+    auto participant = tool_participant(a, "taut-topic-hz", &discovery);
+    const double timeout = a.get_double("timeout");
+    const std::string type = resolve_type(topic, discovery, timeout);
+    if (type.empty()) {
+      std::fprintf(stderr, "taut topic hz: no writer of '%s' found\n", topic.c_str());
+      return 1;
+    }
+    const long reports = a.get_int("count");
+    const bool sim_time = a.has("sim-time");
+    util::Window periods(static_cast<std::size_t>(std::max(2L, a.get_int("window"))));
+    std::mutex mutex;
+    double last_t = -1.0;
+    std::uint64_t received = 0;
+    const auto t0 = steady_clock::now();
+    long reported = 0;
+    const bool known = dds::dispatch_type(type, [&]<class T>(std::type_identity<T>) {
+      dds::TopicSpec spec = monitor_spec(topic, type);
+      std::unique_ptr<dds::Reader<T>> reader;
+      auto on_event = [&] {
+        std::lock_guard lock(mutex);
+        if (!reader) return;
+        std::vector<T> samples;
+        reader->take(samples, 0.0);
+        for (auto& s : samples) {
+          const double t = sim_time ? s.header().stamp_s()
+                                    : std::chrono::duration<double>(steady_clock::now() - t0).count();
+          if (last_t >= 0.0) periods.add(t - last_t);
+          last_t = t;
+          ++received;
+        }
+      };
+      typename dds::Reader<T>::Options opts;
+      opts.on_event = on_event;
+      {
+        // Created unlocked: matching may call on_event from this very thread.
+        auto created = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
+        std::lock_guard lock(mutex);
+        reader = std::move(created);
+      }
+      on_event();
+      if (!wait_for(timeout, [&] {
+            std::lock_guard lock(mutex);
+            return received > 0;
+          })) {
+        std::lock_guard lock(mutex);
+        reader.reset();
+        return;
+      }
+      while (!runtime::StopSignal::requested() && (reports == 0 || reported < reports)) {
+        runtime::StopSignal::wait_until(std::chrono::system_clock::now() + std::chrono::seconds(1),
+                                        nullptr);
+        if (runtime::StopSignal::requested()) break;
+        std::lock_guard lock(mutex);
+        const auto s = periods.summary();
+        if (s.count == 0) {
+          std::printf("no new messages\n");
+        } else {
+          std::printf("average rate: %.3f\n\tmin: %.4fs max: %.4fs std dev: %.5fs window: %zu\n",
+                      s.mean > 0 ? 1.0 / s.mean : 0.0, s.min, s.max, s.stddev, s.count + 1);
+        }
+        std::fflush(stdout);
+        ++reported;
+      }
+      std::lock_guard lock(mutex);
+      reader.reset();
+    });
+    if (!known) {
+      std::fprintf(stderr, "taut topic hz: %s carries %s, which is not a Taut type\n",
+                   topic.c_str(), type.c_str());
+      return 2;
+    }
+    if (received == 0) {
+      std::fprintf(stderr, "taut topic hz: no sample on %s within %s s\n", topic.c_str(),
+                   a.get("timeout").c_str());
+      return 1;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut topic hz: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace taut::cli
