@@ -1,1 +1,41 @@
-# placeholder until tests are added
+find_package(GTest REQUIRED)
+
+add_library(taut_test_support STATIC support/process.cpp)
+target_include_directories(taut_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(taut_test_support PUBLIC TAUT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(taut_test_support PRIVATE taut::warnings)
+
+add_executable(taut-test-peer support/dds_peer.cpp)
+target_link_libraries(taut-test-peer PRIVATE taut::runtime taut::dds taut::warnings)
+
+# unit: pure, fast, table-driven.
+add_executable(taut_unit_tests
+  unit/test_config.cpp
+  unit/test_stats.cpp
+  unit/test_clock.cpp
+  unit/test_args.cpp
+  unit/test_reflect.cpp)
+target_link_libraries(taut_unit_tests PRIVATE taut::config taut::util taut::clock taut::dds
+  taut_test_support GTest::gtest_main taut::warnings)
+gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# Another vendor's IDL compiler accepts the data model (Cyclone DDS idlc).
+add_test(NAME idl_accepted_by_cyclone_idlc
+  COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${PROJECT_SOURCE_DIR}/idl -DOUT_DIR=${CMAKE_BINARY_DIR}/idlc-check
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_idlc.cmake)
+set_tests_properties(idl_accepted_by_cyclone_idlc PROPERTIES LABELS unit)
+
+# component: real DDS between real processes on a test-private domain.
+add_executable(taut_component_tests
+  component/test_exchange.cpp
+  component/test_liveliness.cpp
+  component/test_qos_profiles.cpp
+  component/test_binaries.cpp
+  component/test_monitor_cli.cpp)
+target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut_test_support
+  GTest::gtest_main taut::warnings)
+add_dependencies(taut_component_tests taut-test-peer taut taut-sonar taut-modeller taut-planner
+  taut-autopilot taut-vehicle)
+gtest_discover_tests(taut_component_tests PROPERTIES LABELS component RESOURCE_LOCK dds_host
+  DISCOVERY_TIMEOUT 30)

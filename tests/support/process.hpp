@@ -1,0 +1,53 @@
+#pragma once
+// Test support: child processes (spawn, signal, wait with a timeout) and condition waits.
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace taut::test {
+
+// Where the build put the binaries (build/bin).
+std::string bin(const std::string& name);
+// A DDS domain id private to this test process (and `offset`), in [40, 230).
+int private_domain(int offset = 0);
+
+class Process {
+ public:
+  // Starts argv[0] with arguments; stdout and stderr go to files read by out()/err().
+  explicit Process(std::vector<std::string> argv);
+  ~Process();  // SIGKILLs a child still running
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  int pid() const { return pid_; }
+  void signal(int sig);
+  // Waits for exit up to `timeout_s`; returns the exit code, 128+signal, or -1 on timeout.
+  int wait(double timeout_s);
+  bool running();
+  std::string out() const;
+  std::string err() const;
+
+ private:
+  int pid_ = -1;
+  int status_ = -1;
+  bool reaped_ = false;
+  std::string out_path_, err_path_;
+};
+
+// Polls `pred` every 5 ms until it holds or `timeout_s` passes; returns whether it held.
+bool wait_until(const std::function<bool()>& pred, double timeout_s);
+
+// Seconds since `t0`.
+double since(std::chrono::steady_clock::time_point t0);
+
+// Runs a command to completion (timeout 60 s); returns exit code, stdout and stderr.
+struct RunResult {
+  int code;
+  std::string out, err;
+};
+RunResult run(std::vector<std::string> argv, double timeout_s = 60.0);
+
+std::vector<std::string> shm_files();
+
+}  // namespace taut::test

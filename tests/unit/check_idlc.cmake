@@ -1,0 +1,15 @@
+# Runs Cyclone DDS's idlc on every IDL file; fails on the first one it rejects.
+find_program(IDLC idlc)
+if(NOT IDLC)
+  message(FATAL_ERROR "idlc (package cyclonedds-tools) not found: run tools/setup")
+endif()
+file(MAKE_DIRECTORY ${OUT_DIR})
+file(GLOB idl_files ${IDL_DIR}/*.idl)
+foreach(f IN LISTS idl_files)
+  execute_process(COMMAND ${IDLC} -I ${IDL_DIR} -o ${OUT_DIR} ${f}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "idlc rejected ${f}:\n${out}${err}")
+  endif()
+  message(STATUS "idlc accepts ${f}")
+endforeach()

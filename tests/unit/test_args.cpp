@@ -1,0 +1,46 @@
+#include <gtest/gtest.h>
+
+#include "common/util/args.hpp"
+
+using taut::util::ArgError;
+using taut::util::Args;
+
+namespace {
+Args make() {
+  Args a;
+  a.option("domain", "N", "domain", "0").flag("json", "json").positional("TOPIC", "topic");
+  return a;
+}
+std::string error_of(const std::vector<std::string>& argv) {
+  Args a = make();
+  try {
+    a.parse(argv);
+  } catch (const ArgError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST(Args, ParsesValuesFlagsAndPositionals) {
+  Args a = make();
+  a.parse(std::vector<std::string>{"taut/health", "--domain=7", "--json"});
+  EXPECT_EQ(a.get_int("domain"), 7);
+  EXPECT_TRUE(a.has("json"));
+  EXPECT_EQ(a.positionals().at(0), "taut/health");
+  Args b = make();
+  b.parse(std::vector<std::string>{"--domain", "9", "t"});
+  EXPECT_EQ(b.get("domain"), "9");
+  EXPECT_FALSE(b.has("json"));
+}
+
+TEST(Args, ErrorsAreSpecific) {
+  EXPECT_EQ(error_of({"t", "--domian", "3"}), "unknown option --domian (did you mean --domain?)");
+  EXPECT_EQ(error_of({"t", "--domain"}), "option --domain needs a value (N)");
+  EXPECT_EQ(error_of({"t", "--json=1"}), "option --json takes no value");
+  EXPECT_EQ(error_of({}), "missing argument TOPIC");
+  EXPECT_EQ(error_of({"a", "b"}), "unexpected argument 'b'");
+  Args a = make();
+  a.parse(std::vector<std::string>{"t", "--domain", "x"});
+  EXPECT_THROW(a.get_int("domain"), ArgError);
+}

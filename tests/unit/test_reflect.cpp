@@ -1,0 +1,175 @@
+// The hand-written reflection (common/dds/reflect.hpp) against the IDL files, and the
+// operations built on it: CDR round trips of every type, validation, JSON.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <limits>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "common/dds/checked_type.hpp"
+#include "common/dds/msg_codec.hpp"
+#include "common/dds/topics.hpp"
+
+namespace {
+using namespace taut;
+
+// struct name -> member names in order, read from idl/*.idl.
+std::map<std::string, std::vector<std::string>> idl_members() {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const char* f : {"common", "vehicle_state", "sonar_image", "obstacle_map", "planned_path",
+                        "actuator_command", "mission_goal", "health"}) {
+    std::ifstream in(std::string(TAUT_SOURCE_DIR) + "/idl/" + f + ".idl");
+    EXPECT_TRUE(in) << f;
+    std::string line, current;
+    const std::regex open(R"(^\s*struct\s+(\w+)\s*\{)");
+    const std::regex member(R"(^\s+[\w:<>, ]+?\s+(\w+)\s*(\[\d+\])?\s*;)");
+    std::smatch m;
+    while (std::getline(in, line)) {
+      line = line.substr(0, line.find("//"));
+      if (std::regex_search(line, m, open)) {
+        current = m[1];
+        out[current];
+      } else if (line.find("};") != std::string::npos) {
+        current.clear();
+      } else if (!current.empty() && std::regex_search(line, m, member)) {
+        out[current].push_back(m[1]);
+      }
+    }
+  }
+  return out;
+}
+
+struct NameCollector {
+  std::vector<std::string> names;
+  template <class X>
+  void field(std::string_view name, X&) {
+    names.emplace_back(name);
+  }
+};
+
+template <class T>
+std::vector<std::string> visited_names() {
+  T t;
+  NameCollector c;
+  msg::visit(c, t);
+  return c.names;
+}
+
+TEST(Reflect, VisitListsEveryIdlMemberInOrder) {
+  const auto idl = idl_members();
+  const std::map<std::string, std::vector<std::string>> cpp = {
+      {"SampleHeader", visited_names<msg::SampleHeader>()},
+      {"Vec2", visited_names<msg::Vec2>()},
+      {"Pose2", visited_names<msg::Pose2>()},
+      {"Ring", visited_names<msg::Ring>()},
+      {"Polygon", visited_names<msg::Polygon>()},
+      {"VehicleState", visited_names<msg::VehicleState>()},
+      {"SonarImage", visited_names<msg::SonarImage>()},
+      {"Obstacle", visited_names<msg::Obstacle>()},
+      {"CObstacle", visited_names<msg::CObstacle>()},
+      {"ObstacleMap", visited_names<msg::ObstacleMap>()},
+      {"PathSegment", visited_names<msg::PathSegment>()},
+      {"PlannedPath", visited_names<msg::PlannedPath>()},
+      {"ActuatorCommand", visited_names<msg::ActuatorCommand>()},
+      {"MissionGoal", visited_names<msg::MissionGoal>()},
+      {"TopicHealth", visited_names<msg::TopicHealth>()},
+      {"Health", visited_names<msg::Health>()},
+  };
+  EXPECT_EQ(idl.size(), cpp.size()) << "a struct in the IDL has no visit() (or the reverse)";
+  for (const auto& [name, members] : idl) {
+    auto it = cpp.find(name);
+    ASSERT_NE(it, cpp.end()) << "no visit() for IDL struct " << name;
+    EXPECT_EQ(it->second, members) << "visit() of " << name << " differs from the IDL";
+  }
+}
+
+template <class T>
+class EveryType : public ::testing::Test {};
+using Types = ::testing::Types<msg::VehicleState, msg::SonarImage, msg::ObstacleMap,
+                               msg::PlannedPath, msg::ActuatorCommand, msg::MissionGoal,
+                               msg::Health>;
+TYPED_TEST_SUITE(EveryType, Types);
+
+TYPED_TEST(EveryType, CdrRoundTripKeepsEveryField) {
+  using T = TypeParam;
+  T sample = dds::filled_sample<T>(42);
+  EXPECT_FALSE(sample == T()) << "the filler left the sample at its defaults";
+  EXPECT_EQ(dds::validate_sample(sample), "") << "a filled sample must be valid";
+  dds::CheckedType<T> type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&sample)());
+  ASSERT_TRUE(type.serialize(&sample, &payload));
+  T back;
+  ASSERT_TRUE(type.deserialize(&payload, &back));
+  EXPECT_TRUE(back == sample) << dds::to_json(back) << "\n" << dds::to_json(sample);
+  EXPECT_EQ(dds::to_json(back), dds::to_json(sample));
+  EXPECT_EQ(type.getName(), std::string(dds::MsgTraits<T>::name));
+}
+
+TYPED_TEST(EveryType, TruncatedPayloadIsRefusedNotThrown) {
+  using T = TypeParam;
+  T sample = dds::filled_sample<T>(7);
+  dds::CheckedType<T> type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&sample)());
+  ASSERT_TRUE(type.serialize(&sample, &payload));
+  payload.length = 10;  // encapsulation and 6 bytes
+  const auto before = dds::detail::thread_deserialize_failures();
+  T back;
+  EXPECT_FALSE(type.deserialize(&payload, &back));
+  EXPECT_EQ(dds::detail::thread_deserialize_failures(), before + 1);
+}
+
+TEST(Validate, NamesTheNonFiniteField) {
+  auto s = dds::filled_sample<msg::VehicleState>(1);
+  s.nav().x_m(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(dds::validate_sample(s), "nav.x_m is not finite");
+  auto m = dds::filled_sample<msg::ObstacleMap>(1);
+  m.c_obstacles().at(0).shape().outer().points().at(0).y(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(dds::validate_sample(m), "c_obstacles[0].shape.outer.points[0].y is not finite");
+}
+
+TEST(Validate, RefusesUnknownEnumerators) {
+  auto p = dds::filled_sample<msg::PlannedPath>(1);
+  p.status(static_cast<msg::PathStatus>(99));
+  EXPECT_EQ(dds::validate_sample(p), "status has no enumerator 99");
+}
+
+TEST(Validate, RefusesInconsistentSonarImages) {
+  auto s = dds::filled_sample<msg::SonarImage>(1);
+  s.bin_count(s.bin_count() + 1);
+  EXPECT_NE(dds::validate_sample(s).find("intensity has"), std::string::npos);
+}
+
+TEST(Json, NonFiniteIsNullAndStringsAreEscaped) {
+  msg::MissionGoal g;
+  g.mission_id("a\"b\n");
+  g.clearance_m(std::numeric_limits<double>::quiet_NaN());
+  const std::string j = dds::to_json(g);
+  EXPECT_NE(j.find(R"("mission_id":"a\"b\n")"), std::string::npos) << j;
+  EXPECT_NE(j.find(R"("clearance_m":null)"), std::string::npos) << j;
+  msg::Health h;
+  h.state(msg::STATE_DEGRADED);
+  EXPECT_NE(dds::to_json(h).find(R"("state":"STATE_DEGRADED")"), std::string::npos);
+}
+
+TEST(Text, AbbreviatesLongArrays) {
+  msg::SonarImage s;
+  s.intensity().assign(1000, 5);
+  const std::string t = dds::to_text(s, 4);
+  EXPECT_NE(t.find("intensity: [5, 5, 5, 5, ... (1000 values)]"), std::string::npos) << t;
+}
+
+TEST(Types, DispatchFindsEveryRegisteredName) {
+  int found = 0;
+  for (const auto& spec : dds::topics::kAll) {
+    EXPECT_TRUE(dds::dispatch_type(spec.type_name, [&]<class T>(std::type_identity<T>) {
+      EXPECT_EQ(dds::MsgTraits<T>::name, spec.type_name);
+      ++found;
+    }));
+  }
+  EXPECT_EQ(found, 7);
+  EXPECT_FALSE(dds::dispatch_type("taut::msg::Nope", [](auto) {}));
+}
+
+}  // namespace
