@@ -1,0 +1,128 @@
+// Every component binary: self-documentation, config validation with exact errors, and a
+// run on its example config alone on a domain: Health published, no error, clean stop.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "common/dds/reader.hpp"
+#include "dds_fixture.hpp"
+
+namespace taut {
+namespace {
+using test::Process;
+
+const std::vector<std::string> kComponents = {"taut-sonar", "taut-modeller", "taut-planner",
+                                              "taut-autopilot", "taut-vehicle"};
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("taut-" + std::to_string(getpid()) + "-" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(Binaries, ExampleConfigValidatesAndHelpDocumentsFlags) {
+  for (const auto& c : kComponents) {
+    SCOPED_TRACE(c);
+    const auto example = test::run({test::bin(c), "--print-example-config"});
+    ASSERT_EQ(example.code, 0) << example.err;
+    const std::string path = write_temp(c + ".yaml", example.out);
+    const auto valid = test::run({test::bin(c), "--validate-config", path});
+    EXPECT_EQ(valid.code, 0) << valid.err;
+    EXPECT_EQ(valid.out, path + ": valid " + c + " config\n");
+    const auto help = test::run({test::bin(c), "--help"});
+    EXPECT_EQ(help.code, 0);
+    for (const char* flag : {"--config", "--domain", "--validate-config", "--print-example-config",
+                             "--print-interface", "--help", "--warp"}) {
+      EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
+    }
+    const auto iface = test::run({test::bin(c), "--print-interface"});
+    EXPECT_EQ(iface.code, 0);
+    EXPECT_NE(iface.out.find("topic: taut/health"), std::string::npos) << iface.out;
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
+  const std::string bad = write_temp("bad.yaml", "rate_hz: fast\n");
+  const auto r = test::run({test::bin("taut-planner"), "--config", bad, "--domain",
+                            std::to_string(test::private_domain(10))});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, bad + ":1: rate_hz: expected a number in [0.1, 200], got 'fast'\n");
+  const std::string unknown = write_temp("unknown.yaml", "rate_hz: 15\nrate: 3\n");
+  const auto u = test::run({test::bin("taut-vehicle"), "--validate-config", unknown});
+  EXPECT_EQ(u.code, 2);
+  EXPECT_EQ(u.err, unknown +
+                       ":2: rate: unknown key (did you mean 'rate_hz'?); known keys here: rate_hz\n");
+  const std::string missing = write_temp("missing.yaml", "{}\n");
+  const auto m = test::run({test::bin("taut-sonar"), "--config", missing});
+  EXPECT_EQ(m.code, 2);
+  EXPECT_EQ(m.err, missing + ":1: rate_hz: missing key; expected a number in [0.1, 200]\n");
+  const auto arg = test::run({test::bin("taut-sonar"), "--domian", "3"});
+  EXPECT_EQ(arg.code, 2);
+  EXPECT_EQ(arg.err, "taut-sonar: unknown option --domian (did you mean --domain?)\n"
+                     "try 'taut-sonar --help'\n");
+  for (const auto& f : {bad, unknown, missing}) std::filesystem::remove(f);
+}
+
+TEST(Binaries, EachRunsAloneOnItsExampleConfigAndStopsCleanly) {
+  const auto shm_before = test::shm_files();
+  for (const auto& c : kComponents) {
+    SCOPED_TRACE(c);
+    const int domain = test::private_domain(11);
+    const std::string config = write_temp(c + ".yaml", test::run({test::bin(c), "--print-example-config"}).out);
+    std::vector<msg::Health> health;
+    {
+      auto p = test::test_participant(domain);
+      dds::Reader<msg::Health> reader(*p, dds::topics::kHealth);
+      Process proc({test::bin(c), "--config", config, "--domain", std::to_string(domain)});
+      // Two Health samples while ACTIVE, a second apart: it runs, and keeps running.
+      ASSERT_TRUE(test::wait_until(
+          [&] {
+            reader.take(health, 0.0);
+            return std::count_if(health.begin(), health.end(), [](const msg::Health& h) {
+                     return h.state() == msg::STATE_ACTIVE;
+                   }) >= 2;
+          },
+          15.0))
+          << proc.err();
+      const auto t0 = std::chrono::steady_clock::now();
+      proc.signal(SIGINT);
+      const int code = proc.wait(5.0);
+      const double stop_s = test::since(t0);
+      EXPECT_EQ(code, 0) << proc.err();
+      EXPECT_LT(stop_s, 1.0) << "SIGINT took " << stop_s << " s";
+      std::printf("%s stopped %.0f ms after SIGINT\n", c.c_str(), stop_s * 1e3);
+      test::wait_until([&] {
+        reader.take(health, 0.0);
+        return !health.empty() && health.back().state() == msg::STATE_FINALIZED;
+      }, 2.0);
+      ASSERT_FALSE(health.empty());
+      EXPECT_EQ(health.back().state(), msg::STATE_FINALIZED) << "no last Health on the way out";
+      for (const auto& h : health) {
+        EXPECT_EQ(h.component_name(), c);
+        EXPECT_EQ(h.errors(), 0u) << h.last_error();
+        for (const auto& t : h.topics()) {
+          EXPECT_EQ(t.deadline_misses(), 0u) << t.topic();
+          EXPECT_EQ(t.rejected(), 0u) << t.topic();
+        }
+      }
+      EXPECT_EQ(proc.err().find("Error"), std::string::npos) << proc.err();
+    }
+    std::filesystem::remove(config);
+  }
+  // Every entity deleted: no shared-memory file of theirs (nor of ours) is left behind.
+  auto after = test::shm_files();
+  std::vector<std::string> extra;
+  std::set<std::string> before(shm_before.begin(), shm_before.end());
+  for (const auto& f : after) {
+    if (!before.count(f)) extra.push_back(f);
+  }
+  EXPECT_TRUE(extra.empty()) << "left in /dev/shm: " << extra.front();
+}
+
+}  // namespace
+}  // namespace taut

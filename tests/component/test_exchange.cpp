@@ -1,0 +1,100 @@
+// Two real processes on a private domain exchange every IDL type intact.
+#include <gtest/gtest.h>
+
+#include "common/dds/reader.hpp"
+#include "dds_fixture.hpp"
+
+namespace taut {
+namespace {
+using test::Process;
+
+template <class T>
+struct Check {
+  explicit Check(dds::Participant& p)
+      : reader(p, test::spec_of(dds::MsgTraits<T>::name)) {}
+  bool poll() {
+    reader.take(got, 0.0);
+    return !got.empty();
+  }
+  dds::Reader<T> reader;
+  std::vector<T> got;
+};
+
+TEST(Exchange, EveryTypeArrivesIntactFromAnotherProcess) {
+  const int domain = test::private_domain(1);
+  auto p = test::test_participant(domain);
+  Check<msg::VehicleState> c1(*p);
+  Check<msg::SonarImage> c2(*p);
+  Check<msg::ObstacleMap> c3(*p);
+  Check<msg::PlannedPath> c4(*p);
+  Check<msg::ActuatorCommand> c5(*p);
+  Check<msg::MissionGoal> c6(*p);
+  Check<msg::Health> c7(*p);
+  Process peer({test::bin("taut-test-peer"), "publish-all", "--domain", std::to_string(domain),
+                "--seed", "42", "--rate", "20"});
+  const bool all = test::wait_until(
+      [&] {
+        // Poll every reader each time, so none is starved by an earlier one.
+        const bool r[] = {c1.poll(), c2.poll(), c3.poll(), c4.poll(), c5.poll(), c6.poll(), c7.poll()};
+        for (bool b : r) {
+          if (!b) return false;
+        }
+        return true;
+      },
+      20.0);
+  ASSERT_TRUE(all) << "not every topic delivered a sample; peer stderr:\n" << peer.err();
+  auto expect_intact = [](const auto& check, auto expected, const char* name) {
+    for (const auto& s : check.got) {
+      EXPECT_TRUE(s == expected) << name << " changed on the way:\n"
+                                 << dds::to_json(s) << "\nexpected\n" << dds::to_json(expected);
+    }
+    EXPECT_EQ(check.reader.counters().rejected, 0u) << name;
+  };
+  expect_intact(c1, dds::filled_sample<msg::VehicleState>(42), "VehicleState");
+  expect_intact(c2, dds::filled_sample<msg::SonarImage>(42), "SonarImage");
+  expect_intact(c3, dds::filled_sample<msg::ObstacleMap>(42), "ObstacleMap");
+  expect_intact(c4, dds::filled_sample<msg::PlannedPath>(42), "PlannedPath");
+  expect_intact(c5, dds::filled_sample<msg::ActuatorCommand>(42), "ActuatorCommand");
+  expect_intact(c6, dds::filled_sample<msg::MissionGoal>(42), "MissionGoal");
+  expect_intact(c7, dds::filled_sample<msg::Health>(42), "Health");
+  peer.signal(SIGTERM);
+  EXPECT_EQ(peer.wait(5.0), 0) << peer.err();
+}
+
+TEST(Exchange, MalformedAndInvalidSamplesAreRejectedAndCounted) {
+  const int domain = test::private_domain(2);
+  auto p = test::test_participant(domain);
+  dds::Reader<msg::VehicleState> state(*p, dds::topics::kVehicleState);
+  dds::Reader<msg::SonarImage> sonar(*p, dds::topics::kSonarImage);
+  Process peer({test::bin("taut-test-peer"), "garbage", "--domain", std::to_string(domain),
+                "--rate", "20"});
+  std::vector<msg::VehicleState> good;
+  std::vector<msg::SonarImage> sonar_got;
+  const bool seen = test::wait_until(
+      [&] {
+        state.take(good, 0.0);
+        sonar.take(sonar_got, 0.0);
+        return good.size() >= 3 && state.counters().rejected >= 6 && sonar.counters().rejected >= 3;
+      },
+      20.0);
+  ASSERT_TRUE(seen) << "accepted " << good.size() << ", rejected " << state.counters().rejected
+                    << " state and " << sonar.counters().rejected << " sonar samples; peer:\n"
+                    << peer.err();
+  EXPECT_TRUE(sonar_got.empty()) << "a malformed sonar image came through";
+  // What passed is exactly the valid sample; the NaN one and the truncated ones did not.
+  auto expected = dds::filled_sample<msg::VehicleState>(4);
+  for (auto& s : good) {
+    EXPECT_EQ(s.nav().x_m(), expected.nav().x_m());
+    EXPECT_EQ(dds::validate_sample(s), "");
+  }
+  EXPECT_TRUE(peer.running()) << "the peer died";
+  const std::string why = state.counters().last_rejection();
+  EXPECT_TRUE(why == "nav.x_m is not finite" ||
+              why == "malformed payload (CDR deserialization failed)")
+      << why;
+  peer.signal(SIGTERM);
+  EXPECT_EQ(peer.wait(5.0), 0) << peer.err();
+}
+
+}  // namespace
+}  // namespace taut

@@ -1,0 +1,97 @@
+// Deadlines and liveliness across processes, with the QoS of deploy/qos/taut_qos.xml.
+// The measured detection times are printed (and recorded as test properties) for the notes.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "common/dds/reader.hpp"
+#include "dds_fixture.hpp"
+
+namespace taut {
+namespace {
+using test::Process;
+using Clock = std::chrono::steady_clock;
+
+TEST(Deadline, OnTimeWritersReportNoMisses) {
+  const int domain = test::private_domain(3);
+  auto p = test::test_participant(domain);
+  dds::Reader<msg::PlannedPath> path(*p, dds::topics::kPlannedPath);        // 15 Hz, 100 ms
+  dds::Reader<msg::ActuatorCommand> cmd(*p, dds::topics::kActuatorCommand);  // 20 Hz, 75 ms
+  Process a({test::bin("taut-test-peer"), "stream", "--domain", std::to_string(domain), "--topic",
+             "taut/planned_path", "--rate", "15"});
+  Process b({test::bin("taut-test-peer"), "stream", "--domain", std::to_string(domain), "--topic",
+             "taut/actuator_command", "--rate", "20"});
+  std::vector<msg::PlannedPath> paths;
+  std::vector<msg::ActuatorCommand> cmds;
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        path.take(paths, 0.0);
+        cmd.take(cmds, 0.0);
+        return paths.size() >= 45 && cmds.size() >= 60;  // 3 s of each
+      },
+      20.0));
+  EXPECT_EQ(path.counters().deadline_misses, 0u) << "false misses at 15 Hz";
+  EXPECT_EQ(cmd.counters().deadline_misses, 0u) << "false misses at 20 Hz";
+  EXPECT_EQ(path.counters().liveliness_changes, 0u);
+}
+
+TEST(Deadline, StalledWriterIsCountedAndLosesLiveliness) {
+  const int domain = test::private_domain(4);
+  auto p = test::test_participant(domain);
+  dds::Reader<msg::VehicleState> state(*p, dds::topics::kVehicleState);  // 75 ms, lease 500 ms
+  Process peer({test::bin("taut-test-peer"), "stream", "--domain", std::to_string(domain),
+                "--topic", "taut/vehicle_state", "--rate", "20", "--stall-after", "40"});
+  std::vector<msg::VehicleState> got;
+  Clock::time_point last_arrival;
+  auto poll = [&] {
+    if (state.take(got, 0.0) > 0) last_arrival = Clock::now();
+  };
+  // Half way through the 40 samples (2 s), while the writer is on time: no miss yet.
+  ASSERT_TRUE(test::wait_until([&] { poll(); return got.size() >= 10; }, 20.0)) << peer.err();
+  EXPECT_EQ(state.counters().deadline_misses, 0u) << "misses while the writer was on time";
+  ASSERT_TRUE(test::wait_until([&] { poll(); return state.counters().deadline_misses > 0; }, 5.0));
+  const double miss_after = test::since(last_arrival);
+  EXPECT_NE(peer.out().find("stalled after 40"), std::string::npos) << "missed before the stall";
+  ASSERT_TRUE(test::wait_until([&] { return state.counters().liveliness_changes > 0; }, 5.0));
+  const double lost_after = test::since(last_arrival);
+  std::printf("stalled writer: first deadline miss %.0f ms, liveliness lost %.0f ms after the "
+              "last sample (deadline 75 ms, lease 500 ms)\n",
+              miss_after * 1e3, lost_after * 1e3);
+  ::testing::Test::RecordProperty("deadline_miss_ms", static_cast<int>(miss_after * 1e3));
+  ::testing::Test::RecordProperty("liveliness_lost_ms", static_cast<int>(lost_after * 1e3));
+  EXPECT_LT(miss_after, 0.5);
+  EXPECT_GT(lost_after, 0.3) << "liveliness lost before the lease could expire";
+  EXPECT_LT(lost_after, 1.5);
+  // The timer re-arms every period while nothing comes.
+  const auto misses = state.counters().deadline_misses.load();
+  ASSERT_TRUE(test::wait_until([&] { return state.counters().deadline_misses >= misses + 3; }, 2.0));
+  EXPECT_EQ(state.counters().alive_writers, 0u);
+}
+
+TEST(Liveliness, KilledWriterIsNoticedWithinTheLease) {
+  const int domain = test::private_domain(5);
+  auto p = test::test_participant(domain);
+  dds::Reader<msg::VehicleState> state(*p, dds::topics::kVehicleState);
+  Process peer({test::bin("taut-test-peer"), "stream", "--domain", std::to_string(domain),
+                "--topic", "taut/vehicle_state", "--rate", "20"});
+  std::vector<msg::VehicleState> got;
+  ASSERT_TRUE(test::wait_until([&] { state.take(got, 0.0); return got.size() >= 10; }, 20.0));
+  EXPECT_EQ(state.counters().alive_writers, 1u);
+  const auto killed = Clock::now();
+  peer.signal(SIGKILL);
+  ASSERT_TRUE(test::wait_until([&] { return state.counters().liveliness_changes > 0; }, 5.0));
+  const double lost_after = test::since(killed);
+  ASSERT_TRUE(test::wait_until([&] { return state.counters().matched == 0; }, 10.0));
+  const double unmatched_after = test::since(killed);
+  std::printf("SIGKILLed writer: liveliness lost %.0f ms, writer dropped %.0f ms after the kill "
+              "(lease 500 ms, participant lease 3 s)\n",
+              lost_after * 1e3, unmatched_after * 1e3);
+  ::testing::Test::RecordProperty("kill_liveliness_ms", static_cast<int>(lost_after * 1e3));
+  ::testing::Test::RecordProperty("kill_unmatched_ms", static_cast<int>(unmatched_after * 1e3));
+  EXPECT_LT(lost_after, 1.5);
+  EXPECT_LT(unmatched_after, 6.0);
+  EXPECT_EQ(state.counters().alive_writers, 0u);
+}
+
+}  // namespace
+}  // namespace taut

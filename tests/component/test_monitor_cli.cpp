@@ -1,0 +1,100 @@
+// `taut topic list|echo|hz` and `taut health` observe running processes from another process.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+
+#include "dds_fixture.hpp"
+
+namespace taut {
+namespace {
+using test::Process;
+
+class MonitorCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain_ = std::to_string(test::private_domain(12));
+    vehicle_ = std::make_unique<Process>(
+        std::vector<std::string>{test::bin("taut-vehicle"), "--domain", domain_});
+    stream_ = std::make_unique<Process>(std::vector<std::string>{
+        test::bin("taut-test-peer"), "stream", "--domain", domain_, "--topic",
+        "taut/sonar_image", "--rate", "15"});
+  }
+  void TearDown() override {
+    vehicle_->signal(SIGTERM);
+    stream_->signal(SIGTERM);
+    EXPECT_EQ(vehicle_->wait(5.0), 0);
+    EXPECT_EQ(stream_->wait(5.0), 0);
+  }
+  test::RunResult taut(std::vector<std::string> args) {
+    args.insert(args.begin(), test::bin("taut"));
+    args.push_back("--domain");
+    args.push_back(domain_);
+    return test::run(args, 30.0);
+  }
+  std::string domain_;
+  std::unique_ptr<Process> vehicle_, stream_;
+};
+
+TEST_F(MonitorCli, TopicListShowsTypesAndCounts) {
+  const auto r = taut({"topic", "list", "--expect", "taut/health,taut/sonar_image", "--wait", "15"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(taut/health\s+taut::msg::Health\s+1\s+0)")))
+      << r.out;
+  EXPECT_TRUE(std::regex_search(
+      r.out, std::regex(R"(taut/actuator_command\s+taut::msg::ActuatorCommand\s+0\s+1)")))
+      << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(taut/sonar_image\s+taut::msg::SonarImage\s+1)")))
+      << r.out;
+}
+
+TEST_F(MonitorCli, EchoPrintsJsonLinesAndText) {
+  const auto j = taut({"topic", "echo", "taut/health", "--json", "--count", "2", "--timeout", "15"});
+  ASSERT_EQ(j.code, 0) << j.err;
+  std::istringstream lines(j.out);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    ++n;
+    EXPECT_EQ(line.front(), '{');
+    EXPECT_EQ(line.back(), '}');
+    EXPECT_NE(line.find(R"("component_name":"taut-vehicle")"), std::string::npos) << line;
+  }
+  EXPECT_EQ(n, 2);
+  const auto t = taut({"topic", "echo", "taut/sonar_image", "--count", "1", "--timeout", "15"});
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("beam_angles_rad: ["), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("header:\n  seq: "), std::string::npos) << t.out;
+}
+
+TEST_F(MonitorCli, EchoOfAnAbsentTopicFailsClearly) {
+  const auto r = taut({"topic", "echo", "taut/vehicle_stat", "--timeout", "1"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "taut topic echo: no writer of 'taut/vehicle_stat' found (did you mean "
+                   "taut/vehicle_state?)\n");
+}
+
+TEST_F(MonitorCli, HzMeasuresTheRate) {
+  const auto r = taut({"topic", "hz", "taut/sonar_image", "--count", "3", "--timeout", "15"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::smatch m;
+  std::string last;
+  std::string::const_iterator from = r.out.cbegin();
+  const std::regex rate(R"(average rate: ([0-9.]+)\n\tmin: ([0-9.]+)s max: ([0-9.]+)s std dev: ([0-9.]+)s window: (\d+))");
+  while (std::regex_search(from, r.out.cend(), m, rate)) {
+    last = m[1];
+    from = m.suffix().first;
+  }
+  ASSERT_FALSE(last.empty()) << r.out;
+  EXPECT_NEAR(std::stod(last), 15.0, 1.5) << r.out;
+}
+
+TEST_F(MonitorCli, HealthTableListsTheComponent) {
+  const auto r = taut({"health", "--expect", "taut-vehicle", "--wait", "15", "--topics"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(taut-vehicle\s+\S+\s+\d+\s+ACTIVE)"))) << r.out;
+  EXPECT_NE(r.out.find("in     taut/actuator_command"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace taut

@@ -1,0 +1,82 @@
+// deploy/qos/taut_qos.xml against the rules its header states: deadlines at 1.5 nominal
+// periods (clear of Fast DDS 2.9's whole-millisecond truncation), MANUAL_BY_TOPIC liveliness
+// with a lease that fits the rate, a short participant lease, and warp scaling.
+#include <gtest/gtest.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include "dds_fixture.hpp"
+
+namespace taut {
+namespace {
+namespace fdds = eprosima::fastdds::dds;
+
+double seconds(const eprosima::fastrtps::Duration_t& d) {
+  return static_cast<double>(d.seconds) + static_cast<double>(d.nanosec) * 1e-9;
+}
+
+TEST(QosProfiles, DeadlinesAndLeasesFollowTheNominalRates) {
+  auto p = test::test_participant(test::private_domain(6));
+  for (const auto& t : dds::topics::kAll) {
+    SCOPED_TRACE(std::string(t.name));
+    const auto w = p->writer_qos(t);
+    const auto r = p->reader_qos(t);
+    EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+    if (t.nominal_rate_hz <= 0.0) {
+      EXPECT_EQ(w.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+      continue;
+    }
+    const double period = 1.0 / t.nominal_rate_hz;
+    const double deadline = seconds(w.deadline().period);
+    EXPECT_NEAR(deadline, 1.5 * period, 1e-3) << "deadline is not 1.5 periods";
+    EXPECT_GE(deadline, period + 0.003) << "too close to the period for 2.9's ms truncation";
+    EXPECT_EQ(seconds(r.deadline().period), deadline) << "reader and writer deadlines differ";
+    EXPECT_EQ(w.liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+    EXPECT_EQ(r.liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+    const double lease = seconds(w.liveliness().lease_duration);
+    EXPECT_GE(lease, 3.0 * period) << "lease shorter than three periods";
+    EXPECT_LE(lease, std::max(0.5, 3.0 * period)) << "a stalled writer would go unnoticed too long";
+    EXPECT_EQ(seconds(r.liveliness().lease_duration), lease);
+  }
+}
+
+TEST(QosProfiles, WarpDividesDeadlinesAndLeases) {
+  auto p1 = test::test_participant(test::private_domain(7), 1.0);
+  auto p4 = test::test_participant(test::private_domain(8), 4.0);
+  const auto& t = dds::topics::kSonarImage;
+  EXPECT_NEAR(seconds(p4->writer_qos(t).deadline().period),
+              seconds(p1->writer_qos(t).deadline().period) / 4.0, 1e-9);
+  EXPECT_NEAR(seconds(p4->reader_qos(t).liveliness().lease_duration),
+              seconds(p1->reader_qos(t).liveliness().lease_duration) / 4.0, 1e-9);
+}
+
+TEST(QosProfiles, ParticipantDropsACrashedPeerWithinThreeSeconds) {
+  fdds::DomainParticipantQos q;
+  dds::load_qos_file(dds::default_qos_file());
+  for (const char* profile : {"taut.participant", "taut.participant.udp"}) {
+    ASSERT_EQ(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                  profile, q),
+              eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+        << profile;
+    const auto& d = q.wire_protocol().builtin.discovery_config;
+    EXPECT_LE(seconds(d.leaseDuration), 3.0) << profile;
+    EXPECT_LT(seconds(d.leaseDuration_announcementperiod), seconds(d.leaseDuration)) << profile;
+  }
+}
+
+TEST(QosProfiles, UnknownProfileIsAClearError) {
+  dds::ParticipantOptions o;
+  o.domain_id = test::private_domain(9);
+  o.profile = "taut.nope";
+  try {
+    dds::Participant p(o);
+    FAIL() << "no error";
+  } catch (const dds::DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("no participant profile 'taut.nope'"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace taut

@@ -20,8 +20,7 @@
 #include "common/runtime/signals.hpp"
 #include "common/util/args.hpp"
 
-using namespace taut;
-
+namespace taut {
 namespace {
 
 // Writes arbitrary bytes under a Taut type name: what a buggy or hostile peer could send.
@@ -164,8 +163,10 @@ int garbage(const dds::ParticipantOptions& base, double rate) {
 }
 
 }  // namespace
+}  // namespace taut
 
 int main(int argc, char** argv) {
+  using namespace taut;
   runtime::StopSignal::install();
   util::Args a;
   a.positional("MODE", "publish-all, stream or garbage")
@@ -180,7 +181,7 @@ int main(int argc, char** argv) {
     o.participant.name = "taut-test-peer";
     const std::string mode = a.positionals().at(0);
     if (mode == "garbage") return garbage(o.participant, a.get_double("rate"));
-    dds::Participant p(o.participant);
+    taut::dds::Participant p(o.participant);
     if (mode == "publish-all") {
       return publish_all(p, static_cast<std::uint64_t>(a.get_int("seed")), a.get_double("rate"));
     }

@@ -12,8 +12,8 @@
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/topics.hpp"
 
+namespace taut {
 namespace {
-using namespace taut;
 
 // struct name -> member names in order, read from idl/*.idl.
 std::map<std::string, std::vector<std::string>> idl_members() {
@@ -173,3 +173,4 @@ TEST(Types, DispatchFindsEveryRegisteredName) {
 }
 
 }  // namespace
+}  // namespace taut
