@@ -39,3 +39,11 @@ add_dependencies(taut_component_tests taut-test-peer taut taut-sonar taut-modell
   taut-autopilot taut-vehicle)
 gtest_discover_tests(taut_component_tests PROPERTIES LABELS component RESOURCE_LOCK dds_host
   DISCOVERY_TIMEOUT 30)
+
+# perf: benchmarks (tools/bench). They report medians and spread; they assert nothing.
+find_package(benchmark REQUIRED)
+add_executable(taut_bench_codec perf/bench_codec.cpp)
+target_link_libraries(taut_bench_codec PRIVATE taut::dds benchmark::benchmark taut::warnings)
+add_test(NAME bench_codec COMMAND taut_bench_codec --benchmark_repetitions=5
+  --benchmark_report_aggregates_only=true --benchmark_min_time=0.2)
+set_tests_properties(bench_codec PROPERTIES LABELS perf)

@@ -144,11 +144,25 @@ class ContentCheck {
       }
     } else if constexpr (std::is_arithmetic_v<X> || std::is_same_v<X, std::string>) {
     } else if constexpr (IsVector<X>::value) {
-      for (std::size_t i = 0; i < x.size() && problem.empty(); ++i) {
-        const std::size_t mark = path_.size();
-        path_ += "[" + std::to_string(i) + "]";
-        check(x[i]);
-        path_.resize(mark);
+      using E = typename X::value_type;
+      if constexpr (std::is_integral_v<E> || std::is_same_v<E, std::string>) {
+        // Nothing to check, and sonar intensities are 10^5 of them.
+      } else if constexpr (std::is_floating_point_v<E>) {
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          if (!std::isfinite(x[i])) {
+            problem = path_ + "[" + std::to_string(i) + "] is not finite";
+            return;
+          }
+        }
+      } else {
+        for (std::size_t i = 0; i < x.size() && problem.empty(); ++i) {
+          const std::size_t mark = path_.size();
+          path_ += '[';
+          path_ += std::to_string(i);
+          path_ += ']';
+          check(x[i]);
+          path_.resize(mark);
+        }
       }
     } else {
       msg::visit(*this, x);
