@@ -110,6 +110,8 @@ class TextVisitor {
       out_ << '"' << util::json_escape(x) << '"';
     } else if constexpr (std::is_same_v<X, std::uint8_t> || std::is_same_v<X, char>) {
       out_ << static_cast<unsigned>(x);
+    } else if constexpr (std::is_floating_point_v<X>) {
+      out_ << util::format_double(static_cast<double>(x));
     } else {
       out_ << x;
     }

@@ -1,9 +1,17 @@
 #include "common/util/json.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
 namespace taut::util {
+
+std::string format_double(double v) {
+  char buf[32];
+  // Shortest text that reads back to the same double.
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::string("null");
+}
 
 std::string json_escape(std::string_view s) {
   std::string out;
@@ -70,9 +78,7 @@ void JsonWriter::value(double v) {
     out_ += "null";
     return;
   }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  out_ += buf;
+  out_ += format_double(v);
 }
 void JsonWriter::value(std::int64_t v) {
   separate();

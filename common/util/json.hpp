@@ -11,6 +11,9 @@ namespace taut::util {
 
 std::string json_escape(std::string_view s);
 
+// The shortest decimal text that reads back to exactly v.
+std::string format_double(double v);
+
 class JsonWriter {
  public:
   void begin_object();

@@ -71,7 +71,9 @@ TEST(Deadline, StalledWriterIsCountedAndLosesLiveliness) {
 TEST(Liveliness, KilledWriterIsNoticedWithinTheLease) {
   const int domain = test::private_domain(5);
   auto p = test::test_participant(domain);
-  dds::Reader<msg::VehicleState> state(*p, dds::topics::kVehicleState);
+  auto state_reader = std::make_unique<dds::Reader<msg::VehicleState>>(*p, dds::topics::kVehicleState);
+  auto& state = *state_reader;
+  const auto shm_before = test::shm_files();
   Process peer({test::bin("taut-test-peer"), "stream", "--domain", std::to_string(domain),
                 "--topic", "taut/vehicle_state", "--rate", "20"});
   std::vector<msg::VehicleState> got;
@@ -91,6 +93,10 @@ TEST(Liveliness, KilledWriterIsNoticedWithinTheLease) {
   EXPECT_LT(lost_after, 1.5);
   EXPECT_LT(unmatched_after, 6.0);
   EXPECT_EQ(state.counters().alive_writers, 0u);
+  // A killed process cannot delete its shared-memory segments; ours are still in use.
+  state_reader.reset();
+  p.reset();
+  test::remove_shm_files_except(shm_before);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -118,9 +119,21 @@ std::vector<std::string> shm_files() {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator("/dev/shm", ec)) {
     const std::string n = e.path().filename().string();
-    if (n.find("fastrtps") != std::string::npos) out.push_back(n);
+    if (n.rfind("fastrtps_", 0) == 0 || n.rfind("sem.fastrtps_", 0) == 0 ||
+        n.rfind("fast_datasharing_", 0) == 0) {
+      out.push_back(n);
+    }
   }
   return out;
+}
+
+void remove_shm_files_except(const std::vector<std::string>& keep) {
+  for (const auto& f : shm_files()) {
+    if (std::find(keep.begin(), keep.end(), f) == keep.end()) {
+      std::error_code ec;
+      std::filesystem::remove(std::filesystem::path("/dev/shm") / f, ec);
+    }
+  }
 }
 
 }  // namespace taut::test

@@ -48,6 +48,10 @@ struct RunResult {
 };
 RunResult run(std::vector<std::string> argv, double timeout_s = 60.0);
 
+// Fast DDS files in /dev/shm (shared-memory transport and data-sharing segments).
 std::vector<std::string> shm_files();
+// Removes the Fast DDS files in /dev/shm that are not in `keep` (after a test SIGKILLed
+// the only process that could have made them).
+void remove_shm_files_except(const std::vector<std::string>& keep);
 
 }  // namespace taut::test

@@ -2,6 +2,8 @@
 // what was expected; the example config loads back to the defaults.
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include "common/config/config.hpp"
 
 namespace {
@@ -95,6 +97,8 @@ struct BadCase {
   std::string error;
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.what; }
+
 class ConfigErrors : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(ConfigErrors, ExactMessage) { EXPECT_EQ(first_problem(GetParam().yaml), GetParam().error); }
@@ -131,7 +135,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "cfg.yaml:3:1: YAML syntax error: end of sequence flow not found"},
         BadCase{"empty", "", "cfg.yaml:1: expected a mapping of keys, got an empty document"},
         BadCase{"not a map", "- 1\n- 2\n",
-                "cfg.yaml:1: expected a mapping of keys at the top level"}));
+                "cfg.yaml:1: expected a mapping of keys at the top level"}),
+    [](const ::testing::TestParamInfo<BadCase>& p) {
+      std::string name = p.param.what;
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
 
 TEST(Config, ReportsEveryProblemAtOnce) {
   std::string yaml = replace(kGood, "rate_hz: 10", "rate_hz: x");
