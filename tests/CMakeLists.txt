@@ -47,3 +47,9 @@ target_link_libraries(taut_bench_codec PRIVATE taut::dds benchmark::benchmark ta
 add_test(NAME bench_codec COMMAND taut_bench_codec --benchmark_repetitions=5
   --benchmark_report_aggregates_only=true --benchmark_min_time=0.2)
 set_tests_properties(bench_codec PROPERTIES LABELS perf)
+
+# component: the monitoring tools across two network namespaces (two "hosts").
+add_test(NAME two_hosts_monitoring
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host
+  TIMEOUT 120)

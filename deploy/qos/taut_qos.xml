@@ -93,6 +93,23 @@
       </rtps>
     </participant>
 
+    <!-- Several machines on one network: Fast DDS's builtin transports (shared memory and
+         UDP on every interface) and SIMPLE discovery over multicast. Select it with
+         the participant-profile option (or TAUT_PARTICIPANT_PROFILE) set to taut.participant.lan on every
+         process. Where multicast does not pass, point every process at a discovery server
+         instead: ROS_DISCOVERY_SERVER=IP:PORT with this profile (Fast DDS turns the
+         participants into its clients), and run `fast-discovery-server -i 0 -l IP -p PORT`. -->
+    <participant profile_name="taut.participant.lan">
+      <rtps>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- ===== Topics. Writer and reader profiles share the topic's profile name. ===== -->
 
     <!-- VehicleState, 20 Hz: period 50 ms, deadline 75 ms. -->

@@ -124,5 +124,20 @@ TEST(Binaries, EachRunsAloneOnItsExampleConfigAndStopsCleanly) {
   EXPECT_TRUE(extra.empty()) << "left in /dev/shm: " << extra.front();
 }
 
+TEST(Binaries, TimeWarpScalesEveryRate) {
+  // Health is 1 Hz of sim time: at warp 4 it comes at 4 Hz of wall time.
+  const std::string domain = std::to_string(test::private_domain(13));
+  Process proc({test::bin("taut-vehicle"), "--domain", domain, "--warp", "4"});
+  const auto r = test::run({test::bin("taut"), "topic", "hz", "taut/health", "--domain", domain,
+                            "--count", "3", "--timeout", "15"},
+                           30.0);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto at = r.out.rfind("average rate: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(at + 14)), 4.0, 0.3) << r.out;
+  proc.signal(SIGTERM);
+  EXPECT_EQ(proc.wait(5.0), 0);
+}
+
 }  // namespace
 }  // namespace taut

@@ -37,7 +37,8 @@ class MonitorCli : public ::testing::Test {
 };
 
 TEST_F(MonitorCli, TopicListShowsTypesAndCounts) {
-  const auto r = taut({"topic", "list", "--expect", "taut/health,taut/sonar_image", "--wait", "15"});
+  const auto r = taut({"topic", "list", "--expect", "taut/health,taut/sonar_image,taut/actuator_command",
+                         "--wait", "15"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(taut/health\s+taut::msg::Health\s+1\s+0)")))
       << r.out;

@@ -54,7 +54,7 @@ TEST(QosProfiles, WarpDividesDeadlinesAndLeases) {
 TEST(QosProfiles, ParticipantDropsACrashedPeerWithinThreeSeconds) {
   fdds::DomainParticipantQos q;
   dds::load_qos_file(dds::default_qos_file());
-  for (const char* profile : {"taut.participant", "taut.participant.udp"}) {
+  for (const char* profile : {"taut.participant", "taut.participant.udp", "taut.participant.lan"}) {
     ASSERT_EQ(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
                   profile, q),
               eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)

@@ -71,7 +71,7 @@ void print_table(const std::map<std::string, msg::Health>& latest, bool per_topi
 int health(const std::vector<std::string>& args) {
   util::Args a;
   a.option("wait", "S", "collect Health samples this long, seconds", "2.5")
-      .option("expect", "NAME[,NAME]", "return as soon as these components reported")
+      .option("expect", "NAME[,NAME]", "return as soon as these components report past configuration")
       .flag("topics", "also show each component's per-topic counters")
       .flag("json", "print the latest Health sample of each component as JSON lines")
       .flag("watch", "reprint the table every second until stopped");
@@ -117,7 +117,12 @@ int health(const std::vector<std::string>& args) {
       std::lock_guard lock(mutex);
       if (expected.empty()) return false;
       std::set<std::string> seen;
-      for (const auto& [k, h] : latest) seen.insert(h.component_name());
+      for (const auto& [k, h] : latest) {
+        // Reported and past configuration (a component publishes its lifecycle too).
+        if (h.state() != msg::STATE_UNCONFIGURED && h.state() != msg::STATE_INACTIVE) {
+          seen.insert(h.component_name());
+        }
+      }
       for (const auto& n : expected) {
         if (!seen.count(n)) return false;
       }

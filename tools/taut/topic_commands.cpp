@@ -50,6 +50,10 @@ class Discovery : public dds::fdds::DomainParticipantListener {
     std::lock_guard lock(mutex_);
     return topics_;
   }
+  bool present(const std::string& topic) const {
+    std::lock_guard lock(mutex_);
+    return topics_.count(topic) > 0;
+  }
   std::string type_of(const std::string& topic) const {
     std::lock_guard lock(mutex_);
     auto it = topics_.find(topic);
@@ -137,7 +141,7 @@ dds::TopicSpec monitor_spec(const std::string& topic, const std::string& type) {
 int topic_list(const std::vector<std::string>& args) {
   util::Args a;
   a.option("wait", "S", "listen for discovery this long, seconds", "1.5")
-      .option("expect", "TOPIC[,TOPIC]", "return as soon as these topics have writers")
+      .option("expect", "TOPIC[,TOPIC]", "return as soon as these topics have been discovered")
       .flag("all", "also list Fast DDS internal topics");
   if (int rc = parse_or_exit(a, args, "taut topic list [options]",
                              "Lists the topics on the DDS domain with writer and reader counts.");
@@ -151,7 +155,7 @@ int topic_list(const std::vector<std::string>& args) {
     const bool all_seen = wait_for(a.get_double("wait"), [&] {
       if (expected.empty()) return false;
       for (const auto& t : expected) {
-        if (discovery.type_of(t).empty()) return false;
+        if (!discovery.present(t)) return false;
       }
       return true;
     });
