@@ -88,19 +88,35 @@ int Loader::line(const YAML::Node& n) { return n.Mark().line + 1; }
 
 YAML::Node Loader::find(std::string_view key, std::string_view expected) {
   asked_.emplace_back(key);
-  YAML::Node n = map_[std::string(key)];
-  if (!n.IsDefined()) {
-    state_->problem(line(map_), path(key),
-                    "missing key; expected " + std::string(expected));
-    return YAML::Node(YAML::NodeType::Undefined);
+  // Iterate rather than map_[key]: the key's own line is what messages should name (an
+  // empty value's mark is the next token's), and duplicates are reported by finish().
+  for (auto it = map_.begin(); it != map_.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) {
+      state_->source.lines[path(key)] = line(it->first);
+      return it->second;
+    }
   }
-  state_->source.lines[path(key)] = line(n);
-  return n;
+  state_->problem(line(map_), path(key), "missing key; expected " + std::string(expected));
+  return YAML::Node(YAML::NodeType::Undefined);
 }
 
 void Loader::wrong(const YAML::Node& n, std::string_view key, std::string_view expected) {
-  state_->problem(line(n), path(key), "expected " + std::string(expected) + ", got " + shown(n));
+  state_->problem(state_->source.line_of(path(key)), path(key),
+                  "expected " + std::string(expected) + ", got " + shown(n));
 }
+
+namespace {
+// A finite number written in full ("1e3", "+2.5"); false for anything else.
+bool parse_number(const YAML::Node& n, double& v) {
+  if (!n.IsScalar()) return false;
+  const std::string& s = n.Scalar();
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (!s.empty() && *first == '+') ++first;
+  auto [ptr, ec] = std::from_chars(first, last, v);
+  return ec == std::errc() && ptr == last && first != last && std::isfinite(v);
+}
+}  // namespace
 
 void Loader::number(std::string_view key, double& out, double min, double max,
                     std::string_view /*doc*/) {
@@ -108,15 +124,7 @@ void Loader::number(std::string_view key, double& out, double min, double max,
   YAML::Node n = find(key, expected);
   if (!n) return;
   double v = 0.0;
-  bool ok = n.IsScalar();
-  if (ok) {
-    const std::string& s = n.Scalar();
-    const char* first = s.data();
-    const char* last = s.data() + s.size();
-    if (!s.empty() && *first == '+') ++first;
-    auto [ptr, ec] = std::from_chars(first, last, v);
-    ok = ec == std::errc() && ptr == last && std::isfinite(v);
-  }
+  const bool ok = parse_number(n, v);
   if (!ok || v < min || v > max) {
     wrong(n, key, expected);
     return;
@@ -193,12 +201,7 @@ void Loader::numbers(std::string_view key, std::vector<double>& out, std::size_t
   std::vector<double> values;
   for (std::size_t i = 0; i < n.size(); ++i) {
     double v = 0.0;
-    bool ok = n[i].IsScalar();
-    if (ok) {
-      const std::string& s = n[i].Scalar();
-      auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      ok = ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v);
-    }
+    const bool ok = parse_number(n[i], v);
     if (!ok || v < min || v > max) {
       state_->problem(line(n[i]), path(key) + "[" + std::to_string(i) + "]",
                       "expected " + describe_number(min, max) + ", got " + shown(n[i]));
@@ -210,8 +213,14 @@ void Loader::numbers(std::string_view key, std::vector<double>& out, std::size_t
 }
 
 void Loader::finish() {
+  std::map<std::string, int> first_line;
   for (auto it = map_.begin(); it != map_.end(); ++it) {
     const std::string k = it->first.Scalar();
+    if (auto [at, fresh] = first_line.emplace(k, line(it->first)); !fresh) {
+      state_->problem(line(it->first), path(k),
+                      "duplicate key (first at line " + std::to_string(at->second) + ")");
+      continue;
+    }
     bool known = false;
     for (const auto& a : asked_) known = known || a == k;
     if (known) continue;

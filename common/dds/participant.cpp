@@ -15,11 +15,21 @@ namespace {
 using eprosima::fastrtps::Duration_t;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
-Duration_t scaled(const Duration_t& d, double warp) {
+// Fast DDS 2.9 runs deadline and lease timers in whole milliseconds: below a few ms a scaled
+// QoS turns into a storm of false misses, so refuse the warp instead.
+constexpr long double kMinScaledS = 0.005L;
+
+Duration_t scaled(const Duration_t& d, double warp, const std::string& what) {
   if (d == eprosima::fastrtps::c_TimeInfinite) return d;
   const long double s = static_cast<long double>(d.seconds) +
                         static_cast<long double>(d.nanosec) * 1e-9L;
-  return Duration_t(s / static_cast<long double>(warp));
+  const long double out = s / static_cast<long double>(warp);
+  if (out < kMinScaledS || out > 2.0e9L) {
+    throw DdsError(what + " of " + std::to_string(static_cast<double>(s)) + " s at warp " +
+                   std::to_string(warp) + " would be " + std::to_string(static_cast<double>(out)) +
+                   " s, outside [0.005 s, 2e9 s]: use a smaller warp");
+  }
+  return Duration_t(out);
 }
 
 std::filesystem::path exe_dir() {
@@ -115,9 +125,12 @@ fdds::DataWriterQos Participant::writer_qos(const TopicSpec& spec) const {
     throw DdsError(options_.qos_file + ": no data_writer profile '" +
                    std::string(spec.qos_profile) + "' for topic " + std::string(spec.name));
   }
-  q.deadline().period = scaled(q.deadline().period, options_.warp);
-  q.liveliness().lease_duration = scaled(q.liveliness().lease_duration, options_.warp);
-  q.liveliness().announcement_period = scaled(q.liveliness().announcement_period, options_.warp);
+  const std::string name = "data_writer profile '" + std::string(spec.qos_profile) + "': ";
+  q.deadline().period = scaled(q.deadline().period, options_.warp, name + "deadline");
+  q.liveliness().lease_duration =
+      scaled(q.liveliness().lease_duration, options_.warp, name + "liveliness lease");
+  q.liveliness().announcement_period =
+      scaled(q.liveliness().announcement_period, options_.warp, name + "liveliness announcement");
   return q;
 }
 
@@ -128,8 +141,10 @@ fdds::DataReaderQos Participant::reader_qos(const TopicSpec& spec) const {
     throw DdsError(options_.qos_file + ": no data_reader profile '" +
                    std::string(spec.qos_profile) + "' for topic " + std::string(spec.name));
   }
-  q.deadline().period = scaled(q.deadline().period, options_.warp);
-  q.liveliness().lease_duration = scaled(q.liveliness().lease_duration, options_.warp);
+  const std::string name = "data_reader profile '" + std::string(spec.qos_profile) + "': ";
+  q.deadline().period = scaled(q.deadline().period, options_.warp, name + "deadline");
+  q.liveliness().lease_duration =
+      scaled(q.liveliness().lease_duration, options_.warp, name + "liveliness lease");
   return q;
 }
 

@@ -40,7 +40,7 @@ class ReaderListener : public fdds::DataReaderListener {
 // Where a taken sample came from.
 struct SampleMeta {
   fdds::InstanceHandle_t publication;  // the writer
-  double received_s = 0.0;             // sim time of reception (source timestamp of DDS)
+  double reception_wall_s = 0.0;       // when DDS received it, Unix seconds (wall clock)
 };
 
 template <Message T>
@@ -98,7 +98,11 @@ class Reader {
       }
       ++counters_->samples;
       counters_->last_sample_s = now_s;
-      if (meta) meta->push_back({info.publication_handle, now_s});
+      if (meta) {
+        meta->push_back({info.publication_handle,
+                         static_cast<double>(info.reception_timestamp.seconds()) +
+                             static_cast<double>(info.reception_timestamp.nanosec()) * 1e-9});
+      }
       out.push_back(std::move(sample));
       ++n;
     }

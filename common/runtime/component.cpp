@@ -96,13 +96,15 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
     Context ctx(participant, clock);
     HealthReporter health(participant, info.name);
     util::Window cycles(1000);
+    // Owned here, so it goes before ctx and the participant on every path, exceptions too.
+    const std::unique_ptr<Component> comp = std::move(component);
 
     health.publish(ctx, msg::STATE_UNCONFIGURED, cycles);
-    component->configure(ctx);
+    comp->configure(ctx);
     health.publish(ctx, msg::STATE_INACTIVE, cycles);
-    component->activate(ctx);
+    comp->activate(ctx);
 
-    const Schedule sched = component->schedule();
+    const Schedule sched = comp->schedule();
     const double period_s = sched.rate_hz > 0.0 ? 1.0 / sched.rate_hz : 0.0;
     double next_cycle = clock.now();
     double next_health = clock.now();
@@ -129,7 +131,7 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
       if (by_trigger || by_rate) {
         const auto t0 = std::chrono::steady_clock::now();
         try {
-          component->cycle(ctx, now);
+          comp->cycle(ctx, now);
         } catch (const std::exception& e) {
           ctx.report_error(std::string("cycle: ") + e.what());
         }
@@ -147,9 +149,8 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
         if (next_health < now) next_health = now + options.health_period_s;
       }
     }
-    component->deactivate(ctx);
+    comp->deactivate(ctx);
     health.publish(ctx, msg::STATE_FINALIZED, cycles);
-    component.reset();  // readers and writers go before the participant
   }
   if (StopSignal::signal_number() != 0) {
     std::fprintf(stderr, "%s: stopped by signal %d\n", info.name.c_str(),

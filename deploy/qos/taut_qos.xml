@@ -311,5 +311,15 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!-- `taut health`: like taut.monitor, but reliable and durable, so the last Health of
+         every component arrives at once. -->
+    <data_reader profile_name="taut.monitor.durable">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
   </profiles>
 </dds>

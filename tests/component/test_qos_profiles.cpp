@@ -51,6 +51,19 @@ TEST(QosProfiles, WarpDividesDeadlinesAndLeases) {
               seconds(p1->reader_qos(t).liveliness().lease_duration) / 4.0, 1e-9);
 }
 
+TEST(QosProfiles, WarpThatWouldBreakMillisecondTimersIsRefused) {
+  auto p = test::test_participant(test::private_domain(14), 100.0);
+  try {
+    p->writer_qos(dds::topics::kVehicleState);
+    FAIL() << "a 0.75 ms deadline was accepted";
+  } catch (const dds::DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("data_writer profile 'taut.vehicle_state': deadline"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("use a smaller warp"), std::string::npos) << e.what();
+  }
+}
+
 TEST(QosProfiles, ParticipantDropsACrashedPeerWithinThreeSeconds) {
   fdds::DomainParticipantQos q;
   dds::load_qos_file(dds::default_qos_file());

@@ -2,7 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
-#include <mutex>
+#include <atomic>
 #include <set>
 
 #include "commands.hpp"
@@ -82,26 +82,25 @@ int health(const std::vector<std::string>& args) {
   }
   try {
     auto participant = tool_participant(a, "taut-health");
-    std::mutex mutex;
     std::map<std::string, msg::Health> latest;
-    std::unique_ptr<dds::Reader<msg::Health>> reader;
-    auto on_event = [&] {
-      std::lock_guard lock(mutex);
-      if (!reader) return;
-      std::vector<msg::Health> samples;
-      reader->take(samples, 0.0);
-      for (auto& h : samples) latest[key_of(h)] = std::move(h);
+    // Reliable and durable, without deadline or lease: matches every Health writer whatever
+    // its warp, and hands over each one's last sample at once.
+    const auto qos = participant->reader_qos(dds::TopicSpec{
+        dds::topics::kHealth.name, dds::topics::kHealth.type_name, "taut.monitor.durable", 0.0});
+    std::atomic<bool> pending{true};
+    dds::Reader<msg::Health>::Options opts;
+    opts.on_event = [&pending] {
+      pending = true;
       runtime::StopSignal::notify();
     };
-    dds::Reader<msg::Health>::Options opts;
-    opts.on_event = on_event;
-    {
-      // Created unlocked: matching may call on_event from this very thread.
-      auto created = std::make_unique<dds::Reader<msg::Health>>(*participant, dds::topics::kHealth, opts);
-      std::lock_guard lock(mutex);
-      reader = std::move(created);
-    }
-    on_event();
+    opts.qos = &qos;
+    dds::Reader<msg::Health> reader(*participant, dds::topics::kHealth, opts);
+    auto drain = [&] {
+      pending = false;
+      std::vector<msg::Health> samples;
+      reader.take(samples, 0.0);
+      for (auto& h : samples) latest[key_of(h)] = std::move(h);
+    };
     std::set<std::string> expected;
     {
       const std::string e = a.get("expect");
@@ -114,7 +113,6 @@ int health(const std::vector<std::string>& args) {
       }
     }
     auto all_expected = [&] {
-      std::lock_guard lock(mutex);
       if (expected.empty()) return false;
       std::set<std::string> seen;
       for (const auto& [k, h] : latest) {
@@ -130,28 +128,25 @@ int health(const std::vector<std::string>& args) {
     };
     const auto deadline = std::chrono::system_clock::now() +
                           std::chrono::milliseconds(static_cast<long>(a.get_double("wait") * 1e3));
-    runtime::StopSignal::wait_until(deadline, all_expected);
+    while (!runtime::StopSignal::requested()) {
+      drain();
+      if (all_expected() || std::chrono::system_clock::now() >= deadline) break;
+      runtime::StopSignal::wait_until(deadline, [&pending] { return pending.load(); });
+    }
     const bool ok = expected.empty() || all_expected();
-    do {
-      std::map<std::string, msg::Health> copy;
-      {
-        std::lock_guard lock(mutex);
-        copy = latest;
-      }
+    while (true) {
       if (a.has("json")) {
-        for (const auto& [k, h] : copy) std::printf("%s\n", dds::to_json(h).c_str());
+        for (const auto& [k, h] : latest) std::printf("%s\n", dds::to_json(h).c_str());
         std::fflush(stdout);
       } else {
-        print_table(copy, a.has("topics"));
+        print_table(latest, a.has("topics"));
       }
       if (!a.has("watch")) break;
       runtime::StopSignal::wait_until(std::chrono::system_clock::now() + std::chrono::seconds(1),
                                       nullptr);
+      if (runtime::StopSignal::requested()) break;
+      drain();
       if (!a.has("json")) std::printf("\n");
-    } while (!runtime::StopSignal::requested());
-    {
-      std::lock_guard lock(mutex);
-      reader.reset();
     }
     if (!ok) {
       std::fprintf(stderr, "taut health: not every one of '%s' reported within %s s\n",

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <thread>
 #include <set>
 
 #include "commands.hpp"
@@ -212,48 +213,46 @@ int topic_echo(const std::vector<std::string>& args) {
     const long count = a.get_int("count");
     const bool json = a.has("json");
     const auto max_array = static_cast<std::size_t>(std::max(1L, a.get_int("max-array")));
-    std::atomic<long> printed{0};
-    std::atomic<bool> broken_pipe{false};
+    long printed = 0;
+    bool broken_pipe = false;
     const bool known = dds::dispatch_type(type, [&]<class T>(std::type_identity<T>) {
       dds::TopicSpec spec = monitor_spec(topic, type);
       auto qos = participant->reader_qos(
           dds::TopicSpec{spec.name, spec.type_name, a.get("qos-profile"), 0.0});
-      std::mutex print_mutex;
-      std::unique_ptr<dds::Reader<T>> reader;
-      auto on_event = [&] {
-        std::lock_guard lock(print_mutex);
-        if (!reader) return;
-        std::vector<T> samples;
-        reader->take(samples, 0.0);
+      // The DDS listener only wakes this thread; taking and printing happen here.
+      std::atomic<bool> pending{true};
+      typename dds::Reader<T>::Options opts;
+      opts.on_event = [&pending] {
+        pending = true;
+        runtime::StopSignal::notify();
+      };
+      opts.qos = &qos;
+      dds::Reader<T> reader(*participant, spec, opts);
+      const auto start = steady_clock::now();
+      std::vector<T> samples;
+      while (!runtime::StopSignal::requested()) {
+        pending = false;
+        samples.clear();
+        reader.take(samples, 0.0);
         for (auto& s : samples) {
           if (count > 0 && printed >= count) break;
-          const std::string out = json ? dds::to_json(s) + "\n" : "---\n" + dds::to_text(s, max_array);
+          const std::string out =
+              json ? dds::to_json(s) + "\n" : "---\n" + dds::to_text(s, max_array);
           if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout)) {
             broken_pipe = true;
+            break;
           }
           ++printed;
         }
-        runtime::StopSignal::notify();
-      };
-      typename dds::Reader<T>::Options opts;
-      opts.on_event = on_event;
-      opts.qos = &qos;
-      {
-        // Created unlocked: matching may call on_event from this very thread.
-        auto created = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
-        std::lock_guard lock(print_mutex);
-        reader = std::move(created);
+        if (broken_pipe || (count > 0 && printed >= count)) break;
+        if (printed == 0 && timeout > 0 &&
+            std::chrono::duration<double>(steady_clock::now() - start).count() > timeout) {
+          break;
+        }
+        runtime::StopSignal::wait_until(
+            std::chrono::system_clock::now() + std::chrono::milliseconds(200),
+            [&pending] { return pending.load(); });
       }
-      on_event();
-      auto done = [&] { return broken_pipe || (count > 0 && printed >= count); };
-      if (timeout > 0) {
-        wait_for(timeout, [&] { return printed > 0 || done(); });
-      }
-      if (printed > 0 || timeout <= 0) {
-        wait_for(1e9, done);
-      }
-      std::lock_guard lock(print_mutex);
-      reader.reset();
     });
     if (!known) {
       std::fprintf(stderr, "taut topic echo: %s carries %s, which is not a Taut type\n",
@@ -299,61 +298,59 @@ int topic_hz(const std::vector<std::string>& args) {
     const long reports = a.get_int("count");
     const bool sim_time = a.has("sim-time");
     util::Window periods(static_cast<std::size_t>(std::max(2L, a.get_int("window"))));
-    std::mutex mutex;
     double last_t = -1.0;
     std::uint64_t received = 0;
-    const auto t0 = steady_clock::now();
-    long reported = 0;
     const bool known = dds::dispatch_type(type, [&]<class T>(std::type_identity<T>) {
       dds::TopicSpec spec = monitor_spec(topic, type);
-      std::unique_ptr<dds::Reader<T>> reader;
-      auto on_event = [&] {
-        std::lock_guard lock(mutex);
-        if (!reader) return;
-        std::vector<T> samples;
-        reader->take(samples, 0.0);
-        for (auto& s : samples) {
-          const double t = sim_time ? s.header().stamp_s()
-                                    : std::chrono::duration<double>(steady_clock::now() - t0).count();
+      std::atomic<bool> pending{true};
+      typename dds::Reader<T>::Options opts;
+      opts.on_event = [&pending] {
+        pending = true;
+        runtime::StopSignal::notify();
+      };
+      dds::Reader<T> reader(*participant, spec, opts);
+      std::vector<T> samples;
+      std::vector<dds::SampleMeta> meta;
+      auto drain = [&] {
+        pending = false;
+        samples.clear();
+        meta.clear();
+        reader.take(samples, 0.0, &meta);
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+          // Arrival times come from DDS's reception timestamps, not from when we woke up.
+          const double t = sim_time ? samples[i].header().stamp_s() : meta[i].reception_wall_s;
           if (last_t >= 0.0) periods.add(t - last_t);
           last_t = t;
           ++received;
         }
       };
-      typename dds::Reader<T>::Options opts;
-      opts.on_event = on_event;
-      {
-        // Created unlocked: matching may call on_event from this very thread.
-        auto created = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
-        std::lock_guard lock(mutex);
-        reader = std::move(created);
+      const auto start = steady_clock::now();
+      while (received == 0 && !runtime::StopSignal::requested() &&
+             std::chrono::duration<double>(steady_clock::now() - start).count() < timeout) {
+        drain();
+        if (received) break;
+        runtime::StopSignal::wait_until(
+            std::chrono::system_clock::now() + std::chrono::milliseconds(200),
+            [&pending] { return pending.load(); });
       }
-      on_event();
-      if (!wait_for(timeout, [&] {
-            std::lock_guard lock(mutex);
-            return received > 0;
-          })) {
-        std::lock_guard lock(mutex);
-        reader.reset();
-        return;
-      }
+      if (received == 0) return;
+      long reported = 0;
+      auto next_report = std::chrono::system_clock::now() + std::chrono::seconds(1);
       while (!runtime::StopSignal::requested() && (reports == 0 || reported < reports)) {
-        runtime::StopSignal::wait_until(std::chrono::system_clock::now() + std::chrono::seconds(1),
-                                        nullptr);
-        if (runtime::StopSignal::requested()) break;
-        std::lock_guard lock(mutex);
-        const auto s = periods.summary();
-        if (s.count == 0) {
+        runtime::StopSignal::wait_until(next_report, [&pending] { return pending.load(); });
+        drain();
+        if (std::chrono::system_clock::now() < next_report) continue;
+        next_report += std::chrono::seconds(1);
+        const auto st = periods.summary();
+        if (st.count == 0) {
           std::printf("no new messages\n");
         } else {
           std::printf("average rate: %.3f\n\tmin: %.4fs max: %.4fs std dev: %.5fs window: %zu\n",
-                      s.mean > 0 ? 1.0 / s.mean : 0.0, s.min, s.max, s.stddev, s.count + 1);
+                      st.mean > 0 ? 1.0 / st.mean : 0.0, st.min, st.max, st.stddev, st.count + 1);
         }
         std::fflush(stdout);
         ++reported;
       }
-      std::lock_guard lock(mutex);
-      reader.reset();
     });
     if (!known) {
       std::fprintf(stderr, "taut topic hz: %s carries %s, which is not a Taut type\n",
