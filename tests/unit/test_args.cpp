@@ -44,3 +44,12 @@ TEST(Args, ErrorsAreSpecific) {
   a.parse(std::vector<std::string>{"t", "--domain", "x"});
   EXPECT_THROW(a.get_int("domain"), ArgError);
 }
+
+#include "common/util/text.hpp"
+
+TEST(Text, SplitAndClosest) {
+  EXPECT_EQ(taut::util::split("a,b,,c", ','), (std::vector<std::string>{"a", "b", "", "c"}));
+  EXPECT_TRUE(taut::util::split("", ',').empty());
+  EXPECT_EQ(taut::util::closest("rate", {"rate_hz", "beams"}), "rate_hz");
+  EXPECT_EQ(taut::util::closest("xyzzy", {"rate_hz", "beams"}), "");
+}

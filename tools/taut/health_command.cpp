@@ -6,6 +6,7 @@
 #include <set>
 
 #include "commands.hpp"
+#include "common/util/text.hpp"
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/reader.hpp"
 #include "common/runtime/signals.hpp"
@@ -101,17 +102,8 @@ int health(const std::vector<std::string>& args) {
       reader.take(samples, 0.0);
       for (auto& h : samples) latest[key_of(h)] = std::move(h);
     };
-    std::set<std::string> expected;
-    {
-      const std::string e = a.get("expect");
-      std::size_t start = 0;
-      while (!e.empty() && start <= e.size()) {
-        const auto c = e.find(',', start);
-        expected.insert(e.substr(start, c - start));
-        if (c == std::string::npos) break;
-        start = c + 1;
-      }
-    }
+    const auto expected_list = util::split(a.get("expect"), ',');
+    const std::set<std::string> expected(expected_list.begin(), expected_list.end());
     auto all_expected = [&] {
       if (expected.empty()) return false;
       std::set<std::string> seen;

@@ -82,18 +82,6 @@ class Discovery : public dds::fdds::DomainParticipantListener {
   std::map<std::string, Topic> topics_;
 };
 
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= s.size() && !s.empty()) {
-    const auto comma = s.find(',', start);
-    out.push_back(s.substr(start, comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 // Waits until done() or the timeout; false on timeout or stop request.
 bool wait_for(double timeout_s, const std::function<bool()>& done) {
   const auto deadline =
@@ -152,7 +140,7 @@ int topic_list(const std::vector<std::string>& args) {
   Discovery discovery;
   try {
     auto participant = tool_participant(a, "taut-topic-list", &discovery);
-    const auto expected = split_commas(a.get("expect"));
+    const auto expected = util::split(a.get("expect"), ',');
     const bool all_seen = wait_for(a.get_double("wait"), [&] {
       if (expected.empty()) return false;
       for (const auto& t : expected) {
