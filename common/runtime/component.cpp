@@ -90,7 +90,6 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
   popts.warp = options.warp;
   if (popts.name.empty() || popts.name == "taut") popts.name = info.name;
 
-  int exit_code = 0;
   {
     dds::Participant participant(popts);
     Context ctx(participant, clock);
@@ -156,7 +155,7 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
     std::fprintf(stderr, "%s: stopped by signal %d\n", info.name.c_str(),
                  StopSignal::signal_number());
   }
-  return exit_code;
+  return 0;
 }
 
 }  // namespace taut::runtime

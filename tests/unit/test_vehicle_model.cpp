@@ -11,6 +11,16 @@ namespace {
 
 constexpr double kDt = 0.02;  // 50 Hz of sim time
 
+// A model already cruising north at speed u with Prestero's nominal thrust.
+RemusModel cruising(double u_mps) {
+  RemusModel m;
+  VehicleState s;
+  s.u_mps = u_mps;
+  s.thrust_n = 3.86;
+  m.set_state(s);
+  return m;
+}
+
 TEST(RemusModel, NominalThrustGivesPresterosSteadySpeed) {
   // X_prop = 3.86 N against X_uu = -1.62 kg/m: u = sqrt(3.86 / 1.62) = 1.5436 m/s.
   RemusModel m;
@@ -33,22 +43,14 @@ TEST(RemusModel, CurrentCarriesTheVehicle) {
 }
 
 TEST(RemusModel, PositiveRudderTurnsToStarboard) {
-  RemusModel m;
-  VehicleState s;
-  s.u_mps = 1.5;
-  s.thrust_n = 3.86;
-  m.set_state(s);
+  RemusModel m = cruising(1.5);
   for (int i = 0; i < 100; ++i) m.step(kDt, 3.86, 0.1, {});
   EXPECT_GT(m.state().r_radps, 0.0);
   EXPECT_GT(m.state().psi_rad, 0.0);
 }
 
 TEST(RemusModel, SteadyFullRudderTurnMatchesReportedRmin) {
-  RemusModel m;
-  VehicleState s;
-  s.u_mps = 1.5436;
-  s.thrust_n = 3.86;
-  m.set_state(s);
+  RemusModel m = cruising(1.5436);
   for (int i = 0; i < static_cast<int>(200.0 / kDt); ++i) m.step(kDt, 3.86, 1.0, {});
   const double u = std::hypot(m.state().u_mps, m.state().v_mps);
   const double radius = u / std::abs(m.state().r_radps);

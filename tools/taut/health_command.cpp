@@ -2,7 +2,6 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
-#include <atomic>
 #include <set>
 
 #include "commands.hpp"
@@ -88,16 +87,13 @@ int health(const std::vector<std::string>& args) {
     // its warp, and hands over each one's last sample at once.
     const auto qos = participant->reader_qos(dds::TopicSpec{
         dds::topics::kHealth.name, dds::topics::kHealth.type_name, "taut.monitor.durable", 0.0});
-    std::atomic<bool> pending{true};
+    DataSignal data;
     dds::Reader<msg::Health>::Options opts;
-    opts.on_event = [&pending] {
-      pending = true;
-      runtime::StopSignal::notify();
-    };
+    opts.on_event = data.callback();
     opts.qos = &qos;
     dds::Reader<msg::Health> reader(*participant, dds::topics::kHealth, opts);
     auto drain = [&] {
-      pending = false;
+      data.clear();
       std::vector<msg::Health> samples;
       reader.take(samples, 0.0);
       for (auto& h : samples) latest[key_of(h)] = std::move(h);
@@ -123,7 +119,7 @@ int health(const std::vector<std::string>& args) {
     while (!runtime::StopSignal::requested()) {
       drain();
       if (all_expected() || std::chrono::system_clock::now() >= deadline) break;
-      runtime::StopSignal::wait_until(deadline, [&pending] { return pending.load(); });
+      data.wait_until(deadline);
     }
     const bool ok = expected.empty() || all_expected();
     while (true) {

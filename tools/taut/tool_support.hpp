@@ -1,5 +1,7 @@
 #pragma once
 // Shared pieces of the monitoring commands: option parsing and a participant for tools.
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -8,6 +10,7 @@
 
 #include "common/dds/participant.hpp"
 #include "common/runtime/main.hpp"
+#include "common/runtime/signals.hpp"
 #include "common/util/args.hpp"
 
 namespace taut::cli {
@@ -31,6 +34,28 @@ inline int parse_or_exit(util::Args& a, const std::vector<std::string>& args, co
   }
   return -1;
 }
+
+// Raised by a reader's DDS listener, waited on by the tool's own thread, which then takes the
+// samples: the listener never takes a lock or a sample itself.
+class DataSignal {
+ public:
+  std::function<void()> callback() {
+    return [this] {
+      pending_ = true;
+      runtime::StopSignal::notify();
+    };
+  }
+  void clear() { pending_ = false; }
+  void wait_until(std::chrono::system_clock::time_point deadline) {
+    runtime::StopSignal::wait_until(deadline, [this] { return pending_.load(); });
+  }
+  void wait_for(std::chrono::milliseconds ms) {
+    wait_until(std::chrono::system_clock::now() + ms);
+  }
+
+ private:
+  std::atomic<bool> pending_{true};
+};
 
 inline std::unique_ptr<dds::Participant> tool_participant(
     const util::Args& a, const std::string& name,

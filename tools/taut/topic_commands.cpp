@@ -207,19 +207,15 @@ int topic_echo(const std::vector<std::string>& args) {
       dds::TopicSpec spec = monitor_spec(topic, type);
       auto qos = participant->reader_qos(
           dds::TopicSpec{spec.name, spec.type_name, a.get("qos-profile"), 0.0});
-      // The DDS listener only wakes this thread; taking and printing happen here.
-      std::atomic<bool> pending{true};
+      DataSignal data;
       typename dds::Reader<T>::Options opts;
-      opts.on_event = [&pending] {
-        pending = true;
-        runtime::StopSignal::notify();
-      };
+      opts.on_event = data.callback();
       opts.qos = &qos;
       dds::Reader<T> reader(*participant, spec, opts);
       const auto start = steady_clock::now();
       std::vector<T> samples;
       while (!runtime::StopSignal::requested()) {
-        pending = false;
+        data.clear();
         samples.clear();
         reader.take(samples, 0.0);
         for (auto& s : samples) {
@@ -237,9 +233,7 @@ int topic_echo(const std::vector<std::string>& args) {
             std::chrono::duration<double>(steady_clock::now() - start).count() > timeout) {
           break;
         }
-        runtime::StopSignal::wait_until(
-            std::chrono::system_clock::now() + std::chrono::milliseconds(200),
-            [&pending] { return pending.load(); });
+        data.wait_for(std::chrono::milliseconds(200));
       }
     });
     if (!known) {
@@ -290,17 +284,14 @@ int topic_hz(const std::vector<std::string>& args) {
     std::uint64_t received = 0;
     const bool known = dds::dispatch_type(type, [&]<class T>(std::type_identity<T>) {
       dds::TopicSpec spec = monitor_spec(topic, type);
-      std::atomic<bool> pending{true};
+      DataSignal data;
       typename dds::Reader<T>::Options opts;
-      opts.on_event = [&pending] {
-        pending = true;
-        runtime::StopSignal::notify();
-      };
+      opts.on_event = data.callback();
       dds::Reader<T> reader(*participant, spec, opts);
       std::vector<T> samples;
       std::vector<dds::SampleMeta> meta;
       auto drain = [&] {
-        pending = false;
+        data.clear();
         samples.clear();
         meta.clear();
         reader.take(samples, 0.0, &meta);
@@ -317,15 +308,13 @@ int topic_hz(const std::vector<std::string>& args) {
              std::chrono::duration<double>(steady_clock::now() - start).count() < timeout) {
         drain();
         if (received) break;
-        runtime::StopSignal::wait_until(
-            std::chrono::system_clock::now() + std::chrono::milliseconds(200),
-            [&pending] { return pending.load(); });
+        data.wait_for(std::chrono::milliseconds(200));
       }
       if (received == 0) return;
       long reported = 0;
       auto next_report = std::chrono::system_clock::now() + std::chrono::seconds(1);
       while (!runtime::StopSignal::requested() && (reports == 0 || reported < reports)) {
-        runtime::StopSignal::wait_until(next_report, [&pending] { return pending.load(); });
+        data.wait_until(next_report);
         drain();
         if (std::chrono::system_clock::now() < next_report) continue;
         next_report += std::chrono::seconds(1);
