@@ -30,7 +30,7 @@ struct ActuatorParams {
   double rudder_max_rad = 0.2618;        // 15 deg, Fossen's model (the thesis fixes none)
   double rudder_rate_max_radps = 0.5236; // 30 deg/s fin servo slew
   double thrust_time_constant_s = 1.0;   // first-order propeller response (Fossen: 1 s)
-  double thrust_max_n = 10.0;
+  double thrust_max_n = 12.0;            // covers 2.5 m/s at Prestero's drag (10.1 N)
   double thrust_min_n = 0.0;             // no astern thrust
 };
 

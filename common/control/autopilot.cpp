@@ -1,0 +1,156 @@
+#include "common/control/autopilot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "common/vehicle/velocity_triangle.hpp"
+
+namespace taut::control {
+
+const char* mode_name(Mode m) {
+  switch (m) {
+    case Mode::kIdle: return "IDLE";
+    case Mode::kTracking: return "TRACKING";
+    case Mode::kSafeHold: return "SAFE_HOLD";
+    case Mode::kSafeStop: return "SAFE_STOP";
+  }
+  return "?";
+}
+
+Autopilot::Autopilot(AutopilotParams p) : p_(std::move(p)), heading_(p_.heading), speed_(p_.speed) {}
+
+void Autopilot::set_current_assumption(const CurrentAssumption& c, bool use_estimate) {
+  p_.current = c;
+  p_.estimate_current = use_estimate;
+}
+
+bool Autopilot::path_fresh(double now) const {
+  if (!have_path_) return false;
+  const double since = now - path_received_s_;
+  const auto missed = static_cast<long>(std::floor(since / p_.path_deadline_s));
+  return missed <= p_.max_deadline_misses && now - path_.source_stamp_s <= p_.max_data_age_s;
+}
+
+void Autopilot::on_path(const PathInput& path, double now) {
+  path_ = path;
+  have_path_ = true;
+  path_received_s_ = now;
+  fresh_streak_ = now - path.source_stamp_s <= p_.max_data_age_s ? fresh_streak_ + 1 : 0;
+}
+
+void Autopilot::on_nav(const NavInput& nav, double now) {
+  // Online current estimate: ground velocity minus the water-relative velocity in the world
+  // frame, through a first-order low-pass filter.
+  const double c = std::cos(nav.psi_rad), s = std::sin(nav.psi_rad);
+  const double wn = nav.u_mps * c - nav.v_mps * s;
+  const double we = nav.u_mps * s + nav.v_mps * c;
+  const double raw_n = nav.ground_north_mps - wn, raw_e = nav.ground_east_mps - we;
+  if (!estimate_started_) {
+    est_n_ = raw_n;
+    est_e_ = raw_e;
+    estimate_started_ = true;
+  } else {
+    const double dt = std::max(0.0, now - nav_s_);
+    const double a = 1.0 - std::exp(-dt / p_.current_filter_time_constant_s);
+    est_n_ += a * (raw_n - est_n_);
+    est_e_ += a * (raw_e - est_e_);
+  }
+  nav_ = nav;
+  nav_s_ = now;
+  have_nav_ = true;
+}
+
+void Autopilot::enter(Mode m, double now) {
+  if (m == mode_) return;
+  if (m == Mode::kSafeHold) ++counters_.safe_hold_entries;
+  if (m == Mode::kSafeStop) ++counters_.safe_stop_entries;
+  if (m == Mode::kTracking && (mode_ == Mode::kSafeHold || mode_ == Mode::kSafeStop)) {
+    ++counters_.resumes;
+  }
+  if (m == Mode::kTracking || m == Mode::kSafeHold) {
+    // Entering a steering mode from a neutral one: start the reference where the vehicle is.
+    if (mode_ == Mode::kIdle || mode_ == Mode::kSafeStop) heading_.reset(nav_.psi_rad, nav_.r_radps);
+  }
+  if (m == Mode::kSafeHold) fresh_streak_ = 0;
+  mode_ = m;
+  mode_since_s_ = now;
+}
+
+AutopilotOutput Autopilot::update(double now) {
+  const double dt = last_update_s_ < 0.0 ? 0.0 : now - last_update_s_;
+  last_update_s_ = now;
+  AutopilotOutput out;
+
+  // Mode transitions.
+  const bool fresh = path_fresh(now);
+  switch (mode_) {
+    case Mode::kIdle:
+      if (have_nav_ && fresh && path_.kind == PathKind::kFollow) enter(Mode::kTracking, now);
+      break;
+    case Mode::kTracking:
+      if (!fresh) {
+        enter(Mode::kSafeHold, now);
+      } else if (path_.kind == PathKind::kNoPath) {
+        enter(Mode::kSafeStop, now);
+      } else if (path_.kind != PathKind::kFollow) {
+        enter(Mode::kIdle, now);
+      }
+      break;
+    case Mode::kSafeHold:
+    case Mode::kSafeStop:
+      if (fresh && fresh_streak_ >= p_.resume_after_paths) {
+        if (path_.kind == PathKind::kFollow) {
+          enter(Mode::kTracking, now);
+        } else if (path_.kind != PathKind::kNoPath) {
+          enter(Mode::kIdle, now);
+        }
+      } else if (mode_ == Mode::kSafeHold && now - mode_since_s_ >= p_.safe_hold_s) {
+        enter(Mode::kSafeStop, now);
+      }
+      break;
+  }
+  out.mode = mode_;
+
+  // The current eq. 7 compensates for.
+  double cn, ce;
+  if (p_.estimate_current) {
+    cn = est_n_;
+    ce = est_e_;
+  } else {
+    cn = p_.current.speed_mps * std::cos(p_.current.direction_rad);
+    ce = p_.current.speed_mps * std::sin(p_.current.direction_rad);
+  }
+  out.current_north_mps = cn;
+  out.current_east_mps = ce;
+
+  if (mode_ == Mode::kIdle || mode_ == Mode::kSafeStop || !have_nav_) {
+    speed_.reset();
+    out.heading_ref_rad = nav_.psi_rad;
+    return out;  // propeller off, rudder neutral
+  }
+
+  double course, speed;
+  if (mode_ == Mode::kTracking) {
+    course = path_.course_rad;
+    speed = path_.speed_mps;
+    hold_course_rad_ = course;
+    tracked_once_ = true;
+  } else {
+    course = tracked_once_ ? hold_course_rad_ : nav_.psi_rad;
+    speed = std::min(p_.safe_speed_mps, path_.speed_mps > 0.0 ? path_.speed_mps : p_.safe_speed_mps);
+  }
+  // Eq. (7) with the vehicle's actual speed through water (the triangle's c_u); before the
+  // vehicle is moving, the commanded speed.
+  const double c_u = std::max(nav_.u_mps, 0.5 * speed);
+  const auto sol = vehicle::heading_for_course(course, c_u, std::hypot(cn, ce), std::atan2(ce, cn));
+  out.course_feasible = sol.feasible;
+  if (!sol.feasible) ++counters_.infeasible_updates;
+  out.heading_ref_rad = sol.heading_rad;
+  out.speed_ref_mps = speed;
+  out.rudder_rad = heading_.update(sol.heading_rad, nav_.psi_rad, nav_.r_radps, nav_.u_mps, dt);
+  out.thrust_n = speed_.update(speed, nav_.u_mps, dt);
+  return out;
+}
+
+}  // namespace taut::control

@@ -1,0 +1,326 @@
+// The autopilot (common/control) closed around the REMUS 100 model (common/vehicle), against
+// the numbers issue 3 names: heading step overshoot and steady error, cross-current drift
+// with eq. 7, ground speed = eq. 6, and the fail-safe modes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "common/control/autopilot.hpp"
+#include "common/vehicle/current_model.hpp"
+#include "common/vehicle/remus_model.hpp"
+#include "common/vehicle/velocity_triangle.hpp"
+
+namespace taut::control {
+namespace {
+
+using vehicle::Current;
+using vehicle::RemusModel;
+using vehicle::wrap_angle;
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kPlantDt = 0.01;  // 100 Hz plant
+constexpr int kSub = 5;            // autopilot at 20 Hz
+
+// The vehicle model, its current and an autopilot fed with perfect navigation, stepped in
+// sim time: the same wiring taut-vehicle and taut-autopilot make over DDS.
+struct Loop {
+  RemusModel model;
+  Current current;
+  Autopilot ap;
+  double t = 0.0;
+  AutopilotOutput last;
+
+  explicit Loop(AutopilotParams p = {}, Current c = {}) : current(c), ap(p) {
+    vehicle::VehicleState s;
+    s.u_mps = 1.5;
+    s.thrust_n = 1.62 * 1.5 * 1.5;
+    model.set_state(s);
+  }
+  NavInput nav() const {
+    const auto& s = model.state();
+    const Current g = model.ground_velocity(current);
+    return {s.psi_rad, s.r_radps, s.u_mps, s.v_mps, g.north_mps, g.east_mps};
+  }
+  // Runs for `seconds` with a planner asking for course chi at speed u, paths at 15 Hz.
+  template <class OnStep>
+  void fly(double seconds, double chi, double u, OnStep on_step, bool paths = true) {
+    const int n = static_cast<int>(std::lround(seconds / kPlantDt));
+    double next_path = t;
+    for (int i = 0; i < n; ++i) {
+      if (paths && t >= next_path - 1e-9) {
+        ap.on_path({PathKind::kFollow, chi, u, t}, t);
+        next_path += 1.0 / 15.0;
+      }
+      if (i % kSub == 0) {
+        ap.on_nav(nav(), t);
+        last = ap.update(t);
+      }
+      model.step(kPlantDt, last.thrust_n, last.rudder_rad, current);
+      t += kPlantDt;
+      on_step(*this);
+    }
+  }
+  void fly(double seconds, double chi, double u, bool paths = true) {
+    fly(seconds, chi, u, [](Loop&) {}, paths);
+  }
+  double psi() const { return model.state().psi_rad; }
+};
+
+TEST(VelocityTriangle, Eq6MatchesTheLawOfCosines) {
+  // u^2 + c_v^2 - 2 u c_v cos(alpha) = c_u^2 for every feasible alpha.
+  for (double alpha = -kPi; alpha <= kPi; alpha += 0.1) {
+    const double u = vehicle::speed_made_good(1.5, 0.5, alpha);
+    ASSERT_GT(u, 0.0);
+    EXPECT_NEAR(u * u + 0.25 - 2.0 * u * 0.5 * std::cos(alpha), 2.25, 1e-9) << alpha;
+  }
+  EXPECT_DOUBLE_EQ(vehicle::speed_made_good(1.5, 0.0, 1.0), 1.5);
+  // Against a 2 m/s current at 1.5 m/s no course with |sin alpha| >= 0.75 or upstream exists.
+  EXPECT_EQ(vehicle::speed_made_good(1.5, 2.0, kPi / 2), 0.0);
+  EXPECT_EQ(vehicle::speed_made_good(1.5, 2.0, kPi), 0.0);
+  EXPECT_GT(vehicle::speed_made_good(1.5, 2.0, 0.2), 0.0);
+  EXPECT_TRUE(std::isinf(vehicle::travel_time(10.0, 1.5, 2.0, kPi)));
+  EXPECT_FALSE(std::isnan(vehicle::travel_time(10.0, 1.5, 1.5, kPi)));
+}
+
+// The paper's printed eq. (7), with its case split on psi_d - psi_c.
+double paper_eq7(double psi_d, double u_d, double u_c, double psi_c) {
+  const double u = vehicle::speed_made_good(u_d, u_c, psi_c - psi_d);
+  const double a = std::acos(std::clamp((u_d * u_d + u * u - u_c * u_c) / (2 * u_d * u), -1.0, 1.0));
+  const double diff = wrap_angle(psi_d - psi_c);
+  return wrap_angle(diff >= 0.0 && diff <= kPi ? psi_d + a : psi_d - a);
+}
+
+TEST(VelocityTriangle, HeadingForCourseAgreesWithThePapersEq7) {
+  for (double chi = -kPi + 0.05; chi < kPi; chi += 0.2) {
+    for (double psi_c : {0.0, 1.0, kPi, -2.0}) {
+      const auto sol = vehicle::heading_for_course(chi, 1.5, 0.5144, psi_c);
+      ASSERT_TRUE(sol.feasible);
+      EXPECT_NEAR(wrap_angle(sol.heading_rad - paper_eq7(chi, 1.5, 0.5144, psi_c)), 0.0, 1e-9)
+          << "chi " << chi << " psi_c " << psi_c;
+      // The water velocity plus the current points along chi at the eq. 6 speed.
+      const double gn = 1.5 * std::cos(sol.heading_rad) + 0.5144 * std::cos(psi_c);
+      const double ge = 1.5 * std::sin(sol.heading_rad) + 0.5144 * std::sin(psi_c);
+      EXPECT_NEAR(wrap_angle(std::atan2(ge, gn) - chi), 0.0, 1e-9);
+      EXPECT_NEAR(std::hypot(gn, ge), sol.ground_speed_mps, 1e-9);
+    }
+  }
+  const auto bad = vehicle::heading_for_course(kPi / 2, 1.0, 1.5, 0.0);  // 1.5 m/s cross current
+  EXPECT_FALSE(bad.feasible);
+  EXPECT_FALSE(std::isnan(bad.heading_rad));
+  EXPECT_NEAR(bad.heading_rad, kPi, 1e-9);  // crabs straight into the cross flow
+}
+
+TEST(HeadingControl, HeldHeadingHasUnderHalfADegreeSteadyError) {
+  Loop loop;
+  loop.fly(60.0, 30 * kDeg, 1.5);
+  double worst = 0.0;
+  loop.fly(30.0, 30 * kDeg, 1.5, [&](Loop& l) {
+    worst = std::max(worst, std::abs(wrap_angle(l.psi() - 30 * kDeg)));
+  });
+  std::printf("[ measure ] held heading: worst error over 30 s %.4f deg\n", worst / kDeg);
+  EXPECT_LT(worst, 0.5 * kDeg);
+}
+
+TEST(HeadingControl, NinetyDegreeStepSettlesWithUnderFiveDegreesOvershoot) {
+  Loop loop;
+  loop.fly(20.0, 0.0, 1.5);
+  const double t0 = loop.t;
+  double overshoot = 0.0, settled_at = -1.0;
+  loop.fly(80.0, 90 * kDeg, 1.5, [&](Loop& l) {
+    const double err = wrap_angle(l.psi() - 90 * kDeg);
+    overshoot = std::max(overshoot, err);
+    if (std::abs(err) > 2 * kDeg) settled_at = -1.0;
+    else if (settled_at < 0) settled_at = l.t - t0;
+  });
+  std::printf("[ measure ] 90 deg step at 1.5 m/s: overshoot %.3f deg, settling (2 deg) %.2f s, "
+              "final error %.4f deg\n", overshoot / kDeg, settled_at,
+              wrap_angle(loop.psi() - 90 * kDeg) / kDeg);
+  EXPECT_LT(overshoot, 5 * kDeg);
+  EXPECT_GT(settled_at, 0.0);
+  EXPECT_LT(settled_at, 40.0);
+  EXPECT_LT(std::abs(wrap_angle(loop.psi() - 90 * kDeg)), 0.5 * kDeg);
+}
+
+TEST(HeadingControl, StepsAreStableAcrossTheSpeedRange) {
+  for (double u : {0.5, 1.0, 2.0, 2.5}) {
+    Loop loop;
+    loop.fly(40.0, 0.0, u);
+    double overshoot = 0.0;
+    loop.fly(120.0, -90 * kDeg, u, [&](Loop& l) {
+      overshoot = std::max(overshoot, -wrap_angle(l.psi() + 90 * kDeg));
+    });
+    std::printf("[ measure ] -90 deg step at %.1f m/s: overshoot %.3f deg\n", u, overshoot / kDeg);
+    EXPECT_LT(overshoot, 5 * kDeg) << "u " << u;
+    EXPECT_NEAR(wrap_angle(loop.psi() + 90 * kDeg), 0.0, 0.5 * kDeg) << "u " << u;
+    EXPECT_NEAR(loop.model.state().u_mps, u, 0.02 * u) << "u " << u;
+  }
+}
+
+TEST(CurrentCompensation, CrossCurrentDriftUnderOneMetreOver500m) {
+  // Course north at 1.5 m/s through a 0.5 m/s current flowing east. Start on the line with
+  // the compensated heading already held, as after any turn onto a new leg.
+  for (bool estimate : {false, true}) {
+    AutopilotParams p;
+    p.current = {0.5, kPi / 2};
+    p.estimate_current = estimate;
+    p.current_filter_time_constant_s = 5.0;
+    Loop loop(p, {0.0, 0.5});
+    loop.fly(60.0, 0.0, 1.5);  // settle heading, speed and the estimate
+    const double x0 = loop.model.state().x_m, y0 = loop.model.state().y_m;
+    double worst = 0.0;
+    loop.fly(400.0, 0.0, 1.5, [&](Loop& l) {
+      if (l.model.state().x_m - x0 <= 500.0) worst = std::max(worst, std::abs(l.model.state().y_m - y0));
+    });
+    std::printf("[ measure ] 0.5 m/s cross current, %s current: drift over 500 m %.3f m, "
+                "heading %.2f deg (eq. 7: %.2f deg)\n", estimate ? "estimated" : "assumed",
+                worst, loop.psi() / kDeg, -std::asin(0.5 / 1.5) / kDeg);
+    ASSERT_GT(loop.model.state().x_m - x0, 500.0);
+    EXPECT_LT(worst, 1.0) << (estimate ? "estimated" : "assumed");
+    EXPECT_TRUE(loop.last.course_feasible);
+  }
+  // Without compensation the same run drifts by far more: the test can fail.
+  Loop naive(AutopilotParams{}, {0.0, 0.5});
+  naive.fly(60.0, 0.0, 1.5);
+  const double y0 = naive.model.state().y_m;
+  naive.fly(60.0, 0.0, 1.5);
+  EXPECT_GT(std::abs(naive.model.state().y_m - y0), 10.0);
+}
+
+TEST(CurrentCompensation, GroundSpeedAlongCourseIsEq6) {
+  const double cv = 0.5, psi_c = 0.0;  // current toward north
+  for (double alpha_deg : {0.0, 45.0, 90.0, 135.0, 180.0}) {
+    const double chi = psi_c - alpha_deg * kDeg;  // alpha = psi_c - chi
+    AutopilotParams p;
+    p.current = {cv, psi_c};
+    Loop loop(p, {cv, 0.0});
+    loop.fly(150.0, chi, 1.5);
+    const Current g = loop.model.ground_velocity(loop.current);
+    const double along = g.north_mps * std::cos(chi) + g.east_mps * std::sin(chi);
+    const double eq6 = vehicle::speed_made_good(loop.model.state().u_mps, cv, alpha_deg * kDeg);
+    std::printf("[ measure ] alpha %5.1f deg: ground speed %.4f m/s, eq. 6 %.4f m/s\n", alpha_deg,
+                along, eq6);
+    EXPECT_NEAR(along, eq6, 0.01 * eq6) << alpha_deg;
+    EXPECT_NEAR(along, vehicle::speed_made_good(1.5, cv, alpha_deg * kDeg),
+                0.01 * vehicle::speed_made_good(1.5, cv, alpha_deg * kDeg)) << alpha_deg;
+  }
+}
+
+TEST(CurrentCompensation, TooStrongACurrentIsReportedNotNaN) {
+  AutopilotParams p;
+  p.current = {2.0, kPi / 2};  // 2 m/s cross current against 1.5 m/s
+  Loop loop(p, {0.0, 2.0});
+  loop.fly(30.0, 0.0, 1.5);
+  EXPECT_FALSE(loop.last.course_feasible);
+  EXPECT_FALSE(std::isnan(loop.last.heading_ref_rad));
+  EXPECT_FALSE(std::isnan(loop.last.rudder_rad));
+  EXPECT_GT(loop.ap.counters().infeasible_updates, 0u);
+  EXPECT_EQ(loop.last.mode, Mode::kTracking);
+}
+
+TEST(CurrentEstimate, ConvergesToTheTrueCurrent) {
+  AutopilotParams p;
+  p.estimate_current = true;
+  p.current_filter_time_constant_s = 10.0;
+  Loop loop(p, {-0.3, 0.4});
+  loop.fly(100.0, 1.0, 1.5);
+  EXPECT_NEAR(loop.ap.estimate_north(), -0.3, 0.01);
+  EXPECT_NEAR(loop.ap.estimate_east(), 0.4, 0.01);
+  EXPECT_NEAR(loop.last.current_north_mps, -0.3, 0.01);
+}
+
+TEST(FailSafe, StalePathsHoldThenStopThenResume) {
+  AutopilotParams p;
+  p.safe_hold_s = 5.0;
+  p.safe_speed_mps = 0.8;
+  Loop loop(p);
+  loop.fly(20.0, 45 * kDeg, 1.5);
+  ASSERT_EQ(loop.ap.mode(), Mode::kTracking);
+  // Paths stop: after max_deadline_misses deadlines, SAFE_HOLD on the last course.
+  double entered_hold = -1.0;
+  loop.fly(4.0, 0.0, 1.5, [&](Loop& l) {
+    if (entered_hold < 0 && l.last.mode == Mode::kSafeHold) entered_hold = l.t;
+  }, false);
+  const double stopped_paths_at = 20.0;
+  ASSERT_GT(entered_hold, 0.0);
+  EXPECT_NEAR(entered_hold - stopped_paths_at, (p.max_deadline_misses + 1) * p.path_deadline_s, 0.06);
+  EXPECT_NEAR(loop.last.speed_ref_mps, 0.8, 1e-12);
+  EXPECT_NEAR(loop.psi(), 45 * kDeg, 1 * kDeg);  // the last safe heading, not the new request
+  loop.fly(3.0, 0.0, 1.5, false);
+  EXPECT_EQ(loop.ap.mode(), Mode::kSafeStop);
+  EXPECT_EQ(loop.last.thrust_n, 0.0);
+  EXPECT_EQ(loop.last.rudder_rad, 0.0);
+  EXPECT_EQ(loop.ap.counters().safe_hold_entries, 1u);
+  EXPECT_EQ(loop.ap.counters().safe_stop_entries, 1u);
+  // Fresh paths return: TRACKING after resume_after_paths of them.
+  loop.fly(0.15, 0.0, 1.5);
+  EXPECT_EQ(loop.ap.mode(), Mode::kSafeStop);
+  loop.fly(0.1, 0.0, 1.5);
+  EXPECT_EQ(loop.ap.mode(), Mode::kTracking);
+  EXPECT_EQ(loop.ap.counters().resumes, 1u);
+  loop.fly(60.0, 0.0, 1.5);
+  EXPECT_NEAR(wrap_angle(loop.psi()), 0.0, 0.5 * kDeg);
+}
+
+TEST(FailSafe, OldDataEntersSafeHoldEvenWhenPathsKeepComing) {
+  AutopilotParams p;
+  p.max_data_age_s = 1.0;
+  Autopilot ap(p);
+  ap.on_nav({}, 0.0);
+  ap.on_path({PathKind::kFollow, 0.0, 1.5, 0.0}, 0.0);
+  EXPECT_EQ(ap.update(0.0).mode, Mode::kTracking);
+  // Paths keep arriving, but derived from a sonar ping that is ever older (a stuck modeller).
+  for (double t = 0.05; t < 1.5; t += 0.05) ap.on_path({PathKind::kFollow, 0.0, 1.5, 0.0}, t);
+  EXPECT_EQ(ap.update(1.5).mode, Mode::kSafeHold);
+}
+
+TEST(FailSafe, PlannerStatusesMapToModes) {
+  Autopilot ap(AutopilotParams{});
+  EXPECT_EQ(ap.update(0.0).mode, Mode::kIdle);  // nothing yet
+  ap.on_nav({}, 0.0);
+  ap.on_path({PathKind::kNoGoal, 0.0, 0.0, 0.1}, 0.1);
+  EXPECT_EQ(ap.update(0.1).mode, Mode::kIdle);
+  ap.on_path({PathKind::kFollow, 0.0, 1.5, 0.2}, 0.2);
+  EXPECT_EQ(ap.update(0.2).mode, Mode::kTracking);
+  ap.on_path({PathKind::kNoPath, 0.0, 0.0, 0.3}, 0.3);
+  const auto out = ap.update(0.3);
+  EXPECT_EQ(out.mode, Mode::kSafeStop);
+  EXPECT_EQ(out.thrust_n, 0.0);
+  ap.on_path({PathKind::kGoalReached, 0.0, 0.0, 0.4}, 0.4);
+  ap.on_path({PathKind::kGoalReached, 0.0, 0.0, 0.45}, 0.45);
+  ap.on_path({PathKind::kGoalReached, 0.0, 0.0, 0.5}, 0.5);
+  EXPECT_EQ(ap.update(0.5).mode, Mode::kIdle);
+}
+
+TEST(CurrentModel, GaussMarkovCurrentMatchesItsConfiguredLaw) {
+  vehicle::CurrentParams p;
+  p.speed_mps = 0.5;
+  p.direction_rad = kPi;
+  p.gauss_markov = true;
+  p.speed_sigma_mps = 0.05;
+  p.direction_sigma_rad = 0.1;
+  p.time_constant_s = 10.0;
+  p.seed = 7;
+  vehicle::CurrentModel c(p);
+  double sum = 0, sum2 = 0, dsum = 0;
+  const int n = 400000;
+  for (int i = 0; i < n; ++i) {
+    c.step(0.5);
+    sum += c.speed_mps();
+    sum2 += c.speed_mps() * c.speed_mps();
+    dsum += c.direction_rad();
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.5, 0.005);
+  EXPECT_NEAR(sd, 0.05, 0.0025);
+  EXPECT_NEAR(dsum / n, kPi, 0.01);
+  vehicle::CurrentModel same(p);
+  same.step(0.5);
+  vehicle::CurrentModel again(p);
+  again.step(0.5);
+  EXPECT_EQ(same.value().north_mps, again.value().north_mps);  // seeded: runs repeat
+}
+
+}  // namespace
+}  // namespace taut::control
