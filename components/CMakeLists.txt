@@ -1,5 +1,14 @@
 add_subdirectory(shell)
-foreach(c sonar modeller planner autopilot vehicle)
+
+# Components whose algorithm is wired in by a later issue: the interface shell.
+foreach(c sonar modeller planner)
   add_executable(taut-${c} ${c}/main.cpp)
   target_link_libraries(taut-${c} PRIVATE taut::component_shell taut::runtime taut::warnings)
 endforeach()
+
+add_executable(taut-vehicle vehicle/main.cpp vehicle/vehicle_component.cpp vehicle/conversions.cpp)
+target_link_libraries(taut-vehicle PRIVATE taut::runtime taut::dds taut::vehicle taut::warnings)
+
+add_executable(taut-autopilot autopilot/main.cpp autopilot/autopilot_component.cpp
+  autopilot/conversions.cpp)
+target_link_libraries(taut-autopilot PRIVATE taut::runtime taut::dds taut::control taut::warnings)

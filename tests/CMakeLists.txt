@@ -35,7 +35,8 @@ add_executable(taut_component_tests
   component/test_liveliness.cpp
   component/test_qos_profiles.cpp
   component/test_binaries.cpp
-  component/test_monitor_cli.cpp)
+  component/test_monitor_cli.cpp
+  component/test_vehicle_autopilot.cpp)
 target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut_test_support
   GTest::gtest_main taut::warnings)
 add_dependencies(taut_component_tests taut-test-peer taut taut-sonar taut-modeller taut-planner

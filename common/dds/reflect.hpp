@@ -146,6 +146,10 @@ template <class V> void visit(V& v, TopicHealth& m) {
   v.field("rejected", m.rejected());
   v.field("last_sample_age_s", m.last_sample_age_s());
 }
+template <class V> void visit(V& v, Counter& m) {
+  v.field("name", m.name());
+  v.field("value", m.value());
+}
 template <class V> void visit(V& v, Health& m) {
   v.field("header", m.header());
   v.field("component_name", m.component_name());
@@ -160,6 +164,7 @@ template <class V> void visit(V& v, Health& m) {
   v.field("cycle_max_s", m.cycle_max_s());
   v.field("errors", m.errors());
   v.field("last_error", m.last_error());
+  v.field("counters", m.counters());
 }
 
 // Names of enumerators, in IDL order.

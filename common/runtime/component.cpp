@@ -26,6 +26,22 @@ void Context::report_error(std::string message) {
   last_error_ = std::move(message);
 }
 
+void Context::set_counter(const std::string& name, std::uint64_t value) {
+  std::lock_guard lock(mutex_);
+  for (auto& [n, v] : counters_) {
+    if (n == name) {
+      v = value;
+      return;
+    }
+  }
+  counters_.emplace_back(name, value);
+}
+
+std::vector<std::pair<std::string, std::uint64_t>> Context::counters() const {
+  std::lock_guard lock(mutex_);
+  return counters_;
+}
+
 std::string Context::mode() const {
   std::lock_guard lock(mutex_);
   return mode_;
@@ -79,6 +95,12 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
   h.cycle_max_s(cycles.all_time_max());
   h.errors(ctx.errors());
   h.last_error(ctx.last_error());
+  for (const auto& [name, value] : ctx.counters()) {
+    msg::Counter c;
+    c.name(name);
+    c.value(value);
+    h.counters().push_back(std::move(c));
+  }
   writer_.write(h, now, now);
 }
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/dds/participant.hpp"
@@ -49,11 +50,14 @@ class Context {
   void set_mode(std::string mode);
   void set_degraded(bool degraded) { degraded_ = degraded; }
   void report_error(std::string message);
+  // A component-specific event count shown in Health (created on first use, kept in order).
+  void set_counter(const std::string& name, std::uint64_t value);
 
   std::string mode() const;
   bool degraded() const { return degraded_; }
   std::uint64_t errors() const { return errors_; }
   std::string last_error() const;
+  std::vector<std::pair<std::string, std::uint64_t>> counters() const;
 
  private:
   dds::Participant& participant_;
@@ -64,6 +68,7 @@ class Context {
   mutable std::mutex mutex_;
   std::string mode_;
   std::string last_error_;
+  std::vector<std::pair<std::string, std::uint64_t>> counters_;
 };
 
 class Component {

@@ -1,5 +1,6 @@
 # REMUS 100 horizontal-plane model, ocean current and the velocity triangle (pure: std only).
-add_library(taut_vehicle STATIC remus_model.cpp current_model.cpp velocity_triangle.cpp)
+add_library(taut_vehicle STATIC remus_model.cpp current_model.cpp velocity_triangle.cpp
+  navigation.cpp)
 add_library(taut::vehicle ALIAS taut_vehicle)
 target_include_directories(taut_vehicle PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_vehicle PRIVATE taut::warnings)

@@ -1,28 +1,15 @@
-// taut-autopilot: current-compensating autopilot: planned path and vehicle state in, actuator commands out.
-// The DDS interface is complete; the algorithm is wired in by its own issue.
+// taut-autopilot: current-compensating autopilot: planned path and vehicle state in, actuator
+// commands out.
 #include "common/runtime/main.hpp"
-#include "components/shell/interface_shell.hpp"
-
-namespace {
-const taut::runtime::ComponentInfo& info() {
-  static const taut::runtime::ComponentInfo i{
-      "taut-autopilot",
-      "Current-compensating autopilot: planned path and vehicle state in, actuator commands out.",
-      {taut::dds::topics::kPlannedPath, taut::dds::topics::kVehicleState, taut::dds::topics::kMissionGoal},
-      {taut::dds::topics::kActuatorCommand}};
-  return i;
-}
-
-struct Params : taut::components::ShellParams {
-  Params() { rate_hz = 20.0; }
-};
-
-class Shell : public taut::components::InterfaceShell {
- public:
-  explicit Shell(const Params& p) : InterfaceShell(info(), p) {}
-};
-}  // namespace
+#include "components/autopilot/autopilot_component.hpp"
 
 int main(int argc, char** argv) {
-  return taut::runtime::component_main<Params, Shell>(argc, argv, info());
+  static const taut::runtime::ComponentInfo info{
+      "taut-autopilot",
+      "Current-compensating autopilot: planned path and vehicle state in, actuator commands out.",
+      {taut::dds::topics::kPlannedPath, taut::dds::topics::kVehicleState,
+       taut::dds::topics::kMissionGoal},
+      {taut::dds::topics::kActuatorCommand}};
+  return taut::runtime::component_main<taut::components::AutopilotComponentParams,
+                                       taut::components::AutopilotComponent>(argc, argv, info);
 }

@@ -17,6 +17,12 @@
 
   Participant lease 3 s, announced every 1 s: a crashed process is dropped within ~3 s.
 
+  Data sharing is OFF on every endpoint. With it on (Fast DDS picks it for bounded types
+  like VehicleState), a writer may not reuse a sample until every known reader released
+  it, KEEP_LAST or not (Fast DDS issue 1782): a SIGKILLed reader froze taut-vehicle's
+  writes until the participant lease dropped it, 3 s without VehicleState for everyone.
+  Shared memory still carries the data, copied once per reader.
+
   Discovery stays on this host (127.0.0.1 initial peers, loopback-only UDP, shared
   memory for data): nothing is sent to multicast or to other interfaces. Multi-host
   deployments use the discovery-server profiles (see README, "Several machines").
@@ -115,6 +121,7 @@
     <!-- VehicleState, 20 Hz: period 50 ms, deadline 75 ms. -->
     <data_writer profile_name="taut.vehicle_state">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>75000000</nanosec></period></deadline>
@@ -128,6 +135,7 @@
     </data_writer>
     <data_reader profile_name="taut.vehicle_state">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>75000000</nanosec></period></deadline>
@@ -143,6 +151,7 @@
     <!-- SonarImage, 15 Hz: period 66.7 ms, deadline 100 ms. Large samples: short history. -->
     <data_writer profile_name="taut.sonar_image">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
@@ -156,6 +165,7 @@
     </data_writer>
     <data_reader profile_name="taut.sonar_image">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
@@ -171,6 +181,7 @@
     <!-- ObstacleMap, 15 Hz: period 66.7 ms, deadline 100 ms. -->
     <data_writer profile_name="taut.obstacle_map">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
@@ -184,6 +195,7 @@
     </data_writer>
     <data_reader profile_name="taut.obstacle_map">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
@@ -199,6 +211,7 @@
     <!-- PlannedPath, 15 Hz: period 66.7 ms, deadline 100 ms. -->
     <data_writer profile_name="taut.planned_path">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
@@ -212,6 +225,7 @@
     </data_writer>
     <data_reader profile_name="taut.planned_path">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
@@ -227,6 +241,7 @@
     <!-- ActuatorCommand, 20 Hz: period 50 ms, deadline 75 ms. -->
     <data_writer profile_name="taut.actuator_command">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>75000000</nanosec></period></deadline>
@@ -240,6 +255,7 @@
     </data_writer>
     <data_reader profile_name="taut.actuator_command">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>75000000</nanosec></period></deadline>
@@ -255,6 +271,7 @@
     <!-- MissionGoal: event-driven, no deadline; the last goal is kept for late joiners. -->
     <data_writer profile_name="taut.mission_goal">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness><kind>AUTOMATIC</kind></liveliness>
@@ -264,6 +281,7 @@
     </data_writer>
     <data_reader profile_name="taut.mission_goal">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness><kind>AUTOMATIC</kind></liveliness>
@@ -276,6 +294,7 @@
          kept for late joiners (`taut health`). -->
     <data_writer profile_name="taut.health">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>1</sec><nanosec>500000000</nanosec></period></deadline>
@@ -289,6 +308,7 @@
     </data_writer>
     <data_reader profile_name="taut.health">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>1</sec><nanosec>500000000</nanosec></period></deadline>
@@ -305,6 +325,7 @@
          its QoS (best effort, volatile, no deadline, automatic liveliness). -->
     <data_reader profile_name="taut.monitor">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -315,6 +336,7 @@
          every component arrives at once. -->
     <data_reader profile_name="taut.monitor.durable">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>

@@ -1,5 +1,9 @@
 #pragma once
 // Shared pieces of the component tests: a participant on the test's private domain.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -21,6 +25,23 @@ inline const dds::TopicSpec& spec_of(std::string_view type_name) {
     if (t.type_name == type_name) return t;
   }
   throw std::logic_error("no topic for type");
+}
+
+// A file in the temp directory, named after this process, holding `text`.
+inline std::string write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("taut-" + std::to_string(getpid()) + "-" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+// A binary's example config with the first `from` (e.g. "safe_hold_s: 10") replaced by `to`.
+inline std::string edited_example(const std::string& binary, const std::string& from,
+                                  const std::string& to) {
+  std::string text = run({bin(binary), "--print-example-config"}).out;
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("no '" + from + "' in the example");
+  return text.replace(at, from.size(), to);
 }
 
 }  // namespace taut::test

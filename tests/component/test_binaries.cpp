@@ -17,19 +17,13 @@ using test::Process;
 const std::vector<std::string> kComponents = {"taut-sonar", "taut-modeller", "taut-planner",
                                               "taut-autopilot", "taut-vehicle"};
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("taut-" + std::to_string(getpid()) + "-" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 TEST(Binaries, ExampleConfigValidatesAndHelpDocumentsFlags) {
   for (const auto& c : kComponents) {
     SCOPED_TRACE(c);
     const auto example = test::run({test::bin(c), "--print-example-config"});
     ASSERT_EQ(example.code, 0) << example.err;
-    const std::string path = write_temp(c + ".yaml", example.out);
+    const std::string path = test::write_temp(c + ".yaml", example.out);
     const auto valid = test::run({test::bin(c), "--validate-config", path});
     EXPECT_EQ(valid.code, 0) << valid.err;
     EXPECT_EQ(valid.out, path + ": valid " + c + " config\n");
@@ -47,17 +41,21 @@ TEST(Binaries, ExampleConfigValidatesAndHelpDocumentsFlags) {
 }
 
 TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
-  const std::string bad = write_temp("bad.yaml", "rate_hz: fast\n");
+  const std::string bad = test::write_temp("bad.yaml", "rate_hz: fast\n");
   const auto r = test::run({test::bin("taut-planner"), "--config", bad, "--domain",
                             std::to_string(test::private_domain(10))});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, bad + ":1: rate_hz: expected a number in [0.1, 200], got 'fast'\n");
-  const std::string unknown = write_temp("unknown.yaml", "rate_hz: 15\nrate: 3\n");
+  // The binary's own example config plus one misspelt key.
+  const std::string example = test::run({test::bin("taut-vehicle"), "--print-example-config"}).out;
+  const auto example_lines = std::count(example.begin(), example.end(), '\n');
+  const std::string unknown = test::write_temp("unknown.yaml", example + "rate: 3\n");
   const auto u = test::run({test::bin("taut-vehicle"), "--validate-config", unknown});
   EXPECT_EQ(u.code, 2);
-  EXPECT_EQ(u.err, unknown +
-                       ":2: rate: unknown key (did you mean 'rate_hz'?); known keys here: rate_hz\n");
-  const std::string missing = write_temp("missing.yaml", "{}\n");
+  EXPECT_EQ(u.err, unknown + ":" + std::to_string(example_lines + 1) +
+                       ": rate: unknown key (did you mean 'rate_hz'?); known keys here: rate_hz, "
+                       "step_s, command_timeout_s, depth_m, start, current, navigation\n");
+  const std::string missing = test::write_temp("missing.yaml", "{}\n");
   const auto m = test::run({test::bin("taut-sonar"), "--config", missing});
   EXPECT_EQ(m.code, 2);
   EXPECT_EQ(m.err, missing + ":1: rate_hz: missing key; expected a number in [0.1, 200]\n");
@@ -73,7 +71,7 @@ TEST(Binaries, EachRunsAloneOnItsExampleConfigAndStopsCleanly) {
   for (const auto& c : kComponents) {
     SCOPED_TRACE(c);
     const int domain = test::private_domain(11);
-    const std::string config = write_temp(c + ".yaml", test::run({test::bin(c), "--print-example-config"}).out);
+    const std::string config = test::write_temp(c + ".yaml", test::run({test::bin(c), "--print-example-config"}).out);
     std::vector<msg::Health> health;
     {
       auto p = test::test_participant(domain);

@@ -75,6 +75,7 @@ TEST(Reflect, VisitListsEveryIdlMemberInOrder) {
       {"ActuatorCommand", visited_names<msg::ActuatorCommand>()},
       {"MissionGoal", visited_names<msg::MissionGoal>()},
       {"TopicHealth", visited_names<msg::TopicHealth>()},
+      {"Counter", visited_names<msg::Counter>()},
       {"Health", visited_names<msg::Health>()},
   };
   EXPECT_EQ(idl.size(), cpp.size()) << "a struct in the IDL has no visit() (or the reverse)";

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/vehicle/navigation.hpp"
 #include "common/vehicle/remus_model.hpp"
 
 namespace taut::vehicle {
@@ -87,6 +88,37 @@ TEST(GaussMarkov, StationaryMeanAndVarianceMatch) {
   // n h / T = 10^4 independent-ish stretches: standard error of the mean ~ 0.1/100.
   EXPECT_NEAR(mean, 0.5, 0.005);
   EXPECT_NEAR(var, 0.01, 0.001);
+}
+
+}  // namespace
+}  // namespace taut::vehicle
+
+namespace taut::vehicle {
+namespace {
+
+TEST(Navigation, DriftGrowsLinearlyAndNoiseHasItsConfiguredSpread) {
+  NavigationParams p;
+  p.drift_north_mps = 0.01;
+  p.position_noise_m = 0.5;
+  p.seed = 3;
+  NavigationModel nav(p);
+  double sum = 0, sum2 = 0;
+  const int n = 20000;
+  NavFix f{};
+  for (int i = 0; i < n; ++i) {
+    f = nav.fix(0.05, 100.0, 200.0, 1.0, 0.0);
+    sum += f.y_m - 200.0;
+    sum2 += (f.y_m - 200.0) * (f.y_m - 200.0);
+  }
+  // 1000 s at 1 cm/s: 10 m north, within the noise.
+  EXPECT_NEAR(f.x_m - 100.0, 10.0, 2.5);
+  EXPECT_NEAR(f.ground_north_mps, 1.01, 1e-12);
+  EXPECT_NEAR(sum / n, 0.0, 0.02);
+  EXPECT_NEAR(std::sqrt(sum2 / n), 0.5, 0.02);
+  NavigationModel exact(NavigationParams{});
+  const NavFix e = exact.fix(0.05, 1.0, 2.0, 0.5, 0.5);
+  EXPECT_EQ(e.x_m, 1.0);
+  EXPECT_EQ(e.y_m, 2.0);
 }
 
 }  // namespace
