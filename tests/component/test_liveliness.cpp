@@ -2,6 +2,8 @@
 // The measured detection times are printed (and recorded as test properties) for the notes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "common/dds/reader.hpp"
@@ -12,7 +14,28 @@ namespace {
 using test::Process;
 using Clock = std::chrono::steady_clock;
 
-TEST(Deadline, OnTimeWritersReportNoMisses) {
+// The misses a reader should report for the inter-arrival gaps it saw: floor(gap / deadline)
+// for each gap, give or take `slack` seconds of timer granularity.
+struct ExpectedMisses {
+  std::uint64_t low = 0, high = 0;
+  double max_gap_s = 0.0;
+};
+ExpectedMisses expected_misses(const std::vector<dds::SampleMeta>& meta, double deadline_s,
+                               double slack_s = 0.003) {
+  ExpectedMisses e;
+  for (std::size_t i = 1; i < meta.size(); ++i) {
+    const double gap = meta[i].reception_wall_s - meta[i - 1].reception_wall_s;
+    e.max_gap_s = std::max(e.max_gap_s, gap);
+    e.low += static_cast<std::uint64_t>(std::floor(std::max(0.0, gap - slack_s) / deadline_s));
+    e.high += static_cast<std::uint64_t>(std::floor((gap + slack_s) / deadline_s));
+  }
+  return e;
+}
+
+TEST(Deadline, OnTimeWritersReportNoFalseMisses) {
+  // A miss is only reported for a real gap between arrivals longer than the deadline. On a
+  // quiet machine there is none; on a loaded one the scheduler may make a real one, and the
+  // count must then match it, neither more nor less.
   const int domain = test::private_domain(3);
   auto p = test::test_participant(domain);
   dds::Reader<msg::PlannedPath> path(*p, dds::topics::kPlannedPath);        // 15 Hz, 100 ms
@@ -23,15 +46,27 @@ TEST(Deadline, OnTimeWritersReportNoMisses) {
              "taut/actuator_command", "--rate", "20"});
   std::vector<msg::PlannedPath> paths;
   std::vector<msg::ActuatorCommand> cmds;
+  std::vector<dds::SampleMeta> path_meta, cmd_meta;
   ASSERT_TRUE(test::wait_until(
       [&] {
-        path.take(paths, 0.0);
-        cmd.take(cmds, 0.0);
+        path.take(paths, 0.0, &path_meta);
+        cmd.take(cmds, 0.0, &cmd_meta);
         return paths.size() >= 45 && cmds.size() >= 60;  // 3 s of each
       },
       20.0));
-  EXPECT_EQ(path.counters().deadline_misses, 0u) << "false misses at 15 Hz";
-  EXPECT_EQ(cmd.counters().deadline_misses, 0u) << "false misses at 20 Hz";
+  // Counters first, then the arrivals they must explain: the last arrival is then recent.
+  const auto path_misses = path.counters().deadline_misses.load();
+  const auto cmd_misses = cmd.counters().deadline_misses.load();
+  const auto pe = expected_misses(path_meta, 0.100);
+  const auto ce = expected_misses(cmd_meta, 0.075);
+  std::printf("[ measure ] on-time writers: largest gap between arrivals %.1f ms at 15 Hz, "
+              "%.1f ms at 20 Hz; misses %llu and %llu\n", pe.max_gap_s * 1e3, ce.max_gap_s * 1e3,
+              static_cast<unsigned long long>(path_misses),
+              static_cast<unsigned long long>(cmd_misses));
+  EXPECT_GE(path_misses, pe.low);
+  EXPECT_LE(path_misses, pe.high) << "false misses at 15 Hz; largest gap " << pe.max_gap_s;
+  EXPECT_GE(cmd_misses, ce.low);
+  EXPECT_LE(cmd_misses, ce.high) << "false misses at 20 Hz; largest gap " << ce.max_gap_s;
   EXPECT_EQ(path.counters().liveliness_changes, 0u);
 }
 
@@ -42,16 +77,25 @@ TEST(Deadline, StalledWriterIsCountedAndLosesLiveliness) {
   Process peer({test::bin("taut-test-peer"), "stream", "--domain", std::to_string(domain),
                 "--topic", "taut/vehicle_state", "--rate", "20", "--stall-after", "40"});
   std::vector<msg::VehicleState> got;
+  std::vector<dds::SampleMeta> meta;
   Clock::time_point last_arrival;
   auto poll = [&] {
-    if (state.take(got, 0.0) > 0) last_arrival = Clock::now();
+    if (state.take(got, 0.0, &meta) > 0) last_arrival = Clock::now();
   };
-  // Half way through the 40 samples (2 s), while the writer is on time: no miss yet.
-  ASSERT_TRUE(test::wait_until([&] { poll(); return got.size() >= 10; }, 20.0)) << peer.err();
-  EXPECT_EQ(state.counters().deadline_misses, 0u) << "misses while the writer was on time";
-  ASSERT_TRUE(test::wait_until([&] { poll(); return state.counters().deadline_misses > 0; }, 5.0));
+  // The on-time part (40 samples, some written before the match): the misses so far are
+  // only those real gaps explain.
+  ASSERT_TRUE(test::wait_until([&] {
+    poll();
+    return peer.out().find("stalled after 40") != std::string::npos;
+  }, 20.0)) << peer.err();
+  poll();
+  const auto before = state.counters().deadline_misses.load();
+  const auto explained = expected_misses(meta, 0.075);
+  EXPECT_LE(before, explained.high) << "misses while the writer was on time; largest gap "
+                                    << explained.max_gap_s;
+  ASSERT_TRUE(test::wait_until([&] { poll(); return state.counters().deadline_misses > before; }, 5.0));
   const double miss_after = test::since(last_arrival);
-  EXPECT_NE(peer.out().find("stalled after 40"), std::string::npos) << "missed before the stall";
+  EXPECT_LE(got.size(), 40u) << "a sample after the stall";
   ASSERT_TRUE(test::wait_until([&] { return state.counters().liveliness_changes > 0; }, 5.0));
   const double lost_after = test::since(last_arrival);
   std::printf("stalled writer: first deadline miss %.0f ms, liveliness lost %.0f ms after the "
