@@ -212,6 +212,39 @@ void Loader::numbers(std::string_view key, std::vector<double>& out, std::size_t
   out = std::move(values);
 }
 
+void Loader::points(std::string_view key, std::vector<std::array<double, 2>>& out,
+                    std::size_t min_len, std::size_t max_len, double min, double max,
+                    std::string_view /*doc*/) {
+  const std::string expected = "a list of " + std::to_string(min_len) + " to " +
+                               std::to_string(max_len) + " [a, b] pairs, each number " +
+                               describe_number(min, max).substr(2);
+  YAML::Node n = find(key, expected);
+  if (!n) return;
+  if (!n.IsSequence() || n.size() < min_len || n.size() > max_len) {
+    wrong(n, key, expected);
+    return;
+  }
+  std::vector<std::array<double, 2>> values;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string at = path(key) + "[" + std::to_string(i) + "]";
+    state_->source.lines[at] = line(n[i]);
+    if (!n[i].IsSequence() || n[i].size() != 2) {
+      state_->problem(line(n[i]), at, "expected an [a, b] pair, got " + shown(n[i]));
+      return;
+    }
+    std::array<double, 2> pt{};
+    for (std::size_t j = 0; j < 2; ++j) {
+      if (!parse_number(n[i][j], pt[j]) || pt[j] < min || pt[j] > max) {
+        state_->problem(line(n[i][j]), at,
+                        "expected " + describe_number(min, max) + ", got " + shown(n[i][j]));
+        return;
+      }
+    }
+    values.push_back(pt);
+  }
+  out = std::move(values);
+}
+
 void Loader::finish() {
   std::map<std::string, int> first_line;
   for (auto it = map_.begin(); it != map_.end(); ++it) {
@@ -269,6 +302,19 @@ void ExamplePrinter::numbers(std::string_view key, std::vector<double>& v, std::
   line(key, value, doc,
        std::to_string(min_len) + (max_len != min_len ? " to " + std::to_string(max_len) : "") +
            " numbers, each " + describe_number(min, max).substr(2));
+}
+
+void ExamplePrinter::points(std::string_view key, std::vector<std::array<double, 2>>& v,
+                            std::size_t min_len, std::size_t max_len, double min, double max,
+                            std::string_view doc) {
+  std::string value = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    value += (i ? ", [" : "[") + format_number(v[i][0]) + ", " + format_number(v[i][1]) + "]";
+  }
+  value += "]";
+  line(key, value, doc,
+       std::to_string(min_len) + " to " + std::to_string(max_len) + " [a, b] pairs, each " +
+           describe_number(min, max).substr(2));
 }
 
 std::string ExamplePrinter::dash_item(const std::string& body) const {

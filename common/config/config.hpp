@@ -14,6 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -75,6 +76,10 @@ class Loader {
   void text(std::string_view key, std::string& out, std::string_view doc);
   void choice(std::string_view key, std::string& out, const std::vector<std::string>& choices,
               std::string_view doc);
+  // A list of [a, b] pairs (e.g. polygon vertices [north, east]) of length in
+  // [min_len, max_len], each number in [min, max]; source lines are kept per point.
+  void points(std::string_view key, std::vector<std::array<double, 2>>& out, std::size_t min_len,
+              std::size_t max_len, double min, double max, std::string_view doc);
   // A list of numbers of length in [min_len, max_len], each in [min, max].
   void numbers(std::string_view key, std::vector<double>& out, std::size_t min_len,
                std::size_t max_len, double min, double max, std::string_view doc);
@@ -158,6 +163,8 @@ class ExamplePrinter {
               std::string_view doc);
   void numbers(std::string_view key, std::vector<double>& v, std::size_t min_len,
                std::size_t max_len, double min, double max, std::string_view doc);
+  void points(std::string_view key, std::vector<std::array<double, 2>>& v, std::size_t min_len,
+              std::size_t max_len, double min, double max, std::string_view doc);
   template <class P>
   void section(std::string_view key, P& sub, std::string_view doc) {
     comment(doc);
@@ -207,7 +214,7 @@ concept Validatable = requires(const P& p, Checker& c) { p.validate(c); };
 
 // Loads a Params struct from parsed YAML; throws ConfigError with every problem found.
 template <class P>
-P load_node(const YAML::Node& root, const std::string& file_name) {
+P load_node(const YAML::Node& root, const std::string& file_name, Source* source_out = nullptr) {
   LoadState state;
   state.source.file = file_name;
   P p{};
@@ -227,6 +234,7 @@ P load_node(const YAML::Node& root, const std::string& file_name) {
     }
   }
   if (!state.problems.empty()) throw ConfigError(std::move(state.problems));
+  if (source_out) *source_out = std::move(state.source);
   return p;
 }
 
@@ -240,8 +248,8 @@ P load_string(const std::string& text, const std::string& file_name = "<string>"
 }
 
 template <class P>
-P load_file(const std::string& path) {
-  return load_node<P>(parse_yaml_file(path), path);
+P load_file(const std::string& path, Source* source_out = nullptr) {
+  return load_node<P>(parse_yaml_file(path), path, source_out);
 }
 
 template <class P>

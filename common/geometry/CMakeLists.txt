@@ -1,0 +1,10 @@
+# Planar geometry on Boost.Geometry: polygons, growth by d_c, union, simplification.
+find_package(Boost 1.74 REQUIRED)
+add_library(taut_geometry STATIC geometry.cpp)
+add_library(taut::geometry ALIAS taut_geometry)
+target_include_directories(taut_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(taut_geometry PUBLIC Boost::headers PRIVATE taut::warnings)
+# GCC 12 reports maybe-uninitialized inside Boost.Geometry's buffer join code once it is
+# inlined into our translation units (a false positive in /usr/include); every user of this
+# library instantiates those templates, so the suppression is public.
+target_compile_options(taut_geometry PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

@@ -1,0 +1,89 @@
+#pragma once
+// Planar geometry on Boost.Geometry for obstacles, C-obstacles and sensor footprints.
+//
+// Coordinates are world NED: x north, y east. An outer ring runs counter-clockwise in (x, y)
+// (positive shoelace area; clockwise on a north-up map), holes the other way; rings are
+// closed (first point repeated) inside this library and open in the IDL.
+//
+// Pitfalls of Boost.Geometry this library guards against (../shared/reference/
+// fastdds-2.9-notes.md): a wrongly oriented input to buffer gives an empty result with no
+// error (every constructor here corrects orientation); round joins multiply vertex counts
+// (points per circle are bounded and results simplified); buffer output can be invalid
+// (outputs are checked, and repaired or refused).
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
+#include <boost/geometry/geometries/segment.hpp>
+#include <boost/geometry/geometries/box.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace taut::geometry {
+
+namespace bg = boost::geometry;
+using Point = bg::model::d2::point_xy<double>;
+using Ring = bg::model::ring<Point, false, true>;
+using Polygon = bg::model::polygon<Point, false, true>;
+using MultiPolygon = bg::model::multi_polygon<Polygon>;
+using Segment = bg::model::segment<Point>;
+using Box = bg::model::box<Point>;
+using Linestring = bg::model::linestring<Point>;
+
+// A polygon from open vertex lists, orientation and closure corrected.
+Polygon make_polygon(const std::vector<std::array<double, 2>>& outer,
+                     const std::vector<std::vector<std::array<double, 2>>>& holes = {});
+Polygon polygon_from_points(const std::vector<Point>& outer);
+
+// Signed shoelace area of an open vertex list: > 0 counter-clockwise in (x, y).
+double signed_area(const std::vector<std::array<double, 2>>& pts);
+
+// Where two non-adjacent edges of an open vertex list touch or cross, if anywhere: the
+// edge indices (edge i runs from vertex i to i+1) and the point.
+struct Crossing {
+  std::size_t edge_a = 0, edge_b = 0;
+  Point at;
+};
+bool first_crossing(const std::vector<std::array<double, 2>>& pts, Crossing& out);
+
+// Empty when valid; otherwise what is wrong ("self-intersections", "too few points", ...).
+std::string validity_problem(const Polygon& p);
+std::string validity_problem(const MultiPolygon& mp);
+
+struct GrowOptions {
+  int points_per_circle = 16;   // round joins: vertices per full circle
+  double simplify_m = 0.0;      // simplify the result by this tolerance, outward-safe
+};
+
+// Grows by d (Minkowski sum with a disc, as isotropic growth by d_c): round joins whose
+// polygonal arcs lie outside the true offset curve (radius d / cos(pi/n)), so the result
+// contains every point within d. Overlapping results are united (Fig. 2). Valid output.
+MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o = {});
+MultiPolygon grow(const Polygon& shape, double d, const GrowOptions& o = {});
+
+// Union of polygons (any overlap merges; result valid, outer rings counter-clockwise).
+MultiPolygon unite(const std::vector<Polygon>& shapes);
+MultiPolygon unite(const MultiPolygon& a, const MultiPolygon& b);
+
+// Douglas-Peucker simplification that keeps validity (falls back to the input).
+Polygon simplify(const Polygon& p, double tolerance_m);
+MultiPolygon simplify(const MultiPolygon& mp, double tolerance_m);
+
+// Vertices of the outer ring and holes, without the closing repeats.
+std::size_t vertex_count(const Polygon& p);
+std::size_t vertex_count(const MultiPolygon& mp);
+
+// Boundary points of a polygon every `step_m` along each ring.
+std::vector<Point> sample_boundary(const Polygon& p, double step_m);
+
+// Distance from a point to the nearest edge of a polygon (0 inside).
+double distance(const Point& q, const MultiPolygon& mp);
+
+// A circular sector (sonar footprint) from apex `o`, heading `psi` (NED), half-angle
+// `half_fov`, between ranges r0 and r1, with `arc_points` on each arc.
+Polygon sector(const Point& o, double psi, double half_fov, double r0, double r1, int arc_points);
+
+}  // namespace taut::geometry

@@ -1,0 +1,535 @@
+#include "common/mapping/modeller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <unordered_set>
+
+namespace taut::mapping {
+namespace bg = boost::geometry;
+using geometry::MultiPolygon;
+using geometry::Point;
+using geometry::Polygon;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+std::int64_t key_of(std::int32_t ix, std::int32_t iy) {
+  return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(iy));
+}
+std::int32_t kx(std::int64_t k) { return static_cast<std::int32_t>(k >> 32); }
+std::int32_t ky(std::int64_t k) { return static_cast<std::int32_t>(static_cast<std::uint32_t>(k & 0xffffffff)); }
+
+// Outline tracing of a bitmap (w x h, row-major by iy, cells (ix, iy) at origin ox, oy):
+// boundary edges with the filled cell on the left, linked into rings; at a vertex where two
+// cells touch only diagonally the left turn keeps them apart (4-connectivity). Outer rings
+// come out counter-clockwise, holes clockwise.
+std::vector<std::vector<std::array<int, 2>>> trace(const std::vector<std::uint8_t>& bm, int w, int h) {
+  auto filled = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && bm[static_cast<std::size_t>(y * w + x)] != 0;
+  };
+  struct Edge {
+    int x0, y0, x1, y1;
+    bool used = false;
+  };
+  std::vector<Edge> edges;
+  std::unordered_map<std::int64_t, std::vector<int>> from;
+  auto add = [&](int x0, int y0, int x1, int y1) {
+    from[key_of(x0, y0)].push_back(static_cast<int>(edges.size()));
+    edges.push_back({x0, y0, x1, y1});
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (!filled(x, y)) continue;
+      if (!filled(x, y - 1)) add(x, y, x + 1, y);
+      if (!filled(x + 1, y)) add(x + 1, y, x + 1, y + 1);
+      if (!filled(x, y + 1)) add(x + 1, y + 1, x, y + 1);
+      if (!filled(x - 1, y)) add(x, y + 1, x, y);
+    }
+  }
+  std::vector<std::vector<std::array<int, 2>>> rings;
+  for (std::size_t s = 0; s < edges.size(); ++s) {
+    if (edges[s].used) continue;
+    std::vector<std::array<int, 2>> ring;
+    int e = static_cast<int>(s);
+    while (e >= 0 && !edges[static_cast<std::size_t>(e)].used) {
+      Edge& cur = edges[static_cast<std::size_t>(e)];
+      cur.used = true;
+      ring.push_back({cur.x0, cur.y0});
+      const int dx = cur.x1 - cur.x0, dy = cur.y1 - cur.y0;
+      int next = -1, best_turn = -2;
+      for (int cand : from[key_of(cur.x1, cur.y1)]) {
+        const Edge& c = edges[static_cast<std::size_t>(cand)];
+        if (c.used && cand != static_cast<int>(s)) continue;
+        const int cx = c.x1 - c.x0, cy = c.y1 - c.y0;
+        const int cross = dx * cy - dy * cx;  // +1 left, 0 straight, -1 right
+        if (cross > best_turn) {
+          best_turn = cross;
+          next = cand;
+        }
+      }
+      if (next == static_cast<int>(s)) break;
+      e = next;
+    }
+    // Drop collinear vertices.
+    std::vector<std::array<int, 2>> clean;
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = ring[(i + n - 1) % n];
+      const auto& b = ring[i];
+      const auto& c = ring[(i + 1) % n];
+      if ((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) != 0) clean.push_back(b);
+    }
+    if (clean.size() >= 4) rings.push_back(std::move(clean));
+  }
+  return rings;
+}
+
+bool same_ring(const geometry::Ring& a, const geometry::Ring& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].x() != b[i].x() || a[i].y() != b[i].y()) return false;
+  }
+  return true;
+}
+
+bool same_shape(const Polygon& a, const Polygon& b) {
+  if (!same_ring(a.outer(), b.outer()) || a.inners().size() != b.inners().size()) return false;
+  for (std::size_t i = 0; i < a.inners().size(); ++i) {
+    if (!same_ring(a.inners()[i], b.inners()[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+struct Modeller::Grid {
+  struct Cell {
+    std::uint16_t hits = 0, misses = 0;
+    bool confirmed = false;
+    std::uint64_t hit_frame = 0;
+    double last_hit_s = 0;
+    std::uint32_t id = 0;
+  };
+  std::unordered_map<std::int64_t, Cell> cells;
+  std::uint64_t frame = 0;
+};
+
+Modeller::Modeller(ModellerParams p, std::vector<Polygon> known) : p_(std::move(p)), grid_(std::make_unique<Grid>()) {
+  map_.clearance_m = p_.clearance_m;
+  for (auto& k : known) {
+    ModelledObstacle o;
+    o.id = next_id_++;
+    bg::correct(k);
+    o.shape = std::move(k);
+    o.confirmed = true;
+    o.known_a_priori = true;
+    known_.push_back(std::move(o));
+  }
+  map_.obstacles = known_;
+  if (!known_.empty()) {
+    rebuild_c_obstacles();
+    map_.version = 1;
+  }
+}
+
+Modeller::~Modeller() = default;
+Modeller::Modeller(Modeller&&) noexcept = default;
+Modeller& Modeller::operator=(Modeller&&) noexcept = default;
+
+void Modeller::detect(const SonarScan& s, const Pose& pose) {
+  detections_.clear();
+  first_range_.assign(static_cast<std::size_t>(s.beams), kInf);
+  const auto nr = static_cast<std::size_t>(s.bins);
+  std::vector<double> prefix(nr + 1);
+  for (int b = 0; b < s.beams; ++b) {
+    const std::uint8_t* row = s.intensity + static_cast<std::size_t>(b) * nr;
+    const double bearing = pose.psi_rad + static_cast<double>(s.beam_angles_rad[b]);
+    const double cb = std::cos(bearing), sb = std::sin(bearing);
+    bool in_echo = false;
+    if (p_.detector == "cfar") {
+      prefix[0] = 0;
+      for (std::size_t i = 0; i < nr; ++i) prefix[i + 1] = prefix[i] + row[i];
+    }
+    for (std::size_t i = 0; i < nr; ++i) {
+      bool hit;
+      if (p_.detector == "cfar") {
+        const auto g = static_cast<std::size_t>(p_.cfar_guard_bins);
+        const auto t = static_cast<std::size_t>(p_.cfar_training_bins);
+        double sum = 0;
+        std::size_t cnt = 0;
+        if (i > g) {
+          const std::size_t lo = i > g + t ? i - g - t : 0, hi = i - g;  // [lo, hi)
+          sum += prefix[hi] - prefix[lo];
+          cnt += hi - lo;
+        }
+        if (i + g + 1 < nr) {
+          const std::size_t lo = i + g + 1, hi = std::min(nr, i + g + 1 + t);
+          sum += prefix[hi] - prefix[lo];
+          cnt += hi - lo;
+        }
+        const double mean = cnt ? sum / static_cast<double>(cnt) : 0.0;
+        hit = row[i] > p_.cfar_scale * std::max(mean, 1.0);
+      } else {
+        hit = row[i] >= p_.threshold;
+      }
+      if (hit && !in_echo) {
+        const double r = s.range_min_m + (static_cast<double>(i) + 0.5) * s.range_resolution_m;
+        if (!std::isfinite(first_range_[static_cast<std::size_t>(b)])) first_range_[static_cast<std::size_t>(b)] = r;
+        detections_.emplace_back(pose.x_m + r * cb, pose.y_m + r * sb);
+      }
+      in_echo = hit;
+    }
+  }
+}
+
+UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) {
+  UpdateStats st;
+  Grid& g = *grid_;
+  ++g.frame;
+  detect(scan, pose);
+  st.detections = detections_.size();
+  const double c = p_.cell_m;
+  bool changed = false;
+
+  // Hits: one per cell per frame.
+  for (const auto& d : detections_) {
+    const auto ix = static_cast<std::int32_t>(std::floor(d.x() / c));
+    const auto iy = static_cast<std::int32_t>(std::floor(d.y() / c));
+    auto& cell = g.cells[key_of(ix, iy)];
+    if (cell.hit_frame == g.frame) continue;
+    cell.hit_frame = g.frame;
+    if (cell.hits < 60000) ++cell.hits;
+    cell.last_hit_s = t;
+    if (!cell.confirmed && cell.hits >= p_.confirm_hits) {
+      cell.confirmed = true;
+      changed = true;
+    }
+  }
+
+  // Misses: cells this frame's beams (and their neighbours) saw through; then clean up.
+  const float* angles = scan.beam_angles_rad;
+  const int nb = scan.beams;
+  auto first_at = [&](int b) { return first_range_[static_cast<std::size_t>(std::clamp(b, 0, nb - 1))]; };
+  for (auto it = g.cells.begin(); it != g.cells.end();) {
+    auto& cell = it->second;
+    const double cx = (kx(it->first) + 0.5) * c, cy = (ky(it->first) + 0.5) * c;
+    const double dx = cx - pose.x_m, dy = cy - pose.y_m;
+    const double r = std::hypot(dx, dy);
+    if (cell.hit_frame != g.frame && r > scan.range_min_m && r < scan.range_max_m - c) {
+      const auto rel = static_cast<float>(wrap(std::atan2(dy, dx) - pose.psi_rad));
+      if (rel >= angles[0] && rel <= angles[nb - 1]) {
+        const int b = static_cast<int>(std::lower_bound(angles, angles + nb, rel) - angles);
+        if (first_at(b - 1) > r + c && first_at(b) > r + c && first_at(b + 1) > r + c) {
+          if (cell.misses < 60000) ++cell.misses;
+        }
+      }
+    }
+    const bool cleared = cell.misses >= p_.clear_misses && cell.misses > cell.hits;
+    const bool aged = !cell.confirmed && t - cell.last_hit_s > p_.age_out_s;
+    if (cleared || aged) {
+      changed = changed || cell.confirmed;
+      it = g.cells.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  st.cells = g.cells.size();
+
+  // Per-obstacle detection counts use the cells' ids from the last labelling.
+  std::unordered_set<std::uint32_t> seen_ids;
+  for (const auto& [k, cell] : g.cells) {
+    if (cell.hit_frame == g.frame && cell.id != 0) seen_ids.insert(cell.id);
+  }
+  for (auto& o : map_.obstacles) {
+    if (seen_ids.count(o.id)) {
+      ++o.hits;
+      o.last_seen_s = t;
+    }
+  }
+
+  const std::uint64_t before = map_.version;
+  if (changed) rebuild_obstacles(scan, pose, t);
+  add_footprint(scan, pose);
+  st.changed = map_.version != before;
+  return st;
+}
+
+void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double t) {
+  Grid& g = *grid_;
+  const double c = p_.cell_m;
+  const int L = p_.link_cells;
+  std::unordered_map<std::uint32_t, ModelledObstacle> previous;
+  for (auto& o : map_.obstacles) {
+    if (!o.known_a_priori) previous.emplace(o.id, o);
+  }
+  std::vector<ModelledObstacle> result = known_;
+  std::unordered_set<std::int64_t> done;
+  std::unordered_set<std::uint32_t> taken;
+
+  for (auto& [start_key, start_cell] : g.cells) {
+    if (!start_cell.confirmed || done.count(start_key)) continue;
+    // Cluster: confirmed cells within L of each other.
+    std::vector<std::int64_t> cluster{start_key};
+    done.insert(start_key);
+    for (std::size_t i = 0; i < cluster.size(); ++i) {
+      const std::int32_t x = kx(cluster[i]), y = ky(cluster[i]);
+      for (int ddx = -L; ddx <= L; ++ddx) {
+        for (int ddy = -L; ddy <= L; ++ddy) {
+          const std::int64_t k = key_of(x + ddx, y + ddy);
+          if (done.count(k)) continue;
+          auto it = g.cells.find(k);
+          if (it == g.cells.end() || !it->second.confirmed) continue;
+          done.insert(k);
+          cluster.push_back(k);
+        }
+      }
+    }
+    // Its id: the most common previous id among its cells that no bigger cluster took.
+    std::unordered_map<std::uint32_t, int> votes;
+    std::int32_t x0 = std::numeric_limits<std::int32_t>::max(), y0 = x0, x1 = std::numeric_limits<std::int32_t>::min(), y1 = x1;
+    for (auto k : cluster) {
+      const auto id = g.cells[k].id;
+      if (id != 0) ++votes[id];
+      x0 = std::min(x0, kx(k));
+      x1 = std::max(x1, kx(k));
+      y0 = std::min(y0, ky(k));
+      y1 = std::max(y1, ky(k));
+    }
+    std::uint32_t id = 0;
+    int best = 0;
+    for (const auto& [vid, n] : votes) {
+      if (!taken.count(vid) && (n > best || (n == best && vid < id))) {
+        best = n;
+        id = vid;
+      }
+    }
+    if (id == 0) id = next_id_++;
+    taken.insert(id);
+    for (auto k : cluster) g.cells[k].id = id;
+
+    // Bitmap with a margin, closed (dilate then erode) to bridge gaps within L.
+    const int pad = L + 1;
+    const int w = x1 - x0 + 1 + 2 * pad, h = y1 - y0 + 1 + 2 * pad;
+    std::vector<std::uint8_t> bm(static_cast<std::size_t>(w * h), 0);
+    auto at = [&](std::vector<std::uint8_t>& m, int x, int y) -> std::uint8_t& {
+      return m[static_cast<std::size_t>(y * w + x)];
+    };
+    for (auto k : cluster) at(bm, kx(k) - x0 + pad, ky(k) - y0 + pad) = 1;
+    const int rad = L / 2;
+    if (rad > 0) {
+      auto morph = [&](const std::vector<std::uint8_t>& in, bool dilate) {
+        std::vector<std::uint8_t> out(in.size(), 0);
+        for (int y = rad; y < h - rad; ++y) {
+          for (int x = rad; x < w - rad; ++x) {
+            bool any = false, all = true;
+            for (int dy = -rad; dy <= rad; ++dy) {
+              for (int dx = -rad; dx <= rad; ++dx) {
+                const bool v = in[static_cast<std::size_t>((y + dy) * w + x + dx)] != 0;
+                any = any || v;
+                all = all && v;
+              }
+            }
+            out[static_cast<std::size_t>(y * w + x)] = (dilate ? any : all) ? 1 : 0;
+          }
+        }
+        return out;
+      };
+      const auto closed = morph(morph(bm, true), false);
+      for (std::size_t i = 0; i < bm.size(); ++i) bm[i] = static_cast<std::uint8_t>(bm[i] | closed[i]);
+    }
+    // Outline: the largest outer ring with the holes inside it (other pieces, rare after
+    // closing, are dropped: they are within L of this one and will join it).
+    const auto rings = trace(bm, w, h);
+    auto to_world = [&](const std::vector<std::array<int, 2>>& r) {
+      std::vector<std::array<double, 2>> pts;
+      for (const auto& v : r) pts.push_back({(v[0] + x0 - pad) * c, (v[1] + y0 - pad) * c});
+      return pts;
+    };
+    std::vector<std::array<double, 2>> outer;
+    double outer_area = 0;
+    std::vector<std::vector<std::array<double, 2>>> holes;
+    for (const auto& r : rings) {
+      auto pts = to_world(r);
+      const double a = geometry::signed_area(pts);
+      if (a > outer_area) {
+        outer_area = a;
+        outer = std::move(pts);
+      } else if (a < 0) {
+        holes.push_back(std::move(pts));
+      }
+    }
+    if (outer.empty()) continue;
+    Polygon poly = geometry::make_polygon(outer);
+    for (auto& hpts : holes) {
+      Polygon hp = geometry::make_polygon(hpts);
+      if (bg::within(hp.outer().front(), poly)) {
+        geometry::Ring ring(hp.outer().rbegin(), hp.outer().rend());
+        poly.inners().push_back(std::move(ring));
+      }
+    }
+    bg::correct(poly);
+    if (!geometry::validity_problem(poly).empty()) poly.inners().clear();
+    // Bounded vertex count.
+    double tol = p_.simplify_m;
+    Polygon simple = geometry::simplify(poly, tol);
+    while (geometry::vertex_count(simple) > static_cast<std::size_t>(p_.max_vertices) && tol < 50.0) {
+      tol = std::max(tol * 1.5, c);
+      simple = geometry::simplify(poly, tol);
+    }
+    // Convex as in the paper, unless the hull covers water seen free (sticky per obstacle).
+    Polygon hull;
+    bg::convex_hull(simple, hull);
+    bool& concave = concave_[id];
+    const double extra = bg::area(hull) - bg::area(simple);
+    if (!concave && extra > 2.0 * c * c) {
+      geometry::Box box;
+      bg::envelope(hull, box);
+      const double bw = box.max_corner().x() - box.min_corner().x();
+      const double bh = box.max_corner().y() - box.min_corner().y();
+      const double step = std::max(c, std::sqrt(bw * bh / 2000.0));
+      int free_samples = 0;
+      const float* angles = scan.beam_angles_rad;
+      const int nb = scan.beams;
+      auto first_at = [&](int b) { return first_range_[static_cast<std::size_t>(std::clamp(b, 0, nb - 1))]; };
+      for (double x = box.min_corner().x() + step / 2; x < box.max_corner().x() && free_samples < 2; x += step) {
+        for (double y = box.min_corner().y() + step / 2; y < box.max_corner().y(); y += step) {
+          const Point q(x, y);
+          if (!bg::within(q, hull) || bg::distance(q, simple) < c) continue;
+          const double dx = x - pose.x_m, dy = y - pose.y_m, r = std::hypot(dx, dy);
+          if (r < scan.range_min_m || r > scan.range_max_m) continue;
+          const auto rel = static_cast<float>(wrap(std::atan2(dy, dx) - pose.psi_rad));
+          if (rel < angles[0] || rel > angles[nb - 1]) continue;
+          const int b = static_cast<int>(std::lower_bound(angles, angles + nb, rel) - angles);
+          if (first_at(b - 1) > r + c && first_at(b) > r + c && first_at(b + 1) > r + c) ++free_samples;
+        }
+      }
+      if (free_samples >= 2) concave = true;
+    }
+    const bool use_hull = !concave && geometry::vertex_count(hull) >= 3;
+    ModelledObstacle o;
+    if (auto it = previous.find(id); it != previous.end()) o = it->second;
+    o.id = id;
+    o.shape = use_hull ? hull : simple;
+    o.convex = use_hull;
+    o.confirmed = true;
+    if (o.first_seen_s == 0.0) o.first_seen_s = t;
+    if (o.hits == 0) o.hits = 1;
+    if (o.last_seen_s == 0.0) o.last_seen_s = t;
+    result.push_back(std::move(o));
+  }
+  map_.obstacles = std::move(result);
+  rebuild_c_obstacles();
+  ++map_.version;
+}
+
+void Modeller::rebuild_c_obstacles() {
+  geometry::GrowOptions go;
+  go.points_per_circle = p_.points_per_circle;
+  // Grow each obstacle (cached while its outline is unchanged).
+  struct Grown {
+    MultiPolygon shape;
+    geometry::Box box;
+    std::uint32_t id;
+  };
+  std::vector<Grown> grown;
+  std::unordered_map<std::uint32_t, MultiPolygon> cache;
+  for (const auto& o : map_.obstacles) {
+    MultiPolygon g;
+    auto it = grown_.find(o.id);
+    auto shape_it = cached_shapes_.find(o.id);
+    if (it != grown_.end() && shape_it != cached_shapes_.end() &&
+        same_shape(shape_it->second, o.shape)) {
+      g = it->second;
+    } else {
+      g = geometry::grow(o.shape, p_.clearance_m, go);
+    }
+    cache[o.id] = g;
+    geometry::Box box;
+    bg::envelope(g, box);
+    grown.push_back({std::move(g), box, o.id});
+  }
+  grown_ = std::move(cache);
+  cached_shapes_.clear();
+  for (const auto& o : map_.obstacles) cached_shapes_[o.id] = o.shape;
+
+  // Unite overlapping grown shapes: groups by bounding-box overlap, union within a group.
+  const std::size_t n = grown.size();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (!bg::disjoint(grown[i].box, grown[j].box) && bg::intersects(grown[i].shape, grown[j].shape)) {
+        parent[find(i)] = find(j);
+      }
+    }
+  }
+  std::unordered_map<std::size_t, std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < n; ++i) groups[find(i)].push_back(i);
+  map_.c_obstacles.clear();
+  for (auto& [root, members] : groups) {
+    MultiPolygon acc;
+    std::vector<std::uint32_t> ids;
+    for (auto i : members) {
+      acc = acc.empty() ? grown[i].shape : geometry::unite(acc, grown[i].shape);
+      ids.push_back(grown[i].id);
+    }
+    std::sort(ids.begin(), ids.end());
+    for (auto& poly : acc) map_.c_obstacles.push_back({std::move(poly), ids});
+  }
+  std::sort(map_.c_obstacles.begin(), map_.c_obstacles.end(),
+            [](const CObstacle& a, const CObstacle& b) { return a.obstacle_ids < b.obstacle_ids; });
+}
+
+void Modeller::add_footprint(const SonarScan& s, const Pose& pose) {
+  if (have_footprint_pose_) {
+    const double moved = std::hypot(pose.x_m - footprint_pose_.x_m, pose.y_m - footprint_pose_.y_m);
+    const double turned = std::abs(wrap(pose.psi_rad - footprint_pose_.psi_rad)) * 180.0 / std::numbers::pi;
+    if (moved < p_.known_area_min_move_m && turned < p_.known_area_min_turn_deg) return;
+  }
+  have_footprint_pose_ = true;
+  footprint_pose_ = pose;
+  const Polygon fp = geometry::sector({pose.x_m, pose.y_m}, pose.psi_rad, s.fov_rad / 2.0,
+                                      s.range_min_m, s.range_max_m, 13);
+  MultiPolygon one;
+  one.push_back(fp);
+  map_.known_area = map_.known_area.empty() ? one : geometry::unite(map_.known_area, one);
+  map_.known_area = geometry::simplify(map_.known_area, p_.known_area_simplify_m);
+  ++map_.version;
+}
+
+void PoseHistory::add(double t, const Pose& p) {
+  if (!items_.empty() && t <= items_.back().first) return;
+  items_.emplace_back(t, p);
+  while (items_.size() > 2 && items_.front().first < t - keep_s_) items_.erase(items_.begin());
+}
+
+bool PoseHistory::at(double t, Pose& out, double max_extra) const {
+  if (items_.empty()) return false;
+  if (t <= items_.front().first) {
+    out = items_.front().second;
+    return items_.front().first - t <= max_extra;
+  }
+  if (t >= items_.back().first) {
+    out = items_.back().second;
+    return t - items_.back().first <= max_extra;
+  }
+  auto hi = std::lower_bound(items_.begin(), items_.end(), t,
+                             [](const auto& item, double v) { return item.first < v; });
+  auto lo = hi - 1;
+  const double f = (t - lo->first) / (hi->first - lo->first);
+  out.x_m = lo->second.x_m + f * (hi->second.x_m - lo->second.x_m);
+  out.y_m = lo->second.y_m + f * (hi->second.y_m - lo->second.y_m);
+  out.psi_rad = wrap(lo->second.psi_rad + f * wrap(hi->second.psi_rad - lo->second.psi_rad));
+  return true;
+}
+
+}  // namespace taut::mapping

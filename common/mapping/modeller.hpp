@@ -1,0 +1,167 @@
+#pragma once
+// The obstacle modeller (paper, section II: "dot areas" modelled as polygons, grown by d_c
+// into C-obstacles, Figs. 1-2) as a pure library: update(scan, pose, t) -> map.
+//
+//   detection   threshold or CA-CFAR along each beam -> echoes (range, beam)
+//   evidence    a sparse world grid of cells: hits from echoes; misses for cells the beams
+//               (and both neighbours) saw through; confirmed after k hits; unconfirmed cells
+//               age out, cells seen through more often than hit are cleared
+//   polygons    connected confirmed cells, gaps up to `link_cells` bridged, traced into a
+//               rectilinear outline (concave shapes and one-sided walls stay thin) and
+//               simplified; a compact cluster becomes its convex hull, as in the paper, unless
+//               the hull would swallow water the sonar has seen to be free
+//   C-obstacles each polygon grown by d_c (round joins outside the true offset), then the
+//               union of overlapping ones (Fig. 2); vertex counts bounded
+//   known area  the union of the sonar footprints seen so far, simplified
+//
+// Known-a-priori obstacles are given at construction and kept forever.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "common/geometry/geometry.hpp"
+
+namespace taut::mapping {
+
+struct ModellerParams {
+  std::string detector = "threshold";  // "threshold" | "cfar"
+  double threshold = 50.0;             // amplitude for "threshold"
+  double cfar_scale = 5.0;             // detection when amplitude > scale x training mean
+  int cfar_training_bins = 8;          // each side
+  int cfar_guard_bins = 2;             // each side
+  double cell_m = 0.5;                 // evidence grid resolution
+  int confirm_hits = 3;                // hits before a cell is trusted
+  int clear_misses = 3;                // cells seen through this often, and more than hit, go
+  double age_out_s = 4.0;              // unconfirmed cells not hit for this long go
+  int link_cells = 2;                  // cells this close (Chebyshev) belong to one obstacle
+  double simplify_m = 0.4;             // outline simplification tolerance
+  int max_vertices = 48;               // per obstacle outline
+  double clearance_m = 5.0;            // d_c
+  int points_per_circle = 16;          // round joins of the growth
+  double known_area_simplify_m = 1.0;
+  double known_area_min_move_m = 1.0;  // add a footprint after this much motion...
+  double known_area_min_turn_deg = 3.0;// ...or this much turn
+
+  template <class V> void describe(V& v) {
+    v.choice("detector", detector, {"threshold", "cfar"},
+             "threshold: amplitude above `threshold`; cfar: cell-averaging CFAR along each beam");
+    v.number("threshold", threshold, 1.0, 255.0, "detection amplitude [0..255]");
+    v.number("cfar_scale", cfar_scale, 1.0, 100.0, "CFAR: amplitude over training mean");
+    v.integer("cfar_training_bins", cfar_training_bins, 1, 64, "CFAR training bins each side");
+    v.integer("cfar_guard_bins", cfar_guard_bins, 0, 16, "CFAR guard bins each side");
+    v.number("cell_m", cell_m, 0.1, 5.0, "evidence grid cell size [m]");
+    v.integer("confirm_hits", confirm_hits, 1, 100, "hits before a cell is trusted");
+    v.integer("clear_misses", clear_misses, 1, 100,
+              "a cell seen through this often (and more often than hit) is cleared");
+    v.number("age_out_s", age_out_s, 0.1, 600.0, "unconfirmed cells not hit for this long go [s]");
+    v.integer("link_cells", link_cells, 1, 10, "cells this close belong to one obstacle");
+    v.number("simplify_m", simplify_m, 0.0, 5.0, "outline simplification tolerance [m]");
+    v.integer("max_vertices", max_vertices, 4, 1000, "vertex bound per obstacle outline");
+    v.number("clearance_m", clearance_m, 0.0, 500.0, "d_c, growth into C-obstacles [m]");
+    v.integer("points_per_circle", points_per_circle, 8, 128, "vertices per circle of the growth");
+    v.number("known_area_simplify_m", known_area_simplify_m, 0.0, 20.0,
+             "known-area simplification tolerance [m]");
+    v.number("known_area_min_move_m", known_area_min_move_m, 0.0, 50.0,
+             "add a footprint to the known area after this much motion [m]");
+    v.number("known_area_min_turn_deg", known_area_min_turn_deg, 0.0, 90.0,
+             "... or this much turn [deg]");
+  }
+};
+
+// A polar sonar image (what SonarImage carries).
+struct SonarScan {
+  int beams = 0, bins = 0;
+  double range_min_m = 0, range_resolution_m = 0, range_max_m = 0;
+  double fov_rad = 0;
+  const float* beam_angles_rad = nullptr;       // beams
+  const std::uint8_t* intensity = nullptr;      // beams x bins, beam-major
+};
+
+struct Pose {
+  double x_m = 0, y_m = 0, psi_rad = 0;
+};
+
+struct ModelledObstacle {
+  std::uint32_t id = 0;
+  geometry::Polygon shape;
+  std::uint32_t hits = 0;   // frames in which it was detected
+  bool confirmed = false;
+  bool known_a_priori = false;
+  double first_seen_s = 0, last_seen_s = 0;
+  bool convex = false;      // modelled as its convex hull
+};
+
+struct CObstacle {
+  geometry::Polygon shape;
+  std::vector<std::uint32_t> obstacle_ids;
+};
+
+struct Map {
+  std::uint64_t version = 0;
+  double clearance_m = 0;
+  std::vector<ModelledObstacle> obstacles;
+  std::vector<CObstacle> c_obstacles;
+  geometry::MultiPolygon known_area;
+};
+
+struct UpdateStats {
+  std::size_t detections = 0;
+  std::size_t cells = 0;
+  bool changed = false;
+};
+
+class Modeller {
+ public:
+  Modeller(ModellerParams p, std::vector<geometry::Polygon> known_obstacles = {});
+  ~Modeller();
+  Modeller(Modeller&&) noexcept;
+  Modeller& operator=(Modeller&&) noexcept;
+
+  // One sonar frame taken at `pose` (the navigation pose at the ping) at time t.
+  UpdateStats update(const SonarScan& scan, const Pose& pose, double t_s);
+  const Map& map() const { return map_; }
+  const ModellerParams& params() const { return p_; }
+
+  // The echoes of the last frame, world frame (for tests and plots).
+  const std::vector<geometry::Point>& last_detections() const { return detections_; }
+
+ private:
+  struct Grid;
+  void detect(const SonarScan& scan, const Pose& pose);
+  void rebuild_obstacles(const SonarScan& scan, const Pose& pose, double t);
+  void rebuild_c_obstacles();
+  void add_footprint(const SonarScan& scan, const Pose& pose);
+
+  ModellerParams p_;
+  std::unique_ptr<Grid> grid_;
+  Map map_;
+  std::vector<ModelledObstacle> known_;
+  std::vector<geometry::Point> detections_;
+  std::vector<double> first_range_;  // per beam, first detection range (+inf none)
+  std::uint32_t next_id_ = 1;
+  bool have_footprint_pose_ = false;
+  Pose footprint_pose_;
+  std::unordered_map<std::uint32_t, bool> concave_;  // sticky: hull would swallow free water
+  std::unordered_map<std::uint32_t, geometry::MultiPolygon> grown_;  // growth cache by id...
+  std::unordered_map<std::uint32_t, geometry::Polygon> cached_shapes_;  // ...of this outline
+};
+
+// Pose at time t from a short history of navigation fixes (linear in position, shortest
+// way in heading); clamps to the ends. Times must increase.
+class PoseHistory {
+ public:
+  explicit PoseHistory(double keep_s = 5.0) : keep_s_(keep_s) {}
+  void add(double t_s, const Pose& p);
+  bool empty() const { return items_.empty(); }
+  // False when t is more than `max_extrapolation_s` outside the history.
+  bool at(double t_s, Pose& out, double max_extrapolation_s = 0.25) const;
+
+ private:
+  double keep_s_;
+  std::vector<std::pair<double, Pose>> items_;
+};
+
+}  // namespace taut::mapping

@@ -1,0 +1,145 @@
+// Growth by d_c, union (Fig. 2), simplification, and scenario loading with its errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/config/config.hpp"
+#include "common/geometry/geometry.hpp"
+#include "common/scenario/scenario.hpp"
+
+namespace taut {
+namespace {
+namespace bg = boost::geometry;
+using geometry::MultiPolygon;
+using geometry::Point;
+using geometry::Polygon;
+
+Polygon square(double x0, double y0, double side) {
+  return geometry::make_polygon({{x0, y0}, {x0 + side, y0}, {x0 + side, y0 + side}, {x0, y0 + side}});
+}
+
+TEST(Geometry, ClockwiseInputIsCorrectedNotEmptied) {
+  // Listed clockwise in (x, y): Boost's buffer would silently return nothing.
+  const Polygon p = geometry::make_polygon({{0, 0}, {0, 10}, {10, 10}, {10, 0}});
+  EXPECT_NEAR(bg::area(p), 100.0, 1e-9);
+  EXPECT_EQ(geometry::validity_problem(p), "");
+  const MultiPolygon g = geometry::grow(p, 2.0);
+  EXPECT_GT(bg::area(g), 100.0);
+}
+
+TEST(Geometry, GrowthContainsEveryPointWithinTheClearance) {
+  const double d = 5.0;
+  const Polygon p = geometry::make_polygon({{0, 0}, {30, 0}, {30, 4}, {4, 4}, {4, 20}, {0, 20}});  // an L
+  for (int n : {8, 16, 32}) {
+    geometry::GrowOptions o;
+    o.points_per_circle = n;
+    const MultiPolygon g = geometry::grow(p, d, o);
+    ASSERT_EQ(geometry::validity_problem(g), "") << n;
+    // Points at exactly d from the outline, all around: inside the grown region.
+    for (const auto& q : geometry::sample_boundary(p, 0.5)) {
+      for (double a = 0; a < 2 * std::numbers::pi; a += 0.05) {
+        const Point r(q.x() + d * std::cos(a), q.y() + d * std::sin(a));
+        if (bg::distance(r, p) < d - 1e-9) continue;  // nearer to another edge: inside anyway
+        EXPECT_TRUE(bg::covered_by(r, g)) << "n " << n << " at " << r.x() << "," << r.y();
+      }
+    }
+    // And not much more: the area is close to the exact Minkowski sum's.
+    const double exact = bg::area(p) + static_cast<double>(bg::perimeter(p)) * d + std::numbers::pi * d * d;
+    EXPECT_LT(bg::area(g), exact * 1.06) << n;
+    EXPECT_GT(bg::area(g), exact * 0.97) << n;
+  }
+}
+
+TEST(Geometry, SeparatedObstaclesBecomeOneCObstacleWhenTheirGrowthsOverlap) {
+  // Fig. 2: two squares 6 m apart; grown by 2 m they stay apart, by 4 m they unite.
+  const MultiPolygon two = geometry::unite({square(0, 0, 10), square(16, 0, 10)});
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(geometry::grow(two, 2.0).size(), 2u);
+  const MultiPolygon one = geometry::grow(two, 4.0);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(geometry::validity_problem(one), "");
+  EXPECT_TRUE(bg::covered_by(Point(13, 5), one));  // the gap between them is closed
+}
+
+TEST(Geometry, SimplifiedGrowthKeepsTheClearanceAndFewerVertices) {
+  const Polygon circle = geometry::sector({0, 0}, 0.0, std::numbers::pi, 0.0, 20.0, 200);
+  geometry::GrowOptions fine, coarse;
+  fine.points_per_circle = 64;
+  coarse.points_per_circle = 64;
+  coarse.simplify_m = 0.5;
+  const auto a = geometry::grow(circle, 3.0, fine);
+  const auto b = geometry::grow(circle, 3.0, coarse);
+  EXPECT_LT(geometry::vertex_count(b), geometry::vertex_count(a) / 2);
+  for (const auto& q : geometry::sample_boundary(a.front(), 0.5)) {
+    EXPECT_TRUE(bg::covered_by(q, b));
+  }
+}
+
+const char* kScenario = R"(name: t
+description: "test"
+start_m: [0, 0]
+start_heading_deg: 0
+goal_m: [100, 0]
+obstacles:
+  - name: A
+    points_m: [[40, -10], [40, 10], [60, 10], [60, -10]]
+    known: false
+  - name: B
+    points_m: [[70, 20], [80, 20], [80, 30], [70, 30]]
+    known: true
+)";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    scenario::load_scenario_text(text, "s.yaml");
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, LoadsAndCorrectsOrientationWithANote) {
+  const auto s = scenario::load_scenario_text(kScenario, "s.yaml");
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  EXPECT_TRUE(s.obstacles[1].known);
+  EXPECT_NEAR(bg::area(s.obstacles[0].shape), 400.0, 1e-9);
+  ASSERT_EQ(s.notes.size(), 1u);  // A is listed clockwise in (north, east)
+  EXPECT_EQ(s.notes[0], "s.yaml:8: obstacles[0].points_m: note: obstacle 'A' is listed clockwise "
+                        "in (north, east); its vertex order was reversed");
+}
+
+TEST(Scenario, BadGeometryIsRefusedWithFileLineAndName) {
+  EXPECT_EQ(error_of(replace(kScenario, "[[40, -10], [40, 10], [60, 10], [60, -10]]",
+                             "[[40, -10], [60, 10], [40, 10], [60, -10]]")),
+            "s.yaml:8: obstacles[0].points_m: obstacle 'A' crosses itself: edges 0 and 2 meet at "
+            "(50, 0)");
+  EXPECT_EQ(error_of(replace(kScenario, "[[70, 20], [80, 20], [80, 30], [70, 30]]",
+                             "[[70, 20], [80, 20], [90, 20]]")),
+            "s.yaml:11: obstacles[1].points_m: obstacle 'B' is degenerate (zero area)");
+  EXPECT_EQ(error_of(replace(kScenario, "start_m: [0, 0]", "start_m: [50, 0]")),
+            "s.yaml:3: start_m: the start lies inside obstacle 'A'");
+  EXPECT_EQ(error_of(replace(kScenario, "goal_m: [100, 0]", "goal_m: [75, 25]")),
+            "s.yaml:5: goal_m: the goal lies inside obstacle 'B'");
+  EXPECT_EQ(error_of(replace(kScenario, "name: B", "name: A")),
+            "s.yaml:10: obstacles[1].name: duplicate obstacle name 'A'");
+  EXPECT_EQ(error_of(replace(kScenario, "[70, 30]]", "[70]]")),
+            "s.yaml:11: obstacles[1].points_m[3]: expected an [a, b] pair, got a list");
+}
+
+TEST(Scenario, EveryShippedScenarioLoads) {
+  for (const char* name : {"fig6a", "fig6b", "fig4_tie", "fig5_wall", "basin", "concave"}) {
+    const auto s = scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/" + name + ".yaml");
+    EXPECT_FALSE(s.obstacles.empty()) << name;
+    EXPECT_EQ(s.name, name);
+  }
+}
+
+}  // namespace
+}  // namespace taut
