@@ -128,6 +128,11 @@ Modeller::Modeller(ModellerParams p, std::vector<Polygon> known) : p_(std::move(
     o.shape = std::move(k);
     o.confirmed = true;
     o.known_a_priori = true;
+    geometry::Box box;
+    bg::envelope(o.shape, box);
+    bg::expand(box, Point(box.min_corner().x() - p_.cell_m, box.min_corner().y() - p_.cell_m));
+    bg::expand(box, Point(box.max_corner().x() + p_.cell_m, box.max_corner().y() + p_.cell_m));
+    known_boxes_.push_back(box);
     known_.push_back(std::move(o));
   }
   map_.obstacles = known_;
@@ -140,6 +145,18 @@ Modeller::Modeller(ModellerParams p, std::vector<Polygon> known) : p_(std::move(
 Modeller::~Modeller() = default;
 Modeller::Modeller(Modeller&&) noexcept = default;
 Modeller& Modeller::operator=(Modeller&&) noexcept = default;
+
+bool Modeller::near_known(const Point& p) const {
+  for (std::size_t i = 0; i < known_.size(); ++i) {
+    const auto& b = known_boxes_[i];
+    if (p.x() < b.min_corner().x() || p.x() > b.max_corner().x() || p.y() < b.min_corner().y() ||
+        p.y() > b.max_corner().y()) {
+      continue;
+    }
+    if (bg::distance(p, known_[i].shape) <= p_.cell_m) return true;
+  }
+  return false;
+}
 
 void Modeller::detect(const SonarScan& s, const Pose& pose) {
   detections_.clear();
@@ -196,8 +213,9 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
   const double c = p_.cell_m;
   bool changed = false;
 
-  // Hits: one per cell per frame.
+  // Hits: one per cell per frame. Echoes from an obstacle on the prior map belong to it.
   for (const auto& d : detections_) {
+    if (near_known(d)) continue;
     const auto ix = static_cast<std::int32_t>(std::floor(d.x() / c));
     const auto iy = static_cast<std::int32_t>(std::floor(d.y() / c));
     auto& cell = g.cells[key_of(ix, iy)];

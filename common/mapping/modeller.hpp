@@ -131,6 +131,7 @@ class Modeller {
  private:
   struct Grid;
   void detect(const SonarScan& scan, const Pose& pose);
+  bool near_known(const geometry::Point& p) const;
   void rebuild_obstacles(const SonarScan& scan, const Pose& pose, double t);
   void rebuild_c_obstacles();
   void add_footprint(const SonarScan& scan, const Pose& pose);
@@ -139,6 +140,7 @@ class Modeller {
   std::unique_ptr<Grid> grid_;
   Map map_;
   std::vector<ModelledObstacle> known_;
+  std::vector<geometry::Box> known_boxes_;  // grown by one cell
   std::vector<geometry::Point> detections_;
   std::vector<double> first_range_;  // per beam, first detection range (+inf none)
   std::uint32_t next_id_ = 1;
