@@ -54,6 +54,13 @@ add_test(NAME bench_codec COMMAND taut_bench_codec --benchmark_repetitions=5
   --benchmark_report_aggregates_only=true --benchmark_min_time=0.2)
 set_tests_properties(bench_codec PROPERTIES LABELS perf)
 
+add_executable(taut_bench_sonar_mapping perf/bench_sonar_mapping.cpp)
+target_link_libraries(taut_bench_sonar_mapping PRIVATE taut::sonar taut::mapping taut::scenario
+  benchmark::benchmark taut::warnings)
+add_test(NAME bench_sonar_mapping COMMAND taut_bench_sonar_mapping --benchmark_repetitions=3
+  --benchmark_report_aggregates_only=true)
+set_tests_properties(bench_sonar_mapping PROPERTIES LABELS perf)
+
 # component: the monitoring tools across two network namespaces (two "hosts").
 add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})

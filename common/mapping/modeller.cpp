@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <unordered_set>
 
@@ -114,6 +115,7 @@ struct Modeller::Grid {
     std::uint64_t hit_frame = 0;
     double last_hit_s = 0;
     std::uint32_t id = 0;
+    std::uint64_t confirmed_frame = 0;
   };
   std::unordered_map<std::int64_t, Cell> cells;
   std::uint64_t frame = 0;
@@ -225,6 +227,7 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
     cell.last_hit_s = t;
     if (!cell.confirmed && cell.hits >= p_.confirm_hits) {
       cell.confirmed = true;
+      cell.confirmed_frame = g.frame;
       changed = true;
     }
   }
@@ -328,7 +331,19 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
     }
     if (id == 0) id = next_id_++;
     taken.insert(id);
-    for (auto k : cluster) g.cells[k].id = id;
+    bool unchanged = votes.size() == 1 && votes.count(id) && cluster_cells_[id] == cluster.size();
+    for (auto k : cluster) {
+      auto& cell = g.cells[k];
+      unchanged = unchanged && cell.confirmed_frame != g.frame;
+      cell.id = id;
+    }
+    cluster_cells_[id] = cluster.size();
+    if (unchanged) {
+      if (auto it = previous.find(id); it != previous.end()) {
+        result.push_back(it->second);  // same cells as last time: same outline
+        continue;
+      }
+    }
 
     // Bitmap with a margin, closed (dilate then erode) to bridge gaps within L.
     const int pad = L + 1;
@@ -453,23 +468,26 @@ void Modeller::rebuild_c_obstacles() {
     MultiPolygon shape;
     geometry::Box box;
     std::uint32_t id;
+    bool cached;
   };
   std::vector<Grown> grown;
   std::unordered_map<std::uint32_t, MultiPolygon> cache;
   for (const auto& o : map_.obstacles) {
     MultiPolygon g;
+    bool cached = false;
     auto it = grown_.find(o.id);
     auto shape_it = cached_shapes_.find(o.id);
     if (it != grown_.end() && shape_it != cached_shapes_.end() &&
         same_shape(shape_it->second, o.shape)) {
       g = it->second;
+      cached = true;
     } else {
       g = geometry::grow(o.shape, p_.clearance_m, go);
     }
     cache[o.id] = g;
     geometry::Box box;
     bg::envelope(g, box);
-    grown.push_back({std::move(g), box, o.id});
+    grown.push_back({std::move(g), box, o.id, cached});
   }
   grown_ = std::move(cache);
   cached_shapes_.clear();
@@ -493,16 +511,25 @@ void Modeller::rebuild_c_obstacles() {
   std::unordered_map<std::size_t, std::vector<std::size_t>> groups;
   for (std::size_t i = 0; i < n; ++i) groups[find(i)].push_back(i);
   map_.c_obstacles.clear();
+  std::map<std::vector<std::uint32_t>, MultiPolygon> unions;
   for (auto& [root, members] : groups) {
-    MultiPolygon acc;
     std::vector<std::uint32_t> ids;
+    bool all_cached = true;
     for (auto i : members) {
-      acc = acc.empty() ? grown[i].shape : geometry::unite(acc, grown[i].shape);
       ids.push_back(grown[i].id);
+      all_cached = all_cached && grown[i].cached;
     }
     std::sort(ids.begin(), ids.end());
+    MultiPolygon acc;
+    if (auto it = unions_.find(ids); all_cached && it != unions_.end()) {
+      acc = it->second;  // same members, none regrown: same union
+    } else {
+      for (auto i : members) acc = acc.empty() ? grown[i].shape : geometry::unite(acc, grown[i].shape);
+    }
+    unions[ids] = acc;
     for (auto& poly : acc) map_.c_obstacles.push_back({std::move(poly), ids});
   }
+  unions_ = std::move(unions);
   std::sort(map_.c_obstacles.begin(), map_.c_obstacles.end(),
             [](const CObstacle& a, const CObstacle& b) { return a.obstacle_ids < b.obstacle_ids; });
 }

@@ -17,6 +17,7 @@
 // Known-a-priori obstacles are given at construction and kept forever.
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -149,6 +150,8 @@ class Modeller {
   std::unordered_map<std::uint32_t, bool> concave_;  // sticky: hull would swallow free water
   std::unordered_map<std::uint32_t, geometry::MultiPolygon> grown_;  // growth cache by id...
   std::unordered_map<std::uint32_t, geometry::Polygon> cached_shapes_;  // ...of this outline
+  std::unordered_map<std::uint32_t, std::size_t> cluster_cells_;  // cells per id, last build
+  std::map<std::vector<std::uint32_t>, geometry::MultiPolygon> unions_;  // by member ids
 };
 
 // Pose at time t from a short history of navigation fixes (linear in position, shortest
