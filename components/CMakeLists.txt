@@ -1,7 +1,7 @@
 add_subdirectory(shell)
 
 # Components whose algorithm is wired in by a later issue: the interface shell.
-foreach(c sonar modeller planner)
+foreach(c planner)
   add_executable(taut-${c} ${c}/main.cpp)
   target_link_libraries(taut-${c} PRIVATE taut::component_shell taut::runtime taut::warnings)
 endforeach()
@@ -12,3 +12,12 @@ target_link_libraries(taut-vehicle PRIVATE taut::runtime taut::dds taut::vehicle
 add_executable(taut-autopilot autopilot/main.cpp autopilot/autopilot_component.cpp
   autopilot/conversions.cpp)
 target_link_libraries(taut-autopilot PRIVATE taut::runtime taut::dds taut::control taut::warnings)
+
+add_executable(taut-sonar sonar/main.cpp sonar/sonar_component.cpp sonar/conversions.cpp)
+target_link_libraries(taut-sonar PRIVATE taut::runtime taut::dds taut::sonar taut::scenario
+  taut::warnings)
+
+add_executable(taut-modeller modeller/main.cpp modeller/modeller_component.cpp
+  modeller/conversions.cpp)
+target_link_libraries(taut-modeller PRIVATE taut::runtime taut::dds taut::mapping taut::scenario
+  taut::warnings)

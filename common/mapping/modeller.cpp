@@ -460,6 +460,17 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
   ++map_.version;
 }
 
+void Modeller::set_clearance(double d) {
+  if (d == p_.clearance_m) return;
+  p_.clearance_m = d;
+  map_.clearance_m = d;
+  grown_.clear();
+  cached_shapes_.clear();
+  unions_.clear();
+  rebuild_c_obstacles();
+  ++map_.version;
+}
+
 void Modeller::rebuild_c_obstacles() {
   geometry::GrowOptions go;
   go.points_per_circle = p_.points_per_circle;

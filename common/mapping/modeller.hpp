@@ -124,6 +124,8 @@ class Modeller {
   // One sonar frame taken at `pose` (the navigation pose at the ping) at time t.
   UpdateStats update(const SonarScan& scan, const Pose& pose, double t_s);
   const Map& map() const { return map_; }
+  // A new d_c (e.g. from the MissionGoal): regrows every C-obstacle.
+  void set_clearance(double clearance_m);
   const ModellerParams& params() const { return p_; }
 
   // The echoes of the last frame, world frame (for tests and plots).

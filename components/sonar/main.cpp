@@ -1,28 +1,13 @@
-// taut-sonar: forward-looking sonar emulator: vehicle state in, polar intensity images out.
-// The DDS interface is complete; the algorithm is wired in by its own issue.
+// taut-sonar: forward-looking imaging sonar emulator: vehicle state in, sonar images out.
 #include "common/runtime/main.hpp"
-#include "components/shell/interface_shell.hpp"
-
-namespace {
-const taut::runtime::ComponentInfo& info() {
-  static const taut::runtime::ComponentInfo i{
-      "taut-sonar",
-      "Forward-looking sonar emulator: vehicle state in, polar intensity images out.",
-      {taut::dds::topics::kVehicleState, taut::dds::topics::kMissionGoal},
-      {taut::dds::topics::kSonarImage}};
-  return i;
-}
-
-struct Params : taut::components::ShellParams {
-  Params() { rate_hz = 15.0; }
-};
-
-class Shell : public taut::components::InterfaceShell {
- public:
-  explicit Shell(const Params& p) : InterfaceShell(info(), p) {}
-};
-}  // namespace
+#include "components/sonar/sonar_component.hpp"
 
 int main(int argc, char** argv) {
-  return taut::runtime::component_main<Params, Shell>(argc, argv, info());
+  static const taut::runtime::ComponentInfo info{
+      "taut-sonar",
+      "Forward-looking imaging sonar emulator: vehicle state in, sonar images out.",
+      {taut::dds::topics::kVehicleState},
+      {taut::dds::topics::kSonarImage}};
+  return taut::runtime::component_main<taut::components::SonarComponentParams,
+                                       taut::components::SonarComponent>(argc, argv, info);
 }

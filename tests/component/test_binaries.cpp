@@ -58,7 +58,11 @@ TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
   const std::string missing = test::write_temp("missing.yaml", "{}\n");
   const auto m = test::run({test::bin("taut-sonar"), "--config", missing});
   EXPECT_EQ(m.code, 2);
-  EXPECT_EQ(m.err, missing + ":1: rate_hz: missing key; expected a number in [0.1, 200]\n");
+  EXPECT_EQ(m.err, missing + ":1: rate_hz: missing key; expected a number in [0.1, 100]\n" +
+                       missing + ":1: rate_limit: missing key; expected one of: warn, enforce\n" +
+                       missing + ":1: scenario: missing key; expected a string\n" + missing +
+                       ":1: max_state_age_s: missing key; expected a number in [0.01, 10]\n" +
+                       missing + ":1: sonar: missing key; expected a mapping\n");
   const auto arg = test::run({test::bin("taut-sonar"), "--domian", "3"});
   EXPECT_EQ(arg.code, 2);
   EXPECT_EQ(arg.err, "taut-sonar: unknown option --domian (did you mean --domain?)\n"

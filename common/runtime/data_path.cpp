@@ -1,0 +1,23 @@
+#include "common/runtime/data_path.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace taut::runtime {
+
+std::string find_data_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.is_absolute()) {
+    if (fs::exists(p)) return path;
+    throw std::runtime_error(path + ": no such file");
+  }
+  const fs::path here = fs::current_path() / p;
+  if (fs::exists(here)) return here.string();
+  const fs::path source = fs::path(TAUT_SOURCE_DIR) / p;
+  if (fs::exists(source)) return source.string();
+  throw std::runtime_error(path + ": no such file (looked in " + here.parent_path().string() +
+                           " and " + source.parent_path().string() + ")");
+}
+
+}  // namespace taut::runtime
