@@ -59,6 +59,16 @@ class Writer {
     return true;
   }
 
+  // Waits up to `timeout_s` (wall) until every matched reliable reader acknowledged what
+  // was written; true when they all did. A last sample written just before the writer is
+  // deleted is otherwise not guaranteed to leave the process.
+  bool flush(double timeout_s) {
+    const auto ns = static_cast<std::int64_t>(timeout_s * 1e9);
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000))) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
   const EndpointCounters& counters() const { return *counters_; }
   fdds::DataWriter* raw() const { return writer_; }
   std::uint64_t last_seq() const { return seq_; }

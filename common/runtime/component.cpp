@@ -172,6 +172,7 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
     }
     comp->deactivate(ctx);
     health.publish(ctx, msg::STATE_FINALIZED, cycles);
+    health.flush(0.3);  // the last word reaches the monitors before the entities go
   }
   if (StopSignal::signal_number() != 0) {
     std::fprintf(stderr, "%s: stopped by signal %d\n", info.name.c_str(),

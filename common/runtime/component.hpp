@@ -98,6 +98,8 @@ class HealthReporter {
  public:
   HealthReporter(dds::Participant& p, std::string component_name);
   void publish(const Context& ctx, msg::ComponentState state, const util::Window& cycles);
+  // Waits (bounded) until monitors acknowledged the samples written so far.
+  void flush(double timeout_s) { writer_.flush(timeout_s); }
 
  private:
   dds::Writer<msg::Health> writer_;
