@@ -38,8 +38,10 @@ add_executable(taut_component_tests
   component/test_qos_profiles.cpp
   component/test_binaries.cpp
   component/test_monitor_cli.cpp
-  component/test_vehicle_autopilot.cpp)
-target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut_test_support
+  component/test_vehicle_autopilot.cpp
+  component/test_sonar_modeller.cpp)
+target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut::sonar taut::mapping
+  taut::scenario taut_test_support
   GTest::gtest_main taut::warnings)
 add_dependencies(taut_component_tests taut-test-peer taut taut-sonar taut-modeller taut-planner
   taut-autopilot taut-vehicle)
