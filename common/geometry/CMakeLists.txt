@@ -8,3 +8,6 @@ target_link_libraries(taut_geometry PUBLIC Boost::headers PRIVATE taut::warnings
 # inlined into our translation units (a false positive in /usr/include); every user of this
 # library instantiates those templates, so the suppression is public.
 target_compile_options(taut_geometry PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+# Boost 1.74's own geometry headers include a header it deprecated, which prints a note per
+# translation unit; the fix is Boost's, the noise is ours to silence.
+target_compile_definitions(taut_geometry PUBLIC BOOST_ALLOW_DEPRECATED_HEADERS)

@@ -41,6 +41,7 @@ void ModellerComponent::configure(runtime::Context& ctx) {
 void ModellerComponent::activate(runtime::Context& ctx) {
   ctx.set_counter("frames", 0);
   ctx.set_counter("no_pose_for_ping", 0);
+  ctx.set_counter("frames_overwritten", 0);
 }
 
 void ModellerComponent::cycle(runtime::Context& ctx, double now) {
@@ -54,6 +55,14 @@ void ModellerComponent::cycle(runtime::Context& ctx, double now) {
   std::vector<msg::SonarImage> images;
   images_->take(images, now);
   for (const auto& img : images) {
+    // The reader keeps the newest frames (KEEP_LAST): a frame it overwrote before this cycle
+    // took it shows as a gap in the sonar's sequence numbers, and is counted.
+    const auto seq = img.header().seq();
+    if (last_seq_ != 0 && seq > last_seq_ + 1) {
+      overwritten_ += seq - last_seq_ - 1;
+      ctx.set_counter("frames_overwritten", overwritten_);
+    }
+    last_seq_ = seq;
     mapping::Pose pose;
     if (!poses_.at(img.ping_stamp_s(), pose, params_.max_pose_gap_s)) {
       ctx.set_counter("no_pose_for_ping", ++no_pose_);

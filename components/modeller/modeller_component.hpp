@@ -45,7 +45,7 @@ class ModellerComponent : public runtime::Component {
   std::unique_ptr<dds::Reader<msg::VehicleState>> states_;
   std::unique_ptr<dds::Reader<msg::MissionGoal>> goals_;
   std::unique_ptr<dds::Writer<msg::ObstacleMap>> maps_;
-  std::uint64_t frames_ = 0, no_pose_ = 0;
+  std::uint64_t frames_ = 0, no_pose_ = 0, overwritten_ = 0, last_seq_ = 0;
 };
 
 }  // namespace taut::components

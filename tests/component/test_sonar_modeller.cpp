@@ -38,8 +38,17 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
   const runtime::Clock clock(kWarp, epoch);
   auto participant = test::test_participant(domain, kWarp);
   dds::Writer<msg::VehicleState> states(*participant, dds::topics::kVehicleState);
-  dds::Reader<msg::ObstacleMap> maps(*participant, dds::topics::kObstacleMap);
-  dds::Reader<msg::SonarImage> images(*participant, dds::topics::kSonarImage);
+  // This test's readers keep everything (deep history), so every count below is exact.
+  auto deep = [&](const dds::TopicSpec& spec) {
+    auto q = participant->reader_qos(spec);
+    q.history().depth = 100000;
+    return q;
+  };
+  const auto map_qos = deep(dds::topics::kObstacleMap);
+  const auto image_qos = deep(dds::topics::kSonarImage);
+  dds::Reader<msg::ObstacleMap> maps(*participant, dds::topics::kObstacleMap, {{}, {}, &map_qos});
+  dds::Reader<msg::SonarImage> images(*participant, dds::topics::kSonarImage, {{}, {}, &image_qos});
+  dds::Reader<msg::Health> health(*participant, dds::topics::kHealth);
   auto start = [&](const std::string& name) {
     return std::make_unique<Process>(std::vector<std::string>{
         test::bin(name), "--domain", std::to_string(domain), "--warp", std::to_string(kWarp),
@@ -94,11 +103,34 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
   std::printf("[ measure ] over DDS at warp %.0f: %zu sonar images, %zu obstacle maps in %.0f s (sim)\n",
               kWarp, imgs.size(), got.size(), clock.now() - t0);
   // One map per frame from the modeller's first map on (earlier pings may predate its match).
+  // A frame its KEEP_LAST reader overwrote under load is counted in its Health, never lost
+  // silently: maps + overwritten = frames.
   const double first = got.front().header().source_stamp_s();
   const auto frames_since = std::count_if(imgs.begin(), imgs.end(), [&](const msg::SonarImage& i) {
     return i.ping_stamp_s() >= first && i.ping_stamp_s() <= got.back().header().source_stamp_s();
   });
-  EXPECT_EQ(static_cast<std::size_t>(frames_since), got.size()) << "frames without a map";
+  std::vector<msg::Health> hs;
+  long overwritten = -1;
+  test::wait_until([&] {
+    health.take(hs, clock.now());
+    for (const auto& h : hs) {
+      if (h.component_name() != "taut-modeller") continue;
+      for (const auto& c : h.counters()) {
+        if (c.name() == "frames" && c.value() >= got.size()) {
+          for (const auto& c2 : h.counters()) {
+            if (c2.name() == "frames_overwritten") overwritten = static_cast<long>(c2.value());
+          }
+        }
+      }
+    }
+    return overwritten >= 0;
+  }, 5.0);
+  ASSERT_GE(overwritten, 0) << "no Health from the modeller after the last map";
+  std::printf("[ measure ] %zu frames since the first map: %zu maps, %ld overwritten under load\n",
+              static_cast<std::size_t>(frames_since), got.size(), overwritten);
+  EXPECT_EQ(static_cast<std::size_t>(frames_since), got.size() + static_cast<std::size_t>(overwritten))
+      << "frames neither mapped nor counted";
+  EXPECT_LT(overwritten, frames_since / 20) << "more than 5 % of the frames overwritten";
   for (std::size_t i = 1; i < got.size(); ++i) {
     EXPECT_GE(got[i].map_version(), got[i - 1].map_version());
     EXPECT_LE(got[i].header().source_stamp_s(), got[i].header().stamp_s());
