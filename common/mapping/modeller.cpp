@@ -164,19 +164,20 @@ void Modeller::detect(const SonarScan& s, const Pose& pose) {
   detections_.clear();
   first_range_.assign(static_cast<std::size_t>(s.beams), kInf);
   const auto nr = static_cast<std::size_t>(s.bins);
+  const bool cfar = p_.detector == "cfar";
   std::vector<double> prefix(nr + 1);
   for (int b = 0; b < s.beams; ++b) {
     const std::uint8_t* row = s.intensity + static_cast<std::size_t>(b) * nr;
     const double bearing = pose.psi_rad + static_cast<double>(s.beam_angles_rad[b]);
     const double cb = std::cos(bearing), sb = std::sin(bearing);
     bool in_echo = false;
-    if (p_.detector == "cfar") {
+    if (cfar) {
       prefix[0] = 0;
       for (std::size_t i = 0; i < nr; ++i) prefix[i + 1] = prefix[i] + row[i];
     }
     for (std::size_t i = 0; i < nr; ++i) {
       bool hit;
-      if (p_.detector == "cfar") {
+      if (cfar) {
         const auto g = static_cast<std::size_t>(p_.cfar_guard_bins);
         const auto t = static_cast<std::size_t>(p_.cfar_training_bins);
         double sum = 0;

@@ -255,6 +255,16 @@ TEST(Modeller, NavigationNoiseDegradesGracefully) {
   EXPECT_TRUE(r.eval.unmodelled.empty());
 }
 
+TEST(Modeller, CfarDetectorMapsAsWellAsTheThreshold) {
+  test::Survey s;
+  s.modeller.detector = "cfar";
+  const auto r = test::fly_survey(load("fig6a"), {{0, 0}, {60, 20}, {130, 20}}, s);
+  std::printf("[ measure ] fig6a with CA-CFAR: %s\n", mapping::to_string(r.eval).c_str());
+  EXPECT_GE(r.eval.covered_fraction, 0.95);
+  EXPECT_LT(r.eval.false_fraction, 0.005);
+  EXPECT_TRUE(r.eval.unmodelled.empty());
+}
+
 TEST(PoseHistory, InterpolatesPositionAndHeadingTheShortWay) {
   mapping::PoseHistory h;
   h.add(0.0, {0, 0, 3.0});
