@@ -19,9 +19,11 @@ add_executable(taut_unit_tests
   unit/test_vehicle_model.cpp
   unit/test_control.cpp
   unit/test_geometry.cpp
-  unit/test_sonar_mapping.cpp)
+  unit/test_sonar_mapping.cpp
+  unit/test_planning.cpp)
 target_link_libraries(taut_unit_tests PRIVATE taut::config taut::util taut::clock taut::dds
   taut::vehicle taut::control taut::geometry taut::scenario taut::sonar taut::mapping
+  taut::planning
   taut_test_support GTest::gtest_main taut::warnings)
 gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 

@@ -1,0 +1,419 @@
+#include "common/planning/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include <boost/geometry/index/rtree.hpp>
+
+#include "common/vehicle/velocity_triangle.hpp"
+
+namespace taut::planning {
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using geometry::Box;
+using geometry::MultiPolygon;
+using geometry::Point;
+
+const char* status_name(Status s) {
+  switch (s) {
+    case Status::kOk: return "OK";
+    case Status::kNoPath: return "NO_PATH";
+    case Status::kGoalReached: return "GOAL_REACHED";
+    case Status::kEscaping: return "ESCAPING";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kEps = 1e-9;
+
+double cross(const Point& o, const Point& a, const Point& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+int orient(const Point& o, const Point& a, const Point& b, double tol) {
+  const double c = cross(o, a, b);
+  return c > tol ? 1 : (c < -tol ? -1 : 0);
+}
+
+// CB prepared for segment queries: edges in an R-tree, polygons with their boxes.
+class Obstacles {
+ public:
+  struct Edge {
+    Point a, b;
+  };
+  struct Corner {
+    Point p, prev, next;
+    int ring;  // global ring id
+    int index, ring_size;
+  };
+  explicit Obstacles(const MultiPolygon& cb) : cb_(cb) {
+    int ring_id = 0;
+    std::vector<std::pair<Box, std::size_t>> boxes;
+    auto add_ring = [&](const geometry::Ring& closed) {
+      // Distinct consecutive vertices only (buffer output can repeat a point).
+      std::vector<Point> r;
+      for (std::size_t i = 0; i + 1 < closed.size(); ++i) {
+        if (r.empty() || bg::comparable_distance(r.back(), closed[i]) > 1e-18) r.push_back(closed[i]);
+      }
+      while (r.size() > 1 && bg::comparable_distance(r.back(), r.front()) <= 1e-18) r.pop_back();
+      const int n = static_cast<int>(r.size());
+      if (n < 3) return;
+      for (int i = 0; i < n; ++i) {
+        const Point& p = r[static_cast<std::size_t>(i)];
+        const Point& prev = r[static_cast<std::size_t>((i + n - 1) % n)];
+        const Point& next = r[static_cast<std::size_t>((i + 1) % n)];
+        edges_.push_back({p, next});
+        boxes.push_back({Box(Point(std::min(p.x(), next.x()), std::min(p.y(), next.y())),
+                             Point(std::max(p.x(), next.x()), std::max(p.y(), next.y()))),
+                         edges_.size() - 1});
+        // A corner the band can wrap: the ring turns left here (interior angle < 180 deg)
+        // for outer rings (counter-clockwise) and holes (clockwise) alike.
+        if (cross(prev, p, next) > 0.0) corners_.push_back({p, prev, next, ring_id, i, n});
+      }
+      ++ring_id;
+    };
+    for (const auto& poly : cb) {
+      add_ring(poly.outer());
+      for (const auto& h : poly.inners()) add_ring(h);
+      Box b;
+      bg::envelope(poly, b);
+      poly_boxes_.push_back(b);
+    }
+    tree_ = bgi::rtree<std::pair<Box, std::size_t>, bgi::rstar<16>>(boxes.begin(), boxes.end());
+  }
+  const std::vector<Corner>& corners() const { return corners_; }
+  const std::vector<Edge>& edges() const { return edges_; }
+
+  // Inside CB by more than `tol` (a point rounding puts a hair inside a boundary edge is
+  // on the boundary, not inside).
+  bool strictly_inside(const Point& p, double tol = 1e-7) const {
+    for (std::size_t i = 0; i < cb_.size(); ++i) {
+      if (!bg::within(p, poly_boxes_[i]) || !bg::within(p, cb_[i])) continue;
+      double d = kInf;
+      auto ring_distance = [&](const geometry::Ring& r) {
+        const geometry::Linestring ls(r.begin(), r.end());
+        d = std::min(d, static_cast<double>(bg::distance(p, ls)));
+      };
+      ring_distance(cb_[i].outer());
+      for (const auto& h : cb_[i].inners()) ring_distance(h);
+      if (d > tol) return true;
+    }
+    return false;
+  }
+
+  // Does segment a-b enter the interior of CB?
+  bool enters(const Point& a, const Point& b) const {
+    const double len = bg::distance(a, b);
+    const double tol = kEps * std::max(1.0, len * len);
+    const Box q(Point(std::min(a.x(), b.x()), std::min(a.y(), b.y())),
+                Point(std::max(a.x(), b.x()), std::max(a.y(), b.y())));
+    std::vector<double> cuts{0.0, 1.0};
+    hits_.clear();
+    tree_.query(bgi::intersects(q), std::back_inserter(hits_));
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    for (const auto& h : hits_) {
+      const Edge& e = edges_[h.second];
+      const int o1 = orient(a, b, e.a, tol), o2 = orient(a, b, e.b, tol);
+      const int o3 = orient(e.a, e.b, a, tol), o4 = orient(e.a, e.b, b, tol);
+      if (o1 * o2 < 0 && o3 * o4 < 0) return true;  // proper crossing
+      // Boundary points on the segment split it; each piece is tested at its middle.
+      for (const Point* v : {&e.a, &e.b}) {
+        if (orient(a, b, *v, tol) != 0) continue;
+        const double t = ((v->x() - a.x()) * dx + (v->y() - a.y()) * dy) / (len * len);
+        if (t > 0.0 && t < 1.0) cuts.push_back(t);
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      if (cuts[i + 1] - cuts[i] < 1e-12) continue;
+      const double t = 0.5 * (cuts[i] + cuts[i + 1]);
+      if (strictly_inside(Point(a.x() + t * dx, a.y() + t * dy))) return true;
+    }
+    return false;
+  }
+
+ private:
+  const MultiPolygon& cb_;
+  std::vector<Edge> edges_;
+  std::vector<Corner> corners_;
+  std::vector<Box> poly_boxes_;
+  bgi::rtree<std::pair<Box, std::size_t>, bgi::rstar<16>> tree_;
+  mutable std::vector<std::pair<Box, std::size_t>> hits_;
+};
+
+double edge_time(const Problem& pr, const Point& a, const Point& b) {
+  const double len = bg::distance(a, b);
+  if (len <= 0.0) return 0.0;
+  const double theta = std::atan2(b.y() - a.y(), b.x() - a.x());
+  return vehicle::travel_time(len, pr.c_u_mps, pr.c_v_mps, pr.psi_c_rad - theta);
+}
+
+// The line through the corner toward q leaves both ring neighbours on one side: the band
+// wraps the corner instead of cutting into it.
+bool tangent(const Obstacles::Corner& c, const Point& q) {
+  const double len = bg::distance(c.p, q);
+  const double tol = kEps * std::max(1.0, len * len);
+  const int s1 = orient(c.p, q, c.prev, tol), s2 = orient(c.p, q, c.next, tol);
+  return s1 * s2 >= 0;
+}
+
+int side_of(const Problem& pr, const Point& p) {
+  return orient(pr.start, pr.goal, p, kEps * std::max(1.0, bg::comparable_distance(pr.start, pr.goal)));
+}
+
+}  // namespace
+
+bool enters(const MultiPolygon& cb, const Point& a, const Point& b) { return Obstacles(cb).enters(a, b); }
+
+Search astar(const Problem& pr, Side restrict_to) {
+  Search out;
+  const Obstacles obs(pr.cb);
+  const auto& corners = obs.corners();
+  // Nodes: 0 start, 1 goal, 2 + i corner i (those allowed on the requested side).
+  std::vector<Point> pts{pr.start, pr.goal};
+  std::vector<int> corner_of{-1, -1};
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const int s = side_of(pr, corners[i].p);
+    if (restrict_to == Side::kRight && s < 0) continue;
+    if (restrict_to == Side::kLeft && s > 0) continue;
+    pts.push_back(corners[i].p);
+    corner_of.push_back(static_cast<int>(i));
+  }
+  const std::size_t n = pts.size();
+  out.nodes = n;
+  auto h = [&](std::size_t i) { return edge_time(pr, pts[i], pr.goal); };
+  std::vector<double> g(n, kInf);
+  std::vector<int> parent(n, -1);
+  std::vector<bool> closed(n, false);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  g[0] = 0.0;
+  open.push({h(0), 0});
+  while (!open.empty()) {
+    const auto [f, u] = open.top();
+    open.pop();
+    if (closed[u]) continue;
+    closed[u] = true;
+    ++out.expansions;
+    if (u == 1) break;
+    for (std::size_t v = 1; v < n; ++v) {
+      if (closed[v] || v == u) continue;
+      if (corner_of[u] >= 0 && !tangent(corners[static_cast<std::size_t>(corner_of[u])], pts[v])) continue;
+      if (corner_of[v] >= 0 && !tangent(corners[static_cast<std::size_t>(corner_of[v])], pts[u])) continue;
+      const double c = edge_time(pr, pts[u], pts[v]);
+      if (!std::isfinite(c) || g[u] + c >= g[v]) continue;
+      ++out.edges;
+      if (obs.enters(pts[u], pts[v])) continue;
+      g[v] = g[u] + c;
+      parent[v] = static_cast<int>(u);
+      open.push({g[v] + h(v), v});
+    }
+  }
+  if (!std::isfinite(g[1])) return out;
+  out.cost_s = g[1];
+  for (int v = 1; v >= 0; v = parent[static_cast<std::size_t>(v)]) out.points.push_back(pts[static_cast<std::size_t>(v)]);
+  std::reverse(out.points.begin(), out.points.end());
+  return out;
+}
+
+Search naive_dijkstra(const Problem& pr) {
+  Search out;
+  const Obstacles obs(pr.cb);
+  std::vector<Point> pts{pr.start, pr.goal};
+  for (const auto& poly : pr.cb) {
+    auto add = [&](const geometry::Ring& r) {
+      for (std::size_t i = 0; i + 1 < r.size(); ++i) pts.push_back(r[i]);
+    };
+    add(poly.outer());
+    for (const auto& hole : poly.inners()) add(hole);
+  }
+  const std::size_t n = pts.size();
+  out.nodes = n;
+  std::vector<std::vector<std::pair<std::size_t, double>>> adj(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (obs.enters(pts[i], pts[j])) continue;
+      ++out.edges;
+      adj[i].push_back({j, edge_time(pr, pts[i], pts[j])});
+      adj[j].push_back({i, edge_time(pr, pts[j], pts[i])});
+    }
+  }
+  std::vector<double> g(n, kInf);
+  std::vector<int> parent(n, -1);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  g[0] = 0;
+  open.push({0.0, 0});
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > g[u]) continue;
+    ++out.expansions;
+    for (const auto& [v, c] : adj[u]) {
+      if (g[u] + c < g[v]) {
+        g[v] = g[u] + c;
+        parent[v] = static_cast<int>(u);
+        open.push({g[v], v});
+      }
+    }
+  }
+  if (!std::isfinite(g[1])) return out;
+  out.cost_s = g[1];
+  for (int v = 1; v >= 0; v = parent[static_cast<std::size_t>(v)]) out.points.push_back(pts[static_cast<std::size_t>(v)]);
+  std::reverse(out.points.begin(), out.points.end());
+  return out;
+}
+
+namespace {
+
+Plan to_plan(const Problem& pr, const Search& s, const MultiPolygon& cb) {
+  Plan p;
+  p.status = Status::kOk;
+  p.cost_s = s.cost_s;
+  p.graph_nodes = s.nodes;
+  p.graph_edges = s.edges;
+  p.expansions = s.expansions;
+  double right = 0, left = 0;
+  for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
+    Segment seg;
+    seg.start = s.points[i];
+    seg.end = s.points[i + 1];
+    seg.length_m = bg::distance(seg.start, seg.end);
+    seg.travel_time_s = edge_time(pr, seg.start, seg.end);
+    // Along an obstacle: the segment lies on CB's boundary (its middle does).
+    const Point mid((seg.start.x() + seg.end.x()) / 2, (seg.start.y() + seg.end.y()) / 2);
+    seg.along_obstacle = !cb.empty() && bg::distance(mid, cb) < 1e-6 && bg::distance(seg.start, cb) < 1e-6 &&
+                         bg::distance(seg.end, cb) < 1e-6;
+    geometry::Linestring ls{seg.start, seg.end};
+    double inside = 0;
+    if (!pr.known_area.empty()) {
+      bg::model::multi_linestring<geometry::Linestring> in;
+      bg::intersection(ls, pr.known_area, in);
+      inside = static_cast<double>(bg::length(in));
+    }
+    seg.unknown_length_m = std::max(0.0, seg.length_m - inside);
+    seg.in_unknown = seg.unknown_length_m > 1e-6;
+    p.length_m += seg.length_m;
+    if (seg.along_obstacle) p.along_obstacle_m += seg.length_m;
+    p.unknown_m += seg.unknown_length_m;
+    p.segments.push_back(seg);
+    const double c = cross(pr.start, pr.goal, seg.end);
+    right = std::max(right, c);
+    left = std::max(left, -c);
+  }
+  const double scale = kEps * std::max(1.0, bg::comparable_distance(pr.start, pr.goal));
+  p.side = right > scale && right >= left ? Side::kRight : (left > scale ? Side::kLeft : Side::kStraight);
+  if (!p.segments.empty()) {
+    const auto& f = p.segments.front();
+    p.first_heading_rad = std::atan2(f.end.y() - f.start.y(), f.end.x() - f.start.x());
+  }
+  return p;
+}
+
+}  // namespace
+
+Plan Planner::plan(const Problem& in) {
+  Problem pr = in;
+  Plan failed;
+  if (bg::distance(pr.start, pr.goal) <= p_.goal_tolerance_m) {
+    failed.status = Status::kGoalReached;
+    failed.reason = "within the goal tolerance";
+    return failed;
+  }
+  const Obstacles obs(pr.cb);
+  if (obs.strictly_inside(pr.goal)) {
+    failed.reason = "the goal lies inside a C-obstacle";
+    return failed;
+  }
+  // Remark 2: q_init = q(t). Inside CB (drifted into the clearance): the shortest way out
+  // first, then the plan from there.
+  std::vector<Segment> escape;
+  if (obs.strictly_inside(pr.start)) {
+    Point best;
+    double best_d = kInf;
+    for (const auto& e : obs.edges()) {
+      const double ex = e.b.x() - e.a.x(), ey = e.b.y() - e.a.y();
+      const double l2 = ex * ex + ey * ey;
+      const double t = l2 > 0 ? std::clamp(((pr.start.x() - e.a.x()) * ex + (pr.start.y() - e.a.y()) * ey) / l2, 0.0, 1.0) : 0.0;
+      const Point q(e.a.x() + t * ex, e.a.y() + t * ey);
+      const double d = bg::distance(q, pr.start);
+      if (d < best_d) {
+        best_d = d;
+        best = q;
+      }
+    }
+    const double ux = (best.x() - pr.start.x()) / std::max(best_d, 1e-12);
+    const double uy = (best.y() - pr.start.y()) / std::max(best_d, 1e-12);
+    const Point exit(best.x() + p_.escape_margin_m * ux, best.y() + p_.escape_margin_m * uy);
+    if (obs.strictly_inside(exit)) {
+      failed.reason = "inside a C-obstacle with no way out nearby";
+      return failed;
+    }
+    Segment s;
+    s.start = pr.start;
+    s.end = exit;
+    s.length_m = bg::distance(s.start, s.end);
+    s.travel_time_s = edge_time(pr, s.start, s.end);
+    escape.push_back(s);
+    pr.start = exit;
+  }
+
+  // The best path, and the best on each side of the line start-goal; ties ranked.
+  const Search best = astar(pr);
+  if (!std::isfinite(best.cost_s)) {
+    failed.reason = pr.c_v_mps >= pr.c_u_mps ? "no path: the current is too strong" : "no path in the current model";
+    failed.graph_nodes = best.nodes;
+    failed.graph_edges = best.edges;
+    return failed;
+  }
+  std::vector<Plan> candidates{to_plan(pr, best, pr.cb)};
+  for (Side side : {Side::kRight, Side::kLeft}) {
+    const Search s = astar(pr, side);
+    if (std::isfinite(s.cost_s)) candidates.push_back(to_plan(pr, s, pr.cb));
+  }
+  const double c_best = best.cost_s;
+  const auto rank = [&](const Plan& a, const Plan& b) {
+    const double tol = p_.tie_tolerance * c_best;
+    if (std::abs(a.cost_s - b.cost_s) > tol) return a.cost_s < b.cost_s;
+    if (std::abs(a.along_obstacle_m - b.along_obstacle_m) > 1e-6) return a.along_obstacle_m < b.along_obstacle_m;
+    if (std::abs(a.unknown_m - b.unknown_m) > 1e-6) return a.unknown_m < b.unknown_m;
+    return (a.side == Side::kRight) > (b.side == Side::kRight);
+  };
+  std::sort(candidates.begin(), candidates.end(), rank);
+  Plan chosen = candidates.front();
+  // Hysteresis: keep last cycle's side while it stays near the best.
+  if (last_side_ != Side::kStraight && chosen.side != last_side_) {
+    for (const auto& c : candidates) {
+      if (c.side == last_side_ && c.cost_s <= c_best * (1.0 + p_.hysteresis)) {
+        chosen = c;
+        break;
+      }
+    }
+  }
+  last_side_ = chosen.side;
+  std::size_t nodes = 0, edges = 0, exp = 0;
+  for (const auto& c : candidates) {
+    nodes = std::max(nodes, c.graph_nodes);
+    edges += c.graph_edges;
+    exp += c.expansions;
+  }
+  chosen.graph_nodes = nodes;
+  chosen.graph_edges = edges;
+  chosen.expansions = exp;
+  if (!escape.empty()) {
+    chosen.status = Status::kEscaping;
+    chosen.reason = "inside a C-obstacle: leaving it by the shortest way first";
+    chosen.segments.insert(chosen.segments.begin(), escape.begin(), escape.end());
+    chosen.cost_s += escape.front().travel_time_s;
+    chosen.length_m += escape.front().length_m;
+    const auto& f = chosen.segments.front();
+    chosen.first_heading_rad = std::atan2(f.end.y() - f.start.y(), f.end.x() - f.start.x());
+  }
+  return chosen;
+}
+
+}  // namespace taut::planning

@@ -1,0 +1,106 @@
+#pragma once
+// The virtual rubber-band visibility graph planner (paper, section III) as a pure library.
+//
+// Problem (OMPL's habit: the problem apart from the algorithm): q_init, q_goal, the
+// C-obstacles CB (polygons, grown by d_c), the known area, the current (c_v toward psi_c)
+// and the vehicle's speed through water c_u. Assumption 1: the unknown area holds no
+// obstacle, so CB is all there is.
+//
+// The graph (section III-B): nodes are q_init, q_goal and the vertices where a taut rubber
+// band can leave CB: the vertices at which the free space is locally non-convex (CB's
+// convex corners). Links are the segments between nodes that lie in free space and are
+// tangent to CB at both ends (a band through a node must wrap around it, so a segment that
+// would cut into the corner's wedge is no link: C2D3 and B2C3 of Fig. 3), the pieces of CB
+// boundary between adjoining nodes, and q_init-q_goal when it meets no CB.
+//
+// Cost: the travelling time of eq. (6) per link; a direction the current makes impossible
+// costs +inf, never NaN. A* with the straight-line travel time as heuristic: in a uniform
+// current the set of ground velocities is a disc, so the straight line is the fastest way
+// in free space, and the heuristic is admissible and consistent. Links are evaluated lazily,
+// only out of expanded nodes.
+//
+// Ties (section III-D-1): among the best path on each side of the line q_init-q_goal and
+// the overall best, those within `tie_tolerance` of the best cost are ranked by less length
+// along obstacles, then less length in the unknown area, then the right-hand path. The side
+// chosen last cycle is kept while its cost stays within `hysteresis` of the best.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/geometry/geometry.hpp"
+
+namespace taut::planning {
+
+struct Problem {
+  geometry::Point start, goal;
+  geometry::MultiPolygon cb;          // C-obstacles
+  geometry::MultiPolygon known_area;  // empty: everything counts as unknown
+  double c_u_mps = 1.5;               // vehicle speed through water
+  double c_v_mps = 0.0;               // current speed
+  double psi_c_rad = 0.0;             // direction the current flows toward, NED
+};
+
+struct PlannerParams {
+  double goal_tolerance_m = 5.0;
+  double tie_tolerance = 1e-3;   // relative cost difference counted as a tie
+  double hysteresis = 0.05;      // keep last cycle's side while within this of the best
+  double escape_margin_m = 0.5;  // how far outside CB an escape leg ends
+};
+
+enum class Status { kOk, kNoPath, kGoalReached, kEscaping };
+const char* status_name(Status s);
+
+enum class Side { kStraight, kRight, kLeft };
+
+struct Segment {
+  geometry::Point start, end;
+  double length_m = 0, travel_time_s = 0;
+  bool along_obstacle = false;
+  bool in_unknown = false;      // some of it lies outside the known area
+  double unknown_length_m = 0;
+};
+
+struct Plan {
+  Status status = Status::kNoPath;
+  std::string reason;
+  std::vector<Segment> segments;
+  double cost_s = 0, length_m = 0;
+  double along_obstacle_m = 0, unknown_m = 0;
+  Side side = Side::kStraight;
+  std::size_t graph_nodes = 0, graph_edges = 0;  // nodes, links evaluated
+  std::size_t expansions = 0;
+  double first_heading_rad = 0;  // course of the first segment (psi_d)
+};
+
+class Planner {
+ public:
+  explicit Planner(PlannerParams p = {}) : p_(p) {}
+  // Plans one cycle; remembers the chosen side for hysteresis.
+  Plan plan(const Problem& problem);
+  void reset() { last_side_ = Side::kStraight; }
+  const PlannerParams& params() const { return p_; }
+
+ private:
+  PlannerParams p_;
+  Side last_side_ = Side::kStraight;
+};
+
+// The search alone, for tests and baselines: A* over the lazily built graph, optionally
+// restricted to one side of the line start-goal (kStraight: no restriction). Returns the
+// vertex sequence (start ... goal) and its cost; empty with +inf when there is none.
+struct Search {
+  std::vector<geometry::Point> points;
+  double cost_s = std::numeric_limits<double>::infinity();
+  std::size_t nodes = 0, edges = 0, expansions = 0;
+};
+Search astar(const Problem& problem, Side restrict_to = Side::kStraight);
+// Textbook baseline: the full visibility graph (every pair of obstacle vertices, start and
+// goal, tested against every edge), then Dijkstra.
+Search naive_dijkstra(const Problem& problem);
+
+// True when segment a-b enters the interior of CB (touching its boundary is allowed).
+bool enters(const geometry::MultiPolygon& cb, const geometry::Point& a, const geometry::Point& b);
+
+}  // namespace taut::planning

@@ -1,0 +1,250 @@
+// The VRBVG planner: eq. (6), the paper's figures, ties and hysteresis, edge cases, A* against
+// a brute-force Dijkstra over the full visibility graph, and random-polygon fuzzing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "common/geometry/geometry.hpp"
+#include "common/planning/planner.hpp"
+#include "common/scenario/scenario.hpp"
+#include "common/vehicle/velocity_triangle.hpp"
+
+namespace taut::planning {
+namespace {
+namespace bg = boost::geometry;
+using geometry::MultiPolygon;
+using geometry::Point;
+constexpr double kPi = std::numbers::pi;
+
+MultiPolygon grown(const scenario::Scenario& s, double d_c) {
+  return geometry::grow(s.obstacle_union(), d_c);
+}
+
+scenario::Scenario load(const char* name) {
+  return scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/" + name + ".yaml");
+}
+
+// No part of the path lies strictly inside CB (sampled every 5 cm, independent of enters()).
+void expect_clear(const Plan& p, const MultiPolygon& cb, const std::string& what) {
+  for (const auto& s : p.segments) {
+    const int n = std::max(2, static_cast<int>(s.length_m / 0.05));
+    for (int k = 1; k < n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      const Point q(s.start.x() + t * (s.end.x() - s.start.x()), s.start.y() + t * (s.end.y() - s.start.y()));
+      bool inside = false;
+      for (const auto& poly : cb) {
+        if (!bg::within(q, poly)) continue;
+        const geometry::Linestring ring(poly.outer().begin(), poly.outer().end());
+        inside = inside || bg::distance(q, ring) > 1e-6;  // a hair inside an edge is on it
+      }
+      ASSERT_FALSE(inside) << what << ": path enters CB at " << q.x() << "," << q.y();
+    }
+  }
+}
+
+TEST(Eq6, ClosedForms) {
+  const double cu = 1.5, cv = 0.5;
+  EXPECT_DOUBLE_EQ(vehicle::speed_made_good(cu, cv, 0.0), cu + cv);
+  EXPECT_NEAR(vehicle::speed_made_good(cu, cv, kPi), cu - cv, 1e-12);
+  EXPECT_NEAR(vehicle::speed_made_good(cu, cv, kPi / 2), std::sqrt(cu * cu - cv * cv), 1e-12);
+}
+
+TEST(Planner, FreeWaterIsTheStraightLine) {
+  Planner planner;
+  Problem pr;
+  pr.start = {0, 0};
+  pr.goal = {300, 400};
+  pr.c_v_mps = 0.5;
+  pr.psi_c_rad = kPi;  // flowing south
+  const Plan p = planner.plan(pr);
+  ASSERT_EQ(p.status, Status::kOk);
+  ASSERT_EQ(p.segments.size(), 1u);
+  EXPECT_NEAR(p.length_m, 500.0, 1e-9);
+  const double alpha = kPi - std::atan2(400.0, 300.0);
+  EXPECT_NEAR(p.cost_s, 500.0 / vehicle::speed_made_good(1.5, 0.5, alpha), 1e-9);
+  EXPECT_NEAR(p.first_heading_rad, std::atan2(400.0, 300.0), 1e-12);
+  EXPECT_EQ(p.unknown_m, p.length_m);  // no known area: all of it is unknown
+}
+
+TEST(Planner, Fig4TieTakesTheRightHandPathAndKeepsItWithHysteresis) {
+  const auto sc = load("fig4_tie");
+  Problem pr;
+  pr.start = sc.start;
+  pr.goal = sc.goal;
+  pr.cb = grown(sc, 5.0);
+  pr.c_v_mps = 0.5144;  // 1 knot, head-on (psi_c = pi), as in section IV
+  pr.psi_c_rad = kPi;
+  Planner planner;
+  const Plan p = planner.plan(pr);
+  ASSERT_EQ(p.status, Status::kOk);
+  EXPECT_EQ(p.side, Side::kRight);
+  for (const auto& s : p.segments) EXPECT_GE(s.end.y(), -1e-9) << "a vertex on the left";
+  expect_clear(p, pr.cb, "fig4");
+  // The two sides cost the same: the mirrored search agrees to 1e-9.
+  const Search left = astar(pr, Side::kLeft), right = astar(pr, Side::kRight);
+  EXPECT_NEAR(left.cost_s, right.cost_s, 1e-9 * right.cost_s);
+  // Start 1 m to the left: the left path is now slightly cheaper, but within the 5 %
+  // hysteresis the planner stays right; 40 m to the left, it switches.
+  pr.start = {0, -1};
+  const Search l1 = astar(pr, Side::kLeft), r1 = astar(pr, Side::kRight);
+  ASSERT_LT(l1.cost_s, r1.cost_s);
+  ASSERT_LT(r1.cost_s, l1.cost_s * 1.05);
+  EXPECT_EQ(planner.plan(pr).side, Side::kRight);
+  Planner fresh;
+  EXPECT_EQ(fresh.plan(pr).side, Side::kLeft);
+  pr.start = {0, -40};
+  EXPECT_EQ(planner.plan(pr).side, Side::kLeft);
+}
+
+TEST(Planner, Fig6ArrangementsGiveDifferentPaths) {
+  const auto a = load("fig6a"), b = load("fig6b");
+  auto plan_of = [](const scenario::Scenario& s) {
+    Problem pr;
+    pr.start = s.start;
+    pr.goal = s.goal;
+    pr.cb = grown(s, 5.0);
+    pr.c_v_mps = 0.5144;
+    pr.psi_c_rad = kPi;
+    Planner planner;
+    const Plan p = planner.plan(pr);
+    expect_clear(p, pr.cb, s.name);
+    return p;
+  };
+  const Plan pa = plan_of(a), pb = plan_of(b);
+  ASSERT_EQ(pa.status, Status::kOk);
+  ASSERT_EQ(pb.status, Status::kOk);
+  std::printf("[ measure ] fig6a: %zu segments, %.1f m, %.1f s; fig6b: %zu segments, %.1f m, %.1f s\n",
+              pa.segments.size(), pa.length_m, pa.cost_s, pb.segments.size(), pb.length_m, pb.cost_s);
+  bool differ = pa.segments.size() != pb.segments.size();
+  for (std::size_t i = 0; !differ && i < pa.segments.size(); ++i) {
+    differ = bg::distance(pa.segments[i].end, pb.segments[i].end) > 1.0;
+  }
+  EXPECT_TRUE(differ);
+}
+
+TEST(Planner, EdgeCasesHaveAStatusNotACrash) {
+  const MultiPolygon cb = geometry::grow(geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}}), 5.0);
+  Planner planner;
+  Problem pr;
+  pr.cb = cb;
+  pr.start = {0, 0};
+  pr.goal = {50, 0};  // inside
+  Plan p = planner.plan(pr);
+  EXPECT_EQ(p.status, Status::kNoPath);
+  EXPECT_EQ(p.reason, "the goal lies inside a C-obstacle");
+  pr.goal = {100, 0};
+  pr.start = {36, 0};  // drifted into the clearance
+  p = planner.plan(pr);
+  ASSERT_EQ(p.status, Status::kEscaping);
+  // 1.1 m to the boundary (growth radius 5 / cos(pi/16) = 5.1 m), plus the 0.5 m margin.
+  EXPECT_NEAR(p.segments.front().length_m, 1.598, 0.01);
+  EXPECT_NEAR(p.first_heading_rad, kPi, 1e-9);  // straight back out, south
+  pr.start = {97, 0};
+  EXPECT_EQ(planner.plan(pr).status, Status::kGoalReached);
+  // A goal enclosed by a ring of C-obstacle.
+  const MultiPolygon ring = geometry::grow(
+      geometry::make_polygon({{80, -30}, {140, -30}, {140, 30}, {80, 30}}, {{{90, -20}, {90, 20}, {130, 20}, {130, -20}}}), 1.0);
+  pr.cb = ring;
+  pr.start = {0, 0};
+  pr.goal = {110, 0};
+  p = planner.plan(pr);
+  EXPECT_EQ(p.status, Status::kNoPath);
+  EXPECT_EQ(p.reason, "no path in the current model");
+  // A current stronger than the vehicle, flowing away from the goal.
+  Problem strong;
+  strong.start = {0, 0};
+  strong.goal = {100, 0};
+  strong.c_v_mps = 2.0;
+  strong.psi_c_rad = kPi;
+  p = planner.plan(strong);
+  EXPECT_EQ(p.status, Status::kNoPath);
+  EXPECT_EQ(p.reason, "no path: the current is too strong");
+  EXPECT_FALSE(std::isnan(p.cost_s));
+  // Touching and collinear obstacles: two squares sharing an edge, one sharing a corner.
+  Problem touch;
+  touch.cb = geometry::unite({geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}}),
+                              geometry::make_polygon({{40, 10}, {60, 10}, {60, 30}, {40, 30}}),
+                              geometry::make_polygon({{60, 30}, {80, 30}, {80, 50}, {60, 50}})});
+  touch.start = {0, 20};
+  touch.goal = {120, 20};
+  p = planner.plan(touch);
+  ASSERT_EQ(p.status, Status::kOk);
+  expect_clear(p, touch.cb, "touching");
+}
+
+// A random simple polygon: a star around (cx, cy) with n vertices (concave for n > 3).
+geometry::Polygon star(std::mt19937_64& rng, double cx, double cy, double r) {
+  std::uniform_real_distribution<double> u(0.3, 1.0);
+  std::uniform_int_distribution<int> nn(3, 9);
+  const int n = nn(rng);
+  std::vector<std::array<double, 2>> pts;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * kPi * k / n;
+    const double rr = r * u(rng);
+    pts.push_back({cx + rr * std::cos(a), cy + rr * std::sin(a)});
+  }
+  return geometry::make_polygon(pts);
+}
+
+Problem random_problem(std::mt19937_64& rng, int obstacles, bool grow) {
+  std::uniform_real_distribution<double> ux(20, 280), uy(-100, 100), ur(5, 30), uc(0, 1.2), ud(-kPi, kPi);
+  std::vector<geometry::Polygon> shapes;
+  for (int i = 0; i < obstacles; ++i) shapes.push_back(star(rng, ux(rng), uy(rng), ur(rng)));
+  Problem pr;
+  pr.cb = grow ? geometry::grow(geometry::unite(shapes), 3.0) : geometry::unite(shapes);
+  pr.start = {0, uy(rng) / 2};
+  pr.goal = {300, uy(rng) / 2};
+  pr.c_v_mps = uc(rng);
+  pr.psi_c_rad = ud(rng);
+  return pr;
+}
+
+TEST(Planner, AStarMatchesBruteForceDijkstraOnRandomMaps) {
+  std::mt19937_64 rng(2013);
+  int compared = 0, unreachable = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Problem pr = random_problem(rng, 6, i % 2 == 0);
+    bool start_free = true, goal_free = true;
+    for (const auto& poly : pr.cb) {
+      start_free = start_free && !bg::within(pr.start, poly);
+      goal_free = goal_free && !bg::within(pr.goal, poly);
+    }
+    if (!start_free || !goal_free) continue;
+    const Search a = astar(pr), d = naive_dijkstra(pr);
+    if (!std::isfinite(d.cost_s)) {
+      EXPECT_FALSE(std::isfinite(a.cost_s)) << "map " << i;
+      ++unreachable;
+      continue;
+    }
+    ASSERT_TRUE(std::isfinite(a.cost_s)) << "map " << i << ": A* found nothing, Dijkstra " << d.cost_s;
+    EXPECT_NEAR(a.cost_s, d.cost_s, 1e-9 * d.cost_s) << "map " << i;
+    ++compared;
+  }
+  std::printf("[ measure ] A* = Dijkstra on %d random maps (%d unreachable)\n", compared, unreachable);
+  EXPECT_GT(compared, 200);
+}
+
+TEST(Planner, RandomPolygonFuzzingNeverCrashesNorEntersCb) {
+  std::mt19937_64 rng(7);
+  Planner planner;
+  std::uniform_real_distribution<double> any(-50, 350);
+  for (int i = 0; i < 200; ++i) {
+    Problem pr = random_problem(rng, 1 + i % 12, true);
+    if (i % 5 == 0) pr.start = {any(rng), any(rng) / 3};  // anywhere, CB included
+    const Plan p = planner.plan(pr);
+    EXPECT_FALSE(std::isnan(p.cost_s)) << i;
+    EXPECT_FALSE(std::isnan(p.first_heading_rad)) << i;
+    if (p.status == Status::kOk) expect_clear(p, pr.cb, "fuzz " + std::to_string(i));
+    if (p.status == Status::kEscaping) {
+      Plan rest = p;
+      rest.segments.erase(rest.segments.begin());
+      expect_clear(rest, pr.cb, "fuzz escape " + std::to_string(i));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace taut::planning
