@@ -1,10 +1,6 @@
-add_subdirectory(shell)
-
-# Components whose algorithm is wired in by a later issue: the interface shell.
-foreach(c planner)
-  add_executable(taut-${c} ${c}/main.cpp)
-  target_link_libraries(taut-${c} PRIVATE taut::component_shell taut::runtime taut::warnings)
-endforeach()
+add_executable(taut-planner planner/main.cpp planner/planner_component.cpp planner/conversions.cpp)
+target_link_libraries(taut-planner PRIVATE taut::runtime taut::dds taut::planning taut::vehicle
+  taut::warnings)
 
 add_executable(taut-vehicle vehicle/main.cpp vehicle/vehicle_component.cpp vehicle/conversions.cpp)
 target_link_libraries(taut-vehicle PRIVATE taut::runtime taut::dds taut::vehicle taut::warnings)

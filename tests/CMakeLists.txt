@@ -41,7 +41,8 @@ add_executable(taut_component_tests
   component/test_binaries.cpp
   component/test_monitor_cli.cpp
   component/test_vehicle_autopilot.cpp
-  component/test_sonar_modeller.cpp)
+  component/test_sonar_modeller.cpp
+  component/test_planner.cpp)
 target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut::sonar taut::mapping
   taut::scenario taut_test_support
   GTest::gtest_main taut::warnings)
@@ -64,6 +65,11 @@ target_link_libraries(taut_bench_sonar_mapping PRIVATE taut::sonar taut::mapping
 add_test(NAME bench_sonar_mapping COMMAND taut_bench_sonar_mapping --benchmark_repetitions=3
   --benchmark_report_aggregates_only=true)
 set_tests_properties(bench_sonar_mapping PROPERTIES LABELS perf)
+
+add_executable(taut_bench_planning perf/bench_planning.cpp)
+target_link_libraries(taut_bench_planning PRIVATE taut::planning benchmark::benchmark taut::warnings)
+add_test(NAME bench_planning COMMAND taut_bench_planning)
+set_tests_properties(bench_planning PROPERTIES LABELS perf)
 
 # component: the monitoring tools across two network namespaces (two "hosts").
 add_test(NAME two_hosts_monitoring

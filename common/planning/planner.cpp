@@ -169,7 +169,7 @@ int side_of(const Problem& pr, const Point& p) {
 
 bool enters(const MultiPolygon& cb, const Point& a, const Point& b) { return Obstacles(cb).enters(a, b); }
 
-Search astar(const Problem& pr, Side restrict_to) {
+Search astar(const Problem& pr, Side restrict_to, double f_limit) {
   Search out;
   const Obstacles obs(pr.cb);
   const auto& corners = obs.corners();
@@ -196,6 +196,7 @@ Search astar(const Problem& pr, Side restrict_to) {
   while (!open.empty()) {
     const auto [f, u] = open.top();
     open.pop();
+    if (f > f_limit) break;  // nothing within the limit is left
     if (closed[u]) continue;
     closed[u] = true;
     ++out.expansions;
@@ -371,11 +372,16 @@ Plan Planner::plan(const Problem& in) {
     return failed;
   }
   std::vector<Plan> candidates{to_plan(pr, best, pr.cb)};
-  for (Side side : {Side::kRight, Side::kLeft}) {
-    const Search s = astar(pr, side);
+  const double c_best = best.cost_s;
+  // The best path on the other side of the line, only as far as it could still matter: a
+  // tie, or last cycle's side within the hysteresis. The best path is its own side's best.
+  const Side best_side = candidates.front().side;
+  if (best_side != Side::kStraight) {
+    const Side other = best_side == Side::kRight ? Side::kLeft : Side::kRight;
+    const double slack = std::max(p_.tie_tolerance, last_side_ == other ? p_.hysteresis : 0.0);
+    const Search s = astar(pr, other, c_best * (1.0 + slack) * (1.0 + 1e-12));
     if (std::isfinite(s.cost_s)) candidates.push_back(to_plan(pr, s, pr.cb));
   }
-  const double c_best = best.cost_s;
   const auto rank = [&](const Plan& a, const Plan& b) {
     const double tol = p_.tie_tolerance * c_best;
     if (std::abs(a.cost_s - b.cost_s) > tol) return a.cost_s < b.cost_s;

@@ -95,7 +95,9 @@ struct Search {
   double cost_s = std::numeric_limits<double>::infinity();
   std::size_t nodes = 0, edges = 0, expansions = 0;
 };
-Search astar(const Problem& problem, Side restrict_to = Side::kStraight);
+// `f_limit`: give up (no path) once every open path's f = g + h exceeds it.
+Search astar(const Problem& problem, Side restrict_to = Side::kStraight,
+             double f_limit = std::numeric_limits<double>::infinity());
 // Textbook baseline: the full visibility graph (every pair of obstacle vertices, start and
 // goal, tested against every edge), then Dijkstra.
 Search naive_dijkstra(const Problem& problem);

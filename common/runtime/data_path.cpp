@@ -16,8 +16,8 @@ std::string find_data_file(const std::string& path) {
   if (fs::exists(here)) return here.string();
   const fs::path source = fs::path(TAUT_SOURCE_DIR) / p;
   if (fs::exists(source)) return source.string();
-  throw std::runtime_error(path + ": no such file (looked in " + here.parent_path().string() +
-                           " and " + source.parent_path().string() + ")");
+  const std::string a = here.parent_path().string(), b = source.parent_path().string();
+  throw std::runtime_error(path + ": no such file (looked in " + a + (a == b ? "" : " and " + b) + ")");
 }
 
 }  // namespace taut::runtime

@@ -1,28 +1,14 @@
-// taut-planner: VRBVG planner: obstacle map, vehicle state and goal in, planned path out.
-// The DDS interface is complete; the algorithm is wired in by its own issue.
+// taut-planner: VRBVG path planner: obstacle map, vehicle state and goal in, planned path out.
 #include "common/runtime/main.hpp"
-#include "components/shell/interface_shell.hpp"
-
-namespace {
-const taut::runtime::ComponentInfo& info() {
-  static const taut::runtime::ComponentInfo i{
-      "taut-planner",
-      "VRBVG planner: obstacle map, vehicle state and goal in, planned path out.",
-      {taut::dds::topics::kObstacleMap, taut::dds::topics::kVehicleState, taut::dds::topics::kMissionGoal},
-      {taut::dds::topics::kPlannedPath}};
-  return i;
-}
-
-struct Params : taut::components::ShellParams {
-  Params() { rate_hz = 15.0; }
-};
-
-class Shell : public taut::components::InterfaceShell {
- public:
-  explicit Shell(const Params& p) : InterfaceShell(info(), p) {}
-};
-}  // namespace
+#include "components/planner/planner_component.hpp"
 
 int main(int argc, char** argv) {
-  return taut::runtime::component_main<Params, Shell>(argc, argv, info());
+  static const taut::runtime::ComponentInfo info{
+      "taut-planner",
+      "VRBVG path planner: obstacle map, vehicle state and goal in, planned path out.",
+      {taut::dds::topics::kObstacleMap, taut::dds::topics::kVehicleState,
+       taut::dds::topics::kMissionGoal},
+      {taut::dds::topics::kPlannedPath}};
+  return taut::runtime::component_main<taut::components::PlannerComponentParams,
+                                       taut::components::PlannerComponent>(argc, argv, info);
 }

@@ -41,11 +41,12 @@ TEST(Binaries, ExampleConfigValidatesAndHelpDocumentsFlags) {
 }
 
 TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
-  const std::string bad = test::write_temp("bad.yaml", "rate_hz: fast\n");
+  const std::string bad =
+      test::write_temp("bad.yaml", test::edited_example("taut-planner", "rate_hz: 15", "rate_hz: fast"));
   const auto r = test::run({test::bin("taut-planner"), "--config", bad, "--domain",
                             std::to_string(test::private_domain(10))});
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, bad + ":1: rate_hz: expected a number in [0.1, 200], got 'fast'\n");
+  EXPECT_EQ(r.err, bad + ":2: rate_hz: expected a number in [1, 100], got 'fast'\n");
   // The binary's own example config plus one misspelt key.
   const std::string example = test::run({test::bin("taut-vehicle"), "--print-example-config"}).out;
   const auto example_lines = std::count(example.begin(), example.end(), '\n');

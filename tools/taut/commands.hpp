@@ -9,5 +9,6 @@ int topic_list(const std::vector<std::string>& args);
 int topic_echo(const std::vector<std::string>& args);
 int topic_hz(const std::vector<std::string>& args);
 int health(const std::vector<std::string>& args);
+int plan(const std::vector<std::string>& args);
 
 }  // namespace taut::cli

@@ -17,6 +17,9 @@ Monitoring (run from any machine on the DDS domain; every command takes --domain
   taut topic hz TOPIC          receive rate with min, max and standard deviation of the period
   taut health                  a table of every component's Health sample
 
+Planning:
+  taut plan --scenario FILE    plan once on a scenario's obstacles, treated as fully known
+
 Components are separate binaries: taut-sonar, taut-modeller, taut-planner, taut-autopilot,
 taut-vehicle (each with --help).
 )";
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (cmd == "health") return taut::cli::health({args.begin() + 1, args.end()});
+  if (cmd == "plan") return taut::cli::plan({args.begin() + 1, args.end()});
   std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return 2;
 }

@@ -17,9 +17,9 @@ namespace taut::cli {
 
 // Parses args; prints help or the error. Returns -1 to go on, else an exit code.
 inline int parse_or_exit(util::Args& a, const std::vector<std::string>& args, const char* usage,
-                         const char* what) {
+                         const char* what, bool dds_options = true) {
   a.flag("help", "show this help and exit");
-  runtime::add_runtime_options(a);
+  if (dds_options) runtime::add_runtime_options(a);
   try {
     a.parse(args);
   } catch (const util::ArgError& e) {

@@ -1,0 +1,59 @@
+#include "components/planner/conversions.hpp"
+
+namespace taut::components {
+
+geometry::Polygon from_msg(const msg::Polygon& p) {
+  std::vector<std::array<double, 2>> outer;
+  for (const auto& v : p.outer().points()) outer.push_back({v.x(), v.y()});
+  std::vector<std::vector<std::array<double, 2>>> holes;
+  for (const auto& h : p.holes()) {
+    holes.emplace_back();
+    for (const auto& v : h.points()) holes.back().push_back({v.x(), v.y()});
+  }
+  return geometry::make_polygon(outer, holes);
+}
+
+void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb, geometry::MultiPolygon& known) {
+  std::vector<geometry::Polygon> shapes;
+  for (const auto& c : m.c_obstacles()) shapes.push_back(from_msg(c.shape()));
+  cb = geometry::unite(shapes);
+  known.clear();
+  for (const auto& k : m.known_area()) known.push_back(from_msg(k));
+}
+
+msg::PathStatus to_msg(planning::Status s) {
+  switch (s) {
+    case planning::Status::kOk: return msg::PATH_OK;
+    case planning::Status::kNoPath: return msg::PATH_NO_PATH;
+    case planning::Status::kGoalReached: return msg::PATH_GOAL_REACHED;
+    case planning::Status::kEscaping: return msg::PATH_ESCAPING;
+  }
+  return msg::PATH_NO_PATH;
+}
+
+void fill(msg::PlannedPath& out, const planning::Plan& p) {
+  out.status(to_msg(p.status));
+  out.reason(p.reason);
+  out.segments().clear();
+  for (const auto& s : p.segments) {
+    msg::PathSegment m;
+    m.kind(msg::SEGMENT_LINE);
+    m.start_m().x(s.start.x());
+    m.start_m().y(s.start.y());
+    m.end_m().x(s.end.x());
+    m.end_m().y(s.end.y());
+    m.length_m(s.length_m);
+    m.travel_time_s(s.travel_time_s);
+    m.along_obstacle(s.along_obstacle);
+    m.in_unknown(s.in_unknown);
+    out.segments().push_back(m);
+  }
+  const bool has_path = p.status == planning::Status::kOk || p.status == planning::Status::kEscaping;
+  out.cost_s(has_path ? p.cost_s : 0.0);  // +inf never appears
+  out.length_m(p.length_m);
+  out.desired_heading_rad(p.first_heading_rad);
+  out.graph_nodes(static_cast<std::uint32_t>(p.graph_nodes));
+  out.graph_edges(static_cast<std::uint32_t>(p.graph_edges));
+}
+
+}  // namespace taut::components

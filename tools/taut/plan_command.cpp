@@ -1,0 +1,171 @@
+// taut plan: one-shot planning on a scenario's obstacles, treated as fully known: grown by
+// d_c into C-obstacles, then the same planner taut-planner runs each cycle.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "commands.hpp"
+#include "common/config/config.hpp"
+#include "common/planning/planner.hpp"
+#include "common/runtime/data_path.hpp"
+#include "common/scenario/scenario.hpp"
+#include "common/util/json.hpp"
+#include "common/util/text.hpp"
+#include "tool_support.hpp"
+
+namespace taut::cli {
+namespace {
+
+bool parse_pair(const std::string& text, double& a, double& b) {
+  const auto parts = util::split(text, ',');
+  if (parts.size() != 2) return false;
+  try {
+    std::size_t used = 0;
+    a = std::stod(parts[0], &used);
+    if (used != parts[0].size()) return false;
+    b = std::stod(parts[1], &used);
+    return used == parts[1].size() && std::isfinite(a) && std::isfinite(b);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+int plan(const std::vector<std::string>& args) {
+  util::Args a;
+  a.option("scenario", "FILE", "scenario with the obstacles (required)")
+      .option("from", "X,Y", "start [north, east] in metres (default: the scenario's start)")
+      .option("to", "X,Y", "goal [north, east] in metres (default: the scenario's goal)")
+      .option("current", "SPEED,DIR_DEG", "current speed [m/s] and the direction it flows toward "
+                                          "[deg, clockwise from north]", "0,0")
+      .option("speed", "MPS", "vehicle speed through water c_u [m/s]", "1.5")
+      .option("clearance", "M", "d_c: growth of the obstacles into C-obstacles [m]", "5")
+      .flag("json", "print the plan as one JSON object");
+  if (int rc = parse_or_exit(a, args, "taut plan --scenario FILE [options]",
+                             "Plans once on a scenario's obstacles, treated as fully known, and prints "
+                             "the path, its cost, the graph size and the planning time.",
+                             false);
+      rc >= 0) {
+    return rc;
+  }
+  if (!a.has("scenario")) {
+    std::fprintf(stderr, "taut plan: --scenario FILE is required\n");
+    return 2;
+  }
+  scenario::Scenario sc;
+  try {
+    sc = scenario::load_scenario(runtime::find_data_file(a.get("scenario")));
+  } catch (const config::ConfigError& e) {
+    for (const auto& p : e.problems()) std::fprintf(stderr, "%s\n", p.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut plan: %s\n", e.what());
+    return 2;
+  }
+  planning::Problem pr;
+  pr.start = sc.start;
+  pr.goal = sc.goal;
+  double x, y, cv = 0, dir = 0;
+  if (a.has("from")) {
+    if (!parse_pair(a.get("from"), x, y)) {
+      std::fprintf(stderr, "taut plan: --from: expected X,Y in metres, got '%s'\n", a.get("from").c_str());
+      return 2;
+    }
+    pr.start = {x, y};
+  }
+  if (a.has("to")) {
+    if (!parse_pair(a.get("to"), x, y)) {
+      std::fprintf(stderr, "taut plan: --to: expected X,Y in metres, got '%s'\n", a.get("to").c_str());
+      return 2;
+    }
+    pr.goal = {x, y};
+  }
+  if (!parse_pair(a.get("current"), cv, dir) || cv < 0) {
+    std::fprintf(stderr, "taut plan: --current: expected SPEED,DIR_DEG with SPEED >= 0, got '%s'\n",
+                 a.get("current").c_str());
+    return 2;
+  }
+  double speed = 0, clearance = 0;
+  try {
+    speed = a.get_double("speed");
+    clearance = a.get_double("clearance");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut plan: %s\n", e.what());
+    return 2;
+  }
+  if (!(speed > 0) || !(clearance >= 0)) {
+    std::fprintf(stderr, "taut plan: --speed must be > 0 and --clearance >= 0\n");
+    return 2;
+  }
+  pr.c_u_mps = speed;
+  pr.c_v_mps = cv;
+  pr.psi_c_rad = dir * std::numbers::pi / 180.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  pr.cb = clearance > 0 ? geometry::grow(sc.obstacle_union(), clearance) : sc.obstacle_union();
+  const auto t1 = std::chrono::steady_clock::now();
+  planning::Planner planner;
+  const planning::Plan p = planner.plan(pr);
+  const auto t2 = std::chrono::steady_clock::now();
+  const double grow_s = std::chrono::duration<double>(t1 - t0).count();
+  const double plan_s = std::chrono::duration<double>(t2 - t1).count();
+
+  if (a.has("json")) {
+    util::JsonWriter j;
+    j.begin_object();
+    auto field = [&](const char* k, auto v) {
+      j.key(k);
+      j.value(v);
+    };
+    field("scenario", std::string_view(sc.name));
+    field("status", std::string_view(planning::status_name(p.status)));
+    field("reason", std::string_view(p.reason));
+    j.key("cost_s");
+    if (std::isfinite(p.cost_s) && p.status != planning::Status::kNoPath) j.value(p.cost_s); else j.null();
+    field("length_m", p.length_m);
+    field("first_heading_deg", p.first_heading_rad * 180.0 / std::numbers::pi);
+    field("graph_nodes", static_cast<std::uint64_t>(p.graph_nodes));
+    field("graph_links_evaluated", static_cast<std::uint64_t>(p.graph_edges));
+    field("cb_vertices", static_cast<std::uint64_t>(geometry::vertex_count(pr.cb)));
+    field("planning_time_s", plan_s);
+    field("growth_time_s", grow_s);
+    j.key("path");
+    j.begin_array();
+    auto point = [&](const geometry::Point& q) {
+      j.begin_array();
+      j.value(q.x());
+      j.value(q.y());
+      j.end_array();
+    };
+    if (!p.segments.empty()) point(p.segments.front().start);
+    for (const auto& s : p.segments) point(s.end);
+    j.end_array();
+    j.end_object();
+    std::printf("%s\n", j.str().c_str());
+  } else {
+    std::printf("scenario %s: %s%s%s\n", sc.name.c_str(), planning::status_name(p.status),
+                p.reason.empty() ? "" : ": ", p.reason.c_str());
+    if (!p.segments.empty()) {
+      std::printf("path (north, east) [m]:\n  %.2f, %.2f\n", p.segments.front().start.x(),
+                  p.segments.front().start.y());
+      for (const auto& s : p.segments) {
+        std::printf("  %.2f, %.2f   (%.1f m, %.1f s%s)\n", s.end.x(), s.end.y(), s.length_m, s.travel_time_s,
+                    s.along_obstacle ? ", along an obstacle" : "");
+      }
+    }
+    if (!p.segments.empty()) {
+      std::printf("cost %.2f s, length %.2f m, first heading %.2f deg\n", p.cost_s, p.length_m,
+                  p.first_heading_rad * 180.0 / std::numbers::pi);
+    }
+    std::printf("graph: %zu nodes, %zu links evaluated; C-obstacles: %zu vertices (d_c %g m)\n",
+                p.graph_nodes, p.graph_edges, geometry::vertex_count(pr.cb), clearance);
+    std::printf("time: planning %.3f ms, growth %.3f ms\n", plan_s * 1e3, grow_s * 1e3);
+  }
+  return p.status == planning::Status::kOk || p.status == planning::Status::kEscaping ||
+                 p.status == planning::Status::kGoalReached
+             ? 0
+             : 1;
+}
+
+}  // namespace taut::cli
