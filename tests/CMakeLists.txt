@@ -71,6 +71,17 @@ target_link_libraries(taut_bench_planning PRIVATE taut::planning benchmark::benc
 add_test(NAME bench_planning COMMAND taut_bench_planning)
 set_tests_properties(bench_planning PROPERTIES LABELS perf)
 
+# OMPL (benchmark-only dependency) for the comparison with sampling-based planners.
+find_package(ompl QUIET)
+if(ompl_FOUND OR OMPL_FOUND)
+  add_executable(taut_bench_ompl perf/bench_ompl.cpp)
+  target_include_directories(taut_bench_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(taut_bench_ompl PRIVATE taut::planning taut::vehicle ${OMPL_LIBRARIES}
+    benchmark::benchmark taut::warnings)
+  add_test(NAME bench_ompl COMMAND taut_bench_ompl)
+  set_tests_properties(bench_ompl PROPERTIES LABELS perf)
+endif()
+
 # component: the monitoring tools across two network namespaces (two "hosts").
 add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})

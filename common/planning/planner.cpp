@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <queue>
 
 #include <boost/geometry/index/rtree.hpp>
@@ -311,6 +312,16 @@ Plan to_plan(const Problem& pr, const Search& s, const MultiPolygon& cb) {
   if (!p.segments.empty()) {
     const auto& f = p.segments.front();
     p.first_heading_rad = std::atan2(f.end.y() - f.start.y(), f.end.x() - f.start.x());
+  }
+  for (std::size_t i = 0; i + 1 < p.segments.size(); ++i) {
+    const auto& a = p.segments[i];
+    const auto& b = p.segments[i + 1];
+    const double ha = std::atan2(a.end.y() - a.start.y(), a.end.x() - a.start.x());
+    const double hb = std::atan2(b.end.y() - b.start.y(), b.end.x() - b.start.x());
+    const double turn = std::abs(std::remainder(hb - ha, 2.0 * std::numbers::pi));
+    if (turn < 1e-9) continue;
+    const double r = std::min(a.length_m, b.length_m) / (2.0 * std::tan(turn / 2.0));
+    p.min_fillet_radius_m = std::min(p.min_fillet_radius_m, r);
   }
   return p;
 }

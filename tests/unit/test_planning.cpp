@@ -125,6 +125,27 @@ TEST(Planner, Fig6ArrangementsGiveDifferentPaths) {
   EXPECT_TRUE(differ);
 }
 
+TEST(Planner, PathsAroundCObstaclesGrownBeyondTwoRminAreFlyable) {
+  // Remark 1: d_c > 2 R_min. At 1.5 m/s and 5 deg/s, R_min = 17.2 m: d_c = 40 m.
+  const double r_min = 1.5 / (5.0 * kPi / 180.0);
+  for (const char* name : {"fig6a", "fig6b", "fig4_tie", "basin"}) {
+    const auto sc = load(name);
+    Problem pr;
+    pr.start = sc.start;
+    pr.goal = sc.goal;
+    pr.cb = grown(sc, 40.0);
+    pr.c_v_mps = 0.5144;
+    pr.psi_c_rad = kPi;
+    Planner planner;
+    const Plan p = planner.plan(pr);
+    if (p.status != Status::kOk) continue;  // e.g. a basin closed off by 40 m of clearance
+    std::printf("[ measure ] %-8s d_c 40 m: tightest corner fillet %.1f m (R_min %.1f m)\n", name,
+                p.min_fillet_radius_m, r_min);
+    EXPECT_GE(p.min_fillet_radius_m, r_min) << name;
+    expect_clear(p, pr.cb, name);
+  }
+}
+
 TEST(Planner, EdgeCasesHaveAStatusNotACrash) {
   const MultiPolygon cb = geometry::grow(geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}}), 5.0);
   Planner planner;

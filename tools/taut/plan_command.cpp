@@ -128,6 +128,8 @@ int plan(const std::vector<std::string>& args) {
     field("graph_nodes", static_cast<std::uint64_t>(p.graph_nodes));
     field("graph_links_evaluated", static_cast<std::uint64_t>(p.graph_edges));
     field("cb_vertices", static_cast<std::uint64_t>(geometry::vertex_count(pr.cb)));
+    j.key("min_fillet_radius_m");
+    if (std::isfinite(p.min_fillet_radius_m)) j.value(p.min_fillet_radius_m); else j.null();
     field("planning_time_s", plan_s);
     field("growth_time_s", grow_s);
     j.key("path");
@@ -157,6 +159,9 @@ int plan(const std::vector<std::string>& args) {
     if (!p.segments.empty()) {
       std::printf("cost %.2f s, length %.2f m, first heading %.2f deg\n", p.cost_s, p.length_m,
                   p.first_heading_rad * 180.0 / std::numbers::pi);
+    }
+    if (std::isfinite(p.min_fillet_radius_m)) {
+      std::printf("tightest corner: an arc of radius %.1f m fits (compare R_min)\n", p.min_fillet_radius_m);
     }
     std::printf("graph: %zu nodes, %zu links evaluated; C-obstacles: %zu vertices (d_c %g m)\n",
                 p.graph_nodes, p.graph_edges, geometry::vertex_count(pr.cb), clearance);
