@@ -72,7 +72,7 @@ void Autopilot::enter(Mode m, double now) {
     // Entering a steering mode from a neutral one: start the reference where the vehicle is.
     if (mode_ == Mode::kIdle || mode_ == Mode::kSafeStop) heading_.reset(nav_.psi_rad, nav_.r_radps);
   }
-  if (m == Mode::kSafeHold) fresh_streak_ = 0;
+  if (m == Mode::kSafeHold || m == Mode::kSafeStop) fresh_streak_ = 0;
   mode_ = m;
   mode_since_s_ = now;
 }
@@ -82,11 +82,13 @@ AutopilotOutput Autopilot::update(double now) {
   last_update_s_ = now;
   AutopilotOutput out;
 
-  // Mode transitions.
+  // Mode transitions. Navigation that stopped coming makes steering blind: stop.
   const bool fresh = path_fresh(now);
+  const bool nav_fresh = have_nav_ && now - nav_s_ <= p_.max_nav_age_s;
+  if (!nav_fresh && mode_ != Mode::kIdle) enter(Mode::kSafeStop, now);
   switch (mode_) {
     case Mode::kIdle:
-      if (have_nav_ && fresh && path_.kind == PathKind::kFollow) enter(Mode::kTracking, now);
+      if (nav_fresh && fresh && path_.kind == PathKind::kFollow) enter(Mode::kTracking, now);
       break;
     case Mode::kTracking:
       if (!fresh) {
@@ -99,7 +101,9 @@ AutopilotOutput Autopilot::update(double now) {
       break;
     case Mode::kSafeHold:
     case Mode::kSafeStop:
-      if (fresh && fresh_streak_ >= p_.resume_after_paths) {
+      if (fresh && path_.kind == PathKind::kNoPath) {
+        enter(Mode::kSafeStop, now);  // the planner says there is no way: stop, do not hold
+      } else if (nav_fresh && fresh && fresh_streak_ >= p_.resume_after_paths) {
         if (path_.kind == PathKind::kFollow) {
           enter(Mode::kTracking, now);
         } else if (path_.kind != PathKind::kNoPath) {

@@ -13,7 +13,8 @@
 // max_deadline_misses deadlines missed in a row) and their data age (now - source stamp)
 // stays within max_data_age_s. When they stop being fresh the autopilot enters SAFE_HOLD
 // (hold the last course at safe_speed_mps), then SAFE_STOP after safe_hold_s (propeller off,
-// rudder neutral). It returns to TRACKING after resume_after_paths fresh paths in a row.
+// rudder neutral). A fresh PATH_NO_PATH, or navigation older than max_nav_age_s, stops at
+// once. It returns to TRACKING after resume_after_paths fresh paths in a row.
 
 #include <cstdint>
 #include <string>
@@ -59,6 +60,7 @@ struct AutopilotParams {
   double safe_speed_mps = 0.8;
   double safe_hold_s = 10.0;
   int resume_after_paths = 3;
+  double max_nav_age_s = 0.5;              // older navigation: SAFE_STOP
 };
 
 struct AutopilotOutput {

@@ -235,6 +235,15 @@ inline std::string check_consistency(const msg::SonarImage& s) {
     return "beam_angles_rad has " + std::to_string(s.beam_angles_rad().size()) +
            " entries, expected beam_count = " + std::to_string(s.beam_count());
   }
+  if (s.beam_count() == 0 || s.bin_count() == 0) return "an empty image (beam_count or bin_count is 0)";
+  for (std::size_t i = 1; i < s.beam_angles_rad().size(); ++i) {
+    if (!(s.beam_angles_rad()[i] > s.beam_angles_rad()[i - 1])) {
+      return "beam_angles_rad must increase from port to starboard (entry " + std::to_string(i) + ")";
+    }
+  }
+  if (!(s.range_resolution_m() > 0.0) || !(s.range_max_m() > s.range_min_m())) {
+    return "range_resolution_m must be > 0 and range_max_m > range_min_m";
+  }
   return {};
 }
 template <class T>

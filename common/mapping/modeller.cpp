@@ -311,7 +311,8 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
         }
       }
     }
-    // Its id: the most common previous id among its cells that no bigger cluster took.
+    // Its id: the most common previous id among its cells that no cluster labelled before it
+    // (in the grid's order) took.
     std::unordered_map<std::uint32_t, int> votes;
     std::int32_t x0 = std::numeric_limits<std::int32_t>::max(), y0 = x0, x1 = std::numeric_limits<std::int32_t>::min(), y1 = x1;
     for (auto k : cluster) {
@@ -346,15 +347,15 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
       }
     }
 
-    // Bitmap with a margin, closed (dilate then erode) to bridge gaps within L.
+    // Bitmap with a margin, closed (dilate, then erode) to bridge gaps within L; then every
+    // 2 x 2 block whose cells touch only diagonally is filled, so diagonal steps of a
+    // slanted wall stay one outline under the 4-connected tracing.
+    const int rad = L / 2;
     const int pad = L + 1;
     const int w = x1 - x0 + 1 + 2 * pad, h = y1 - y0 + 1 + 2 * pad;
     std::vector<std::uint8_t> bm(static_cast<std::size_t>(w * h), 0);
-    auto at = [&](std::vector<std::uint8_t>& m, int x, int y) -> std::uint8_t& {
-      return m[static_cast<std::size_t>(y * w + x)];
-    };
-    for (auto k : cluster) at(bm, kx(k) - x0 + pad, ky(k) - y0 + pad) = 1;
-    const int rad = L / 2;
+    auto at = [&](int x, int y) -> std::uint8_t& { return bm[static_cast<std::size_t>(y * w + x)]; };
+    for (auto k : cluster) at(kx(k) - x0 + pad, ky(k) - y0 + pad) = 1;
     if (rad > 0) {
       auto morph = [&](const std::vector<std::uint8_t>& in, bool dilate) {
         std::vector<std::uint8_t> out(in.size(), 0);
@@ -376,36 +377,44 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
       const auto closed = morph(morph(bm, true), false);
       for (std::size_t i = 0; i < bm.size(); ++i) bm[i] = static_cast<std::uint8_t>(bm[i] | closed[i]);
     }
-    // Outline: the largest outer ring with the holes inside it (other pieces, rare after
-    // closing, are dropped: they are within L of this one and will join it).
+    for (int y = 0; y + 1 < h; ++y) {
+      for (int x = 0; x + 1 < w; ++x) {
+        const bool a = at(x, y), b = at(x + 1, y), cc = at(x, y + 1), d = at(x + 1, y + 1);
+        if ((a && d && !b && !cc) || (b && cc && !a && !d)) at(x + 1, y) = 1;
+      }
+    }
+    // Outlines: every outer ring with the holes inside it. After the dilation a cluster is
+    // normally one outline; should it not be, each piece becomes an obstacle of its own.
     const auto rings = trace(bm, w, h);
     auto to_world = [&](const std::vector<std::array<int, 2>>& r) {
       std::vector<std::array<double, 2>> pts;
       for (const auto& v : r) pts.push_back({(v[0] + x0 - pad) * c, (v[1] + y0 - pad) * c});
       return pts;
     };
-    std::vector<std::array<double, 2>> outer;
-    double outer_area = 0;
-    std::vector<std::vector<std::array<double, 2>>> holes;
+    std::vector<Polygon> pieces;
+    std::vector<Polygon> holes;
     for (const auto& r : rings) {
       auto pts = to_world(r);
-      const double a = geometry::signed_area(pts);
-      if (a > outer_area) {
-        outer_area = a;
-        outer = std::move(pts);
-      } else if (a < 0) {
-        holes.push_back(std::move(pts));
+      if (geometry::signed_area(pts) > 0) {
+        pieces.push_back(geometry::make_polygon(pts));
+      } else {
+        holes.push_back(geometry::make_polygon(pts));
       }
     }
-    if (outer.empty()) continue;
-    Polygon poly = geometry::make_polygon(outer);
-    for (auto& hpts : holes) {
-      Polygon hp = geometry::make_polygon(hpts);
-      if (bg::within(hp.outer().front(), poly)) {
-        geometry::Ring ring(hp.outer().rbegin(), hp.outer().rend());
-        poly.inners().push_back(std::move(ring));
+    std::sort(pieces.begin(), pieces.end(), [](const Polygon& a, const Polygon& b) { return bg::area(a) > bg::area(b); });
+    // A cluster of several pieces is rebuilt every time (reuse keeps one obstacle per id).
+    if (pieces.size() > 1) cluster_cells_[id] = std::numeric_limits<std::size_t>::max();
+    for (auto& hp : holes) {
+      for (auto& piece : pieces) {
+        if (bg::within(hp.outer().front(), piece)) {
+          piece.inners().emplace_back(hp.outer().rbegin(), hp.outer().rend());
+          break;
+        }
       }
     }
+    for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
+    Polygon poly = std::move(pieces[pi]);
+    const std::uint32_t piece_id = pi == 0 ? id : next_id_++;
     bg::correct(poly);
     if (!geometry::validity_problem(poly).empty()) poly.inners().clear();
     // Bounded vertex count.
@@ -416,9 +425,10 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
       simple = geometry::simplify(poly, tol);
     }
     // Convex as in the paper, unless the hull covers water seen free (sticky per obstacle).
+    // The hull of the unsimplified outline holds every cell.
     Polygon hull;
-    bg::convex_hull(simple, hull);
-    bool& concave = concave_[id];
+    bg::convex_hull(poly, hull);
+    bool& concave = concave_[piece_id];
     const double extra = bg::area(hull) - bg::area(simple);
     if (!concave && extra > 2.0 * c * c) {
       geometry::Box box;
@@ -444,19 +454,27 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
       }
       if (free_samples >= 2) concave = true;
     }
-    const bool use_hull = !concave && geometry::vertex_count(hull) >= 3;
+    const bool use_hull = !concave && geometry::vertex_count(hull) >= 3 &&
+                          geometry::vertex_count(hull) <= static_cast<std::size_t>(p_.max_vertices);
     ModelledObstacle o;
-    if (auto it = previous.find(id); it != previous.end()) o = it->second;
-    o.id = id;
+    if (auto it = previous.find(piece_id); it != previous.end()) o = it->second;
+    o.id = piece_id;
     o.shape = use_hull ? hull : simple;
     o.convex = use_hull;
+    o.outline_tolerance_m = use_hull ? 0.0 : (geometry::vertex_count(simple) < geometry::vertex_count(poly) ? tol : 0.0);
     o.confirmed = true;
     if (o.first_seen_s == 0.0) o.first_seen_s = t;
     if (o.hits == 0) o.hits = 1;
     if (o.last_seen_s == 0.0) o.last_seen_s = t;
     result.push_back(std::move(o));
+    }
   }
   map_.obstacles = std::move(result);
+  // Per-id state of obstacles that are gone.
+  std::unordered_set<std::uint32_t> alive;
+  for (const auto& o : map_.obstacles) alive.insert(o.id);
+  std::erase_if(concave_, [&](const auto& kv) { return !alive.count(kv.first); });
+  std::erase_if(cluster_cells_, [&](const auto& kv) { return !alive.count(kv.first); });
   rebuild_c_obstacles();
   ++map_.version;
 }
@@ -490,11 +508,11 @@ void Modeller::rebuild_c_obstacles() {
     auto it = grown_.find(o.id);
     auto shape_it = cached_shapes_.find(o.id);
     if (it != grown_.end() && shape_it != cached_shapes_.end() &&
-        same_shape(shape_it->second, o.shape)) {
+        same_shape(shape_it->second, o.shape) && cached_tolerance_[o.id] == o.outline_tolerance_m) {
       g = it->second;
       cached = true;
     } else {
-      g = geometry::grow(o.shape, p_.clearance_m, go);
+      g = geometry::grow(o.shape, p_.clearance_m + o.outline_tolerance_m, go);
     }
     cache[o.id] = g;
     geometry::Box box;
@@ -503,7 +521,11 @@ void Modeller::rebuild_c_obstacles() {
   }
   grown_ = std::move(cache);
   cached_shapes_.clear();
-  for (const auto& o : map_.obstacles) cached_shapes_[o.id] = o.shape;
+  cached_tolerance_.clear();
+  for (const auto& o : map_.obstacles) {
+    cached_shapes_[o.id] = o.shape;
+    cached_tolerance_[o.id] = o.outline_tolerance_m;
+  }
 
   // Unite overlapping grown shapes: groups by bounding-box overlap, union within a group.
   const std::size_t n = grown.size();

@@ -6,10 +6,11 @@
 //   evidence    a sparse world grid of cells: hits from echoes; misses for cells the beams
 //               (and both neighbours) saw through; confirmed after k hits; unconfirmed cells
 //               age out, cells seen through more often than hit are cleared
-//   polygons    connected confirmed cells, gaps up to `link_cells` bridged, traced into a
-//               rectilinear outline (concave shapes and one-sided walls stay thin) and
-//               simplified; a compact cluster becomes its convex hull, as in the paper, unless
-//               the hull would swallow water the sonar has seen to be free
+//   polygons    connected confirmed cells (gaps up to `link_cells` bridged by a closing,
+//               diagonal steps filled), traced into rectilinear outlines (concave shapes and
+//               one-sided walls stay thin; every piece kept) and simplified; a compact cluster becomes its
+//               convex hull, as in the paper, unless the hull would swallow water the sonar
+//               has seen to be free
 //   C-obstacles each polygon grown by d_c (round joins outside the true offset), then the
 //               union of overlapping ones (Fig. 2); vertex counts bounded
 //   known area  the union of the sonar footprints seen so far, simplified
@@ -93,6 +94,8 @@ struct ModelledObstacle {
   bool known_a_priori = false;
   double first_seen_s = 0, last_seen_s = 0;
   bool convex = false;      // modelled as its convex hull
+  double outline_tolerance_m = 0;  // the outline may lie this far inside the evidence (its
+                                   // simplification); C-obstacles grow by d_c plus this
 };
 
 struct CObstacle {
@@ -152,6 +155,7 @@ class Modeller {
   std::unordered_map<std::uint32_t, bool> concave_;  // sticky: hull would swallow free water
   std::unordered_map<std::uint32_t, geometry::MultiPolygon> grown_;  // growth cache by id...
   std::unordered_map<std::uint32_t, geometry::Polygon> cached_shapes_;  // ...of this outline
+  std::unordered_map<std::uint32_t, double> cached_tolerance_;           // ...and tolerance
   std::unordered_map<std::uint32_t, std::size_t> cluster_cells_;  // cells per id, last build
   std::map<std::vector<std::uint32_t>, geometry::MultiPolygon> unions_;  // by member ids
 };

@@ -109,7 +109,7 @@ class Obstacles {
   // Does segment a-b enter the interior of CB?
   bool enters(const Point& a, const Point& b) const {
     const double len = bg::distance(a, b);
-    const double tol = kEps * std::max(1.0, len * len);
+    const double tol = kEps * std::max(1.0, len * len);  // points on the segment's own line
     const Box q(Point(std::min(a.x(), b.x()), std::min(a.y(), b.y())),
                 Point(std::max(a.x(), b.x()), std::max(a.y(), b.y())));
     std::vector<double> cuts{0.0, 1.0};
@@ -118,8 +118,10 @@ class Obstacles {
     const double dx = b.x() - a.x(), dy = b.y() - a.y();
     for (const auto& h : hits_) {
       const Edge& e = edges_[h.second];
-      const int o1 = orient(a, b, e.a, tol), o2 = orient(a, b, e.b, tol);
-      const int o3 = orient(e.a, e.b, a, tol), o4 = orient(e.a, e.b, b, tol);
+      // Cross products scale with the lengths of the two vectors: a tolerance per test.
+      const double tol_e = kEps * std::max(1.0, len * static_cast<double>(bg::distance(e.a, e.b)));
+      const int o1 = orient(a, b, e.a, tol_e), o2 = orient(a, b, e.b, tol_e);
+      const int o3 = orient(e.a, e.b, a, tol_e), o4 = orient(e.a, e.b, b, tol_e);
       if (o1 * o2 < 0 && o3 * o4 < 0) return true;  // proper crossing
       // Boundary points on the segment split it; each piece is tested at its middle.
       for (const Point* v : {&e.a, &e.b}) {
@@ -345,26 +347,37 @@ Plan Planner::plan(const Problem& in) {
   // first, then the plan from there.
   std::vector<Segment> escape;
   if (obs.strictly_inside(pr.start)) {
-    Point best;
-    double best_d = kInf;
+    // The nearest boundary points first; the way out of each goes along its edge's outward
+    // normal (right of the edge: outer rings run counter-clockwise, holes clockwise), and
+    // the first that ends in free water wins.
+    struct Exit {
+      double d;
+      Point at;
+    };
+    std::vector<Exit> exits;
     for (const auto& e : obs.edges()) {
       const double ex = e.b.x() - e.a.x(), ey = e.b.y() - e.a.y();
       const double l2 = ex * ex + ey * ey;
-      const double t = l2 > 0 ? std::clamp(((pr.start.x() - e.a.x()) * ex + (pr.start.y() - e.a.y()) * ey) / l2, 0.0, 1.0) : 0.0;
+      if (l2 <= 0.0) continue;
+      const double t = std::clamp(((pr.start.x() - e.a.x()) * ex + (pr.start.y() - e.a.y()) * ey) / l2, 0.0, 1.0);
       const Point q(e.a.x() + t * ex, e.a.y() + t * ey);
-      const double d = bg::distance(q, pr.start);
-      if (d < best_d) {
-        best_d = d;
-        best = q;
+      const double l = std::sqrt(l2);
+      const Point out(q.x() + p_.escape_margin_m * ey / l, q.y() - p_.escape_margin_m * ex / l);
+      exits.push_back({bg::distance(q, pr.start), out});
+    }
+    std::sort(exits.begin(), exits.end(), [](const Exit& a, const Exit& b) { return a.d < b.d; });
+    const Exit* found = nullptr;
+    for (std::size_t i = 0; i < exits.size() && i < 16; ++i) {
+      if (!obs.strictly_inside(exits[i].at)) {
+        found = &exits[i];
+        break;
       }
     }
-    const double ux = (best.x() - pr.start.x()) / std::max(best_d, 1e-12);
-    const double uy = (best.y() - pr.start.y()) / std::max(best_d, 1e-12);
-    const Point exit(best.x() + p_.escape_margin_m * ux, best.y() + p_.escape_margin_m * uy);
-    if (obs.strictly_inside(exit)) {
+    if (!found) {
       failed.reason = "inside a C-obstacle with no way out nearby";
       return failed;
     }
+    const Point exit = found->at;
     Segment s;
     s.start = pr.start;
     s.end = exit;
@@ -424,6 +437,9 @@ Plan Planner::plan(const Problem& in) {
   if (!escape.empty()) {
     chosen.status = Status::kEscaping;
     chosen.reason = "inside a C-obstacle: leaving it by the shortest way first";
+    if (!std::isfinite(escape.front().travel_time_s)) {
+      chosen.reason += " (against a current this strong the way out cannot be made good)";
+    }
     chosen.segments.insert(chosen.segments.begin(), escape.begin(), escape.end());
     chosen.cost_s += escape.front().travel_time_s;
     chosen.length_m += escape.front().length_m;

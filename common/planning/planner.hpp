@@ -72,8 +72,9 @@ struct Plan {
   std::size_t graph_nodes = 0, graph_edges = 0;  // nodes, links evaluated
   std::size_t expansions = 0;
   double first_heading_rad = 0;  // course of the first segment (psi_d)
-  // Flyability: the largest circular arc tangent to both segments at a corner, and within
-  // the shorter one, has radius min(L_a, L_b) / (2 tan(turn / 2)); this is the least over
+  // Flyability: the largest circular arc tangent to both segments at a corner, within half
+  // of the shorter one (so neighbouring corners' arcs never overlap), has radius
+  // min(L_a, L_b) / (2 tan(turn / 2)); this is the least over
   // the path's corners (+inf for a straight path). Along a C-obstacle grown with round
   // joins it is d_c, so Remark 1's d_c > 2 R_min makes such paths flyable.
   double min_fillet_radius_m = std::numeric_limits<double>::infinity();

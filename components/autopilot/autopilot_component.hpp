@@ -36,6 +36,7 @@ struct AutopilotComponentParams {
     double safe_speed_mps = 0.8;
     double safe_hold_s = 10.0;
     int resume_after_paths = 3;
+    double max_nav_age_s = 0.5;
     template <class V> void describe(V& v) {
       v.number("path_deadline_s", path_deadline_s, 0.005, 10.0,
                "a PlannedPath is due within this long of the previous one [s, sim time]");
@@ -47,6 +48,8 @@ struct AutopilotComponentParams {
       v.number("safe_hold_s", safe_hold_s, 0.0, 600.0, "SAFE_HOLD lasts this long, then SAFE_STOP [s]");
       v.integer("resume_after_paths", resume_after_paths, 1, 1000,
                 "fresh paths in a row needed to leave a safe mode");
+      v.number("max_nav_age_s", max_nav_age_s, 0.05, 60.0,
+               "VehicleState older than this: SAFE_STOP (steering blind is not safe) [s, sim time]");
     }
   } fail_safe;
   control::HeadingControllerParams heading;

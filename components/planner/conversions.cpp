@@ -1,5 +1,7 @@
 #include "components/planner/conversions.hpp"
 
+#include <cmath>
+
 namespace taut::components {
 
 geometry::Polygon from_msg(const msg::Polygon& p) {
@@ -49,7 +51,8 @@ void fill(msg::PlannedPath& out, const planning::Plan& p) {
     out.segments().push_back(m);
   }
   const bool has_path = p.status == planning::Status::kOk || p.status == planning::Status::kEscaping;
-  out.cost_s(has_path ? p.cost_s : 0.0);  // +inf never appears
+  // +inf never appears on the wire (an escape against too strong a current can cost it).
+  out.cost_s(has_path && std::isfinite(p.cost_s) ? p.cost_s : 0.0);
   out.length_m(p.length_m);
   out.desired_heading_rad(p.first_heading_rad);
   out.graph_nodes(static_cast<std::uint32_t>(p.graph_nodes));

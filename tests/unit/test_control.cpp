@@ -271,8 +271,33 @@ TEST(FailSafe, OldDataEntersSafeHoldEvenWhenPathsKeepComing) {
   ap.on_path({PathKind::kFollow, 0.0, 1.5, 0.0}, 0.0);
   EXPECT_EQ(ap.update(0.0).mode, Mode::kTracking);
   // Paths keep arriving, but derived from a sonar ping that is ever older (a stuck modeller).
-  for (double t = 0.05; t < 1.5; t += 0.05) ap.on_path({PathKind::kFollow, 0.0, 1.5, 0.0}, t);
+  for (double t = 0.05; t < 1.5; t += 0.05) {
+    ap.on_nav({}, t);
+    ap.on_path({PathKind::kFollow, 0.0, 1.5, 0.0}, t);
+  }
   EXPECT_EQ(ap.update(1.5).mode, Mode::kSafeHold);
+  // The planner then says there is no way: stop at once, do not hold the old course.
+  ap.on_nav({}, 1.55);
+  ap.on_path({PathKind::kNoPath, 0.0, 0.0, 1.55}, 1.55);
+  EXPECT_EQ(ap.update(1.55).mode, Mode::kSafeStop);
+}
+
+TEST(FailSafe, StaleNavigationStopsAndBlocksTheResume) {
+  Autopilot ap(AutopilotParams{});
+  ap.on_nav({}, 0.0);
+  ap.on_path({PathKind::kFollow, 0.0, 1.5, 0.0}, 0.0);
+  EXPECT_EQ(ap.update(0.0).mode, Mode::kTracking);
+  for (double t = 0.05; t <= 1.0; t += 0.05) ap.on_path({PathKind::kFollow, 0.0, 1.5, t}, t);
+  const auto out = ap.update(1.0);  // fresh paths, but the last fix is 1 s old
+  EXPECT_EQ(out.mode, Mode::kSafeStop);
+  EXPECT_EQ(out.thrust_n, 0.0);
+  ap.on_path({PathKind::kFollow, 0.0, 1.5, 1.05}, 1.05);
+  EXPECT_EQ(ap.update(1.05).mode, Mode::kSafeStop);
+  for (double t = 1.1; t < 1.3; t += 0.05) {
+    ap.on_nav({}, t);
+    ap.on_path({PathKind::kFollow, 0.0, 1.5, t}, t);
+  }
+  EXPECT_EQ(ap.update(1.3).mode, Mode::kTracking);  // navigation back, three fresh paths
 }
 
 TEST(FailSafe, PlannerStatusesMapToModes) {
@@ -283,6 +308,7 @@ TEST(FailSafe, PlannerStatusesMapToModes) {
   EXPECT_EQ(ap.update(0.1).mode, Mode::kIdle);
   ap.on_path({PathKind::kFollow, 0.0, 1.5, 0.2}, 0.2);
   EXPECT_EQ(ap.update(0.2).mode, Mode::kTracking);
+  ap.on_nav({}, 0.3);
   ap.on_path({PathKind::kNoPath, 0.0, 0.0, 0.3}, 0.3);
   const auto out = ap.update(0.3);
   EXPECT_EQ(out.mode, Mode::kSafeStop);

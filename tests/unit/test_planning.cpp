@@ -165,6 +165,19 @@ TEST(Planner, EdgeCasesHaveAStatusNotACrash) {
   EXPECT_NEAR(p.first_heading_rad, kPi, 1e-9);  // straight back out, south
   pr.start = {97, 0};
   EXPECT_EQ(planner.plan(pr).status, Status::kGoalReached);
+  // Inside the notch where two grown obstacles overlap: the nearest boundary point is the
+  // notch's reflex vertex, and the way out must not lead back into the other disc.
+  Problem notch;
+  notch.cb = geometry::grow(geometry::unite({geometry::make_polygon({{-0.1, 3.9}, {0.1, 3.9}, {0.1, 4.1}, {-0.1, 4.1}}),
+                                             geometry::make_polygon({{-0.1, -4.1}, {0.1, -4.1}, {0.1, -3.9}, {-0.1, -3.9}})}),
+                            5.0);
+  notch.start = {2.86, 0.14};
+  notch.goal = {50, 0};
+  p = planner.plan(notch);
+  ASSERT_EQ(p.status, Status::kEscaping) << p.reason;
+  bool exit_inside = false;
+  for (const auto& poly : notch.cb) exit_inside = exit_inside || bg::within(p.segments.front().end, poly);
+  EXPECT_FALSE(exit_inside);
   // A goal enclosed by a ring of C-obstacle.
   const MultiPolygon ring = geometry::grow(
       geometry::make_polygon({{80, -30}, {140, -30}, {140, 30}, {80, 30}}, {{{90, -20}, {90, 20}, {130, 20}, {130, -20}}}), 1.0);

@@ -213,6 +213,30 @@ TEST(Modeller, ConcaveShapesAndOneSidedWallsDoNotSwallowFreeWater) {
   EXPECT_TRUE(inside_any(w.map, {100.3, 50}));
 }
 
+TEST(Modeller, WallsAtAnAngleToTheGridStayWhole) {
+  // Echo cells of a slanted wall touch only diagonally; they must make one outline, not be
+  // cut into pieces with all but the largest dropped.
+  for (const char* wall : {"[[80, -40], [81, -41], [141, 19], [140, 20]]",     // 45 deg
+                           "[[80, -40], [80.5, -41], [140.5, -11], [140, -10]]",  // 26.6 deg
+                           "[[88, -12], [89, -13], [104, 2], [103, 3]]"}) {  // 45 deg at ~95 m
+    auto sc = scenario::load_scenario_text(std::string(R"(name: slant
+description: "a thin slanted wall"
+start_m: [0, 0]
+start_heading_deg: 0
+goal_m: [200, 0]
+obstacles:
+  - name: wall
+    points_m: )") + wall + "\n    known: false\n");
+    const bool far = std::string(wall).find("[88") == 0;
+    const auto r = test::fly_survey(sc, far ? std::vector<Point>{{0, 0}, {4, 0}} : std::vector<Point>{{0, 0}, {50, 0}},
+                                    test::Survey{});
+    std::printf("[ measure ] slanted wall %s: %s; %zu obstacles\n", wall, mapping::to_string(r.eval).c_str(),
+                r.map.obstacles.size());
+    EXPECT_GE(r.eval.covered_fraction, 0.95) << wall;
+    EXPECT_LE(r.map.obstacles.size(), 2u) << wall;
+  }
+}
+
 TEST(Modeller, FalseReturnsInOpenWaterNeverBecomeObstacles) {
   auto open = scenario::load_scenario_text(R"(name: open
 description: "no obstacles"
