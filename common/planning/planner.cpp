@@ -22,6 +22,7 @@ const char* status_name(Status s) {
     case Status::kNoPath: return "NO_PATH";
     case Status::kGoalReached: return "GOAL_REACHED";
     case Status::kEscaping: return "ESCAPING";
+    case Status::kWallFollowing: return "WALL_FOLLOWING";
   }
   return "?";
 }
@@ -330,8 +331,63 @@ Plan to_plan(const Problem& pr, const Search& s, const MultiPolygon& cb) {
 
 }  // namespace
 
+void Planner::reset() {
+  last_side_ = Side::kStraight;
+  have_last_ = false;
+  wf_active_ = false;
+}
+
+void Planner::track_progress(const Problem& pr) {
+  const double d = bg::distance(pr.start, pr.goal);
+  if (!have_last_ || bg::distance(pr.goal, goal_) > 1e-6) {  // a new goal: start afresh
+    have_last_ = true;
+    goal_ = pr.goal;
+    last_pos_ = best_pos_ = pr.start;
+    best_dist_ = d;
+    stalled_m_ = 0;
+    wf_active_ = false;
+    return;
+  }
+  stalled_m_ += bg::distance(pr.start, last_pos_);
+  last_pos_ = pr.start;
+  if (d < best_dist_ - p_.wall_progress_m) {
+    best_dist_ = d;
+    best_pos_ = pr.start;
+    stalled_m_ = 0;
+  }
+  if (wf_active_ && d < wf_origin_dist_ - p_.wall_progress_m) {
+    wf_active_ = false;  // past the wall: plain planning again
+    stalled_m_ = 0;
+    best_dist_ = d;
+    best_pos_ = pr.start;
+  }
+  if (!wf_active_ && p_.wall_trigger_m > 0 && stalled_m_ > p_.wall_trigger_m) {
+    wf_active_ = true;
+    wf_origin_ = best_pos_;
+    wf_origin_dist_ = best_dist_;
+    wf_leash_m_ = 0;  // set from the displacement at the first cycle below
+    wf_side_ = last_side_ == Side::kLeft ? Side::kLeft : Side::kRight;
+  }
+}
+
+// The side the doubling search explores now, flipping when the leash is reached.
+Side Planner::search_side(const Problem& pr) {
+  const double ux = goal_.x() - wf_origin_.x(), uy = goal_.y() - wf_origin_.y();
+  const double n = std::max(1e-9, std::hypot(ux, uy));
+  // Across the line origin -> goal: positive to the right (starboard of the course).
+  const double lateral = (ux * (pr.start.y() - wf_origin_.y()) - uy * (pr.start.x() - wf_origin_.x())) / n;
+  if (wf_leash_m_ == 0) wf_leash_m_ = std::max(p_.wall_trigger_m, std::abs(lateral));
+  const double out = wf_side_ == Side::kRight ? lateral : -lateral;
+  if (out >= wf_leash_m_) {
+    wf_side_ = wf_side_ == Side::kRight ? Side::kLeft : Side::kRight;
+    wf_leash_m_ *= 2.0;
+  }
+  return wf_side_;
+}
+
 Plan Planner::plan(const Problem& in) {
   Problem pr = in;
+  track_progress(pr);
   Plan failed;
   if (bg::distance(pr.start, pr.goal) <= p_.goal_tolerance_m) {
     failed.status = Status::kGoalReached;
@@ -385,6 +441,28 @@ Plan Planner::plan(const Problem& in) {
     s.travel_time_s = edge_time(pr, s.start, s.end);
     escape.push_back(s);
     pr.start = exit;
+  }
+
+  if (wf_active_) {
+    // Wall following: the best path on the side being searched (the other if none there).
+    const Side side = search_side(pr);
+    Search s = astar(pr, side);
+    if (!std::isfinite(s.cost_s)) s = astar(pr);
+    if (std::isfinite(s.cost_s)) {
+      Plan chosen = to_plan(pr, s, pr.cb);
+      chosen.status = escape.empty() ? Status::kWallFollowing : Status::kEscaping;
+      chosen.reason = std::string("searching the ") + (side == Side::kRight ? "right" : "left") +
+                      " side out to " + std::to_string(static_cast<int>(wf_leash_m_)) + " m (doubling)";
+      if (!escape.empty()) {
+        chosen.segments.insert(chosen.segments.begin(), escape.begin(), escape.end());
+        chosen.cost_s += escape.front().travel_time_s;
+        chosen.length_m += escape.front().length_m;
+      }
+      const auto& f = chosen.segments.front();
+      chosen.first_heading_rad = std::atan2(f.end.y() - f.start.y(), f.end.x() - f.start.x());
+      last_side_ = chosen.side;
+      return chosen;
+    }
   }
 
   // The best path, and the best on each side of the line start-goal; ties ranked.

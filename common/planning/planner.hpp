@@ -47,9 +47,18 @@ struct PlannerParams {
   double tie_tolerance = 1e-3;   // relative cost difference counted as a tie
   double hysteresis = 0.05;      // keep last cycle's side while within this of the best
   double escape_margin_m = 0.5;  // how far outside CB an escape leg ends
+  // Wall following (Fig. 5; the paper admits the plain method may follow a wall forever):
+  // after travelling `wall_trigger_m` without getting `wall_progress_m` closer to the goal,
+  // the planner searches the two sides in turn with doubling leashes measured across the
+  // line from where progress stopped to the goal: side A out to D, side B out to 2D, side
+  // A out to 4D... (the doubling strategy of the linear search problem, 9-competitive in
+  // distance). It ends once the vehicle is `wall_progress_m` closer than where it began.
+  // 0 disables it.
+  double wall_trigger_m = 150.0;
+  double wall_progress_m = 10.0;
 };
 
-enum class Status { kOk, kNoPath, kGoalReached, kEscaping };
+enum class Status { kOk, kNoPath, kGoalReached, kEscaping, kWallFollowing };
 const char* status_name(Status s);
 
 enum class Side { kStraight, kRight, kLeft };
@@ -83,14 +92,28 @@ struct Plan {
 class Planner {
  public:
   explicit Planner(PlannerParams p = {}) : p_(p) {}
-  // Plans one cycle; remembers the chosen side for hysteresis.
+  // Plans one cycle; remembers the chosen side (hysteresis) and the progress made toward
+  // the goal (wall following) from one cycle to the next.
   Plan plan(const Problem& problem);
-  void reset() { last_side_ = Side::kStraight; }
+  void reset();
   const PlannerParams& params() const { return p_; }
+  bool wall_following() const { return wf_active_; }
 
  private:
+  void track_progress(const Problem& pr);
+  Side search_side(const Problem& pr);
+
   PlannerParams p_;
   Side last_side_ = Side::kStraight;
+  // Progress toward the goal.
+  bool have_last_ = false;
+  geometry::Point last_pos_, goal_, best_pos_;
+  double best_dist_ = 0, stalled_m_ = 0;
+  // The doubling search.
+  bool wf_active_ = false;
+  geometry::Point wf_origin_;
+  double wf_origin_dist_ = 0, wf_leash_m_ = 0;
+  Side wf_side_ = Side::kRight;
 };
 
 // The search alone, for tests and baselines: A* over the lazily built graph, optionally

@@ -29,6 +29,7 @@ msg::PathStatus to_msg(planning::Status s) {
     case planning::Status::kNoPath: return msg::PATH_NO_PATH;
     case planning::Status::kGoalReached: return msg::PATH_GOAL_REACHED;
     case planning::Status::kEscaping: return msg::PATH_ESCAPING;
+    case planning::Status::kWallFollowing: return msg::PATH_WALL_FOLLOWING;
   }
   return msg::PATH_NO_PATH;
 }
@@ -50,7 +51,8 @@ void fill(msg::PlannedPath& out, const planning::Plan& p) {
     m.in_unknown(s.in_unknown);
     out.segments().push_back(m);
   }
-  const bool has_path = p.status == planning::Status::kOk || p.status == planning::Status::kEscaping;
+  const bool has_path = p.status == planning::Status::kOk || p.status == planning::Status::kEscaping ||
+                        p.status == planning::Status::kWallFollowing;
   // +inf never appears on the wire (an escape against too strong a current can cost it).
   out.cost_s(has_path && std::isfinite(p.cost_s) ? p.cost_s : 0.0);
   out.length_m(p.length_m);

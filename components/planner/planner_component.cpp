@@ -13,7 +13,8 @@
 namespace taut::components {
 
 PlannerComponent::PlannerComponent(const PlannerComponentParams& p)
-    : params_(p), planner_({5.0, p.tie_tolerance, p.hysteresis, p.escape_margin_m}) {}
+    : params_(p),
+      planner_({5.0, p.tie_tolerance, p.hysteresis, p.escape_margin_m, p.wall_trigger_m, p.wall_progress_m}) {}
 
 PlannerComponent::~PlannerComponent() = default;
 
@@ -76,17 +77,19 @@ void PlannerComponent::cycle(runtime::Context& ctx, double now) {
       pr.c_v_mps = goal_->current_speed_mps();
       pr.psi_c_rad = goal_->current_direction_rad();
     }
-    planning::PlannerParams pp = planner_.params();
-    pp.goal_tolerance_m = goal_->goal_tolerance_m();
-    if (pp.goal_tolerance_m != planner_.params().goal_tolerance_m) planner_ = planning::Planner(pp);
+    if (goal_->goal_tolerance_m() != planner_.params().goal_tolerance_m) {
+      planning::PlannerParams pp = planner_.params();
+      pp.goal_tolerance_m = goal_->goal_tolerance_m();
+      planner_ = planning::Planner(pp);
+    }
     const planning::Plan plan = planner_.plan(pr);
     fill(out, plan);
     out.start_m().x(pr.start.x());
     out.start_m().y(pr.start.y());
     out.goal_m(goal_->goal_m());
-    out.desired_speed_mps(plan.status == planning::Status::kOk || plan.status == planning::Status::kEscaping
-                              ? goal_->desired_speed_mps()
-                              : 0.0);
+    const bool moving = plan.status == planning::Status::kOk || plan.status == planning::Status::kEscaping ||
+                        plan.status == planning::Status::kWallFollowing;
+    out.desired_speed_mps(moving ? goal_->desired_speed_mps() : 0.0);
     if (map_) out.map_version(map_->map_version());
     source = std::min(state_->header().stamp_s(), map_ ? map_->header().source_stamp_s() : now);
     if (plan.status == planning::Status::kNoPath) ctx.set_counter("no_path_cycles", ++no_path_);

@@ -21,6 +21,8 @@ struct PlannerComponentParams {
   double tie_tolerance = 1e-3;
   double hysteresis = 0.05;
   double escape_margin_m = 0.5;
+  double wall_trigger_m = 150.0;
+  double wall_progress_m = 10.0;
 
   template <class V> void describe(V& v) {
     v.number("rate_hz", rate_hz, 1.0, 100.0, "replanning rate, sim time [Hz]");
@@ -32,6 +34,11 @@ struct PlannerComponentParams {
     v.number("hysteresis", hysteresis, 0.0, 1.0, "keep last cycle's side while within this of the best");
     v.number("escape_margin_m", escape_margin_m, 0.0, 10.0,
              "inside a C-obstacle: the escape leg ends this far outside [m]");
+    v.number("wall_trigger_m", wall_trigger_m, 0.0, 1e5,
+             "wall following: travelled this far without progress, search both sides with doubling "
+             "leashes (0: never, the paper's plain method) [m]");
+    v.number("wall_progress_m", wall_progress_m, 0.1, 1000.0,
+             "getting this much closer to the goal counts as progress [m]");
   }
 };
 

@@ -282,3 +282,92 @@ TEST(Planner, RandomPolygonFuzzingNeverCrashesNorEntersCb) {
 
 }  // namespace
 }  // namespace taut::planning
+
+namespace taut::planning {
+namespace {
+
+// The vehicle in a closed loop with idealised sensing: C-obstacles become known within
+// `range` of every point it has been (no occlusion), it moves `speed` x 1 s along the plan
+// each cycle. Returns the distance flown to the goal (+inf if not reached in `max_s`).
+struct Flight {
+  bool reached = false;
+  double flown_m = 0;
+  int wall_cycles = 0;
+};
+Flight fly_online(const MultiPolygon& truth, Point start, Point goal, PlannerParams pp, double max_s = 4000,
+                  double range = 100) {
+  Planner planner(pp);
+  MultiPolygon seen;
+  Point q = start, last_disc(1e9, 1e9);
+  Flight f;
+  for (double t = 0; t < max_s; t += 1.0) {
+    if (bg::distance(q, last_disc) > 10.0) {
+      seen = seen.empty() ? MultiPolygon{geometry::sector(q, 0, kPi, 0, range, 33)}
+                          : geometry::unite(seen, MultiPolygon{geometry::sector(q, 0, kPi, 0, range, 33)});
+      seen = geometry::simplify(seen, 0.5);
+      last_disc = q;
+    }
+    Problem pr;
+    bg::intersection(truth, seen, pr.cb);
+    pr.known_area = seen;
+    pr.start = q;
+    pr.goal = goal;
+    const Plan p = planner.plan(pr);
+    if (p.status == Status::kGoalReached) {
+      f.reached = true;
+      return f;
+    }
+    if (p.status == Status::kNoPath || p.segments.empty()) return f;
+    if (p.status == Status::kWallFollowing) ++f.wall_cycles;
+    double step = 1.5;  // 1.5 m/s for 1 s, along the path
+    for (const auto& s : p.segments) {
+      const double l = bg::distance(q, s.end);
+      if (l >= step) {
+        q = Point(q.x() + step * (s.end.x() - q.x()) / l, q.y() + step * (s.end.y() - q.y()) / l);
+        f.flown_m += step;
+        break;
+      }
+      q = s.end;
+      f.flown_m += l;
+      step -= l;
+    }
+  }
+  return f;
+}
+
+TEST(WallFollowing, DoublingKeepsTheLongWallFamilyWithinABoundedFactor) {
+  // Fig. 5: a wall across the way at x = 100, short on one side, 2 km on the other; the goal
+  // 100 m behind it. The optimum in hindsight goes round the short end.
+  struct Wall {
+    double left, right;  // extent west (negative y) and east of the line start-goal [m]
+  };
+  const std::vector<Wall> family{{40, 2000}, {150, 2000}, {300, 2000}, {2000, 40}, {2000, 150}};
+  double worst = 0;
+  for (const auto& w : family) {
+    const MultiPolygon truth = geometry::grow(
+        geometry::make_polygon({{100, -w.left}, {102, -w.left}, {102, w.right}, {100, w.right}}), 5.0);
+    const Point start(0, 0), goal(200, 0);
+    Problem full;
+    full.cb = truth;
+    full.start = start;
+    full.goal = goal;
+    Planner offline;
+    const double best = offline.plan(full).length_m;
+    PlannerParams plain;
+    plain.wall_trigger_m = 0;  // the paper's method
+    const Flight with = fly_online(truth, start, goal, PlannerParams{});
+    const Flight without = fly_online(truth, start, goal, plain);
+    const double ratio = with.reached ? with.flown_m / best : std::numeric_limits<double>::infinity();
+    std::printf("[ measure ] wall %4.0f m left, %4.0f m right: optimum %.0f m; doubling %s %.0f m (ratio "
+                "%.2f, %d cycles wall following); plain %s %.0f m\n",
+                w.left, w.right, best, with.reached ? "reached in" : "NOT reached,", with.flown_m, ratio,
+                with.wall_cycles, without.reached ? "reached in" : "NOT reached,", without.flown_m);
+    EXPECT_TRUE(with.reached);
+    EXPECT_LE(ratio, 9.0 + 2.0 * PlannerParams{}.wall_trigger_m / best);  // 9-competitive after the trigger
+    worst = std::max(worst, ratio);
+  }
+  std::printf("[ measure ] long-wall family: worst ratio %.2f\n", worst);
+}
+
+}  // namespace
+}  // namespace taut::planning

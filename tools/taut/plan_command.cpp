@@ -167,8 +167,7 @@ int plan(const std::vector<std::string>& args) {
                 p.graph_nodes, p.graph_edges, geometry::vertex_count(pr.cb), clearance);
     std::printf("time: planning %.3f ms, growth %.3f ms\n", plan_s * 1e3, grow_s * 1e3);
   }
-  return p.status == planning::Status::kOk || p.status == planning::Status::kEscaping ||
-                 p.status == planning::Status::kGoalReached
+  return p.status != planning::Status::kNoPath
              ? 0
              : 1;
 }
