@@ -19,6 +19,7 @@ Monitoring (run from any machine on the DDS domain; every command takes --domain
 
 Planning:
   taut plan --scenario FILE    plan once on a scenario's obstacles, treated as fully known
+  taut goal --to X,Y           publish a MissionGoal on the domain (kept for late joiners)
 
 Components are separate binaries: taut-sonar, taut-modeller, taut-planner, taut-autopilot,
 taut-vehicle (each with --help).
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   }
   if (cmd == "health") return taut::cli::health({args.begin() + 1, args.end()});
   if (cmd == "plan") return taut::cli::plan({args.begin() + 1, args.end()});
+  if (cmd == "goal") return taut::cli::goal({args.begin() + 1, args.end()});
   std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return 2;
 }

@@ -1,0 +1,105 @@
+// taut goal: publishes a MissionGoal (durable: components that start later receive it too)
+// and keeps it available until stopped, or for --for S seconds.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "commands.hpp"
+#include "common/dds/writer.hpp"
+#include "common/runtime/clock.hpp"
+#include "common/runtime/signals.hpp"
+#include "common/util/text.hpp"
+#include "tool_support.hpp"
+
+namespace taut::cli {
+namespace {
+bool pair_of(const std::string& text, double& a, double& b) {
+  const auto parts = util::split(text, ',');
+  if (parts.size() != 2) return false;
+  try {
+    std::size_t ua = 0, ub = 0;
+    a = std::stod(parts[0], &ua);
+    b = std::stod(parts[1], &ub);
+    return ua == parts[0].size() && ub == parts[1].size() && std::isfinite(a) && std::isfinite(b);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+}  // namespace
+
+int goal(const std::vector<std::string>& args) {
+  util::Args a;
+  a.option("to", "X,Y", "goal [north, east] in metres (required)")
+      .option("mission", "NAME", "mission id", "manual")
+      .option("speed", "MPS", "desired speed through water c_u [m/s]", "1.5")
+      .option("tolerance", "M", "goal tolerance [m]", "5")
+      .option("clearance", "M", "d_c: growth of obstacles into C-obstacles [m]", "5")
+      .option("current", "SPEED,DIR_DEG", "assumed current: speed [m/s] and the direction it flows "
+                                          "toward [deg, clockwise from north]", "0,0")
+      .flag("estimate-current", "use the navigation's current estimate instead of the assumption")
+      .option("for", "S", "stop after S wall seconds (default: until SIGINT)", "0");
+  if (int rc = parse_or_exit(a, args, "taut goal --to X,Y [options]",
+                             "Publishes a MissionGoal on the domain and keeps it available to late "
+                             "joiners until stopped.");
+      rc >= 0) {
+    return rc;
+  }
+  double gx = 0, gy = 0, cv = 0, cdir = 0;
+  if (!a.has("to") || !pair_of(a.get("to"), gx, gy)) {
+    std::fprintf(stderr, "taut goal: --to X,Y is required, in metres (got '%s')\n", a.get("to").c_str());
+    return 2;
+  }
+  if (!pair_of(a.get("current"), cv, cdir) || cv < 0) {
+    std::fprintf(stderr, "taut goal: --current: expected SPEED,DIR_DEG with SPEED >= 0, got '%s'\n",
+                 a.get("current").c_str());
+    return 2;
+  }
+  double speed = 0, tolerance = 0, clearance = 0, seconds = 0;
+  try {
+    speed = a.get_double("speed");
+    tolerance = a.get_double("tolerance");
+    clearance = a.get_double("clearance");
+    seconds = a.get_double("for");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut goal: %s\n", e.what());
+    return 2;
+  }
+  if (!(speed > 0) || !(tolerance > 0) || !(clearance >= 0) || !(seconds >= 0)) {
+    std::fprintf(stderr, "taut goal: --speed and --tolerance must be > 0, --clearance and --for >= 0\n");
+    return 2;
+  }
+  try {
+    const auto opts = runtime::runtime_options(a);
+    const runtime::Clock clock(opts.warp, opts.epoch_unix_s);
+    auto participant = tool_participant(a, "taut-goal");
+    dds::Writer<msg::MissionGoal> writer(*participant, dds::topics::kMissionGoal);
+    msg::MissionGoal g;
+    g.mission_id(a.get("mission"));
+    g.goal_m().x(gx);
+    g.goal_m().y(gy);
+    g.goal_tolerance_m(tolerance);
+    g.desired_speed_mps(speed);
+    g.clearance_m(clearance);
+    g.current_speed_mps(cv);
+    g.current_direction_rad(cdir * std::numbers::pi / 180.0);
+    g.use_current_estimate(a.has("estimate-current"));
+    writer.write(g, clock.now(), clock.now());
+    std::printf("MissionGoal '%s' published: goal (%g, %g), %g m/s, d_c %g m, current %g m/s toward %g deg\n",
+                g.mission_id().c_str(), gx, gy, speed, clearance, cv, cdir);
+    std::fflush(stdout);
+    const auto until = std::chrono::system_clock::now() + std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                                                                std::chrono::duration<double>(seconds > 0 ? seconds : 1e9));
+    while (!runtime::StopSignal::requested() && std::chrono::system_clock::now() < until) {
+      runtime::StopSignal::wait_until(std::min(until, std::chrono::system_clock::now() + std::chrono::seconds(1)),
+                                      [] { return false; });
+    }
+    writer.flush(0.5);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut goal: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace taut::cli
