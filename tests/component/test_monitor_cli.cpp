@@ -99,3 +99,30 @@ TEST_F(MonitorCli, HealthTableListsTheComponent) {
 
 }  // namespace
 }  // namespace taut
+
+namespace taut {
+namespace {
+
+TEST(GoalCli, PublishesADurableMissionGoalForLateJoiners) {
+  const std::string domain = std::to_string(test::private_domain(25));
+  test::Process goal({test::bin("taut"), "goal", "--to", "120,-30", "--clearance", "12", "--current",
+                      "0.5,90", "--mission", "by-hand", "--for", "20", "--domain", domain});
+  // A reader that joins after the goal was written still receives it (transient local).
+  ASSERT_TRUE(test::wait_until([&] { return goal.out().find("published") != std::string::npos; }, 10.0))
+      << goal.err();
+  const auto r = test::run({test::bin("taut"), "topic", "echo", "taut/mission_goal", "--count", "1",
+                            "--timeout", "10", "--json", "--qos-profile", "taut.monitor.durable", "--domain", domain},
+                           30.0);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find(R"("mission_id":"by-hand")"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("goal_m":{"x":120,"y":-30})"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("clearance_m":12)"), std::string::npos) << r.out;
+  goal.signal(SIGINT);
+  EXPECT_EQ(goal.wait(5.0), 0);
+  const auto bad = test::run({test::bin("taut"), "goal", "--to", "north", "--domain", domain});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "taut goal: --to X,Y is required, in metres (got 'north')\n");
+}
+
+}  // namespace
+}  // namespace taut
