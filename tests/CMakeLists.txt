@@ -44,6 +44,7 @@ add_executable(taut_component_tests
   component/test_sonar_modeller.cpp
   component/test_planner.cpp)
 target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut::sonar taut::mapping
+  taut::polygon_msgs
   taut::scenario taut_test_support
   GTest::gtest_main taut::warnings)
 add_dependencies(taut_component_tests taut-test-peer taut taut-sonar taut-modeller taut-planner
@@ -60,14 +61,15 @@ add_test(NAME bench_codec COMMAND taut_bench_codec --benchmark_repetitions=5
 set_tests_properties(bench_codec PROPERTIES LABELS perf)
 
 add_executable(taut_bench_sonar_mapping perf/bench_sonar_mapping.cpp)
-target_link_libraries(taut_bench_sonar_mapping PRIVATE taut::sonar taut::mapping taut::scenario
+target_link_libraries(taut_bench_sonar_mapping PRIVATE taut::sonar taut::mapping taut::scenario taut::util
   benchmark::benchmark taut::warnings)
 add_test(NAME bench_sonar_mapping COMMAND taut_bench_sonar_mapping --benchmark_repetitions=3
   --benchmark_report_aggregates_only=true)
 set_tests_properties(bench_sonar_mapping PROPERTIES LABELS perf)
 
 add_executable(taut_bench_planning perf/bench_planning.cpp)
-target_link_libraries(taut_bench_planning PRIVATE taut::planning benchmark::benchmark taut::warnings)
+target_link_libraries(taut_bench_planning PRIVATE taut::planning taut::util benchmark::benchmark
+  taut::warnings)
 add_test(NAME bench_planning COMMAND taut_bench_planning)
 set_tests_properties(bench_planning PROPERTIES LABELS perf)
 

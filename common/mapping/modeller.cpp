@@ -148,6 +148,21 @@ Modeller::~Modeller() = default;
 Modeller::Modeller(Modeller&&) noexcept = default;
 Modeller& Modeller::operator=(Modeller&&) noexcept = default;
 
+bool Modeller::seen_through(const SonarScan& scan, const Pose& pose, const Point& q, double far_limit_m) const {
+  const double dx = q.x() - pose.x_m, dy = q.y() - pose.y_m, r = std::hypot(dx, dy);
+  if (r <= scan.range_min_m || r >= far_limit_m) return false;
+  const float* angles = scan.beam_angles_rad;
+  const int nb = scan.beams;
+  const auto rel = static_cast<float>(wrap(std::atan2(dy, dx) - pose.psi_rad));
+  if (rel < angles[0] || rel > angles[nb - 1]) return false;
+  const int b = static_cast<int>(std::lower_bound(angles, angles + nb, rel) - angles);
+  const double c = p_.cell_m;
+  for (int k : {b - 1, b, b + 1}) {
+    if (!(first_range_[static_cast<std::size_t>(std::clamp(k, 0, nb - 1))] > r + c)) return false;
+  }
+  return true;
+}
+
 bool Modeller::near_known(const Point& p) const {
   for (std::size_t i = 0; i < known_.size(); ++i) {
     const auto& b = known_boxes_[i];
@@ -234,22 +249,12 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
   }
 
   // Misses: cells this frame's beams (and their neighbours) saw through; then clean up.
-  const float* angles = scan.beam_angles_rad;
-  const int nb = scan.beams;
-  auto first_at = [&](int b) { return first_range_[static_cast<std::size_t>(std::clamp(b, 0, nb - 1))]; };
   for (auto it = g.cells.begin(); it != g.cells.end();) {
     auto& cell = it->second;
-    const double cx = (kx(it->first) + 0.5) * c, cy = (ky(it->first) + 0.5) * c;
-    const double dx = cx - pose.x_m, dy = cy - pose.y_m;
-    const double r = std::hypot(dx, dy);
-    if (cell.hit_frame != g.frame && r > scan.range_min_m && r < scan.range_max_m - c) {
-      const auto rel = static_cast<float>(wrap(std::atan2(dy, dx) - pose.psi_rad));
-      if (rel >= angles[0] && rel <= angles[nb - 1]) {
-        const int b = static_cast<int>(std::lower_bound(angles, angles + nb, rel) - angles);
-        if (first_at(b - 1) > r + c && first_at(b) > r + c && first_at(b + 1) > r + c) {
-          if (cell.misses < 60000) ++cell.misses;
-        }
-      }
+    const Point centre((kx(it->first) + 0.5) * c, (ky(it->first) + 0.5) * c);
+    if (cell.hit_frame != g.frame && seen_through(scan, pose, centre, scan.range_max_m - c) &&
+        cell.misses < 60000) {
+      ++cell.misses;
     }
     const bool cleared = cell.misses >= p_.clear_misses && cell.misses > cell.hits;
     const bool aged = !cell.confirmed && t - cell.last_hit_s > p_.age_out_s;
@@ -437,19 +442,11 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
       const double bh = box.max_corner().y() - box.min_corner().y();
       const double step = std::max(c, std::sqrt(bw * bh / 2000.0));
       int free_samples = 0;
-      const float* angles = scan.beam_angles_rad;
-      const int nb = scan.beams;
-      auto first_at = [&](int b) { return first_range_[static_cast<std::size_t>(std::clamp(b, 0, nb - 1))]; };
       for (double x = box.min_corner().x() + step / 2; x < box.max_corner().x() && free_samples < 2; x += step) {
         for (double y = box.min_corner().y() + step / 2; y < box.max_corner().y(); y += step) {
           const Point q(x, y);
           if (!bg::within(q, hull) || bg::distance(q, simple) < c) continue;
-          const double dx = x - pose.x_m, dy = y - pose.y_m, r = std::hypot(dx, dy);
-          if (r < scan.range_min_m || r > scan.range_max_m) continue;
-          const auto rel = static_cast<float>(wrap(std::atan2(dy, dx) - pose.psi_rad));
-          if (rel < angles[0] || rel > angles[nb - 1]) continue;
-          const int b = static_cast<int>(std::lower_bound(angles, angles + nb, rel) - angles);
-          if (first_at(b - 1) > r + c && first_at(b) > r + c && first_at(b + 1) > r + c) ++free_samples;
+          if (seen_through(scan, pose, q, scan.range_max_m)) ++free_samples;
         }
       }
       if (free_samples >= 2) concave = true;

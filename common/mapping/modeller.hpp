@@ -138,6 +138,10 @@ class Modeller {
   struct Grid;
   void detect(const SonarScan& scan, const Pose& pose);
   bool near_known(const geometry::Point& p) const;
+  // This frame's beam through q and both neighbours saw past it (first echo beyond q by a
+  // cell), with q between the near edge and `far_limit_m`.
+  bool seen_through(const SonarScan& scan, const Pose& pose, const geometry::Point& q,
+                    double far_limit_m) const;
   void rebuild_obstacles(const SonarScan& scan, const Pose& pose, double t);
   void rebuild_c_obstacles();
   void add_footprint(const SonarScan& scan, const Pose& pose);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <queue>
 
 #include <boost/geometry/index/rtree.hpp>
@@ -169,6 +170,14 @@ int side_of(const Problem& pr, const Point& p) {
   return orient(pr.start, pr.goal, p, kEps * std::max(1.0, bg::comparable_distance(pr.start, pr.goal)));
 }
 
+// The goal's (node 1) cost and the node sequence start (node 0) ... goal, if reached.
+void finish(Search& out, const std::vector<double>& g, const std::vector<int>& parent, const std::vector<Point>& pts) {
+  if (!std::isfinite(g[1])) return;
+  out.cost_s = g[1];
+  for (int v = 1; v >= 0; v = parent[static_cast<std::size_t>(v)]) out.points.push_back(pts[static_cast<std::size_t>(v)]);
+  std::reverse(out.points.begin(), out.points.end());
+}
+
 }  // namespace
 
 bool enters(const MultiPolygon& cb, const Point& a, const Point& b) { return Obstacles(cb).enters(a, b); }
@@ -218,10 +227,7 @@ Search astar(const Problem& pr, Side restrict_to, double f_limit) {
       open.push({g[v] + h(v), v});
     }
   }
-  if (!std::isfinite(g[1])) return out;
-  out.cost_s = g[1];
-  for (int v = 1; v >= 0; v = parent[static_cast<std::size_t>(v)]) out.points.push_back(pts[static_cast<std::size_t>(v)]);
-  std::reverse(out.points.begin(), out.points.end());
+  finish(out, g, parent, pts);
   return out;
 }
 
@@ -266,10 +272,7 @@ Search naive_dijkstra(const Problem& pr) {
       }
     }
   }
-  if (!std::isfinite(g[1])) return out;
-  out.cost_s = g[1];
-  for (int v = 1; v >= 0; v = parent[static_cast<std::size_t>(v)]) out.points.push_back(pts[static_cast<std::size_t>(v)]);
-  std::reverse(out.points.begin(), out.points.end());
+  finish(out, g, parent, pts);
   return out;
 }
 
@@ -327,6 +330,14 @@ Plan to_plan(const Problem& pr, const Search& s, const MultiPolygon& cb) {
     p.min_fillet_radius_m = std::min(p.min_fillet_radius_m, r);
   }
   return p;
+}
+
+// Puts the escape leg in front of a plan made from its end.
+void prepend(Plan& p, const Segment& leg) {
+  p.segments.insert(p.segments.begin(), leg);
+  p.cost_s += leg.travel_time_s;
+  p.length_m += leg.length_m;
+  p.first_heading_rad = std::atan2(leg.end.y() - leg.start.y(), leg.end.x() - leg.start.x());
 }
 
 }  // namespace
@@ -401,7 +412,7 @@ Plan Planner::plan(const Problem& in) {
   }
   // Remark 2: q_init = q(t). Inside CB (drifted into the clearance): the shortest way out
   // first, then the plan from there.
-  std::vector<Segment> escape;
+  std::optional<Segment> escape;
   if (obs.strictly_inside(pr.start)) {
     // The nearest boundary points first; the way out of each goes along its edge's outward
     // normal (right of the edge: outer rings run counter-clockwise, holes clockwise), and
@@ -439,7 +450,7 @@ Plan Planner::plan(const Problem& in) {
     s.end = exit;
     s.length_m = bg::distance(s.start, s.end);
     s.travel_time_s = edge_time(pr, s.start, s.end);
-    escape.push_back(s);
+    escape = s;
     pr.start = exit;
   }
 
@@ -450,16 +461,10 @@ Plan Planner::plan(const Problem& in) {
     if (!std::isfinite(s.cost_s)) s = astar(pr);
     if (std::isfinite(s.cost_s)) {
       Plan chosen = to_plan(pr, s, pr.cb);
-      chosen.status = escape.empty() ? Status::kWallFollowing : Status::kEscaping;
+      chosen.status = escape ? Status::kEscaping : Status::kWallFollowing;
       chosen.reason = std::string("searching the ") + (side == Side::kRight ? "right" : "left") +
                       " side out to " + std::to_string(static_cast<int>(wf_leash_m_)) + " m (doubling)";
-      if (!escape.empty()) {
-        chosen.segments.insert(chosen.segments.begin(), escape.begin(), escape.end());
-        chosen.cost_s += escape.front().travel_time_s;
-        chosen.length_m += escape.front().length_m;
-      }
-      const auto& f = chosen.segments.front();
-      chosen.first_heading_rad = std::atan2(f.end.y() - f.start.y(), f.end.x() - f.start.x());
+      if (escape) prepend(chosen, *escape);
       last_side_ = chosen.side;
       return chosen;
     }
@@ -512,17 +517,13 @@ Plan Planner::plan(const Problem& in) {
   chosen.graph_nodes = nodes;
   chosen.graph_edges = edges;
   chosen.expansions = exp;
-  if (!escape.empty()) {
+  if (escape) {
     chosen.status = Status::kEscaping;
     chosen.reason = "inside a C-obstacle: leaving it by the shortest way first";
-    if (!std::isfinite(escape.front().travel_time_s)) {
+    if (!std::isfinite(escape->travel_time_s)) {
       chosen.reason += " (against a current this strong the way out cannot be made good)";
     }
-    chosen.segments.insert(chosen.segments.begin(), escape.begin(), escape.end());
-    chosen.cost_s += escape.front().travel_time_s;
-    chosen.length_m += escape.front().length_m;
-    const auto& f = chosen.segments.front();
-    chosen.first_heading_rad = std::atan2(f.end.y() - f.start.y(), f.end.x() - f.start.x());
+    prepend(chosen, *escape);
   }
   return chosen;
 }

@@ -15,26 +15,6 @@ mapping::SonarScan scan_of(const msg::SonarImage& img) {
   return s;
 }
 
-namespace {
-msg::Ring ring_of(const geometry::Ring& r) {
-  msg::Ring out;
-  for (std::size_t i = 0; i + 1 < r.size(); ++i) {  // open: no closing repeat
-    msg::Vec2 v;
-    v.x(r[i].x());
-    v.y(r[i].y());
-    out.points().push_back(v);
-  }
-  return out;
-}
-}  // namespace
-
-msg::Polygon to_msg(const geometry::Polygon& p) {
-  msg::Polygon out;
-  out.outer(ring_of(p.outer()));
-  for (const auto& h : p.inners()) out.holes().push_back(ring_of(h));
-  return out;
-}
-
 msg::ObstacleMap to_msg(const mapping::Map& m) {
   msg::ObstacleMap out;
   out.map_version(m.version);

@@ -4,21 +4,11 @@
 
 namespace taut::components {
 
-geometry::Polygon from_msg(const msg::Polygon& p) {
-  std::vector<std::array<double, 2>> outer;
-  for (const auto& v : p.outer().points()) outer.push_back({v.x(), v.y()});
-  std::vector<std::vector<std::array<double, 2>>> holes;
-  for (const auto& h : p.holes()) {
-    holes.emplace_back();
-    for (const auto& v : h.points()) holes.back().push_back({v.x(), v.y()});
-  }
-  return geometry::make_polygon(outer, holes);
-}
-
 void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb, geometry::MultiPolygon& known) {
-  std::vector<geometry::Polygon> shapes;
-  for (const auto& c : m.c_obstacles()) shapes.push_back(from_msg(c.shape()));
-  cb = geometry::unite(shapes);
+  // The C-obstacles arrive united (ObstacleMap's contract, the modeller's output): taken
+  // as they are, not united again on every map.
+  cb.clear();
+  for (const auto& c : m.c_obstacles()) cb.push_back(from_msg(c.shape()));
   known.clear();
   for (const auto& k : m.known_area()) known.push_back(from_msg(k));
 }

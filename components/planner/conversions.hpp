@@ -1,12 +1,12 @@
 #pragma once
 // The one place taut-planner touches both the IDL types and the planning types.
 #include "common/planning/planner.hpp"
+#include "components/common/polygon_msgs.hpp"
 #include "taut/msg/obstacle_map.h"
 #include "taut/msg/planned_path.h"
 
 namespace taut::components {
-geometry::Polygon from_msg(const msg::Polygon& p);
-// CB (the C-obstacles, united) and the known area of a map.
+// CB (the C-obstacles, already united by the modeller) and the known area of a map.
 void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb, geometry::MultiPolygon& known);
 msg::PathStatus to_msg(planning::Status s);
 // Fills status, reason, segments, cost, length, heading and graph size.

@@ -2,12 +2,15 @@
 // Shared pieces of the component tests: a participant on the test's private domain.
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/dds/participant.hpp"
+#include "taut/msg/health.h"
 #include "tests/support/process.hpp"
 
 namespace taut::test {
@@ -25,6 +28,23 @@ inline const dds::TopicSpec& spec_of(std::string_view type_name) {
     if (t.type_name == type_name) return t;
   }
   throw std::logic_error("no topic for type");
+}
+
+// Now, in Unix seconds: the shared --epoch of the processes a test starts.
+inline double epoch_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// A component's counter in the newest of `samples` from it that carries the counter; -1 if none.
+inline long health_counter(const std::vector<msg::Health>& samples, const std::string& component,
+                           const std::string& name) {
+  for (auto it = samples.rbegin(); it != samples.rend(); ++it) {
+    if (it->component_name() != component) continue;
+    for (const auto& c : it->counters()) {
+      if (c.name() == name) return static_cast<long>(c.value());
+    }
+  }
+  return -1;
 }
 
 // A file in the temp directory, named after this process, holding `text`.

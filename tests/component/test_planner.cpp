@@ -30,8 +30,7 @@ msg::Polygon square(double x0, double y0, double x1, double y1) {
 TEST(PlannerProcess, PlansAroundTheMappedCObstacleAndReportsNoPath) {
   constexpr double kWarp = 4.0;
   const int domain = test::private_domain(24);
-  const double epoch =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const double epoch = test::epoch_now();
   const runtime::Clock clock(kWarp, epoch);
   auto participant = test::test_participant(domain, kWarp);
   dds::Writer<msg::VehicleState> states(*participant, dds::topics::kVehicleState);

@@ -12,6 +12,7 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/runtime/clock.hpp"
+#include "components/common/polygon_msgs.hpp"
 #include "dds_fixture.hpp"
 #include "tests/support/sonar_sim.hpp"
 
@@ -19,22 +20,12 @@ namespace taut {
 namespace {
 using test::Process;
 
-geometry::Polygon from_msg(const msg::Polygon& p) {
-  std::vector<std::array<double, 2>> outer;
-  for (const auto& v : p.outer().points()) outer.push_back({v.x(), v.y()});
-  std::vector<std::vector<std::array<double, 2>>> holes;
-  for (const auto& h : p.holes()) {
-    holes.emplace_back();
-    for (const auto& v : h.points()) holes.back().push_back({v.x(), v.y()});
-  }
-  return geometry::make_polygon(outer, holes);
-}
+using components::from_msg;
 
 TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
   constexpr double kWarp = 8.0;
   const int domain = test::private_domain(23);
-  const double epoch =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const double epoch = test::epoch_now();
   const runtime::Clock clock(kWarp, epoch);
   auto participant = test::test_participant(domain, kWarp);
   dds::Writer<msg::VehicleState> states(*participant, dds::topics::kVehicleState);
@@ -110,21 +101,11 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
     return i.ping_stamp_s() >= first && i.ping_stamp_s() <= got.back().header().source_stamp_s();
   });
   std::vector<msg::Health> hs;
-  long overwritten = -1;
   test::wait_until([&] {
     health.take(hs, clock.now());
-    for (const auto& h : hs) {
-      if (h.component_name() != "taut-modeller") continue;
-      for (const auto& c : h.counters()) {
-        if (c.name() == "frames" && c.value() >= got.size()) {
-          for (const auto& c2 : h.counters()) {
-            if (c2.name() == "frames_overwritten") overwritten = static_cast<long>(c2.value());
-          }
-        }
-      }
-    }
-    return overwritten >= 0;
+    return test::health_counter(hs, "taut-modeller", "frames") >= static_cast<long>(got.size());
   }, 5.0);
+  const long overwritten = test::health_counter(hs, "taut-modeller", "frames_overwritten");
   ASSERT_GE(overwritten, 0) << "no Health from the modeller after the last map";
   std::printf("[ measure ] %zu frames since the first map: %zu maps, %ld overwritten under load\n",
               static_cast<std::size_t>(frames_since), got.size(), overwritten);

@@ -30,8 +30,7 @@ class Rig {
   explicit Rig(int domain_offset, double warp = 4.0, const std::string& autopilot_config = "")
       : domain_(test::private_domain(domain_offset)),
         warp_(warp),
-        epoch_(std::chrono::duration<double>(
-                   std::chrono::system_clock::now().time_since_epoch()).count()),
+        epoch_(test::epoch_now()),
         clock_(warp, epoch_),
         participant_(test::test_participant(domain_, warp)),
         paths_(*participant_, dds::topics::kPlannedPath),
@@ -203,15 +202,7 @@ TEST(VehicleAutopilot, WithheldPathsDriveTheSafeModesAndBack) {
   EXPECT_NEAR(stop_after, hold_after + 3.0, 0.3);
   // The autopilot's Health says so.
   std::vector<msg::Health> hs;
-  auto counter = [&](const char* name) -> long {
-    for (auto it = hs.rbegin(); it != hs.rend(); ++it) {
-      if (it->component_name() != "taut-autopilot") continue;
-      for (const auto& c : it->counters()) {
-        if (c.name() == name) return static_cast<long>(c.value());
-      }
-    }
-    return -1;
-  };
+  auto counter = [&](const char* name) { return test::health_counter(hs, "taut-autopilot", name); };
   ASSERT_TRUE(rig.run(5.0, [&] {
     health.take(hs, rig.now());
     return counter("resumes") == 1;

@@ -9,6 +9,7 @@
 #include <map>
 #include <random>
 
+#include "tests/support/bench_counters.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/planning/planner.hpp"
 #include "tests/support/planning_maps.hpp"
@@ -18,14 +19,6 @@ using namespace taut;
 using Clock = std::chrono::steady_clock;
 using test::Map;
 using test::map_for;
-
-void percentiles(benchmark::State& state, std::vector<double> t) {
-  std::sort(t.begin(), t.end());
-  auto q = [&](double p) { return t[static_cast<std::size_t>(p * static_cast<double>(t.size() - 1))]; };
-  state.counters["p50_ms"] = q(0.5) * 1e3;
-  state.counters["p99_ms"] = q(0.99) * 1e3;
-  state.counters["max_ms"] = t.back() * 1e3;
-}
 
 template <class Run>
 void bench(benchmark::State& state, Run run) {
@@ -45,7 +38,7 @@ void bench(benchmark::State& state, Run run) {
     cost += run(pr);
     times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
   }
-  percentiles(state, times);
+  test::add_percentiles(state, times);
   state.counters["cb_vertices"] = static_cast<double>(m.vertices);
   state.counters["mean_cost_s"] = cost / static_cast<double>(times.size());
 }

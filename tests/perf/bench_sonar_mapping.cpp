@@ -7,6 +7,7 @@
 #include <chrono>
 #include <random>
 
+#include "tests/support/bench_counters.hpp"
 #include "tests/support/sonar_sim.hpp"
 
 namespace {
@@ -33,14 +34,6 @@ std::vector<geometry::Polygon> field() {
   return out;
 }
 
-void add_percentiles(benchmark::State& state, std::vector<double> t) {
-  std::sort(t.begin(), t.end());
-  auto q = [&](double p) { return t[static_cast<std::size_t>(p * static_cast<double>(t.size() - 1))]; };
-  state.counters["p50_ms"] = q(0.5) * 1e3;
-  state.counters["p99_ms"] = q(0.99) * 1e3;
-  state.counters["max_ms"] = t.back() * 1e3;
-}
-
 void BM_SonarPing256x500(benchmark::State& state) {
   const sonar::World world(field());
   sonar::Emulator emu(sonar::SonarParams{});
@@ -53,7 +46,7 @@ void BM_SonarPing256x500(benchmark::State& state) {
     times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     x = x > 600 ? 0 : x + 0.1;
   }
-  add_percentiles(state, times);
+  test::add_percentiles(state, times);
 }
 BENCHMARK(BM_SonarPing256x500)->Unit(benchmark::kMillisecond);
 
@@ -91,7 +84,7 @@ void BM_ModellerFrameWith50Obstacles(benchmark::State& state) {
     times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     t += 1.0 / 15.0;
   }
-  add_percentiles(state, times);
+  test::add_percentiles(state, times);
   state.counters["obstacles"] = static_cast<double>(modeller.map().obstacles.size());
   state.counters["c_obstacles"] = static_cast<double>(modeller.map().c_obstacles.size());
 }

@@ -13,20 +13,6 @@
 #include "tool_support.hpp"
 
 namespace taut::cli {
-namespace {
-bool pair_of(const std::string& text, double& a, double& b) {
-  const auto parts = util::split(text, ',');
-  if (parts.size() != 2) return false;
-  try {
-    std::size_t ua = 0, ub = 0;
-    a = std::stod(parts[0], &ua);
-    b = std::stod(parts[1], &ub);
-    return ua == parts[0].size() && ub == parts[1].size() && std::isfinite(a) && std::isfinite(b);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-}  // namespace
 
 int goal(const std::vector<std::string>& args) {
   util::Args a;
@@ -46,11 +32,11 @@ int goal(const std::vector<std::string>& args) {
     return rc;
   }
   double gx = 0, gy = 0, cv = 0, cdir = 0;
-  if (!a.has("to") || !pair_of(a.get("to"), gx, gy)) {
+  if (!a.has("to") || !parse_pair(a.get("to"), gx, gy)) {
     std::fprintf(stderr, "taut goal: --to X,Y is required, in metres (got '%s')\n", a.get("to").c_str());
     return 2;
   }
-  if (!pair_of(a.get("current"), cv, cdir) || cv < 0) {
+  if (!parse_pair(a.get("current"), cv, cdir) || cv < 0) {
     std::fprintf(stderr, "taut goal: --current: expected SPEED,DIR_DEG with SPEED >= 0, got '%s'\n",
                  a.get("current").c_str());
     return 2;

@@ -15,23 +15,6 @@
 #include "tool_support.hpp"
 
 namespace taut::cli {
-namespace {
-
-bool parse_pair(const std::string& text, double& a, double& b) {
-  const auto parts = util::split(text, ',');
-  if (parts.size() != 2) return false;
-  try {
-    std::size_t used = 0;
-    a = std::stod(parts[0], &used);
-    if (used != parts[0].size()) return false;
-    b = std::stod(parts[1], &used);
-    return used == parts[1].size() && std::isfinite(a) && std::isfinite(b);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-}  // namespace
 
 int plan(const std::vector<std::string>& args) {
   util::Args a;

@@ -2,6 +2,7 @@
 // Shared pieces of the monitoring commands: option parsing and a participant for tools.
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "common/runtime/main.hpp"
 #include "common/runtime/signals.hpp"
 #include "common/util/args.hpp"
+#include "common/util/text.hpp"
 
 namespace taut::cli {
 
@@ -33,6 +35,20 @@ inline int parse_or_exit(util::Args& a, const std::vector<std::string>& args, co
     return 0;
   }
   return -1;
+}
+
+// Parses "A,B" into two finite numbers; false for anything else ("1,b", "1", "1,2,3").
+inline bool parse_pair(const std::string& text, double& a, double& b) {
+  const auto parts = util::split(text, ',');
+  if (parts.size() != 2) return false;
+  try {
+    std::size_t ua = 0, ub = 0;
+    a = std::stod(parts[0], &ua);
+    b = std::stod(parts[1], &ub);
+    return ua == parts[0].size() && ub == parts[1].size() && std::isfinite(a) && std::isfinite(b);
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 // Raised by a reader's DDS listener, waited on by the tool's own thread, which then takes the

@@ -1,0 +1,11 @@
+#pragma once
+// Polygons between the IDL (open rings, outer counter-clockwise in (north, east)) and
+// common/geometry (closed, orientation corrected): shared by every component that sends or
+// receives shapes, and by tests that check them.
+#include "common/geometry/geometry.hpp"
+#include "taut/msg/common.h"
+
+namespace taut::components {
+geometry::Polygon from_msg(const msg::Polygon& p);
+msg::Polygon to_msg(const geometry::Polygon& p);
+}  // namespace taut::components
