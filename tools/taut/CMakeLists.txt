@@ -1,6 +1,7 @@
 # The `taut` command line: monitoring tools (topic list|echo|hz, health) and one-shot
 # planning (plan); launch, run, sim and plot come with the system issues.
-add_executable(taut main.cpp topic_commands.cpp health_command.cpp plan_command.cpp goal_command.cpp)
+add_executable(taut main.cpp topic_commands.cpp health_command.cpp plan_command.cpp goal_command.cpp
+  launch_command.cpp)
 target_include_directories(taut PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(taut PRIVATE taut::runtime taut::dds taut::util taut::planning
-  taut::scenario taut::config taut::warnings)
+  taut::scenario taut::config taut::launch taut::warnings)

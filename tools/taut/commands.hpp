@@ -11,5 +11,6 @@ int topic_hz(const std::vector<std::string>& args);
 int health(const std::vector<std::string>& args);
 int plan(const std::vector<std::string>& args);
 int goal(const std::vector<std::string>& args);
+int launch_system(const std::vector<std::string>& args);
 
 }  // namespace taut::cli

@@ -17,6 +17,10 @@ Monitoring (run from any machine on the DDS domain; every command takes --domain
   taut topic hz TOPIC          receive rate with min, max and standard deviation of the period
   taut health                  a table of every component's Health sample
 
+Running a system:
+  taut launch FILE             start this machine's processes of a system description (YAML),
+                               restart crashed ones, stop all on SIGINT/SIGTERM
+
 Planning:
   taut plan --scenario FILE    plan once on a scenario's obstacles, treated as fully known
   taut goal --to X,Y           publish a MissionGoal on the domain (kept for late joiners)
@@ -51,6 +55,7 @@ int main(int argc, char** argv) {
   if (cmd == "health") return taut::cli::health({args.begin() + 1, args.end()});
   if (cmd == "plan") return taut::cli::plan({args.begin() + 1, args.end()});
   if (cmd == "goal") return taut::cli::goal({args.begin() + 1, args.end()});
+  if (cmd == "launch") return taut::cli::launch_system({args.begin() + 1, args.end()});
   std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return 2;
 }

@@ -1,0 +1,22 @@
+# taut-modeller config: every key is required; units are in the key names.
+known_obstacles_scenario: ""  # scenario whose obstacles flagged known are on the prior map (empty: none); a string
+max_pose_gap_s: 0.25  # a ping further than this from any navigation fix is skipped [s]; a number in [0.01, 5]
+# detection, evidence, polygons, C-obstacles, known area
+modeller:
+  detector: threshold  # threshold: amplitude above `threshold`; cfar: cell-averaging CFAR along each beam; one of: threshold, cfar
+  threshold: 50  # detection amplitude [0..255]; a number in [1, 255]
+  cfar_scale: 5  # CFAR: amplitude over training mean; a number in [1, 100]
+  cfar_training_bins: 8  # CFAR training bins each side; an integer in [1, 64]
+  cfar_guard_bins: 2  # CFAR guard bins each side; an integer in [0, 16]
+  cell_m: 0.5  # evidence grid cell size [m]; a number in [0.1, 5]
+  confirm_hits: 3  # hits before a cell is trusted; an integer in [1, 100]
+  clear_misses: 3  # a cell seen through this often (and more often than hit) is cleared; an integer in [1, 100]
+  age_out_s: 4  # unconfirmed cells not hit for this long go [s]; a number in [0.1, 600]
+  link_cells: 2  # cells this close belong to one obstacle; an integer in [1, 10]
+  simplify_m: 0.4  # outline simplification tolerance [m]; a number in [0, 5]
+  max_vertices: 48  # vertex bound per obstacle outline; an integer in [4, 1000]
+  clearance_m: 5  # d_c, growth into C-obstacles [m]; a number in [0, 500]
+  points_per_circle: 16  # vertices per circle of the growth; an integer in [8, 128]
+  known_area_simplify_m: 1  # known-area simplification tolerance [m]; a number in [0, 20]
+  known_area_min_move_m: 1  # add a footprint to the known area after this much motion [m]; a number in [0, 50]
+  known_area_min_turn_deg: 3  # ... or this much turn [deg]; a number in [0, 90]

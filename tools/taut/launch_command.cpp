@@ -1,0 +1,134 @@
+// taut launch FILE [--machine NAME]: run one machine's part of a system description.
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include "commands.hpp"
+#include "common/launch/shm.hpp"
+#include "common/launch/supervisor.hpp"
+#include "common/launch/system.hpp"
+#include "common/runtime/signals.hpp"
+#include "common/util/text.hpp"
+#include "tool_support.hpp"
+
+namespace taut::cli {
+
+namespace {
+// Runs `program --validate-config FILE` for every component with a config; false (with the
+// component's own error lines on stderr) if any refuses its file.
+bool validate_configs(const std::vector<launch::ChildSpec>& children) {
+  bool ok = true;
+  for (const auto& c : children) {
+    const auto it = std::find(c.argv.begin(), c.argv.end(), "--config");
+    if (it == c.argv.end() || it + 1 == c.argv.end()) continue;
+    const std::string program = launch::find_program(c.argv[0], {launch::self_dir()});
+    if (program.empty()) continue;  // Supervisor::add reports it
+    const std::string cmd = "'" + program + "' --validate-config '" + *(it + 1) + "' 2>&1";
+    std::FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) continue;
+    std::string out;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    const int st = ::pclose(p);
+    if (!(WIFEXITED(st) && WEXITSTATUS(st) == 0)) {
+      std::fprintf(stderr, "taut launch: %s: config %s refused:\n%s", c.name.c_str(),
+                   (it + 1)->c_str(), out.c_str());
+      ok = false;
+    }
+  }
+  return ok;
+}
+}  // namespace
+
+int launch_system(const std::vector<std::string>& args) {
+  util::Args a;
+  a.positional("FILE", "system description (YAML), e.g. deploy/systems/local.yaml")
+      .option("machine", "NAME", "which machine of the file this is (needed if it has several)")
+      .option("log-dir", "DIR", "also write each process's output to DIR/NAME.log")
+      .option("epoch", "S", "shared epoch of sim time, Unix seconds (0: now); give every "
+                            "machine of one system the same value", "0")
+      .option("for", "S", "stop everything after S wall seconds (0: run until SIGINT/SIGTERM)",
+              "0")
+      .flag("quiet", "do not copy the processes' output to stdout")
+      .flag("print-example", "print an example system description and exit");
+  if (int rc = parse_or_exit(a, args, "taut launch FILE [options]",
+                             "Starts this machine's processes of a system description, prefixes "
+                             "and captures their output, restarts crashed ones with backoff, and "
+                             "stops them all on SIGINT or SIGTERM within 2 s.",
+                             false);
+      rc >= 0) {
+    return rc;
+  }
+  if (a.has("print-example")) {
+    std::fputs(config::example_yaml<launch::SystemParams>().c_str(), stdout);
+    return 0;
+  }
+  launch::System system;
+  std::vector<launch::ChildSpec> children;
+  try {
+    system = launch::load_system(a.positionals().at(0));
+    launch::LaunchOptions lo;
+    lo.machine = a.get("machine");
+    lo.epoch_unix_s = a.get_double("epoch");
+    lo.log_dir = a.get("log-dir");
+    if (!lo.log_dir.empty()) ::mkdir(lo.log_dir.c_str(), 0755);
+    children = launch::machine_children(system, lo);
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut launch: %s\n", e.what());
+    return 2;
+  }
+  if (!validate_configs(children)) return 2;
+
+  const auto shm_before = launch::fastdds_shm_files();
+  launch::Supervisor::Options so;
+  so.output = a.has("quiet") ? nullptr : stdout;
+  so.backoff = launch::backoff_of(system.params);
+  so.on_event = [](const std::string&, const std::string&) { runtime::StopSignal::notify(); };
+  launch::Supervisor sup(so);
+  try {
+    for (auto& c : children) sup.add(c);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut launch: %s\n", e.what());
+    return 2;
+  }
+  std::printf("taut launch: %s, machine %s: %zu processes on domain %d at warp %s\n",
+              system.params.name.c_str(), a.get("machine").empty() ? system.params.machines[0].name.c_str()
+                                                                   : a.get("machine").c_str(),
+              children.size(), system.params.domain, config::format_number(system.params.warp).c_str());
+  std::fflush(stdout);
+  sup.start();
+  const double run_for = a.get_double("for");
+  const auto until = run_for > 0 ? std::chrono::system_clock::now() +
+                                       std::chrono::milliseconds(static_cast<long>(run_for * 1000))
+                                 : std::chrono::system_clock::time_point::max();
+  while (!runtime::StopSignal::requested() && !sup.all_done() &&
+         std::chrono::system_clock::now() < until) {
+    runtime::StopSignal::wait_until(
+        std::min(until, std::chrono::system_clock::now() + std::chrono::milliseconds(200)),
+        [&] { return sup.all_done(); });
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  sup.stop();
+  const double stop_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const auto shm = launch::clean_fastdds_shm(shm_before);
+  int restarts = 0, failed = 0;
+  for (const auto& s : sup.status()) {
+    restarts += s.restarts;
+    if (s.gave_up && s.last_exit != 0) ++failed;
+    std::printf("taut launch: %-16s starts %d, restarts %d, last exit %d%s\n", s.name.c_str(),
+                s.starts, s.restarts, s.last_exit, s.gave_up ? " (gave up)" : "");
+  }
+  std::printf("taut launch: stopped in %.0f ms; removed %d shared-memory files left behind\n",
+              stop_ms, shm.removed_files);
+  return failed > 0 ? 1 : 0;
+}
+
+}  // namespace taut::cli
