@@ -332,6 +332,18 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!-- Recorders (`taut run`): reliable, so a sample the writer still holds is repaired
+         instead of lost, with a deep history so a slow disk write does not drop samples;
+         volatile, so it matches every writer. -->
+    <data_reader profile_name="taut.recorder">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
     <!-- `taut health`: like taut.monitor, but reliable and durable, so the last Health of
          every component arrives at once. -->
     <data_reader profile_name="taut.monitor.durable">

@@ -18,6 +18,9 @@ Monitoring (run from any machine on the DDS domain; every command takes --domain
   taut health                  a table of every component's Health sample
 
 Running a system:
+  taut run MISSION.yaml        fly a mission with every component on this machine; records
+                               every sample, writes a summary and plots into a run folder
+  taut plot RUN                redraw a run folder's plots and summary from its recording
   taut launch FILE             start this machine's processes of a system description (YAML),
                                restart crashed ones, stop all on SIGINT/SIGTERM
 
@@ -56,6 +59,8 @@ int main(int argc, char** argv) {
   if (cmd == "plan") return taut::cli::plan({args.begin() + 1, args.end()});
   if (cmd == "goal") return taut::cli::goal({args.begin() + 1, args.end()});
   if (cmd == "launch") return taut::cli::launch_system({args.begin() + 1, args.end()});
+  if (cmd == "run") return taut::cli::run_mission({args.begin() + 1, args.end()});
+  if (cmd == "plot") return taut::cli::plot_run({args.begin() + 1, args.end()});
   std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return 2;
 }

@@ -1,0 +1,277 @@
+#include "run_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "common/dds/cdr.hpp"
+#include "common/dds/topics.hpp"
+#include "common/geometry/geometry.hpp"
+#include "common/util/json.hpp"
+
+namespace taut::cli {
+
+namespace {
+template <class T>
+void decode_into(const recording::Record& r, std::vector<T>& out) {
+  T s;
+  if (dds::from_cdr(r.cdr, s)) out.push_back(std::move(s));
+}
+
+double meta_double(const RunData& d, const std::string& key, double fallback = 0) {
+  auto it = d.meta.find(key);
+  if (it == d.meta.end() || it->second.empty()) return fallback;
+  try {
+    return std::stod(it->second);
+  } catch (const std::exception&) {
+    return fallback;
+  }
+}
+
+std::uint64_t counter(const msg::Health& h, const std::string& name) {
+  for (const auto& c : h.counters()) {
+    if (c.name() == name) return c.value();
+  }
+  return 0;
+}
+}  // namespace
+
+RunData load_run(const std::string& db_path) {
+  recording::RunDb db(db_path, recording::RunDb::Mode::kRead);
+  RunData d;
+  d.meta = db.all_meta();
+  bool sonar_seen = false;
+  db.for_each("", [&](const recording::Record& r) {
+    ++d.samples_per_topic[r.topic];
+    auto& stream = d.streams[r.topic][r.writer];
+    stream.reception_s.push_back(r.reception_s);
+    stream.seq.push_back(r.seq);
+    if (r.topic == dds::topics::kVehicleState.name) {
+      decode_into(r, d.states);
+    } else if (r.topic == dds::topics::kPlannedPath.name) {
+      decode_into(r, d.paths);
+    } else if (r.topic == dds::topics::kActuatorCommand.name) {
+      decode_into(r, d.commands);
+    } else if (r.topic == dds::topics::kHealth.name) {
+      decode_into(r, d.health);
+    } else if (r.topic == dds::topics::kMissionGoal.name) {
+      decode_into(r, d.goals);
+    } else if (r.topic == dds::topics::kObstacleMap.name) {
+      msg::ObstacleMap m;
+      if (dds::from_cdr(r.cdr, m)) d.last_map = std::move(m);
+    } else if (r.topic == dds::topics::kSonarImage.name) {
+      // Images are large: decode the first for the geometry, keep only the stamps of the rest.
+      d.ping_stamps_s.push_back(r.source_stamp_s);
+      if (!sonar_seen) {
+        msg::SonarImage img;
+        if (dds::from_cdr(r.cdr, img)) {
+          sonar_seen = true;
+          d.sonar_range_m = img.range_max_m();
+          d.sonar_fov_rad = img.fov_horizontal_rad();
+        }
+      }
+    }
+    return true;
+  });
+  return d;
+}
+
+RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
+  RunSummary s;
+  auto get = [&](const std::string& k) {
+    auto it = d.meta.find(k);
+    return it == d.meta.end() ? std::string() : it->second;
+  };
+  s.mission = mission.params.name;
+  s.outcome = get("outcome");
+  s.reason = get("reason");
+  s.warp = meta_double(d, "warp", 1);
+  const double goal_sim = meta_double(d, "goal_sim_s");
+  const double end_sim = meta_double(d, "end_sim_s");
+  const double goal_wall = meta_double(d, "goal_wall_s");
+  const double end_wall = meta_double(d, "end_wall_s");
+  s.travel_time_s = end_sim - goal_sim;
+  const auto& sc = mission.scenario;
+  s.straight_line_m = geometry::bg::distance(sc.start, sc.goal);
+  const auto obstacles = sc.obstacle_union();
+  s.min_clearance_m = std::numeric_limits<double>::infinity();
+  bool have_prev = false;
+  geometry::Point prev;
+  for (const auto& st : d.states) {
+    if (st.header().stamp_s() < goal_sim || (end_sim > 0 && st.header().stamp_s() > end_sim)) continue;
+    const geometry::Point p(st.truth().x_m(), st.truth().y_m());
+    if (have_prev) s.path_length_m += geometry::bg::distance(prev, p);
+    prev = p;
+    have_prev = true;
+    if (!obstacles.empty()) s.min_clearance_m = std::min(s.min_clearance_m, geometry::distance(p, obstacles));
+    s.nav_error_max_m = std::max(s.nav_error_max_m, st.nav_error_m());
+    s.final_distance_m = geometry::bg::distance(p, sc.goal);
+  }
+  if (!std::isfinite(s.min_clearance_m)) s.min_clearance_m = obstacles.empty() ? 1e9 : 0;
+  s.required_clearance_m = mission.params.clearance_m - mission.params.navigation.tolerance_m;
+  s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
+
+  // Health: the last sample of each process incarnation (component, pid), summed.
+  std::map<std::pair<std::string, std::uint32_t>, const msg::Health*> last;
+  for (const auto& h : d.health) last[{h.component_name(), h.pid()}] = &h;
+  for (const auto& [key, h] : last) {
+    for (const auto& t : h->topics()) {
+      auto& tm = s.topics[t.topic()];
+      (t.is_writer() ? tm.offered : tm.requested) += t.deadline_misses();
+    }
+    if (key.first == "taut-autopilot") {
+      s.safe_hold_entries += counter(*h, "safe_hold_entries");
+      s.safe_stop_entries += counter(*h, "safe_stop_entries");
+      s.resumes += counter(*h, "resumes");
+    }
+    if (key.first == "taut-planner") s.planner_cycles_over_budget += counter(*h, "cycles_over_budget");
+  }
+  // The recording: reception gaps longer than the deadline within the mission window.
+  for (const auto& [topic, writers] : d.streams) {
+    auto& tm = s.topics[topic];
+    tm.samples = d.samples_per_topic.at(topic);
+    const auto* spec = dds::find_topic(topic);
+    if (!spec || spec->nominal_rate_hz <= 0) continue;
+    const double deadline_wall = 1.5 / spec->nominal_rate_hz / s.warp;
+    for (const auto& [writer, st] : writers) {
+      for (std::size_t i = 1; i < st.reception_s.size(); ++i) {
+        if (st.seq[i] > st.seq[i - 1] + 1) tm.seq_gaps += st.seq[i] - st.seq[i - 1] - 1;
+        if (st.reception_s[i - 1] < goal_wall || st.reception_s[i] > end_wall) continue;
+        const double gap = st.reception_s[i] - st.reception_s[i - 1];
+        tm.max_gap_s = std::max(tm.max_gap_s, gap);
+        if (gap > deadline_wall) ++tm.recording_gaps;
+      }
+    }
+  }
+  for (const auto& [t, tm] : s.topics) s.deadline_misses_total += tm.offered + tm.requested;
+
+  std::vector<double> ages, plan;
+  for (const auto& c : d.commands) {
+    if (c.mode() == msg::AutopilotMode::AUTOPILOT_TRACKING && c.header().stamp_s() >= goal_sim) {
+      ages.push_back(c.header().stamp_s() - c.header().source_stamp_s());
+    }
+  }
+  for (const auto& p : d.paths) {
+    if (p.header().stamp_s() >= goal_sim) plan.push_back(p.planning_time_s());
+  }
+  s.data_age_s = util::summarize(ages);
+  s.planner_time_s = util::summarize(plan);
+  for (const auto& [k, v] : d.meta) {
+    if (k.rfind("restarts.", 0) == 0) s.restarts[k.substr(9)] = std::stoull(v);
+  }
+  return s;
+}
+
+std::string summary_json(const RunSummary& s) {
+  util::JsonWriter w;
+  w.begin_object();
+  w.key("mission"); w.value(std::string_view(s.mission));
+  w.key("outcome"); w.value(std::string_view(s.outcome));
+  w.key("reason"); w.value(std::string_view(s.reason));
+  w.key("warp"); w.value(s.warp);
+  w.key("travel_time_s"); w.value(s.travel_time_s);
+  w.key("path_length_m"); w.value(s.path_length_m);
+  w.key("straight_line_m"); w.value(s.straight_line_m);
+  w.key("final_distance_m"); w.value(s.final_distance_m);
+  w.key("min_clearance_m"); w.value(s.min_clearance_m);
+  w.key("required_clearance_m"); w.value(s.required_clearance_m);
+  w.key("clearance_ok"); w.value(s.clearance_ok);
+  w.key("nav_error_max_m"); w.value(s.nav_error_max_m);
+  w.key("deadline_misses_total"); w.value(s.deadline_misses_total);
+  w.key("topics");
+  w.begin_object();
+  for (const auto& [t, m] : s.topics) {
+    w.key(t);
+    w.begin_object();
+    w.key("samples"); w.value(m.samples);
+    w.key("offered_deadline_misses"); w.value(m.offered);
+    w.key("requested_deadline_misses"); w.value(m.requested);
+    w.key("recording_gaps_over_deadline"); w.value(m.recording_gaps);
+    w.key("max_reception_gap_s"); w.value(m.max_gap_s);
+    w.key("samples_missing_by_seq"); w.value(m.seq_gaps);
+    w.end_object();
+  }
+  w.end_object();
+  auto summary = [&](const char* name, const util::Summary& u) {
+    w.key(name);
+    w.begin_object();
+    w.key("count"); w.value(static_cast<std::uint64_t>(u.count));
+    w.key("p50"); w.value(u.p50);
+    w.key("p99"); w.value(u.p99);
+    w.key("max"); w.value(u.max);
+    w.end_object();
+  };
+  summary("data_age_s", s.data_age_s);
+  summary("planner_time_s", s.planner_time_s);
+  w.key("planner_cycles_over_budget"); w.value(s.planner_cycles_over_budget);
+  w.key("autopilot");
+  w.begin_object();
+  w.key("safe_hold_entries"); w.value(s.safe_hold_entries);
+  w.key("safe_stop_entries"); w.value(s.safe_stop_entries);
+  w.key("resumes"); w.value(s.resumes);
+  w.end_object();
+  w.key("restarts");
+  w.begin_object();
+  for (const auto& [k, v] : s.restarts) {
+    w.key(k);
+    w.value(v);
+  }
+  w.end_object();
+  w.end_object();
+  return w.str() + "\n";
+}
+
+std::string summary_text(const RunSummary& s) {
+  std::ostringstream o;
+  char b[512];
+  std::snprintf(b, sizeof b, "mission %s: %s (%s)\n", s.mission.c_str(), s.outcome.c_str(),
+                s.reason.c_str());
+  o << b;
+  std::snprintf(b, sizeof b,
+                "  travel time %.1f s (sim, warp %g), path %.1f m (straight line %.1f m), final "
+                "distance to goal %.1f m\n",
+                s.travel_time_s, s.warp, s.path_length_m, s.straight_line_m, s.final_distance_m);
+  o << b;
+  std::snprintf(b, sizeof b,
+                "  minimum clearance %.2f m to the true obstacles (required %.2f m: %s); "
+                "navigation error max %.2f m\n",
+                s.min_clearance_m, s.required_clearance_m, s.clearance_ok ? "ok" : "VIOLATED",
+                s.nav_error_max_m);
+  o << b;
+  std::snprintf(b, sizeof b,
+                "  data age (sonar ping to actuator command) p50 %.1f ms, p99 %.1f ms; planner "
+                "p50 %.2f ms, p99 %.2f ms, %llu cycles over budget\n",
+                s.data_age_s.p50 * 1e3, s.data_age_s.p99 * 1e3, s.planner_time_s.p50 * 1e3,
+                s.planner_time_s.p99 * 1e3,
+                static_cast<unsigned long long>(s.planner_cycles_over_budget));
+  o << b;
+  std::snprintf(b, sizeof b, "  autopilot: %llu SAFE_HOLD, %llu SAFE_STOP entries, %llu resumes\n",
+                static_cast<unsigned long long>(s.safe_hold_entries),
+                static_cast<unsigned long long>(s.safe_stop_entries),
+                static_cast<unsigned long long>(s.resumes));
+  o << b;
+  std::snprintf(b, sizeof b, "  deadline misses: %llu (Health, all topics)\n",
+                static_cast<unsigned long long>(s.deadline_misses_total));
+  o << b;
+  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %10s %8s\n", "topic", "samples", "offered",
+                "requested", "rec. gaps", "max gap ms", "missing");
+  o << b;
+  for (const auto& [t, m] : s.topics) {
+    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9llu %10.1f %8llu\n", t.c_str(),
+                  static_cast<unsigned long long>(m.samples),
+                  static_cast<unsigned long long>(m.offered),
+                  static_cast<unsigned long long>(m.requested),
+                  static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
+                  static_cast<unsigned long long>(m.seq_gaps));
+    o << b;
+  }
+  if (!s.restarts.empty()) {
+    o << "  restarts:";
+    for (const auto& [k, v] : s.restarts) o << " " << k << " " << v;
+    o << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace taut::cli

@@ -1,0 +1,76 @@
+#pragma once
+// What a run folder's recording says: the decoded samples `taut plot` draws and the summary
+// `taut run` writes (summary.json and summary.txt). Everything here is computed from the
+// recording and the mission, so a summary can be recomputed from a run folder alone.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/dds/types.hpp"
+#include "common/recording/run_db.hpp"
+#include "common/scenario/mission.hpp"
+#include "common/util/stats.hpp"
+
+namespace taut::cli {
+
+struct PingMark {
+  double stamp_s = 0;  // sim time of the ping
+};
+
+struct RunData {
+  std::map<std::string, std::string> meta;
+  std::vector<msg::VehicleState> states;
+  std::vector<msg::PlannedPath> paths;
+  std::vector<msg::ActuatorCommand> commands;
+  std::vector<msg::Health> health;
+  std::vector<msg::MissionGoal> goals;
+  msg::ObstacleMap last_map;  // the newest map (map_version 0 if none)
+  std::vector<double> ping_stamps_s;
+  double sonar_range_m = 100, sonar_fov_rad = 1.5708;
+  // Per topic, per writer: reception wall times (for gaps) and sequence numbers (for losses).
+  struct Stream {
+    std::vector<double> reception_s;
+    std::vector<std::uint64_t> seq;
+  };
+  std::map<std::string, std::map<std::string, Stream>> streams;
+  std::map<std::string, std::uint64_t> samples_per_topic;
+};
+
+// Reads a run's recording; throws recording::DbError.
+RunData load_run(const std::string& db_path);
+
+struct TopicMisses {
+  std::uint64_t offered = 0;     // writers' offered-deadline misses (Health)
+  std::uint64_t requested = 0;   // readers' requested-deadline misses (Health)
+  std::uint64_t recording_gaps = 0;  // reception gaps longer than the deadline in the recording
+  double max_gap_s = 0;          // [s, wall] longest reception gap in the mission window
+  std::uint64_t seq_gaps = 0;    // samples missing by sequence number in the recording
+  std::uint64_t samples = 0;
+};
+
+struct RunSummary {
+  std::string mission, outcome, reason;
+  double warp = 1;
+  double travel_time_s = 0;     // [s, sim] goal published to end
+  double path_length_m = 0;     // [m] true track length
+  double straight_line_m = 0;   // [m] start to goal
+  double min_clearance_m = 0;   // [m] closest approach of the true position to a true obstacle
+  double required_clearance_m = 0;  // d_c minus the navigation tolerance
+  bool clearance_ok = false;
+  double final_distance_m = 0;  // [m] true position to goal at the end
+  double nav_error_max_m = 0;
+  std::map<std::string, TopicMisses> topics;
+  std::uint64_t deadline_misses_total = 0;  // offered + requested over all topics (Health)
+  util::Summary data_age_s;     // ActuatorCommand stamp - source stamp, while tracking
+  util::Summary planner_time_s; // PlannedPath planning_time_s
+  std::uint64_t safe_hold_entries = 0, safe_stop_entries = 0, resumes = 0;
+  std::map<std::string, std::uint64_t> restarts;  // per process, from the launcher
+  std::uint64_t planner_cycles_over_budget = 0;
+};
+
+RunSummary summarize_run(const RunData& data, const scenario::Mission& mission);
+std::string summary_json(const RunSummary& s);
+std::string summary_text(const RunSummary& s);
+
+}  // namespace taut::cli
