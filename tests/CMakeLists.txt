@@ -52,6 +52,14 @@ add_dependencies(taut_component_tests taut-test-peer taut taut-sonar taut-modell
 gtest_discover_tests(taut_component_tests PROPERTIES LABELS component RESOURCE_LOCK dds_host
   DISCOVERY_TIMEOUT 30)
 
+# system: `taut launch` and `taut run` over the five component processes (whole missions).
+add_executable(taut_system_tests system/test_system.cpp)
+target_link_libraries(taut_system_tests PRIVATE taut_test_support GTest::gtest_main taut::warnings)
+add_dependencies(taut_system_tests taut taut-sonar taut-modeller taut-planner taut-autopilot
+  taut-vehicle)
+gtest_discover_tests(taut_system_tests PROPERTIES LABELS system RESOURCE_LOCK dds_host
+  DISCOVERY_TIMEOUT 30)
+
 # perf: benchmarks (tools/bench). They report medians and spread; they assert nothing.
 find_package(benchmark REQUIRED)
 add_executable(taut_bench_codec perf/bench_codec.cpp)

@@ -164,17 +164,19 @@ std::vector<TopicCount> RunDb::topics() const {
   return out;
 }
 
-void RunDb::for_each(const std::string& topic, const std::function<bool(const Record&)>& f) const {
+void RunDb::for_each(const std::string& topic, const std::function<bool(const Record&)>& f,
+                     const std::string& skip_payload_of) const {
   Stmt s;
-  const char* sql =
-      topic.empty()
-          ? "SELECT t.name, t.type, s.reception_s, s.stamp_s, s.source_stamp_s, s.seq, s.writer,"
-            " s.cdr FROM samples s JOIN topics t ON s.topic_id = t.id ORDER BY s.id"
-          : "SELECT t.name, t.type, s.reception_s, s.stamp_s, s.source_stamp_s, s.seq, s.writer,"
-            " s.cdr FROM samples s JOIN topics t ON s.topic_id = t.id WHERE t.name = ?"
-            " ORDER BY s.id";
-  if (sqlite3_prepare_v2(db_, sql, -1, &s.s, nullptr) != SQLITE_OK) fail("cannot read samples");
-  if (!topic.empty()) sqlite3_bind_text(s.s, 1, topic.c_str(), -1, SQLITE_TRANSIENT);
+  const std::string sql =
+      std::string("SELECT t.name, t.type, s.reception_s, s.stamp_s, s.source_stamp_s, s.seq,"
+                  " s.writer, CASE WHEN t.name = ?1 THEN NULL ELSE s.cdr END FROM samples s"
+                  " JOIN topics t ON s.topic_id = t.id") +
+      (topic.empty() ? "" : " WHERE t.name = ?2") + " ORDER BY s.id";
+  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &s.s, nullptr) != SQLITE_OK) {
+    fail("cannot read samples");
+  }
+  sqlite3_bind_text(s.s, 1, skip_payload_of.c_str(), -1, SQLITE_TRANSIENT);
+  if (!topic.empty()) sqlite3_bind_text(s.s, 2, topic.c_str(), -1, SQLITE_TRANSIENT);
   Record r;
   int rc;
   while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) {
@@ -188,7 +190,11 @@ void RunDb::for_each(const std::string& topic, const std::function<bool(const Re
     r.writer = w ? reinterpret_cast<const char*>(w) : "";
     const auto* blob = static_cast<const std::uint8_t*>(sqlite3_column_blob(s.s, 7));
     const int n = sqlite3_column_bytes(s.s, 7);
-    r.cdr.assign(blob, blob + n);
+    if (blob) {
+      r.cdr.assign(blob, blob + n);
+    } else {
+      r.cdr.clear();
+    }
     if (!f(r)) return;
   }
   if (rc != SQLITE_DONE) fail("reading samples failed");

@@ -65,7 +65,9 @@ class RunDb {
   std::map<std::string, std::string> all_meta() const;
   std::vector<TopicCount> topics() const;
   // Every record of `topic` (empty: all topics) in recording order; stop early by returning false.
-  void for_each(const std::string& topic, const std::function<bool(const Record&)>& f) const;
+  // Records of `skip_payload_of` come without their CDR bytes (large images: stamps only).
+  void for_each(const std::string& topic, const std::function<bool(const Record&)>& f,
+                const std::string& skip_payload_of = "") const;
 
  private:
   void exec(const char* sql) const;

@@ -41,7 +41,7 @@ RunData load_run(const std::string& db_path) {
   recording::RunDb db(db_path, recording::RunDb::Mode::kRead);
   RunData d;
   d.meta = db.all_meta();
-  bool sonar_seen = false;
+  std::vector<std::uint8_t> last_map;
   db.for_each("", [&](const recording::Record& r) {
     ++d.samples_per_topic[r.topic];
     auto& stream = d.streams[r.topic][r.writer];
@@ -58,21 +58,21 @@ RunData load_run(const std::string& db_path) {
     } else if (r.topic == dds::topics::kMissionGoal.name) {
       decode_into(r, d.goals);
     } else if (r.topic == dds::topics::kObstacleMap.name) {
-      msg::ObstacleMap m;
-      if (dds::from_cdr(r.cdr, m)) d.last_map = std::move(m);
+      last_map = r.cdr;  // only the newest is drawn
     } else if (r.topic == dds::topics::kSonarImage.name) {
-      // Images are large: decode the first for the geometry, keep only the stamps of the rest.
-      d.ping_stamps_s.push_back(r.source_stamp_s);
-      if (!sonar_seen) {
-        msg::SonarImage img;
-        if (dds::from_cdr(r.cdr, img)) {
-          sonar_seen = true;
-          d.sonar_range_m = img.range_max_m();
-          d.sonar_fov_rad = img.fov_horizontal_rad();
-        }
-      }
+      d.ping_stamps_s.push_back(r.source_stamp_s);  // images are large: stamps only
     }
     return true;
+  }, std::string(dds::topics::kSonarImage.name));
+  if (!last_map.empty()) dds::from_cdr(last_map, d.last_map);
+  // The sonar geometry from the first image.
+  db.for_each(std::string(dds::topics::kSonarImage.name), [&](const recording::Record& r) {
+    msg::SonarImage img;
+    if (dds::from_cdr(r.cdr, img)) {
+      d.sonar_range_m = img.range_max_m();
+      d.sonar_fov_rad = img.fov_horizontal_rad();
+    }
+    return false;
   });
   return d;
 }

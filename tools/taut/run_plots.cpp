@@ -97,14 +97,14 @@ std::vector<std::string> draw_run_plots(const RunData& d, const scenario::Missio
   const Style truth_obstacle{{0.25, 0.25, 0.25, 1}, {0.45, 0.45, 0.45, 0.55}, 1.2, {}};
   const Style c_obstacle{{0.85, 0.2, 0.15, 0.9}, {0.95, 0.4, 0.3, 0.12}, 1.0, {5, 3}};
   const Style modelled{{0.1, 0.3, 0.9, 1}, {0.1, 0.3, 0.9, 0.15}, 1.4, {}};
-  const Style old_path{{0.95, 0.6, 0.1, 0.45}, {0, 0, 0, 0}, 0.8, {}};
+  const Style old_path{{0.95, 0.55, 0.1, 0.8}, {0, 0, 0, 0}, 1.0, {}};
   const Style last_path{{0.95, 0.5, 0.0, 1}, {0, 0, 0, 0}, 2.0, {6, 3}};
   const Style track_style{{0, 0, 0, 1}, {0, 0, 0, 0}, 2.2, {}};
-  // Sonar footprints, every 5 s of sim time.
+  // Sonar footprints, every 10 s of sim time.
   double next_ping = -1e18;
   for (double t : d.ping_stamps_s) {
     if (t < goal_sim || t > end_sim || t < next_ping) continue;
-    next_ping = t + 5.0;
+    next_ping = t + 10.0;
     const auto* s = state_at(d.states, t);
     if (!s) continue;
     const auto sec = geometry::sector(geometry::Point(s->nav().x_m(), s->nav().y_m()),

@@ -1,0 +1,19 @@
+# A basin with known walls and one unknown obstacle, still water
+name: basin
+description: "A basin with known walls and one unknown obstacle, still water"
+scenario: deploy/scenarios/basin.yaml
+speed_mps: 1.5
+clearance_m: 10
+goal_tolerance_m: 5
+timeout_s: 900
+collision_distance_m: 0.8
+current:
+  model: constant
+  speed_mps: 0
+  direction_deg: 180
+  use_estimate: false
+navigation:
+  position_noise_m: 0
+  drift_north_mps: 0
+  drift_east_mps: 0
+  tolerance_m: 1

@@ -1,0 +1,19 @@
+# Fig. 5: a long wall across the way; wall following finds the short end
+name: fig5
+description: "Fig. 5: a long wall across the way; wall following finds the short end"
+scenario: deploy/scenarios/fig5_wall.yaml
+speed_mps: 1.5
+clearance_m: 10
+goal_tolerance_m: 5
+timeout_s: 1800
+collision_distance_m: 0.8
+current:
+  model: constant
+  speed_mps: 0.5144
+  direction_deg: 180
+  use_estimate: false
+navigation:
+  position_noise_m: 0
+  drift_north_mps: 0
+  drift_east_mps: 0
+  tolerance_m: 1

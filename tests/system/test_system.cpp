@@ -1,0 +1,262 @@
+// System tier: `taut launch` and `taut run` over the five real component processes and real
+// DDS traffic, on a test-private domain, checked from their outputs, run folders and the
+// process table.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "tests/support/process.hpp"
+
+namespace taut::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string temp_dir(const std::string& tag) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("taut-system-" + std::to_string(::getpid()) + "-" + tag);
+  fs::remove_all(p);
+  return p.string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string mission(const std::string& name) {
+  return std::string(TAUT_SOURCE_DIR) + "/deploy/missions/" + name + ".yaml";
+}
+
+// The number after "key": in `json`, searching from the first occurrence of `after` (if given).
+double json_number(const std::string& json, const std::string& key, const std::string& after = "") {
+  std::size_t from = 0;
+  if (!after.empty()) {
+    from = json.find("\"" + after + "\"");
+    if (from == std::string::npos) ADD_FAILURE() << "no \"" << after << "\" in " << json;
+  }
+  const std::size_t at = json.find("\"" + key + "\":", from == std::string::npos ? 0 : from);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no \"" << key << "\" in " << json;
+    return -1;
+  }
+  return std::stod(json.substr(at + key.size() + 3));
+}
+
+std::string json_text(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\":\"([^\"]*)\"");
+  std::smatch m;
+  return std::regex_search(json, m, re) ? m[1].str() : std::string();
+}
+
+bool alive(int pid) { return pid > 0 && ::kill(pid, 0) == 0; }
+
+// PIDs of processes whose command line contains `needle` (our children name their run folder).
+std::vector<int> pids_with(const std::string& needle) {
+  std::vector<int> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = slurp(e.path().string() + "/cmdline");
+    std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+    if (cmd.find(needle) != std::string::npos && std::stoi(name) != ::getpid()) {
+      out.push_back(std::stoi(name));
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> new_shm_files(const std::vector<std::string>& before) {
+  std::vector<std::string> out;
+  for (const auto& f : shm_files()) {
+    if (std::find(before.begin(), before.end(), f) == before.end()) out.push_back(f);
+  }
+  return out;
+}
+
+// The pid from the launcher's "[NAME] -- started, pid N" line, the `nth` one (0-based).
+int started_pid(const std::string& out, const std::string& name, int nth) {
+  const std::regex re("\\[" + name + "\\] -- started, pid ([0-9]+)");
+  int i = 0;
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), re); it != std::sregex_iterator(); ++it) {
+    if (i++ == nth) return std::stoi((*it)[1].str());
+  }
+  return 0;
+}
+
+void write(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+}
+
+std::string two_component_system(int domain) {
+  return "name: test\ndomain: " + std::to_string(domain) +
+         "\nqos_file: \"\"\nwarp: 1\nparticipant_profile: taut.participant\n"
+         "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: 11811}\n"
+         "restart: {backoff_initial_s: 0.2, backoff_max_s: 1, stable_after_s: 30, max_restarts: 3}\n"
+         "machines:\n  - name: here\n    components:\n"
+         "      - {name: vehicle, program: taut-vehicle, config: \"\", args: \"\", restart: on-failure}\n"
+         "      - {name: autopilot, program: taut-autopilot, config: \"\", args: \"\", restart: on-failure}\n";
+}
+
+TEST(Launch, RestartsAKilledProcessForwardsSigtermAndLeavesNothing) {
+  const std::string dir = temp_dir("launch");
+  fs::create_directories(dir);
+  write(dir + "/system.yaml", two_component_system(private_domain(1)));
+  const auto shm_before = shm_files();
+  Process launch({bin("taut"), "launch", dir + "/system.yaml", "--log-dir", dir + "/logs"});
+  ASSERT_TRUE(wait_until([&] { return started_pid(launch.out(), "autopilot", 0) > 0 &&
+                                      started_pid(launch.out(), "vehicle", 0) > 0; }, 10))
+      << launch.out() << launch.err();
+  const int vehicle = started_pid(launch.out(), "vehicle", 0);
+  const int autopilot = started_pid(launch.out(), "autopilot", 0);
+  // The components' own output is prefixed and captured.
+  ASSERT_TRUE(wait_until([&] { return fs::exists(dir + "/logs/vehicle.log"); }, 5));
+
+  ::kill(autopilot, SIGKILL);
+  ASSERT_TRUE(wait_until([&] { return started_pid(launch.out(), "autopilot", 1) > 0; }, 10))
+      << launch.out();
+  EXPECT_NE(launch.out().find("[autopilot] -- killed by signal 9 (Killed); restart 1 in 0.20 s"),
+            std::string::npos)
+      << launch.out();
+  const int autopilot2 = started_pid(launch.out(), "autopilot", 1);
+  EXPECT_TRUE(alive(autopilot2));
+  EXPECT_TRUE(alive(vehicle));
+  const auto t0 = std::chrono::steady_clock::now();
+  launch.signal(SIGTERM);
+  const int rc = launch.wait(10);
+  const double stop_s = since(t0);
+  std::printf("[ measure ] taut launch stopped 2 processes in %.3f s after SIGTERM\n", stop_s);
+  EXPECT_EQ(rc, 0) << launch.out() << launch.err();
+  EXPECT_LT(stop_s, 2.0);
+  EXPECT_FALSE(alive(vehicle));
+  EXPECT_FALSE(alive(autopilot2));
+  EXPECT_NE(launch.out().find("autopilot        starts 2, restarts 1"), std::string::npos)
+      << launch.out();
+  // The SIGKILLed autopilot's shared-memory files were removed by the launcher.
+  EXPECT_EQ(new_shm_files(shm_before), std::vector<std::string>{}) << launch.out();
+  fs::remove_all(dir);
+}
+
+TEST(Launch, BadSystemFileIsRefusedWithFileLineAndKey) {
+  const std::string dir = temp_dir("badlaunch");
+  fs::create_directories(dir);
+  std::string text = two_component_system(private_domain(2));
+  text.replace(text.find("warp: 1"), 7, "warp: fast");
+  write(dir + "/system.yaml", text);
+  const auto r = run({bin("taut"), "launch", dir + "/system.yaml"}, 10);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(dir + "/system.yaml:4: warp: expected a number"), std::string::npos) << r.err;
+  // An unknown machine is named with the ones that exist.
+  write(dir + "/system.yaml", two_component_system(private_domain(2)));
+  const auto r2 = run({bin("taut"), "launch", dir + "/system.yaml", "--machine", "there"}, 10);
+  EXPECT_EQ(r2.code, 2);
+  EXPECT_NE(r2.err.find("no machine named 'there' (machines: here)"), std::string::npos) << r2.err;
+  fs::remove_all(dir);
+}
+
+// A whole mission over the five processes at warp 4: goal reached, clearance kept, run folder
+// complete, nothing of ours left running or in /dev/shm.
+TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
+  const std::string dir = temp_dir("fig6a");
+  const auto shm_before = shm_files();
+  const auto r = run({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--domain",
+                      std::to_string(private_domain(3)), "--out", dir},
+                     280);
+  std::printf("%s", r.out.c_str());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const std::string json = slurp(dir + "/summary.json");
+  EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
+  // Clearance: at least d_c minus the stated navigation tolerance (10 - 1 m).
+  EXPECT_GE(json_number(json, "min_clearance_m"), 9.0) << json;
+  EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos);
+  EXPECT_LE(json_number(json, "final_distance_m"), 5.0);
+  // The path goes around the obstacles: longer than the straight line, not absurdly so.
+  EXPECT_GT(json_number(json, "path_length_m"), 300.0);
+  EXPECT_LT(json_number(json, "path_length_m"), 400.0);
+  // Every topic was recorded, none lost by sequence number.
+  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
+                        "taut/planned_path", "taut/actuator_command", "taut/health"}) {
+    EXPECT_GT(json_number(json, "samples", t), 100) << t;
+    EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
+  }
+  EXPECT_GT(json_number(json, "p99", "planner_time_s"), 0);
+  for (const char* f : {"map.png", "map.svg", "heading.png", "heading.svg", "summary.txt",
+                        "recording.sqlite", "system.yaml", "logs/planner.log"}) {
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  }
+  EXPECT_GT(fs::file_size(dir + "/map.png"), 10000u);
+  EXPECT_TRUE(pids_with(dir).empty());
+  EXPECT_EQ(new_shm_files(shm_before), std::vector<std::string>{});
+
+  // `taut plot` redraws from the recording alone.
+  fs::remove(dir + "/map.png");
+  const auto p = run({bin("taut"), "plot", dir}, 60);
+  EXPECT_EQ(p.code, 0) << p.err;
+  EXPECT_TRUE(fs::exists(dir + "/map.png"));
+  fs::remove_all(dir);
+}
+
+// 60 s at 15 Hz (warp 1): zero deadline misses on every topic, from the components' Health and
+// from the recording's reception gaps.
+TEST(Run, SixtySecondSoakHasNoDeadlineMiss) {
+  const std::string dir = temp_dir("soak");
+  const auto r = run({bin("taut"), "run", mission("fig6a"), "--warp", "1", "--timeout", "60",
+                      "--domain", std::to_string(private_domain(4)), "--out", dir, "--no-plots"},
+                     200);
+  std::printf("%s", r.out.c_str());
+  ASSERT_EQ(r.code, 4) << r.out << r.err;  // the run ends at its timeout
+  const std::string json = slurp(dir + "/summary.json");
+  EXPECT_EQ(json_text(json, "outcome"), "timeout");
+  EXPECT_GE(json_number(json, "travel_time_s"), 60.0);
+  EXPECT_EQ(json_number(json, "deadline_misses_total"), 0) << json;
+  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
+                        "taut/planned_path", "taut/actuator_command"}) {
+    EXPECT_EQ(json_number(json, "offered_deadline_misses", t), 0) << t;
+    EXPECT_EQ(json_number(json, "requested_deadline_misses", t), 0) << t;
+    EXPECT_EQ(json_number(json, "recording_gaps_over_deadline", t), 0) << t;
+    EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
+    EXPECT_GT(json_number(json, "samples", t), 800) << t;  // 60 s at 15-20 Hz
+  }
+  fs::remove_all(dir);
+}
+
+// Kill the planner mid-mission: the launcher restarts it, the autopilot's safe mode covers the
+// gap, and the mission still reaches its goal.
+TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
+  const std::string dir = temp_dir("kill");
+  Process runp({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--domain",
+                std::to_string(private_domain(5)), "--out", dir, "--no-plots"});
+  // Wait until the vehicle is under way (40 s of sim time after the goal).
+  ASSERT_TRUE(wait_until([&] { return std::regex_search(runp.out(), std::regex("t +[4-9][0-9]\\.[0-9] s")); },
+                         120))
+      << runp.out() << runp.err();
+  const auto planners = pids_with(dir + "/config/planner.yaml");
+  ASSERT_EQ(planners.size(), 1u);
+  ::kill(planners[0], SIGKILL);
+  const int rc = runp.wait(280);
+  std::printf("%s", runp.out().c_str());
+  ASSERT_EQ(rc, 0) << runp.out() << runp.err();
+  const std::string json = slurp(dir + "/summary.json");
+  EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
+  EXPECT_EQ(json_number(json, "planner", "restarts"), 1) << json;
+  EXPECT_GE(json_number(json, "safe_hold_entries"), 1) << json;
+  EXPECT_GE(json_number(json, "resumes"), 1) << json;
+  EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
+  EXPECT_TRUE(pids_with(dir).empty());
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace taut::test
