@@ -36,7 +36,10 @@ void Autopilot::on_path(const PathInput& path, double now) {
   path_ = path;
   have_path_ = true;
   path_received_s_ = now;
-  fresh_streak_ = now - path.source_stamp_s <= p_.max_data_age_s ? fresh_streak_ + 1 : 0;
+  // Only paths to follow count toward leaving a safe mode: a planner that restarted and has
+  // not yet received the mission (NO_GOAL) is no reason to resume.
+  const bool usable = path.kind == PathKind::kFollow || path.kind == PathKind::kGoalReached;
+  fresh_streak_ = usable && now - path.source_stamp_s <= p_.max_data_age_s ? fresh_streak_ + 1 : 0;
 }
 
 void Autopilot::on_nav(const NavInput& nav, double now) {
@@ -95,7 +98,10 @@ AutopilotOutput Autopilot::update(double now) {
         enter(Mode::kSafeHold, now);
       } else if (path_.kind == PathKind::kNoPath) {
         enter(Mode::kSafeStop, now);
-      } else if (path_.kind != PathKind::kFollow) {
+      } else if (path_.kind == PathKind::kNoGoal) {
+        // Under way, the planner lost the mission (it restarted): hold, as for stale paths.
+        enter(Mode::kSafeHold, now);
+      } else if (path_.kind == PathKind::kGoalReached) {
         enter(Mode::kIdle, now);
       }
       break;
@@ -106,7 +112,7 @@ AutopilotOutput Autopilot::update(double now) {
       } else if (nav_fresh && fresh && fresh_streak_ >= p_.resume_after_paths) {
         if (path_.kind == PathKind::kFollow) {
           enter(Mode::kTracking, now);
-        } else if (path_.kind != PathKind::kNoPath) {
+        } else if (path_.kind == PathKind::kGoalReached) {
           enter(Mode::kIdle, now);
         }
       } else if (mode_ == Mode::kSafeHold && now - mode_since_s_ >= p_.safe_hold_s) {

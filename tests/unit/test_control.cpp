@@ -319,6 +319,29 @@ TEST(FailSafe, PlannerStatusesMapToModes) {
   EXPECT_EQ(ap.update(0.5).mode, Mode::kIdle);
 }
 
+// A planner that restarts mid-mission says NO_GOAL until the durable MissionGoal reaches it:
+// under way that is a reason to hold, not to go idle, and it does not count toward resuming.
+TEST(FailSafe, RestartedPlannerWithoutGoalHoldsAndResumesOnFreshPaths) {
+  Autopilot ap(AutopilotParams{});
+  ap.on_nav({}, 0.0);
+  ap.on_path({PathKind::kFollow, 0.0, 1.5, 0.0}, 0.0);
+  ASSERT_EQ(ap.update(0.0).mode, Mode::kTracking);
+  double t = 0.05;
+  for (int i = 0; i < 5; ++i, t += 0.05) {
+    ap.on_nav({}, t);
+    ap.on_path({PathKind::kNoGoal, 0.0, 0.0, t}, t);
+    EXPECT_EQ(ap.update(t).mode, Mode::kSafeHold) << t;
+  }
+  for (int i = 0; i < 3; ++i, t += 0.05) {
+    ap.on_nav({}, t);
+    ap.on_path({PathKind::kFollow, 0.0, 1.5, t}, t);
+    ap.update(t);
+  }
+  EXPECT_EQ(ap.update(t).mode, Mode::kTracking);
+  EXPECT_EQ(ap.counters().safe_hold_entries, 1u);
+  EXPECT_EQ(ap.counters().resumes, 1u);
+}
+
 TEST(CurrentModel, GaussMarkovCurrentMatchesItsConfiguredLaw) {
   vehicle::CurrentParams p;
   p.speed_mps = 0.5;

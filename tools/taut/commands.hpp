@@ -14,5 +14,8 @@ int goal(const std::vector<std::string>& args);
 int launch_system(const std::vector<std::string>& args);
 int run_mission(const std::vector<std::string>& args);
 int plot_run(const std::vector<std::string>& args);
+int export_run(const std::vector<std::string>& args);
+int replay_run(const std::vector<std::string>& args);
+int scenario_random(const std::vector<std::string>& args);
 
 }  // namespace taut::cli

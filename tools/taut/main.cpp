@@ -21,11 +21,14 @@ Running a system:
   taut run MISSION.yaml        fly a mission with every component on this machine; records
                                every sample, writes a summary and plots into a run folder
   taut plot RUN                redraw a run folder's plots and summary from its recording
+  taut export RUN --topic T    one topic of a recording as CSV (--csv) or JSON lines (--json)
+  taut replay RUN              republish a recording on a DDS domain with its recorded timing
   taut launch FILE             start this machine's processes of a system description (YAML),
                                restart crashed ones, stop all on SIGINT/SIGTERM
 
 Planning:
   taut plan --scenario FILE    plan once on a scenario's obstacles, treated as fully known
+  taut scenario random         write a random obstacle field (seeded) as a scenario file
   taut goal --to X,Y           publish a MissionGoal on the domain (kept for late joiners)
 
 Components are separate binaries: taut-sonar, taut-modeller, taut-planner, taut-autopilot,
@@ -61,6 +64,15 @@ int main(int argc, char** argv) {
   if (cmd == "launch") return taut::cli::launch_system({args.begin() + 1, args.end()});
   if (cmd == "run") return taut::cli::run_mission({args.begin() + 1, args.end()});
   if (cmd == "plot") return taut::cli::plot_run({args.begin() + 1, args.end()});
+  if (cmd == "export") return taut::cli::export_run({args.begin() + 1, args.end()});
+  if (cmd == "scenario") {
+    if (args.size() < 2 || args[1] != "random") {
+      std::fprintf(stderr, "taut scenario: expected 'random'\n");
+      return 2;
+    }
+    return taut::cli::scenario_random({args.begin() + 2, args.end()});
+  }
+  if (cmd == "replay") return taut::cli::replay_run({args.begin() + 1, args.end()});
   std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return 2;
 }

@@ -1,0 +1,72 @@
+// taut scenario random --seed S: write a random obstacle field as a scenario file.
+#include <cstdio>
+#include <fstream>
+
+#include "commands.hpp"
+#include "common/scenario/random_field.hpp"
+#include "tool_support.hpp"
+
+namespace taut::cli {
+
+int scenario_random(const std::vector<std::string>& args) {
+  const scenario::RandomFieldParams d;
+  util::Args a;
+  a.option("seed", "S", "random seed", std::to_string(d.seed))
+      .option("obstacles", "N", "number of obstacles", std::to_string(d.obstacles))
+      .option("length", "M", "start (0, 0) to goal (M, 0), northward [m]", config::format_number(d.length_m))
+      .option("width", "M", "the field spans east -M/2 .. M/2 [m]", config::format_number(d.width_m))
+      .option("size", "MIN,MAX", "obstacle diameter range [m]",
+              config::format_number(d.size_min_m) + "," + config::format_number(d.size_max_m))
+      .option("keep-clear", "M", "no obstacle within M of the start or goal [m]",
+              config::format_number(d.keep_clear_m))
+      .option("gap", "M", "least gap between obstacles [m]", config::format_number(d.min_gap_m))
+      .option("out", "FILE", "write here instead of stdout");
+  if (int rc = parse_or_exit(a, args, "taut scenario random [options]",
+                             "Writes a random field of convex obstacles between a start and a goal "
+                             "as a scenario file; the same seed gives the same field.",
+                             false);
+      rc >= 0) {
+    return rc;
+  }
+  scenario::RandomFieldParams p;
+  double smin = 0, smax = 0;
+  try {
+    p.seed = static_cast<std::uint32_t>(a.get_int("seed"));
+    p.obstacles = static_cast<int>(a.get_int("obstacles"));
+    p.length_m = a.get_double("length");
+    p.width_m = a.get_double("width");
+    p.keep_clear_m = a.get_double("keep-clear");
+    p.min_gap_m = a.get_double("gap");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut scenario random: %s\n", e.what());
+    return 2;
+  }
+  if (!parse_pair(a.get("size"), smin, smax) || !(smin > 0) || smax < smin) {
+    std::fprintf(stderr, "taut scenario random: --size: expected MIN,MAX with 0 < MIN <= MAX, got '%s'\n",
+                 a.get("size").c_str());
+    return 2;
+  }
+  p.size_min_m = smin;
+  p.size_max_m = smax;
+  if (p.obstacles < 0 || !(p.length_m > 0) || !(p.width_m > 0)) {
+    std::fprintf(stderr, "taut scenario random: --obstacles >= 0, --length and --width > 0\n");
+    return 2;
+  }
+  try {
+    const std::string text = scenario::scenario_yaml(scenario::random_field(p));
+    scenario::load_scenario_text(text, "<generated>");  // it must load back
+    if (a.has("out")) {
+      std::ofstream f(a.get("out"));
+      f << text;
+      if (!f) throw std::runtime_error("cannot write " + a.get("out"));
+    } else {
+      std::fputs(text.c_str(), stdout);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut scenario random: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace taut::cli
