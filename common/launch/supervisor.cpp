@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -166,6 +167,7 @@ void Supervisor::spawn(Child& c) {
     return;
   }
   const pid_t parent = ::getpid();
+  const int nice = c.spec.nice;
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -188,6 +190,10 @@ void Supervisor::spawn(Child& c) {
     if (devnull >= 0) ::dup2(devnull, 0);
     ::dup2(fds[1], 1);
     ::dup2(fds[1], 2);
+    if (nice != 0 && ::setpriority(PRIO_PROCESS, 0, nice) != 0) {
+      const char* msg = "-- could not set the configured niceness (needs root or CAP_SYS_NICE); running at the launcher's\n";
+      (void)!::write(2, msg, std::strlen(msg));
+    }
     ::execve(c.program.c_str(), argv.data(), envp.data());
     const char* msg = "exec failed\n";
     (void)!::write(2, msg, std::strlen(msg));

@@ -39,6 +39,8 @@ struct ChildSpec {
   std::vector<std::string> env;    // extra KEY=VALUE entries over our environment
   RestartPolicy restart = RestartPolicy::kOnFailure;
   std::string log_file;            // the child's output is also appended here (empty: not)
+  int nice = 0;                    // scheduling niceness of the child (negative needs root or
+                                   // CAP_SYS_NICE; refused, the child runs at ours and says so)
 };
 
 struct ChildStatus {

@@ -124,6 +124,7 @@ std::vector<ChildSpec> machine_children(const System& system, const LaunchOption
     s.env = env;
     s.restart = parse_restart_policy(c.restart);
     s.log_file = log_of(c.name);
+    s.nice = c.nice;
     out.push_back(std::move(s));
   }
   return out;

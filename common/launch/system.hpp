@@ -18,6 +18,7 @@ struct ComponentEntry {
   std::string config;   // relative to the system file's directory; empty: built-in defaults
   std::string args;     // extra arguments, separated by spaces
   std::string restart = "on-failure";
+  int nice = 0;
   template <class V> void describe(V& v) {
     v.text("name", name, "name of this process, unique on its machine (prefix of its log lines)");
     v.text("program", program,
@@ -28,6 +29,9 @@ struct ComponentEntry {
     v.text("args", args, "extra arguments, separated by spaces (empty: none)");
     v.choice("restart", restart, {"never", "on-failure", "always"},
              "restart after an exit: never, on-failure (non-zero status or a signal), always");
+    v.integer("nice", nice, -20, 19,
+              "scheduling niceness (negative: ahead of tools and recorders; needs root or "
+              "CAP_SYS_NICE, else the process runs at the launcher's and says so)");
   }
 };
 

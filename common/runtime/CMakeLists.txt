@@ -4,7 +4,7 @@ add_library(taut::clock ALIAS taut_clock)
 target_include_directories(taut_clock PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_clock PRIVATE taut::warnings)
 
-add_library(taut_runtime STATIC signals.cpp component.cpp main.cpp data_path.cpp)
+add_library(taut_runtime STATIC signals.cpp component.cpp main.cpp data_path.cpp memory.cpp)
 add_library(taut::runtime ALIAS taut_runtime)
 target_include_directories(taut_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_runtime PUBLIC taut::clock taut::dds taut::config taut::util

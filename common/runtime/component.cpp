@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "common/runtime/memory.hpp"
 #include "common/runtime/signals.hpp"
 
 namespace taut::runtime {
@@ -101,6 +102,10 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
     c.value(value);
     h.counters().push_back(std::move(c));
   }
+  msg::Counter faults;  // every component: pages read back from disk (stalls)
+  faults.name("major_page_faults");
+  faults.value(major_page_faults());
+  h.counters().push_back(std::move(faults));
   writer_.write(h, now, now);
 }
 

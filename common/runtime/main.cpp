@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "common/runtime/memory.hpp"
 #include "common/runtime/signals.hpp"
 #include "common/util/args.hpp"
 
@@ -57,6 +58,7 @@ int component_main(int argc, char** argv, const ComponentInfo& info,
       .flag("print-example-config", "print a complete, commented config and exit")
       .flag("print-interface", "print topics in and out, types and QoS profiles, and exit")
       .option("run-for", "S", "stop by itself after S wall seconds (0: run until stopped)", "0")
+      .flag("no-memory-lock", "do not lock pages in RAM (by default they are, as touched)")
       .flag("help", "show this help and exit");
   add_runtime_options(args);
   try {
@@ -111,6 +113,12 @@ int component_main(int argc, char** argv, const ComponentInfo& info,
   if (!args.has("config")) {
     std::fprintf(stderr, "%s: no --config given, running on the built-in defaults\n",
                  info.name.c_str());
+  }
+  if (!args.has("no-memory-lock")) {
+    if (const std::string why = lock_memory(); !why.empty()) {
+      std::fprintf(stderr, "%s: warning: memory not locked, page-ins may stall cycles: %s\n",
+                   info.name.c_str(), why.c_str());
+    }
   }
   try {
     return run_component(info, std::move(component), options);

@@ -9,6 +9,7 @@
 #include "common/dds/topics.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/util/json.hpp"
+#include "common/util/text.hpp"
 
 namespace taut::cli {
 
@@ -54,7 +55,9 @@ RunData load_run(const std::string& db_path) {
     } else if (r.topic == dds::topics::kActuatorCommand.name) {
       decode_into(r, d.commands);
     } else if (r.topic == dds::topics::kHealth.name) {
+      const std::size_t before = d.health.size();
       decode_into(r, d.health);
+      if (d.health.size() > before) d.health_rx.push_back(r.reception_s);
     } else if (r.topic == dds::topics::kMissionGoal.name) {
       decode_into(r, d.goals);
     } else if (r.topic == dds::topics::kObstacleMap.name) {
@@ -65,6 +68,12 @@ RunData load_run(const std::string& db_path) {
     return true;
   }, std::string(dds::topics::kSonarImage.name));
   if (!last_map.empty()) dds::from_cdr(last_map, d.last_map);
+  if (auto it = d.meta.find("host_stalls"); it != d.meta.end()) {
+    for (const auto& item : util::split(it->second, ';')) {
+      const auto parts = util::split(item, ',');
+      if (parts.size() == 2) d.host_stalls.push_back({std::stod(parts[0]), std::stod(parts[1])});
+    }
+  }
   // The sonar geometry from the first image.
   db.for_each(std::string(dds::topics::kSonarImage.name), [&](const recording::Record& r) {
     msg::SonarImage img;
@@ -112,6 +121,38 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   s.required_clearance_m = mission.params.clearance_m - mission.params.navigation.tolerance_m;
   s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
 
+  // Host stalls: any overlap with [a, b] (wall seconds).
+  auto stalled = [&](double a, double b) {
+    for (const auto& st : d.host_stalls) {
+      if (st.start_s <= b && st.start_s + st.duration_s >= a) return true;
+    }
+    return false;
+  };
+  s.host_stalls = d.host_stalls.size();
+  for (const auto& st : d.host_stalls) s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
+  // Misses that grew between two Health samples of one process while the host stalled.
+  {
+    std::map<std::pair<std::string, std::uint32_t>, std::pair<const msg::Health*, double>> previous;
+    for (std::size_t i = 0; i < d.health.size(); ++i) {
+      const auto& h = d.health[i];
+      const double rx = d.health_rx[i];
+      auto& p = previous[{h.component_name(), h.pid()}];
+      const double from = p.first ? p.second - 0.25 : rx - 1.5;
+      for (const auto& t : h.topics()) {
+        std::uint64_t before = 0;
+        if (p.first) {
+          for (const auto& pt : p.first->topics()) {
+            if (pt.topic() == t.topic() && pt.is_writer() == t.is_writer()) before = pt.deadline_misses();
+          }
+        }
+        if (t.deadline_misses() > before && stalled(from, rx)) {
+          s.topics[t.topic()].misses_in_host_stalls += t.deadline_misses() - before;
+        }
+      }
+      p = {&h, rx};
+    }
+  }
+
   // Health: the last sample of each process incarnation (component, pid), summed.
   std::map<std::pair<std::string, std::uint32_t>, const msg::Health*> last;
   for (const auto& h : d.health) last[{h.component_name(), h.pid()}] = &h;
@@ -126,6 +167,7 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
       s.resumes += counter(*h, "resumes");
     }
     if (key.first == "taut-planner") s.planner_cycles_over_budget += counter(*h, "cycles_over_budget");
+    s.major_page_faults[key.first] += counter(*h, "major_page_faults");
   }
   // The recording: reception gaps longer than the deadline within the mission window.
   for (const auto& [topic, writers] : d.streams) {
@@ -140,11 +182,17 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
         if (st.reception_s[i - 1] < goal_wall || st.reception_s[i] > end_wall) continue;
         const double gap = st.reception_s[i] - st.reception_s[i - 1];
         tm.max_gap_s = std::max(tm.max_gap_s, gap);
-        if (gap > deadline_wall) ++tm.recording_gaps;
+        if (gap > deadline_wall) {
+          ++tm.recording_gaps;
+          if (stalled(st.reception_s[i - 1], st.reception_s[i])) ++tm.gaps_in_host_stalls;
+        }
       }
     }
   }
-  for (const auto& [t, tm] : s.topics) s.deadline_misses_total += tm.offered + tm.requested;
+  for (const auto& [t, tm] : s.topics) {
+    s.deadline_misses_total += tm.offered + tm.requested;
+    s.deadline_misses_unexplained += tm.offered + tm.requested - std::min(tm.offered + tm.requested, tm.misses_in_host_stalls);
+  }
 
   std::vector<double> ages, plan;
   for (const auto& c : d.commands) {
@@ -179,6 +227,9 @@ std::string summary_json(const RunSummary& s) {
   w.key("clearance_ok"); w.value(s.clearance_ok);
   w.key("nav_error_max_m"); w.value(s.nav_error_max_m);
   w.key("deadline_misses_total"); w.value(s.deadline_misses_total);
+  w.key("deadline_misses_unexplained"); w.value(s.deadline_misses_unexplained);
+  w.key("host_stalls"); w.value(s.host_stalls);
+  w.key("host_stall_worst_s"); w.value(s.host_stall_worst_s);
   w.key("topics");
   w.begin_object();
   for (const auto& [t, m] : s.topics) {
@@ -190,6 +241,8 @@ std::string summary_json(const RunSummary& s) {
     w.key("recording_gaps_over_deadline"); w.value(m.recording_gaps);
     w.key("max_reception_gap_s"); w.value(m.max_gap_s);
     w.key("samples_missing_by_seq"); w.value(m.seq_gaps);
+    w.key("misses_during_host_stalls"); w.value(m.misses_in_host_stalls);
+    w.key("recording_gaps_during_host_stalls"); w.value(m.gaps_in_host_stalls);
     w.end_object();
   }
   w.end_object();
@@ -210,6 +263,13 @@ std::string summary_json(const RunSummary& s) {
   w.key("safe_hold_entries"); w.value(s.safe_hold_entries);
   w.key("safe_stop_entries"); w.value(s.safe_stop_entries);
   w.key("resumes"); w.value(s.resumes);
+  w.end_object();
+  w.key("major_page_faults");
+  w.begin_object();
+  for (const auto& [k, v] : s.major_page_faults) {
+    w.key(k);
+    w.value(v);
+  }
   w.end_object();
   w.key("restarts");
   w.begin_object();
@@ -251,20 +311,30 @@ std::string summary_text(const RunSummary& s) {
                 static_cast<unsigned long long>(s.safe_stop_entries),
                 static_cast<unsigned long long>(s.resumes));
   o << b;
-  std::snprintf(b, sizeof b, "  deadline misses: %llu (Health, all topics)\n",
-                static_cast<unsigned long long>(s.deadline_misses_total));
+  std::snprintf(b, sizeof b,
+                "  deadline misses: %llu (Health, all topics), %llu of them outside host stalls; "
+                "host stalls: %llu (worst %.1f ms)\n",
+                static_cast<unsigned long long>(s.deadline_misses_total),
+                static_cast<unsigned long long>(s.deadline_misses_unexplained),
+                static_cast<unsigned long long>(s.host_stalls), s.host_stall_worst_s * 1e3);
   o << b;
-  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %10s %8s\n", "topic", "samples", "offered",
-                "requested", "rec. gaps", "max gap ms", "missing");
+  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %9s %10s %8s\n", "topic", "samples", "offered",
+                "requested", "in stalls", "rec. gaps", "max gap ms", "missing");
   o << b;
   for (const auto& [t, m] : s.topics) {
-    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9llu %10.1f %8llu\n", t.c_str(),
+    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9llu %9llu %10.1f %8llu\n", t.c_str(),
                   static_cast<unsigned long long>(m.samples),
                   static_cast<unsigned long long>(m.offered),
                   static_cast<unsigned long long>(m.requested),
+                  static_cast<unsigned long long>(m.misses_in_host_stalls),
                   static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
                   static_cast<unsigned long long>(m.seq_gaps));
     o << b;
+  }
+  if (!s.major_page_faults.empty()) {
+    o << "  major page faults (pages read back from disk):";
+    for (const auto& [k, v] : s.major_page_faults) o << " " << k << " " << v;
+    o << "\n";
   }
   if (!s.restarts.empty()) {
     o << "  restarts:";

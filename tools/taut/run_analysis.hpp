@@ -24,6 +24,11 @@ struct RunData {
   std::vector<msg::PlannedPath> paths;
   std::vector<msg::ActuatorCommand> commands;
   std::vector<msg::Health> health;
+  std::vector<double> health_rx;  // [s, Unix wall] reception of each Health sample
+  struct Stall {
+    double start_s, duration_s;  // [s, Unix wall] host stalls seen by the run's monitor thread
+  };
+  std::vector<Stall> host_stalls;
   std::vector<msg::MissionGoal> goals;
   msg::ObstacleMap last_map;  // the newest map (map_version 0 if none)
   std::vector<double> ping_stamps_s;
@@ -46,6 +51,8 @@ struct TopicMisses {
   std::uint64_t recording_gaps = 0;  // reception gaps longer than the deadline in the recording
   double max_gap_s = 0;          // [s, wall] longest reception gap in the mission window
   std::uint64_t seq_gaps = 0;    // samples missing by sequence number in the recording
+  std::uint64_t misses_in_host_stalls = 0;  // of offered + requested: during a host stall
+  std::uint64_t gaps_in_host_stalls = 0;    // of recording_gaps: overlapping a host stall
   std::uint64_t samples = 0;
 };
 
@@ -62,10 +69,14 @@ struct RunSummary {
   double nav_error_max_m = 0;
   std::map<std::string, TopicMisses> topics;
   std::uint64_t deadline_misses_total = 0;  // offered + requested over all topics (Health)
+  std::uint64_t deadline_misses_unexplained = 0;  // ... not during a host stall
+  std::uint64_t host_stalls = 0;     // wake-ups of the monitor thread late by > 20 ms
+  double host_stall_worst_s = 0;
   util::Summary data_age_s;     // ActuatorCommand stamp - source stamp, while tracking
   util::Summary planner_time_s; // PlannedPath planning_time_s
   std::uint64_t safe_hold_entries = 0, safe_stop_entries = 0, resumes = 0;
   std::map<std::string, std::uint64_t> restarts;  // per process, from the launcher
+  std::map<std::string, std::uint64_t> major_page_faults;  // per component (Health)
   std::uint64_t planner_cycles_over_budget = 0;
 };
 

@@ -20,7 +20,9 @@
 #include "common/launch/system.hpp"
 #include "common/runtime/clock.hpp"
 #include "common/runtime/data_path.hpp"
+#include "common/runtime/memory.hpp"
 #include "recorder.hpp"
+#include "stall_monitor.hpp"
 #include "run_analysis.hpp"
 #include "run_plots.hpp"
 #include "tool_support.hpp"
@@ -98,7 +100,7 @@ void write_configs(const std::string& dir, const scenario::Mission& m) {
 }
 
 std::string system_yaml(const std::string& name, int domain, double warp, const std::string& qos,
-                        const std::string& profile) {
+                        const std::string& profile, int nice) {
   std::ostringstream o;
   o << "# The system `taut run` launched (relaunch it with `taut launch system.yaml`).\n"
     << "name: " << name << "\ndomain: " << domain << "\nqos_file: \"" << qos << "\"\nwarp: "
@@ -108,7 +110,7 @@ std::string system_yaml(const std::string& name, int domain, double warp, const 
     << "machines:\n  - name: local\n    components:\n";
   for (const char* c : kComponents) {
     o << "      - {name: " << c << ", program: taut-" << c << ", config: config/" << c
-      << ".yaml, args: \"\", restart: on-failure}\n";
+      << ".yaml, args: \"\", restart: on-failure, nice: " << nice << "}\n";
   }
   return o.str();
 }
@@ -190,6 +192,8 @@ int run_mission(const std::vector<std::string>& args) {
               "0")
       .option("start-timeout", "S", "wall seconds to wait for every component's first Health",
               "30")
+      .option("nice", "N", "niceness of the component processes: below the recorder's 0 they "
+                           "win the CPU from it (needs root or CAP_SYS_NICE)", "-5")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
       .flag("no-plots", "do not draw the plots");
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
@@ -212,6 +216,10 @@ int run_mission(const std::vector<std::string>& args) {
     std::fprintf(stderr, "taut run: %s\n", e.what());
     return 2;
   }
+  if (const std::string why = runtime::lock_memory(); !why.empty()) {
+    std::fprintf(stderr, "taut run: warning: memory not locked, the recorder may stall: %s\n",
+                 why.c_str());
+  }
   const auto& mp = mission.params;
   const auto opts = runtime::runtime_options(a);
   const double warp = opts.warp;
@@ -231,7 +239,8 @@ int run_mission(const std::vector<std::string>& args) {
     const std::string qos = opts.participant.qos_file.empty() ? dds::default_qos_file()
                                                               : absolute(opts.participant.qos_file);
     write_file(dir + "/system.yaml", system_yaml("taut-run-" + mp.name, opts.participant.domain_id,
-                                                 warp, qos, opts.participant.profile));
+                                                 warp, qos, opts.participant.profile,
+                                                 static_cast<int>(a.get_int("nice"))));
     const auto system = launch::load_system(dir + "/system.yaml");
     launch::LaunchOptions lo;
     lo.epoch_unix_s = std::floor(wall_now());
@@ -255,6 +264,8 @@ int run_mission(const std::vector<std::string>& args) {
     so.backoff = launch::backoff_of(system.params);
     launch::Supervisor sup(so);
     for (auto& c : launch::machine_children(system, lo)) sup.add(c);
+    StallMonitor stall_monitor;
+    stall_monitor.start();
     sup.start();
 
     const auto obstacles = mission.scenario.obstacle_union();
@@ -363,6 +374,14 @@ int run_mission(const std::vector<std::string>& args) {
     db.set_meta("reason", reason);
     db.set_meta("stop_ms", config::format_number(stop_ms));
     db.set_meta("recorder_lost", std::to_string(recorder.lost()));
+    stall_monitor.stop();
+    std::string stalls;
+    for (const auto& st : stall_monitor.stalls()) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%s%.6f,%.6f", stalls.empty() ? "" : ";", st.start_wall_s, st.duration_s);
+      stalls += b;
+    }
+    db.set_meta("host_stalls", stalls);
     for (const auto& s : sup.status()) db.set_meta("restarts." + s.name, std::to_string(s.restarts));
     db.commit();
     std::printf("  %s: %s; %llu samples recorded; all stopped in %.0f ms\n", outcome.c_str(),

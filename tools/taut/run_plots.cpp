@@ -142,11 +142,11 @@ std::vector<std::string> draw_run_plots(const RunData& d, const scenario::Missio
   const auto& cur = mission.params.current;
   if (cur.speed_mps > 0) {
     const double len = 0.1 * (box.x1 - box.x0 + 2 * pad) * cur.speed_mps;
-    const double dir = cur.direction_deg / kDeg;
+    const double flow = cur.direction_deg / kDeg;
     const double ax = box.x0 - pad / 2 + len, ay = box.y1 + pad / 2 - len;
     char label[64];
     std::snprintf(label, sizeof label, "current %.2f m/s", cur.speed_mps);
-    map.arrow(ax, ay, ax + len * std::sin(dir), ay + len * std::cos(dir),
+    map.arrow(ax, ay, ax + len * std::sin(flow), ay + len * std::cos(flow),
               {{0.1, 0.4, 0.8, 1}, {0, 0, 0, 0}, 2.0, {}}, label);
   }
   map.legend("true obstacle", truth_obstacle);
