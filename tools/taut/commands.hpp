@@ -17,5 +17,6 @@ int plot_run(const std::vector<std::string>& args);
 int export_run(const std::vector<std::string>& args);
 int replay_run(const std::vector<std::string>& args);
 int scenario_random(const std::vector<std::string>& args);
+int soak(const std::vector<std::string>& args);
 
 }  // namespace taut::cli
