@@ -68,8 +68,8 @@ void Figure::set_limits(double x0, double x1, double y0, double y1, bool equal_a
   }
 }
 
-void Figure::polygon(const Points& ring, const Style& s) { items_.push_back({Item::kPolygon, ring, s}); }
-void Figure::polyline(const Points& pts, const Style& s) { items_.push_back({Item::kPolyline, pts, s}); }
+void Figure::polygon(const Points& ring, const Style& s) { items_.push_back({Item::kPolygon, ring, s, 0, ""}); }
+void Figure::polyline(const Points& pts, const Style& s) { items_.push_back({Item::kPolyline, pts, s, 0, ""}); }
 void Figure::marker(double x, double y, const Style& s, double size_px, std::string label) {
   items_.push_back({Item::kMarker, {{x, y}}, s, size_px, std::move(label)});
 }

@@ -4,9 +4,16 @@ add_library(taut::clock ALIAS taut_clock)
 target_include_directories(taut_clock PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_clock PRIVATE taut::warnings)
 
-add_library(taut_runtime STATIC signals.cpp component.cpp main.cpp data_path.cpp memory.cpp)
+# The pure part (no DDS), for component nodes and `taut sim`: what a component's logic
+# reports (mode, counters, errors), data file lookup, memory locking.
+add_library(taut_status STATIC status.cpp data_path.cpp memory.cpp)
+add_library(taut::status ALIAS taut_status)
+target_include_directories(taut_status PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(taut_status PUBLIC Threads::Threads PRIVATE taut::warnings)
+target_compile_definitions(taut_status PRIVATE TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_library(taut_runtime STATIC signals.cpp component.cpp main.cpp)
 add_library(taut::runtime ALIAS taut_runtime)
 target_include_directories(taut_runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(taut_runtime PUBLIC taut::clock taut::dds taut::config taut::util
+target_link_libraries(taut_runtime PUBLIC taut::clock taut::status taut::dds taut::config taut::util
   Threads::Threads PRIVATE taut::warnings)
-target_compile_definitions(taut_runtime PRIVATE TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,43 +16,6 @@ void Context::trigger() {
   StopSignal::notify();
 }
 
-void Context::set_mode(std::string mode) {
-  std::lock_guard lock(mutex_);
-  mode_ = std::move(mode);
-}
-
-void Context::report_error(std::string message) {
-  std::lock_guard lock(mutex_);
-  ++errors_;
-  last_error_ = std::move(message);
-}
-
-void Context::set_counter(const std::string& name, std::uint64_t value) {
-  std::lock_guard lock(mutex_);
-  for (auto& [n, v] : counters_) {
-    if (n == name) {
-      v = value;
-      return;
-    }
-  }
-  counters_.emplace_back(name, value);
-}
-
-std::vector<std::pair<std::string, std::uint64_t>> Context::counters() const {
-  std::lock_guard lock(mutex_);
-  return counters_;
-}
-
-std::string Context::mode() const {
-  std::lock_guard lock(mutex_);
-  return mode_;
-}
-
-std::string Context::last_error() const {
-  std::lock_guard lock(mutex_);
-  return last_error_;
-}
-
 namespace {
 std::string host_name() {
   char buf[256] = {};

@@ -17,6 +17,7 @@
 #include "common/dds/topics.hpp"
 #include "common/dds/writer.hpp"
 #include "common/runtime/clock.hpp"
+#include "common/runtime/status.hpp"
 #include "common/util/stats.hpp"
 
 namespace taut::runtime {
@@ -34,7 +35,8 @@ struct Schedule {
   bool on_trigger = false;     // also run cycle() when a reader wakes the loop
 };
 
-class Context {
+// What a component's cycle gets: its participant and clock, and the Status it reports.
+class Context : public Status {
  public:
   Context(dds::Participant& p, const Clock& c) : participant_(p), clock_(c) {}
   dds::Participant& participant() { return participant_; }
@@ -46,29 +48,11 @@ class Context {
   bool consume_trigger() { return triggered_.exchange(false); }
   bool triggered() const { return triggered_.load(); }
 
-  // Component-specific mode shown in Health ("SAFE_HOLD", ...), and faults.
-  void set_mode(std::string mode);
-  void set_degraded(bool degraded) { degraded_ = degraded; }
-  void report_error(std::string message);
-  // A component-specific event count shown in Health (created on first use, kept in order).
-  void set_counter(const std::string& name, std::uint64_t value);
-
-  std::string mode() const;
-  bool degraded() const { return degraded_; }
-  std::uint64_t errors() const { return errors_; }
-  std::string last_error() const;
-  std::vector<std::pair<std::string, std::uint64_t>> counters() const;
 
  private:
   dds::Participant& participant_;
   const Clock& clock_;
   std::atomic<bool> triggered_{false};
-  std::atomic<bool> degraded_{false};
-  std::atomic<std::uint64_t> errors_{0};
-  mutable std::mutex mutex_;
-  std::string mode_;
-  std::string last_error_;
-  std::vector<std::pair<std::string, std::uint64_t>> counters_;
 };
 
 class Component {

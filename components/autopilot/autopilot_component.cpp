@@ -1,39 +1,8 @@
 #include "components/autopilot/autopilot_component.hpp"
 
-#include <numbers>
-#include <string>
-
 #include "common/dds/topics.hpp"
-#include "components/autopilot/conversions.hpp"
 
 namespace taut::components {
-namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-control::AutopilotParams control_params(const AutopilotComponentParams& p) {
-  control::AutopilotParams c;
-  c.heading = p.heading;
-  c.speed = p.speed;
-  c.estimate_current = p.current.source == "estimate";
-  c.current = {p.current.speed_mps, p.current.direction_deg * kDegToRad};
-  c.current_filter_time_constant_s = p.current.filter_time_constant_s;
-  c.path_deadline_s = p.fail_safe.path_deadline_s;
-  c.max_deadline_misses = p.fail_safe.max_deadline_misses;
-  c.max_data_age_s = p.fail_safe.max_data_age_s;
-  c.safe_speed_mps = p.fail_safe.safe_speed_mps;
-  c.safe_hold_s = p.fail_safe.safe_hold_s;
-  c.resume_after_paths = p.fail_safe.resume_after_paths;
-  c.max_nav_age_s = p.fail_safe.max_nav_age_s;
-  return c;
-}
-
-}  // namespace
-
-AutopilotComponent::AutopilotComponent(const AutopilotComponentParams& p)
-    : params_(p), autopilot_(control_params(p)) {}
-
-AutopilotComponent::~AutopilotComponent() = default;
 
 void AutopilotComponent::configure(runtime::Context& ctx) {
   auto& p = ctx.participant();
@@ -41,46 +10,21 @@ void AutopilotComponent::configure(runtime::Context& ctx) {
   states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState);
   goals_ = std::make_unique<dds::Reader<msg::MissionGoal>>(p, dds::topics::kMissionGoal);
   commands_ = std::make_unique<dds::Writer<msg::ActuatorCommand>>(p, dds::topics::kActuatorCommand);
-  ctx.set_mode(control::mode_name(autopilot_.mode()));
-}
-
-void AutopilotComponent::activate(runtime::Context& ctx) {
-  for (const char* name : {"safe_hold_entries", "safe_stop_entries", "resumes", "infeasible_cycles"}) {
-    ctx.set_counter(name, 0);
-  }
+  ctx.set_mode(control::mode_name(node_.mode()));
 }
 
 void AutopilotComponent::cycle(runtime::Context& ctx, double now) {
   msg::MissionGoal goal;
-  if (goals_->take_latest(goal, now) && params_.current.source == "mission") {
-    autopilot_.set_current_assumption({goal.current_speed_mps(), goal.current_direction_rad()},
-                                      goal.use_current_estimate());
-  }
+  if (goals_->take_latest(goal, now)) node_.on_goal(goal);
   std::vector<msg::VehicleState> states;
   states_->take(states, now);
-  for (const auto& s : states) autopilot_.on_nav(from_msg(s), s.header().stamp_s());
+  for (const auto& s : states) node_.on_state(s);
   std::vector<msg::PlannedPath> paths;
   paths_->take(paths, now);
-  for (const auto& p : paths) {
-    autopilot_.on_path(from_msg(p), now);
-    path_source_stamp_s_ = p.header().source_stamp_s();
-  }
-
-  const control::AutopilotOutput out = autopilot_.update(now);
-  msg::ActuatorCommand cmd = to_msg(out);
-  const bool steering = out.mode == control::Mode::kTracking;
-  commands_->write(cmd, now, steering ? path_source_stamp_s_ : now);
-
-  std::string mode = control::mode_name(out.mode);
-  if (!out.course_feasible) mode += " CURRENT_TOO_STRONG";
-  ctx.set_mode(std::move(mode));
-  ctx.set_degraded(out.mode == control::Mode::kSafeHold || out.mode == control::Mode::kSafeStop ||
-                   !out.course_feasible);
-  const auto& c = autopilot_.counters();
-  ctx.set_counter("safe_hold_entries", c.safe_hold_entries);
-  ctx.set_counter("safe_stop_entries", c.safe_stop_entries);
-  ctx.set_counter("resumes", c.resumes);
-  ctx.set_counter("infeasible_cycles", c.infeasible_updates);
+  for (const auto& p : paths) node_.on_path(p, now);
+  double source = now;
+  msg::ActuatorCommand cmd = node_.step(ctx, now, source);
+  commands_->write(cmd, now, source);
 }
 
 }  // namespace taut::components

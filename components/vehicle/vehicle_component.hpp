@@ -1,88 +1,29 @@
 #pragma once
-// taut-vehicle: owns a REMUS 100 model (MOOS-IvP's uSimMarine shape: app -> model ->
-// step(dt)), integrates it in fixed steps up to the sim time of each cycle, applies the
-// newest ActuatorCommand (or neutral when none is fresh) and publishes VehicleState.
+// taut-vehicle: the REMUS 100 simulator (VehicleNode) behind DDS: ActuatorCommand in,
+// VehicleState out at its rate.
 
 #include <memory>
-#include <optional>
 
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/runtime/component.hpp"
-#include "common/vehicle/current_model.hpp"
-#include "common/vehicle/navigation.hpp"
-#include "common/vehicle/remus_model.hpp"
+#include "components/vehicle/vehicle_node.hpp"
 
 namespace taut::components {
 
-struct VehicleParams {
-  double rate_hz = 20.0;            // VehicleState publishing rate, sim time
-  double step_s = 0.01;             // RK4 step, sim time (>= 50 Hz)
-  double command_timeout_s = 0.5;   // no ActuatorCommand for this long: neutral
-  double depth_m = 5.0;
-  struct Start {
-    double x_m = 0.0, y_m = 0.0, heading_deg = 0.0, speed_mps = 0.0;
-    template <class V> void describe(V& v) {
-      v.number("x_m", x_m, -1e6, 1e6, "north [m]");
-      v.number("y_m", y_m, -1e6, 1e6, "east [m]");
-      v.number("heading_deg", heading_deg, -360.0, 360.0, "heading, clockwise from north [deg]");
-      v.number("speed_mps", speed_mps, 0.0, 2.5, "initial surge speed through water [m/s]");
-    }
-  } start;
-  struct Current {
-    std::string model = "constant";
-    double speed_mps = 0.0, direction_deg = 0.0;
-    double speed_sigma_mps = 0.05, direction_sigma_deg = 5.0, time_constant_s = 60.0;
-    int seed = 1;
-    template <class V> void describe(V& v) {
-      v.choice("model", model, {"constant", "gauss_markov"},
-               "constant (the paper's Assumption 2) or first-order Gauss-Markov speed and direction");
-      v.number("speed_mps", speed_mps, 0.0, 3.0, "mean current speed [m/s]");
-      v.number("direction_deg", direction_deg, -360.0, 360.0,
-               "mean direction the water flows toward, clockwise from north [deg]");
-      v.number("speed_sigma_mps", speed_sigma_mps, 0.0, 1.0, "gauss_markov: speed deviation [m/s]");
-      v.number("direction_sigma_deg", direction_sigma_deg, 0.0, 90.0,
-               "gauss_markov: direction deviation [deg]");
-      v.number("time_constant_s", time_constant_s, 0.1, 1e5, "gauss_markov: time constant [s]");
-      v.integer("seed", seed, 0, 2147483647, "gauss_markov: random seed");
-    }
-  } current;
-  vehicle::NavigationParams navigation;
-
-  template <class V> void describe(V& v) {
-    v.number("rate_hz", rate_hz, 1.0, 200.0, "VehicleState publishing rate, sim time [Hz]");
-    v.number("step_s", step_s, 0.001, 0.02, "integration step, sim time [s] (at least 50 Hz)");
-    v.number("command_timeout_s", command_timeout_s, 0.05, 60.0,
-             "without an ActuatorCommand for this long: propeller off, rudder neutral [s]");
-    v.number("depth_m", depth_m, 0.0, 100.0, "depth the vehicle holds [m]");
-    v.section("start", start, "initial state");
-    v.section("current", current, "ocean current");
-    v.section("navigation", navigation, "navigation estimate errors");
-  }
-};
-
 class VehicleComponent : public runtime::Component {
  public:
-  explicit VehicleComponent(const VehicleParams& p);
-  ~VehicleComponent() override;
+  explicit VehicleComponent(const VehicleParams& p) : params_(p), node_(p) {}
   runtime::Schedule schedule() const override { return {params_.rate_hz, false}; }
   void configure(runtime::Context& ctx) override;
-  void activate(runtime::Context& ctx) override;
+  void activate(runtime::Context& ctx) override { node_.start(ctx, ctx.now()); }
   void cycle(runtime::Context& ctx, double now_s) override;
 
  private:
   VehicleParams params_;
-  vehicle::RemusModel model_;
-  vehicle::CurrentModel current_;
-  vehicle::NavigationModel nav_;
+  VehicleNode node_;
   std::unique_ptr<dds::Reader<msg::ActuatorCommand>> commands_;
   std::unique_ptr<dds::Writer<msg::VehicleState>> states_;
-  std::optional<msg::ActuatorCommand> command_;
-  double command_received_s_ = 0.0;
-  bool stale_ = false;
-  std::uint64_t stale_events_ = 0, catch_up_clamps_ = 0;
-  double sim_s_ = 0.0;     // model time
-  double pending_s_ = 0.0; // time not yet integrated (less than one step)
 };
 
 }  // namespace taut::components

@@ -148,7 +148,9 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
-    <!-- SonarImage, 15 Hz: period 66.7 ms, deadline 100 ms. Large samples: short history. -->
+    <!-- SonarImage, 15 Hz: period 66.7 ms, deadline 100 ms. Large samples: the readers keep
+         only the newest 2; the writer keeps 8 (1 MB), so a reliable recorder that fell
+         behind for up to half a second (at warp 1; 130 ms at warp 4) is repaired, not lost. -->
     <data_writer profile_name="taut.sonar_image">
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -160,7 +162,7 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="taut.sonar_image">

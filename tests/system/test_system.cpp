@@ -200,6 +200,21 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   EXPECT_TRUE(pids_with(dir).empty());
   EXPECT_EQ(new_shm_files(shm_before), std::vector<std::string>{});
 
+  // The same mission and seed in one process (`taut sim`): the same outcome, and a travel time
+  // within 2 % (the processes start and run unsynchronised; the sim's nodes share one clock).
+  const std::string sim_dir = dir + "-sim";
+  const auto sim = run({bin("taut"), "sim", mission("fig6a"), "--out", sim_dir, "--no-plots"}, 120);
+  ASSERT_EQ(sim.code, 0) << sim.out << sim.err;
+  const std::string sim_json = slurp(sim_dir + "/summary.json");
+  EXPECT_EQ(json_text(sim_json, "outcome"), "goal_reached");
+  const double t_run = json_number(json, "travel_time_s"), t_sim = json_number(sim_json, "travel_time_s");
+  std::printf("[ measure ] fig6a travel time: taut run %.2f s, taut sim %.2f s (%.2f %%)\n", t_run, t_sim,
+              100.0 * (t_sim - t_run) / t_run);
+  EXPECT_NEAR(t_sim, t_run, 0.02 * t_run);
+  EXPECT_NEAR(json_number(sim_json, "path_length_m"), json_number(json, "path_length_m"),
+              0.02 * json_number(json, "path_length_m"));
+  fs::remove_all(sim_dir);
+
   // `taut plot` redraws from the recording alone.
   fs::remove(dir + "/map.png");
   const auto p = run({bin("taut"), "plot", dir}, 60);
@@ -263,6 +278,26 @@ TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
   EXPECT_TRUE(pids_with(dir).empty());
   fs::remove_all(dir);
+}
+
+// `taut sim` is deterministic for a seed: the same seed flies the same track to the bit; another
+// seed (other sonar noise) flies a slightly different one.
+TEST(Sim, SameSeedSameFlightOtherSeedDiffers) {
+  auto fly = [&](const std::string& seed, const std::string& tag) {
+    const std::string dir = temp_dir("sim-" + tag);
+    const auto r = run({bin("taut"), "sim", mission("fig6a"), "--seed", seed, "--out", dir, "--no-plots"}, 120);
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    const std::string json = slurp(dir + "/summary.json");
+    fs::remove_all(dir);
+    return json;
+  };
+  const std::string a = fly("1", "a"), b = fly("1", "b"), c = fly("3", "c");
+  for (const char* k : {"travel_time_s", "path_length_m", "min_clearance_m", "final_distance_m"}) {
+    EXPECT_EQ(json_number(a, k), json_number(b, k)) << k;
+  }
+  EXPECT_NE(json_number(a, "path_length_m"), json_number(c, "path_length_m"));
+  EXPECT_EQ(json_text(a, "outcome"), "goal_reached");
+  EXPECT_EQ(json_text(c, "outcome"), "goal_reached");
 }
 
 }  // namespace

@@ -18,5 +18,6 @@ int export_run(const std::vector<std::string>& args);
 int replay_run(const std::vector<std::string>& args);
 int scenario_random(const std::vector<std::string>& args);
 int soak(const std::vector<std::string>& args);
+int sim_mission(const std::vector<std::string>& args);
 
 }  // namespace taut::cli

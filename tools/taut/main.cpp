@@ -20,6 +20,7 @@ Monitoring (run from any machine on the DDS domain; every command takes --domain
 Running a system:
   taut run MISSION.yaml        fly a mission with every component on this machine; records
                                every sample, writes a summary and plots into a run folder
+  taut sim MISSION.yaml        the same mission in one process, no DDS, deterministic, fast
   taut soak --minutes N        fly a mission back to back; deadline misses, data age, outcomes
   taut plot RUN                redraw a run folder's plots and summary from its recording
   taut export RUN --topic T    one topic of a recording as CSV (--csv) or JSON lines (--json)
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
     }
     return taut::cli::scenario_random({args.begin() + 2, args.end()});
   }
+  if (cmd == "sim") return taut::cli::sim_mission({args.begin() + 1, args.end()});
   if (cmd == "soak") return taut::cli::soak({args.begin() + 1, args.end()});
   if (cmd == "replay") return taut::cli::replay_run({args.begin() + 1, args.end()});
   std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/dds/cdr.hpp"
+#include "common/config/config.hpp"
 #include "common/dds/topics.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/util/json.hpp"
@@ -95,6 +96,7 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   s.mission = mission.params.name;
   s.outcome = get("outcome");
   s.reason = get("reason");
+  s.runner = get("runner");
   s.warp = meta_double(d, "warp", 1);
   const double goal_sim = meta_double(d, "goal_sim_s");
   const double end_sim = meta_double(d, "end_sim_s");
@@ -215,6 +217,7 @@ std::string summary_json(const RunSummary& s) {
   util::JsonWriter w;
   w.begin_object();
   w.key("mission"); w.value(std::string_view(s.mission));
+  w.key("runner"); w.value(std::string_view(s.runner));
   w.key("outcome"); w.value(std::string_view(s.outcome));
   w.key("reason"); w.value(std::string_view(s.reason));
   w.key("warp"); w.value(s.warp);
@@ -288,10 +291,12 @@ std::string summary_text(const RunSummary& s) {
   std::snprintf(b, sizeof b, "mission %s: %s (%s)\n", s.mission.c_str(), s.outcome.c_str(),
                 s.reason.c_str());
   o << b;
+  const std::string how = s.runner == "sim" ? std::string("taut sim")
+                                            : "warp " + config::format_number(s.warp);
   std::snprintf(b, sizeof b,
-                "  travel time %.1f s (sim, warp %g), path %.1f m (straight line %.1f m), final "
+                "  travel time %.1f s (sim time, %s), path %.1f m (straight line %.1f m), final "
                 "distance to goal %.1f m\n",
-                s.travel_time_s, s.warp, s.path_length_m, s.straight_line_m, s.final_distance_m);
+                s.travel_time_s, how.c_str(), s.path_length_m, s.straight_line_m, s.final_distance_m);
   o << b;
   std::snprintf(b, sizeof b,
                 "  minimum clearance %.2f m to the true obstacles (required %.2f m: %s); "
@@ -311,30 +316,32 @@ std::string summary_text(const RunSummary& s) {
                 static_cast<unsigned long long>(s.safe_stop_entries),
                 static_cast<unsigned long long>(s.resumes));
   o << b;
-  std::snprintf(b, sizeof b,
-                "  deadline misses: %llu (Health, all topics), %llu of them outside host stalls; "
-                "host stalls: %llu (worst %.1f ms)\n",
-                static_cast<unsigned long long>(s.deadline_misses_total),
-                static_cast<unsigned long long>(s.deadline_misses_unexplained),
-                static_cast<unsigned long long>(s.host_stalls), s.host_stall_worst_s * 1e3);
-  o << b;
-  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %9s %10s %8s\n", "topic", "samples", "offered",
-                "requested", "in stalls", "rec. gaps", "max gap ms", "missing");
-  o << b;
-  for (const auto& [t, m] : s.topics) {
-    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9llu %9llu %10.1f %8llu\n", t.c_str(),
-                  static_cast<unsigned long long>(m.samples),
-                  static_cast<unsigned long long>(m.offered),
-                  static_cast<unsigned long long>(m.requested),
-                  static_cast<unsigned long long>(m.misses_in_host_stalls),
-                  static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
-                  static_cast<unsigned long long>(m.seq_gaps));
+  if (s.runner != "sim") {  // one process, one clock: no DDS, no deadlines
+    std::snprintf(b, sizeof b,
+                  "  deadline misses: %llu (Health, all topics), %llu of them outside host stalls; "
+                  "host stalls: %llu (worst %.1f ms)\n",
+                  static_cast<unsigned long long>(s.deadline_misses_total),
+                  static_cast<unsigned long long>(s.deadline_misses_unexplained),
+                  static_cast<unsigned long long>(s.host_stalls), s.host_stall_worst_s * 1e3);
     o << b;
-  }
-  if (!s.major_page_faults.empty()) {
-    o << "  major page faults (pages read back from disk):";
-    for (const auto& [k, v] : s.major_page_faults) o << " " << k << " " << v;
-    o << "\n";
+    std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %9s %10s %8s\n", "topic", "samples", "offered",
+                  "requested", "in stalls", "rec. gaps", "max gap ms", "missing");
+    o << b;
+    for (const auto& [t, m] : s.topics) {
+      std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9llu %9llu %10.1f %8llu\n", t.c_str(),
+                    static_cast<unsigned long long>(m.samples),
+                    static_cast<unsigned long long>(m.offered),
+                    static_cast<unsigned long long>(m.requested),
+                    static_cast<unsigned long long>(m.misses_in_host_stalls),
+                    static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
+                    static_cast<unsigned long long>(m.seq_gaps));
+      o << b;
+    }
+    if (!s.major_page_faults.empty()) {
+      o << "  major page faults (pages read back from disk):";
+      for (const auto& [k, v] : s.major_page_faults) o << " " << k << " " << v;
+      o << "\n";
+    }
   }
   if (!s.restarts.empty()) {
     o << "  restarts:";

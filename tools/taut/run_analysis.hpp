@@ -58,6 +58,7 @@ struct TopicMisses {
 
 struct RunSummary {
   std::string mission, outcome, reason;
+  std::string runner;  // "sim" for taut sim, else taut run
   double warp = 1;
   double travel_time_s = 0;     // [s, sim] goal published to end
   double path_length_m = 0;     // [m] true track length

@@ -21,6 +21,7 @@
 #include "common/runtime/clock.hpp"
 #include "common/runtime/data_path.hpp"
 #include "common/runtime/memory.hpp"
+#include "mission_setup.hpp"
 #include "recorder.hpp"
 #include "stall_monitor.hpp"
 #include "run_analysis.hpp"
@@ -30,7 +31,6 @@
 namespace taut::cli {
 
 namespace {
-constexpr const char* kComponents[] = {"vehicle", "sonar", "modeller", "planner", "autopilot"};
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string absolute(const std::string& p) {
@@ -64,38 +64,15 @@ void write_file(const std::string& path, const std::string& text) {
 
 // The components' configs for this mission: each binary's complete example, with the
 // mission's values put in.
-void write_configs(const std::string& dir, const scenario::Mission& m) {
-  const auto& p = m.params;
-  const auto& sc = m.scenario;
-  const std::string scenario_file = absolute(m.scenario_file);
-  bool any_known = false;
-  for (const auto& o : sc.obstacles) any_known = any_known || o.known;
-  for (const char* c : kComponents) {
+void write_configs(const std::string& dir, const scenario::Mission& m, std::uint32_t seed) {
+  for (const char* c : kComponentNames) {
     const std::string program = launch::find_program(std::string("taut-") + c, {launch::self_dir()});
     if (program.empty()) throw std::runtime_error(std::string("taut-") + c + " not found");
-    YAML::Node y = YAML::Load(capture("'" + program + "' --print-example-config"));
-    const std::string name = c;
-    if (name == "vehicle") {
-      y["start"]["x_m"] = sc.start.x();
-      y["start"]["y_m"] = sc.start.y();
-      y["start"]["heading_deg"] = sc.start_heading_rad / kDeg;
-      y["current"]["model"] = p.current.model;
-      y["current"]["speed_mps"] = p.current.speed_mps;
-      y["current"]["direction_deg"] = p.current.direction_deg;
-      y["navigation"]["position_noise_m"] = p.navigation.position_noise_m;
-      y["navigation"]["drift_north_mps"] = p.navigation.drift_north_mps;
-      y["navigation"]["drift_east_mps"] = p.navigation.drift_east_mps;
-    } else if (name == "sonar") {
-      y["scenario"] = scenario_file;
-    } else if (name == "modeller") {
-      y["known_obstacles_scenario"] = any_known ? scenario_file : std::string();
-      y["modeller"]["clearance_m"] = p.clearance_m;
-    }
     YAML::Emitter e;
-    e << y;
-    write_file(dir + "/config/" + name + ".yaml",
-               "# taut-" + name + " config written by `taut run` for mission " + p.name + "\n" +
-                   e.c_str() + "\n");
+    e << mission_config(c, capture("'" + program + "' --print-example-config"), m, seed);
+    write_file(dir + "/config/" + c + ".yaml", "# taut-" + std::string(c) +
+                                                   " config written by `taut run` for mission " +
+                                                   m.params.name + "\n" + e.c_str() + "\n");
   }
 }
 
@@ -108,7 +85,7 @@ std::string system_yaml(const std::string& name, int domain, double warp, const 
     << "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: 11811}\n"
     << "restart: {backoff_initial_s: 0.5, backoff_max_s: 4, stable_after_s: 30, max_restarts: 5}\n"
     << "machines:\n  - name: local\n    components:\n";
-  for (const char* c : kComponents) {
+  for (const char* c : kComponentNames) {
     o << "      - {name: " << c << ", program: taut-" << c << ", config: config/" << c
       << ".yaml, args: \"\", restart: on-failure, nice: " << nice << "}\n";
   }
@@ -135,26 +112,14 @@ struct Watch {
   msg::PathStatus status = msg::PathStatus::PATH_NO_GOAL;
   double planner_time_s = 0;
   std::map<std::string, msg::Health> health;  // latest per component
-  double min_clearance_m = std::numeric_limits<double>::infinity();
-  bool collided = false;
   bool goal_sent = false;
-  double collision_distance_m = 0;
-  double goal_tolerance_m = 0;
-  geometry::Point goal;
-  const geometry::MultiPolygon* obstacles = nullptr;
-  bool reached = false;
+  MissionJudge judge;
+  explicit Watch(const scenario::Mission& m) : judge(m) {}
 
   void operator()(const msg::VehicleState& s) {
     state = s;
     have_state = true;
-    if (!goal_sent) return;
-    const geometry::Point p(s.truth().x_m(), s.truth().y_m());
-    if (obstacles && !obstacles->empty()) {
-      const double c = geometry::distance(p, *obstacles);
-      min_clearance_m = std::min(min_clearance_m, c);
-      if (c <= collision_distance_m) collided = true;
-    }
-    if (geometry::bg::distance(p, goal) <= goal_tolerance_m) reached = true;
+    if (goal_sent) judge.check(s);
   }
   void operator()(const msg::PlannedPath& p) {
     status = p.status();
@@ -172,7 +137,7 @@ struct Watch {
     return n;
   }
   bool all_active() const {
-    for (const char* c : kComponents) {
+    for (const char* c : kComponentNames) {
       auto it = health.find(std::string("taut-") + c);
       if (it == health.end() || (it->second.state() != msg::ComponentState::STATE_ACTIVE &&
                                  it->second.state() != msg::ComponentState::STATE_DEGRADED)) {
@@ -192,6 +157,8 @@ int run_mission(const std::vector<std::string>& args) {
               "0")
       .option("start-timeout", "S", "wall seconds to wait for every component's first Health",
               "30")
+      .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
+                           "errors (0: the configs' own)", "0")
       .option("nice", "N", "niceness of the component processes: below the recorder's 0 they "
                            "win the CPU from it (needs root or CAP_SYS_NICE)", "-5")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
@@ -235,7 +202,7 @@ int run_mission(const std::vector<std::string>& args) {
   try {
     mkdirs(dir + "/config");
     mkdirs(dir + "/logs");
-    write_configs(dir, mission);
+    write_configs(dir, mission, static_cast<std::uint32_t>(a.get_int("seed")));
     const std::string qos = opts.participant.qos_file.empty() ? dds::default_qos_file()
                                                               : absolute(opts.participant.qos_file);
     write_file(dir + "/system.yaml", system_yaml("taut-run-" + mp.name, opts.participant.domain_id,
@@ -250,6 +217,8 @@ int run_mission(const std::vector<std::string>& args) {
     recording::RunDb db(dir + "/recording.sqlite", recording::RunDb::Mode::kCreate);
     db.set_meta("mission_file", absolute(mission.file));
     db.set_meta("scenario_file", absolute(mission.scenario_file));
+    db.set_meta("runner", "run");
+    db.set_meta("seed", a.get("seed"));
     db.set_meta("warp", config::format_number(warp));
     db.set_meta("epoch_unix_s", config::format_number(lo.epoch_unix_s));
     db.set_meta("domain", std::to_string(opts.participant.domain_id));
@@ -268,12 +237,7 @@ int run_mission(const std::vector<std::string>& args) {
     stall_monitor.start();
     sup.start();
 
-    const auto obstacles = mission.scenario.obstacle_union();
-    Watch watch;
-    watch.obstacles = &obstacles;
-    watch.goal = mission.scenario.goal;
-    watch.goal_tolerance_m = mp.goal_tolerance_m;
-    watch.collision_distance_m = mp.collision_distance_m;
+    Watch watch(mission);
     auto pump = [&] {
       signal.clear();
       recorder.drain(clock.now(), watch);
@@ -327,11 +291,11 @@ int run_mission(const std::vector<std::string>& args) {
       pump();
       db.commit();
       const double t = clock.now() - goal_sim;
-      if (watch.collided) {
+      if (watch.judge.collided()) {
         outcome = "collision";
         reason = "the true position came within " + config::format_number(mp.collision_distance_m) +
                  " m of a true obstacle";
-      } else if (watch.reached) {
+      } else if (watch.judge.reached()) {
         outcome = "goal_reached";
         reason = "within " + config::format_number(mp.goal_tolerance_m) + " m of the goal";
       } else if (t > timeout_s) {
@@ -348,7 +312,7 @@ int run_mission(const std::vector<std::string>& args) {
       if (watch.have_state && (now - last_print > std::chrono::milliseconds(tty ? 250 : 5000) || !outcome.empty())) {
         last_print = now;
         const auto& s = watch.state;
-        const double dist = std::hypot(s.truth().x_m() - watch.goal.x(), s.truth().y_m() - watch.goal.y());
+        const double dist = std::hypot(s.truth().x_m() - mission.scenario.goal.x(), s.truth().y_m() - mission.scenario.goal.y());
         std::printf("%st %7.1f s  to goal %6.1f m  u %4.2f m/s  psi %6.1f deg  misses %llu  plan %5.2f ms  %s%s",
                     tty ? "\r\033[K  " : "  ", t, dist, s.u_mps(), s.truth().psi_rad() / kDeg,
                     static_cast<unsigned long long>(watch.deadline_misses()),

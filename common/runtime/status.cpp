@@ -1,0 +1,50 @@
+#include "common/runtime/status.hpp"
+
+namespace taut::runtime {
+
+void Status::set_mode(std::string mode) {
+  std::lock_guard lock(mutex_);
+  mode_ = std::move(mode);
+}
+
+void Status::report_error(std::string message) {
+  std::lock_guard lock(mutex_);
+  ++errors_;
+  last_error_ = std::move(message);
+}
+
+void Status::set_counter(const std::string& name, std::uint64_t value) {
+  std::lock_guard lock(mutex_);
+  for (auto& [n, v] : counters_) {
+    if (n == name) {
+      v = value;
+      return;
+    }
+  }
+  counters_.emplace_back(name, value);
+}
+
+std::vector<std::pair<std::string, std::uint64_t>> Status::counters() const {
+  std::lock_guard lock(mutex_);
+  return counters_;
+}
+
+std::uint64_t Status::counter(const std::string& name) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& [n, v] : counters_) {
+    if (n == name) return v;
+  }
+  return 0;
+}
+
+std::string Status::mode() const {
+  std::lock_guard lock(mutex_);
+  return mode_;
+}
+
+std::string Status::last_error() const {
+  std::lock_guard lock(mutex_);
+  return last_error_;
+}
+
+}  // namespace taut::runtime

@@ -1,0 +1,39 @@
+#pragma once
+// What a component's logic reports about itself, shown in Health: a mode ("SAFE_HOLD"),
+// a degraded flag, errors and named event counters. Pure (no DDS), so the same logic runs
+// inside a DDS component (runtime::Context is a Status) and inside `taut sim`.
+
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace taut::runtime {
+
+class Status {
+ public:
+  void set_mode(std::string mode);
+  void set_degraded(bool degraded) { degraded_ = degraded; }
+  void report_error(std::string message);
+  // A component-specific event count (created on first use, kept in order).
+  void set_counter(const std::string& name, std::uint64_t value);
+
+  std::string mode() const;
+  bool degraded() const { return degraded_; }
+  std::uint64_t errors() const { return errors_; }
+  std::string last_error() const;
+  std::vector<std::pair<std::string, std::uint64_t>> counters() const;
+  std::uint64_t counter(const std::string& name) const;  // 0 if never set
+
+ private:
+  std::atomic<bool> degraded_{false};
+  std::atomic<std::uint64_t> errors_{0};
+  mutable std::mutex mutex_;
+  std::string mode_;
+  std::string last_error_;
+  std::vector<std::pair<std::string, std::uint64_t>> counters_;
+};
+
+}  // namespace taut::runtime

@@ -1,0 +1,74 @@
+#include "components/autopilot/autopilot_node.hpp"
+
+#include <numbers>
+
+#include "components/autopilot/conversions.hpp"
+
+namespace taut::components {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+control::AutopilotParams control_params(const AutopilotComponentParams& p) {
+  control::AutopilotParams c;
+  c.heading = p.heading;
+  c.speed = p.speed;
+  c.estimate_current = p.current.source == "estimate";
+  c.current = {p.current.speed_mps, p.current.direction_deg * kDegToRad};
+  c.current_filter_time_constant_s = p.current.filter_time_constant_s;
+  c.path_deadline_s = p.fail_safe.path_deadline_s;
+  c.max_deadline_misses = p.fail_safe.max_deadline_misses;
+  c.max_data_age_s = p.fail_safe.max_data_age_s;
+  c.safe_speed_mps = p.fail_safe.safe_speed_mps;
+  c.safe_hold_s = p.fail_safe.safe_hold_s;
+  c.resume_after_paths = p.fail_safe.resume_after_paths;
+  c.max_nav_age_s = p.fail_safe.max_nav_age_s;
+  return c;
+}
+
+}  // namespace
+
+AutopilotNode::AutopilotNode(const AutopilotComponentParams& p)
+    : params_(p), autopilot_(control_params(p)) {}
+
+void AutopilotNode::start(runtime::Status& st) {
+  st.set_mode(control::mode_name(autopilot_.mode()));
+  for (const char* name : {"safe_hold_entries", "safe_stop_entries", "resumes", "infeasible_cycles"}) {
+    st.set_counter(name, 0);
+  }
+}
+
+void AutopilotNode::on_goal(const msg::MissionGoal& goal) {
+  if (params_.current.source == "mission") {
+    autopilot_.set_current_assumption({goal.current_speed_mps(), goal.current_direction_rad()},
+                                      goal.use_current_estimate());
+  }
+}
+
+void AutopilotNode::on_state(const msg::VehicleState& s) { autopilot_.on_nav(from_msg(s), s.header().stamp_s()); }
+
+void AutopilotNode::on_path(const msg::PlannedPath& p, double now) {
+  autopilot_.on_path(from_msg(p), now);
+  path_source_stamp_s_ = p.header().source_stamp_s();
+}
+
+msg::ActuatorCommand AutopilotNode::step(runtime::Status& ctx, double now, double& source_s) {
+  const control::AutopilotOutput out = autopilot_.update(now);
+  msg::ActuatorCommand cmd = to_msg(out);
+  const bool steering = out.mode == control::Mode::kTracking;
+  source_s = steering ? path_source_stamp_s_ : now;
+
+  std::string mode = control::mode_name(out.mode);
+  if (!out.course_feasible) mode += " CURRENT_TOO_STRONG";
+  ctx.set_mode(std::move(mode));
+  ctx.set_degraded(out.mode == control::Mode::kSafeHold || out.mode == control::Mode::kSafeStop ||
+                   !out.course_feasible);
+  const auto& c = autopilot_.counters();
+  ctx.set_counter("safe_hold_entries", c.safe_hold_entries);
+  ctx.set_counter("safe_stop_entries", c.safe_stop_entries);
+  ctx.set_counter("resumes", c.resumes);
+  ctx.set_counter("infeasible_cycles", c.infeasible_updates);
+  return cmd;
+}
+
+}  // namespace taut::components

@@ -1,0 +1,87 @@
+#pragma once
+// The autopilot's logic on Taut's samples, without DDS: MissionGoal (the current to assume),
+// VehicleState and PlannedPath in, an ActuatorCommand out per cycle from control::Autopilot.
+// taut-autopilot wraps it with DDS; `taut sim` calls it directly.
+
+#include <string>
+
+#include "common/control/autopilot.hpp"
+#include "common/runtime/status.hpp"
+#include "taut/msg/actuator_command.h"
+#include "taut/msg/mission_goal.h"
+#include "taut/msg/planned_path.h"
+#include "taut/msg/vehicle_state.h"
+
+namespace taut::components {
+
+struct AutopilotComponentParams {
+  double rate_hz = 20.0;
+  struct Current {
+    std::string source = "mission";
+    double speed_mps = 0.0, direction_deg = 0.0;
+    double filter_time_constant_s = 20.0;
+    template <class V> void describe(V& v) {
+      v.choice("source", source, {"mission", "assumed", "estimate"},
+               "mission: the MissionGoal's assumption or estimate flag (until one arrives, the "
+               "assumed values below); assumed: speed_mps and direction_deg (Assumption 2); "
+               "estimate: ground velocity minus water velocity, filtered");
+      v.number("speed_mps", speed_mps, 0.0, 3.0, "assumed current speed [m/s]");
+      v.number("direction_deg", direction_deg, -360.0, 360.0,
+               "assumed direction the water flows toward, clockwise from north [deg]");
+      v.number("filter_time_constant_s", filter_time_constant_s, 0.1, 1000.0,
+               "low-pass time constant of the online estimate [s]");
+    }
+  } current;
+  struct FailSafe {
+    double path_deadline_s = 0.1;
+    int max_deadline_misses = 3;
+    double max_data_age_s = 1.0;
+    double safe_speed_mps = 0.8;
+    double safe_hold_s = 10.0;
+    int resume_after_paths = 3;
+    double max_nav_age_s = 0.5;
+    template <class V> void describe(V& v) {
+      v.number("path_deadline_s", path_deadline_s, 0.005, 10.0,
+               "a PlannedPath is due within this long of the previous one [s, sim time]");
+      v.integer("max_deadline_misses", max_deadline_misses, 0, 1000,
+                "deadlines missed in a row before SAFE_HOLD");
+      v.number("max_data_age_s", max_data_age_s, 0.01, 60.0,
+               "a path whose oldest source is older than this is stale [s, sim time]");
+      v.number("safe_speed_mps", safe_speed_mps, 0.0, 2.5, "SAFE_HOLD speed through water [m/s]");
+      v.number("safe_hold_s", safe_hold_s, 0.0, 600.0, "SAFE_HOLD lasts this long, then SAFE_STOP [s]");
+      v.integer("resume_after_paths", resume_after_paths, 1, 1000,
+                "fresh paths in a row needed to leave a safe mode");
+      v.number("max_nav_age_s", max_nav_age_s, 0.05, 60.0,
+               "VehicleState older than this: SAFE_STOP (steering blind is not safe) [s, sim time]");
+    }
+  } fail_safe;
+  control::HeadingControllerParams heading;
+  control::SpeedControllerParams speed;
+
+  template <class V> void describe(V& v) {
+    v.number("rate_hz", rate_hz, 20.0, 200.0, "ActuatorCommand rate, sim time [Hz]");
+    v.section("current", current, "the current eq. 7 compensates for");
+    v.section("fail_safe", fail_safe, "stale-path handling");
+    v.section("heading", heading, "heading controller");
+    v.section("speed", speed, "speed controller");
+  }
+};
+
+class AutopilotNode {
+ public:
+  explicit AutopilotNode(const AutopilotComponentParams& p);
+  void start(runtime::Status& st);
+  void on_goal(const msg::MissionGoal& g);
+  void on_state(const msg::VehicleState& s);
+  void on_path(const msg::PlannedPath& p, double now);
+  // One cycle at sim time `now`: the command to publish; `source_s` gets its source stamp.
+  msg::ActuatorCommand step(runtime::Status& st, double now, double& source_s);
+  control::Mode mode() const { return autopilot_.mode(); }
+
+ private:
+  AutopilotComponentParams params_;
+  control::Autopilot autopilot_;
+  double path_source_stamp_s_ = 0.0;
+};
+
+}  // namespace taut::components

@@ -1,0 +1,47 @@
+#include "components/modeller/modeller_node.hpp"
+
+#include "components/modeller/conversions.hpp"
+
+namespace taut::components {
+
+ModellerNode::ModellerNode(const ModellerComponentParams& p, std::vector<geometry::Polygon> known)
+    : params_(p), modeller_(p.modeller, std::move(known)) {}
+
+void ModellerNode::start(runtime::Status& st) {
+  st.set_mode("WAITING_FOR_SONAR");
+  st.set_counter("frames", 0);
+  st.set_counter("no_pose_for_ping", 0);
+  st.set_counter("frames_overwritten", 0);
+}
+
+void ModellerNode::on_goal(const msg::MissionGoal& g) {
+  if (g.clearance_m() > 0.0) modeller_.set_clearance(g.clearance_m());
+}
+
+void ModellerNode::on_state(const msg::VehicleState& s) {
+  poses_.add(s.header().stamp_s(), {s.nav().x_m(), s.nav().y_m(), s.nav().psi_rad()});
+}
+
+bool ModellerNode::on_image(runtime::Status& ctx, const msg::SonarImage& img, msg::ObstacleMap& out) {
+  // The reader keeps the newest frames (KEEP_LAST): a frame it overwrote before this cycle
+  // took it shows as a gap in the sonar's sequence numbers, and is counted.
+  const auto seq = img.header().seq();
+  if (last_seq_ != 0 && seq > last_seq_ + 1) {
+    overwritten_ += seq - last_seq_ - 1;
+    ctx.set_counter("frames_overwritten", overwritten_);
+  }
+  last_seq_ = seq;
+  mapping::Pose pose;
+  if (!poses_.at(img.ping_stamp_s(), pose, params_.max_pose_gap_s)) {
+    ctx.set_counter("no_pose_for_ping", ++no_pose_);
+    ctx.set_mode("NO_POSE");
+    return false;
+  }
+  modeller_.update(scan_of(img), pose, img.ping_stamp_s());
+  out = to_msg(modeller_.map());
+  ctx.set_counter("frames", ++frames_);
+  ctx.set_mode("MODELLING");
+  return true;
+}
+
+}  // namespace taut::components

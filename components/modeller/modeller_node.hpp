@@ -1,0 +1,50 @@
+#pragma once
+// The obstacle modeller's logic without DDS: each SonarImage, with the navigation pose
+// interpolated at its ping stamp, goes to mapping::Modeller, giving the ObstacleMap to
+// publish (its source stamp is the ping's). d_c comes from the MissionGoal when one arrives.
+// taut-modeller wraps it with DDS; `taut sim` calls it directly.
+
+#include <string>
+#include <vector>
+
+#include "common/mapping/modeller.hpp"
+#include "common/runtime/status.hpp"
+#include "taut/msg/mission_goal.h"
+#include "taut/msg/obstacle_map.h"
+#include "taut/msg/sonar_image.h"
+#include "taut/msg/vehicle_state.h"
+
+namespace taut::components {
+
+struct ModellerComponentParams {
+  std::string known_obstacles_scenario = "";
+  double max_pose_gap_s = 0.25;
+  mapping::ModellerParams modeller;
+
+  template <class V> void describe(V& v) {
+    v.text("known_obstacles_scenario", known_obstacles_scenario,
+           "scenario whose obstacles flagged known are on the prior map (empty: none)");
+    v.number("max_pose_gap_s", max_pose_gap_s, 0.01, 5.0,
+             "a ping further than this from any navigation fix is skipped [s]");
+    v.section("modeller", modeller, "detection, evidence, polygons, C-obstacles, known area");
+  }
+};
+
+class ModellerNode {
+ public:
+  // `known`: obstacles on the prior map.
+  ModellerNode(const ModellerComponentParams& p, std::vector<geometry::Polygon> known);
+  void start(runtime::Status& st);
+  void on_goal(const msg::MissionGoal& g);
+  void on_state(const msg::VehicleState& s);
+  // Maps one frame; false (nothing to publish) when no pose is known at its ping.
+  bool on_image(runtime::Status& st, const msg::SonarImage& img, msg::ObstacleMap& out);
+
+ private:
+  ModellerComponentParams params_;
+  mapping::Modeller modeller_;
+  mapping::PoseHistory poses_;
+  std::uint64_t frames_ = 0, no_pose_ = 0, overwritten_ = 0, last_seq_ = 0;
+};
+
+}  // namespace taut::components

@@ -1,0 +1,95 @@
+#include "components/planner/planner_node.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "common/vehicle/remus_model.hpp"
+#include "components/planner/conversions.hpp"
+
+namespace taut::components {
+
+PlannerNode::PlannerNode(const PlannerComponentParams& p)
+    : params_(p),
+      planner_({5.0, p.tie_tolerance, p.hysteresis, p.escape_margin_m, p.wall_trigger_m, p.wall_progress_m}) {}
+
+void PlannerNode::start(runtime::Status& st) {
+  st.set_mode("NO_GOAL");
+  st.set_counter("cycles_over_budget", 0);
+  st.set_counter("no_path_cycles", 0);
+}
+
+void PlannerNode::on_goal(const msg::MissionGoal& g) {
+  goal_ = g;
+  planner_.reset();
+  // Remark 1: d_c > 2 R_min, R_min = u / r_max at the mission's speed.
+  vehicle::RemusModel model;
+  const double r_min = vehicle::min_turning_radius(model, std::max(g.desired_speed_mps(), 0.3),
+                                                   params_.turn_rate_max_deg_s * std::numbers::pi / 180.0);
+  remark1_ok_ = g.clearance_m() > 2.0 * r_min;
+  if (!remark1_ok_) {
+    std::fprintf(stderr, "taut-planner: warning: d_c = %.1f m is not above 2 R_min = %.1f m (Remark 1; "
+                         "R_min = u / r_max at %.2f m/s and %.1f deg/s): turns may cut the clearance\n",
+                 g.clearance_m(), 2.0 * r_min, g.desired_speed_mps(), params_.turn_rate_max_deg_s);
+  }
+}
+
+void PlannerNode::on_map(const msg::ObstacleMap& m) {
+  map_ = m;
+  from_msg(m, cb_, known_);
+}
+
+msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, double& source_s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  msg::PlannedPath out;
+  double source = now;
+  if (!goal_ || !state_) {
+    out.status(msg::PATH_NO_GOAL);
+    out.reason(!goal_ ? "no MissionGoal received yet" : "no VehicleState received yet");
+    ctx.set_mode(!goal_ ? "NO_GOAL" : "NO_STATE");
+  } else {
+    planning::Problem pr;
+    pr.start = {state_->nav().x_m(), state_->nav().y_m()};
+    pr.goal = {goal_->goal_m().x(), goal_->goal_m().y()};
+    pr.cb = cb_;
+    pr.known_area = known_;
+    pr.c_u_mps = goal_->desired_speed_mps();
+    if (goal_->use_current_estimate()) {
+      pr.c_v_mps = std::hypot(state_->current_mps().x(), state_->current_mps().y());
+      pr.psi_c_rad = std::atan2(state_->current_mps().y(), state_->current_mps().x());
+    } else {
+      pr.c_v_mps = goal_->current_speed_mps();
+      pr.psi_c_rad = goal_->current_direction_rad();
+    }
+    if (goal_->goal_tolerance_m() != planner_.params().goal_tolerance_m) {
+      planning::PlannerParams pp = planner_.params();
+      pp.goal_tolerance_m = goal_->goal_tolerance_m();
+      planner_ = planning::Planner(pp);
+    }
+    const planning::Plan plan = planner_.plan(pr);
+    fill(out, plan);
+    out.start_m().x(pr.start.x());
+    out.start_m().y(pr.start.y());
+    out.goal_m(goal_->goal_m());
+    const bool moving = plan.status == planning::Status::kOk || plan.status == planning::Status::kEscaping ||
+                        plan.status == planning::Status::kWallFollowing;
+    out.desired_speed_mps(moving ? goal_->desired_speed_mps() : 0.0);
+    if (map_) out.map_version(map_->map_version());
+    source = std::min(state_->header().stamp_s(), map_ ? map_->header().source_stamp_s() : now);
+    if (plan.status == planning::Status::kNoPath) ctx.set_counter("no_path_cycles", ++no_path_);
+    ctx.set_mode(std::string(planning::status_name(plan.status)) + (remark1_ok_ ? "" : " REMARK1_VIOLATED"));
+  }
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.planning_time_s(took);
+  if (took > params_.budget_s) {
+    ctx.set_counter("cycles_over_budget", ++over_budget_);
+    ctx.report_error("cycle took " + std::to_string(took) + " s, over the " +
+                     std::to_string(params_.budget_s) + " s budget");
+  }
+  source_s = std::min(source, now);
+  return out;
+}
+
+}  // namespace taut::components

@@ -1,0 +1,66 @@
+#pragma once
+// The planner's logic on Taut's samples, without DDS: the MissionGoal, VehicleState and
+// ObstacleMap in, a PlannedPath out per cycle. taut-planner wraps it with DDS readers and a
+// writer; `taut sim` calls it directly.
+
+#include <optional>
+
+#include "common/planning/planner.hpp"
+#include "common/runtime/status.hpp"
+#include "taut/msg/mission_goal.h"
+#include "taut/msg/obstacle_map.h"
+#include "taut/msg/planned_path.h"
+#include "taut/msg/vehicle_state.h"
+
+namespace taut::components {
+
+struct PlannerComponentParams {
+  double rate_hz = 15.0;
+  double budget_s = 0.0667;
+  double turn_rate_max_deg_s = 5.0;
+  double tie_tolerance = 1e-3;
+  double hysteresis = 0.05;
+  double escape_margin_m = 0.5;
+  double wall_trigger_m = 150.0;
+  double wall_progress_m = 10.0;
+
+  template <class V> void describe(V& v) {
+    v.number("rate_hz", rate_hz, 1.0, 100.0, "replanning rate, sim time [Hz]");
+    v.number("budget_s", budget_s, 0.001, 10.0,
+             "compute budget of one cycle [s, wall]; cycles over it are counted in Health");
+    v.number("turn_rate_max_deg_s", turn_rate_max_deg_s, 0.1, 90.0,
+             "the autopilot's turn-rate limit r_max, for R_min = u / r_max (Remark 1: d_c > 2 R_min)");
+    v.number("tie_tolerance", tie_tolerance, 0.0, 0.5, "relative cost difference counted as a tie");
+    v.number("hysteresis", hysteresis, 0.0, 1.0, "keep last cycle's side while within this of the best");
+    v.number("escape_margin_m", escape_margin_m, 0.0, 10.0,
+             "inside a C-obstacle: the escape leg ends this far outside [m]");
+    v.number("wall_trigger_m", wall_trigger_m, 0.0, 1e5,
+             "wall following: travelled this far without progress, search both sides with doubling "
+             "leashes (0: never, the paper's plain method) [m]");
+    v.number("wall_progress_m", wall_progress_m, 0.1, 1000.0,
+             "getting this much closer to the goal counts as progress [m]");
+  }
+};
+
+class PlannerNode {
+ public:
+  explicit PlannerNode(const PlannerComponentParams& p);
+  void start(runtime::Status& st);
+  void on_goal(const msg::MissionGoal& g);
+  void on_state(const msg::VehicleState& s) { state_ = s; }
+  void on_map(const msg::ObstacleMap& m);
+  // One cycle at sim time `now`: the path to publish; `source_s` gets its source stamp.
+  msg::PlannedPath step(runtime::Status& st, double now, double& source_s);
+
+ private:
+  PlannerComponentParams params_;
+  planning::Planner planner_;
+  std::optional<msg::MissionGoal> goal_;
+  std::optional<msg::VehicleState> state_;
+  std::optional<msg::ObstacleMap> map_;
+  geometry::MultiPolygon cb_, known_;
+  std::uint64_t over_budget_ = 0, no_path_ = 0;
+  bool remark1_ok_ = true;
+};
+
+}  // namespace taut::components

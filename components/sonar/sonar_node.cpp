@@ -1,0 +1,52 @@
+#include "components/sonar/sonar_node.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "components/sonar/conversions.hpp"
+
+namespace taut::components {
+
+SonarNode::SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygon> world)
+    : params_(p), emulator_(p.sonar), world_(std::move(world)), ping_rate_hz_(p.rate_hz) {
+  const double limit = emulator_.max_ping_rate_hz();
+  if (p.rate_hz > limit) {
+    if (p.rate_limit == "enforce") {
+      ping_rate_hz_ = limit;
+      std::fprintf(stderr, "taut-sonar: rate_hz %g is above the single-ping limit c/(2R) = %.2f Hz; "
+                           "pinging at %.2f Hz (rate_limit: enforce)\n", p.rate_hz, limit, limit);
+    } else {
+      std::fprintf(stderr, "taut-sonar: warning: rate_hz %g is above the single-ping limit c/(2R) = "
+                           "%.2f Hz at range_max_m %g; pinging at %g Hz anyway (rate_limit: warn)\n",
+                   p.rate_hz, limit, p.sonar.range_max_m, p.rate_hz);
+    }
+  }
+}
+
+void SonarNode::start(runtime::Status& st) {
+  st.set_mode("WAITING_FOR_STATE");
+  st.set_counter("stale_pose_skips", 0);
+}
+
+bool SonarNode::step(runtime::Status& ctx, double now, msg::SonarImage& out) {
+  if (!have_state_) return false;
+  const double age = now - state_.header().stamp_s();
+  if (age > params_.max_state_age_s) {
+    ctx.set_counter("stale_pose_skips", ++stale_pose_skips_);
+    ctx.set_mode("STALE_STATE");
+    ctx.set_degraded(true);
+    return false;
+  }
+  ctx.set_degraded(false);
+  ctx.set_mode(ping_rate_hz_ > emulator_.max_ping_rate_hz() ? "PINGING_ABOVE_PING_LIMIT" : "PINGING");
+  // The true pose at the ping: the newest state dead-reckoned over its age.
+  const double dt = std::max(0.0, age);
+  const sonar::Pose pose{state_.truth().x_m() + (state_.ground_velocity_mps().x()) * dt,
+                         state_.truth().y_m() + (state_.ground_velocity_mps().y()) * dt,
+                         state_.truth().psi_rad() + state_.r_radps() * dt};
+  const sonar::Frame f = emulator_.ping(pose, now, world_);
+  out = to_msg(f, params_.sonar);
+  return true;
+}
+
+}  // namespace taut::components

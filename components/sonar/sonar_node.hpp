@@ -1,0 +1,60 @@
+#pragma once
+// The sonar emulator's logic without DDS: pings at its rate from the vehicle's true pose at
+// the ping time (the newest VehicleState, dead-reckoned to the ping) against the true
+// obstacles, giving the SonarImage to publish. taut-sonar wraps it with DDS; `taut sim`
+// calls it directly.
+
+#include <string>
+#include <vector>
+
+#include "common/runtime/status.hpp"
+#include "common/sonar/sonar.hpp"
+#include "taut/msg/sonar_image.h"
+#include "taut/msg/vehicle_state.h"
+
+namespace taut::components {
+
+struct SonarComponentParams {
+  double rate_hz = 15.0;
+  std::string rate_limit = "warn";
+  std::string scenario = "deploy/scenarios/fig6a.yaml";
+  double max_state_age_s = 0.5;
+  sonar::SonarParams sonar;
+
+  template <class V> void describe(V& v) {
+    v.number("rate_hz", rate_hz, 0.1, 100.0, "ping rate, sim time [Hz]");
+    v.choice("rate_limit", rate_limit, {"warn", "enforce"},
+             "a single-ping sonar cannot ping faster than c / (2 range_max_m) (7.5 Hz at 100 m): "
+             "warn (ping at rate_hz anyway, as the paper's 15 Hz does) or enforce (ping at the limit)");
+    v.text("scenario", scenario, "scenario file with the true obstacles (relative: to the working "
+                                 "directory, else to the source tree)");
+    v.number("max_state_age_s", max_state_age_s, 0.01, 10.0,
+             "no ping when the newest VehicleState is older than this [s]");
+    v.section("sonar", sonar, "sonar geometry, physics and noise");
+  }
+};
+
+class SonarNode {
+ public:
+  // `world`: the true obstacles.
+  SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygon> world);
+  double ping_rate_hz() const { return ping_rate_hz_; }
+  void start(runtime::Status& st);
+  void on_state(const msg::VehicleState& s) {
+    state_ = s;
+    have_state_ = true;
+  }
+  // One ping at sim time `now`; false (nothing to publish) without a fresh enough state.
+  bool step(runtime::Status& st, double now, msg::SonarImage& out);
+
+ private:
+  SonarComponentParams params_;
+  sonar::Emulator emulator_;
+  sonar::World world_;
+  double ping_rate_hz_;
+  bool have_state_ = false;
+  msg::VehicleState state_;
+  std::uint64_t stale_pose_skips_ = 0;
+};
+
+}  // namespace taut::components

@@ -1,0 +1,86 @@
+#pragma once
+// The vehicle simulator's logic without DDS (MOOS-IvP's uSimMarine shape: app -> model ->
+// step(dt)): owns a REMUS 100 model, integrates it in fixed steps up to each cycle's sim
+// time with the newest ActuatorCommand (neutral when none is fresh), and gives the
+// VehicleState to publish. taut-vehicle wraps it with DDS; `taut sim` calls it directly.
+
+#include <optional>
+#include <string>
+
+#include "common/runtime/status.hpp"
+#include "common/vehicle/current_model.hpp"
+#include "common/vehicle/navigation.hpp"
+#include "common/vehicle/remus_model.hpp"
+#include "taut/msg/actuator_command.h"
+#include "taut/msg/vehicle_state.h"
+
+namespace taut::components {
+
+struct VehicleParams {
+  double rate_hz = 20.0;            // VehicleState publishing rate, sim time
+  double step_s = 0.01;             // RK4 step, sim time (>= 50 Hz)
+  double command_timeout_s = 0.5;   // no ActuatorCommand for this long: neutral
+  double depth_m = 5.0;
+  struct Start {
+    double x_m = 0.0, y_m = 0.0, heading_deg = 0.0, speed_mps = 0.0;
+    template <class V> void describe(V& v) {
+      v.number("x_m", x_m, -1e6, 1e6, "north [m]");
+      v.number("y_m", y_m, -1e6, 1e6, "east [m]");
+      v.number("heading_deg", heading_deg, -360.0, 360.0, "heading, clockwise from north [deg]");
+      v.number("speed_mps", speed_mps, 0.0, 2.5, "initial surge speed through water [m/s]");
+    }
+  } start;
+  struct Current {
+    std::string model = "constant";
+    double speed_mps = 0.0, direction_deg = 0.0;
+    double speed_sigma_mps = 0.05, direction_sigma_deg = 5.0, time_constant_s = 60.0;
+    int seed = 1;
+    template <class V> void describe(V& v) {
+      v.choice("model", model, {"constant", "gauss_markov"},
+               "constant (the paper's Assumption 2) or first-order Gauss-Markov speed and direction");
+      v.number("speed_mps", speed_mps, 0.0, 3.0, "mean current speed [m/s]");
+      v.number("direction_deg", direction_deg, -360.0, 360.0,
+               "mean direction the water flows toward, clockwise from north [deg]");
+      v.number("speed_sigma_mps", speed_sigma_mps, 0.0, 1.0, "gauss_markov: speed deviation [m/s]");
+      v.number("direction_sigma_deg", direction_sigma_deg, 0.0, 90.0,
+               "gauss_markov: direction deviation [deg]");
+      v.number("time_constant_s", time_constant_s, 0.1, 1e5, "gauss_markov: time constant [s]");
+      v.integer("seed", seed, 0, 2147483647, "gauss_markov: random seed");
+    }
+  } current;
+  vehicle::NavigationParams navigation;
+
+  template <class V> void describe(V& v) {
+    v.number("rate_hz", rate_hz, 1.0, 200.0, "VehicleState publishing rate, sim time [Hz]");
+    v.number("step_s", step_s, 0.001, 0.02, "integration step, sim time [s] (at least 50 Hz)");
+    v.number("command_timeout_s", command_timeout_s, 0.05, 60.0,
+             "without an ActuatorCommand for this long: propeller off, rudder neutral [s]");
+    v.number("depth_m", depth_m, 0.0, 100.0, "depth the vehicle holds [m]");
+    v.section("start", start, "initial state");
+    v.section("current", current, "ocean current");
+    v.section("navigation", navigation, "navigation estimate errors");
+  }
+};
+
+class VehicleNode {
+ public:
+  explicit VehicleNode(const VehicleParams& p);
+  void start(runtime::Status& st, double now);
+  void on_command(const msg::ActuatorCommand& c, runtime::Status& st, double now);
+  // Integrates up to `now` and returns the state to publish.
+  msg::VehicleState step(runtime::Status& st, double now);
+
+ private:
+  VehicleParams params_;
+  vehicle::RemusModel model_;
+  vehicle::CurrentModel current_;
+  vehicle::NavigationModel nav_;
+  std::optional<msg::ActuatorCommand> command_;
+  double command_received_s_ = 0.0;
+  bool stale_ = false;
+  std::uint64_t stale_events_ = 0, catch_up_clamps_ = 0;
+  double sim_s_ = 0.0;     // model time
+  double pending_s_ = 0.0; // time not yet integrated (less than one step)
+};
+
+}  // namespace taut::components

@@ -1,0 +1,64 @@
+#include "mission_setup.hpp"
+
+#include <climits>
+#include <cstdlib>
+#include <numbers>
+
+namespace taut::cli {
+
+namespace {
+std::string absolute(const std::string& p) {
+  char buf[PATH_MAX];
+  return ::realpath(p.c_str(), buf) ? std::string(buf) : p;
+}
+}  // namespace
+
+YAML::Node mission_config(const std::string& name, const std::string& example_yaml,
+                          const scenario::Mission& m, std::uint32_t seed) {
+  const auto& p = m.params;
+  const auto& sc = m.scenario;
+  const std::string scenario_file = absolute(m.scenario_file);
+  bool any_known = false;
+  for (const auto& o : sc.obstacles) any_known = any_known || o.known;
+  YAML::Node y = YAML::Load(example_yaml);
+  if (name == "vehicle") {
+    y["start"]["x_m"] = sc.start.x();
+    y["start"]["y_m"] = sc.start.y();
+    y["start"]["heading_deg"] = sc.start_heading_rad * 180.0 / std::numbers::pi;
+    y["current"]["model"] = p.current.model;
+    y["current"]["speed_mps"] = p.current.speed_mps;
+    y["current"]["direction_deg"] = p.current.direction_deg;
+    y["navigation"]["position_noise_m"] = p.navigation.position_noise_m;
+    y["navigation"]["drift_north_mps"] = p.navigation.drift_north_mps;
+    y["navigation"]["drift_east_mps"] = p.navigation.drift_east_mps;
+    if (seed != 0) {
+      y["current"]["seed"] = seed % 2147483647u;
+      y["navigation"]["seed"] = seed;
+    }
+  } else if (name == "sonar") {
+    y["scenario"] = scenario_file;
+    if (seed != 0) y["sonar"]["seed"] = seed;
+  } else if (name == "modeller") {
+    y["known_obstacles_scenario"] = any_known ? scenario_file : std::string();
+    y["modeller"]["clearance_m"] = p.clearance_m;
+  }
+  return y;
+}
+
+MissionJudge::MissionJudge(const scenario::Mission& m)
+    : obstacles_(m.scenario.obstacle_union()),
+      goal_(m.scenario.goal),
+      tolerance_m_(m.params.goal_tolerance_m),
+      collision_m_(m.params.collision_distance_m) {}
+
+void MissionJudge::check(const msg::VehicleState& s) {
+  const geometry::Point p(s.truth().x_m(), s.truth().y_m());
+  if (!obstacles_.empty()) {
+    const double c = geometry::distance(p, obstacles_);
+    min_clearance_m_ = std::min(min_clearance_m_, c);
+    if (c <= collision_m_) collided_ = true;
+  }
+  if (geometry::bg::distance(p, goal_) <= tolerance_m_) reached_ = true;
+}
+
+}  // namespace taut::cli

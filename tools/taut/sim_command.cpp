@@ -1,0 +1,79 @@
+// taut sim MISSION.yaml: the mission in one process, no DDS, deterministic for a seed.
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+#include "commands.hpp"
+#include "common/runtime/data_path.hpp"
+#include "run_analysis.hpp"
+#include "run_plots.hpp"
+#include "simulation.hpp"
+#include "tool_support.hpp"
+
+namespace taut::cli {
+
+int sim_mission(const std::vector<std::string>& args) {
+  util::Args a;
+  a.positional("MISSION", "mission file, e.g. deploy/missions/fig6a.yaml")
+      .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
+                           "errors (0: the configs' own)", "0")
+      .option("out", "DIR", "run folder (default: runs/MISSION-sim-YYYYmmdd-HHMMSS)")
+      .option("timeout", "S", "end after S seconds of sim time (default: the mission's)", "0")
+      .flag("no-plots", "do not draw the plots");
+  if (int rc = parse_or_exit(a, args, "taut sim MISSION.yaml [options]",
+                             "Flies a mission with the five component nodes in this one process, "
+                             "no DDS, on one sim clock, as fast as the CPU allows; the same seed "
+                             "gives the same flight. Writes summary.json, summary.txt and the map "
+                             "and heading plots.\nExit status: 0 goal reached, 3 collision, 4 "
+                             "timeout, 2 bad input.",
+                             false);
+      rc >= 0) {
+    return rc;
+  }
+  scenario::Mission mission;
+  SimOptions o;
+  try {
+    mission = scenario::load_mission(runtime::find_data_file(a.positionals().at(0)));
+    o.seed = static_cast<std::uint32_t>(a.get_int("seed"));
+    o.timeout_s = a.get_double("timeout");
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut sim: %s\n", e.what());
+    return 2;
+  }
+  std::string dir = a.get("out");
+  if (dir.empty()) {
+    char b[32];
+    const std::time_t t = std::time(nullptr);
+    std::strftime(b, sizeof b, "%Y%m%d-%H%M%S", std::localtime(&t));
+    dir = "runs/" + mission.params.name + "-sim-" + b;
+  }
+  try {
+    std::filesystem::create_directories(dir);
+    const SimResult r = simulate(mission, o);
+    const RunSummary s = summarize_run(r.data, mission);
+    std::ofstream(dir + "/summary.json") << summary_json(s);
+    const std::string text = summary_text(s);
+    std::ofstream(dir + "/summary.txt") << text;
+    std::printf("taut sim: %s: %s in %.1f s of sim time, %.2f s of wall time (%.0fx real time)\n\n%s",
+                mission.params.name.c_str(), r.outcome.c_str(), r.sim_s, r.wall_s,
+                r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, text.c_str());
+    if (!a.has("no-plots")) {
+      for (const auto& f : draw_run_plots(r.data, mission, dir)) std::printf("  plot %s\n", f.c_str());
+    }
+    std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
+    if (r.outcome == "goal_reached") return 0;
+    return r.outcome == "collision" ? 3 : 4;
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "taut sim: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut sim: %s\n", e.what());
+    return 5;
+  }
+}
+
+}  // namespace taut::cli

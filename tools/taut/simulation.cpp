@@ -1,0 +1,191 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "common/config/config.hpp"
+#include "components/autopilot/autopilot_node.hpp"
+#include "components/modeller/modeller_node.hpp"
+#include "components/planner/planner_node.hpp"
+#include "components/sonar/sonar_node.hpp"
+#include "components/vehicle/vehicle_node.hpp"
+#include "mission_setup.hpp"
+
+namespace taut::cli {
+
+namespace {
+
+template <class P>
+P mission_params(const char* name, const scenario::Mission& m, std::uint32_t seed) {
+  return config::load_node<P>(mission_config(name, config::example_yaml<P>(), m, seed),
+                              std::string("<taut sim: ") + name + " config>");
+}
+
+// Stamps a sample's header as a Writer would.
+template <class T>
+void stamp(T& sample, std::uint64_t& seq, double now, double source) {
+  sample.header().seq(++seq);
+  sample.header().stamp_s(now);
+  sample.header().source_stamp_s(std::min(source, now));
+}
+
+msg::Health health_of(const std::string& name, const runtime::Status& st, double now) {
+  msg::Health h;
+  h.header().stamp_s(now);
+  h.header().source_stamp_s(now);
+  h.component_name("taut-" + name);
+  h.state(msg::ComponentState::STATE_FINALIZED);
+  h.mode(st.mode());
+  h.errors(st.errors());
+  h.last_error(st.last_error());
+  for (const auto& [k, v] : st.counters()) {
+    msg::Counter c;
+    c.name(k);
+    c.value(v);
+    h.counters().push_back(std::move(c));
+  }
+  return h;
+}
+
+}  // namespace
+
+SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
+  using namespace components;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const auto& sc = mission.scenario;
+  std::vector<geometry::Polygon> world, known;
+  for (const auto& ob : sc.obstacles) {
+    world.push_back(ob.shape);
+    if (ob.known) known.push_back(ob.shape);
+  }
+  const auto vp = mission_params<VehicleParams>("vehicle", mission, o.seed);
+  const auto sp = mission_params<SonarComponentParams>("sonar", mission, o.seed);
+  const auto mp = mission_params<ModellerComponentParams>("modeller", mission, o.seed);
+  const auto pp = mission_params<PlannerComponentParams>("planner", mission, o.seed);
+  const auto ap = mission_params<AutopilotComponentParams>("autopilot", mission, o.seed);
+  VehicleNode vehicle(vp);
+  SonarNode sonar(sp, world);
+  ModellerNode modeller(mp, known);
+  PlannerNode planner(pp);
+  AutopilotNode autopilot(ap);
+  runtime::Status vs, ss, ms, ps, as;
+  vehicle.start(vs, 0.0);
+  sonar.start(ss);
+  modeller.start(ms);
+  planner.start(ps);
+  autopilot.start(as);
+
+  msg::MissionGoal goal;
+  goal.mission_id(mission.params.name);
+  goal.goal_m().x(sc.goal.x());
+  goal.goal_m().y(sc.goal.y());
+  goal.goal_tolerance_m(mission.params.goal_tolerance_m);
+  goal.desired_speed_mps(mission.params.speed_mps);
+  goal.clearance_m(mission.params.clearance_m);
+  goal.current_speed_mps(mission.params.current.speed_mps);
+  goal.current_direction_rad(mission.params.current.direction_deg * std::numbers::pi / 180.0);
+  goal.use_current_estimate(mission.params.current.use_estimate);
+
+  SimResult r;
+  auto& d = r.data;
+  MissionJudge judge(mission);
+  const double timeout = o.timeout_s > 0 ? o.timeout_s : mission.params.timeout_s;
+  // Periodic nodes by tick count, so no time drifts from summing periods.
+  struct Clock {
+    double period;
+    std::uint64_t k = 0;
+    double next() const { return static_cast<double>(k) * period; }
+  };
+  Clock cv{1.0 / vp.rate_hz}, cs{1.0 / sonar.ping_rate_hz()}, cp{1.0 / pp.rate_hz}, ca{1.0 / ap.rate_hz};
+  std::uint64_t seq_state = 0, seq_image = 0, seq_map = 0, seq_path = 0, seq_cmd = 0, seq_goal = 0;
+  bool goal_sent = false;
+  double now = 0.0;
+  while (true) {
+    now = std::min({cv.next(), cs.next(), cp.next(), ca.next()});
+    if (!goal_sent && now >= o.goal_at_s) {
+      stamp(goal, seq_goal, now, now);
+      modeller.on_goal(goal);
+      planner.on_goal(goal);
+      autopilot.on_goal(goal);
+      d.goals.push_back(goal);
+      goal_sent = true;
+    }
+    if (cv.next() <= now) {
+      ++cv.k;
+      msg::VehicleState s = vehicle.step(vs, now);
+      stamp(s, seq_state, now, now);
+      sonar.on_state(s);
+      modeller.on_state(s);
+      planner.on_state(s);
+      autopilot.on_state(s);
+      if (goal_sent) judge.check(s);
+      d.states.push_back(s);
+      if (goal_sent && (judge.reached() || judge.collided())) break;
+    }
+    if (cs.next() <= now) {
+      ++cs.k;
+      msg::SonarImage img;
+      if (sonar.step(ss, now, img)) {
+        stamp(img, seq_image, now, now);
+        if (o.record_pings) d.ping_stamps_s.push_back(img.ping_stamp_s());
+        msg::ObstacleMap map;
+        if (modeller.on_image(ms, img, map)) {
+          stamp(map, seq_map, now, img.ping_stamp_s());
+          planner.on_map(map);
+          d.last_map = std::move(map);
+        }
+      }
+    }
+    if (cp.next() <= now) {
+      ++cp.k;
+      double source = now;
+      msg::PlannedPath path = planner.step(ps, now, source);
+      stamp(path, seq_path, now, source);
+      autopilot.on_path(path, now);
+      d.paths.push_back(std::move(path));
+    }
+    if (ca.next() <= now) {
+      ++ca.k;
+      double source = now;
+      msg::ActuatorCommand cmd = autopilot.step(as, now, source);
+      stamp(cmd, seq_cmd, now, source);
+      vehicle.on_command(cmd, vs, now);
+      d.commands.push_back(cmd);
+    }
+    if (goal_sent && now - o.goal_at_s > timeout) break;
+  }
+  const double goal_s = o.goal_at_s;
+  if (judge.collided()) {
+    r.outcome = "collision";
+    r.reason = "the true position came within " +
+               config::format_number(mission.params.collision_distance_m) + " m of a true obstacle";
+  } else if (judge.reached()) {
+    r.outcome = "goal_reached";
+    r.reason = "within " + config::format_number(mission.params.goal_tolerance_m) + " m of the goal";
+  } else {
+    r.outcome = "timeout";
+    r.reason = "goal not reached after " + config::format_number(timeout) + " s (sim)";
+  }
+  r.sim_s = now - goal_s;
+  d.meta["runner"] = "sim";
+  d.meta["seed"] = std::to_string(o.seed);
+  d.meta["outcome"] = r.outcome;
+  d.meta["reason"] = r.reason;
+  d.meta["goal_sim_s"] = config::format_number(goal_s);
+  d.meta["end_sim_s"] = config::format_number(now);
+  d.meta["mission_file"] = mission.file;
+  d.meta["scenario_file"] = mission.scenario_file;
+  const std::pair<const char*, const runtime::Status*> statuses[] = {
+      {"vehicle", &vs}, {"sonar", &ss}, {"modeller", &ms}, {"planner", &ps}, {"autopilot", &as}};
+  for (const auto& [name, st] : statuses) {
+    d.health.push_back(health_of(name, *st, now));
+    d.health_rx.push_back(now);
+  }
+  d.sonar_range_m = sp.sonar.range_max_m;
+  d.sonar_fov_rad = sp.sonar.fov_horizontal_deg * std::numbers::pi / 180.0;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+}  // namespace taut::cli
