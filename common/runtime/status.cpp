@@ -1,6 +1,27 @@
 #include "common/runtime/status.hpp"
 
+#include <cstdio>
+
 namespace taut::runtime {
+
+namespace {
+std::mutex g_warn_mutex;
+std::function<void(const std::string&)> g_warn_sink;
+}  // namespace
+
+void warn(const std::string& message) {
+  std::lock_guard lock(g_warn_mutex);
+  if (g_warn_sink) {
+    g_warn_sink(message);
+  } else {
+    std::fprintf(stderr, "%s\n", message.c_str());
+  }
+}
+
+void set_warning_sink(std::function<void(const std::string&)> sink) {
+  std::lock_guard lock(g_warn_mutex);
+  g_warn_sink = std::move(sink);
+}
 
 void Status::set_mode(std::string mode) {
   std::lock_guard lock(mutex_);

@@ -5,12 +5,18 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace taut::runtime {
+
+// Warnings a component's logic gives once (a config it runs with but doubts): to stderr by
+// default; a batch of simulations collects them instead. Thread-safe.
+void warn(const std::string& message);
+void set_warning_sink(std::function<void(const std::string&)> sink);  // nullptr: stderr
 
 class Status {
  public:

@@ -30,9 +30,11 @@ void PlannerNode::on_goal(const msg::MissionGoal& g) {
                                                    params_.turn_rate_max_deg_s * std::numbers::pi / 180.0);
   remark1_ok_ = g.clearance_m() > 2.0 * r_min;
   if (!remark1_ok_) {
-    std::fprintf(stderr, "taut-planner: warning: d_c = %.1f m is not above 2 R_min = %.1f m (Remark 1; "
-                         "R_min = u / r_max at %.2f m/s and %.1f deg/s): turns may cut the clearance\n",
-                 g.clearance_m(), 2.0 * r_min, g.desired_speed_mps(), params_.turn_rate_max_deg_s);
+    char b[320];
+    std::snprintf(b, sizeof b, "taut-planner: warning: d_c = %.1f m is not above 2 R_min = %.1f m (Remark 1; "
+                               "R_min = u / r_max at %.2f m/s and %.1f deg/s): turns may cut the clearance",
+                  g.clearance_m(), 2.0 * r_min, g.desired_speed_mps(), params_.turn_rate_max_deg_s);
+    runtime::warn(b);
   }
 }
 

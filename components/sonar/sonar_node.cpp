@@ -11,15 +11,17 @@ SonarNode::SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygo
     : params_(p), emulator_(p.sonar), world_(std::move(world)), ping_rate_hz_(p.rate_hz) {
   const double limit = emulator_.max_ping_rate_hz();
   if (p.rate_hz > limit) {
+    char b[320];
     if (p.rate_limit == "enforce") {
       ping_rate_hz_ = limit;
-      std::fprintf(stderr, "taut-sonar: rate_hz %g is above the single-ping limit c/(2R) = %.2f Hz; "
-                           "pinging at %.2f Hz (rate_limit: enforce)\n", p.rate_hz, limit, limit);
+      std::snprintf(b, sizeof b, "taut-sonar: rate_hz %g is above the single-ping limit c/(2R) = %.2f Hz; "
+                                 "pinging at %.2f Hz (rate_limit: enforce)", p.rate_hz, limit, limit);
     } else {
-      std::fprintf(stderr, "taut-sonar: warning: rate_hz %g is above the single-ping limit c/(2R) = "
-                           "%.2f Hz at range_max_m %g; pinging at %g Hz anyway (rate_limit: warn)\n",
-                   p.rate_hz, limit, p.sonar.range_max_m, p.rate_hz);
+      std::snprintf(b, sizeof b, "taut-sonar: warning: rate_hz %g is above the single-ping limit c/(2R) = "
+                                 "%.2f Hz at range_max_m %g; pinging at %g Hz anyway (rate_limit: warn)",
+                    p.rate_hz, limit, p.sonar.range_max_m, p.rate_hz);
     }
+    runtime::warn(b);
   }
 }
 

@@ -1,9 +1,11 @@
 // taut sim MISSION.yaml: the mission in one process, no DDS, deterministic for a seed.
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 
+#include "batch.hpp"
 #include "commands.hpp"
 #include "common/runtime/data_path.hpp"
 #include "run_analysis.hpp"
@@ -15,13 +17,16 @@ namespace taut::cli {
 
 int sim_mission(const std::vector<std::string>& args) {
   util::Args a;
-  a.positional("MISSION", "mission file, e.g. deploy/missions/fig6a.yaml")
+  a.positional("MISSION", "mission file, e.g. deploy/missions/fig6a.yaml (not with --batch)", false)
+      .option("batch", "N", "fly N missions drawn at random instead (see --family); 0: one mission", "0")
+      .option("family", "F", "--batch: random (obstacle fields) or wall (Fig. 5's long wall)", "random")
+      .option("jobs", "J", "--batch: missions in parallel", "1")
       .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
                            "errors (0: the configs' own)", "0")
       .option("out", "DIR", "run folder (default: runs/MISSION-sim-YYYYmmdd-HHMMSS)")
       .option("timeout", "S", "end after S seconds of sim time (default: the mission's)", "0")
       .flag("no-plots", "do not draw the plots");
-  if (int rc = parse_or_exit(a, args, "taut sim MISSION.yaml [options]",
+  if (int rc = parse_or_exit(a, args, "taut sim MISSION.yaml [options] | taut sim --batch N [options]",
                              "Flies a mission with the five component nodes in this one process, "
                              "no DDS, on one sim clock, as fast as the CPU allows; the same seed "
                              "gives the same flight. Writes summary.json, summary.txt and the map "
@@ -30,6 +35,23 @@ int sim_mission(const std::vector<std::string>& args) {
                              false);
       rc >= 0) {
     return rc;
+  }
+  if (a.get_int("batch") > 0) {
+    BatchOptions b;
+    b.count = static_cast<int>(a.get_int("batch"));
+    b.seed = a.get_int("seed") > 0 ? static_cast<std::uint32_t>(a.get_int("seed")) : 1u;
+    b.jobs = static_cast<int>(std::max(1L, a.get_int("jobs")));
+    if (a.get("family") != "random" && a.get("family") != "wall") {
+      std::fprintf(stderr, "taut sim: --family: expected random or wall, got '%s'\n", a.get("family").c_str());
+      return 2;
+    }
+    b.family = a.get("family") == "wall" ? BatchFamily::kWall : BatchFamily::kRandom;
+    b.out_dir = a.get("out").empty() ? "runs/batch-" + a.get("family") : a.get("out");
+    return run_batch(b);
+  }
+  if (a.positionals().empty()) {
+    std::fprintf(stderr, "taut sim: expected a MISSION file (or --batch N)\n");
+    return 2;
   }
   scenario::Mission mission;
   SimOptions o;
