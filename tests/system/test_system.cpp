@@ -300,5 +300,35 @@ TEST(Sim, SameSeedSameFlightOtherSeedDiffers) {
   EXPECT_EQ(json_text(c, "outcome"), "goal_reached");
 }
 
+// A small batch of each family: every mission flown, none collides, the CSV has a row per
+// mission, and the online travel time is close to (random fields) or within a bounded factor
+// of (walls, d_c 40 m > 2 R_min) the optimum in the fully known map.
+TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
+  const std::string dir = temp_dir("batch");
+  const auto r = run({bin("taut"), "sim", "--batch", "4", "--jobs", "2", "--out", dir}, 280);
+  std::printf("%s", r.out.c_str());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const std::string csv = slurp(dir + "/batch.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 missions
+  EXPECT_NE(r.out.find("success 4 (100.0 %), collisions 0, timeouts 0"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir + "/ratio_histogram.png"));
+  const std::regex ratio_re("competitive ratio \\(successful missions\\): p50 ([0-9.]+), p90 ([0-9.]+), max ([0-9.]+)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, ratio_re)) << r.out;
+  EXPECT_GT(std::stod(m[1].str()), 0.95);  // the online run ends 5 m early (goal tolerance)
+  EXPECT_LT(std::stod(m[3].str()), 1.3);
+  fs::remove_all(dir);
+
+  const auto w = run({bin("taut"), "sim", "--batch", "2", "--family", "wall", "--seed", "1", "--jobs", "2",
+                      "--out", dir},
+                     280);
+  std::printf("%s", w.out.c_str());
+  ASSERT_EQ(w.code, 0) << w.out << w.err;
+  EXPECT_NE(w.out.find("success 2 (100.0 %), collisions 0"), std::string::npos);
+  ASSERT_TRUE(std::regex_search(w.out, m, ratio_re)) << w.out;
+  EXPECT_LT(std::stod(m[3].str()), 9.0);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace taut::test

@@ -28,14 +28,14 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // One mission of the batch, drawn from its seed.
-scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed) {
+scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double clearance_m) {
   std::mt19937 rng(seed * 2654435761u + 1);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   scenario::Mission m;
   auto& p = m.params;
   p.name = (family == BatchFamily::kWall ? "wall-" : "random-") + std::to_string(seed);
   p.speed_mps = 1.5;
-  p.clearance_m = 10;
+  p.clearance_m = clearance_m;
   p.goal_tolerance_m = 5;
   p.collision_distance_m = 0.8;
   p.current.model = "constant";
@@ -127,6 +127,7 @@ void histogram(const std::vector<double>& ratios, const std::string& title, cons
 int run_batch(const BatchOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   const bool wall = o.family == BatchFamily::kWall;
+  const double clearance = o.clearance_m > 0 ? o.clearance_m : (wall ? 40.0 : 10.0);
   struct Row {
     std::uint32_t seed = 0;
     std::size_t obstacles = 0;
@@ -163,7 +164,7 @@ int run_batch(const BatchOptions& o) {
   auto worker = [&] {
     for (int i; (i = next++) < o.count;) {
       const std::uint32_t seed = o.seed + static_cast<std::uint32_t>(i);
-      const scenario::Mission m = draw_mission(o.family, seed);
+      const scenario::Mission m = draw_mission(o.family, seed, clearance);
       Row& r = rows[static_cast<std::size_t>(i)];
       r.seed = seed;
       r.obstacles = m.scenario.obstacles.size();
@@ -226,18 +227,18 @@ int run_batch(const BatchOptions& o) {
   std::snprintf(b, sizeof b,
                 "taut sim --batch: %d missions, %s, seeds %u..%u\n"
                 "  success %d (%.1f %%), collisions %d, timeouts %d\n"
-                "  minimum clearance over all missions %.2f m (d_c 10 m)\n"
+                "  minimum clearance over all missions %.2f m (d_c %g m)\n"
                 "  competitive ratio (successful missions): p50 %.3f, p90 %.3f, max %.3f\n"
                 "  planner time over %zu cycles: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
                 o.count, family.c_str(), o.seed, o.seed + static_cast<std::uint32_t>(o.count) - 1,
-                success, o.count ? 100.0 * success / o.count : 0.0, collisions, timeouts, min_clear, p50,
+                success, o.count ? 100.0 * success / o.count : 0.0, collisions, timeouts, min_clear, clearance, p50,
                 p90, worst, pt.count, pt.p50 * 1e3, pt.p99 * 1e3, pt.max * 1e3);
   std::string text = b;
   text += wall ? "  distributions: wall 100 m ahead across the way, short end U(40, 300) m on a random side, "
-                 "long end U(400, 2000) m; d_c 10 m, c_u 1.5 m/s, current 0.5144 m/s toward 180 deg\n"
+                 "long end U(400, 2000) m; c_u 1.5 m/s, current 0.5144 m/s toward 180 deg\n"
                : "  distributions: U{4..14} convex obstacles of 10 m to U(20, 50) m across in a 400 x 200 m "
                  "field (start and goal 40 m clear); current U(0, 0.75) m/s toward U(0, 360) deg; "
-                 "d_c 10 m, c_u 1.5 m/s\n";
+                 "c_u 1.5 m/s\n";
   for (const auto& w : warnings) text += "  (every mission) " + w + "\n";
   std::ofstream(o.out_dir + "/batch.txt") << text;
   std::printf("%s  written: %s/batch.csv, batch.txt, ratio_histogram.png/.svg\n", text.c_str(),
