@@ -20,10 +20,11 @@ add_executable(taut_unit_tests
   unit/test_control.cpp
   unit/test_geometry.cpp
   unit/test_sonar_mapping.cpp
-  unit/test_planning.cpp)
+  unit/test_planning.cpp
+  unit/test_nodes.cpp)
 target_link_libraries(taut_unit_tests PRIVATE taut::config taut::util taut::clock taut::dds
   taut::vehicle taut::control taut::geometry taut::scenario taut::sonar taut::mapping
-  taut::planning
+  taut::planning taut::nodes
   taut_test_support GTest::gtest_main taut::warnings)
 gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
@@ -93,6 +94,10 @@ if(ompl_FOUND OR OMPL_FOUND)
 endif()
 
 # component: the monitoring tools across two network namespaces (two "hosts").
+add_test(NAME two_hosts_mission
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_mission.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(two_hosts_mission PROPERTIES LABELS system RESOURCE_LOCK dds_host TIMEOUT 300)
 add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host

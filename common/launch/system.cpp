@@ -106,6 +106,11 @@ std::vector<ChildSpec> machine_children(const System& system, const LaunchOption
     s.name = "discovery-server";
     s.argv = {"fast-discovery-server", "-i", "0", "-l", p.discovery.server_address, "-p",
               std::to_string(p.discovery.server_port)};
+    const std::string qos = p.qos_file.empty() ? options.default_qos_file : resolve(system, p.qos_file);
+    if (!qos.empty()) {
+      s.argv.push_back("-x");
+      s.argv.push_back("taut.discovery_server@" + qos);
+    }
     s.restart = RestartPolicy::kAlways;
     s.log_file = log_of(s.name);
     out.push_back(std::move(s));

@@ -117,6 +117,7 @@ struct LaunchOptions {
   double epoch_unix_s = 0;  // shared epoch of sim time; 0: now
   std::string log_dir;      // each process's log file goes here (empty: none)
   std::vector<std::string> extra_env;  // KEY=VALUE for every child
+  std::string default_qos_file;  // the QoS file when the system names none (for the server)
 };
 
 // The children of one machine: components, plus the discovery server on its machine.

@@ -23,6 +23,7 @@ void PlannerNode::start(runtime::Status& st) {
 
 void PlannerNode::on_goal(const msg::MissionGoal& g) {
   goal_ = g;
+  goal_reached_ = false;
   planner_.reset();
   // Remark 1: d_c > 2 R_min, R_min = u / r_max at the mission's speed.
   vehicle::RemusModel model;
@@ -51,6 +52,16 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, double& sou
     out.status(msg::PATH_NO_GOAL);
     out.reason(!goal_ ? "no MissionGoal received yet" : "no VehicleState received yet");
     ctx.set_mode(!goal_ ? "NO_GOAL" : "NO_STATE");
+  } else if (goal_reached_) {
+    // The mission is complete: drifting out of the tolerance afterwards does not restart it.
+    out.status(msg::PATH_GOAL_REACHED);
+    out.reason("mission complete: the goal was reached; waiting for a new MissionGoal");
+    out.start_m().x(state_->nav().x_m());
+    out.start_m().y(state_->nav().y_m());
+    out.goal_m(goal_->goal_m());
+    out.desired_speed_mps(0.0);
+    source = state_->header().stamp_s();
+    ctx.set_mode("GOAL_REACHED");
   } else {
     planning::Problem pr;
     pr.start = {state_->nav().x_m(), state_->nav().y_m()};
@@ -71,6 +82,7 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, double& sou
       planner_ = planning::Planner(pp);
     }
     const planning::Plan plan = planner_.plan(pr);
+    if (plan.status == planning::Status::kGoalReached) goal_reached_ = true;
     fill(out, plan);
     out.start_m().x(pr.start.x());
     out.start_m().y(pr.start.y());

@@ -61,6 +61,7 @@ class PlannerNode {
   geometry::MultiPolygon cb_, known_;
   std::uint64_t over_budget_ = 0, no_path_ = 0;
   bool remark1_ok_ = true;
+  bool goal_reached_ = false;  // latched until the next MissionGoal: the mission is complete
 };
 
 }  // namespace taut::components

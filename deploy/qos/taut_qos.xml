@@ -43,6 +43,11 @@
         </interfaceWhiteList>
         <maxInitialPeersRange>64</maxInitialPeersRange>
       </transport_descriptor>
+      <!-- UDP on every interface, for taut.participant.lan.udp. -->
+      <transport_descriptor>
+        <transport_id>taut.udp.any</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
     </transport_descriptors>
 
     <!-- Default: every process on one host. -->
@@ -109,6 +114,43 @@
       <rtps>
         <builtin>
           <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Several machines over UDP only (no shared memory, even between processes that share
+         a host's /dev/shm, e.g. network namespaces), for the discovery server: every process
+         gets ROS_DISCOVERY_SERVER=IP:PORT (taut launch sets it in server mode). -->
+    <participant profile_name="taut.participant.lan.udp">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>taut.udp.any</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- The discovery server `taut launch` runs in server mode (fast-discovery-server -x
+         taut.discovery_server@THIS_FILE): UDP only, like its clients; its role, address and
+         port come from its command line. -->
+    <participant profile_name="taut.discovery_server">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>taut.udp.any</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>SERVER</discoveryProtocol>
             <leaseDuration><sec>3</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>

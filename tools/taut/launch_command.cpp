@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "common/dds/participant.hpp"
 #include "common/launch/shm.hpp"
 #include "common/launch/supervisor.hpp"
 #include "common/launch/system.hpp"
@@ -75,6 +76,10 @@ int launch_system(const std::vector<std::string>& args) {
     lo.machine = a.get("machine");
     lo.epoch_unix_s = a.get_double("epoch");
     lo.log_dir = a.get("log-dir");
+    try {
+      lo.default_qos_file = dds::default_qos_file();
+    } catch (const std::exception&) {
+    }
     if (!lo.log_dir.empty()) ::mkdir(lo.log_dir.c_str(), 0755);
     children = launch::machine_children(system, lo);
   } catch (const config::ConfigError& e) {

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# System tier: one system on two "machines". Two network namespaces joined by a veth pair
+# (addresses only inside them) stand for two hosts. `taut launch` on host A runs the vehicle
+# simulator, the sonar emulator and the Fast DDS discovery server; on host B the modeller,
+# the planner and the autopilot. Every process uses UDP only (taut.participant.lan.udp) and
+# finds the others through the discovery server. A goal sent from B is reached; the
+# monitoring tools work from either side; no process creates shared-memory files.
+# Needs root and iproute2 (CI has both).
+set -euo pipefail
+bin="$1"
+src="$2"
+tag="m$$"
+a="taut_${tag}_a"; b="taut_${tag}_b"
+ipa=10.231.8.1; ipb=10.231.8.2
+domain=$(( 40 + ($$ * 3) % 190 ))
+work=$(mktemp -d /tmp/taut-two-hosts.XXXXXX)
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
+  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
+  ip netns del "$a" 2>/dev/null || true
+  ip netns del "$b" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+ip netns add "$a"
+ip netns add "$b"
+ip link add "${tag}a" type veth peer name "${tag}b"
+ip link set "${tag}a" netns "$a"
+ip link set "${tag}b" netns "$b"
+ip -n "$a" addr add $ipa/24 dev "${tag}a"
+ip -n "$b" addr add $ipb/24 dev "${tag}b"
+for ns in "$a" "$b"; do ip -n "$ns" link set lo up; done
+ip -n "$a" link set "${tag}a" up
+ip -n "$b" link set "${tag}b" up
+
+cfg="$src/deploy/config"
+comp() { echo "      - {name: $1, program: taut-$1, config: $cfg/$1.yaml, args: \"\", restart: on-failure, nice: 0}"; }
+cat > "$work/system.yaml" <<YAML
+name: two-hosts
+domain: $domain
+qos_file: "$src/deploy/qos/taut_qos.xml"
+warp: 4
+participant_profile: taut.participant.lan.udp
+discovery: {mode: server, server_machine: a, server_address: $ipa, server_port: 11811}
+restart: {backoff_initial_s: 0.5, backoff_max_s: 4, stable_after_s: 30, max_restarts: 5}
+machines:
+  - name: a
+    components:
+$(comp vehicle)
+$(comp sonar)
+  - name: b
+    components:
+$(comp modeller)
+$(comp planner)
+$(comp autopilot)
+YAML
+epoch=$(date +%s)
+shm_before=$(ls /dev/shm | grep -c fastrtps || true)
+ip netns exec "$a" "$bin/taut" launch "$work/system.yaml" --machine a --epoch "$epoch" --log-dir "$work/a" > "$work/a.out" 2>&1 &
+pids+=($!)
+ip netns exec "$b" "$bin/taut" launch "$work/system.yaml" --machine b --epoch "$epoch" --log-dir "$work/b" > "$work/b.out" 2>&1 &
+pids+=($!)
+
+export ROS_DISCOVERY_SERVER=$ipa:11811 TAUT_QOS_FILE="$src/deploy/qos/taut_qos.xml"
+tool=(--participant-profile taut.participant.lan.udp --domain "$domain" --warp 4 --epoch "$epoch")
+all=taut-vehicle,taut-sonar,taut-modeller,taut-planner,taut-autopilot
+for ns in "$a" "$b"; do
+  out=$(ip netns exec "$ns" "$bin/taut" health "${tool[@]}" --expect "$all" --wait 30) || { echo "$out"; cat "$work"/*.out; exit 1; }
+  echo "== taut health from $ns"; echo "$out"
+done
+# The planner runs on B; its paths reach A (and the vehicle's states reach B).
+out=$(ip netns exec "$a" "$bin/taut" topic hz taut/planned_path "${tool[@]}" --count 2 --timeout 20)
+echo "== taut topic hz taut/planned_path from $a"; echo "$out"
+echo "$out" | grep -Eq '^average rate: '
+out=$(ip netns exec "$b" "$bin/taut" topic hz taut/vehicle_state "${tool[@]}" --count 2 --timeout 20)
+echo "== taut topic hz taut/vehicle_state from $b"; echo "$out"
+echo "$out" | grep -Eq '^average rate: '
+
+# The mission: Fig. 6(a)'s obstacles (the sonar's default scenario), goal (300, 0), from B.
+ip netns exec "$b" "$bin/taut" goal --to 300,0 --clearance 10 --mission two-hosts "${tool[@]}" > "$work/goal.out" 2>&1 &
+pids+=($!)
+start=$(date +%s)
+reached=no
+while [ $(( $(date +%s) - start )) -lt 200 ]; do
+  status=$(ip netns exec "$a" "$bin/taut" topic echo taut/planned_path "${tool[@]}" --count 1 --timeout 5 --json 2>/dev/null \
+           | grep -o '"status":"[A-Z_]*"' | head -1 || true)
+  state=$(ip netns exec "$a" "$bin/taut" topic echo taut/vehicle_state "${tool[@]}" --count 1 --timeout 5 --json 2>/dev/null \
+           | grep -o '"truth":{"x_m":[-0-9.e]*,"y_m":[-0-9.e]*' || true)
+  echo "  $(( $(date +%s) - start )) s: $state $status"
+  if [ "$status" = '"status":"PATH_GOAL_REACHED"' ]; then reached=yes; break; fi
+  sleep 3
+done
+echo "goal reached: $reached"
+shm_after=$(ls /dev/shm | grep -c fastrtps || true)
+echo "Fast DDS shared-memory files before $shm_before, during $shm_after"
+[ "$reached" = yes ] || { cat "$work"/*.out; exit 1; }
+[ "$shm_after" = "$shm_before" ]
+grep -q 'discovery-server' "$work/a.out"
+echo "two hosts mission: ok"
