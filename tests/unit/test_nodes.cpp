@@ -1,6 +1,11 @@
-// Component nodes without DDS: the logic the taut-* processes and `taut sim` share.
+// Component nodes without DDS (the logic the taut-* processes and `taut sim` share), and the
+// shipped deploy/ files.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "common/launch/system.hpp"
+#include "common/scenario/mission.hpp"
 #include "components/planner/planner_node.hpp"
 
 namespace taut::components {
@@ -50,3 +55,33 @@ TEST(PlannerNode, GoalReachedIsLatchedUntilTheNextGoal) {
 
 }  // namespace
 }  // namespace taut::components
+
+// Every shipped system description and mission loads, and each system's machines expand to
+// their processes.
+namespace taut {
+namespace {
+TEST(ShippedFiles, SystemsAndMissionsLoad) {
+  namespace fs = std::filesystem;
+  int systems = 0, missions = 0;
+  for (const auto& e : fs::directory_iterator(std::string(TAUT_SOURCE_DIR) + "/deploy/systems")) {
+    const auto s = launch::load_system(e.path().string());
+    for (const auto& m : s.params.machines) {
+      launch::LaunchOptions o;
+      o.machine = m.name;
+      EXPECT_EQ(launch::machine_children(s, o).size(),
+                m.components.size() + (s.params.discovery.mode == "server" &&
+                                               s.params.discovery.server_machine == m.name ? 1u : 0u))
+          << e.path();
+    }
+    ++systems;
+  }
+  for (const auto& e : fs::directory_iterator(std::string(TAUT_SOURCE_DIR) + "/deploy/missions")) {
+    const auto m = scenario::load_mission(e.path().string());
+    EXPECT_FALSE(m.scenario.name.empty()) << e.path();
+    ++missions;
+  }
+  EXPECT_GE(systems, 2);
+  EXPECT_GE(missions, 7);
+}
+}  // namespace
+}  // namespace taut
