@@ -20,6 +20,7 @@
 #include "common/runtime/status.hpp"
 #include "common/scenario/random_field.hpp"
 #include "common/util/stats.hpp"
+#include "run_plots.hpp"
 #include "simulation.hpp"
 
 namespace taut::cli {
@@ -175,6 +176,13 @@ int run_batch(const BatchOptions& o) {
       so.record_pings = false;
       const SimResult sr = simulate(m, so);
       const RunSummary s = summarize_run(sr.data, m);
+      if (o.plots) {
+        const std::string dir = o.out_dir + "/" + std::to_string(seed);
+        std::filesystem::create_directories(dir);
+        std::ofstream(dir + "/summary.txt") << summary_text(s);
+        std::ofstream(dir + "/scenario.yaml") << scenario::scenario_yaml(m.scenario);
+        draw_run_plots(sr.data, m, dir);
+      }
       r.outcome = sr.outcome;
       r.travel_s = s.travel_time_s;
       r.optimal_s = optimal_time(m);

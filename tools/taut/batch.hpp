@@ -17,6 +17,7 @@ struct BatchOptions {
   int jobs = 1;               // missions in parallel
   BatchFamily family = BatchFamily::kRandom;
   std::string out_dir = "runs/batch";
+  bool plots = false;         // also each mission's summary and plots in DIR/SEED/
   double clearance_m = 0;     // d_c; 0: 10 m for random fields, 40 m (> 2 R_min, Remark 1) for walls
 };
 

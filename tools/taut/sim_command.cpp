@@ -21,6 +21,7 @@ int sim_mission(const std::vector<std::string>& args) {
       .option("batch", "N", "fly N missions drawn at random instead (see --family); 0: one mission", "0")
       .option("family", "F", "--batch: random (obstacle fields) or wall (Fig. 5's long wall)", "random")
       .option("jobs", "J", "--batch: missions in parallel", "1")
+      .flag("plots", "--batch: also each mission's summary, scenario and plots in DIR/SEED/")
       .option("clearance", "M", "--batch: d_c [m] (0: 10 for random fields, 40 for walls, where "
                                 "Remark 1's d_c > 2 R_min = 34.4 m matters)", "0")
       .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
@@ -49,6 +50,7 @@ int sim_mission(const std::vector<std::string>& args) {
     }
     b.family = a.get("family") == "wall" ? BatchFamily::kWall : BatchFamily::kRandom;
     b.clearance_m = a.get_double("clearance");
+    b.plots = a.has("plots");
     b.out_dir = a.get("out").empty() ? "runs/batch-" + a.get("family") : a.get("out");
     return run_batch(b);
   }
