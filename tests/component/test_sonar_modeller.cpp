@@ -101,9 +101,13 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
     return i.ping_stamp_s() >= first && i.ping_stamp_s() <= got.back().header().source_stamp_s();
   });
   std::vector<msg::Health> hs;
+  // Wait for a Health sample that accounts for every frame: overwrites are counted when the
+  // modeller next takes its reader, and published with its next Health.
   test::wait_until([&] {
     health.take(hs, clock.now());
-    return test::health_counter(hs, "taut-modeller", "frames") >= static_cast<long>(got.size());
+    return test::health_counter(hs, "taut-modeller", "frames") >= static_cast<long>(got.size()) &&
+           got.size() + static_cast<std::size_t>(std::max(0L, test::health_counter(hs, "taut-modeller", "frames_overwritten"))) >=
+               static_cast<std::size_t>(frames_since);
   }, 5.0);
   const long overwritten = test::health_counter(hs, "taut-modeller", "frames_overwritten");
   ASSERT_GE(overwritten, 0) << "no Health from the modeller after the last map";
