@@ -119,7 +119,9 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
   ASSERT_GE(overwritten, 0) << "no Health from the modeller after the last map";
   std::printf("[ measure ] %zu frames since the first map: %zu maps, %ld overwritten or without pose under load\n",
               static_cast<std::size_t>(frames_since), got.size(), overwritten);
-  EXPECT_EQ(static_cast<std::size_t>(frames_since), got.size() + static_cast<std::size_t>(overwritten))
+  // The counters run from the modeller's start, so they may also count frames before the
+  // first map: every frame in the window is mapped or counted, none lost silently.
+  EXPECT_LE(static_cast<std::size_t>(frames_since), got.size() + static_cast<std::size_t>(overwritten))
       << "frames neither mapped nor counted";
   EXPECT_LT(overwritten, frames_since / 20) << "more than 5 % of the frames overwritten";
   for (std::size_t i = 1; i < got.size(); ++i) {
