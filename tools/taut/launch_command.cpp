@@ -1,6 +1,5 @@
 // taut launch FILE [--machine NAME]: run one machine's part of a system description.
 #include <sys/stat.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <cstdio>
@@ -28,14 +27,8 @@ bool validate_configs(const std::vector<launch::ChildSpec>& children) {
     if (it == c.argv.end() || it + 1 == c.argv.end()) continue;
     const std::string program = launch::find_program(c.argv[0], {launch::self_dir()});
     if (program.empty()) continue;  // Supervisor::add reports it
-    const std::string cmd = "'" + program + "' --validate-config '" + *(it + 1) + "' 2>&1";
-    std::FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) continue;
     std::string out;
-    char buf[4096];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    const int st = ::pclose(p);
-    if (!(WIFEXITED(st) && WEXITSTATUS(st) == 0)) {
+    if (run_capture("'" + program + "' --validate-config '" + *(it + 1) + "' 2>&1", out) != 0) {
       std::fprintf(stderr, "taut launch: %s: config %s refused:\n%s", c.name.c_str(),
                    (it + 1)->c_str(), out.c_str());
       ok = false;

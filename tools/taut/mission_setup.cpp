@@ -1,23 +1,15 @@
 #include "mission_setup.hpp"
 
-#include <climits>
-#include <cstdlib>
+#include <filesystem>
 #include <numbers>
 
 namespace taut::cli {
-
-namespace {
-std::string absolute(const std::string& p) {
-  char buf[PATH_MAX];
-  return ::realpath(p.c_str(), buf) ? std::string(buf) : p;
-}
-}  // namespace
 
 YAML::Node mission_config(const std::string& name, const std::string& example_yaml,
                           const scenario::Mission& m, std::uint32_t seed) {
   const auto& p = m.params;
   const auto& sc = m.scenario;
-  const std::string scenario_file = absolute(m.scenario_file);
+  const std::string scenario_file = std::filesystem::weakly_canonical(m.scenario_file).string();
   bool any_known = false;
   for (const auto& o : sc.obstacles) any_known = any_known || o.known;
   YAML::Node y = YAML::Load(example_yaml);

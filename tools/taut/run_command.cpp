@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -33,26 +34,11 @@ namespace taut::cli {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::string absolute(const std::string& p) {
-  char buf[PATH_MAX];
-  return ::realpath(p.c_str(), buf) ? std::string(buf) : p;
-}
-
-void mkdirs(const std::string& dir) {
-  std::string cur;
-  for (const auto& part : util::split(dir, '/')) {
-    cur += (cur.empty() && dir.front() != '/' ? "" : "/") + part;
-    if (!part.empty()) ::mkdir(cur.c_str(), 0755);
-  }
-}
+std::string absolute(const std::string& p) { return std::filesystem::weakly_canonical(p).string(); }
 
 std::string capture(const std::string& cmd) {
   std::string out;
-  if (std::FILE* p = ::popen(cmd.c_str(), "r")) {
-    char buf[4096];
-    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-    if (::pclose(p) != 0) throw std::runtime_error("'" + cmd + "' failed");
-  }
+  if (run_capture(cmd, out) != 0) throw std::runtime_error("'" + cmd + "' failed");
   return out;
 }
 
@@ -90,13 +76,6 @@ std::string system_yaml(const std::string& name, int domain, double warp, const 
       << ".yaml, args: \"\", restart: on-failure, nice: " << nice << "}\n";
   }
   return o.str();
-}
-
-std::string timestamp() {
-  const std::time_t t = std::time(nullptr);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y%m%d-%H%M%S", std::localtime(&t));
-  return b;
 }
 
 double wall_now() {
@@ -191,7 +170,7 @@ int run_mission(const std::vector<std::string>& args) {
   const auto opts = runtime::runtime_options(a);
   const double warp = opts.warp;
   const double timeout_s = a.get_double("timeout") > 0 ? a.get_double("timeout") : mp.timeout_s;
-  const std::string dir = a.get("out").empty() ? "runs/" + mp.name + "-" + timestamp() : a.get("out");
+  const std::string dir = a.get("out").empty() ? "runs/" + mp.name + "-" + local_timestamp() : a.get("out");
   std::printf("taut run: mission %s (%s), warp %g, DDS domain %d\n  run folder %s\n",
               mp.name.c_str(), mp.description.c_str(), warp, opts.participant.domain_id, dir.c_str());
   std::fflush(stdout);
@@ -200,8 +179,8 @@ int run_mission(const std::vector<std::string>& args) {
   int exit_code = 0;
   std::string outcome, reason;
   try {
-    mkdirs(dir + "/config");
-    mkdirs(dir + "/logs");
+    std::filesystem::create_directories(dir + "/config");
+    std::filesystem::create_directories(dir + "/logs");
     write_configs(dir, mission, static_cast<std::uint32_t>(a.get_int("seed")));
     const std::string qos = opts.participant.qos_file.empty() ? dds::default_qos_file()
                                                               : absolute(opts.participant.qos_file);

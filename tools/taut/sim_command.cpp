@@ -72,12 +72,7 @@ int sim_mission(const std::vector<std::string>& args) {
     return 2;
   }
   std::string dir = a.get("out");
-  if (dir.empty()) {
-    char b[32];
-    const std::time_t t = std::time(nullptr);
-    std::strftime(b, sizeof b, "%Y%m%d-%H%M%S", std::localtime(&t));
-    dir = "runs/" + mission.params.name + "-sim-" + b;
-  }
+  if (dir.empty()) dir = "runs/" + mission.params.name + "-sim-" + local_timestamp();
   try {
     std::filesystem::create_directories(dir);
     const SimResult r = simulate(mission, o);
