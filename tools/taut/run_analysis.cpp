@@ -21,7 +21,15 @@ void decode_into(const recording::Record& r, std::vector<T>& out) {
   if (dds::from_cdr(r.cdr, s)) out.push_back(std::move(s));
 }
 
-double meta_double(const RunData& d, const std::string& key, double fallback = 0) {
+std::uint64_t counter(const msg::Health& h, const std::string& name) {
+  for (const auto& c : h.counters()) {
+    if (c.name() == name) return c.value();
+  }
+  return 0;
+}
+}  // namespace
+
+double meta_number(const RunData& d, const std::string& key, double fallback) {
   auto it = d.meta.find(key);
   if (it == d.meta.end() || it->second.empty()) return fallback;
   try {
@@ -31,13 +39,37 @@ double meta_double(const RunData& d, const std::string& key, double fallback = 0
   }
 }
 
-std::uint64_t counter(const msg::Health& h, const std::string& name) {
-  for (const auto& c : h.counters()) {
-    if (c.name() == name) return c.value();
-  }
-  return 0;
+TopicMisses& TopicMisses::operator+=(const TopicMisses& o) {
+  offered += o.offered;
+  requested += o.requested;
+  recording_gaps += o.recording_gaps;
+  max_gap_s = std::max(max_gap_s, o.max_gap_s);
+  seq_gaps += o.seq_gaps;
+  samples += o.samples;
+  misses_in_host_stalls += o.misses_in_host_stalls;
+  gaps_in_host_stalls += o.gaps_in_host_stalls;
+  return *this;
 }
-}  // namespace
+
+std::vector<double> data_ages(const RunData& d) {
+  const double goal_sim = meta_number(d, "goal_sim_s");
+  std::vector<double> ages;
+  for (const auto& c : d.commands) {
+    if (c.mode() == msg::AutopilotMode::AUTOPILOT_TRACKING && c.header().stamp_s() >= goal_sim) {
+      ages.push_back(c.header().stamp_s() - c.header().source_stamp_s());
+    }
+  }
+  return ages;
+}
+
+std::vector<double> planner_times(const RunData& d) {
+  const double goal_sim = meta_number(d, "goal_sim_s");
+  std::vector<double> plan;
+  for (const auto& p : d.paths) {
+    if (p.header().stamp_s() >= goal_sim) plan.push_back(p.planning_time_s());
+  }
+  return plan;
+}
 
 RunData load_run(const std::string& db_path) {
   recording::RunDb db(db_path, recording::RunDb::Mode::kRead);
@@ -97,11 +129,11 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   s.outcome = get("outcome");
   s.reason = get("reason");
   s.runner = get("runner");
-  s.warp = meta_double(d, "warp", 1);
-  const double goal_sim = meta_double(d, "goal_sim_s");
-  const double end_sim = meta_double(d, "end_sim_s");
-  const double goal_wall = meta_double(d, "goal_wall_s");
-  const double end_wall = meta_double(d, "end_wall_s");
+  s.warp = meta_number(d, "warp", 1);
+  const double goal_sim = meta_number(d, "goal_sim_s");
+  const double end_sim = meta_number(d, "end_sim_s");
+  const double goal_wall = meta_number(d, "goal_wall_s");
+  const double end_wall = meta_number(d, "end_wall_s");
   s.travel_time_s = end_sim - goal_sim;
   const auto& sc = mission.scenario;
   s.straight_line_m = geometry::bg::distance(sc.start, sc.goal);
@@ -196,17 +228,8 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
     s.deadline_misses_unexplained += tm.offered + tm.requested - std::min(tm.offered + tm.requested, tm.misses_in_host_stalls);
   }
 
-  std::vector<double> ages, plan;
-  for (const auto& c : d.commands) {
-    if (c.mode() == msg::AutopilotMode::AUTOPILOT_TRACKING && c.header().stamp_s() >= goal_sim) {
-      ages.push_back(c.header().stamp_s() - c.header().source_stamp_s());
-    }
-  }
-  for (const auto& p : d.paths) {
-    if (p.header().stamp_s() >= goal_sim) plan.push_back(p.planning_time_s());
-  }
-  s.data_age_s = util::summarize(ages);
-  s.planner_time_s = util::summarize(plan);
+  s.data_age_s = util::summarize(data_ages(d));
+  s.planner_time_s = util::summarize(planner_times(d));
   for (const auto& [k, v] : d.meta) {
     if (k.rfind("restarts.", 0) == 0) s.restarts[k.substr(9)] = std::stoull(v);
   }
@@ -234,21 +257,7 @@ std::string summary_json(const RunSummary& s) {
   w.key("host_stalls"); w.value(s.host_stalls);
   w.key("host_stall_worst_s"); w.value(s.host_stall_worst_s);
   w.key("topics");
-  w.begin_object();
-  for (const auto& [t, m] : s.topics) {
-    w.key(t);
-    w.begin_object();
-    w.key("samples"); w.value(m.samples);
-    w.key("offered_deadline_misses"); w.value(m.offered);
-    w.key("requested_deadline_misses"); w.value(m.requested);
-    w.key("recording_gaps_over_deadline"); w.value(m.recording_gaps);
-    w.key("max_reception_gap_s"); w.value(m.max_gap_s);
-    w.key("samples_missing_by_seq"); w.value(m.seq_gaps);
-    w.key("misses_during_host_stalls"); w.value(m.misses_in_host_stalls);
-    w.key("recording_gaps_during_host_stalls"); w.value(m.gaps_in_host_stalls);
-    w.end_object();
-  }
-  w.end_object();
+  topics_json(w, s.topics);
   auto summary = [&](const char* name, const util::Summary& u) {
     w.key(name);
     w.begin_object();
@@ -324,19 +333,7 @@ std::string summary_text(const RunSummary& s) {
                   static_cast<unsigned long long>(s.deadline_misses_unexplained),
                   static_cast<unsigned long long>(s.host_stalls), s.host_stall_worst_s * 1e3);
     o << b;
-    std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %9s %10s %8s\n", "topic", "samples", "offered",
-                  "requested", "in stalls", "rec. gaps", "max gap ms", "missing");
-    o << b;
-    for (const auto& [t, m] : s.topics) {
-      std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9llu %9llu %10.1f %8llu\n", t.c_str(),
-                    static_cast<unsigned long long>(m.samples),
-                    static_cast<unsigned long long>(m.offered),
-                    static_cast<unsigned long long>(m.requested),
-                    static_cast<unsigned long long>(m.misses_in_host_stalls),
-                    static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
-                    static_cast<unsigned long long>(m.seq_gaps));
-      o << b;
-    }
+    o << topic_table(s.topics);
     if (!s.major_page_faults.empty()) {
       o << "  major page faults (pages read back from disk):";
       for (const auto& [k, v] : s.major_page_faults) o << " " << k << " " << v;
@@ -349,6 +346,43 @@ std::string summary_text(const RunSummary& s) {
     o << "\n";
   }
   return o.str();
+}
+
+void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& topics) {
+  w.begin_object();
+  for (const auto& [t, m] : topics) {
+    w.key(t);
+    w.begin_object();
+    w.key("samples"); w.value(m.samples);
+    w.key("offered_deadline_misses"); w.value(m.offered);
+    w.key("requested_deadline_misses"); w.value(m.requested);
+    w.key("recording_gaps_over_deadline"); w.value(m.recording_gaps);
+    w.key("max_reception_gap_s"); w.value(m.max_gap_s);
+    w.key("samples_missing_by_seq"); w.value(m.seq_gaps);
+    w.key("misses_during_host_stalls"); w.value(m.misses_in_host_stalls);
+    w.key("recording_gaps_during_host_stalls"); w.value(m.gaps_in_host_stalls);
+    w.end_object();
+  }
+  w.end_object();
+}
+
+std::string topic_table(const std::map<std::string, TopicMisses>& topics) {
+  std::string out;
+  char b[256];
+  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %9s %10s %8s\n", "topic", "samples", "offered",
+                "requested", "in stalls", "rec. gaps", "max gap ms", "missing");
+  out += b;
+  for (const auto& [t, m] : topics) {
+    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9llu %9llu %10.1f %8llu\n", t.c_str(),
+                  static_cast<unsigned long long>(m.samples),
+                  static_cast<unsigned long long>(m.offered),
+                  static_cast<unsigned long long>(m.requested),
+                  static_cast<unsigned long long>(m.misses_in_host_stalls),
+                  static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
+                  static_cast<unsigned long long>(m.seq_gaps));
+    out += b;
+  }
+  return out;
 }
 
 }  // namespace taut::cli

@@ -10,6 +10,7 @@
 #include "common/dds/types.hpp"
 #include "common/recording/run_db.hpp"
 #include "common/scenario/mission.hpp"
+#include "common/util/json.hpp"
 #include "common/util/stats.hpp"
 
 namespace taut::cli {
@@ -54,6 +55,7 @@ struct TopicMisses {
   std::uint64_t misses_in_host_stalls = 0;  // of offered + requested: during a host stall
   std::uint64_t gaps_in_host_stalls = 0;    // of recording_gaps: overlapping a host stall
   std::uint64_t samples = 0;
+  TopicMisses& operator+=(const TopicMisses& o);  // totals over runs (max gap: the largest)
 };
 
 struct RunSummary {
@@ -81,7 +83,17 @@ struct RunSummary {
   std::uint64_t planner_cycles_over_budget = 0;
 };
 
+// A number from the recording's metadata (`fallback` if absent or not a number).
+double meta_number(const RunData& d, const std::string& key, double fallback = 0);
+// Sonar ping to actuator command, for every command sent while tracking after the goal.
+std::vector<double> data_ages(const RunData& d);
+// planning_time_s of every path planned after the goal.
+std::vector<double> planner_times(const RunData& d);
+
 RunSummary summarize_run(const RunData& data, const scenario::Mission& mission);
+// The per-topic deadline table of summary.txt, and the "topics" object of summary.json.
+std::string topic_table(const std::map<std::string, TopicMisses>& topics);
+void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& topics);
 std::string summary_json(const RunSummary& s);
 std::string summary_text(const RunSummary& s);
 

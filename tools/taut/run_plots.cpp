@@ -57,14 +57,6 @@ double unwrap(double prev_deg, double deg) {
   return deg;
 }
 
-double meta_number(const RunData& d, const char* key) {
-  auto it = d.meta.find(key);
-  try {
-    return it == d.meta.end() ? 0.0 : std::stod(it->second);
-  } catch (const std::exception&) {
-    return 0.0;
-  }
-}
 }  // namespace
 
 std::vector<std::string> draw_run_plots(const RunData& d, const scenario::Mission& mission,

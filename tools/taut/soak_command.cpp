@@ -80,32 +80,16 @@ int soak(const std::vector<std::string>& args) {
       ++outcomes[s.outcome];
       // A run cut at the soak's end times out; any other end but the goal is a failure.
       if (rc != 0 && !(rc == 4 && Clock::now() >= end)) ++failed;
-      for (const auto& [t, m] : s.topics) {
-        auto& tm = topics[t];
-        tm.samples += m.samples;
-        tm.offered += m.offered;
-        tm.requested += m.requested;
-        tm.recording_gaps += m.recording_gaps;
-        tm.seq_gaps += m.seq_gaps;
-        tm.misses_in_host_stalls += m.misses_in_host_stalls;
-        tm.gaps_in_host_stalls += m.gaps_in_host_stalls;
-        tm.max_gap_s = std::max(tm.max_gap_s, m.max_gap_s);
-      }
+      for (const auto& [t, m] : s.topics) topics[t] += m;
       misses += s.deadline_misses_total;
       unexplained += s.deadline_misses_unexplained;
       stalls += s.host_stalls;
       worst_stall = std::max(worst_stall, s.host_stall_worst_s);
       safe_holds += s.safe_hold_entries;
       sim_s += s.travel_time_s;
-      const double goal_sim = std::stod(data.meta.count("goal_sim_s") ? data.meta.at("goal_sim_s") : "0");
-      for (const auto& c : data.commands) {
-        if (c.mode() == msg::AutopilotMode::AUTOPILOT_TRACKING && c.header().stamp_s() >= goal_sim) {
-          ages.push_back(c.header().stamp_s() - c.header().source_stamp_s());
-        }
-      }
-      for (const auto& p : data.paths) {
-        if (p.header().stamp_s() >= goal_sim) plan.push_back(p.planning_time_s());
-      }
+      const auto a_run = data_ages(data), p_run = planner_times(data);
+      ages.insert(ages.end(), a_run.begin(), a_run.end());
+      plan.insert(plan.end(), p_run.begin(), p_run.end());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "taut soak: run %d: %s\n", runs, e.what());
       ++failed;
@@ -134,9 +118,7 @@ int soak(const std::vector<std::string>& args) {
                 static_cast<unsigned long long>(safe_holds), age.p50 * 1e3, age.p99 * 1e3,
                 pt.p50 * 1e3, pt.p99 * 1e3);
   text += b;
-  std::snprintf(b, sizeof b, "    %-24s %9s %8s %9s %9s %9s %10s %8s\n", "topic", "samples",
-                "offered", "requested", "in stalls", "rec. gaps", "max gap ms", "missing");
-  text += b;
+  text += topic_table(topics);
   util::JsonWriter w;
   w.begin_object();
   w.key("mission"); w.value(std::string_view(mission.params.name));
@@ -152,26 +134,7 @@ int soak(const std::vector<std::string>& args) {
   w.key("planner_p50_s"); w.value(pt.p50);
   w.key("planner_p99_s"); w.value(pt.p99);
   w.key("topics");
-  w.begin_object();
-  for (const auto& [t, m] : topics) {
-    std::snprintf(b, sizeof b, "    %-24s %9llu %8llu %9llu %9llu %9llu %10.1f %8llu\n", t.c_str(),
-                  static_cast<unsigned long long>(m.samples), static_cast<unsigned long long>(m.offered),
-                  static_cast<unsigned long long>(m.requested),
-                  static_cast<unsigned long long>(m.misses_in_host_stalls),
-                  static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
-                  static_cast<unsigned long long>(m.seq_gaps));
-    text += b;
-    w.key(t);
-    w.begin_object();
-    w.key("samples"); w.value(m.samples);
-    w.key("offered_deadline_misses"); w.value(m.offered);
-    w.key("requested_deadline_misses"); w.value(m.requested);
-    w.key("misses_during_host_stalls"); w.value(m.misses_in_host_stalls);
-    w.key("recording_gaps_over_deadline"); w.value(m.recording_gaps);
-    w.key("samples_missing_by_seq"); w.value(m.seq_gaps);
-    w.end_object();
-  }
-  w.end_object();
+  topics_json(w, topics);
   w.end_object();
   std::ofstream(dir + "/soak.json") << w.str() << "\n";
   std::ofstream(dir + "/soak.txt") << text;
