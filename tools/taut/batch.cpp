@@ -179,9 +179,8 @@ int run_batch(const BatchOptions& o) {
       if (o.plots) {
         const std::string dir = o.out_dir + "/" + std::to_string(seed);
         std::filesystem::create_directories(dir);
-        std::ofstream(dir + "/summary.txt") << summary_text(s);
         std::ofstream(dir + "/scenario.yaml") << scenario::scenario_yaml(m.scenario);
-        draw_run_plots(sr.data, m, dir);
+        write_run_outputs(sr.data, m, dir, true);
       }
       r.outcome = sr.outcome;
       r.travel_s = s.travel_time_s;

@@ -342,15 +342,9 @@ int run_mission(const std::vector<std::string>& args) {
   }
 
   try {
-    const RunData data = load_run(dir + "/recording.sqlite");
-    const RunSummary summary = summarize_run(data, mission);
-    write_file(dir + "/summary.json", summary_json(summary));
-    const std::string text = summary_text(summary);
-    write_file(dir + "/summary.txt", text);
-    std::printf("\n%s", text.c_str());
-    if (!a.has("no-plots")) {
-      for (const auto& f : draw_run_plots(data, mission, dir)) std::printf("  plot %s\n", f.c_str());
-    }
+    const auto out = write_run_outputs(load_run(dir + "/recording.sqlite"), mission, dir, !a.has("no-plots"));
+    std::printf("\n%s", out.text.c_str());
+    for (const auto& f : out.plots) std::printf("  plot %s\n", f.c_str());
     std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "taut run: summary: %s\n", e.what());
@@ -384,10 +378,7 @@ int plot_run(const std::vector<std::string>& args) {
       mission_file = it->second;
     }
     const auto mission = scenario::load_mission(mission_file);
-    const RunSummary summary = summarize_run(data, mission);
-    write_file(dir + "/summary.json", summary_json(summary));
-    write_file(dir + "/summary.txt", summary_text(summary));
-    for (const auto& f : draw_run_plots(data, mission, dir)) std::printf("%s\n", f.c_str());
+    for (const auto& f : write_run_outputs(data, mission, dir, true).plots) std::printf("%s\n", f.c_str());
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "common/geometry/geometry.hpp"
@@ -200,6 +201,22 @@ std::vector<std::string> draw_run_plots(const RunData& d, const scenario::Missio
   heading.save_png(files[2]);
   heading.save_svg(files[3]);
   return files;
+}
+
+RunOutputs write_run_outputs(const RunData& data, const scenario::Mission& mission,
+                             const std::string& dir, bool plots) {
+  RunOutputs out;
+  out.summary = summarize_run(data, mission);
+  out.text = summary_text(out.summary);
+  const std::pair<std::string, std::string> files[] = {{dir + "/summary.json", summary_json(out.summary)},
+                                                       {dir + "/summary.txt", out.text}};
+  for (const auto& [path, text] : files) {
+    std::ofstream f(path);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + path);
+  }
+  if (plots) out.plots = draw_run_plots(data, mission, dir);
+  return out;
 }
 
 }  // namespace taut::cli

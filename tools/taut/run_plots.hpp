@@ -14,4 +14,14 @@ namespace taut::cli {
 std::vector<std::string> draw_run_plots(const RunData& data, const scenario::Mission& mission,
                                         const std::string& dir);
 
+// A run folder's outputs from its data: summary.json, summary.txt and (with `plots`) the four
+// figures. Throws std::runtime_error naming a file it cannot write.
+struct RunOutputs {
+  RunSummary summary;
+  std::string text;                // summary.txt
+  std::vector<std::string> plots;  // the figure files written
+};
+RunOutputs write_run_outputs(const RunData& data, const scenario::Mission& mission,
+                             const std::string& dir, bool plots);
+
 }  // namespace taut::cli

@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 
 #include "batch.hpp"
 #include "commands.hpp"
@@ -76,16 +75,11 @@ int sim_mission(const std::vector<std::string>& args) {
   try {
     std::filesystem::create_directories(dir);
     const SimResult r = simulate(mission, o);
-    const RunSummary s = summarize_run(r.data, mission);
-    std::ofstream(dir + "/summary.json") << summary_json(s);
-    const std::string text = summary_text(s);
-    std::ofstream(dir + "/summary.txt") << text;
+    const auto out = write_run_outputs(r.data, mission, dir, !a.has("no-plots"));
     std::printf("taut sim: %s: %s in %.1f s of sim time, %.2f s of wall time (%.0fx real time)\n\n%s",
                 mission.params.name.c_str(), r.outcome.c_str(), r.sim_s, r.wall_s,
-                r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, text.c_str());
-    if (!a.has("no-plots")) {
-      for (const auto& f : draw_run_plots(r.data, mission, dir)) std::printf("  plot %s\n", f.c_str());
-    }
+                r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, out.text.c_str());
+    for (const auto& f : out.plots) std::printf("  plot %s\n", f.c_str());
     std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
     if (r.outcome == "goal_reached") return 0;
     return r.outcome == "collision" ? 3 : 4;
