@@ -13,18 +13,8 @@ cleanup() {
   ip netns del "$b" 2>/dev/null || true
 }
 trap cleanup EXIT
-ip netns add "$a"
-ip netns add "$b"
-ip link add "${tag}a" type veth peer name "${tag}b"
-ip link set "${tag}a" netns "$a"
-ip link set "${tag}b" netns "$b"
-ip -n "$a" addr add 10.231.7.1/24 dev "${tag}a"
-ip -n "$b" addr add 10.231.7.2/24 dev "${tag}b"
-for ns in "$a" "$b"; do
-  ip -n "$ns" link set lo up
-done
-ip -n "$a" link set "${tag}a" up
-ip -n "$b" link set "${tag}b" up
+. "$(dirname "${BASH_SOURCE[0]}")/../support/netns.sh"
+two_hosts_netns "$a" "$b" "$tag" 10.231.7.1 10.231.7.2
 ip -n "$a" route add 224.0.0.0/4 dev "${tag}a"
 ip -n "$b" route add 224.0.0.0/4 dev "${tag}b"
 

@@ -23,16 +23,8 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-ip netns add "$a"
-ip netns add "$b"
-ip link add "${tag}a" type veth peer name "${tag}b"
-ip link set "${tag}a" netns "$a"
-ip link set "${tag}b" netns "$b"
-ip -n "$a" addr add $ipa/24 dev "${tag}a"
-ip -n "$b" addr add $ipb/24 dev "${tag}b"
-for ns in "$a" "$b"; do ip -n "$ns" link set lo up; done
-ip -n "$a" link set "${tag}a" up
-ip -n "$b" link set "${tag}b" up
+. "$(dirname "${BASH_SOURCE[0]}")/../support/netns.sh"
+two_hosts_netns "$a" "$b" "$tag" $ipa $ipb
 
 cfg="$src/deploy/config"
 comp() { echo "      - {name: $1, program: taut-$1, config: $cfg/$1.yaml, args: \"\", restart: on-failure, nice: 0}"; }
