@@ -29,13 +29,14 @@ std::string temp_path(const std::string& tag) {
           ("taut-test-" + std::to_string(getpid()) + "-" + std::to_string(n++) + "." + tag))
       .string();
 }
+}  // namespace
+
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
-}  // namespace
 
 Process::Process(std::vector<std::string> argv)
     : out_path_(temp_path("out")), err_path_(temp_path("err")) {

@@ -35,6 +35,9 @@ class Process {
   std::string out_path_, err_path_;
 };
 
+// A whole file as text ("" if it cannot be read).
+std::string slurp(const std::string& path);
+
 // Polls `pred` every 5 ms until it holds or `timeout_s` passes; returns whether it held.
 bool wait_until(const std::function<bool()>& pred, double timeout_s);
 

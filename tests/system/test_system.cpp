@@ -28,13 +28,6 @@ std::string temp_dir(const std::string& tag) {
   return p.string();
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string mission(const std::string& name) {
   return std::string(TAUT_SOURCE_DIR) + "/deploy/missions/" + name + ".yaml";
 }
