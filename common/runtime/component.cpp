@@ -65,10 +65,17 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
     c.value(value);
     h.counters().push_back(std::move(c));
   }
-  msg::Counter faults;  // every component: pages read back from disk (stalls)
-  faults.name("major_page_faults");
-  faults.value(major_page_faults());
-  h.counters().push_back(std::move(faults));
+  // Every component: its process's usage, for soaks and monitors on any machine.
+  const ProcessUsage use = process_usage();
+  for (const auto& [name, value] :
+       {std::pair<const char*, std::uint64_t>{"cpu_time_ms", static_cast<std::uint64_t>(use.cpu_s * 1e3)},
+        {"rss_kib", use.rss_bytes / 1024},
+        {"major_page_faults", use.major_faults}}) {  // pages read back from disk (stalls)
+    msg::Counter c;
+    c.name(name);
+    c.value(value);
+    h.counters().push_back(std::move(c));
+  }
   writer_.write(h, now, now);
 }
 

@@ -3,7 +3,10 @@
 #include <sys/mman.h>
 #include <sys/resource.h>
 
+#include <unistd.h>
+
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #ifndef MCL_ONFAULT
@@ -19,10 +22,22 @@ std::string lock_memory() {
          (err == EPERM || err == ENOMEM ? " (needs CAP_IPC_LOCK or a larger RLIMIT_MEMLOCK)" : "");
 }
 
-std::uint64_t major_page_faults() {
+ProcessUsage process_usage() {
+  ProcessUsage p;
   rusage u{};
   ::getrusage(RUSAGE_SELF, &u);
-  return static_cast<std::uint64_t>(u.ru_majflt);
+  p.cpu_s = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+            1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  p.major_faults = static_cast<std::uint64_t>(u.ru_majflt);
+  // /proc/self/statm: size resident shared text lib data dt, in pages.
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    unsigned long size = 0, resident = 0;
+    if (std::fscanf(f, "%lu %lu", &size, &resident) == 2) {
+      p.rss_bytes = static_cast<std::uint64_t>(resident) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+    }
+    std::fclose(f);
+  }
+  return p;
 }
 
 }  // namespace taut::runtime
