@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -253,6 +255,69 @@ TEST(Run, SixtySecondSoakWritersMeetEveryDeadline) {
     std::printf("[ measure ] %s: offered %g, requested %g, during host stalls %g\n", t, offered,
                 json_number(json, "requested_deadline_misses", t), in_stalls);
   }
+  fs::remove_all(dir);
+}
+
+// `taut soak`: one launch flies the mission there and back; the same five processes fly every
+// leg, each leg reaches its goal (the last may be cut by the end), nothing is lost from the
+// recordings, and every process's CPU and RSS are charted from its Health.
+TEST(Soak, OneLaunchFliesThereAndBackAndChartsEveryProcess) {
+  const std::string dir = temp_dir("taut-soak");
+  const auto shm_before = shm_files();
+  const auto r = run({bin("taut"), "soak", "--minutes", "3", "--warp", "4", "--domain",
+                      std::to_string(private_domain(6)), "--out", dir},
+                     280);
+  std::printf("%s", r.out.c_str());
+  // 1: a deadline missed outside a host stall (asserted by the soak test above, not here).
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.code << r.out << r.err;
+  const std::string json = slurp(dir + "/soak.json");
+  EXPECT_EQ(json_number(json, "failed_legs"), 0) << json;
+  EXPECT_EQ(json_number(json, "restarts"), 0) << json;
+  EXPECT_GE(json_number(json, "goal_reached", "outcomes"), 2) << json;  // there and back
+  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
+                        "taut/planned_path", "taut/actuator_command"}) {
+    EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
+  }
+  // The way back ends at the start.
+  const std::string back = slurp(dir + "/leg-2/summary.json");
+  EXPECT_EQ(json_text(back, "outcome"), "goal_reached");
+  EXPECT_LE(json_number(back, "final_distance_m"), 5.0);
+  EXPECT_FALSE(fs::exists(dir + "/leg-1/recording.sqlite"));  // not kept by default
+
+  // One process per component for the whole soak, charted from its start to its end.
+  std::map<std::string, std::set<std::string>> pids;
+  std::map<std::string, int> rows;
+  std::istringstream csv(slurp(dir + "/processes.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t_s,component,host,pid,cpu_s,rss_kib");
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 6u) << line;
+    pids[f[1]].insert(f[3]);
+    ++rows[f[1]];
+  }
+  for (const char* c : {"taut-vehicle", "taut-sonar", "taut-modeller", "taut-planner", "taut-autopilot"}) {
+    EXPECT_EQ(pids[c].size(), 1u) << c;
+    EXPECT_GE(rows[c], 300) << c;  // Health at 1 Hz sim, warp 4, for about 3 minutes
+    EXPECT_EQ(json_number(json, "incarnations", c), 1) << c;
+    const double cpu = json_number(json, "cpu_percent", c);
+    EXPECT_GT(cpu, 0.1) << c;
+    EXPECT_LT(cpu, 200.0) << c;
+    EXPECT_GT(json_number(json, "rss_last_kib", c), 1024) << c;
+    EXPECT_GE(json_number(json, "span_s", c), 150) << c;
+    std::printf("[ measure ] %s: CPU %.1f %%, RSS %.1f MiB, growth %+.2f MiB/h\n", c, cpu,
+                json_number(json, "rss_last_kib", c) / 1024,
+                json_number(json, "rss_growth_kib_per_h", c) / 1024);
+  }
+  for (const char* f : {"soak.txt", "rss.png", "rss.svg", "cpu.png", "cpu.svg", "system.yaml",
+                        "logs/planner.log"}) {
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  }
+  EXPECT_TRUE(pids_with(dir).empty());
+  EXPECT_EQ(new_shm_files(shm_before), std::vector<std::string>{});
   fs::remove_all(dir);
 }
 

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <vector>
+
 #include "common/util/stats.hpp"
 
 using taut::util::percentile;
@@ -29,4 +32,17 @@ TEST(Stats, WindowKeepsTheNewestAndTheAllTimeMax) {
   EXPECT_EQ(w.values(), (std::vector<double>{2.0, 3.0, 4.0}));
   EXPECT_EQ(w.all_time_max(), 10.0);
   EXPECT_EQ(w.total_count(), 5u);
+}
+
+TEST(Stats, LeastSquaresSlopeOfALineWithNoise) {
+  using taut::util::least_squares_slope;
+  std::vector<double> x, y;
+  for (int i = 0; i < 100; ++i) {
+    x.push_back(i);
+    y.push_back(3.0 * i + 7.0 + (i % 2 == 0 ? 0.5 : -0.5));  // noise that averages out
+  }
+  EXPECT_NEAR(least_squares_slope(x, y), 3.0, 1e-3);
+  EXPECT_EQ(least_squares_slope({1.0}, {5.0}), 0.0);
+  EXPECT_EQ(least_squares_slope({2.0, 2.0}, {1.0, 9.0}), 0.0);  // no spread in x
+  EXPECT_THROW(least_squares_slope({1.0, 2.0}, {1.0}), std::invalid_argument);
 }

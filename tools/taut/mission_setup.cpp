@@ -1,7 +1,9 @@
 #include "mission_setup.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <utility>
 
 namespace taut::cli {
 
@@ -51,6 +53,14 @@ void MissionJudge::check(const msg::VehicleState& s) {
     if (c <= collision_m_) collided_ = true;
   }
   if (geometry::bg::distance(p, goal_) <= tolerance_m_) reached_ = true;
+}
+
+scenario::Mission return_leg(const scenario::Mission& m) {
+  scenario::Mission r = m;
+  std::swap(r.scenario.start, r.scenario.goal);
+  r.scenario.start_heading_rad = std::atan2(m.scenario.start.y() - m.scenario.goal.y(),
+                                            m.scenario.start.x() - m.scenario.goal.x());
+  return r;
 }
 
 }  // namespace taut::cli

@@ -23,6 +23,10 @@ inline constexpr const char* kComponentNames[] = {"vehicle", "sonar", "modeller"
 YAML::Node mission_config(const std::string& component, const std::string& example_yaml,
                           const scenario::Mission& m, std::uint32_t seed);
 
+// The way back: `m` with start and goal swapped (a soak flies there and back with the same
+// processes).
+scenario::Mission return_leg(const scenario::Mission& m);
+
 // Ends a mission from the true vehicle state.
 class MissionJudge {
  public:

@@ -2,11 +2,14 @@
 // Records every Taut topic into a RunDb: one reliable reader per topic ("taut.recorder"
 // profile), each taken sample serialized back to CDR and inserted with its stamps and writer.
 // The owner's thread calls drain(); it also hands each decoded sample to an observer.
+// switch_to() moves recording to another RunDb (one per soak leg) without a sample lost.
 
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 #include <tuple>
+#include <type_traits>
 
 #include "common/dds/cdr.hpp"
 #include "common/dds/reader.hpp"
@@ -28,7 +31,7 @@ inline std::string handle_text(const dds::fdds::InstanceHandle_t& h) {
 class Recorder {
  public:
   Recorder(dds::Participant& p, recording::RunDb& db, std::function<void()> wake)
-      : db_(db),
+      : db_(&db),
         readers_(make<msg::VehicleState>(p, dds::topics::kVehicleState, wake),
                  make<msg::SonarImage>(p, dds::topics::kSonarImage, wake),
                  make<msg::ObstacleMap>(p, dds::topics::kObstacleMap, wake),
@@ -52,6 +55,13 @@ class Recorder {
     return n;
   }
   std::uint64_t recorded() const { return recorded_; }
+
+  // Records into `db` from now on, starting with the latest Health of every writer seen (its
+  // counts from process start are the new recording's baseline).
+  void switch_to(recording::RunDb& db) {
+    db_ = &db;
+    for (const auto& [writer, rec] : last_health_) db_->insert(rec);
+  }
 
  private:
   template <class T>
@@ -82,14 +92,15 @@ class Recorder {
       rec.seq = s.header().seq();
       rec.writer = handle_text(meta_[i].publication);
       rec.cdr = dds::to_cdr(s);
-      db_.insert(rec);
+      db_->insert(rec);
+      if constexpr (std::is_same_v<T, msg::Health>) last_health_[rec.writer] = rec;
       ++recorded_;
       observer(s);
     }
     return samples.size();
   }
 
-  recording::RunDb& db_;
+  recording::RunDb* db_;
   std::tuple<std::unique_ptr<dds::Reader<msg::VehicleState>>,
              std::unique_ptr<dds::Reader<msg::SonarImage>>,
              std::unique_ptr<dds::Reader<msg::ObstacleMap>>,
@@ -99,6 +110,7 @@ class Recorder {
              std::unique_ptr<dds::Reader<msg::Health>>>
       readers_;
   std::vector<dds::SampleMeta> meta_;
+  std::map<std::string, recording::Record> last_health_;  // per writer
   std::uint64_t recorded_ = 0;
 };
 

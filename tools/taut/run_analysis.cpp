@@ -171,6 +171,10 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
       const auto& h = d.health[i];
       const double rx = d.health_rx[i];
       auto& p = previous[{h.component_name(), h.pid()}];
+      if (rx <= goal_wall) {  // before the mission: the baseline
+        p = {&h, rx};
+        continue;
+      }
       const double from = p.first ? p.second - 0.25 : rx - 1.5;
       for (const auto& t : h.topics()) {
         std::uint64_t before = 0;
@@ -187,21 +191,38 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
     }
   }
 
-  // Health: the last sample of each process incarnation (component, pid), summed.
-  std::map<std::pair<std::string, std::uint32_t>, const msg::Health*> last;
-  for (const auto& h : d.health) last[{h.component_name(), h.pid()}] = &h;
-  for (const auto& [key, h] : last) {
+  // Health counts from each process's start. What the mission saw is, per process incarnation
+  // (component, pid), its last sample less its last sample from before the goal (none when it
+  // started during the mission): a process that flew earlier legs of a soak is not counted twice.
+  std::map<std::pair<std::string, std::uint32_t>, std::pair<const msg::Health*, const msg::Health*>> span;
+  for (std::size_t i = 0; i < d.health.size(); ++i) {
+    auto& [base, last] = span[{d.health[i].component_name(), d.health[i].pid()}];
+    if (d.health_rx[i] <= goal_wall) base = &d.health[i];
+    last = &d.health[i];
+  }
+  for (const auto& [key, ends] : span) {
+    const auto& [base, h] = ends;
+    auto grown = [&](const std::string& name) {
+      const std::uint64_t now = counter(*h, name), before = base ? counter(*base, name) : 0;
+      return now > before ? now - before : 0;
+    };
     for (const auto& t : h->topics()) {
+      std::uint64_t before = 0;
+      if (base) {
+        for (const auto& bt : base->topics()) {
+          if (bt.topic() == t.topic() && bt.is_writer() == t.is_writer()) before = bt.deadline_misses();
+        }
+      }
       auto& tm = s.topics[t.topic()];
-      (t.is_writer() ? tm.offered : tm.requested) += t.deadline_misses();
+      (t.is_writer() ? tm.offered : tm.requested) += t.deadline_misses() - std::min(before, t.deadline_misses());
     }
     if (key.first == "taut-autopilot") {
-      s.safe_hold_entries += counter(*h, "safe_hold_entries");
-      s.safe_stop_entries += counter(*h, "safe_stop_entries");
-      s.resumes += counter(*h, "resumes");
+      s.safe_hold_entries += grown("safe_hold_entries");
+      s.safe_stop_entries += grown("safe_stop_entries");
+      s.resumes += grown("resumes");
     }
-    if (key.first == "taut-planner") s.planner_cycles_over_budget += counter(*h, "cycles_over_budget");
-    s.major_page_faults[key.first] += counter(*h, "major_page_faults");
+    if (key.first == "taut-planner") s.planner_cycles_over_budget += grown("cycles_over_budget");
+    s.major_page_faults[key.first] += grown("major_page_faults");
   }
   // The recording: reception gaps longer than the deadline within the mission window.
   for (const auto& [topic, writers] : d.streams) {

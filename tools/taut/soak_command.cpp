@@ -1,6 +1,6 @@
-// taut soak --minutes N: fly missions back to back with `taut run` and total what they saw.
-#include <sys/stat.h>
-
+// taut soak --minutes N: one system, launched once, flies a mission there and back for N wall
+// minutes; deadline misses, data age and planner time over every leg, and each process's CPU
+// and RSS over time (its growth per hour) from their Health.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,27 +9,52 @@
 #include <map>
 
 #include "commands.hpp"
+#include "common/launch/shm.hpp"
 #include "common/runtime/data_path.hpp"
+#include "common/runtime/memory.hpp"
 #include "common/util/json.hpp"
 #include "common/util/stats.hpp"
+#include "live_system.hpp"
+#include "mission_setup.hpp"
+#include "process_usage.hpp"
 #include "run_analysis.hpp"
+#include "run_plots.hpp"
 #include "tool_support.hpp"
 
 namespace taut::cli {
 
+namespace {
+struct Leg {
+  int number = 0;
+  bool reversed = false;
+  std::string dir;
+  LegResult result;
+  double end_wall_s = 0;  // [s, wall] since the soak started
+};
+}  // namespace
+
 int soak(const std::vector<std::string>& args) {
   util::Args a;
-  a.option("minutes", "N", "wall minutes to keep flying (the last run is cut at the end)", "1")
-      .option("mission", "FILE", "mission to fly again and again", "deploy/missions/fig6a.yaml")
-      .option("out", "DIR", "soak folder: one run folder per mission, soak.json, soak.txt",
-              "runs/soak")
-      .flag("keep-recordings", "keep every run's recording.sqlite (about 2 MB per sim second)");
+  a.option("minutes", "N", "wall minutes to keep flying (the last leg is cut at the end)", "1")
+      .option("mission", "FILE", "mission to fly there and back", "deploy/missions/fig6a.yaml")
+      .option("out", "DIR", "soak folder: config/, logs/, leg-N/ (summary of each leg), "
+                            "soak.txt, soak.json, processes.csv, rss and cpu plots", "runs/soak")
+      .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
+                           "errors (0: the configs' own)", "0")
+      .option("nice", "N", "niceness of the component processes", "-5")
+      .option("start-timeout", "S", "wall seconds to wait for every component's first Health", "30")
+      .flag("plots", "draw each leg's map and heading plots")
+      .flag("keep-recordings", "keep every leg's recording.sqlite (about 2 MB per sim second)");
   if (int rc = parse_or_exit(a, args, "taut soak [options]",
-                             "Flies a mission back to back with `taut run` for N wall minutes at "
-                             "--warp W and reports deadline misses per topic (from Health and "
-                             "the recordings, with those during host stalls told apart), data "
-                             "age and planner time percentiles over all runs, and outcomes. Exit "
-                             "0 when no miss happened outside a host stall and no run failed.");
+                             "Launches the five components once and flies the mission there and "
+                             "back (start to goal, goal to start, ...) for N wall minutes at --warp "
+                             "W, with the same processes throughout. Reports deadline misses per "
+                             "topic (from Health and the recordings, those during host stalls told "
+                             "apart), data age and planner time percentiles over all legs, each "
+                             "leg's outcome, and each process's CPU and RSS over time with RSS "
+                             "growth per hour (fitted after the first leg). Exit 0 when every leg "
+                             "reached its goal (the last may be cut by the end), no miss happened "
+                             "outside a host stall and no process restarted.");
       rc >= 0) {
     return rc;
   }
@@ -39,71 +64,133 @@ int soak(const std::vector<std::string>& args) {
     return 2;
   }
   scenario::Mission mission;
-  std::string mission_file;
   try {
-    mission_file = runtime::find_data_file(a.get("mission"));
-    mission = scenario::load_mission(mission_file);
+    mission = scenario::load_mission(runtime::find_data_file(a.get("mission")));
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "taut soak: %s\n", e.what());
     return 2;
   }
+  if (const std::string why = runtime::lock_memory(); !why.empty()) {
+    std::fprintf(stderr, "taut soak: warning: memory not locked, the recorder may stall: %s\n", why.c_str());
+  }
   const std::string dir = a.get("out");
-  std::filesystem::create_directories(dir);
-  const double warp = a.get_double("warp");
+  std::filesystem::remove_all(dir);
+  const double warp = runtime::runtime_options(a).warp;
   using Clock = std::chrono::steady_clock;
-  const auto end = Clock::now() + std::chrono::milliseconds(static_cast<long>(minutes * 60000));
+  const auto t0 = Clock::now();
+  const auto end = t0 + std::chrono::milliseconds(static_cast<long>(minutes * 60000));
+  auto since_start = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
 
+  const auto shm_before = launch::fastdds_shm_files();
+  std::vector<Leg> legs;
+  std::vector<UsageSample> usage;
+  std::map<std::string, int> restarts;
+  std::string failure;
+  double stop_ms = 0;
+  try {
+    auto leg_dir = [&](int n) {
+      const std::string d = dir + "/leg-" + std::to_string(n);
+      std::filesystem::create_directories(d);
+      return d;
+    };
+    LiveSystem::Options lo;
+    lo.dir = dir;
+    lo.seed = static_cast<std::uint32_t>(a.get_int("seed"));
+    lo.nice = static_cast<int>(a.get_int("nice"));
+    lo.runner = "soak";
+    LiveSystem sys(a, mission, lo, leg_dir(1) + "/recording.sqlite");
+    const double sim0 = sys.clock().now();
+    sys.on_health([&](const msg::Health& h) {
+      UsageSample u;
+      if (usage_of(h, (h.header().stamp_s() - sim0) / warp, u)) usage.push_back(std::move(u));
+    });
+    failure = sys.wait_ready(a.get_double("start-timeout"));
+    while (failure.empty() && Clock::now() < end && !runtime::StopSignal::requested()) {
+      Leg leg;
+      leg.number = static_cast<int>(legs.size()) + 1;
+      leg.reversed = leg.number % 2 == 0;
+      leg.dir = dir + "/leg-" + std::to_string(leg.number);
+      if (leg.number > 1) sys.record_to(leg_dir(leg.number) + "/recording.sqlite");
+      sys.set_meta("leg", std::to_string(leg.number));
+      sys.set_meta("reversed", leg.reversed ? "1" : "0");
+      const double left_wall = std::chrono::duration<double>(end - Clock::now()).count();
+      std::printf("== soak leg %d (%s), %.1f wall minutes left\n", leg.number,
+                  leg.reversed ? "goal to start" : "start to goal", left_wall / 60);
+      std::fflush(stdout);
+      sys.set_label("leg " + std::to_string(leg.number));
+      const auto m = leg.reversed ? return_leg(mission) : mission;
+      leg.result = sys.fly(m, std::min(mission.params.timeout_s, std::max(1.0, left_wall * warp)));
+      leg.end_wall_s = since_start();
+      legs.push_back(leg);
+      const auto& o = leg.result.outcome;
+      if (o == "collision" || o == "failed" || o == "interrupted") break;
+    }
+    stop_ms = sys.stop();
+    for (const auto& p : sys.processes()) restarts[p.name] = p.restarts;
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "taut soak: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut soak: %s\n", e.what());
+    return 5;
+  }
+  launch::clean_fastdds_shm(shm_before);
+  const double wall_s = since_start();
+
+  // Every leg's summary from its recording, then the totals.
   std::map<std::string, TopicMisses> topics;
   std::map<std::string, int> outcomes;
   std::vector<double> ages, plan;
   std::uint64_t misses = 0, unexplained = 0, stalls = 0, safe_holds = 0;
   double worst_stall = 0, sim_s = 0;
-  int runs = 0, failed = 0;
-  while (Clock::now() < end && !runtime::StopSignal::requested()) {
-    const double left_wall = std::chrono::duration<double>(end - Clock::now()).count();
-    const std::string run_dir = dir + "/run-" + std::to_string(++runs);
-    std::filesystem::remove_all(run_dir);
-    std::vector<std::string> run_args{mission_file, "--out", run_dir, "--no-plots", "--timeout",
-                                      std::to_string(std::max(1.0, left_wall * warp))};
-    for (const char* k : {"domain", "warp", "qos", "participant-profile"}) {
-      if (a.has(k)) {
-        run_args.push_back(std::string("--") + k);
-        run_args.push_back(a.get(k));
-      }
-    }
-    std::printf("== soak run %d (%.1f wall minutes left)\n", runs, left_wall / 60);
-    std::fflush(stdout);
-    const int rc = run_mission(run_args);
+  int failed = 0, total_restarts = 0;
+  for (const auto& [name, n] : restarts) total_restarts += n;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const auto& leg = legs[i];
+    const bool cut = i + 1 == legs.size() && leg.result.outcome == "timeout" &&
+                     leg.end_wall_s >= minutes * 60 - 1;
+    if (leg.result.outcome != "goal_reached" && !cut) ++failed;
+    ++outcomes[cut ? "cut_at_end" : leg.result.outcome];
     try {
-      const RunData data = load_run(run_dir + "/recording.sqlite");
-      const RunSummary s = summarize_run(data, mission);
-      ++outcomes[s.outcome];
-      // A run cut at the soak's end times out; any other end but the goal is a failure.
-      if (rc != 0 && !(rc == 4 && Clock::now() >= end)) ++failed;
-      for (const auto& [t, m] : s.topics) topics[t] += m;
+      const RunData data = load_run(leg.dir + "/recording.sqlite");
+      const auto out = write_run_outputs(data, leg.reversed ? return_leg(mission) : mission, leg.dir,
+                                         a.has("plots"));
+      const RunSummary& s = out.summary;
+      for (const auto& [t, tm] : s.topics) topics[t] += tm;
       misses += s.deadline_misses_total;
       unexplained += s.deadline_misses_unexplained;
       stalls += s.host_stalls;
       worst_stall = std::max(worst_stall, s.host_stall_worst_s);
       safe_holds += s.safe_hold_entries;
       sim_s += s.travel_time_s;
-      const auto a_run = data_ages(data), p_run = planner_times(data);
-      ages.insert(ages.end(), a_run.begin(), a_run.end());
-      plan.insert(plan.end(), p_run.begin(), p_run.end());
+      const auto a_leg = data_ages(data), p_leg = planner_times(data);
+      ages.insert(ages.end(), a_leg.begin(), a_leg.end());
+      plan.insert(plan.end(), p_leg.begin(), p_leg.end());
+      std::printf("  leg %d: %s, %.1f s sim, deadline misses %llu (%llu outside host stalls)\n",
+                  leg.number, leg.result.outcome.c_str(), s.travel_time_s,
+                  static_cast<unsigned long long>(s.deadline_misses_total),
+                  static_cast<unsigned long long>(s.deadline_misses_unexplained));
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "taut soak: run %d: %s\n", runs, e.what());
+      std::fprintf(stderr, "taut soak: leg %d: %s\n", leg.number, e.what());
       ++failed;
     }
-    if (!a.has("keep-recordings")) std::filesystem::remove(run_dir + "/recording.sqlite");
+    if (!a.has("keep-recordings")) std::filesystem::remove(leg.dir + "/recording.sqlite");
   }
   const auto age = util::summarize(ages);
   const auto pt = util::summarize(plan);
+  const double warm_up = legs.size() > 1 ? legs.front().end_wall_s : 0;
+  const auto procs = summarize_usage(usage, warm_up);
 
   char b[512];
   std::string text;
   std::snprintf(b, sizeof b,
-                "soak: %d runs of %s at warp %g, %.0f s of sim time, %.1f wall minutes\n", runs,
-                mission.params.name.c_str(), warp, sim_s, minutes);
+                "soak: %zu legs of %s there and back at warp %g, %.0f s of sim time, %.1f wall "
+                "minutes; one launch, %d restarts%s\n",
+                legs.size(), mission.params.name.c_str(), warp, sim_s, wall_s / 60, total_restarts,
+                failure.empty() ? "" : ("; " + failure).c_str());
   text += b;
   for (const auto& [o, n] : outcomes) {
     std::snprintf(b, sizeof b, "  %-14s %d\n", o.c_str(), n);
@@ -119,11 +206,24 @@ int soak(const std::vector<std::string>& args) {
                 pt.p50 * 1e3, pt.p99 * 1e3);
   text += b;
   text += topic_table(topics);
+  text += "  processes (from their Health; RSS growth fitted after the first leg):\n";
+  text += usage_table(procs);
+
   util::JsonWriter w;
   w.begin_object();
   w.key("mission"); w.value(std::string_view(mission.params.name));
-  w.key("runs"); w.value(static_cast<std::int64_t>(runs));
-  w.key("failed_runs"); w.value(static_cast<std::int64_t>(failed));
+  w.key("warp"); w.value(warp);
+  w.key("wall_s"); w.value(wall_s);
+  w.key("legs"); w.value(static_cast<std::int64_t>(legs.size()));
+  w.key("failed_legs"); w.value(static_cast<std::int64_t>(failed));
+  w.key("restarts"); w.value(static_cast<std::int64_t>(total_restarts));
+  w.key("outcomes");
+  w.begin_object();
+  for (const auto& [o, n] : outcomes) {
+    w.key(o);
+    w.value(static_cast<std::int64_t>(n));
+  }
+  w.end_object();
   w.key("sim_s"); w.value(sim_s);
   w.key("deadline_misses_total"); w.value(misses);
   w.key("deadline_misses_unexplained"); w.value(unexplained);
@@ -133,13 +233,42 @@ int soak(const std::vector<std::string>& args) {
   w.key("data_age_p99_s"); w.value(age.p99);
   w.key("planner_p50_s"); w.value(pt.p50);
   w.key("planner_p99_s"); w.value(pt.p99);
+  w.key("stop_ms"); w.value(stop_ms);
+  w.key("processes");
+  w.begin_object();
+  for (const auto& u : procs) {
+    w.key(u.component);
+    w.begin_object();
+    w.key("host"); w.value(std::string_view(u.host));
+    w.key("pid"); w.value(static_cast<std::int64_t>(u.pid));
+    w.key("incarnations"); w.value(static_cast<std::int64_t>(u.incarnations));
+    w.key("samples"); w.value(static_cast<std::int64_t>(u.samples));
+    w.key("span_s"); w.value(u.span_s);
+    w.key("cpu_percent"); w.value(u.cpu_percent);
+    w.key("rss_first_kib"); w.value(u.rss_first_kib);
+    w.key("rss_last_kib"); w.value(u.rss_last_kib);
+    w.key("rss_max_kib"); w.value(u.rss_max_kib);
+    w.key("rss_growth_kib_per_h"); w.value(u.rss_growth_kib_per_h);
+    w.key("fit_from_s"); w.value(u.fit_from_s);
+    w.end_object();
+  }
+  w.end_object();
   w.key("topics");
   topics_json(w, topics);
   w.end_object();
-  std::ofstream(dir + "/soak.json") << w.str() << "\n";
-  std::ofstream(dir + "/soak.txt") << text;
-  std::printf("\n%s  written to %s/soak.txt and soak.json\n", text.c_str(), dir.c_str());
-  return unexplained == 0 && failed == 0 ? 0 : 1;
+  try {
+    write_usage_csv(usage, dir + "/processes.csv");
+    if (!usage.empty()) draw_usage_plots(usage, dir);
+    std::ofstream(dir + "/soak.json") << w.str() << "\n";
+    std::ofstream(dir + "/soak.txt") << text;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut soak: %s\n", e.what());
+    return 5;
+  }
+  std::printf("\n%s  written to %s: soak.txt, soak.json, processes.csv, rss.png, cpu.png\n",
+              text.c_str(), dir.c_str());
+  if (runtime::StopSignal::requested()) return 130;
+  return failure.empty() && unexplained == 0 && failed == 0 && total_restarts == 0 ? 0 : 1;
 }
 
 }  // namespace taut::cli

@@ -1,0 +1,367 @@
+#include "live_system.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "common/dds/writer.hpp"
+#include "common/launch/system.hpp"
+#include "mission_setup.hpp"
+#include "recorder.hpp"
+#include "stall_monitor.hpp"
+#include "tool_support.hpp"
+
+namespace taut::cli {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string absolute(const std::string& p) { return std::filesystem::weakly_canonical(p).string(); }
+
+std::string capture(const std::string& cmd) {
+  std::string out;
+  if (run_capture(cmd, out) != 0) throw std::runtime_error("'" + cmd + "' failed");
+  return out;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+// The components' configs for this mission: each binary's complete example, with the
+// mission's values put in.
+void write_configs(const std::string& dir, const scenario::Mission& m, std::uint32_t seed,
+                   const std::string& runner) {
+  for (const char* c : kComponentNames) {
+    const std::string program = launch::find_program(std::string("taut-") + c, {launch::self_dir()});
+    if (program.empty()) throw std::runtime_error(std::string("taut-") + c + " not found");
+    YAML::Emitter e;
+    e << mission_config(c, capture("'" + program + "' --print-example-config"), m, seed);
+    write_file(dir + "/config/" + c + ".yaml", "# taut-" + std::string(c) + " config written by `taut " +
+                                                   runner + "` for mission " + m.params.name +
+                                                   "\n" + e.c_str() + "\n");
+  }
+}
+
+std::string system_yaml(const std::string& name, const std::string& runner, int domain, double warp,
+                        const std::string& qos, const std::string& profile, int nice) {
+  std::ostringstream o;
+  o << "# The system `taut " << runner << "` launched (relaunch it with `taut launch system.yaml`).\n"
+    << "name: " << name << "\ndomain: " << domain << "\nqos_file: \"" << qos << "\"\nwarp: "
+    << config::format_number(warp) << "\nparticipant_profile: " << profile << "\n"
+    << "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: 11811}\n"
+    << "restart: {backoff_initial_s: 0.5, backoff_max_s: 4, stable_after_s: 30, max_restarts: 5}\n"
+    << "machines:\n  - name: local\n    components:\n";
+  for (const char* c : kComponentNames) {
+    o << "      - {name: " << c << ", program: taut-" << c << ", config: config/" << c
+      << ".yaml, args: \"\", restart: on-failure, nice: " << nice << "}\n";
+  }
+  return o.str();
+}
+
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// What the system watches while it records.
+struct Watch {
+  bool have_state = false;
+  msg::VehicleState state;
+  msg::PathStatus status = msg::PathStatus::PATH_NO_GOAL;
+  double planner_time_s = 0;
+  std::map<std::string, msg::Health> health;  // latest per component
+  bool flying = false;
+  MissionJudge judge;
+  std::function<void(const msg::Health&)> on_health;
+  explicit Watch(const scenario::Mission& m) : judge(m) {}
+
+  void operator()(const msg::VehicleState& s) {
+    state = s;
+    have_state = true;
+    if (flying) judge.check(s);
+  }
+  void operator()(const msg::PlannedPath& p) {
+    status = p.status();
+    planner_time_s = p.planning_time_s();
+  }
+  void operator()(const msg::Health& h) {
+    health[h.component_name()] = h;
+    if (on_health) on_health(h);
+  }
+  template <class T>
+  void operator()(const T&) {}
+
+  std::uint64_t deadline_misses() const {
+    std::uint64_t n = 0;
+    for (const auto& [name, h] : health) {
+      for (const auto& t : h.topics()) n += t.deadline_misses();
+    }
+    return n;
+  }
+  bool all_active() const {
+    for (const char* c : kComponentNames) {
+      auto it = health.find(std::string("taut-") + c);
+      if (it == health.end() || (it->second.state() != msg::ComponentState::STATE_ACTIVE &&
+                                 it->second.state() != msg::ComponentState::STATE_DEGRADED)) {
+        return false;
+      }
+    }
+    return true;
+  }
+};
+}  // namespace
+
+struct LiveSystem::Impl {
+  Options o;
+  scenario::Mission mission;
+  double warp = 1;
+  int domain = 0;
+  double epoch_unix_s = 0;
+  runtime::Clock clock;
+  std::unique_ptr<recording::RunDb> db;
+  double db_opened_wall = 0;
+  std::map<std::string, int> restarts_at_open;
+  std::uint64_t lost_at_open = 0;
+  std::unique_ptr<dds::Participant> participant;
+  DataSignal signal;
+  std::unique_ptr<Recorder> recorder;
+  std::unique_ptr<dds::Writer<msg::MissionGoal>> goal_writer;
+  std::unique_ptr<launch::Supervisor> sup;
+  StallMonitor stall_monitor;
+  Watch watch;
+  bool stopped = false;
+
+  Impl(const Options& opts, const scenario::Mission& m, double w, double epoch)
+      : o(opts), mission(m), warp(w), epoch_unix_s(epoch), clock(w, epoch), watch(m) {}
+
+  void pump() {
+    signal.clear();
+    recorder->drain(clock.now(), watch);
+  }
+  std::string gave_up() const {
+    for (const auto& s : sup->status()) {
+      if (s.gave_up) return s.name;
+    }
+    return {};
+  }
+  void open(const std::string& path) {
+    db = std::make_unique<recording::RunDb>(path, recording::RunDb::Mode::kCreate);
+    db->set_meta("mission_file", absolute(mission.file));
+    db->set_meta("scenario_file", absolute(mission.scenario_file));
+    db->set_meta("runner", o.runner);
+    db->set_meta("seed", std::to_string(o.seed));
+    db->set_meta("warp", config::format_number(warp));
+    db->set_meta("epoch_unix_s", config::format_number(epoch_unix_s));
+    db->set_meta("domain", std::to_string(domain));
+    db_opened_wall = wall_now();
+    if (sup) {
+      for (const auto& s : sup->status()) restarts_at_open[s.name] = s.restarts;
+    }
+    if (recorder) {
+      lost_at_open = recorder->lost();
+      recorder->switch_to(*db);
+    }
+  }
+  // What happened to the host and the processes while this recording was open.
+  void finish() {
+    std::string stalls;
+    for (const auto& st : stall_monitor.stalls()) {
+      if (st.start_wall_s + st.duration_s < db_opened_wall) continue;
+      char b[64];
+      std::snprintf(b, sizeof b, "%s%.6f,%.6f", stalls.empty() ? "" : ";", st.start_wall_s, st.duration_s);
+      stalls += b;
+    }
+    db->set_meta("host_stalls", stalls);
+    for (const auto& s : sup->status()) {
+      db->set_meta("restarts." + s.name, std::to_string(s.restarts - restarts_at_open[s.name]));
+    }
+    db->set_meta("recorder_lost", std::to_string(recorder->lost() - lost_at_open));
+    db->commit();
+  }
+};
+
+LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, const Options& o,
+                       const std::string& recording) {
+  const auto opts = runtime::runtime_options(a);
+  impl_ = std::make_unique<Impl>(o, mission, opts.warp, std::floor(wall_now()));
+  auto& m = *impl_;
+  m.domain = opts.participant.domain_id;
+  std::filesystem::create_directories(o.dir + "/config");
+  std::filesystem::create_directories(o.dir + "/logs");
+  write_configs(o.dir, mission, o.seed, o.runner);
+  const std::string qos = opts.participant.qos_file.empty() ? dds::default_qos_file()
+                                                            : absolute(opts.participant.qos_file);
+  write_file(o.dir + "/system.yaml",
+             system_yaml("taut-" + o.runner + "-" + mission.params.name, o.runner, m.domain, m.warp,
+                         qos, opts.participant.profile, o.nice));
+  const auto system = launch::load_system(o.dir + "/system.yaml");
+  launch::LaunchOptions lo;
+  lo.epoch_unix_s = m.epoch_unix_s;
+  lo.log_dir = o.dir + "/logs";
+
+  m.open(recording);
+  m.participant = tool_participant(a, "taut-" + o.runner);
+  m.recorder = std::make_unique<Recorder>(*m.participant, *m.db, m.signal.callback());
+  m.goal_writer = std::make_unique<dds::Writer<msg::MissionGoal>>(*m.participant, dds::topics::kMissionGoal);
+
+  launch::Supervisor::Options so;
+  so.output = o.show_logs ? stdout : nullptr;
+  so.backoff = launch::backoff_of(system.params);
+  m.sup = std::make_unique<launch::Supervisor>(so);
+  for (auto& c : launch::machine_children(system, lo)) m.sup->add(c);
+  m.stall_monitor.start();
+  m.sup->start();
+}
+
+LiveSystem::~LiveSystem() {
+  if (impl_ && !impl_->stopped) {
+    try {
+      stop();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "taut %s: stopping: %s\n", impl_->o.runner.c_str(), e.what());
+    }
+  }
+}
+
+std::string LiveSystem::wait_ready(double timeout_wall_s) {
+  auto& m = *impl_;
+  const auto deadline = std::chrono::system_clock::now() +
+                        std::chrono::milliseconds(static_cast<long>(timeout_wall_s * 1000));
+  while (!m.watch.all_active() && !runtime::StopSignal::requested() && m.gave_up().empty() &&
+         std::chrono::system_clock::now() < deadline) {
+    m.signal.wait_for(std::chrono::milliseconds(50));
+    m.pump();
+  }
+  if (m.watch.all_active()) return {};
+  if (runtime::StopSignal::requested()) return "stopped before the start";
+  return "not every component reported Health in time" +
+         (m.gave_up().empty() ? std::string() : " (" + m.gave_up() + " exited)");
+}
+
+LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
+  auto& m = *impl_;
+  const auto& mp = leg.params;
+  LegResult r;
+  m.watch.judge = MissionJudge(leg);
+  r.goal_sim_s = m.clock.now();
+  msg::MissionGoal g;
+  g.mission_id(mp.name);
+  g.goal_m().x(leg.scenario.goal.x());
+  g.goal_m().y(leg.scenario.goal.y());
+  g.goal_tolerance_m(mp.goal_tolerance_m);
+  g.desired_speed_mps(mp.speed_mps);
+  g.clearance_m(mp.clearance_m);
+  g.current_speed_mps(mp.current.speed_mps);
+  g.current_direction_rad(mp.current.direction_deg * kDeg);
+  g.use_current_estimate(mp.current.use_estimate);
+  m.goal_writer->write(g, r.goal_sim_s, r.goal_sim_s);
+  m.watch.flying = true;
+  m.db->set_meta("goal_sim_s", config::format_number(r.goal_sim_s));
+  m.db->set_meta("goal_wall_s", std::to_string(wall_now()));
+  std::printf("  %sgoal (%g, %g) sent at sim %.1f s; d_c %g m, %g m/s, current %g m/s toward %g deg\n",
+              m.o.label.empty() ? "" : (m.o.label + ": ").c_str(), leg.scenario.goal.x(),
+              leg.scenario.goal.y(), r.goal_sim_s, mp.clearance_m, mp.speed_mps,
+              mp.current.speed_mps, mp.current.direction_deg);
+  std::fflush(stdout);
+
+  const bool tty = ::isatty(1);
+  auto last_print = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  while (r.outcome.empty()) {
+    m.signal.wait_for(std::chrono::milliseconds(50));
+    m.pump();
+    m.db->commit();
+    const double t = m.clock.now() - r.goal_sim_s;
+    if (m.watch.judge.collided()) {
+      r.outcome = "collision";
+      r.reason = "the true position came within " + config::format_number(mp.collision_distance_m) +
+                 " m of a true obstacle";
+    } else if (m.watch.judge.reached()) {
+      r.outcome = "goal_reached";
+      r.reason = "within " + config::format_number(mp.goal_tolerance_m) + " m of the goal";
+    } else if (t > timeout_sim_s) {
+      r.outcome = "timeout";
+      r.reason = "goal not reached after " + config::format_number(timeout_sim_s) + " s (sim)";
+    } else if (runtime::StopSignal::requested()) {
+      r.outcome = "interrupted";
+      r.reason = "stopped by signal";
+    } else if (const auto gone = m.gave_up(); !gone.empty()) {
+      r.outcome = "failed";
+      r.reason = gone + " exited and was not restarted";
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (m.watch.have_state &&
+        (now - last_print > std::chrono::milliseconds(tty ? 250 : 5000) || !r.outcome.empty())) {
+      last_print = now;
+      const auto& s = m.watch.state;
+      const double dist = std::hypot(s.truth().x_m() - leg.scenario.goal.x(),
+                                     s.truth().y_m() - leg.scenario.goal.y());
+      std::printf("%s%s%st %7.1f s  to goal %6.1f m  u %4.2f m/s  psi %6.1f deg  misses %llu  "
+                  "plan %5.2f ms  %s%s",
+                  tty ? "\r\033[K  " : "  ", m.o.label.c_str(), m.o.label.empty() ? "" : "  ", t,
+                  dist, s.u_mps(), s.truth().psi_rad() / kDeg,
+                  static_cast<unsigned long long>(m.watch.deadline_misses()),
+                  m.watch.planner_time_s * 1e3, std::string(msg::enum_name(m.watch.status)).c_str(),
+                  tty ? "" : "\n");
+      std::fflush(stdout);
+    }
+  }
+  if (tty) std::printf("\n");
+  m.watch.flying = false;
+  r.end_sim_s = m.clock.now();
+  m.db->set_meta("end_sim_s", config::format_number(r.end_sim_s));
+  m.db->set_meta("end_wall_s", std::to_string(wall_now()));
+  m.db->set_meta("outcome", r.outcome);
+  m.db->set_meta("reason", r.reason);
+  m.db->commit();
+  return r;
+}
+
+void LiveSystem::record_to(const std::string& path) {
+  auto& m = *impl_;
+  m.pump();
+  m.finish();
+  m.open(path);
+}
+
+void LiveSystem::set_meta(const std::string& key, const std::string& value) {
+  impl_->db->set_meta(key, value);
+}
+
+double LiveSystem::stop() {
+  auto& m = *impl_;
+  if (m.stopped) return 0;
+  m.stopped = true;
+  // Stop the components (they publish a final Health), then record what is still in flight.
+  const auto t0 = std::chrono::steady_clock::now();
+  m.sup->stop();
+  const double stop_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  for (int i = 0; i < 5; ++i) {
+    m.signal.wait_for(std::chrono::milliseconds(40));
+    m.pump();
+  }
+  m.stall_monitor.stop();
+  m.db->set_meta("stop_ms", config::format_number(stop_ms));
+  m.finish();
+  return stop_ms;
+}
+
+void LiveSystem::set_label(std::string label) { impl_->o.label = std::move(label); }
+void LiveSystem::on_health(std::function<void(const msg::Health&)> f) {
+  impl_->watch.on_health = std::move(f);
+}
+const runtime::Clock& LiveSystem::clock() const { return impl_->clock; }
+std::vector<launch::ChildStatus> LiveSystem::processes() const { return impl_->sup->status(); }
+std::uint64_t LiveSystem::recorded() const { return impl_->recorder->recorded(); }
+
+}  // namespace taut::cli

@@ -1,0 +1,70 @@
+#pragma once
+// The five components launched on this host from a folder's configs, every topic recorded
+// into a RunDb, the host watched for stalls. `taut run` flies one mission with it; `taut soak`
+// flies leg after leg with the same processes, one recording per leg.
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "common/launch/supervisor.hpp"
+#include "common/recording/run_db.hpp"
+#include "common/runtime/clock.hpp"
+#include "common/scenario/mission.hpp"
+#include "common/util/args.hpp"
+#include "taut/msg/health.h"
+
+namespace taut::cli {
+
+struct LegResult {
+  std::string outcome;  // goal_reached, collision, timeout, interrupted, failed
+  std::string reason;
+  double goal_sim_s = 0, end_sim_s = 0;
+};
+
+class LiveSystem {
+ public:
+  struct Options {
+    std::string dir;         // config/, logs/ and system.yaml are written here
+    std::uint32_t seed = 0;  // non-zero: replaces every random seed in the configs
+    int nice = -5;           // niceness of the component processes
+    bool show_logs = false;  // also copy the components' output to stdout
+    std::string runner = "run";  // recorded as the recordings' "runner"
+    std::string label;       // progress line prefix, e.g. "leg 3"
+  };
+
+  // Writes the configs for `mission` and system.yaml, opens `recording` and starts the
+  // components. `a` carries the DDS options (--domain, --qos, --participant-profile, --warp).
+  // Throws config::ConfigError on bad configs, std::runtime_error otherwise.
+  LiveSystem(const util::Args& a, const scenario::Mission& mission, const Options& o,
+             const std::string& recording);
+  ~LiveSystem();
+  LiveSystem(const LiveSystem&) = delete;
+  LiveSystem& operator=(const LiveSystem&) = delete;
+
+  // Waits for every component's Health (ACTIVE or DEGRADED). "" when all are up, else why not.
+  std::string wait_ready(double timeout_wall_s);
+  // Publishes `leg`'s goal and flies until the goal, a collision, timeout_sim_s after the goal,
+  // a stop signal or a component that exited for good. Writes the leg's meta into the recording.
+  LegResult fly(const scenario::Mission& leg, double timeout_sim_s);
+  // Finishes the current recording (host stalls, restarts, losses since it opened) and records
+  // into a new file from now on; the latest Health of every process is carried into it.
+  void record_to(const std::string& path);
+  void set_meta(const std::string& key, const std::string& value);
+  // Stops the components, records what was still in flight and finishes the recording.
+  // Returns the wall time the stop took [ms].
+  double stop();
+
+  void set_label(std::string label);
+  // Called with every Health sample as it is recorded.
+  void on_health(std::function<void(const msg::Health&)> f);
+  const runtime::Clock& clock() const;
+  std::vector<launch::ChildStatus> processes() const;
+  std::uint64_t recorded() const;  // samples recorded, over every recording
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace taut::cli
