@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -168,6 +169,7 @@ void Supervisor::spawn(Child& c) {
   }
   const pid_t parent = ::getpid();
   const int nice = c.spec.nice;
+  const int rt_priority = c.spec.rt_priority;
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -193,6 +195,15 @@ void Supervisor::spawn(Child& c) {
     if (nice != 0 && ::setpriority(PRIO_PROCESS, 0, nice) != 0) {
       const char* msg = "-- could not set the configured niceness (needs root or CAP_SYS_NICE); running at the launcher's\n";
       (void)!::write(2, msg, std::strlen(msg));
+    }
+    if (rt_priority > 0) {
+      // Its threads inherit the policy (and so would processes it forks: none do).
+      sched_param sp{};
+      sp.sched_priority = rt_priority;
+      if (::sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+        const char* msg = "-- could not set the configured SCHED_FIFO priority (needs root or CAP_SYS_NICE); running without it\n";
+        (void)!::write(2, msg, std::strlen(msg));
+      }
     }
     ::execve(c.program.c_str(), argv.data(), envp.data());
     const char* msg = "exec failed\n";

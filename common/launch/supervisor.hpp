@@ -41,6 +41,8 @@ struct ChildSpec {
   std::string log_file;            // the child's output is also appended here (empty: not)
   int nice = 0;                    // scheduling niceness of the child (negative needs root or
                                    // CAP_SYS_NICE; refused, the child runs at ours and says so)
+  int rt_priority = 0;             // 1-99: SCHED_FIFO at this priority, every thread (needs
+                                   // root or CAP_SYS_NICE; refused, it runs as above and says so)
 };
 
 struct ChildStatus {

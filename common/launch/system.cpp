@@ -130,6 +130,7 @@ std::vector<ChildSpec> machine_children(const System& system, const LaunchOption
     s.restart = parse_restart_policy(c.restart);
     s.log_file = log_of(c.name);
     s.nice = c.nice;
+    s.rt_priority = c.rt_priority;
     out.push_back(std::move(s));
   }
   return out;

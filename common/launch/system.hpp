@@ -19,6 +19,7 @@ struct ComponentEntry {
   std::string args;     // extra arguments, separated by spaces
   std::string restart = "on-failure";
   int nice = 0;
+  int rt_priority = 0;
   template <class V> void describe(V& v) {
     v.text("name", name, "name of this process, unique on its machine (prefix of its log lines)");
     v.text("program", program,
@@ -32,6 +33,10 @@ struct ComponentEntry {
     v.integer("nice", nice, -20, 19,
               "scheduling niceness (negative: ahead of tools and recorders; needs root or "
               "CAP_SYS_NICE, else the process runs at the launcher's and says so)");
+    v.integer("rt_priority", rt_priority, 0, 99,
+              "0: normal scheduling; 1-99: SCHED_FIFO at this priority, for every thread of the "
+              "process, ahead of every normal process (needs root or CAP_SYS_NICE, else it runs "
+              "without and says so)");
   }
 };
 

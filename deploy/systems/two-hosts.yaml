@@ -20,10 +20,10 @@ restart:
 machines:
   - name: a
     components:
-      - {name: vehicle, program: taut-vehicle, config: ../config/vehicle.yaml, args: "", restart: on-failure, nice: 0}
-      - {name: sonar, program: taut-sonar, config: ../config/sonar.yaml, args: "", restart: on-failure, nice: 0}
+      - {name: vehicle, program: taut-vehicle, config: ../config/vehicle.yaml, args: "", restart: on-failure, nice: 0, rt_priority: 0}
+      - {name: sonar, program: taut-sonar, config: ../config/sonar.yaml, args: "", restart: on-failure, nice: 0, rt_priority: 0}
   - name: b
     components:
-      - {name: modeller, program: taut-modeller, config: ../config/modeller.yaml, args: "", restart: on-failure, nice: 0}
-      - {name: planner, program: taut-planner, config: ../config/planner.yaml, args: "", restart: on-failure, nice: 0}
-      - {name: autopilot, program: taut-autopilot, config: ../config/autopilot.yaml, args: "", restart: on-failure, nice: 0}
+      - {name: modeller, program: taut-modeller, config: ../config/modeller.yaml, args: "", restart: on-failure, nice: 0, rt_priority: 0}
+      - {name: planner, program: taut-planner, config: ../config/planner.yaml, args: "", restart: on-failure, nice: 0, rt_priority: 0}
+      - {name: autopilot, program: taut-autopilot, config: ../config/autopilot.yaml, args: "", restart: on-failure, nice: 0, rt_priority: 0}

@@ -101,8 +101,8 @@ std::string two_component_system(int domain) {
          "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: 11811}\n"
          "restart: {backoff_initial_s: 0.2, backoff_max_s: 1, stable_after_s: 30, max_restarts: 3}\n"
          "machines:\n  - name: here\n    components:\n"
-         "      - {name: vehicle, program: taut-vehicle, config: \"\", args: \"\", restart: on-failure, nice: 0}\n"
-         "      - {name: autopilot, program: taut-autopilot, config: \"\", args: \"\", restart: on-failure, nice: 0}\n";
+         "      - {name: vehicle, program: taut-vehicle, config: \"\", args: \"\", restart: on-failure, nice: 0, rt_priority: 0}\n"
+         "      - {name: autopilot, program: taut-autopilot, config: \"\", args: \"\", restart: on-failure, nice: 0, rt_priority: 0}\n";
 }
 
 TEST(Launch, RestartsAKilledProcessForwardsSigtermAndLeavesNothing) {

@@ -27,7 +27,7 @@ trap cleanup EXIT
 two_hosts_netns "$a" "$b" "$tag" $ipa $ipb
 
 cfg="$src/deploy/config"
-comp() { echo "      - {name: $1, program: taut-$1, config: $cfg/$1.yaml, args: \"\", restart: on-failure, nice: 0}"; }
+comp() { echo "      - {name: $1, program: taut-$1, config: $cfg/$1.yaml, args: \"\", restart: on-failure, nice: 0, rt_priority: 0}"; }
 cat > "$work/system.yaml" <<YAML
 name: two-hosts
 domain: $domain

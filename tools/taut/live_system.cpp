@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -54,7 +55,7 @@ void write_configs(const std::string& dir, const scenario::Mission& m, std::uint
 }
 
 std::string system_yaml(const std::string& name, const std::string& runner, int domain, double warp,
-                        const std::string& qos, const std::string& profile, int nice) {
+                        const std::string& qos, const std::string& profile, int nice, int rt_priority) {
   std::ostringstream o;
   o << "# The system `taut " << runner << "` launched (relaunch it with `taut launch system.yaml`).\n"
     << "name: " << name << "\ndomain: " << domain << "\nqos_file: \"" << qos << "\"\nwarp: "
@@ -64,7 +65,8 @@ std::string system_yaml(const std::string& name, const std::string& runner, int 
     << "machines:\n  - name: local\n    components:\n";
   for (const char* c : kComponentNames) {
     o << "      - {name: " << c << ", program: taut-" << c << ", config: config/" << c
-      << ".yaml, args: \"\", restart: on-failure, nice: " << nice << "}\n";
+      << ".yaml, args: \"\", restart: on-failure, nice: " << nice
+      << ", rt_priority: " << rt_priority << "}\n";
   }
   return o.str();
 }
@@ -203,7 +205,7 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
                                                             : absolute(opts.participant.qos_file);
   write_file(o.dir + "/system.yaml",
              system_yaml("taut-" + o.runner + "-" + mission.params.name, o.runner, m.domain, m.warp,
-                         qos, opts.participant.profile, o.nice));
+                         qos, opts.participant.profile, o.nice, o.rt_priority));
   const auto system = launch::load_system(o.dir + "/system.yaml");
   launch::LaunchOptions lo;
   lo.epoch_unix_s = m.epoch_unix_s;
@@ -219,7 +221,10 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   so.backoff = launch::backoff_of(system.params);
   m.sup = std::make_unique<launch::Supervisor>(so);
   for (auto& c : launch::machine_children(system, lo)) m.sup->add(c);
-  m.stall_monitor.start();
+  if (!m.stall_monitor.start(o.rt_priority > 0 ? std::min(99, o.rt_priority + 1) : 0)) {
+    std::fprintf(stderr, "taut %s: warning: the host stall monitor runs without SCHED_FIFO (refused)\n",
+                 o.runner.c_str());
+  }
   m.sup->start();
 }
 

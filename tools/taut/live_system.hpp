@@ -28,6 +28,7 @@ class LiveSystem {
     std::string dir;         // config/, logs/ and system.yaml are written here
     std::uint32_t seed = 0;  // non-zero: replaces every random seed in the configs
     int nice = -5;           // niceness of the component processes
+    int rt_priority = 20;    // 1-99: SCHED_FIFO for the component processes (0: normal)
     bool show_logs = false;  // also copy the components' output to stdout
     std::string runner = "run";  // recorded as the recordings' "runner"
     std::string label;       // progress line prefix, e.g. "leg 3"

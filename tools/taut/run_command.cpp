@@ -26,6 +26,9 @@ int run_mission(const std::vector<std::string>& args) {
                            "errors (0: the configs' own)", "0")
       .option("nice", "N", "niceness of the component processes: below the recorder's 0 they "
                            "win the CPU from it (needs root or CAP_SYS_NICE)", "-5")
+      .option("rt-priority", "P", "1-99: run the component processes SCHED_FIFO at this priority, "
+                                  "ahead of every normal process (needs root or CAP_SYS_NICE); "
+                                  "0: normal scheduling", "20")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
       .flag("no-plots", "do not draw the plots");
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
@@ -69,6 +72,7 @@ int run_mission(const std::vector<std::string>& args) {
     lo.dir = dir;
     lo.seed = static_cast<std::uint32_t>(a.get_int("seed"));
     lo.nice = static_cast<int>(a.get_int("nice"));
+    lo.rt_priority = static_cast<int>(a.get_int("rt-priority"));
     lo.show_logs = a.has("show-logs");
     LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
     std::string reason = sys.wait_ready(a.get_double("start-timeout"));

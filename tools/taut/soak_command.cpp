@@ -42,6 +42,8 @@ int soak(const std::vector<std::string>& args) {
       .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
                            "errors (0: the configs' own)", "0")
       .option("nice", "N", "niceness of the component processes", "-5")
+      .option("rt-priority", "P", "1-99: SCHED_FIFO priority of the component processes; 0: "
+                                  "normal scheduling", "20")
       .option("start-timeout", "S", "wall seconds to wait for every component's first Health", "30")
       .flag("plots", "draw each leg's map and heading plots")
       .flag("keep-recordings", "keep every leg's recording.sqlite (about 2 MB per sim second)");
@@ -100,6 +102,7 @@ int soak(const std::vector<std::string>& args) {
     lo.dir = dir;
     lo.seed = static_cast<std::uint32_t>(a.get_int("seed"));
     lo.nice = static_cast<int>(a.get_int("nice"));
+    lo.rt_priority = static_cast<int>(a.get_int("rt-priority"));
     lo.runner = "soak";
     LiveSystem sys(a, mission, lo, leg_dir(1) + "/recording.sqlite");
     const double sim0 = sys.clock().now();

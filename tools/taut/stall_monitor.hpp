@@ -4,6 +4,9 @@
 // (hypervisor, kernel) held every process at once, not the component; run summaries tell the
 // two apart.
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -24,9 +27,16 @@ class StallMonitor {
   StallMonitor(const StallMonitor&) = delete;
   StallMonitor& operator=(const StallMonitor&) = delete;
 
-  void start() {
+  // rt_priority 1-99: the thread runs SCHED_FIFO (as cyclictest does), above the processes it
+  // watches, so a stall it sees is the host's and not its own wait for a core. false if that
+  // was refused (it runs at normal priority then).
+  bool start(int rt_priority = 0) {
     running_ = true;
     thread_ = std::thread([this] { run(); });
+    if (rt_priority <= 0) return true;
+    sched_param sp{};
+    sp.sched_priority = rt_priority;
+    return ::pthread_setschedparam(thread_.native_handle(), SCHED_FIFO, &sp) == 0;
   }
   void stop() {
     running_ = false;
