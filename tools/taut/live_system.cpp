@@ -54,6 +54,15 @@ void write_configs(const std::string& dir, const scenario::Mission& m, std::uint
   }
 }
 
+// SCHED_FIFO tiers over `base` (0: none): the control loop and the plant first, then the
+// planner, then perception, whose frames are the longest cycles (up to ~15 ms here); a
+// perception frame on each core then never holds the autopilot back.
+int component_rt_priority(const std::string& component, int base) {
+  if (base <= 0) return 0;
+  const int offset = component == "vehicle" || component == "autopilot" ? 10 : component == "planner" ? 5 : 0;
+  return std::min(98, base + offset);
+}
+
 std::string system_yaml(const std::string& name, const std::string& runner, int domain, double warp,
                         const std::string& qos, const std::string& profile, int nice, int rt_priority) {
   std::ostringstream o;
@@ -66,7 +75,7 @@ std::string system_yaml(const std::string& name, const std::string& runner, int 
   for (const char* c : kComponentNames) {
     o << "      - {name: " << c << ", program: taut-" << c << ", config: config/" << c
       << ".yaml, args: \"\", restart: on-failure, nice: " << nice
-      << ", rt_priority: " << rt_priority << "}\n";
+      << ", rt_priority: " << component_rt_priority(c, rt_priority) << "}\n";
   }
   return o.str();
 }
@@ -156,29 +165,32 @@ struct LiveSystem::Impl {
     }
     return {};
   }
+  // The new file is complete before the recorder moves to it, and the old one is closed only
+  // after: a failure here leaves the recorder on a live database.
   void open(const std::string& path) {
-    db = std::make_unique<recording::RunDb>(path, recording::RunDb::Mode::kCreate);
-    db->set_meta("mission_file", absolute(mission.file));
-    db->set_meta("scenario_file", absolute(mission.scenario_file));
-    db->set_meta("runner", o.runner);
-    db->set_meta("seed", std::to_string(o.seed));
-    db->set_meta("warp", config::format_number(warp));
-    db->set_meta("epoch_unix_s", config::format_number(epoch_unix_s));
-    db->set_meta("domain", std::to_string(domain));
+    auto fresh = std::make_unique<recording::RunDb>(path, recording::RunDb::Mode::kCreate);
+    fresh->set_meta("mission_file", absolute(mission.file));
+    fresh->set_meta("scenario_file", absolute(mission.scenario_file));
+    fresh->set_meta("runner", o.runner);
+    fresh->set_meta("seed", std::to_string(o.seed));
+    fresh->set_meta("warp", config::format_number(warp));
+    fresh->set_meta("epoch_unix_s", config::format_number(epoch_unix_s));
+    fresh->set_meta("domain", std::to_string(domain));
+    if (recorder) {
+      lost_at_open = recorder->lost();
+      recorder->switch_to(*fresh);
+    }
+    db = std::move(fresh);
     db_opened_wall = wall_now();
     if (sup) {
       for (const auto& s : sup->status()) restarts_at_open[s.name] = s.restarts;
-    }
-    if (recorder) {
-      lost_at_open = recorder->lost();
-      recorder->switch_to(*db);
     }
   }
   // What happened to the host and the processes while this recording was open.
   void finish() {
     std::string stalls;
     for (const auto& st : stall_monitor.stalls()) {
-      if (st.start_wall_s + st.duration_s < db_opened_wall) continue;
+      if (st.start_wall_s < db_opened_wall) continue;  // the previous recording's
       char b[64];
       std::snprintf(b, sizeof b, "%s%.6f,%.6f", stalls.empty() ? "" : ";", st.start_wall_s, st.duration_s);
       stalls += b;
@@ -221,7 +233,7 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   so.backoff = launch::backoff_of(system.params);
   m.sup = std::make_unique<launch::Supervisor>(so);
   for (auto& c : launch::machine_children(system, lo)) m.sup->add(c);
-  if (!m.stall_monitor.start(o.rt_priority > 0 ? std::min(99, o.rt_priority + 1) : 0)) {
+  if (!m.stall_monitor.start(o.rt_priority > 0 ? component_rt_priority("vehicle", o.rt_priority) + 1 : 0)) {
     std::fprintf(stderr, "taut %s: warning: the host stall monitor runs without SCHED_FIFO (refused)\n",
                  o.runner.c_str());
   }

@@ -56,8 +56,8 @@ class Recorder {
   }
   std::uint64_t recorded() const { return recorded_; }
 
-  // Records into `db` from now on, starting with the latest Health of every writer seen (its
-  // counts from process start are the new recording's baseline).
+  // Records into `db` from now on, starting with the latest Health of every component seen
+  // (its counts from process start are the new recording's baseline).
   void switch_to(recording::RunDb& db) {
     db_ = &db;
     for (const auto& [writer, rec] : last_health_) db_->insert(rec);
@@ -93,7 +93,7 @@ class Recorder {
       rec.writer = handle_text(meta_[i].publication);
       rec.cdr = dds::to_cdr(s);
       db_->insert(rec);
-      if constexpr (std::is_same_v<T, msg::Health>) last_health_[rec.writer] = rec;
+      if constexpr (std::is_same_v<T, msg::Health>) last_health_[s.host() + "/" + s.component_name()] = rec;
       ++recorded_;
       observer(s);
     }
@@ -110,7 +110,7 @@ class Recorder {
              std::unique_ptr<dds::Reader<msg::Health>>>
       readers_;
   std::vector<dds::SampleMeta> meta_;
-  std::map<std::string, recording::Record> last_health_;  // per writer
+  std::map<std::string, recording::Record> last_health_;  // per host/component: its newest process
   std::uint64_t recorded_ = 0;
 };
 

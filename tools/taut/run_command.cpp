@@ -1,4 +1,5 @@
 // taut run MISSION.yaml: launch the whole system here, fly the mission, record, summarize.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -26,9 +27,10 @@ int run_mission(const std::vector<std::string>& args) {
                            "errors (0: the configs' own)", "0")
       .option("nice", "N", "niceness of the component processes: below the recorder's 0 they "
                            "win the CPU from it (needs root or CAP_SYS_NICE)", "-5")
-      .option("rt-priority", "P", "1-99: run the component processes SCHED_FIFO at this priority, "
-                                  "ahead of every normal process (needs root or CAP_SYS_NICE); "
-                                  "0: normal scheduling", "20")
+      .option("rt-priority", "P", "1-88: run the component processes SCHED_FIFO, ahead of every "
+                                  "normal process: sonar and modeller at P, planner P+5, vehicle "
+                                  "and autopilot P+10 (needs root or CAP_SYS_NICE); 0: normal "
+                                  "scheduling", "20")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
       .flag("no-plots", "do not draw the plots");
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
@@ -80,6 +82,9 @@ int run_mission(const std::vector<std::string>& args) {
       outcome = runtime::StopSignal::requested() ? "interrupted" : "failed";
       sys.set_meta("outcome", outcome);
       sys.set_meta("reason", reason);
+      sys.set_meta("end_sim_s", config::format_number(sys.clock().now()));
+      sys.set_meta("end_wall_s", std::to_string(std::chrono::duration<double>(
+                                     std::chrono::system_clock::now().time_since_epoch()).count()));
     } else {
       const LegResult r = sys.fly(mission, timeout_s);
       outcome = r.outcome;

@@ -30,7 +30,62 @@ struct Leg {
   std::string dir;
   LegResult result;
   double end_wall_s = 0;  // [s, wall] since the soak started
+  double end_t_s = 0;     // [s, wall] since the components came up (the usage samples' time)
 };
+
+// The totals over the legs summarized so far.
+struct Totals {
+  std::map<std::string, TopicMisses> topics;
+  std::map<std::string, int> outcomes;
+  std::vector<double> ages, plan;
+  std::uint64_t misses = 0, unexplained = 0, stalls = 0, safe_holds = 0;
+  double worst_stall = 0, sim_s = 0;
+  int failed = 0;
+
+  // Summarizes a finished leg from its recording into leg.dir (then deletes the recording
+  // unless `keep`) and adds it up. `cut`: the soak's end stopped it, which is no failure.
+  void add(const Leg& leg, bool cut, const scenario::Mission& mission, bool plots, bool keep) {
+    if (leg.result.outcome != "goal_reached" && !cut) ++failed;
+    ++outcomes[cut ? "cut_at_end" : leg.result.outcome];
+    try {
+      const RunData data = load_run(leg.dir + "/recording.sqlite");
+      const auto out = write_run_outputs(data, leg.reversed ? return_leg(mission) : mission, leg.dir, plots);
+      const RunSummary& s = out.summary;
+      for (const auto& [t, tm] : s.topics) topics[t] += tm;
+      misses += s.deadline_misses_total;
+      unexplained += s.deadline_misses_unexplained;
+      stalls += s.host_stalls;
+      worst_stall = std::max(worst_stall, s.host_stall_worst_s);
+      safe_holds += s.safe_hold_entries;
+      sim_s += s.travel_time_s;
+      const auto a_leg = data_ages(data), p_leg = planner_times(data);
+      ages.insert(ages.end(), a_leg.begin(), a_leg.end());
+      plan.insert(plan.end(), p_leg.begin(), p_leg.end());
+      std::printf("  leg %d: %s, %.1f s sim, deadline misses %llu (%llu outside host stalls)\n",
+                  leg.number, leg.result.outcome.c_str(), s.travel_time_s,
+                  static_cast<unsigned long long>(s.deadline_misses_total),
+                  static_cast<unsigned long long>(s.deadline_misses_unexplained));
+      std::fflush(stdout);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "taut soak: leg %d: %s\n", leg.number, e.what());
+      ++failed;
+    }
+    if (!keep) std::filesystem::remove(leg.dir + "/recording.sqlite");
+  }
+};
+
+// What a soak writes into its folder (and a new soak removes first; nothing else is touched).
+void remove_soak_outputs(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(dir)) return;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    const bool ours = n.rfind("leg-", 0) == 0 || n == "config" || n == "logs" || n == "system.yaml" ||
+                      n == "processes.csv" || n.rfind("soak.", 0) == 0 || n.rfind("rss.", 0) == 0 ||
+                      n.rfind("cpu.", 0) == 0;
+    if (ours) fs::remove_all(e.path());
+  }
+}
 }  // namespace
 
 int soak(const std::vector<std::string>& args) {
@@ -42,8 +97,9 @@ int soak(const std::vector<std::string>& args) {
       .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
                            "errors (0: the configs' own)", "0")
       .option("nice", "N", "niceness of the component processes", "-5")
-      .option("rt-priority", "P", "1-99: SCHED_FIFO priority of the component processes; 0: "
-                                  "normal scheduling", "20")
+      .option("rt-priority", "P", "1-88: SCHED_FIFO for the component processes as `taut run` "
+                                  "sets it (sonar, modeller P; planner P+5; vehicle, autopilot "
+                                  "P+10); 0: normal scheduling", "20")
       .option("start-timeout", "S", "wall seconds to wait for every component's first Health", "30")
       .flag("plots", "draw each leg's map and heading plots")
       .flag("keep-recordings", "keep every leg's recording.sqlite (about 2 MB per sim second)");
@@ -79,7 +135,7 @@ int soak(const std::vector<std::string>& args) {
     std::fprintf(stderr, "taut soak: warning: memory not locked, the recorder may stall: %s\n", why.c_str());
   }
   const std::string dir = a.get("out");
-  std::filesystem::remove_all(dir);
+  remove_soak_outputs(dir);
   const double warp = runtime::runtime_options(a).warp;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
@@ -88,6 +144,8 @@ int soak(const std::vector<std::string>& args) {
 
   const auto shm_before = launch::fastdds_shm_files();
   std::vector<Leg> legs;
+  Totals totals;
+  const bool plots = a.has("plots"), keep = a.has("keep-recordings");
   std::vector<UsageSample> usage;
   std::map<std::string, int> restarts;
   std::string failure;
@@ -106,7 +164,7 @@ int soak(const std::vector<std::string>& args) {
     lo.runner = "soak";
     LiveSystem sys(a, mission, lo, leg_dir(1) + "/recording.sqlite");
     const double sim0 = sys.clock().now();
-    sys.on_health([&](const msg::Health& h) {
+    sys.on_health([&usage, sim0, warp](const msg::Health& h) {
       UsageSample u;
       if (usage_of(h, (h.header().stamp_s() - sim0) / warp, u)) usage.push_back(std::move(u));
     });
@@ -116,7 +174,12 @@ int soak(const std::vector<std::string>& args) {
       leg.number = static_cast<int>(legs.size()) + 1;
       leg.reversed = leg.number % 2 == 0;
       leg.dir = dir + "/leg-" + std::to_string(leg.number);
-      if (leg.number > 1) sys.record_to(leg_dir(leg.number) + "/recording.sqlite");
+      if (leg.number > 1) {
+        // The last leg's recording is finished: summarize it (and free its disk) while the
+        // vehicle holds at its goal, before the next goal.
+        sys.record_to(leg_dir(leg.number) + "/recording.sqlite");
+        totals.add(legs.back(), false, mission, plots, keep);
+      }
       sys.set_meta("leg", std::to_string(leg.number));
       sys.set_meta("reversed", leg.reversed ? "1" : "0");
       const double left_wall = std::chrono::duration<double>(end - Clock::now()).count();
@@ -127,6 +190,7 @@ int soak(const std::vector<std::string>& args) {
       const auto m = leg.reversed ? return_leg(mission) : mission;
       leg.result = sys.fly(m, std::min(mission.params.timeout_s, std::max(1.0, left_wall * warp)));
       leg.end_wall_s = since_start();
+      leg.end_t_s = (leg.result.end_sim_s - sim0) / warp;
       legs.push_back(leg);
       const auto& o = leg.result.outcome;
       if (o == "collision" || o == "failed" || o == "interrupted") break;
@@ -143,48 +207,19 @@ int soak(const std::vector<std::string>& args) {
   launch::clean_fastdds_shm(shm_before);
   const double wall_s = since_start();
 
-  // Every leg's summary from its recording, then the totals.
-  std::map<std::string, TopicMisses> topics;
-  std::map<std::string, int> outcomes;
-  std::vector<double> ages, plan;
-  std::uint64_t misses = 0, unexplained = 0, stalls = 0, safe_holds = 0;
-  double worst_stall = 0, sim_s = 0;
-  int failed = 0, total_restarts = 0;
+  // The last leg (its recording finished when the system stopped), then the totals.
+  int total_restarts = 0;
   for (const auto& [name, n] : restarts) total_restarts += n;
-  for (std::size_t i = 0; i < legs.size(); ++i) {
-    const auto& leg = legs[i];
-    const bool cut = i + 1 == legs.size() && leg.result.outcome == "timeout" &&
-                     leg.end_wall_s >= minutes * 60 - 1;
-    if (leg.result.outcome != "goal_reached" && !cut) ++failed;
-    ++outcomes[cut ? "cut_at_end" : leg.result.outcome];
-    try {
-      const RunData data = load_run(leg.dir + "/recording.sqlite");
-      const auto out = write_run_outputs(data, leg.reversed ? return_leg(mission) : mission, leg.dir,
-                                         a.has("plots"));
-      const RunSummary& s = out.summary;
-      for (const auto& [t, tm] : s.topics) topics[t] += tm;
-      misses += s.deadline_misses_total;
-      unexplained += s.deadline_misses_unexplained;
-      stalls += s.host_stalls;
-      worst_stall = std::max(worst_stall, s.host_stall_worst_s);
-      safe_holds += s.safe_hold_entries;
-      sim_s += s.travel_time_s;
-      const auto a_leg = data_ages(data), p_leg = planner_times(data);
-      ages.insert(ages.end(), a_leg.begin(), a_leg.end());
-      plan.insert(plan.end(), p_leg.begin(), p_leg.end());
-      std::printf("  leg %d: %s, %.1f s sim, deadline misses %llu (%llu outside host stalls)\n",
-                  leg.number, leg.result.outcome.c_str(), s.travel_time_s,
-                  static_cast<unsigned long long>(s.deadline_misses_total),
-                  static_cast<unsigned long long>(s.deadline_misses_unexplained));
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "taut soak: leg %d: %s\n", leg.number, e.what());
-      ++failed;
-    }
-    if (!a.has("keep-recordings")) std::filesystem::remove(leg.dir + "/recording.sqlite");
+  if (!legs.empty()) {
+    const Leg& leg = legs.back();
+    totals.add(leg, leg.result.outcome == "timeout" && leg.end_wall_s >= minutes * 60 - 1, mission,
+               plots, keep);
   }
+  auto& [topics, outcomes, ages, plan, misses, unexplained, stalls, safe_holds, worst_stall, sim_s,
+         failed] = totals;
   const auto age = util::summarize(ages);
   const auto pt = util::summarize(plan);
-  const double warm_up = legs.size() > 1 ? legs.front().end_wall_s : 0;
+  const double warm_up = legs.size() > 1 ? legs.front().end_t_s : 0;
   const auto procs = summarize_usage(usage, warm_up);
 
   char b[512];
