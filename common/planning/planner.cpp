@@ -108,6 +108,18 @@ class Obstacles {
     return false;
   }
 
+  // Within `tol` of CB's boundary (edges found through the R-tree, not by a scan of CB).
+  bool on_boundary(const Point& p, double tol) const {
+    const Box q(Point(p.x() - tol, p.y() - tol), Point(p.x() + tol, p.y() + tol));
+    hits_.clear();
+    tree_.query(bgi::intersects(q), std::back_inserter(hits_));
+    for (const auto& h : hits_) {
+      const Edge& e = edges_[h.second];
+      if (bg::distance(p, geometry::Segment(e.a, e.b)) <= tol) return true;
+    }
+    return false;
+  }
+
   // Does segment a-b enter the interior of CB?
   bool enters(const Point& a, const Point& b) const {
     const double len = bg::distance(a, b);
@@ -182,9 +194,10 @@ void finish(Search& out, const std::vector<double>& g, const std::vector<int>& p
 
 bool enters(const MultiPolygon& cb, const Point& a, const Point& b) { return Obstacles(cb).enters(a, b); }
 
-Search astar(const Problem& pr, Side restrict_to, double f_limit) {
+namespace {
+// A* over CB prepared once per planning cycle (the cycle's searches share it).
+Search astar_over(const Obstacles& obs, const Problem& pr, Side restrict_to, double f_limit) {
   Search out;
-  const Obstacles obs(pr.cb);
   const auto& corners = obs.corners();
   // Nodes: 0 start, 1 goal, 2 + i corner i (those allowed on the requested side).
   std::vector<Point> pts{pr.start, pr.goal};
@@ -228,6 +241,41 @@ Search astar(const Problem& pr, Side restrict_to, double f_limit) {
     }
   }
   finish(out, g, parent, pts);
+  return out;
+}
+}  // namespace
+
+Search astar(const Problem& pr, Side restrict_to, double f_limit) {
+  return astar_over(Obstacles(pr.cb), pr, restrict_to, f_limit);
+}
+
+bool Graph::linked(std::size_t a, std::size_t b) const {
+  const auto key = std::minmax(a, b);
+  return std::find(links.begin(), links.end(), std::pair<std::size_t, std::size_t>(key.first, key.second)) != links.end();
+}
+
+std::size_t Graph::node_at(const Point& p) const {
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (bg::distance(nodes[i], p) <= 1e-9) return i;
+  }
+  return nodes.size();
+}
+
+Graph rb_visibility_graph(const Problem& pr) {
+  Graph out;
+  const Obstacles obs(pr.cb);
+  const auto& corners = obs.corners();
+  out.nodes = {pr.start, pr.goal};
+  for (const auto& c : corners) out.nodes.push_back(c.p);
+  auto corner = [&](std::size_t i) { return i >= 2 ? &corners[i - 2] : nullptr; };
+  for (std::size_t u = 0; u < out.nodes.size(); ++u) {
+    for (std::size_t v = u + 1; v < out.nodes.size(); ++v) {
+      if (corner(u) && !tangent(*corner(u), out.nodes[v])) continue;
+      if (corner(v) && !tangent(*corner(v), out.nodes[u])) continue;
+      if (obs.enters(out.nodes[u], out.nodes[v])) continue;
+      out.links.push_back({u, v});
+    }
+  }
   return out;
 }
 
@@ -278,7 +326,7 @@ Search naive_dijkstra(const Problem& pr) {
 
 namespace {
 
-Plan to_plan(const Problem& pr, const Search& s, const MultiPolygon& cb) {
+Plan to_plan(const Problem& pr, const Search& s, const Obstacles& obs) {
   Plan p;
   p.status = Status::kOk;
   p.cost_s = s.cost_s;
@@ -294,8 +342,8 @@ Plan to_plan(const Problem& pr, const Search& s, const MultiPolygon& cb) {
     seg.travel_time_s = edge_time(pr, seg.start, seg.end);
     // Along an obstacle: the segment lies on CB's boundary (its middle does).
     const Point mid((seg.start.x() + seg.end.x()) / 2, (seg.start.y() + seg.end.y()) / 2);
-    seg.along_obstacle = !cb.empty() && bg::distance(mid, cb) < 1e-6 && bg::distance(seg.start, cb) < 1e-6 &&
-                         bg::distance(seg.end, cb) < 1e-6;
+    seg.along_obstacle = obs.on_boundary(mid, 1e-6) && obs.on_boundary(seg.start, 1e-6) &&
+                         obs.on_boundary(seg.end, 1e-6);
     geometry::Linestring ls{seg.start, seg.end};
     double inside = 0;
     if (!pr.known_area.empty()) {
@@ -457,10 +505,10 @@ Plan Planner::plan(const Problem& in) {
   if (wf_active_) {
     // Wall following: the best path on the side being searched (the other if none there).
     const Side side = search_side(pr);
-    Search s = astar(pr, side);
-    if (!std::isfinite(s.cost_s)) s = astar(pr);
+    Search s = astar_over(obs, pr, side, kInf);
+    if (!std::isfinite(s.cost_s)) s = astar_over(obs, pr, Side::kStraight, kInf);
     if (std::isfinite(s.cost_s)) {
-      Plan chosen = to_plan(pr, s, pr.cb);
+      Plan chosen = to_plan(pr, s, obs);
       chosen.status = escape ? Status::kEscaping : Status::kWallFollowing;
       chosen.reason = std::string("searching the ") + (side == Side::kRight ? "right" : "left") +
                       " side out to " + std::to_string(static_cast<int>(wf_leash_m_)) + " m (doubling)";
@@ -471,14 +519,14 @@ Plan Planner::plan(const Problem& in) {
   }
 
   // The best path, and the best on each side of the line start-goal; ties ranked.
-  const Search best = astar(pr);
+  const Search best = astar_over(obs, pr, Side::kStraight, kInf);
   if (!std::isfinite(best.cost_s)) {
     failed.reason = pr.c_v_mps >= pr.c_u_mps ? "no path: the current is too strong" : "no path in the current model";
     failed.graph_nodes = best.nodes;
     failed.graph_edges = best.edges;
     return failed;
   }
-  std::vector<Plan> candidates{to_plan(pr, best, pr.cb)};
+  std::vector<Plan> candidates{to_plan(pr, best, obs)};
   const double c_best = best.cost_s;
   // The best path on the other side of the line, only as far as it could still matter: a
   // tie, or last cycle's side within the hysteresis. The best path is its own side's best.
@@ -486,8 +534,8 @@ Plan Planner::plan(const Problem& in) {
   if (best_side != Side::kStraight) {
     const Side other = best_side == Side::kRight ? Side::kLeft : Side::kRight;
     const double slack = std::max(p_.tie_tolerance, last_side_ == other ? p_.hysteresis : 0.0);
-    const Search s = astar(pr, other, c_best * (1.0 + slack) * (1.0 + 1e-12));
-    if (std::isfinite(s.cost_s)) candidates.push_back(to_plan(pr, s, pr.cb));
+    const Search s = astar_over(obs, pr, other, c_best * (1.0 + slack) * (1.0 + 1e-12));
+    if (std::isfinite(s.cost_s)) candidates.push_back(to_plan(pr, s, obs));
   }
   const auto rank = [&](const Plan& a, const Plan& b) {
     const double tol = p_.tie_tolerance * c_best;

@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/geometry/geometry.hpp"
@@ -130,6 +131,21 @@ Search astar(const Problem& problem, Side restrict_to = Side::kStraight,
 // Textbook baseline: the full visibility graph (every pair of obstacle vertices, start and
 // goal, tested against every edge), then Dijkstra.
 Search naive_dijkstra(const Problem& problem);
+
+// The virtual RB visibility graph of section III-B, built in full (A* evaluates the same links
+// lazily), for inspection and tests. Nodes: q_init (0), q_goal (1), then the CB corners a band
+// can wrap (convex corners; a concave one, where C-obstacles join, is never touched by a taut
+// band). Links: node pairs whose open segment lies in free space and is tangent to CB at each
+// corner end; CB boundary edges between adjoining corners are links of this kind, boundary
+// pieces through a concave corner are not; q_init-q_goal when it meets no CB.
+struct Graph {
+  std::vector<geometry::Point> nodes;
+  std::vector<std::pair<std::size_t, std::size_t>> links;  // first < second
+  bool linked(std::size_t a, std::size_t b) const;
+  // The node at `p` (within 1e-9 m), or nodes.size() if none.
+  std::size_t node_at(const geometry::Point& p) const;
+};
+Graph rb_visibility_graph(const Problem& problem);
 
 // True when segment a-b enters the interior of CB (touching its boundary is allowed).
 bool enters(const geometry::MultiPolygon& cb, const geometry::Point& a, const geometry::Point& b);

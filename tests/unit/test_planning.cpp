@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -67,6 +68,95 @@ TEST(Planner, FreeWaterIsTheStraightLine) {
   EXPECT_NEAR(p.cost_s, 500.0 / vehicle::speed_made_good(1.5, 0.5, alpha), 1e-9);
   EXPECT_NEAR(p.first_heading_rad, std::atan2(400.0, 300.0), 1e-12);
   EXPECT_EQ(p.unknown_m, p.length_m);  // no known area: all of it is unknown
+}
+
+// Dijkstra over a built graph's links, with eq. (6) as the cost: the graph's optimum.
+double graph_optimum(const Graph& g, const Problem& pr) {
+  std::vector<double> d(g.nodes.size(), std::numeric_limits<double>::infinity());
+  std::vector<bool> done(g.nodes.size(), false);
+  d[0] = 0;
+  for (std::size_t round = 0; round < g.nodes.size(); ++round) {
+    std::size_t u = g.nodes.size();
+    for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+      if (!done[i] && (u == g.nodes.size() || d[i] < d[u])) u = i;
+    }
+    if (u == g.nodes.size() || !std::isfinite(d[u])) break;
+    done[u] = true;
+    for (const auto& [a, b] : g.links) {
+      if (a != u && b != u) continue;
+      const std::size_t v = a == u ? b : a;
+      const Point &p = g.nodes[u], &q = g.nodes[v];
+      const double theta = std::atan2(q.y() - p.y(), q.x() - p.x());
+      d[v] = std::min(d[v], d[u] + vehicle::travel_time(bg::distance(p, q), pr.c_u_mps, pr.c_v_mps, pr.psi_c_rad - theta));
+    }
+  }
+  return d[1];
+}
+
+// Every consecutive pair of `band` (points of the graph) is a link.
+void expect_band(const Graph& g, const std::vector<Point>& band, const std::string& what) {
+  for (std::size_t i = 0; i + 1 < band.size(); ++i) {
+    const std::size_t a = g.node_at(band[i]), b = g.node_at(band[i + 1]);
+    ASSERT_LT(a, g.nodes.size()) << what << ": no node at " << bg::wkt(band[i]);
+    ASSERT_LT(b, g.nodes.size()) << what << ": no node at " << bg::wkt(band[i + 1]);
+    EXPECT_TRUE(g.linked(a, b)) << what << ": " << bg::wkt(band[i]) << " - " << bg::wkt(band[i + 1]) << " is not a link";
+  }
+}
+
+// Fig. 3: a RB visibility graph in C-space with two obstacles. The figure's coordinates are not
+// in the text; this reconstruction keeps what it describes. X lies across the line q_init-q_goal
+// (so q_init-q_goal is no link) with Y below it and a gap between them. The graph holds the band
+// over X (q_init A1 B1 q_goal), the band through the gap (q_init A3 B3 q_goal), the band under
+// Y with its CB edge (q_init A2 B2 q_goal here, Y being a rectangle), and the edges of CB
+// between adjoining nodes that a band runs along; segments into CB, and segments that are not
+// tangent at a corner (a band would not stay there), are not links. A* over the lazily built
+// graph finds the optimum of the full one.
+TEST(Graph, Fig3TwoObstaclesHoldTheBandConfigurations) {
+  Problem pr;
+  pr.start = {0, 30};
+  pr.goal = {200, -20};
+  pr.cb = {geometry::make_polygon({{60, 10}, {120, 10}, {120, 50}, {60, 50}}),       // X
+           geometry::make_polygon({{70, -60}, {130, -60}, {130, -5}, {70, -5}})};   // Y
+  const Graph g = rb_visibility_graph(pr);
+  ASSERT_EQ(g.nodes.size(), 2u + 8u);  // q_init, q_goal and the eight convex corners
+  EXPECT_FALSE(g.linked(0, 1));        // q_init-q_goal crosses X
+  const Point a1(60, 50), b1(120, 50), a3(60, 10), b3(130, -5), a2(70, -60), b2(130, -60);
+  expect_band(g, {pr.start, a1, b1, pr.goal}, "over X");
+  expect_band(g, {pr.start, a3, b3, pr.goal}, "through the gap");
+  expect_band(g, {pr.start, a2, b2, pr.goal}, "under Y");
+  // Not links: into CB (q_init to X's far corner), X's diagonal, and a segment in free water
+  // that is not tangent at one end (Y's top-left corner up to X's bottom-left one: Y's two
+  // edges lie on either side of it, so no taut band leaves Y's corner that way).
+  EXPECT_FALSE(g.linked(0, g.node_at({120, 10})));
+  EXPECT_FALSE(g.linked(g.node_at(a1), g.node_at({120, 10})));
+  EXPECT_FALSE(g.linked(g.node_at({70, -5}), g.node_at(a3)));
+  EXPECT_FALSE(enters(pr.cb, {70, -5}, a3));  // free water all the same
+  const Search s = astar(pr);
+  ASSERT_TRUE(std::isfinite(s.cost_s));
+  EXPECT_NEAR(s.cost_s, graph_optimum(g, pr), 1e-9 * s.cost_s);
+  pr.c_v_mps = 0.5;  // and under a current
+  pr.psi_c_rad = kPi / 3;
+  EXPECT_NEAR(astar(pr).cost_s, graph_optimum(rb_visibility_graph(pr), pr), 1e-9 * astar(pr).cost_s);
+}
+
+// Two obstacles whose C-obstacles join (Fig. 2) make one region with a pocket: the concave
+// corners where they join are no nodes, the CB edges into them are no links (no taut band
+// touches a pocket), and the band bridges the pocket with a tangent link instead.
+TEST(Graph, JoinedCObstaclesAreBridgedNotFollowedIntoThePocket) {
+  Problem pr;
+  pr.start = {0, 0};
+  pr.goal = {100, 0};
+  pr.cb = geometry::unite({geometry::make_polygon({{30, -10}, {50, -10}, {50, 30}, {30, 30}}),
+                           geometry::make_polygon({{45, -35}, {70, -35}, {70, 5}, {45, 5}})});
+  ASSERT_EQ(pr.cb.size(), 1u);
+  const Graph g = rb_visibility_graph(pr);
+  EXPECT_EQ(g.node_at({50, 5}), g.nodes.size());    // concave: no node
+  EXPECT_EQ(g.node_at({45, -10}), g.nodes.size());  // concave: no node
+  ASSERT_EQ(g.nodes.size(), 2u + 6u);
+  EXPECT_TRUE(g.linked(g.node_at({50, 30}), g.node_at({70, 5})));  // across the pocket's mouth
+  expect_band(g, {pr.start, {30, 30}, {50, 30}, pr.goal}, "over the top");
+  expect_band(g, {pr.start, {45, -35}, {70, -35}, pr.goal}, "under the bottom");
+  EXPECT_NEAR(astar(pr).cost_s, graph_optimum(g, pr), 1e-9 * astar(pr).cost_s);
 }
 
 TEST(Planner, Fig4TieTakesTheRightHandPathAndKeepsItWithHysteresis) {
