@@ -124,11 +124,10 @@ class Obstacles {
   bool enters(const Point& a, const Point& b) const {
     const double len = bg::distance(a, b);
     const double tol = kEps * std::max(1.0, len * len);  // points on the segment's own line
-    const Box q(Point(std::min(a.x(), b.x()), std::min(a.y(), b.y())),
-                Point(std::max(a.x(), b.x()), std::max(a.y(), b.y())));
     std::vector<double> cuts{0.0, 1.0};
     hits_.clear();
-    tree_.query(bgi::intersects(q), std::back_inserter(hits_));
+    // The segment itself as the predicate: a long diagonal's box would hold many more edges.
+    tree_.query(bgi::intersects(geometry::Segment(a, b)), std::back_inserter(hits_));
     const double dx = b.x() - a.x(), dy = b.y() - a.y();
     for (const auto& h : hits_) {
       const Edge& e = edges_[h.second];
@@ -171,10 +170,13 @@ double edge_time(const Problem& pr, const Point& a, const Point& b) {
 
 // The line through the corner toward q leaves both ring neighbours on one side: the band
 // wraps the corner instead of cutting into it.
+// (The planner's innermost test: two cross products, no square root.)
 bool tangent(const Obstacles::Corner& c, const Point& q) {
-  const double len = bg::distance(c.p, q);
-  const double tol = kEps * std::max(1.0, len * len);
-  const int s1 = orient(c.p, q, c.prev, tol), s2 = orient(c.p, q, c.next, tol);
+  const double qx = q.x() - c.p.x(), qy = q.y() - c.p.y();
+  const double tol = kEps * std::max(1.0, qx * qx + qy * qy);
+  const double c1 = qx * (c.prev.y() - c.p.y()) - qy * (c.prev.x() - c.p.x());
+  const double c2 = qx * (c.next.y() - c.p.y()) - qy * (c.next.x() - c.p.x());
+  const int s1 = c1 > tol ? 1 : (c1 < -tol ? -1 : 0), s2 = c2 > tol ? 1 : (c2 < -tol ? -1 : 0);
   return s1 * s2 >= 0;
 }
 
