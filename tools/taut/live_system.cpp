@@ -132,6 +132,12 @@ struct Watch {
 };
 }  // namespace
 
+std::string recorder_profile(const util::Args& a) {
+  if (!a.get("recorder-profile").empty()) return a.get("recorder-profile");
+  const std::string system = runtime::runtime_options(a).participant.profile;
+  return system == "taut.participant" || system.empty() ? "taut.participant.udp" : system;
+}
+
 struct LiveSystem::Impl {
   Options o;
   scenario::Mission mission;
@@ -224,7 +230,10 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   lo.log_dir = o.dir + "/logs";
 
   m.open(recording);
-  m.participant = tool_participant(a, "taut-" + o.runner);
+  auto recorder_opts = opts.participant;
+  recorder_opts.name = "taut-" + o.runner;
+  if (!o.recorder_profile.empty()) recorder_opts.profile = o.recorder_profile;
+  m.participant = std::make_unique<dds::Participant>(recorder_opts);
   m.recorder = std::make_unique<Recorder>(*m.participant, *m.db, m.signal.callback());
   m.goal_writer = std::make_unique<dds::Writer<msg::MissionGoal>>(*m.participant, dds::topics::kMissionGoal);
 

@@ -22,6 +22,13 @@ struct LegResult {
   double goal_sim_s = 0, end_sim_s = 0;
 };
 
+// The recorder's participant profile from --recorder-profile: by default, with the components
+// on the default profile (shared memory and loopback UDP), loopback UDP only. A shared-memory
+// reader shares a lock with each writer (its port), and the recorder runs below the components'
+// SCHED_FIFO: a writer waiting on a port the preempted recorder holds is late (priority
+// inversion). Over UDP a writer never waits on the recorder.
+std::string recorder_profile(const util::Args& a);
+
 class LiveSystem {
  public:
   struct Options {
@@ -32,6 +39,7 @@ class LiveSystem {
     bool show_logs = false;  // also copy the components' output to stdout
     std::string runner = "run";  // recorded as the recordings' "runner"
     std::string label;       // progress line prefix, e.g. "leg 3"
+    std::string recorder_profile;  // participant profile of the recorder (empty: the system's)
   };
 
   // Writes the configs for `mission` and system.yaml, opens `recording` and starts the

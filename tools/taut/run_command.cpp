@@ -31,6 +31,9 @@ int run_mission(const std::vector<std::string>& args) {
                                   "normal process: sonar and modeller at P, planner P+5, vehicle "
                                   "and autopilot P+10 (needs root or CAP_SYS_NICE); 0: normal "
                                   "scheduling", "20")
+      .option("recorder-profile", "NAME", "participant profile of the recorder and the goal "
+                                          "writer (default: taut.participant.udp with the default "
+                                          "--participant-profile, else that profile)", "")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
       .flag("no-plots", "do not draw the plots");
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
@@ -76,6 +79,7 @@ int run_mission(const std::vector<std::string>& args) {
     lo.nice = static_cast<int>(a.get_int("nice"));
     lo.rt_priority = static_cast<int>(a.get_int("rt-priority"));
     lo.show_logs = a.has("show-logs");
+    lo.recorder_profile = recorder_profile(a);
     LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
     std::string reason = sys.wait_ready(a.get_double("start-timeout"));
     if (!reason.empty()) {

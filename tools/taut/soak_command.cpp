@@ -101,6 +101,9 @@ int soak(const std::vector<std::string>& args) {
                                   "sets it (sonar, modeller P; planner P+5; vehicle, autopilot "
                                   "P+10); 0: normal scheduling", "20")
       .option("start-timeout", "S", "wall seconds to wait for every component's first Health", "30")
+      .option("recorder-profile", "NAME", "participant profile of the recorder (default: "
+                                          "taut.participant.udp with the default "
+                                          "--participant-profile, else that profile)", "")
       .flag("plots", "draw each leg's map and heading plots")
       .flag("keep-recordings", "keep every leg's recording.sqlite (about 2 MB per sim second)");
   if (int rc = parse_or_exit(a, args, "taut soak [options]",
@@ -162,6 +165,7 @@ int soak(const std::vector<std::string>& args) {
     lo.nice = static_cast<int>(a.get_int("nice"));
     lo.rt_priority = static_cast<int>(a.get_int("rt-priority"));
     lo.runner = "soak";
+    lo.recorder_profile = recorder_profile(a);
     LiveSystem sys(a, mission, lo, leg_dir(1) + "/recording.sqlite");
     const double sim0 = sys.clock().now();
     sys.on_health([&usage, sim0, warp](const msg::Health& h) {
