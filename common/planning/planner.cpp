@@ -5,6 +5,7 @@
 #include <numbers>
 #include <optional>
 #include <queue>
+#include <unordered_map>
 
 #include <boost/geometry/index/rtree.hpp>
 
@@ -120,6 +121,17 @@ class Obstacles {
     return false;
   }
 
+  // enters() for the link between nodes i and j of this cycle's graph (0 q_init, 1 q_goal,
+  // 2 + corner index), remembered: a cycle's searches (the best path, the other side, wall
+  // following) test many of the same links. Valid for one q_init and q_goal only: an
+  // Obstacles lives for one planning cycle.
+  bool link_blocked(std::size_t i, std::size_t j, const Point& a, const Point& b) const {
+    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(i, j)) << 32) | std::max(i, j);
+    const auto [it, fresh] = memo_.try_emplace(key, false);
+    if (fresh) it->second = enters(a, b);
+    return it->second;
+  }
+
   // Does segment a-b enter the interior of CB?
   bool enters(const Point& a, const Point& b) const {
     const double len = bg::distance(a, b);
@@ -159,6 +171,7 @@ class Obstacles {
   std::vector<Box> poly_boxes_;
   bgi::rtree<std::pair<Box, std::size_t>, bgi::rstar<16>> tree_;
   mutable std::vector<std::pair<Box, std::size_t>> hits_;
+  mutable std::unordered_map<std::uint64_t, bool> memo_;
 };
 
 double edge_time(const Problem& pr, const Point& a, const Point& b) {
@@ -213,6 +226,8 @@ Search astar_over(const Obstacles& obs, const Problem& pr, Side restrict_to, dou
   }
   const std::size_t n = pts.size();
   out.nodes = n;
+  // A node's id in the cycle's graph (the same in every search of the cycle).
+  const auto id = [&](std::size_t k) { return corner_of[k] >= 0 ? 2 + static_cast<std::size_t>(corner_of[k]) : k; };
   auto h = [&](std::size_t i) { return edge_time(pr, pts[i], pr.goal); };
   std::vector<double> g(n, kInf);
   std::vector<int> parent(n, -1);
@@ -236,7 +251,7 @@ Search astar_over(const Obstacles& obs, const Problem& pr, Side restrict_to, dou
       const double c = edge_time(pr, pts[u], pts[v]);
       if (!std::isfinite(c) || g[u] + c >= g[v]) continue;
       ++out.edges;
-      if (obs.enters(pts[u], pts[v])) continue;
+      if (obs.link_blocked(id(u), id(v), pts[u], pts[v])) continue;
       g[v] = g[u] + c;
       parent[v] = static_cast<int>(u);
       open.push({g[v] + h(v), v});

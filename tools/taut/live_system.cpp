@@ -134,8 +134,10 @@ struct Watch {
 
 std::string recorder_profile(const util::Args& a) {
   if (!a.get("recorder-profile").empty()) return a.get("recorder-profile");
-  const std::string system = runtime::runtime_options(a).participant.profile;
-  return system == "taut.participant" || system.empty() ? "taut.participant.udp" : system;
+  const auto o = runtime::runtime_options(a).participant;
+  // Only our own QoS file is known to define taut.participant.udp.
+  const bool ours = o.qos_file.empty() || o.qos_file == dds::default_qos_file();
+  return ours && (o.profile == "taut.participant" || o.profile.empty()) ? "taut.participant.udp" : o.profile;
 }
 
 struct LiveSystem::Impl {
@@ -242,7 +244,8 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   so.backoff = launch::backoff_of(system.params);
   m.sup = std::make_unique<launch::Supervisor>(so);
   for (auto& c : launch::machine_children(system, lo)) m.sup->add(c);
-  if (!m.stall_monitor.start(o.rt_priority > 0 ? component_rt_priority("vehicle", o.rt_priority) + 1 : 0)) {
+  // Above every component (SCHED_FIFO 1 still outranks components at a niceness).
+  if (!m.stall_monitor.start(o.rt_priority > 0 ? component_rt_priority("vehicle", o.rt_priority) + 1 : 1)) {
     std::fprintf(stderr, "taut %s: warning: the host stall monitor runs without SCHED_FIFO (refused)\n",
                  o.runner.c_str());
   }

@@ -23,7 +23,7 @@ struct LegResult {
 };
 
 // The recorder's participant profile from --recorder-profile: by default, with the components
-// on the default profile (shared memory and loopback UDP), loopback UDP only. A shared-memory
+// on the default profile (shared memory and loopback UDP) of our QoS file, loopback UDP only. A shared-memory
 // reader shares a lock with each writer (its port), and the recorder runs below the components'
 // SCHED_FIFO: a writer waiting on a port the preempted recorder holds is late (priority
 // inversion). Over UDP a writer never waits on the recorder.

@@ -101,7 +101,8 @@ int soak(const std::vector<std::string>& args) {
                                   "sets it (sonar, modeller P; planner P+5; vehicle, autopilot "
                                   "P+10); 0: normal scheduling", "20")
       .option("start-timeout", "S", "wall seconds to wait for every component's first Health", "30")
-      .option("recorder-profile", "NAME", "participant profile of the recorder (default: "
+      .option("recorder-profile", "NAME", "participant profile of the recorder and the goal "
+                                          "writer (default: "
                                           "taut.participant.udp with the default "
                                           "--participant-profile, else that profile)", "")
       .flag("plots", "draw each leg's map and heading plots")
