@@ -193,6 +193,11 @@ bool tangent(const Obstacles::Corner& c, const Point& q) {
   return s1 * s2 >= 0;
 }
 
+// Rule 2's "tangent segment to CB": every corner end of u-v (null: q_init or q_goal) is tangent.
+bool tangent_at_ends(const Obstacles::Corner* cu, const Point& u, const Obstacles::Corner* cv, const Point& v) {
+  return (!cu || tangent(*cu, v)) && (!cv || tangent(*cv, u));
+}
+
 int side_of(const Problem& pr, const Point& p) {
   return orient(pr.start, pr.goal, p, kEps * std::max(1.0, bg::comparable_distance(pr.start, pr.goal)));
 }
@@ -228,6 +233,9 @@ Search astar_over(const Obstacles& obs, const Problem& pr, Side restrict_to, dou
   out.nodes = n;
   // A node's id in the cycle's graph (the same in every search of the cycle).
   const auto id = [&](std::size_t k) { return corner_of[k] >= 0 ? 2 + static_cast<std::size_t>(corner_of[k]) : k; };
+  const auto corner = [&](std::size_t k) {
+    return corner_of[k] >= 0 ? &corners[static_cast<std::size_t>(corner_of[k])] : nullptr;
+  };
   auto h = [&](std::size_t i) { return edge_time(pr, pts[i], pr.goal); };
   std::vector<double> g(n, kInf);
   std::vector<int> parent(n, -1);
@@ -244,10 +252,9 @@ Search astar_over(const Obstacles& obs, const Problem& pr, Side restrict_to, dou
     closed[u] = true;
     ++out.expansions;
     if (u == 1) break;
+    const Obstacles::Corner* cu = corner(u);
     for (std::size_t v = 1; v < n; ++v) {
-      if (closed[v] || v == u) continue;
-      if (corner_of[u] >= 0 && !tangent(corners[static_cast<std::size_t>(corner_of[u])], pts[v])) continue;
-      if (corner_of[v] >= 0 && !tangent(corners[static_cast<std::size_t>(corner_of[v])], pts[u])) continue;
+      if (closed[v] || v == u || !tangent_at_ends(cu, pts[u], corner(v), pts[v])) continue;
       const double c = edge_time(pr, pts[u], pts[v]);
       if (!std::isfinite(c) || g[u] + c >= g[v]) continue;
       ++out.edges;
@@ -287,8 +294,7 @@ Graph rb_visibility_graph(const Problem& pr) {
   auto corner = [&](std::size_t i) { return i >= 2 ? &corners[i - 2] : nullptr; };
   for (std::size_t u = 0; u < out.nodes.size(); ++u) {
     for (std::size_t v = u + 1; v < out.nodes.size(); ++v) {
-      if (corner(u) && !tangent(*corner(u), out.nodes[v])) continue;
-      if (corner(v) && !tangent(*corner(v), out.nodes[u])) continue;
+      if (!tangent_at_ends(corner(u), out.nodes[u], corner(v), out.nodes[v])) continue;
       if (obs.enters(out.nodes[u], out.nodes[v])) continue;
       out.links.push_back({u, v});
     }

@@ -15,6 +15,7 @@
 
 #include "common/dds/writer.hpp"
 #include "common/launch/system.hpp"
+#include "common/runtime/memory.hpp"
 #include "mission_setup.hpp"
 #include "recorder.hpp"
 #include "stall_monitor.hpp"
@@ -194,6 +195,15 @@ struct LiveSystem::Impl {
       for (const auto& s : sup->status()) restarts_at_open[s.name] = s.restarts;
     }
   }
+  // The end of a leg (flown or not) in the recording.
+  void end(LegResult& r) {
+    r.end_sim_s = clock.now();
+    db->set_meta("end_sim_s", config::format_number(r.end_sim_s));
+    db->set_meta("end_wall_s", std::to_string(wall_now()));
+    db->set_meta("outcome", r.outcome);
+    db->set_meta("reason", r.reason);
+    db->commit();
+  }
   // What happened to the host and the processes while this recording was open.
   void finish() {
     std::string stalls;
@@ -214,6 +224,11 @@ struct LiveSystem::Impl {
 
 LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, const Options& o,
                        const std::string& recording) {
+  // The recorder and the stall monitor run here: their pages stay resident (see memory.hpp).
+  if (const std::string why = runtime::lock_memory(); !why.empty()) {
+    std::fprintf(stderr, "taut %s: warning: memory not locked, the recorder may stall: %s\n",
+                 o.runner.c_str(), why.c_str());
+  }
   const auto opts = runtime::runtime_options(a);
   impl_ = std::make_unique<Impl>(o, mission, opts.warp, std::floor(wall_now()));
   auto& m = *impl_;
@@ -346,13 +361,15 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   }
   if (tty) std::printf("\n");
   m.watch.flying = false;
-  r.end_sim_s = m.clock.now();
-  m.db->set_meta("end_sim_s", config::format_number(r.end_sim_s));
-  m.db->set_meta("end_wall_s", std::to_string(wall_now()));
-  m.db->set_meta("outcome", r.outcome);
-  m.db->set_meta("reason", r.reason);
-  m.db->commit();
+  m.end(r);
   return r;
+}
+
+void LiveSystem::abandon(const std::string& outcome, const std::string& reason) {
+  LegResult r;
+  r.outcome = outcome;
+  r.reason = reason;
+  impl_->end(r);
 }
 
 void LiveSystem::record_to(const std::string& path) {

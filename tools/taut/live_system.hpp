@@ -56,6 +56,8 @@ class LiveSystem {
   // Publishes `leg`'s goal and flies until the goal, a collision, timeout_sim_s after the goal,
   // a stop signal or a component that exited for good. Writes the leg's meta into the recording.
   LegResult fly(const scenario::Mission& leg, double timeout_sim_s);
+  // Ends the recording's leg without flying it (e.g. the system never came up).
+  void abandon(const std::string& outcome, const std::string& reason);
   // Finishes the current recording (host stalls, restarts, losses since it opened) and records
   // into a new file from now on; the latest Health of every process is carried into it.
   void record_to(const std::string& path);

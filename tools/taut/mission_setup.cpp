@@ -1,9 +1,13 @@
 #include "mission_setup.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <utility>
+
+#include "common/config/config.hpp"
+#include "common/runtime/data_path.hpp"
 
 namespace taut::cli {
 
@@ -61,6 +65,18 @@ scenario::Mission return_leg(const scenario::Mission& m) {
   r.scenario.start_heading_rad = std::atan2(m.scenario.start.y() - m.scenario.goal.y(),
                                             m.scenario.start.x() - m.scenario.goal.x());
   return r;
+}
+
+bool load_mission_or_report(const char* tool, const std::string& path, scenario::Mission& out) {
+  try {
+    out = scenario::load_mission(runtime::find_data_file(path));
+    return true;
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", tool, e.what());
+  }
+  return false;
 }
 
 }  // namespace taut::cli

@@ -23,6 +23,10 @@ inline constexpr const char* kComponentNames[] = {"vehicle", "sonar", "modeller"
 YAML::Node mission_config(const std::string& component, const std::string& example_yaml,
                           const scenario::Mission& m, std::uint32_t seed);
 
+// Loads a mission file (looked up as runtime::find_data_file does). On failure prints the
+// error, naming file, line and key for a bad file, and returns false (the command exits 2).
+bool load_mission_or_report(const char* tool, const std::string& path, scenario::Mission& out);
+
 // The way back: `m` with start and goal swapped (a soak flies there and back with the same
 // processes).
 scenario::Mission return_leg(const scenario::Mission& m);

@@ -1,12 +1,9 @@
 // taut run MISSION.yaml: launch the whole system here, fly the mission, record, summarize.
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
 #include "commands.hpp"
 #include "common/launch/shm.hpp"
-#include "common/runtime/data_path.hpp"
-#include "common/runtime/memory.hpp"
 #include "live_system.hpp"
 #include "mission_setup.hpp"
 #include "run_analysis.hpp"
@@ -47,19 +44,7 @@ int run_mission(const std::vector<std::string>& args) {
     return rc;
   }
   scenario::Mission mission;
-  try {
-    mission = scenario::load_mission(runtime::find_data_file(a.positionals().at(0)));
-  } catch (const config::ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "taut run: %s\n", e.what());
-    return 2;
-  }
-  if (const std::string why = runtime::lock_memory(); !why.empty()) {
-    std::fprintf(stderr, "taut run: warning: memory not locked, the recorder may stall: %s\n",
-                 why.c_str());
-  }
+  if (!load_mission_or_report("taut run", a.positionals().at(0), mission)) return 2;
   const auto& mp = mission.params;
   const auto opts = runtime::runtime_options(a);
   const double warp = opts.warp;
@@ -84,11 +69,7 @@ int run_mission(const std::vector<std::string>& args) {
     std::string reason = sys.wait_ready(a.get_double("start-timeout"));
     if (!reason.empty()) {
       outcome = runtime::StopSignal::requested() ? "interrupted" : "failed";
-      sys.set_meta("outcome", outcome);
-      sys.set_meta("reason", reason);
-      sys.set_meta("end_sim_s", config::format_number(sys.clock().now()));
-      sys.set_meta("end_wall_s", std::to_string(std::chrono::duration<double>(
-                                     std::chrono::system_clock::now().time_since_epoch()).count()));
+      sys.abandon(outcome, reason);
     } else {
       const LegResult r = sys.fly(mission, timeout_s);
       outcome = r.outcome;

@@ -7,6 +7,7 @@
 #include "batch.hpp"
 #include "commands.hpp"
 #include "common/runtime/data_path.hpp"
+#include "mission_setup.hpp"
 #include "run_analysis.hpp"
 #include "run_plots.hpp"
 #include "simulation.hpp"
@@ -59,13 +60,10 @@ int sim_mission(const std::vector<std::string>& args) {
   }
   scenario::Mission mission;
   SimOptions o;
+  if (!load_mission_or_report("taut sim", a.positionals().at(0), mission)) return 2;
   try {
-    mission = scenario::load_mission(runtime::find_data_file(a.positionals().at(0)));
     o.seed = static_cast<std::uint32_t>(a.get_int("seed"));
     o.timeout_s = a.get_double("timeout");
-  } catch (const config::ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "taut sim: %s\n", e.what());
     return 2;

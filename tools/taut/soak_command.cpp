@@ -10,8 +10,6 @@
 
 #include "commands.hpp"
 #include "common/launch/shm.hpp"
-#include "common/runtime/data_path.hpp"
-#include "common/runtime/memory.hpp"
 #include "common/util/json.hpp"
 #include "common/util/stats.hpp"
 #include "live_system.hpp"
@@ -126,18 +124,7 @@ int soak(const std::vector<std::string>& args) {
     return 2;
   }
   scenario::Mission mission;
-  try {
-    mission = scenario::load_mission(runtime::find_data_file(a.get("mission")));
-  } catch (const config::ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "taut soak: %s\n", e.what());
-    return 2;
-  }
-  if (const std::string why = runtime::lock_memory(); !why.empty()) {
-    std::fprintf(stderr, "taut soak: warning: memory not locked, the recorder may stall: %s\n", why.c_str());
-  }
+  if (!load_mission_or_report("taut soak", a.get("mission"), mission)) return 2;
   const std::string dir = a.get("out");
   remove_soak_outputs(dir);
   const double warp = runtime::runtime_options(a).warp;
@@ -178,11 +165,11 @@ int soak(const std::vector<std::string>& args) {
       Leg leg;
       leg.number = static_cast<int>(legs.size()) + 1;
       leg.reversed = leg.number % 2 == 0;
-      leg.dir = dir + "/leg-" + std::to_string(leg.number);
+      leg.dir = leg_dir(leg.number);
       if (leg.number > 1) {
         // The last leg's recording is finished: summarize it (and free its disk) while the
         // vehicle holds at its goal, before the next goal.
-        sys.record_to(leg_dir(leg.number) + "/recording.sqlite");
+        sys.record_to(leg.dir + "/recording.sqlite");
         totals.add(legs.back(), false, mission, plots, keep);
       }
       sys.set_meta("leg", std::to_string(leg.number));
@@ -220,10 +207,8 @@ int soak(const std::vector<std::string>& args) {
     totals.add(leg, leg.result.outcome == "timeout" && leg.end_wall_s >= minutes * 60 - 1, mission,
                plots, keep);
   }
-  auto& [topics, outcomes, ages, plan, misses, unexplained, stalls, safe_holds, worst_stall, sim_s,
-         failed] = totals;
-  const auto age = util::summarize(ages);
-  const auto pt = util::summarize(plan);
+  const auto age = util::summarize(totals.ages);
+  const auto pt = util::summarize(totals.plan);
   const double warm_up = legs.size() > 1 ? legs.front().end_t_s : 0;
   const auto procs = summarize_usage(usage, warm_up);
 
@@ -232,10 +217,10 @@ int soak(const std::vector<std::string>& args) {
   std::snprintf(b, sizeof b,
                 "soak: %zu legs of %s there and back at warp %g, %.0f s of sim time, %.1f wall "
                 "minutes; one launch, %d restarts%s\n",
-                legs.size(), mission.params.name.c_str(), warp, sim_s, wall_s / 60, total_restarts,
+                legs.size(), mission.params.name.c_str(), warp, totals.sim_s, wall_s / 60, total_restarts,
                 failure.empty() ? "" : ("; " + failure).c_str());
   text += b;
-  for (const auto& [o, n] : outcomes) {
+  for (const auto& [o, n] : totals.outcomes) {
     std::snprintf(b, sizeof b, "  %-14s %d\n", o.c_str(), n);
     text += b;
   }
@@ -243,12 +228,12 @@ int soak(const std::vector<std::string>& args) {
                 "  deadline misses %llu, outside host stalls %llu; host stalls %llu (worst %.1f ms); "
                 "SAFE_HOLD entries %llu\n"
                 "  data age p50 %.1f ms p99 %.1f ms; planner p50 %.2f ms p99 %.2f ms\n",
-                static_cast<unsigned long long>(misses), static_cast<unsigned long long>(unexplained),
-                static_cast<unsigned long long>(stalls), worst_stall * 1e3,
-                static_cast<unsigned long long>(safe_holds), age.p50 * 1e3, age.p99 * 1e3,
+                static_cast<unsigned long long>(totals.misses), static_cast<unsigned long long>(totals.unexplained),
+                static_cast<unsigned long long>(totals.stalls), totals.worst_stall * 1e3,
+                static_cast<unsigned long long>(totals.safe_holds), age.p50 * 1e3, age.p99 * 1e3,
                 pt.p50 * 1e3, pt.p99 * 1e3);
   text += b;
-  text += topic_table(topics);
+  text += topic_table(totals.topics);
   text += "  processes (from their Health; RSS growth fitted after the first leg):\n";
   text += usage_table(procs);
 
@@ -258,20 +243,20 @@ int soak(const std::vector<std::string>& args) {
   w.key("warp"); w.value(warp);
   w.key("wall_s"); w.value(wall_s);
   w.key("legs"); w.value(static_cast<std::int64_t>(legs.size()));
-  w.key("failed_legs"); w.value(static_cast<std::int64_t>(failed));
+  w.key("failed_legs"); w.value(static_cast<std::int64_t>(totals.failed));
   w.key("restarts"); w.value(static_cast<std::int64_t>(total_restarts));
   w.key("outcomes");
   w.begin_object();
-  for (const auto& [o, n] : outcomes) {
+  for (const auto& [o, n] : totals.outcomes) {
     w.key(o);
     w.value(static_cast<std::int64_t>(n));
   }
   w.end_object();
-  w.key("sim_s"); w.value(sim_s);
-  w.key("deadline_misses_total"); w.value(misses);
-  w.key("deadline_misses_unexplained"); w.value(unexplained);
-  w.key("host_stalls"); w.value(stalls);
-  w.key("host_stall_worst_s"); w.value(worst_stall);
+  w.key("sim_s"); w.value(totals.sim_s);
+  w.key("deadline_misses_total"); w.value(totals.misses);
+  w.key("deadline_misses_unexplained"); w.value(totals.unexplained);
+  w.key("host_stalls"); w.value(totals.stalls);
+  w.key("host_stall_worst_s"); w.value(totals.worst_stall);
   w.key("data_age_p50_s"); w.value(age.p50);
   w.key("data_age_p99_s"); w.value(age.p99);
   w.key("planner_p50_s"); w.value(pt.p50);
@@ -297,7 +282,7 @@ int soak(const std::vector<std::string>& args) {
   }
   w.end_object();
   w.key("topics");
-  topics_json(w, topics);
+  topics_json(w, totals.topics);
   w.end_object();
   try {
     write_usage_csv(usage, dir + "/processes.csv");
@@ -311,7 +296,7 @@ int soak(const std::vector<std::string>& args) {
   std::printf("\n%s  written to %s: soak.txt, soak.json, processes.csv, rss.png, cpu.png\n",
               text.c_str(), dir.c_str());
   if (runtime::StopSignal::requested()) return 130;
-  return failure.empty() && unexplained == 0 && failed == 0 && total_restarts == 0 ? 0 : 1;
+  return failure.empty() && totals.unexplained == 0 && totals.failed == 0 && total_restarts == 0 ? 0 : 1;
 }
 
 }  // namespace taut::cli
