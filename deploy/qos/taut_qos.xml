@@ -17,6 +17,13 @@
 
   Participant lease 3 s, announced every 1 s: a crashed process is dropped within ~3 s.
 
+  Repair window: every writer keeps at least 0.5 s of its samples (at warp 1; warp W
+  shortens it to 0.5/W s). The recorder reads over loopback UDP, where a large sample's
+  fragment can be dropped by a full socket buffer; a reliable writer can only repair a
+  sample it still holds, and KEEP_LAST overwrites the oldest without waiting. With a
+  2-sample ObstacleMap history, one map in ~5,000 was lost to the recording at warp 4.
+  Readers keep few samples: the components only want the newest.
+
   Data sharing is OFF on every endpoint. With it on (Fast DDS picks it for bounded types
   like VehicleState), a writer may not reuse a sample until every known reader released
   it, KEEP_LAST or not (Fast DDS issue 1782): a SIGKILLed reader froze taut-vehicle's
@@ -234,7 +241,7 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="taut.obstacle_map">
@@ -264,7 +271,7 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="taut.planned_path">
@@ -294,7 +301,7 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="taut.actuator_command">

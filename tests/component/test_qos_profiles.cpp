@@ -41,6 +41,18 @@ TEST(QosProfiles, DeadlinesAndLeasesFollowTheNominalRates) {
   }
 }
 
+TEST(QosProfiles, EveryWriterHoldsHalfASecondForRepair) {
+  auto p = test::test_participant(test::private_domain(6));
+  for (const auto& t : dds::topics::kAll) {
+    SCOPED_TRACE(std::string(t.name));
+    if (t.nominal_rate_hz <= 0.0) continue;
+    const auto w = p->writer_qos(t);
+    ASSERT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+    const double held_s = static_cast<double>(w.history().depth) / t.nominal_rate_hz;
+    EXPECT_GE(held_s, 0.5 - 1e-9) << "a reliable recorder that lost a fragment could not be repaired";
+  }
+}
+
 TEST(QosProfiles, WarpDividesDeadlinesAndLeases) {
   auto p1 = test::test_participant(test::private_domain(7), 1.0);
   auto p4 = test::test_participant(test::private_domain(8), 4.0);
