@@ -10,19 +10,29 @@
 
 namespace taut::dds {
 
+// One type support per thread and type: constructing one computes the type's maximum
+// serialized size, which for nested unbounded sequences costs milliseconds (8.5 ms for a
+// 50-obstacle ObstacleMap), far more than the serialization itself.
+template <Message T>
+typename MsgTraits<T>::PubSub& type_support() {
+  static thread_local typename MsgTraits<T>::PubSub ps;
+  return ps;
+}
+
 template <Message T>
 std::vector<std::uint8_t> to_cdr(const T& sample) {
-  typename MsgTraits<T>::PubSub ps;
-  T copy = sample;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(ps.getSerializedSizeProvider(&copy)());
-  if (!ps.serialize(&copy, &payload)) return {};
+  auto& ps = type_support<T>();
+  // serialize() takes void* but only reads the sample (it calls the const T::serialize).
+  void* data = const_cast<T*>(&sample);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(ps.getSerializedSizeProvider(data)());
+  if (!ps.serialize(data, &payload)) return {};
   return {payload.data, payload.data + payload.length};
 }
 
 // False for bytes that do not decode as T (the sample is then unspecified).
 template <Message T>
 bool from_cdr(const std::vector<std::uint8_t>& bytes, T& out) {
-  typename MsgTraits<T>::PubSub ps;
+  auto& ps = type_support<T>();
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
   std::copy(bytes.begin(), bytes.end(), payload.data);
   payload.length = static_cast<std::uint32_t>(bytes.size());

@@ -2,6 +2,7 @@
 // on the largest sample, a 256 x 500 sonar image. Reports only; nothing here judges.
 #include <benchmark/benchmark.h>
 
+#include "common/dds/cdr.hpp"
 #include "common/dds/checked_type.hpp"
 #include "common/dds/msg_codec.hpp"
 
@@ -15,6 +16,16 @@ msg::SonarImage sonar_frame() {
   s.beam_angles_rad().resize(256, 0.1f);
   s.intensity().resize(256 * 500, 17);
   return s;
+}
+
+msg::ObstacleMap obstacle_map() {
+  msg::ObstacleMap m;
+  for (int i = 0; i < 50; ++i) {
+    msg::CObstacle c;
+    c.shape().outer().points().resize(64);
+    m.c_obstacles().push_back(c);
+  }
+  return m;
 }
 
 void BM_SonarSerialize(benchmark::State& state) {
@@ -47,15 +58,29 @@ void BM_SonarValidate(benchmark::State& state) {
 BENCHMARK(BM_SonarValidate);
 
 void BM_ObstacleMapValidate(benchmark::State& state) {
-  msg::ObstacleMap m;
-  for (int i = 0; i < 50; ++i) {
-    msg::CObstacle c;
-    c.shape().outer().points().resize(64);
-    m.c_obstacles().push_back(c);
-  }
+  const auto m = obstacle_map();
   for (auto _ : state) benchmark::DoNotOptimize(dds::validate_sample(m));
 }
 BENCHMARK(BM_ObstacleMapValidate);
+
+// What the recorder pays per sample: the sample back to its CDR bytes.
+void BM_SonarToCdr(benchmark::State& state) {
+  const auto s = sonar_frame();
+  for (auto _ : state) benchmark::DoNotOptimize(dds::to_cdr(s));
+}
+BENCHMARK(BM_SonarToCdr);
+
+void BM_ObstacleMapToCdr(benchmark::State& state) {
+  const auto m = obstacle_map();
+  for (auto _ : state) benchmark::DoNotOptimize(dds::to_cdr(m));
+}
+BENCHMARK(BM_ObstacleMapToCdr);
+
+void BM_VehicleStateToCdr(benchmark::State& state) {
+  const auto v = dds::filled_sample<msg::VehicleState>(1);
+  for (auto _ : state) benchmark::DoNotOptimize(dds::to_cdr(v));
+}
+BENCHMARK(BM_VehicleStateToCdr);
 
 void BM_HealthJson(benchmark::State& state) {
   auto h = dds::filled_sample<msg::Health>(1);
