@@ -61,7 +61,8 @@ add_executable(taut_system_tests system/test_system.cpp)
 target_link_libraries(taut_system_tests PRIVATE taut_test_support GTest::gtest_main taut::warnings)
 add_dependencies(taut_system_tests taut taut-sonar taut-modeller taut-planner taut-autopilot
   taut-vehicle)
-gtest_discover_tests(taut_system_tests PROPERTIES LABELS system RESOURCE_LOCK dds_host
+# RUN_SERIAL: whole missions at 15 Hz (warp 1 to 4) measure deadlines, nothing runs beside them.
+gtest_discover_tests(taut_system_tests PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
   DISCOVERY_TIMEOUT 30)
 
 # perf: benchmarks (tools/bench). They report medians and spread; they assert nothing.
@@ -100,7 +101,8 @@ endif()
 add_test(NAME two_hosts_mission
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_mission.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
           ${PROJECT_SOURCE_DIR})
-set_tests_properties(two_hosts_mission PROPERTIES LABELS system RESOURCE_LOCK dds_host TIMEOUT 300)
+set_tests_properties(two_hosts_mission PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
+  TIMEOUT 300)
 add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host
