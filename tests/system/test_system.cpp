@@ -239,9 +239,14 @@ TEST(Run, SixtySecondSoakWritersMeetEveryDeadline) {
   const std::string json = slurp(dir + "/summary.json");
   EXPECT_EQ(json_text(json, "outcome"), "timeout");
   EXPECT_GE(json_number(json, "travel_time_s"), 60.0);
-  std::printf("[ measure ] 60 s soak: %g deadline misses in all, %g outside %g host stalls (worst %.1f ms)\n",
+  // Misses are excused only by stalls a real-time monitor on every CPU saw (see stall_monitor.hpp).
+  EXPECT_NE(json_text(json, "stall_monitor").find("CPUs pinned, SCHED_FIFO"), std::string::npos)
+      << json_text(json, "stall_monitor");
+  std::printf("[ measure ] 60 s soak: %g deadline misses in all, %g outside %g host stalls (worst %.1f ms, "
+              "%g of one CPU only)\n",
               json_number(json, "deadline_misses_total"), json_number(json, "deadline_misses_unexplained"),
-              json_number(json, "host_stalls"), 1e3 * json_number(json, "host_stall_worst_s"));
+              json_number(json, "host_stalls"), 1e3 * json_number(json, "host_stall_worst_s"),
+              json_number(json, "host_stalls_one_cpu"));
   for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
                         "taut/planned_path", "taut/actuator_command"}) {
     const double offered = json_number(json, "offered_deadline_misses", t);

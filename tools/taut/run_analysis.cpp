@@ -104,9 +104,14 @@ RunData load_run(const std::string& db_path) {
   if (auto it = d.meta.find("host_stalls"); it != d.meta.end()) {
     for (const auto& item : util::split(it->second, ';')) {
       const auto parts = util::split(item, ',');
-      if (parts.size() == 2) d.host_stalls.push_back({std::stod(parts[0]), std::stod(parts[1])});
+      // start,duration[,cpus] (recordings before per-CPU monitoring have no cpus)
+      if (parts.size() == 2 || parts.size() == 3) {
+        d.host_stalls.push_back({std::stod(parts[0]), std::stod(parts[1]),
+                                 parts.size() == 3 ? std::stoi(parts[2]) : 1});
+      }
     }
   }
+  if (auto it = d.meta.find("stall_monitor"); it != d.meta.end()) d.stall_monitor = it->second;
   // The sonar geometry from the first image.
   db.for_each(std::string(dds::topics::kSonarImage.name), [&](const recording::Record& r) {
     msg::SonarImage img;
@@ -163,7 +168,12 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
     return false;
   };
   s.host_stalls = d.host_stalls.size();
-  for (const auto& st : d.host_stalls) s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
+  s.stall_monitor = d.stall_monitor;
+  const bool per_cpu = d.stall_monitor.find("CPUs pinned") != std::string::npos;
+  for (const auto& st : d.host_stalls) {
+    s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
+    if (per_cpu && st.cpus == 1) ++s.host_stalls_one_cpu;
+  }
   // Misses that grew between two Health samples of one process while the host stalled.
   {
     std::map<std::pair<std::string, std::uint32_t>, std::pair<const msg::Health*, double>> previous;
@@ -276,7 +286,9 @@ std::string summary_json(const RunSummary& s) {
   w.key("deadline_misses_total"); w.value(s.deadline_misses_total);
   w.key("deadline_misses_unexplained"); w.value(s.deadline_misses_unexplained);
   w.key("host_stalls"); w.value(s.host_stalls);
+  w.key("host_stalls_one_cpu"); w.value(s.host_stalls_one_cpu);
   w.key("host_stall_worst_s"); w.value(s.host_stall_worst_s);
+  w.key("stall_monitor"); w.value(s.stall_monitor);
   w.key("topics");
   topics_json(w, s.topics);
   auto summary = [&](const char* name, const util::Summary& u) {
@@ -349,11 +361,13 @@ std::string summary_text(const RunSummary& s) {
   if (s.runner != "sim") {  // one process, one clock: no DDS, no deadlines
     std::snprintf(b, sizeof b,
                   "  deadline misses: %llu (Health, all topics), %llu of them outside host stalls; "
-                  "host stalls: %llu (worst %.1f ms)\n",
+                  "host stalls: %llu (worst %.1f ms, %llu of one CPU only)\n",
                   static_cast<unsigned long long>(s.deadline_misses_total),
                   static_cast<unsigned long long>(s.deadline_misses_unexplained),
-                  static_cast<unsigned long long>(s.host_stalls), s.host_stall_worst_s * 1e3);
+                  static_cast<unsigned long long>(s.host_stalls), s.host_stall_worst_s * 1e3,
+                  static_cast<unsigned long long>(s.host_stalls_one_cpu));
     o << b;
+    if (!s.stall_monitor.empty()) o << "  host stall monitor: " << s.stall_monitor << "\n";
     o << topic_table(s.topics);
     if (!s.major_page_faults.empty()) {
       o << "  major page faults (pages read back from disk):";

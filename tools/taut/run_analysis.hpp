@@ -27,8 +27,10 @@ struct RunData {
   std::vector<msg::Health> health;
   std::vector<double> health_rx;  // [s, Unix wall] reception of each Health sample
   struct Stall {
-    double start_s, duration_s;  // [s, Unix wall] host stalls seen by the run's monitor thread
+    double start_s, duration_s;  // [s, Unix wall] host stalls seen by the run's monitor threads
+    int cpus;                    // how many CPUs' monitor threads saw it
   };
+  std::string stall_monitor;  // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
   std::vector<Stall> host_stalls;
   std::vector<msg::MissionGoal> goals;
   msg::ObstacleMap last_map;  // the newest map (map_version 0 if none)
@@ -73,8 +75,10 @@ struct RunSummary {
   std::map<std::string, TopicMisses> topics;
   std::uint64_t deadline_misses_total = 0;  // offered + requested over all topics (Health)
   std::uint64_t deadline_misses_unexplained = 0;  // ... not during a host stall
-  std::uint64_t host_stalls = 0;     // wake-ups of the monitor thread late by > 20 ms
+  std::uint64_t host_stalls = 0;     // wake-ups of a monitor thread late by > 20 ms (merged)
+  std::uint64_t host_stalls_one_cpu = 0;  // ... seen on one CPU only (of several watched)
   double host_stall_worst_s = 0;
+  std::string stall_monitor;         // how the monitor ran (recording meta)
   util::Summary data_age_s;     // ActuatorCommand stamp - source stamp, while tracking
   util::Summary planner_time_s; // PlannedPath planning_time_s
   std::uint64_t safe_hold_entries = 0, safe_stop_entries = 0, resumes = 0;

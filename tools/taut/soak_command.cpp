@@ -36,7 +36,7 @@ struct Totals {
   std::map<std::string, TopicMisses> topics;
   std::map<std::string, int> outcomes;
   std::vector<double> ages, plan;
-  std::uint64_t misses = 0, unexplained = 0, stalls = 0, safe_holds = 0;
+  std::uint64_t misses = 0, unexplained = 0, stalls = 0, stalls_one_cpu = 0, safe_holds = 0;
   double worst_stall = 0, sim_s = 0;
   int failed = 0;
 
@@ -53,6 +53,7 @@ struct Totals {
       misses += s.deadline_misses_total;
       unexplained += s.deadline_misses_unexplained;
       stalls += s.host_stalls;
+      stalls_one_cpu += s.host_stalls_one_cpu;
       worst_stall = std::max(worst_stall, s.host_stall_worst_s);
       safe_holds += s.safe_hold_entries;
       sim_s += s.travel_time_s;
@@ -225,11 +226,12 @@ int soak(const std::vector<std::string>& args) {
     text += b;
   }
   std::snprintf(b, sizeof b,
-                "  deadline misses %llu, outside host stalls %llu; host stalls %llu (worst %.1f ms); "
-                "SAFE_HOLD entries %llu\n"
+                "  deadline misses %llu, outside host stalls %llu; host stalls %llu (worst %.1f ms, %llu of one CPU "
+                "only); SAFE_HOLD entries %llu\n"
                 "  data age p50 %.1f ms p99 %.1f ms; planner p50 %.2f ms p99 %.2f ms\n",
                 static_cast<unsigned long long>(totals.misses), static_cast<unsigned long long>(totals.unexplained),
                 static_cast<unsigned long long>(totals.stalls), totals.worst_stall * 1e3,
+                static_cast<unsigned long long>(totals.stalls_one_cpu),
                 static_cast<unsigned long long>(totals.safe_holds), age.p50 * 1e3, age.p99 * 1e3,
                 pt.p50 * 1e3, pt.p99 * 1e3);
   text += b;
@@ -256,6 +258,7 @@ int soak(const std::vector<std::string>& args) {
   w.key("deadline_misses_total"); w.value(totals.misses);
   w.key("deadline_misses_unexplained"); w.value(totals.unexplained);
   w.key("host_stalls"); w.value(totals.stalls);
+  w.key("host_stalls_one_cpu"); w.value(totals.stalls_one_cpu);
   w.key("host_stall_worst_s"); w.value(totals.worst_stall);
   w.key("data_age_p50_s"); w.value(age.p50);
   w.key("data_age_p99_s"); w.value(age.p99);

@@ -8,9 +8,9 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <algorithm>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -20,6 +20,7 @@ namespace taut::cli {
 struct HostStall {
   double start_wall_s = 0;  // Unix seconds when the late sleep was due
   double duration_s = 0;    // how much later than due the thread woke
+  int cpus = 1;             // how many CPUs' threads saw it (after merge_stalls)
 };
 
 // In time order, overlapping stalls (the whole host held, seen by every CPU's thread) merged
@@ -32,6 +33,7 @@ inline std::vector<HostStall> merge_stalls(std::vector<HostStall> all) {
     if (!merged.empty() && s.start_wall_s <= merged.back().start_wall_s + merged.back().duration_s) {
       auto& m = merged.back();
       m.duration_s = std::max(m.duration_s, s.start_wall_s + s.duration_s - m.start_wall_s);
+      m.cpus += s.cpus;
     } else {
       merged.push_back(s);
     }
@@ -46,46 +48,56 @@ class StallMonitor {
   StallMonitor(const StallMonitor&) = delete;
   StallMonitor& operator=(const StallMonitor&) = delete;
 
-  // rt_priority 1-99: the threads run SCHED_FIFO (as cyclictest does), above the processes they
-  // watch, so a stall they see is the host's and not their own wait for a core. false if that
-  // was refused (they run at normal priority then).
-  bool start(int rt_priority = 0) {
-    running_ = true;
-    std::vector<int> cpus;  // -1: one thread, unpinned, where the affinity is unknown
+  // rt_priority 1-99: one thread per allowed CPU, pinned, SCHED_FIFO (as cyclictest does) above
+  // the processes they watch, so a stall they see is the host's and not their own wait for a
+  // core. Where pinning or SCHED_FIFO is refused, a pinned thread at normal priority would wait
+  // behind the components on its CPU and call that a stall: it then falls back to one unpinned
+  // thread at normal priority and returns false (fifo() tells which).
+  bool start(int rt_priority) {
+    stop();
+    std::vector<int> cpus;
     cpu_set_t allowed;
     CPU_ZERO(&allowed);
-    if (::sched_getaffinity(0, sizeof allowed, &allowed) == 0) {
+    if (rt_priority > 0 && ::sched_getaffinity(0, sizeof allowed, &allowed) == 0) {
       for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
         if (CPU_ISSET(cpu, &allowed)) cpus.push_back(cpu);
       }
     }
-    if (cpus.empty()) cpus.push_back(-1);
-    bool fifo = true;
+    fifo_ = !cpus.empty();
+    running_ = true;
     for (const int cpu : cpus) {
       threads_.emplace_back([this] { run(); });
       const auto handle = threads_.back().native_handle();
-      if (cpu >= 0) {
-        cpu_set_t one;
-        CPU_ZERO(&one);
-        CPU_SET(cpu, &one);
-        ::pthread_setaffinity_np(handle, sizeof one, &one);
-      }
-      if (rt_priority > 0) {
-        sched_param sp{};
-        sp.sched_priority = rt_priority;
-        fifo = ::pthread_setschedparam(handle, SCHED_FIFO, &sp) == 0 && fifo;
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(cpu, &one);
+      sched_param sp{};
+      sp.sched_priority = rt_priority;
+      if (::pthread_setaffinity_np(handle, sizeof one, &one) != 0 ||
+          ::pthread_setschedparam(handle, SCHED_FIFO, &sp) != 0) {
+        fifo_ = false;
+        break;
       }
     }
-    return fifo;
+    if (!fifo_) {
+      stop();
+      running_ = true;
+      threads_.emplace_back([this] { run(); });
+    }
+    go_ = true;  // the threads start measuring only now, pinned and at their priority
+    return fifo_;
   }
   void stop() {
     running_ = false;
+    go_ = true;
     for (auto& t : threads_) {
       if (t.joinable()) t.join();
     }
     threads_.clear();
+    go_ = false;
   }
   std::size_t threads() const { return threads_.size(); }
+  bool fifo() const { return fifo_; }
   // Stalls of any CPU in time order, merged (see merge_stalls).
   std::vector<HostStall> stalls() const {
     std::lock_guard lock(mutex_);
@@ -95,6 +107,7 @@ class StallMonitor {
  private:
   void run() {
     using namespace std::chrono;
+    while (!go_) std::this_thread::sleep_for(milliseconds(1));
     constexpr auto period = milliseconds(2);
     auto due = steady_clock::now() + period;
     while (running_) {
@@ -104,7 +117,7 @@ class StallMonitor {
       if (late > threshold_s_) {
         const double wall = duration<double>(system_clock::now().time_since_epoch()).count();
         std::lock_guard lock(mutex_);
-        stalls_.push_back({wall - late, late});
+        stalls_.push_back({wall - late, late, 1});
       }
       due = now + period;
     }
@@ -112,6 +125,8 @@ class StallMonitor {
 
   double threshold_s_;
   std::atomic<bool> running_{false};
+  std::atomic<bool> go_{false};
+  bool fifo_ = false;
   std::vector<std::thread> threads_;
   mutable std::mutex mutex_;
   std::vector<HostStall> stalls_;
