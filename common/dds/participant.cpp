@@ -131,8 +131,6 @@ fdds::DataWriterQos Participant::writer_qos(const TopicSpec& spec) const {
       scaled(q.liveliness().lease_duration, options_.warp, name + "liveliness lease");
   q.liveliness().announcement_period =
       scaled(q.liveliness().announcement_period, options_.warp, name + "liveliness announcement");
-  auto& hb = q.reliable_writer_qos().times.heartbeatPeriod;
-  hb = scaled(hb, options_.warp, name + "heartbeat period");
   return q;
 }
 

@@ -22,9 +22,7 @@
   fragment can be dropped by a full socket buffer; a reliable writer can only repair a
   sample it still holds, and KEEP_LAST overwrites the oldest without waiting. With a
   2-sample ObstacleMap history, one map in ~5,000 was lost to the recording at warp 4.
-  Readers keep few samples: the components only want the newest. These writers announce
-  what they hold every 100 ms (heartbeat; Fast DDS's default is 3 s), so a reader that lost
-  a sample asks for it again well inside the window.
+  Readers keep few samples: the components only want the newest.
 
   Data sharing is OFF on every endpoint. With it on (Fast DDS picks it for bounded types
   like VehicleState), a writer may not reuse a sample until every known reader released
@@ -181,7 +179,6 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -214,7 +211,6 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -245,7 +241,6 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -276,7 +271,6 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -307,7 +301,6 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -361,7 +354,6 @@
           <lease_duration><sec>3</sec></lease_duration>
         </liveliness>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>500000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>

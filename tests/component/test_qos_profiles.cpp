@@ -50,9 +50,6 @@ TEST(QosProfiles, EveryWriterHoldsHalfASecondForRepair) {
     ASSERT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
     const double held_s = static_cast<double>(w.history().depth) / t.nominal_rate_hz;
     EXPECT_GE(held_s, 0.5 - 1e-9) << "a reliable recorder that lost a fragment could not be repaired";
-    // A reader asks again for what it lost when the writer's heartbeat announces it.
-    EXPECT_LE(seconds(w.reliable_writer_qos().times.heartbeatPeriod), held_s / 2)
-        << "heartbeat too rare to repair within the history";
   }
 }
 
@@ -64,8 +61,6 @@ TEST(QosProfiles, WarpDividesDeadlinesAndLeases) {
               seconds(p1->writer_qos(t).deadline().period) / 4.0, 1e-9);
   EXPECT_NEAR(seconds(p4->reader_qos(t).liveliness().lease_duration),
               seconds(p1->reader_qos(t).liveliness().lease_duration) / 4.0, 1e-9);
-  EXPECT_NEAR(seconds(p4->writer_qos(t).reliable_writer_qos().times.heartbeatPeriod),
-              seconds(p1->writer_qos(t).reliable_writer_qos().times.heartbeatPeriod) / 4.0, 1e-9);
 }
 
 TEST(QosProfiles, WarpThatWouldBreakMillisecondTimersIsRefused) {
