@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <optional>
 #include <queue>
@@ -349,7 +350,7 @@ Search naive_dijkstra(const Problem& pr) {
 
 namespace {
 
-Plan to_plan(const Problem& pr, const Search& s, const Obstacles& obs) {
+Plan to_plan(const Problem& pr, const Search& s, const Obstacles& obs, double capture_radius_m) {
   Plan p;
   p.status = Status::kOk;
   p.cost_s = s.cost_s;
@@ -386,9 +387,10 @@ Plan to_plan(const Problem& pr, const Search& s, const Obstacles& obs) {
   }
   const double scale = kEps * std::max(1.0, bg::comparable_distance(pr.start, pr.goal));
   p.side = right > scale && right >= left ? Side::kRight : (left > scale ? Side::kLeft : Side::kStraight);
-  if (!p.segments.empty()) {
-    const auto& f = p.segments.front();
-    p.first_heading_rad = std::atan2(f.end.y() - f.start.y(), f.end.x() - f.start.x());
+  // psi_d: toward the first node at least the capture radius away (else the last one).
+  for (const auto& seg : p.segments) {
+    p.first_heading_rad = std::atan2(seg.end.y() - pr.start.y(), seg.end.x() - pr.start.x());
+    if (bg::distance(pr.start, seg.end) >= capture_radius_m) break;
   }
   for (std::size_t i = 0; i + 1 < p.segments.size(); ++i) {
     const auto& a = p.segments[i];
@@ -482,15 +484,17 @@ Plan Planner::plan(const Problem& in) {
     return failed;
   }
   // Remark 2: q_init = q(t). Inside CB (drifted into the clearance): the shortest way out
-  // first, then the plan from there.
+  // first, then the plan from there. A hair inside (tracking a path along the boundary) is
+  // on the boundary: the plan starts from the nearest boundary point.
   std::optional<Segment> escape;
+  double boundary_depth_m = 0;
   if (obs.strictly_inside(pr.start)) {
     // The nearest boundary points first; the way out of each goes along its edge's outward
     // normal (right of the edge: outer rings run counter-clockwise, holes clockwise), and
     // the first that ends in free water wins.
     struct Exit {
       double d;
-      Point at;
+      Point on, at;  // the boundary point, and the escape leg's end beyond it
     };
     std::vector<Exit> exits;
     for (const auto& e : obs.edges()) {
@@ -501,28 +505,32 @@ Plan Planner::plan(const Problem& in) {
       const Point q(e.a.x() + t * ex, e.a.y() + t * ey);
       const double l = std::sqrt(l2);
       const Point out(q.x() + p_.escape_margin_m * ey / l, q.y() - p_.escape_margin_m * ex / l);
-      exits.push_back({bg::distance(q, pr.start), out});
+      exits.push_back({bg::distance(q, pr.start), q, out});
     }
     std::sort(exits.begin(), exits.end(), [](const Exit& a, const Exit& b) { return a.d < b.d; });
-    const Exit* found = nullptr;
-    for (std::size_t i = 0; i < exits.size() && i < 16; ++i) {
-      if (!obs.strictly_inside(exits[i].at)) {
-        found = &exits[i];
-        break;
+    if (!exits.empty() && exits.front().d <= p_.boundary_tolerance_m && !obs.strictly_inside(exits.front().on)) {
+      boundary_depth_m = exits.front().d;
+      pr.start = exits.front().on;
+    } else {
+      const Exit* found = nullptr;
+      for (std::size_t i = 0; i < exits.size() && i < 16; ++i) {
+        if (!obs.strictly_inside(exits[i].at)) {
+          found = &exits[i];
+          break;
+        }
       }
+      if (!found) {
+        failed.reason = "inside a C-obstacle with no way out nearby";
+        return failed;
+      }
+      Segment leg;
+      leg.start = pr.start;
+      leg.end = found->at;
+      leg.length_m = bg::distance(leg.start, leg.end);
+      leg.travel_time_s = edge_time(pr, leg.start, leg.end);
+      escape = leg;
+      pr.start = found->at;
     }
-    if (!found) {
-      failed.reason = "inside a C-obstacle with no way out nearby";
-      return failed;
-    }
-    const Point exit = found->at;
-    Segment s;
-    s.start = pr.start;
-    s.end = exit;
-    s.length_m = bg::distance(s.start, s.end);
-    s.travel_time_s = edge_time(pr, s.start, s.end);
-    escape = s;
-    pr.start = exit;
   }
 
   if (wf_active_) {
@@ -531,7 +539,7 @@ Plan Planner::plan(const Problem& in) {
     Search s = astar_over(obs, pr, side, kInf);
     if (!std::isfinite(s.cost_s)) s = astar_over(obs, pr, Side::kStraight, kInf);
     if (std::isfinite(s.cost_s)) {
-      Plan chosen = to_plan(pr, s, obs);
+      Plan chosen = to_plan(pr, s, obs, p_.capture_radius_m);
       chosen.status = escape ? Status::kEscaping : Status::kWallFollowing;
       chosen.reason = std::string("searching the ") + (side == Side::kRight ? "right" : "left") +
                       " side out to " + std::to_string(static_cast<int>(wf_leash_m_)) + " m (doubling)";
@@ -549,7 +557,7 @@ Plan Planner::plan(const Problem& in) {
     failed.graph_edges = best.edges;
     return failed;
   }
-  std::vector<Plan> candidates{to_plan(pr, best, obs)};
+  std::vector<Plan> candidates{to_plan(pr, best, obs, p_.capture_radius_m)};
   const double c_best = best.cost_s;
   // The best path on the other side of the line, only as far as it could still matter: a
   // tie, or last cycle's side within the hysteresis. The best path is its own side's best.
@@ -558,7 +566,7 @@ Plan Planner::plan(const Problem& in) {
     const Side other = best_side == Side::kRight ? Side::kLeft : Side::kRight;
     const double slack = std::max(p_.tie_tolerance, last_side_ == other ? p_.hysteresis : 0.0);
     const Search s = astar_over(obs, pr, other, c_best * (1.0 + slack) * (1.0 + 1e-12));
-    if (std::isfinite(s.cost_s)) candidates.push_back(to_plan(pr, s, obs));
+    if (std::isfinite(s.cost_s)) candidates.push_back(to_plan(pr, s, obs, p_.capture_radius_m));
   }
   const auto rank = [&](const Plan& a, const Plan& b) {
     const double tol = p_.tie_tolerance * c_best;
@@ -588,6 +596,11 @@ Plan Planner::plan(const Problem& in) {
   chosen.graph_nodes = nodes;
   chosen.graph_edges = edges;
   chosen.expansions = exp;
+  if (boundary_depth_m > 0) {
+    char b[96];
+    std::snprintf(b, sizeof b, "on the C-obstacle boundary (%.3f m inside): planned from it", boundary_depth_m);
+    chosen.reason = b;
+  }
   if (escape) {
     chosen.status = Status::kEscaping;
     chosen.reason = "inside a C-obstacle: leaving it by the shortest way first";

@@ -48,6 +48,14 @@ struct PlannerParams {
   double tie_tolerance = 1e-3;   // relative cost difference counted as a tie
   double hysteresis = 0.05;      // keep last cycle's side while within this of the best
   double escape_margin_m = 0.5;  // how far outside CB an escape leg ends
+  // A vehicle following a path along CB's boundary is as often a hair inside it as outside.
+  // q_init inside CB by at most this is on the boundary: planned from its nearest boundary
+  // point, with no escape (an escape leg there points across the path, not along it).
+  double boundary_tolerance_m = 0.25;
+  // psi_d aims at the first point of the path at least this far from q_init: a node closer
+  // than that counts as reached (like a waypoint's capture radius), so the course does not
+  // swing while the vehicle passes over a node.
+  double capture_radius_m = 1.0;
   // Wall following (Fig. 5; the paper admits the plain method may follow a wall forever):
   // after travelling `wall_trigger_m` without getting `wall_progress_m` closer to the goal,
   // the planner searches the two sides in turn with doubling leashes measured across the

@@ -13,7 +13,14 @@ namespace taut::components {
 
 PlannerNode::PlannerNode(const PlannerComponentParams& p)
     : params_(p),
-      planner_({5.0, p.tie_tolerance, p.hysteresis, p.escape_margin_m, p.wall_trigger_m, p.wall_progress_m}) {}
+      planner_({.goal_tolerance_m = 5.0,
+                .tie_tolerance = p.tie_tolerance,
+                .hysteresis = p.hysteresis,
+                .escape_margin_m = p.escape_margin_m,
+                .boundary_tolerance_m = p.boundary_tolerance_m,
+                .capture_radius_m = p.capture_radius_m,
+                .wall_trigger_m = p.wall_trigger_m,
+                .wall_progress_m = p.wall_progress_m}) {}
 
 void PlannerNode::start(runtime::Status& st) {
   st.set_mode("NO_GOAL");

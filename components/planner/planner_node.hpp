@@ -21,6 +21,8 @@ struct PlannerComponentParams {
   double tie_tolerance = 1e-3;
   double hysteresis = 0.05;
   double escape_margin_m = 0.5;
+  double boundary_tolerance_m = 0.25;
+  double capture_radius_m = 1.0;
   double wall_trigger_m = 150.0;
   double wall_progress_m = 10.0;
 
@@ -34,6 +36,12 @@ struct PlannerComponentParams {
     v.number("hysteresis", hysteresis, 0.0, 1.0, "keep last cycle's side while within this of the best");
     v.number("escape_margin_m", escape_margin_m, 0.0, 10.0,
              "inside a C-obstacle: the escape leg ends this far outside [m]");
+    v.number("boundary_tolerance_m", boundary_tolerance_m, 0.0, 5.0,
+             "inside a C-obstacle by at most this counts as on its boundary: planned from there, no "
+             "escape [m]");
+    v.number("capture_radius_m", capture_radius_m, 0.0, 50.0,
+             "psi_d aims at the first path node at least this far away; a nearer one counts as "
+             "reached [m]");
     v.number("wall_trigger_m", wall_trigger_m, 0.0, 1e5,
              "wall following: travelled this far without progress, search both sides with doubling "
              "leashes (0: never, the paper's plain method) [m]");

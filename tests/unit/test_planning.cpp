@@ -236,6 +236,68 @@ TEST(Planner, PathsAroundCObstaclesGrownBeyondTwoRminAreFlyable) {
   }
 }
 
+// Flying a path along CB's boundary, the vehicle is as often a hair inside as outside. A hair
+// inside is on the boundary: the plan goes on along it (PATH_OK), where an escape would turn
+// psi_d across the path for a cycle (seen in a Fig. 6(a) run as a one-cycle swing of psi_d to
+// 124 deg at 4 mm inside a vertex). Deeper inside, the escape stays (the test below).
+TEST(Planner, AHairInsideTheBoundaryIsOnItNotAnEscape) {
+  Problem pr;
+  pr.cb = geometry::grow(geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}}), 5.0);
+  pr.start = {0, 0};
+  pr.goal = {100, 0};
+  Planner first;
+  const Plan from_far = first.plan(pr);
+  ASSERT_EQ(from_far.status, Status::kOk);
+  ASSERT_GE(from_far.segments.size(), 3u);
+  const Point vertex = from_far.segments[0].end;  // where the band first touches CB
+  Problem on = pr;
+  on.start = vertex;
+  const Plan along = Planner().plan(on);
+  ASSERT_EQ(along.status, Status::kOk) << along.reason;
+  Problem in = pr;
+  const double ux = 50 - vertex.x(), uy = 0 - vertex.y(), ul = std::hypot(ux, uy);
+  in.start = Point(vertex.x() + 0.004 * ux / ul, vertex.y() + 0.004 * uy / ul);
+  ASSERT_TRUE(bg::within(in.start, pr.cb));
+  const Plan hair = Planner().plan(in);
+  EXPECT_EQ(hair.status, Status::kOk) << hair.reason;
+  EXPECT_NE(hair.reason.find("on the C-obstacle boundary"), std::string::npos) << hair.reason;
+  EXPECT_LT(std::abs(std::remainder(hair.first_heading_rad - along.first_heading_rad, 2 * kPi)), 0.05);
+  expect_clear(hair, pr.cb, "a hair inside");
+  // Without the tolerance, the old behaviour: an escape, across the path.
+  PlannerParams strict;
+  strict.boundary_tolerance_m = 0;
+  const Plan escape = Planner(strict).plan(in);
+  EXPECT_EQ(escape.status, Status::kEscaping);
+  EXPECT_GT(std::abs(std::remainder(escape.first_heading_rad - along.first_heading_rad, 2 * kPi)), 0.5);
+}
+
+// A node closer than the capture radius counts as reached: psi_d aims past it, so the course
+// does not swing while the vehicle passes over the node.
+TEST(Planner, PsiDAimsPastANodeWithinTheCaptureRadius) {
+  Problem pr;
+  pr.cb = geometry::grow(geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}}), 5.0);
+  pr.start = {0, 0};
+  pr.goal = {100, 0};
+  const Plan far = Planner().plan(pr);
+  ASSERT_GE(far.segments.size(), 2u);
+  const Point node = far.segments[0].end;
+  const double dx = node.x() - pr.start.x(), dy = node.y() - pr.start.y(), l = std::hypot(dx, dy);
+  pr.start = Point(node.x() - 0.05 * dx / l, node.y() - 0.05 * dy / l);  // 5 cm before the node
+  const Plan near = Planner().plan(pr);
+  ASSERT_EQ(near.status, Status::kOk) << near.reason;
+  ASSERT_GE(near.segments.size(), 2u);
+  ASSERT_LT(near.segments[0].length_m, 1.0);
+  const Point next = near.segments[1].end;
+  EXPECT_NEAR(near.first_heading_rad, std::atan2(next.y() - pr.start.y(), next.x() - pr.start.x()), 1e-9);
+  PlannerParams no_capture;
+  no_capture.capture_radius_m = 0;
+  const Plan raw = Planner(no_capture).plan(pr);
+  const Point first = raw.segments[0].end;
+  EXPECT_NEAR(raw.first_heading_rad, std::atan2(first.y() - pr.start.y(), first.x() - pr.start.x()), 1e-9);
+  // Far from every node the two agree.
+  EXPECT_NEAR(far.first_heading_rad, std::atan2(dy, dx), 1e-9);
+}
+
 TEST(Planner, EdgeCasesHaveAStatusNotACrash) {
   const MultiPolygon cb = geometry::grow(geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}}), 5.0);
   Planner planner;
