@@ -350,7 +350,10 @@ Search naive_dijkstra(const Problem& pr) {
 
 namespace {
 
-Plan to_plan(const Problem& pr, const Search& s, const Obstacles& obs, double capture_radius_m) {
+// `vehicle`: where psi_d is aimed from, q(t) itself (pr.start is the nearest boundary point
+// when q(t) is a hair inside CB, so a vehicle there is steered back out).
+Plan to_plan(const Problem& pr, const Search& s, const Obstacles& obs, double capture_radius_m,
+             const Point& vehicle) {
   Plan p;
   p.status = Status::kOk;
   p.cost_s = s.cost_s;
@@ -388,9 +391,11 @@ Plan to_plan(const Problem& pr, const Search& s, const Obstacles& obs, double ca
   const double scale = kEps * std::max(1.0, bg::comparable_distance(pr.start, pr.goal));
   p.side = right > scale && right >= left ? Side::kRight : (left > scale ? Side::kLeft : Side::kStraight);
   // psi_d: toward the first node at least the capture radius away (else the last one).
+  // Passing a node early cuts its corner by at most capture_radius_m x sin(turn).
   for (const auto& seg : p.segments) {
-    p.first_heading_rad = std::atan2(seg.end.y() - pr.start.y(), seg.end.x() - pr.start.x());
-    if (bg::distance(pr.start, seg.end) >= capture_radius_m) break;
+    if (bg::distance(vehicle, seg.end) < 1e-9) continue;
+    p.first_heading_rad = std::atan2(seg.end.y() - vehicle.y(), seg.end.x() - vehicle.x());
+    if (bg::distance(vehicle, seg.end) >= capture_radius_m) break;
   }
   for (std::size_t i = 0; i + 1 < p.segments.size(); ++i) {
     const auto& a = p.segments[i];
@@ -487,7 +492,7 @@ Plan Planner::plan(const Problem& in) {
   // first, then the plan from there. A hair inside (tracking a path along the boundary) is
   // on the boundary: the plan starts from the nearest boundary point.
   std::optional<Segment> escape;
-  double boundary_depth_m = 0;
+  std::string on_boundary;  // "; on the ... boundary" when q(t) is a hair inside CB
   if (obs.strictly_inside(pr.start)) {
     // The nearest boundary points first; the way out of each goes along its edge's outward
     // normal (right of the edge: outer rings run counter-clockwise, holes clockwise), and
@@ -509,7 +514,9 @@ Plan Planner::plan(const Problem& in) {
     }
     std::sort(exits.begin(), exits.end(), [](const Exit& a, const Exit& b) { return a.d < b.d; });
     if (!exits.empty() && exits.front().d <= p_.boundary_tolerance_m && !obs.strictly_inside(exits.front().on)) {
-      boundary_depth_m = exits.front().d;
+      char b[96];
+      std::snprintf(b, sizeof b, "; on the C-obstacle boundary (%.3f m inside): planned from it", exits.front().d);
+      on_boundary = b;
       pr.start = exits.front().on;
     } else {
       const Exit* found = nullptr;
@@ -539,10 +546,11 @@ Plan Planner::plan(const Problem& in) {
     Search s = astar_over(obs, pr, side, kInf);
     if (!std::isfinite(s.cost_s)) s = astar_over(obs, pr, Side::kStraight, kInf);
     if (std::isfinite(s.cost_s)) {
-      Plan chosen = to_plan(pr, s, obs, p_.capture_radius_m);
+      Plan chosen = to_plan(pr, s, obs, p_.capture_radius_m, in.start);
       chosen.status = escape ? Status::kEscaping : Status::kWallFollowing;
       chosen.reason = std::string("searching the ") + (side == Side::kRight ? "right" : "left") +
-                      " side out to " + std::to_string(static_cast<int>(wf_leash_m_)) + " m (doubling)";
+                      " side out to " + std::to_string(static_cast<int>(wf_leash_m_)) + " m (doubling)" +
+                      on_boundary;
       if (escape) prepend(chosen, *escape);
       last_side_ = chosen.side;
       return chosen;
@@ -557,7 +565,7 @@ Plan Planner::plan(const Problem& in) {
     failed.graph_edges = best.edges;
     return failed;
   }
-  std::vector<Plan> candidates{to_plan(pr, best, obs, p_.capture_radius_m)};
+  std::vector<Plan> candidates{to_plan(pr, best, obs, p_.capture_radius_m, in.start)};
   const double c_best = best.cost_s;
   // The best path on the other side of the line, only as far as it could still matter: a
   // tie, or last cycle's side within the hysteresis. The best path is its own side's best.
@@ -566,7 +574,7 @@ Plan Planner::plan(const Problem& in) {
     const Side other = best_side == Side::kRight ? Side::kLeft : Side::kRight;
     const double slack = std::max(p_.tie_tolerance, last_side_ == other ? p_.hysteresis : 0.0);
     const Search s = astar_over(obs, pr, other, c_best * (1.0 + slack) * (1.0 + 1e-12));
-    if (std::isfinite(s.cost_s)) candidates.push_back(to_plan(pr, s, obs, p_.capture_radius_m));
+    if (std::isfinite(s.cost_s)) candidates.push_back(to_plan(pr, s, obs, p_.capture_radius_m, in.start));
   }
   const auto rank = [&](const Plan& a, const Plan& b) {
     const double tol = p_.tie_tolerance * c_best;
@@ -596,11 +604,7 @@ Plan Planner::plan(const Problem& in) {
   chosen.graph_nodes = nodes;
   chosen.graph_edges = edges;
   chosen.expansions = exp;
-  if (boundary_depth_m > 0) {
-    char b[96];
-    std::snprintf(b, sizeof b, "on the C-obstacle boundary (%.3f m inside): planned from it", boundary_depth_m);
-    chosen.reason = b;
-  }
+  if (!on_boundary.empty()) chosen.reason = on_boundary.substr(2);
   if (escape) {
     chosen.status = Status::kEscaping;
     chosen.reason = "inside a C-obstacle: leaving it by the shortest way first";

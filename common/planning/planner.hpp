@@ -52,10 +52,11 @@ struct PlannerParams {
   // q_init inside CB by at most this is on the boundary: planned from its nearest boundary
   // point, with no escape (an escape leg there points across the path, not along it).
   double boundary_tolerance_m = 0.25;
-  // psi_d aims at the first point of the path at least this far from q_init: a node closer
-  // than that counts as reached (like a waypoint's capture radius), so the course does not
-  // swing while the vehicle passes over a node.
-  double capture_radius_m = 1.0;
+  // psi_d aims at the first node of the path at least this far from q(t): a nearer node
+  // counts as reached (a waypoint's capture radius), so the course does not swing as the
+  // vehicle passes over a node. One cycle's travel (0.1 m at 1.5 m/s and 15 Hz): passing a
+  // node early cuts its corner by at most this x sin(turn).
+  double capture_radius_m = 0.1;
   // Wall following (Fig. 5; the paper admits the plain method may follow a wall forever):
   // after travelling `wall_trigger_m` without getting `wall_progress_m` closer to the goal,
   // the planner searches the two sides in turn with doubling leashes measured across the
@@ -89,7 +90,7 @@ struct Plan {
   Side side = Side::kStraight;
   std::size_t graph_nodes = 0, graph_edges = 0;  // nodes, links evaluated
   std::size_t expansions = 0;
-  double first_heading_rad = 0;  // course of the first segment (psi_d)
+  double first_heading_rad = 0;  // psi_d: from q(t) toward the first node past the capture radius
   // Flyability: the largest circular arc tangent to both segments at a corner, within half
   // of the shorter one (so neighbouring corners' arcs never overlap), has radius
   // min(L_a, L_b) / (2 tan(turn / 2)); this is the least over

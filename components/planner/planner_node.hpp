@@ -22,7 +22,7 @@ struct PlannerComponentParams {
   double hysteresis = 0.05;
   double escape_margin_m = 0.5;
   double boundary_tolerance_m = 0.25;
-  double capture_radius_m = 1.0;
+  double capture_radius_m = 0.1;
   double wall_trigger_m = 150.0;
   double wall_progress_m = 10.0;
 
@@ -39,9 +39,9 @@ struct PlannerComponentParams {
     v.number("boundary_tolerance_m", boundary_tolerance_m, 0.0, 5.0,
              "inside a C-obstacle by at most this counts as on its boundary: planned from there, no "
              "escape [m]");
-    v.number("capture_radius_m", capture_radius_m, 0.0, 50.0,
+    v.number("capture_radius_m", capture_radius_m, 0.0, 5.0,
              "psi_d aims at the first path node at least this far away; a nearer one counts as "
-             "reached [m]");
+             "reached (its corner is cut by at most this x sin(turn)) [m]");
     v.number("wall_trigger_m", wall_trigger_m, 0.0, 1e5,
              "wall following: travelled this far without progress, search both sides with doubling "
              "leashes (0: never, the paper's plain method) [m]");

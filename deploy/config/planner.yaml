@@ -6,6 +6,6 @@ tie_tolerance: 0.001  # relative cost difference counted as a tie; a number in [
 hysteresis: 0.05  # keep last cycle's side while within this of the best; a number in [0, 1]
 escape_margin_m: 0.5  # inside a C-obstacle: the escape leg ends this far outside [m]; a number in [0, 10]
 boundary_tolerance_m: 0.25  # inside a C-obstacle by at most this counts as on its boundary: planned from there, no escape [m]; a number in [0, 5]
-capture_radius_m: 1  # psi_d aims at the first path node at least this far away; a nearer one counts as reached [m]; a number in [0, 50]
+capture_radius_m: 0.1  # psi_d aims at the first path node at least this far away; a nearer one counts as reached (its corner is cut by at most this x sin(turn)) [m]; a number in [0, 5]
 wall_trigger_m: 150  # wall following: travelled this far without progress, search both sides with doubling leashes (0: never, the paper's plain method) [m]; a number in [0, 100000]
 wall_progress_m: 10  # getting this much closer to the goal counts as progress [m]; a number in [0.1, 1000]

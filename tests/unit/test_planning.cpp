@@ -239,7 +239,7 @@ TEST(Planner, PathsAroundCObstaclesGrownBeyondTwoRminAreFlyable) {
 // Flying a path along CB's boundary, the vehicle is as often a hair inside as outside. A hair
 // inside is on the boundary: the plan goes on along it (PATH_OK), where an escape would turn
 // psi_d across the path for a cycle (seen in a Fig. 6(a) run as a one-cycle swing of psi_d to
-// 124 deg at 4 mm inside a vertex). Deeper inside, the escape stays (the test below).
+// 124 deg at 4 mm inside a vertex). Deeper inside, the escape stays.
 TEST(Planner, AHairInsideTheBoundaryIsOnItNotAnEscape) {
   Problem pr;
   pr.cb = geometry::grow(geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}}), 5.0);
@@ -263,6 +263,25 @@ TEST(Planner, AHairInsideTheBoundaryIsOnItNotAnEscape) {
   EXPECT_NE(hair.reason.find("on the C-obstacle boundary"), std::string::npos) << hair.reason;
   EXPECT_LT(std::abs(std::remainder(hair.first_heading_rad - along.first_heading_rad, 2 * kPi)), 0.05);
   expect_clear(hair, pr.cb, "a hair inside");
+  // 0.3 m inside, beyond the 0.25 m tolerance: the escape stays.
+  Problem deep = pr;
+  deep.start = Point(vertex.x() + 0.3 * ux / ul, vertex.y() + 0.3 * uy / ul);
+  EXPECT_EQ(Planner().plan(deep).status, Status::kEscaping);
+  // psi_d is aimed from the vehicle, not from the boundary point: 0.2 m inside the middle of
+  // an edge, the course points back out toward the path.
+  const Segment& edge = along.segments[0];
+  const Point mid((edge.start.x() + edge.end.x()) / 2, (edge.start.y() + edge.end.y()) / 2);
+  const double ex = edge.end.x() - edge.start.x(), ey = edge.end.y() - edge.start.y(), el = std::hypot(ex, ey);
+  double nx = -ey / el, ny = ex / el;  // the edge's normal into CB (the path may run either way round)
+  if (!bg::within(Point(mid.x() + 0.2 * nx, mid.y() + 0.2 * ny), pr.cb)) nx = -nx, ny = -ny;
+  Problem drifted = pr;
+  drifted.start = Point(mid.x() + 0.2 * nx, mid.y() + 0.2 * ny);
+  ASSERT_TRUE(bg::within(drifted.start, pr.cb));
+  const Plan back = Planner().plan(drifted);
+  ASSERT_EQ(back.status, Status::kOk) << back.reason;
+  const double hx = std::cos(back.first_heading_rad), hy = std::sin(back.first_heading_rad);
+  EXPECT_LT(hx * nx + hy * ny, -1e-3) << "not steered back out";
+  EXPECT_GT((hx * ex + hy * ey) / el, std::cos(kPi / 4)) << "steered across the path";
   // Without the tolerance, the old behaviour: an escape, across the path.
   PlannerParams strict;
   strict.boundary_tolerance_m = 0;
