@@ -41,6 +41,7 @@ TEST(StallMonitor, WatchesEveryAllowedCpuOrFallsBackToOneThread) {
   }
   monitor.stop();
   EXPECT_EQ(monitor.threads(), 0u);
+  EXPECT_EQ(monitor.cpus_pinned(), fifo ? static_cast<std::size_t>(CPU_COUNT(&allowed)) : 0u);  // for the summary
 }
 
 }  // namespace

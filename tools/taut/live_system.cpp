@@ -158,7 +158,6 @@ struct LiveSystem::Impl {
   std::unique_ptr<dds::Writer<msg::MissionGoal>> goal_writer;
   std::unique_ptr<launch::Supervisor> sup;
   StallMonitor stall_monitor;
-  std::string stall_monitor_mode;
   Watch watch;
   bool stopped = false;
 
@@ -216,7 +215,8 @@ struct LiveSystem::Impl {
       stalls += b;
     }
     db->set_meta("host_stalls", stalls);
-    db->set_meta("stall_monitor", stall_monitor_mode);
+    db->set_meta("stall_monitor", stall_monitor.describe());
+    db->set_meta("stall_monitor_cpus", std::to_string(stall_monitor.cpus_pinned()));
     for (const auto& s : sup->status()) {
       db->set_meta("restarts." + s.name, std::to_string(s.restarts - restarts_at_open[s.name]));
     }
@@ -263,12 +263,7 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   m.sup = std::make_unique<launch::Supervisor>(so);
   for (auto& c : launch::machine_children(system, lo)) m.sup->add(c);
   // Above every component (SCHED_FIFO 1 still outranks components at a niceness).
-  const int monitor_priority = o.rt_priority > 0 ? component_rt_priority("vehicle", o.rt_priority) + 1 : 1;
-  if (m.stall_monitor.start(monitor_priority)) {
-    m.stall_monitor_mode = std::to_string(m.stall_monitor.threads()) + " CPUs pinned, SCHED_FIFO " +
-                           std::to_string(monitor_priority);
-  } else {
-    m.stall_monitor_mode = "1 thread, normal priority (SCHED_FIFO or pinning refused)";
+  if (!m.stall_monitor.start(o.rt_priority > 0 ? component_rt_priority("vehicle", o.rt_priority) + 1 : 1)) {
     std::fprintf(stderr, "taut %s: warning: the host stall monitor runs as one thread without SCHED_FIFO (refused)\n",
                  o.runner.c_str());
   }

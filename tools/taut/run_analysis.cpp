@@ -112,6 +112,7 @@ RunData load_run(const std::string& db_path) {
     }
   }
   if (auto it = d.meta.find("stall_monitor"); it != d.meta.end()) d.stall_monitor = it->second;
+  if (auto it = d.meta.find("stall_monitor_cpus"); it != d.meta.end()) d.stall_monitor_cpus = std::stoi(it->second);
   // The sonar geometry from the first image.
   db.for_each(std::string(dds::topics::kSonarImage.name), [&](const recording::Record& r) {
     msg::SonarImage img;
@@ -169,7 +170,7 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   };
   s.host_stalls = d.host_stalls.size();
   s.stall_monitor = d.stall_monitor;
-  const bool per_cpu = d.stall_monitor.find("CPUs pinned") != std::string::npos;
+  const bool per_cpu = d.stall_monitor_cpus > 0;
   for (const auto& st : d.host_stalls) {
     s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
     if (per_cpu && st.cpus == 1) ++s.host_stalls_one_cpu;

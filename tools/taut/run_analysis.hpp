@@ -31,6 +31,7 @@ struct RunData {
     int cpus;                    // how many CPUs' monitor threads saw it
   };
   std::string stall_monitor;  // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
+  int stall_monitor_cpus = 0;  // CPUs it watched with a pinned thread each (0: one unpinned)
   std::vector<Stall> host_stalls;
   std::vector<msg::MissionGoal> goals;
   msg::ObstacleMap last_map;  // the newest map (map_version 0 if none)

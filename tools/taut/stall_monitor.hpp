@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -64,6 +65,7 @@ class StallMonitor {
       }
     }
     fifo_ = !cpus.empty();
+    priority_ = rt_priority;
     running_ = true;
     for (const int cpu : cpus) {
       threads_.emplace_back([this] { run(); });
@@ -84,6 +86,7 @@ class StallMonitor {
       running_ = true;
       threads_.emplace_back([this] { run(); });
     }
+    pinned_ = fifo_ ? threads_.size() : 0;
     go_ = true;  // the threads start measuring only now, pinned and at their priority
     return fifo_;
   }
@@ -98,6 +101,14 @@ class StallMonitor {
   }
   std::size_t threads() const { return threads_.size(); }
   bool fifo() const { return fifo_; }
+  // CPUs watched by a pinned SCHED_FIFO thread each, by the last start() (0 after the fallback);
+  // still known after stop().
+  std::size_t cpus_pinned() const { return pinned_; }
+  // How it ran, for people: "2 CPUs pinned, SCHED_FIFO 31" or the fallback.
+  std::string describe() const {
+    return pinned_ > 0 ? std::to_string(pinned_) + " CPUs pinned, SCHED_FIFO " + std::to_string(priority_)
+                 : "1 thread, normal priority (SCHED_FIFO or pinning refused)";
+  }
   // Stalls of any CPU in time order, merged (see merge_stalls).
   std::vector<HostStall> stalls() const {
     std::lock_guard lock(mutex_);
@@ -127,6 +138,8 @@ class StallMonitor {
   std::atomic<bool> running_{false};
   std::atomic<bool> go_{false};
   bool fifo_ = false;
+  int priority_ = 0;
+  std::size_t pinned_ = 0;
   std::vector<std::thread> threads_;
   mutable std::mutex mutex_;
   std::vector<HostStall> stalls_;
