@@ -16,6 +16,7 @@ add_executable(taut_unit_tests
   unit/test_clock.cpp
   unit/test_process_usage.cpp
   unit/test_stall_monitor.cpp
+  unit/test_endpoint_counters.cpp
   unit/test_supervisor.cpp
   unit/test_args.cpp
   unit/test_reflect.cpp

@@ -1,13 +1,21 @@
 #pragma once
-// Communication counters of one reader or writer, filled by DDS listener threads and read
-// by the Health reporter. Plain atomics, no DDS types, so they can be read anywhere.
+// Communication counters of one reader or writer, filled by DDS listener threads and the
+// owner's thread, read by the Health reporter. No DDS types, so they can be read anywhere.
 
 #include <atomic>
 #include <cstdint>
 #include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace taut::dds {
+
+// A stretch between two writes or two receptions longer than the deadline (see health.idl).
+struct LateGapRecord {
+  double end_unix_s = 0;  // [s, Unix wall]
+  double gap_s = 0;       // [s, wall]
+};
 
 struct EndpointCounters {
   EndpointCounters(std::string topic_name, bool writer)
@@ -24,6 +32,34 @@ struct EndpointCounters {
   std::atomic<std::uint64_t> rejected{0};              // readers only: malformed or invalid
   std::atomic<double> last_sample_s{-1.0};             // sim time of the last sample, -1: none
 
+  // The endpoint's deadline [s, wall]; 0 (the default) or less: none, no gap is late.
+  void set_deadline(double wall_s) {
+    std::lock_guard lock(mutex_);
+    deadline_s_ = wall_s;
+  }
+  // A write or reception at `unix_s`: the gap since the previous one is late when it exceeds the
+  // deadline less a millisecond, as Fast DDS's truncated timer counts it. Out-of-order times
+  // (two writers) are not gaps.
+  void note_event(double unix_s) {
+    std::lock_guard lock(mutex_);
+    if (last_event_s_ > 0 && deadline_s_ > 0 && unix_s - last_event_s_ > deadline_s_ - kTruncation) {
+      ++late_gaps_;
+      if (recent_.size() < kRecentLateGaps) recent_.push_back({unix_s, unix_s - last_event_s_});
+    }
+    if (unix_s > last_event_s_) last_event_s_ = unix_s;
+  }
+  std::uint64_t late_gaps() const {
+    std::lock_guard lock(mutex_);
+    return late_gaps_;
+  }
+  // The late gaps since the previous call (at most kRecentLateGaps; late_gaps() counts them all).
+  std::vector<LateGapRecord> take_recent_late_gaps() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(recent_, {});
+  }
+  static constexpr std::size_t kRecentLateGaps = 8;
+  static constexpr double kTruncation = 0.001;
+
   void set_last_rejection(std::string why) {
     std::lock_guard lock(mutex_);
     last_rejection_ = std::move(why);
@@ -36,6 +72,10 @@ struct EndpointCounters {
  private:
   mutable std::mutex mutex_;
   std::string last_rejection_;
+  double deadline_s_ = 0;
+  double last_event_s_ = 0;
+  std::uint64_t late_gaps_ = 0;
+  std::vector<LateGapRecord> recent_;
 };
 
 }  // namespace taut::dds

@@ -32,6 +32,15 @@ Duration_t scaled(const Duration_t& d, double warp, const std::string& what) {
   return Duration_t(out);
 }
 
+}  // namespace
+
+double seconds_or_zero(const Duration_t& d) {
+  if (d == eprosima::fastrtps::c_TimeInfinite) return 0.0;
+  return static_cast<double>(d.seconds) + static_cast<double>(d.nanosec) * 1e-9;
+}
+
+namespace {
+
 std::filesystem::path exe_dir() {
   std::error_code ec;
   auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -155,7 +164,7 @@ std::shared_ptr<EndpointCounters> Participant::add_endpoint(const TopicSpec& spe
   return c;
 }
 
-std::vector<std::shared_ptr<const EndpointCounters>> Participant::endpoints() const {
+std::vector<std::shared_ptr<EndpointCounters>> Participant::endpoints() const {
   std::lock_guard lock(mutex_);
   return {endpoints_.begin(), endpoints_.end()};
 }

@@ -48,6 +48,9 @@ std::string default_qos_file();
 // Loads an XML profile file once per process; throws DdsError naming the file on failure.
 void load_qos_file(const std::string& path);
 
+// A QoS duration in seconds; 0 for an infinite one (no deadline).
+double seconds_or_zero(const eprosima::fastrtps::Duration_t& d);
+
 class Participant {
  public:
   explicit Participant(ParticipantOptions options);
@@ -69,7 +72,8 @@ class Participant {
 
   // Counters of every endpoint made from this participant, for Health.
   std::shared_ptr<EndpointCounters> add_endpoint(const TopicSpec& spec, bool is_writer);
-  std::vector<std::shared_ptr<const EndpointCounters>> endpoints() const;
+  // (Health takes each one's recent late gaps, so they are not const.)
+  std::vector<std::shared_ptr<EndpointCounters>> endpoints() const;
 
  private:
   ParticipantOptions options_;

@@ -61,6 +61,7 @@ class Reader {
     reader_ = p.subscriber()->create_datareader(topic, qos, &listener_,
                                                 fdds::StatusMask::all());
     if (!reader_) throw DdsError("could not create a reader for " + std::string(spec.name));
+    counters_->set_deadline(seconds_or_zero(reader_->get_qos().deadline().period));
   }
   ~Reader() {
     reader_->set_listener(nullptr);
@@ -89,6 +90,9 @@ class Reader {
         break;
       }
       if (!info.valid_data) continue;
+      const double received = static_cast<double>(info.reception_timestamp.seconds()) +
+                              static_cast<double>(info.reception_timestamp.nanosec()) * 1e-9;
+      counters_->note_event(received);  // the requested deadline counts invalid samples too
       std::string why = validate_sample(sample);
       if (why.empty() && options_.validator) why = options_.validator(sample);
       if (!why.empty()) {
@@ -98,11 +102,7 @@ class Reader {
       }
       ++counters_->samples;
       counters_->last_sample_s = now_s;
-      if (meta) {
-        meta->push_back({info.publication_handle,
-                         static_cast<double>(info.reception_timestamp.seconds()) +
-                             static_cast<double>(info.reception_timestamp.nanosec()) * 1e-9});
-      }
+      if (meta) meta->push_back({info.publication_handle, received});
       out.push_back(std::move(sample));
       ++n;
     }

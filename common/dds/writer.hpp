@@ -1,10 +1,12 @@
 #pragma once
 // A typed DDS writer that fills the common header (sequence number, stamps) and counts what
-// Health reports: matched readers, samples, offered deadline misses, liveliness lost.
+// Health reports: matched readers, samples, offered deadline misses and the late gaps between
+// writes behind them, liveliness lost.
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -34,6 +36,7 @@ class Writer {
     writer_ = p.publisher()->create_datawriter(topic, qos ? *qos : p.writer_qos(spec), &listener_,
                                                fdds::StatusMask::all());
     if (!writer_) throw DdsError("could not create a writer for " + std::string(spec.name));
+    counters_->set_deadline(seconds_or_zero(writer_->get_qos().deadline().period));
   }
   ~Writer() {
     writer_->set_listener(nullptr);
@@ -53,7 +56,11 @@ class Writer {
   }
   // Writes without touching the header (replay, tests).
   bool write_as_is(T& sample, double now_s) {
+    // When the offered deadline timer restarts: for the late gaps Health reports.
+    const double wall = std::chrono::duration<double>(
+                            std::chrono::system_clock::now().time_since_epoch()).count();
     if (!writer_->write(&sample)) return false;
+    counters_->note_event(wall);
     ++counters_->samples;
     counters_->last_sample_s = now_s;
     return true;

@@ -215,6 +215,17 @@ struct LiveSystem::Impl {
       stalls += b;
     }
     db->set_meta("host_stalls", stalls);
+    // The fine record deadline misses are weighed against (see host_time.hpp).
+    std::string holdoffs;
+    for (const auto& h : stall_monitor.holdoffs()) {
+      if (h.start_wall_s + h.duration_s < db_opened_wall) continue;
+      char b[64];
+      std::snprintf(b, sizeof b, "%s%.6f,%.6f", holdoffs.empty() ? "" : ";", h.start_wall_s, h.duration_s);
+      holdoffs += b;
+    }
+    db->set_meta("host_holdoffs", holdoffs);
+    db->set_meta("host_holdoff_threshold_s", config::format_number(stall_monitor.holdoff_threshold_s()));
+    stall_monitor.discard_before(db_opened_wall);  // a soak's monitor runs for hours
     db->set_meta("stall_monitor", stall_monitor.describe());
     db->set_meta("stall_monitor_cpus", std::to_string(stall_monitor.cpus_pinned()));
     for (const auto& s : sup->status()) {

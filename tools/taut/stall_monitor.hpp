@@ -1,9 +1,14 @@
 #pragma once
 // A host stall monitor, like cyclictest --smp: one thread per CPU, pinned to it, sleeps 2 ms at a
-// time and records every wake-up later than the threshold. A CPU held by the kernel or the
+// time and records every wake-up later than a threshold. A CPU held by the kernel or the
 // hypervisor (interrupts, softirqs, a descheduled vCPU) holds whatever runs there; a single
-// unpinned thread on the other CPU would not see it. When a stall overlaps a deadline miss, the
-// host held the component, not the other way round; run summaries tell the two apart.
+// unpinned thread on the other CPU would not see it.
+//
+// Two thresholds. Stalls (20 ms) are what a person reads in a summary. Holdoffs (1 ms) are what
+// a deadline miss is weighed against: on a shared VM the host takes the CPUs in slices of a few
+// milliseconds (measured here, with nothing else running: 1-1.5 % of each CPU, wake-ups late by
+// over 2 ms about 1.5 times a second, the worst 34 ms), and several slices within one period can
+// cost a writer its deadline without any single one reaching 20 ms. See HostTime.
 
 #include <pthread.h>
 #include <sched.h>
@@ -44,7 +49,8 @@ inline std::vector<HostStall> merge_stalls(std::vector<HostStall> all) {
 
 class StallMonitor {
  public:
-  explicit StallMonitor(double threshold_s = 0.02) : threshold_s_(threshold_s) {}
+  explicit StallMonitor(double threshold_s = 0.02, double holdoff_threshold_s = 0.001)
+      : threshold_s_(threshold_s), holdoff_threshold_s_(holdoff_threshold_s) {}
   ~StallMonitor() { stop(); }
   StallMonitor(const StallMonitor&) = delete;
   StallMonitor& operator=(const StallMonitor&) = delete;
@@ -114,6 +120,26 @@ class StallMonitor {
     std::lock_guard lock(mutex_);
     return merge_stalls(stalls_);
   }
+  // Every wake-up of any CPU's thread later than the holdoff threshold, merged: the stretches of
+  // time in which the host held at least one CPU from a top-priority real-time thread.
+  std::vector<HostStall> holdoffs() const {
+    std::lock_guard lock(mutex_);
+    return merge_stalls(holdoffs_);
+  }
+  double holdoff_threshold_s() const { return holdoff_threshold_s_; }
+  // A monitor thread's wake-up due at `due_wall_s` (Unix seconds) came `late_s` late.
+  void note_late_wake(double due_wall_s, double late_s) {
+    std::lock_guard lock(mutex_);
+    if (late_s > holdoff_threshold_s_) holdoffs_.push_back({due_wall_s, late_s, 1});
+    if (late_s > threshold_s_) stalls_.push_back({due_wall_s, late_s, 1});
+  }
+  // Forgets what started before `wall_s` (what was already written into a recording).
+  void discard_before(double wall_s) {
+    std::lock_guard lock(mutex_);
+    auto old = [&](const HostStall& s) { return s.start_wall_s + s.duration_s < wall_s; };
+    std::erase_if(stalls_, old);
+    std::erase_if(holdoffs_, old);
+  }
 
  private:
   void run() {
@@ -125,16 +151,15 @@ class StallMonitor {
       std::this_thread::sleep_until(due);
       const auto now = steady_clock::now();
       const double late = duration<double>(now - due).count();
-      if (late > threshold_s_) {
-        const double wall = duration<double>(system_clock::now().time_since_epoch()).count();
-        std::lock_guard lock(mutex_);
-        stalls_.push_back({wall - late, late, 1});
+      if (late > holdoff_threshold_s_) {
+        note_late_wake(duration<double>(system_clock::now().time_since_epoch()).count() - late, late);
       }
       due = now + period;
     }
   }
 
   double threshold_s_;
+  double holdoff_threshold_s_;
   std::atomic<bool> running_{false};
   std::atomic<bool> go_{false};
   bool fifo_ = false;
@@ -143,6 +168,7 @@ class StallMonitor {
   std::vector<std::thread> threads_;
   mutable std::mutex mutex_;
   std::vector<HostStall> stalls_;
+  std::vector<HostStall> holdoffs_;
 };
 
 }  // namespace taut::cli
