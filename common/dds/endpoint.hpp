@@ -48,6 +48,10 @@ struct EndpointCounters {
     }
     if (unix_s > last_event_s_) last_event_s_ = unix_s;
   }
+  double deadline_s() const {
+    std::lock_guard lock(mutex_);
+    return deadline_s_;
+  }
   std::uint64_t late_gaps() const {
     std::lock_guard lock(mutex_);
     return late_gaps_;

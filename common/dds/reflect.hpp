@@ -149,6 +149,7 @@ template <class V> void visit(V& v, TopicHealth& m) {
   v.field("lost", m.lost());
   v.field("rejected", m.rejected());
   v.field("last_sample_age_s", m.last_sample_age_s());
+  v.field("deadline_s", m.deadline_s());
   v.field("late_gaps", m.late_gaps());
   v.field("recent_late_gaps", m.recent_late_gaps());
 }

@@ -222,13 +222,13 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   fs::remove_all(dir);
 }
 
-// 60 s at 15 Hz (warp 1): every writer meets every deadline, from the components' Health
-// (offered-deadline misses) and from the recording (reception gaps, samples missing by seq),
-// unless the run's host stall monitor (a thread in another process) was held up at the same
-// time: then the host froze every process at once (this VM's hypervisor and its memory
-// reclaim do, now and then, for 30-100 ms). Readers' requested-deadline misses are reported:
-// one CI run in five saw 2 on taut/vehicle_state with the writer on time and no gap at the
-// recorder (a late delivery to one process).
+// 60 s at 15 Hz (warp 1): no deadline missed on any topic, from the components' Health
+// (offered and requested misses) and from the recording (reception gaps, samples missing by
+// seq), except where the host held the CPUs: a monitor thread per CPU, above the components,
+// records every wake-up it got over 1 ms late, and a late gap is the host's when, less the time
+// so held within it, it met the deadline. On this VM the host holds each CPU for 1-1.5 % of
+// the time in slices of a few ms even with nothing running; summed within one period they cost
+// a 20 Hz writer its 25 ms of margin now and then, without any single stall of 20 ms.
 TEST(Run, SixtySecondSoakWritersMeetEveryDeadline) {
   const std::string dir = temp_dir("soak");
   const auto r = run({bin("taut"), "run", mission("fig6a"), "--warp", "1", "--timeout", "60",
@@ -239,26 +239,32 @@ TEST(Run, SixtySecondSoakWritersMeetEveryDeadline) {
   const std::string json = slurp(dir + "/summary.json");
   EXPECT_EQ(json_text(json, "outcome"), "timeout");
   EXPECT_GE(json_number(json, "travel_time_s"), 60.0);
-  // Misses are excused only by stalls a real-time monitor on every CPU saw (see stall_monitor.hpp).
+  // Misses are excused only by the time a real-time monitor on every CPU saw the host hold them
+  // (see host_time.hpp): a late gap is the host's when, less that time, it met its deadline.
   EXPECT_NE(json_text(json, "stall_monitor").find("CPUs pinned, SCHED_FIFO"), std::string::npos)
       << json_text(json, "stall_monitor");
-  std::printf("[ measure ] 60 s soak: %g deadline misses in all, %g outside %g host stalls (worst %.1f ms, "
-              "%g of one CPU only)\n",
+  EXPECT_GT(json_number(json, "host_holdoff_threshold_s"), 0) << "no holdoffs recorded";
+  std::printf("[ measure ] 60 s soak: %g deadline misses in all, %g not explained by the host; host held a "
+              "CPU %.0f ms (%.2f %%); %g stalls (worst %.1f ms, %g of one CPU only)\n",
               json_number(json, "deadline_misses_total"), json_number(json, "deadline_misses_unexplained"),
+              1e3 * json_number(json, "host_held_s"), 100 * json_number(json, "host_held_fraction"),
               json_number(json, "host_stalls"), 1e3 * json_number(json, "host_stall_worst_s"),
               json_number(json, "host_stalls_one_cpu"));
+  EXPECT_EQ(json_number(json, "deadline_misses_unexplained"), 0);
   for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
                         "taut/planned_path", "taut/actuator_command"}) {
-    const double offered = json_number(json, "offered_deadline_misses", t);
-    const double in_stalls = json_number(json, "misses_during_host_stalls", t);
-    EXPECT_TRUE(offered == 0 || offered <= in_stalls) << t << ": " << offered << " offered misses, "
-                                                      << in_stalls << " during host stalls";
+    const double misses = json_number(json, "offered_deadline_misses", t) +
+                          json_number(json, "requested_deadline_misses", t);
+    const double by_host = json_number(json, "misses_by_host", t);
+    EXPECT_EQ(misses, by_host) << t << ": " << misses << " misses, " << by_host << " explained by the host";
     EXPECT_EQ(json_number(json, "recording_gaps_over_deadline", t),
-              json_number(json, "recording_gaps_during_host_stalls", t)) << t;
+              json_number(json, "recording_gaps_by_host", t)) << t;
     EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
     EXPECT_GT(json_number(json, "samples", t), 800) << t;  // 60 s at 15-20 Hz
-    std::printf("[ measure ] %s: offered %g, requested %g, during host stalls %g\n", t, offered,
-                json_number(json, "requested_deadline_misses", t), in_stalls);
+    std::printf("[ measure ] %s: offered %g, requested %g, the host's %g; recording gaps %g, the host's %g\n", t,
+                json_number(json, "offered_deadline_misses", t), json_number(json, "requested_deadline_misses", t),
+                by_host, json_number(json, "recording_gaps_over_deadline", t),
+                json_number(json, "recording_gaps_by_host", t));
   }
   fs::remove_all(dir);
 }
@@ -348,6 +354,13 @@ TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
   EXPECT_GE(json_number(json, "safe_hold_entries"), 1) << json;
   EXPECT_GE(json_number(json, "resumes"), 1) << json;
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
+  // The planner's absence is Taut's, not the host's: the readers' misses it caused are not
+  // explained by the time the host held the CPUs. (The recording's gaps are per writer, and
+  // the restarted planner is a new one.)
+  const std::string pp = "taut/planned_path";
+  EXPECT_GE(json_number(json, "requested_deadline_misses", pp) - json_number(json, "misses_by_host", pp), 5)
+      << json;  // a restart takes far over 125 ms, 5 deadlines of 25 ms at warp 4 (52 in one run)
+  EXPECT_GT(json_number(json, "deadline_misses_unexplained"), 0) << json;
   EXPECT_TRUE(pids_with(dir).empty());
   fs::remove_all(dir);
 }

@@ -4,13 +4,16 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <tuple>
 
 #include "common/dds/cdr.hpp"
+#include "common/dds/endpoint.hpp"
 #include "common/config/config.hpp"
 #include "common/dds/topics.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/util/json.hpp"
 #include "common/util/text.hpp"
+#include "tools/taut/host_time.hpp"
 
 namespace taut::cli {
 
@@ -46,8 +49,8 @@ TopicMisses& TopicMisses::operator+=(const TopicMisses& o) {
   max_gap_s = std::max(max_gap_s, o.max_gap_s);
   seq_gaps += o.seq_gaps;
   samples += o.samples;
-  misses_in_host_stalls += o.misses_in_host_stalls;
-  gaps_in_host_stalls += o.gaps_in_host_stalls;
+  misses_by_host += o.misses_by_host;
+  gaps_by_host += o.gaps_by_host;
   return *this;
 }
 
@@ -111,6 +114,14 @@ RunData load_run(const std::string& db_path) {
       }
     }
   }
+  if (auto it = d.meta.find("host_holdoffs"); it != d.meta.end()) {
+    d.have_holdoffs = true;
+    for (const auto& item : util::split(it->second, ';')) {
+      const auto parts = util::split(item, ',');
+      if (parts.size() == 2) d.host_holdoffs.push_back({std::stod(parts[0]), std::stod(parts[1]), 1});
+    }
+  }
+  d.holdoff_threshold_s = meta_number(d, "host_holdoff_threshold_s");
   if (auto it = d.meta.find("stall_monitor"); it != d.meta.end()) d.stall_monitor = it->second;
   if (auto it = d.meta.find("stall_monitor_cpus"); it != d.meta.end()) d.stall_monitor_cpus = std::stoi(it->second);
   // The sonar geometry from the first image.
@@ -161,13 +172,14 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   s.required_clearance_m = mission.params.clearance_m - mission.params.navigation.tolerance_m;
   s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
 
-  // Host stalls: any overlap with [a, b] (wall seconds).
-  auto stalled = [&](double a, double b) {
-    for (const auto& st : d.host_stalls) {
-      if (st.start_s <= b && st.start_s + st.duration_s >= a) return true;
-    }
-    return false;
-  };
+  // What the host held: the monitor's holdoffs (its stalls in older recordings).
+  std::vector<HostStall> held;
+  for (const auto& h : d.have_holdoffs ? d.host_holdoffs : d.host_stalls) held.push_back({h.start_s, h.duration_s, 1});
+  const HostTime host(std::move(held));
+  s.holdoff_threshold_s = d.have_holdoffs ? d.holdoff_threshold_s : 0;
+  s.host_held_s = host.within(goal_wall, end_wall);
+  s.mission_wall_s = std::max(0.0, end_wall - goal_wall);
+  s.host_held_fraction = s.mission_wall_s > 0 ? s.host_held_s / s.mission_wall_s : 0;
   s.host_stalls = d.host_stalls.size();
   s.stall_monitor = d.stall_monitor;
   const bool per_cpu = d.stall_monitor_cpus > 0;
@@ -175,30 +187,48 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
     s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
     if (per_cpu && st.cpus == 1) ++s.host_stalls_one_cpu;
   }
-  // Misses that grew between two Health samples of one process while the host stalled.
+  // Misses the host explains, per endpoint of each process: a miss grew the count between two
+  // Health samples, and the endpoint's late gaps say when; Fast DDS counts it when the gap
+  // reaches the deadline, so a gap explains the misses of the Health interval its deadline
+  // fell in (Health carries it in that interval's sample or the next), one per deadline it
+  // spans, when the host's held time explains the gap.
   {
-    std::map<std::pair<std::string, std::uint32_t>, std::pair<const msg::Health*, double>> previous;
+    struct Endpoint {
+      std::vector<std::pair<double, std::uint64_t>> misses;  // Health reception, misses so far
+      std::vector<std::pair<double, std::uint64_t>> explained;  // deadline reached, misses it explains
+    };
+    std::map<std::tuple<std::string, std::uint32_t, std::string, bool>, Endpoint> endpoints;
     for (std::size_t i = 0; i < d.health.size(); ++i) {
       const auto& h = d.health[i];
-      const double rx = d.health_rx[i];
-      auto& p = previous[{h.component_name(), h.pid()}];
-      if (rx <= goal_wall) {  // before the mission: the baseline
-        p = {&h, rx};
-        continue;
-      }
-      const double from = p.first ? p.second - 0.25 : rx - 1.5;
       for (const auto& t : h.topics()) {
-        std::uint64_t before = 0;
-        if (p.first) {
-          for (const auto& pt : p.first->topics()) {
-            if (pt.topic() == t.topic() && pt.is_writer() == t.is_writer()) before = pt.deadline_misses();
-          }
-        }
-        if (t.deadline_misses() > before && stalled(from, rx)) {
-          s.topics[t.topic()].misses_in_host_stalls += t.deadline_misses() - before;
+        auto& e = endpoints[{h.component_name(), h.pid(), t.topic(), t.is_writer()}];
+        e.misses.push_back({d.health_rx[i], t.deadline_misses()});
+        const double deadline = t.deadline_s() - dds::EndpointCounters::kTruncation;
+        if (deadline <= 0) continue;
+        for (const auto& g : t.recent_late_gaps()) {
+          if (!host.explains(g.end_unix_s(), g.gap_s(), deadline)) continue;
+          e.explained.push_back({g.end_unix_s() - g.gap_s() + deadline,
+                                 std::max<std::uint64_t>(1, static_cast<std::uint64_t>(g.gap_s() / deadline))});
         }
       }
-      p = {&h, rx};
+    }
+    constexpr double kSlack = 0.25;  // [s] a Health sample's own delivery
+    for (auto& [key, e] : endpoints) {
+      std::sort(e.explained.begin(), e.explained.end());
+      std::size_t next = 0;
+      for (std::size_t k = 1; k < e.misses.size(); ++k) {
+        const auto [rx, count] = e.misses[k];
+        const auto [prev_rx, prev_count] = e.misses[k - 1];
+        if (rx <= goal_wall || count <= prev_count) continue;
+        std::uint64_t need = count - prev_count;
+        while (next < e.explained.size() && e.explained[next].first < prev_rx - kSlack) ++next;
+        for (std::size_t j = next; need > 0 && j < e.explained.size() && e.explained[j].first <= rx + kSlack; ++j) {
+          const std::uint64_t take = std::min(need, e.explained[j].second);
+          e.explained[j].second -= take;
+          need -= take;
+          s.topics[std::get<2>(key)].misses_by_host += take;
+        }
+      }
     }
   }
 
@@ -250,14 +280,14 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
         tm.max_gap_s = std::max(tm.max_gap_s, gap);
         if (gap > deadline_wall) {
           ++tm.recording_gaps;
-          if (stalled(st.reception_s[i - 1], st.reception_s[i])) ++tm.gaps_in_host_stalls;
+          if (host.explains(st.reception_s[i], gap, deadline_wall)) ++tm.gaps_by_host;
         }
       }
     }
   }
   for (const auto& [t, tm] : s.topics) {
     s.deadline_misses_total += tm.offered + tm.requested;
-    s.deadline_misses_unexplained += tm.offered + tm.requested - std::min(tm.offered + tm.requested, tm.misses_in_host_stalls);
+    s.deadline_misses_unexplained += tm.offered + tm.requested - std::min(tm.offered + tm.requested, tm.misses_by_host);
   }
 
   s.data_age_s = util::summarize(data_ages(d));
@@ -286,6 +316,9 @@ std::string summary_json(const RunSummary& s) {
   w.key("nav_error_max_m"); w.value(s.nav_error_max_m);
   w.key("deadline_misses_total"); w.value(s.deadline_misses_total);
   w.key("deadline_misses_unexplained"); w.value(s.deadline_misses_unexplained);
+  w.key("host_held_s"); w.value(s.host_held_s);
+  w.key("host_held_fraction"); w.value(s.host_held_fraction);
+  w.key("host_holdoff_threshold_s"); w.value(s.holdoff_threshold_s);
   w.key("host_stalls"); w.value(s.host_stalls);
   w.key("host_stalls_one_cpu"); w.value(s.host_stalls_one_cpu);
   w.key("host_stall_worst_s"); w.value(s.host_stall_worst_s);
@@ -361,10 +394,18 @@ std::string summary_text(const RunSummary& s) {
   o << b;
   if (s.runner != "sim") {  // one process, one clock: no DDS, no deadlines
     std::snprintf(b, sizeof b,
-                  "  deadline misses: %llu (Health, all topics), %llu of them outside host stalls; "
-                  "host stalls: %llu (worst %.1f ms, %llu of one CPU only)\n",
+                  "  deadline misses: %llu (Health, all topics), %llu of them not explained by the host\n",
                   static_cast<unsigned long long>(s.deadline_misses_total),
-                  static_cast<unsigned long long>(s.deadline_misses_unexplained),
+                  static_cast<unsigned long long>(s.deadline_misses_unexplained));
+    o << b;
+    if (s.holdoff_threshold_s > 0) {
+      std::snprintf(b, sizeof b, "  host held a CPU %.0f ms of the mission (%.2f %%, holdoffs over %.0f ms); ",
+                    s.host_held_s * 1e3, s.host_held_fraction * 100, s.holdoff_threshold_s * 1e3);
+    } else {
+      std::snprintf(b, sizeof b, "  host held a CPU %.0f ms of the mission (stalls only); ", s.host_held_s * 1e3);
+    }
+    o << b;
+    std::snprintf(b, sizeof b, "stalls: %llu (worst %.1f ms, %llu of one CPU only)\n",
                   static_cast<unsigned long long>(s.host_stalls), s.host_stall_worst_s * 1e3,
                   static_cast<unsigned long long>(s.host_stalls_one_cpu));
     o << b;
@@ -395,8 +436,8 @@ void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& 
     w.key("recording_gaps_over_deadline"); w.value(m.recording_gaps);
     w.key("max_reception_gap_s"); w.value(m.max_gap_s);
     w.key("samples_missing_by_seq"); w.value(m.seq_gaps);
-    w.key("misses_during_host_stalls"); w.value(m.misses_in_host_stalls);
-    w.key("recording_gaps_during_host_stalls"); w.value(m.gaps_in_host_stalls);
+    w.key("misses_by_host"); w.value(m.misses_by_host);
+    w.key("recording_gaps_by_host"); w.value(m.gaps_by_host);
     w.end_object();
   }
   w.end_object();
@@ -405,16 +446,19 @@ void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& 
 std::string topic_table(const std::map<std::string, TopicMisses>& topics) {
   std::string out;
   char b[256];
-  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %9s %10s %8s\n", "topic", "samples", "offered",
-                "requested", "in stalls", "rec. gaps", "max gap ms", "missing");
+  // "host's": of the misses (offered + requested) and of the recording's gaps, those the
+  // host's held time explains.
+  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %7s %9s %7s %10s %8s\n", "topic", "samples", "offered",
+                "requested", "host's", "rec. gaps", "host's", "max gap ms", "missing");
   out += b;
   for (const auto& [t, m] : topics) {
-    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9llu %9llu %10.1f %8llu\n", t.c_str(),
+    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %7llu %9llu %7llu %10.1f %8llu\n", t.c_str(),
                   static_cast<unsigned long long>(m.samples),
                   static_cast<unsigned long long>(m.offered),
                   static_cast<unsigned long long>(m.requested),
-                  static_cast<unsigned long long>(m.misses_in_host_stalls),
-                  static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
+                  static_cast<unsigned long long>(m.misses_by_host),
+                  static_cast<unsigned long long>(m.recording_gaps),
+                  static_cast<unsigned long long>(m.gaps_by_host), m.max_gap_s * 1e3,
                   static_cast<unsigned long long>(m.seq_gaps));
     out += b;
   }

@@ -33,6 +33,12 @@ struct RunData {
   std::string stall_monitor;  // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
   int stall_monitor_cpus = 0;  // CPUs it watched with a pinned thread each (0: one unpinned)
   std::vector<Stall> host_stalls;
+  // Every late wake-up of a monitor thread over the holdoff threshold (1 ms), merged: what
+  // deadline misses are weighed against (host_time.hpp). Absent from older recordings, where
+  // the stalls stand in for them.
+  std::vector<Stall> host_holdoffs;
+  bool have_holdoffs = false;
+  double holdoff_threshold_s = 0;
   std::vector<msg::MissionGoal> goals;
   msg::ObstacleMap last_map;  // the newest map (map_version 0 if none)
   std::vector<double> ping_stamps_s;
@@ -55,8 +61,8 @@ struct TopicMisses {
   std::uint64_t recording_gaps = 0;  // reception gaps longer than the deadline in the recording
   double max_gap_s = 0;          // [s, wall] longest reception gap in the mission window
   std::uint64_t seq_gaps = 0;    // samples missing by sequence number in the recording
-  std::uint64_t misses_in_host_stalls = 0;  // of offered + requested: during a host stall
-  std::uint64_t gaps_in_host_stalls = 0;    // of recording_gaps: overlapping a host stall
+  std::uint64_t misses_by_host = 0;  // of offered + requested: late gaps the host's held time explains
+  std::uint64_t gaps_by_host = 0;    // of recording_gaps: ... the same for the recorder's gaps
   std::uint64_t samples = 0;
   TopicMisses& operator+=(const TopicMisses& o);  // totals over runs (max gap: the largest)
 };
@@ -75,7 +81,11 @@ struct RunSummary {
   double nav_error_max_m = 0;
   std::map<std::string, TopicMisses> topics;
   std::uint64_t deadline_misses_total = 0;  // offered + requested over all topics (Health)
-  std::uint64_t deadline_misses_unexplained = 0;  // ... not during a host stall
+  std::uint64_t deadline_misses_unexplained = 0;  // ... that the host's held time does not explain
+  double mission_wall_s = 0;         // [s, wall] goal published to end
+  double host_held_s = 0;            // [s, wall] of the mission in which the host held a CPU
+  double host_held_fraction = 0;     // ... over the mission's wall time
+  double holdoff_threshold_s = 0;    // shortest holdoff counted (0: stalls stood in)
   std::uint64_t host_stalls = 0;     // wake-ups of a monitor thread late by > 20 ms (merged)
   std::uint64_t host_stalls_one_cpu = 0;  // ... seen on one CPU only (of several watched)
   double host_stall_worst_s = 0;

@@ -38,6 +38,7 @@ struct Totals {
   std::vector<double> ages, plan;
   std::uint64_t misses = 0, unexplained = 0, stalls = 0, stalls_one_cpu = 0, safe_holds = 0;
   double worst_stall = 0, sim_s = 0;
+  double host_held_s = 0, wall_s = 0;  // [s, wall] the host held a CPU; of the legs' wall time
   int failed = 0;
 
   // Summarizes a finished leg from its recording into leg.dir (then deletes the recording
@@ -53,6 +54,8 @@ struct Totals {
       misses += s.deadline_misses_total;
       unexplained += s.deadline_misses_unexplained;
       stalls += s.host_stalls;
+      host_held_s += s.host_held_s;
+      wall_s += s.mission_wall_s;
       stalls_one_cpu += s.host_stalls_one_cpu;
       worst_stall = std::max(worst_stall, s.host_stall_worst_s);
       safe_holds += s.safe_hold_entries;
@@ -60,7 +63,7 @@ struct Totals {
       const auto a_leg = data_ages(data), p_leg = planner_times(data);
       ages.insert(ages.end(), a_leg.begin(), a_leg.end());
       plan.insert(plan.end(), p_leg.begin(), p_leg.end());
-      std::printf("  leg %d: %s, %.1f s sim, deadline misses %llu (%llu outside host stalls)\n",
+      std::printf("  leg %d: %s, %.1f s sim, deadline misses %llu (%llu not explained by the host)\n",
                   leg.number, leg.result.outcome.c_str(), s.travel_time_s,
                   static_cast<unsigned long long>(s.deadline_misses_total),
                   static_cast<unsigned long long>(s.deadline_misses_unexplained));
@@ -110,12 +113,12 @@ int soak(const std::vector<std::string>& args) {
                              "Launches the five components once and flies the mission there and "
                              "back (start to goal, goal to start, ...) for N wall minutes at --warp "
                              "W, with the same processes throughout. Reports deadline misses per "
-                             "topic (from Health and the recordings, those during host stalls told "
-                             "apart), data age and planner time percentiles over all legs, each "
+                             "topic (from Health and the recordings, those the host's held CPU time "
+                             "explains told apart), data age and planner time percentiles over all legs, each "
                              "leg's outcome, and each process's CPU and RSS over time with RSS "
                              "growth per hour (fitted after the first leg). Exit 0 when every leg "
-                             "reached its goal (the last may be cut by the end), no miss happened "
-                             "outside a host stall and no process restarted.");
+                             "reached its goal (the last may be cut by the end), every miss was the "
+                             "host's and no process restarted.");
       rc >= 0) {
     return rc;
   }
@@ -226,10 +229,11 @@ int soak(const std::vector<std::string>& args) {
     text += b;
   }
   std::snprintf(b, sizeof b,
-                "  deadline misses %llu, outside host stalls %llu; host stalls %llu (worst %.1f ms, %llu of one CPU "
+                "  deadline misses %llu, not explained by the host %llu; host held a CPU %.0f ms (%.2f %%); stalls %llu (worst %.1f ms, %llu of one CPU "
                 "only); SAFE_HOLD entries %llu\n"
                 "  data age p50 %.1f ms p99 %.1f ms; planner p50 %.2f ms p99 %.2f ms\n",
                 static_cast<unsigned long long>(totals.misses), static_cast<unsigned long long>(totals.unexplained),
+                totals.host_held_s * 1e3, totals.wall_s > 0 ? 100 * totals.host_held_s / totals.wall_s : 0.0,
                 static_cast<unsigned long long>(totals.stalls), totals.worst_stall * 1e3,
                 static_cast<unsigned long long>(totals.stalls_one_cpu),
                 static_cast<unsigned long long>(totals.safe_holds), age.p50 * 1e3, age.p99 * 1e3,
@@ -257,6 +261,7 @@ int soak(const std::vector<std::string>& args) {
   w.key("sim_s"); w.value(totals.sim_s);
   w.key("deadline_misses_total"); w.value(totals.misses);
   w.key("deadline_misses_unexplained"); w.value(totals.unexplained);
+  w.key("host_held_s"); w.value(totals.host_held_s);
   w.key("host_stalls"); w.value(totals.stalls);
   w.key("host_stalls_one_cpu"); w.value(totals.stalls_one_cpu);
   w.key("host_stall_worst_s"); w.value(totals.worst_stall);
