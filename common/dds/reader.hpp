@@ -92,7 +92,10 @@ class Reader {
       if (!info.valid_data) continue;
       const double received = static_cast<double>(info.reception_timestamp.seconds()) +
                               static_cast<double>(info.reception_timestamp.nanosec()) * 1e-9;
-      counters_->note_event(received);  // the requested deadline counts invalid samples too
+      // The requested deadline counts invalid samples too. Not noted: a sample that did not
+      // decode (no reception time), or one a KEEP_LAST history replaced before it was taken;
+      // either widens a late gap here that Fast DDS did not see.
+      counters_->note_event(received);
       std::string why = validate_sample(sample);
       if (why.empty() && options_.validator) why = options_.validator(sample);
       if (!why.empty()) {

@@ -56,11 +56,10 @@ class Writer {
   }
   // Writes without touching the header (replay, tests).
   bool write_as_is(T& sample, double now_s) {
-    // When the offered deadline timer restarts: for the late gaps Health reports.
-    const double wall = std::chrono::duration<double>(
-                            std::chrono::system_clock::now().time_since_epoch()).count();
     if (!writer_->write(&sample)) return false;
-    counters_->note_event(wall);
+    // The offered deadline timer restarted inside write(): for the late gaps Health reports.
+    counters_->note_event(std::chrono::duration<double>(
+        std::chrono::system_clock::now().time_since_epoch()).count());
     ++counters_->samples;
     counters_->last_sample_s = now_s;
     return true;

@@ -45,47 +45,48 @@ TEST(StallMonitor, WatchesEveryAllowedCpuOrFallsBackToOneThread) {
   EXPECT_EQ(monitor.cpus_pinned(), fifo ? static_cast<std::size_t>(CPU_COUNT(&allowed)) : 0u);  // for the summary
 }
 
-// Held time is the union of the holdoffs: two CPUs held at once count once.
-TEST(HostTime, CountsTheUnionOfHoldoffsWithinAStretch) {
-  const HostTime h({{10.000, 0.003}, {10.001, 0.003}, {10.020, 0.002}, {11.0, 0.010}});
-  EXPECT_NEAR(h.total(), 0.004 + 0.002 + 0.010, 1e-12);
-  EXPECT_NEAR(h.within(9.0, 12.0), h.total(), 1e-12);
-  EXPECT_NEAR(h.within(10.002, 10.021), 0.002 + 0.001, 1e-12);  // 10.002-10.004, 10.020-10.021
+// Held time is, per CPU, the union of its holdoffs; a stretch counts its most-held CPU.
+TEST(HostTime, CountsTheMostHeldCpuWithinAStretch) {
+  const HostTime h({{10.000, 0.003, 1, 0}, {10.001, 0.003, 1, 0}, {10.020, 0.002, 1, 0},
+                    {11.0, 0.010, 1, 1}, {10.002, 0.001, 1, 1}});
+  EXPECT_NEAR(h.within(9.0, 12.0), 0.011, 1e-12);                // CPU 1: 11 ms against CPU 0's 6
+  EXPECT_NEAR(h.within(10.002, 10.021), 0.002 + 0.001, 1e-12);  // CPU 0: 10.002-10.004, 10.020-10.021
   EXPECT_NEAR(h.within(10.005, 10.019), 0.0, 1e-12);
   EXPECT_NEAR(h.within(11.005, 11.5), 0.005, 1e-12);
   EXPECT_EQ(h.within(10.5, 10.4), 0.0);
   EXPECT_EQ(HostTime().within(0, 100), 0.0);
 }
 
-// A 67.7 ms gap for a 50 ms stream, seen as 77.5 ms by a reader: the host's when it held the
-// CPUs for the 2.5 ms over the 75 ms deadline, Taut's when it held them for less.
-TEST(HostTime, ExplainsAGapOnlyWhenTheHeldTimeCoversTheOverrun) {
+// A 77.5 ms gap for a 75 ms deadline: the host's when one CPU was held for the 2.5 ms over,
+// Taut's when it was held for less.
+TEST(HostTime, ExplainsAGapOnlyWhenOneCpusHeldTimeCoversTheOverrun) {
   const double end = 100.0775, gap = 0.0775, deadline = 0.075;
-  EXPECT_TRUE(HostTime({{100.020, 0.003}}).explains(end, gap, deadline));
-  EXPECT_FALSE(HostTime({{100.020, 0.002}}).explains(end, gap, deadline));
-  EXPECT_FALSE(HostTime({{99.0, 0.050}}).explains(end, gap, deadline));  // before the gap
+  EXPECT_TRUE(HostTime({{100.020, 0.003, 1, 0}}).explains(end, gap, deadline));
+  EXPECT_FALSE(HostTime({{100.020, 0.002, 1, 0}}).explains(end, gap, deadline));
+  EXPECT_FALSE(HostTime({{99.0, 0.050, 1, 0}}).explains(end, gap, deadline));  // before the gap
   EXPECT_TRUE(HostTime().explains(end, 0.070, deadline));  // no miss to explain
-  // Held time split over the two CPUs at different moments adds up.
-  EXPECT_TRUE(HostTime({{100.010, 0.0015}, {100.040, 0.0015}}).explains(end, gap, deadline));
-  // ... but the same instant held on both counts once.
-  EXPECT_FALSE(HostTime({{100.010, 0.0015}, {100.010, 0.0015}}).explains(end, gap, deadline));
+  // One CPU held twice adds up ...
+  EXPECT_TRUE(HostTime({{100.010, 0.0015, 1, 1}, {100.040, 0.0015, 1, 1}}).explains(end, gap, deadline));
+  // ... two CPUs held 1.5 ms each do not: which one the stream ran on is not known.
+  EXPECT_FALSE(HostTime({{100.010, 0.0015, 1, 0}, {100.040, 0.0015, 1, 1}}).explains(end, gap, deadline));
 }
 
 // Holdoffs are the fine record; stalls (over the 20 ms threshold) are a subset.
 TEST(StallMonitor, RecordsHoldoffsFinerThanStalls) {
   StallMonitor monitor(0.02, 0.001);
-  monitor.note_late_wake(10.0, 0.0005);  // timer noise: neither
-  monitor.note_late_wake(11.0, 0.003);
-  monitor.note_late_wake(12.0, 0.025);
-  monitor.note_late_wake(12.01, 0.004);  // the other CPU, within the same stall
-  const auto h = monitor.holdoffs();
-  ASSERT_EQ(h.size(), 2u);
+  monitor.note_late_wake(10.0, 0.0005, 0);  // timer noise: neither
+  monitor.note_late_wake(12.01, 0.004, 1);   // the other CPU, within the stall below
+  monitor.note_late_wake(11.0, 0.003, 0);
+  monitor.note_late_wake(12.0, 0.025, 0);
+  const auto h = monitor.holdoffs();  // per CPU, in time order
+  ASSERT_EQ(h.size(), 3u);
   EXPECT_DOUBLE_EQ(h[0].start_wall_s, 11.0);
   EXPECT_DOUBLE_EQ(h[1].duration_s, 0.025);
+  EXPECT_EQ(h[2].cpu, 1);
   ASSERT_EQ(monitor.stalls().size(), 1u);
   EXPECT_DOUBLE_EQ(monitor.stalls()[0].start_wall_s, 12.0);
   monitor.discard_before(11.5);  // written into the previous recording
-  EXPECT_EQ(monitor.holdoffs().size(), 1u);
+  EXPECT_EQ(monitor.holdoffs().size(), 2u);
   EXPECT_EQ(monitor.stalls().size(), 1u);
   monitor.discard_before(13.0);
   EXPECT_TRUE(monitor.holdoffs().empty());

@@ -1,16 +1,18 @@
 #pragma once
-// How much of a stretch of wall time the host held the CPUs, from the stall monitor's holdoffs,
+// How much of a stretch of wall time the host held a CPU, from the stall monitor's holdoffs,
 // and whether that is what made a stream miss its deadline.
 //
-// A gap of `gap_s` between two samples (two writes, or two receptions) ends at `end_s`. The
-// host held at least one CPU for H seconds of it (the union of the monitor's late wake-ups,
-// so two CPUs held at once count once, and a writer on one CPU and a reader on the other
-// held one after the other count twice). The miss is the host's when gap - H is within the
-// deadline: given the CPU time the host took, the stream would have kept its deadline.
-// Holdoffs are measured by threads that sleep 2 ms, so H under-counts a long holdoff by up to
-// that much; the rule errs on the side of blaming Taut.
+// A gap of `gap_s` between two samples (two writes, or two receptions) ends at `end_s`. Within
+// it the host held CPU c for H_c seconds (the union of c's monitor thread's late wake-ups). The
+// miss is the host's when gap - max_c H_c is within the deadline: given the time the host took
+// from one CPU, the stream would have kept its deadline. Which CPU the stream's threads were on
+// is not known, so the most-held one stands in; held time on two CPUs is not added up, though
+// a writer held on one and its reader on the other would be delayed by both. The monitor's
+// threads sleep 2 ms, so H_c under-counts a long holdoff by up to that much. Both err on the
+// side of blaming Taut.
 
 #include <algorithm>
+#include <map>
 #include <vector>
 
 #include "tools/taut/stall_monitor.hpp"
@@ -20,20 +22,29 @@ namespace taut::cli {
 class HostTime {
  public:
   HostTime() = default;
-  // Any order, overlapping or not.
-  explicit HostTime(std::vector<HostStall> holdoffs) : spans_(merge_stalls(std::move(holdoffs))) {
-    double sum = 0;
-    for (const auto& s : spans_) {
-      before_.push_back(sum);
-      sum += s.duration_s;
+  // Any order, overlapping or not, each with the CPU that saw it (HostStall::cpu).
+  explicit HostTime(const std::vector<HostStall>& holdoffs) {
+    std::map<int, std::vector<HostStall>> by_cpu;
+    for (const auto& h : holdoffs) by_cpu[h.cpu].push_back(h);
+    for (auto& [cpu, list] : by_cpu) {
+      Cpu c;
+      c.spans = merge_stalls(std::move(list));
+      for (const auto& s : c.spans) {
+        c.before.push_back(c.total);
+        c.total += s.duration_s;
+      }
+      cpus_.push_back(std::move(c));
     }
-    total_ = sum;
   }
 
-  // Seconds of [a, b] in which the host held a CPU.
-  double within(double a, double b) const { return b <= a ? 0.0 : held_until(b) - held_until(a); }
-  double total() const { return total_; }
-  bool empty() const { return spans_.empty(); }
+  // Seconds of [a, b] in which the host held the most-held CPU of that stretch.
+  double within(double a, double b) const {
+    double most = 0;
+    if (b <= a) return 0.0;
+    for (const auto& c : cpus_) most = std::max(most, c.held_until(b) - c.held_until(a));
+    return most;
+  }
+  bool empty() const { return cpus_.empty(); }
 
   // A gap over the deadline that the host's held time accounts for (see the file comment).
   bool explains(double end_s, double gap_s, double deadline_s) const {
@@ -41,19 +52,21 @@ class HostTime {
   }
 
  private:
-  // Held seconds from the first span up to t.
-  double held_until(double t) const {
-    // The last span starting at or before t.
-    auto it = std::upper_bound(spans_.begin(), spans_.end(), t,
-                               [](double v, const HostStall& s) { return v < s.start_wall_s; });
-    if (it == spans_.begin()) return 0.0;
-    const std::size_t i = static_cast<std::size_t>(it - spans_.begin()) - 1;
-    return before_[i] + std::min(spans_[i].duration_s, t - spans_[i].start_wall_s);
-  }
-
-  std::vector<HostStall> spans_;  // disjoint, in time order
-  std::vector<double> before_;    // held seconds before each span
-  double total_ = 0;
+  struct Cpu {
+    std::vector<HostStall> spans;  // disjoint, in time order
+    std::vector<double> before;    // held seconds before each span
+    double total = 0;
+    // Held seconds from the first span up to t.
+    double held_until(double t) const {
+      // The last span starting at or before t.
+      auto it = std::upper_bound(spans.begin(), spans.end(), t,
+                                 [](double v, const HostStall& s) { return v < s.start_wall_s; });
+      if (it == spans.begin()) return 0.0;
+      const std::size_t i = static_cast<std::size_t>(it - spans.begin()) - 1;
+      return before[i] + std::min(spans[i].duration_s, t - spans[i].start_wall_s);
+    }
+  };
+  std::vector<Cpu> cpus_;
 };
 
 }  // namespace taut::cli

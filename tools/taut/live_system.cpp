@@ -220,7 +220,8 @@ struct LiveSystem::Impl {
     for (const auto& h : stall_monitor.holdoffs()) {
       if (h.start_wall_s + h.duration_s < db_opened_wall) continue;
       char b[64];
-      std::snprintf(b, sizeof b, "%s%.6f,%.6f", holdoffs.empty() ? "" : ";", h.start_wall_s, h.duration_s);
+      std::snprintf(b, sizeof b, "%s%.6f,%.6f,%d", holdoffs.empty() ? "" : ";", h.start_wall_s, h.duration_s,
+                    h.cpu);
       holdoffs += b;
     }
     db->set_meta("host_holdoffs", holdoffs);

@@ -19,9 +19,11 @@ namespace taut::cli {
 
 namespace {
 template <class T>
-void decode_into(const recording::Record& r, std::vector<T>& out) {
+bool decode_into(const recording::Record& r, std::vector<T>& out) {
   T s;
-  if (dds::from_cdr(r.cdr, s)) out.push_back(std::move(s));
+  if (!dds::from_cdr(r.cdr, s)) return false;
+  out.push_back(std::move(s));
+  return true;
 }
 
 std::uint64_t counter(const msg::Health& h, const std::string& name) {
@@ -85,17 +87,19 @@ RunData load_run(const std::string& db_path) {
     stream.reception_s.push_back(r.reception_s);
     stream.seq.push_back(r.seq);
     if (r.topic == dds::topics::kVehicleState.name) {
-      decode_into(r, d.states);
+      if (!decode_into(r, d.states)) ++d.undecodable[r.topic];
     } else if (r.topic == dds::topics::kPlannedPath.name) {
-      decode_into(r, d.paths);
+      if (!decode_into(r, d.paths)) ++d.undecodable[r.topic];
     } else if (r.topic == dds::topics::kActuatorCommand.name) {
-      decode_into(r, d.commands);
+      if (!decode_into(r, d.commands)) ++d.undecodable[r.topic];
     } else if (r.topic == dds::topics::kHealth.name) {
-      const std::size_t before = d.health.size();
-      decode_into(r, d.health);
-      if (d.health.size() > before) d.health_rx.push_back(r.reception_s);
+      if (decode_into(r, d.health)) {
+        d.health_rx.push_back(r.reception_s);
+      } else {
+        ++d.undecodable[r.topic];
+      }
     } else if (r.topic == dds::topics::kMissionGoal.name) {
-      decode_into(r, d.goals);
+      if (!decode_into(r, d.goals)) ++d.undecodable[r.topic];
     } else if (r.topic == dds::topics::kObstacleMap.name) {
       last_map = r.cdr;  // only the newest is drawn
     } else if (r.topic == dds::topics::kSonarImage.name) {
@@ -118,7 +122,9 @@ RunData load_run(const std::string& db_path) {
     d.have_holdoffs = true;
     for (const auto& item : util::split(it->second, ';')) {
       const auto parts = util::split(item, ',');
-      if (parts.size() == 2) d.host_holdoffs.push_back({std::stod(parts[0]), std::stod(parts[1]), 1});
+      if (parts.size() == 3) {
+        d.host_holdoffs.push_back({std::stod(parts[0]), std::stod(parts[1]), 1, std::stoi(parts[2])});
+      }
     }
   }
   d.holdoff_threshold_s = meta_number(d, "host_holdoff_threshold_s");
@@ -172,11 +178,16 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   s.required_clearance_m = mission.params.clearance_m - mission.params.navigation.tolerance_m;
   s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
 
-  // What the host held: the monitor's holdoffs (its stalls in older recordings).
+  // What the host held: the monitor's holdoffs, when its threads ran pinned at SCHED_FIFO (its
+  // stalls otherwise, and in older recordings).
+  const bool use_holdoffs = d.have_holdoffs && d.stall_monitor_cpus > 0;
   std::vector<HostStall> held;
-  for (const auto& h : d.have_holdoffs ? d.host_holdoffs : d.host_stalls) held.push_back({h.start_s, h.duration_s, 1});
-  const HostTime host(std::move(held));
-  s.holdoff_threshold_s = d.have_holdoffs ? d.holdoff_threshold_s : 0;
+  for (const auto& h : use_holdoffs ? d.host_holdoffs : d.host_stalls) {
+    held.push_back({h.start_s, h.duration_s, 1, use_holdoffs ? h.cpu : -1});
+  }
+  const HostTime host(held);
+  s.holdoff_threshold_s = use_holdoffs ? d.holdoff_threshold_s : 0;
+  s.undecodable = d.undecodable;
   s.host_held_s = host.within(goal_wall, end_wall);
   s.mission_wall_s = std::max(0.0, end_wall - goal_wall);
   s.host_held_fraction = s.mission_wall_s > 0 ? s.host_held_s / s.mission_wall_s : 0;
@@ -193,40 +204,64 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   // fell in (Health carries it in that interval's sample or the next), one per deadline it
   // spans, when the host's held time explains the gap.
   {
+    struct Gap {
+      double reached;          // [s, Unix wall] when the gap reached the deadline
+      std::uint64_t misses;    // deadlines it spans: the misses Fast DDS counted for it
+      bool hosts;              // the host's held time explains it
+    };
+    struct Interval {
+      double rx;               // [s, Unix wall] reception of the Health sample that ends it
+      std::uint64_t misses;    // the endpoint's misses so far
+      bool complete = true;    // every late gap that ended in it is in the sample (at most 8 are)
+    };
     struct Endpoint {
-      std::vector<std::pair<double, std::uint64_t>> misses;  // Health reception, misses so far
-      std::vector<std::pair<double, std::uint64_t>> explained;  // deadline reached, misses it explains
+      std::vector<Interval> intervals;
+      std::vector<Gap> gaps;
+      std::uint64_t late_gaps = 0;
     };
     std::map<std::tuple<std::string, std::uint32_t, std::string, bool>, Endpoint> endpoints;
     for (std::size_t i = 0; i < d.health.size(); ++i) {
       const auto& h = d.health[i];
       for (const auto& t : h.topics()) {
         auto& e = endpoints[{h.component_name(), h.pid(), t.topic(), t.is_writer()}];
-        e.misses.push_back({d.health_rx[i], t.deadline_misses()});
+        const bool complete = e.intervals.empty() || t.late_gaps() - std::min(t.late_gaps(), e.late_gaps) <=
+                                                         t.recent_late_gaps().size();
+        e.intervals.push_back({d.health_rx[i], t.deadline_misses(), complete});
+        e.late_gaps = t.late_gaps();
         const double deadline = t.deadline_s() - dds::EndpointCounters::kTruncation;
         if (deadline <= 0) continue;
         for (const auto& g : t.recent_late_gaps()) {
-          if (!host.explains(g.end_unix_s(), g.gap_s(), deadline)) continue;
-          e.explained.push_back({g.end_unix_s() - g.gap_s() + deadline,
-                                 std::max<std::uint64_t>(1, static_cast<std::uint64_t>(g.gap_s() / deadline))});
+          e.gaps.push_back({g.end_unix_s() - g.gap_s() + deadline,
+                            std::max<std::uint64_t>(1, static_cast<std::uint64_t>(g.gap_s() / deadline)),
+                            host.explains(g.end_unix_s(), g.gap_s(), deadline)});
         }
       }
     }
-    constexpr double kSlack = 0.25;  // [s] a Health sample's own delivery
+    // Each interval's growth is charged to the gaps that reached the deadline in it, those
+    // the host does not explain first; the host's share is what the others then cover. A late
+    // gap ends after its miss was counted, so it may come in the next sample: the interval's
+    // own gaps and the next one's are all looked at, with kSlack for Health's own delivery.
+    // Where a sample carried fewer gaps than it counted, its interval and the one before it
+    // get no excuse.
+    constexpr double kSlack = 0.25;
     for (auto& [key, e] : endpoints) {
-      std::sort(e.explained.begin(), e.explained.end());
-      std::size_t next = 0;
-      for (std::size_t k = 1; k < e.misses.size(); ++k) {
-        const auto [rx, count] = e.misses[k];
-        const auto [prev_rx, prev_count] = e.misses[k - 1];
-        if (rx <= goal_wall || count <= prev_count) continue;
-        std::uint64_t need = count - prev_count;
-        while (next < e.explained.size() && e.explained[next].first < prev_rx - kSlack) ++next;
-        for (std::size_t j = next; need > 0 && j < e.explained.size() && e.explained[j].first <= rx + kSlack; ++j) {
-          const std::uint64_t take = std::min(need, e.explained[j].second);
-          e.explained[j].second -= take;
-          need -= take;
-          s.topics[std::get<2>(key)].misses_by_host += take;
+      std::sort(e.gaps.begin(), e.gaps.end(), [](const Gap& x, const Gap& y) { return x.reached < y.reached; });
+      for (std::size_t k = 1; k < e.intervals.size(); ++k) {
+        const Interval& now = e.intervals[k];
+        const Interval& before = e.intervals[k - 1];
+        if (now.rx <= goal_wall || now.misses <= before.misses) continue;
+        const bool complete = now.complete && (k + 1 >= e.intervals.size() || e.intervals[k + 1].complete);
+        if (!complete) continue;
+        std::uint64_t need = now.misses - before.misses;
+        for (const bool hosts : {false, true}) {
+          for (auto& g : e.gaps) {
+            if (need == 0) break;
+            if (g.hosts != hosts || g.reached <= before.rx - kSlack || g.reached > now.rx + kSlack) continue;
+            const std::uint64_t take = std::min(need, g.misses);
+            g.misses -= take;
+            need -= take;
+            if (hosts) s.topics[std::get<2>(key)].misses_by_host += take;
+          }
         }
       }
     }
@@ -323,6 +358,13 @@ std::string summary_json(const RunSummary& s) {
   w.key("host_stalls_one_cpu"); w.value(s.host_stalls_one_cpu);
   w.key("host_stall_worst_s"); w.value(s.host_stall_worst_s);
   w.key("stall_monitor"); w.value(s.stall_monitor);
+  w.key("undecodable_samples");
+  w.begin_object();
+  for (const auto& [topic, n] : s.undecodable) {
+    w.key(topic);
+    w.value(n);
+  }
+  w.end_object();
   w.key("topics");
   topics_json(w, s.topics);
   auto summary = [&](const char* name, const util::Summary& u) {
@@ -399,10 +441,11 @@ std::string summary_text(const RunSummary& s) {
                   static_cast<unsigned long long>(s.deadline_misses_unexplained));
     o << b;
     if (s.holdoff_threshold_s > 0) {
-      std::snprintf(b, sizeof b, "  host held a CPU %.0f ms of the mission (%.2f %%, holdoffs over %.0f ms); ",
+      std::snprintf(b, sizeof b, "  host held the most-held CPU %.0f ms of the mission (%.2f %%, holdoffs over %.0f ms); ",
                     s.host_held_s * 1e3, s.host_held_fraction * 100, s.holdoff_threshold_s * 1e3);
     } else {
-      std::snprintf(b, sizeof b, "  host held a CPU %.0f ms of the mission (stalls only); ", s.host_held_s * 1e3);
+      std::snprintf(b, sizeof b, "  host held a CPU %.0f ms of the mission (stalls only: no pinned real-time monitor); ",
+                    s.host_held_s * 1e3);
     }
     o << b;
     std::snprintf(b, sizeof b, "stalls: %llu (worst %.1f ms, %llu of one CPU only)\n",
@@ -410,6 +453,12 @@ std::string summary_text(const RunSummary& s) {
                   static_cast<unsigned long long>(s.host_stalls_one_cpu));
     o << b;
     if (!s.stall_monitor.empty()) o << "  host stall monitor: " << s.stall_monitor << "\n";
+    for (const auto& [topic, n] : s.undecodable) {
+      std::snprintf(b, sizeof b, "  warning: %llu %s samples do not decode into this build's types (a recording "
+                    "by another version of Taut?); what they carry is missing above\n",
+                    static_cast<unsigned long long>(n), topic.c_str());
+      o << b;
+    }
     o << topic_table(s.topics);
     if (!s.major_page_faults.empty()) {
       o << "  major page faults (pages read back from disk):";

@@ -29,13 +29,15 @@ struct RunData {
   struct Stall {
     double start_s, duration_s;  // [s, Unix wall] host stalls seen by the run's monitor threads
     int cpus;                    // how many CPUs' monitor threads saw it
+    int cpu = -1;                // holdoffs: the CPU whose thread saw it
   };
   std::string stall_monitor;  // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
   int stall_monitor_cpus = 0;  // CPUs it watched with a pinned thread each (0: one unpinned)
   std::vector<Stall> host_stalls;
-  // Every late wake-up of a monitor thread over the holdoff threshold (1 ms), merged: what
-  // deadline misses are weighed against (host_time.hpp). Absent from older recordings, where
-  // the stalls stand in for them.
+  // Every late wake-up of a monitor thread over the holdoff threshold (1 ms), with its CPU:
+  // what deadline misses are weighed against (host_time.hpp). Absent from older recordings,
+  // and not used when the monitor ran unpinned at normal priority (its own wait for a CPU
+  // would count as the host's): the stalls stand in for them then.
   std::vector<Stall> host_holdoffs;
   bool have_holdoffs = false;
   double holdoff_threshold_s = 0;
@@ -50,6 +52,8 @@ struct RunData {
   };
   std::map<std::string, std::map<std::string, Stream>> streams;
   std::map<std::string, std::uint64_t> samples_per_topic;
+  // Samples whose CDR did not decode into this build's types (a recording by another version).
+  std::map<std::string, std::uint64_t> undecodable;
 };
 
 // Reads a run's recording; throws recording::DbError.
@@ -83,9 +87,10 @@ struct RunSummary {
   std::uint64_t deadline_misses_total = 0;  // offered + requested over all topics (Health)
   std::uint64_t deadline_misses_unexplained = 0;  // ... that the host's held time does not explain
   double mission_wall_s = 0;         // [s, wall] goal published to end
-  double host_held_s = 0;            // [s, wall] of the mission in which the host held a CPU
+  double host_held_s = 0;            // [s, wall] of the mission in which the host held its most-held CPU
   double host_held_fraction = 0;     // ... over the mission's wall time
   double holdoff_threshold_s = 0;    // shortest holdoff counted (0: stalls stood in)
+  std::map<std::string, std::uint64_t> undecodable;  // per topic (RunData::undecodable)
   std::uint64_t host_stalls = 0;     // wake-ups of a monitor thread late by > 20 ms (merged)
   std::uint64_t host_stalls_one_cpu = 0;  // ... seen on one CPU only (of several watched)
   double host_stall_worst_s = 0;

@@ -27,6 +27,7 @@ struct HostStall {
   double start_wall_s = 0;  // Unix seconds when the late sleep was due
   double duration_s = 0;    // how much later than due the thread woke
   int cpus = 1;             // how many CPUs' threads saw it (after merge_stalls)
+  int cpu = -1;             // holdoffs: the CPU whose thread saw it (-1: the unpinned fallback)
 };
 
 // In time order, overlapping stalls (the whole host held, seen by every CPU's thread) merged
@@ -74,7 +75,7 @@ class StallMonitor {
     priority_ = rt_priority;
     running_ = true;
     for (const int cpu : cpus) {
-      threads_.emplace_back([this] { run(); });
+      threads_.emplace_back([this, cpu] { run(cpu); });
       const auto handle = threads_.back().native_handle();
       cpu_set_t one;
       CPU_ZERO(&one);
@@ -90,7 +91,7 @@ class StallMonitor {
     if (!fifo_) {
       stop();
       running_ = true;
-      threads_.emplace_back([this] { run(); });
+      threads_.emplace_back([this] { run(-1); });
     }
     pinned_ = fifo_ ? threads_.size() : 0;
     go_ = true;  // the threads start measuring only now, pinned and at their priority
@@ -117,23 +118,33 @@ class StallMonitor {
   }
   // Stalls of any CPU in time order, merged (see merge_stalls).
   std::vector<HostStall> stalls() const {
-    std::lock_guard lock(mutex_);
-    return merge_stalls(stalls_);
+    std::vector<HostStall> all;
+    {
+      std::lock_guard lock(mutex_);
+      all = stalls_;
+    }
+    return merge_stalls(std::move(all));
   }
-  // Every wake-up of any CPU's thread later than the holdoff threshold, merged: the stretches of
-  // time in which the host held at least one CPU from a top-priority real-time thread.
+  // Every wake-up later than the holdoff threshold, per CPU (`cpu` set), in time order.
   std::vector<HostStall> holdoffs() const {
-    std::lock_guard lock(mutex_);
-    return merge_stalls(holdoffs_);
+    std::vector<HostStall> all;
+    {
+      std::lock_guard lock(mutex_);  // held briefly: the watching threads take it too
+      all = holdoffs_;
+    }
+    std::stable_sort(all.begin(), all.end(), [](const HostStall& a, const HostStall& b) {
+      return a.start_wall_s < b.start_wall_s;
+    });
+    return all;
   }
   double holdoff_threshold_s() const { return holdoff_threshold_s_; }
-  // A monitor thread's wake-up due at `due_wall_s` (Unix seconds) came `late_s` late.
-  void note_late_wake(double due_wall_s, double late_s) {
+  // The wake-up of CPU `cpu`'s thread due at `due_wall_s` (Unix seconds) came `late_s` late.
+  void note_late_wake(double due_wall_s, double late_s, int cpu) {
     std::lock_guard lock(mutex_);
-    if (late_s > holdoff_threshold_s_) holdoffs_.push_back({due_wall_s, late_s, 1});
-    if (late_s > threshold_s_) stalls_.push_back({due_wall_s, late_s, 1});
+    if (late_s > holdoff_threshold_s_) holdoffs_.push_back({due_wall_s, late_s, 1, cpu});
+    if (late_s > threshold_s_) stalls_.push_back({due_wall_s, late_s, 1, cpu});
   }
-  // Forgets what started before `wall_s` (what was already written into a recording).
+  // Forgets what ended before `wall_s` (what was already written into a recording).
   void discard_before(double wall_s) {
     std::lock_guard lock(mutex_);
     auto old = [&](const HostStall& s) { return s.start_wall_s + s.duration_s < wall_s; };
@@ -142,7 +153,7 @@ class StallMonitor {
   }
 
  private:
-  void run() {
+  void run(int cpu) {
     using namespace std::chrono;
     while (!go_) std::this_thread::sleep_for(milliseconds(1));
     constexpr auto period = milliseconds(2);
@@ -152,7 +163,7 @@ class StallMonitor {
       const auto now = steady_clock::now();
       const double late = duration<double>(now - due).count();
       if (late > holdoff_threshold_s_) {
-        note_late_wake(duration<double>(system_clock::now().time_since_epoch()).count() - late, late);
+        note_late_wake(duration<double>(system_clock::now().time_since_epoch()).count() - late, late, cpu);
       }
       due = now + period;
     }
