@@ -71,6 +71,31 @@ TEST(HostTime, ExplainsAGapOnlyWhenOneCpusHeldTimeCoversTheOverrun) {
   EXPECT_FALSE(HostTime({{100.010, 0.0015, 1, 0}, {100.040, 0.0015, 1, 1}}).explains(end, gap, deadline));
 }
 
+// Health at 1 Hz: each interval's miss growth is matched to the late gaps that reached their
+// deadline in it, Taut's own gaps charged first.
+TEST(HostTime, ChargesEachIntervalsMissesToItsGapsTautsFirst) {
+  using I = MissInterval;
+  using G = LateGapCharge;
+  // Interval (1, 2]: one miss, from a gap the host explains; the gap ended after the Health
+  // at 2.0 and came with the next one, which changes nothing.
+  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}, I{3.0, 1}}, {G{1.99, 1, true}}, 0.0), 1u);
+  // The same miss with Taut's own gap beside the host's: Taut's is charged.
+  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}}, {G{1.5, 1, true}, G{1.6, 1, false}}, 0.0), 0u);
+  // Two misses, one gap of each: one is the host's.
+  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 2}}, {G{1.5, 1, true}, G{1.6, 1, false}}, 0.0), 1u);
+  // A host gap is spent once, and not on another interval's misses.
+  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}, I{3.0, 2}}, {G{1.5, 1, true}}, 0.0), 1u);
+  // One gap spanning three deadlines explains three misses.
+  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 3}}, {G{1.5, 3, true}}, 0.0), 3u);
+  // Before the mission: not counted.
+  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}}, {G{1.5, 1, true}}, 2.0), 0u);
+  // A sample that carried fewer gaps than it counted: no excuse in it or the interval before.
+  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}, I{3.0, 1, false}}, {G{1.5, 1, true}}, 0.0), 0u);
+  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1, false}}, {G{1.5, 1, true}}, 0.0), 0u);
+  // A miss with no gap at all (the count grew, the gap not seen) is Taut's.
+  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}}, {}, 0.0), 0u);
+}
+
 // Holdoffs are the fine record; stalls (over the 20 ms threshold) are a subset.
 TEST(StallMonitor, RecordsHoldoffsFinerThanStalls) {
   StallMonitor monitor(0.02, 0.001);

@@ -12,6 +12,7 @@
 // side of blaming Taut.
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <vector>
 
@@ -68,5 +69,47 @@ class HostTime {
   };
   std::vector<Cpu> cpus_;
 };
+
+// One endpoint's deadline misses as its Health samples counted them, and its late gaps.
+struct MissInterval {
+  double end_s;            // [s, Unix wall] reception of the Health sample that ends it
+  std::uint64_t misses;    // the endpoint's misses so far
+  bool complete = true;    // every late gap that ended in it is in the sample (at most 8 are)
+};
+struct LateGapCharge {
+  double reached_s;        // [s, Unix wall] when the gap reached the deadline
+  std::uint64_t misses;    // deadlines it spans: the misses Fast DDS counted for it
+  bool hosts;              // the host's held time explains it (HostTime::explains)
+};
+
+// Of the misses counted in intervals ending after `from_s`, those the host explains. Each
+// interval's growth is charged to the gaps that reached the deadline in it, those the host
+// does not explain first; the host's share is what the others then cover. A late gap ends
+// after its miss was counted, so it may come in the next sample: every gap is looked at, by
+// when it reached the deadline, `slack_s` either side for Health's own delivery. Where a
+// sample carried fewer gaps than it counted, its interval and the one before it get no excuse.
+inline std::uint64_t misses_the_host_explains(const std::vector<MissInterval>& intervals,
+                                              std::vector<LateGapCharge> gaps, double from_s,
+                                              double slack_s = 0.25) {
+  std::uint64_t by_host = 0;
+  for (std::size_t k = 1; k < intervals.size(); ++k) {
+    const MissInterval& now = intervals[k];
+    const MissInterval& before = intervals[k - 1];
+    if (now.end_s <= from_s || now.misses <= before.misses) continue;
+    if (!now.complete || (k + 1 < intervals.size() && !intervals[k + 1].complete)) continue;
+    std::uint64_t need = now.misses - before.misses;
+    for (const bool hosts : {false, true}) {
+      for (auto& g : gaps) {
+        if (need == 0) break;
+        if (g.hosts != hosts || g.reached_s <= before.end_s - slack_s || g.reached_s > now.end_s + slack_s) continue;
+        const std::uint64_t take = std::min(need, g.misses);
+        g.misses -= take;
+        need -= take;
+        if (hosts) by_host += take;
+      }
+    }
+  }
+  return by_host;
+}
 
 }  // namespace taut::cli

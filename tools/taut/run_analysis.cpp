@@ -204,19 +204,9 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   // fell in (Health carries it in that interval's sample or the next), one per deadline it
   // spans, when the host's held time explains the gap.
   {
-    struct Gap {
-      double reached;          // [s, Unix wall] when the gap reached the deadline
-      std::uint64_t misses;    // deadlines it spans: the misses Fast DDS counted for it
-      bool hosts;              // the host's held time explains it
-    };
-    struct Interval {
-      double rx;               // [s, Unix wall] reception of the Health sample that ends it
-      std::uint64_t misses;    // the endpoint's misses so far
-      bool complete = true;    // every late gap that ended in it is in the sample (at most 8 are)
-    };
     struct Endpoint {
-      std::vector<Interval> intervals;
-      std::vector<Gap> gaps;
+      std::vector<MissInterval> intervals;
+      std::vector<LateGapCharge> gaps;
       std::uint64_t late_gaps = 0;
     };
     std::map<std::tuple<std::string, std::uint32_t, std::string, bool>, Endpoint> endpoints;
@@ -237,33 +227,8 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
         }
       }
     }
-    // Each interval's growth is charged to the gaps that reached the deadline in it, those
-    // the host does not explain first; the host's share is what the others then cover. A late
-    // gap ends after its miss was counted, so it may come in the next sample: the interval's
-    // own gaps and the next one's are all looked at, with kSlack for Health's own delivery.
-    // Where a sample carried fewer gaps than it counted, its interval and the one before it
-    // get no excuse.
-    constexpr double kSlack = 0.25;
     for (auto& [key, e] : endpoints) {
-      std::sort(e.gaps.begin(), e.gaps.end(), [](const Gap& x, const Gap& y) { return x.reached < y.reached; });
-      for (std::size_t k = 1; k < e.intervals.size(); ++k) {
-        const Interval& now = e.intervals[k];
-        const Interval& before = e.intervals[k - 1];
-        if (now.rx <= goal_wall || now.misses <= before.misses) continue;
-        const bool complete = now.complete && (k + 1 >= e.intervals.size() || e.intervals[k + 1].complete);
-        if (!complete) continue;
-        std::uint64_t need = now.misses - before.misses;
-        for (const bool hosts : {false, true}) {
-          for (auto& g : e.gaps) {
-            if (need == 0) break;
-            if (g.hosts != hosts || g.reached <= before.rx - kSlack || g.reached > now.rx + kSlack) continue;
-            const std::uint64_t take = std::min(need, g.misses);
-            g.misses -= take;
-            need -= take;
-            if (hosts) s.topics[std::get<2>(key)].misses_by_host += take;
-          }
-        }
-      }
+      s.topics[std::get<2>(key)].misses_by_host += misses_the_host_explains(e.intervals, std::move(e.gaps), goal_wall);
     }
   }
 
