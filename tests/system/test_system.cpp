@@ -244,8 +244,8 @@ TEST(Run, SixtySecondSoakWritersMeetEveryDeadline) {
   EXPECT_NE(json_text(json, "stall_monitor").find("CPUs pinned, SCHED_FIFO"), std::string::npos)
       << json_text(json, "stall_monitor");
   EXPECT_GT(json_number(json, "host_holdoff_threshold_s"), 0) << "no holdoffs recorded";
-  std::printf("[ measure ] 60 s soak: %g deadline misses in all, %g not explained by the host; host held a "
-              "CPU %.0f ms (%.2f %%); %g stalls (worst %.1f ms, %g of one CPU only)\n",
+  std::printf("[ measure ] 60 s soak: %g deadline misses in all, %g not explained by the host; host held "
+              "its most-held CPU %.0f ms (%.2f %%); %g stalls (worst %.1f ms, %g of one CPU only)\n",
               json_number(json, "deadline_misses_total"), json_number(json, "deadline_misses_unexplained"),
               1e3 * json_number(json, "host_held_s"), 100 * json_number(json, "host_held_fraction"),
               json_number(json, "host_stalls"), 1e3 * json_number(json, "host_stall_worst_s"),

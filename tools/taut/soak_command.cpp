@@ -229,7 +229,7 @@ int soak(const std::vector<std::string>& args) {
     text += b;
   }
   std::snprintf(b, sizeof b,
-                "  deadline misses %llu, not explained by the host %llu; host held a CPU %.0f ms (%.2f %%); stalls %llu (worst %.1f ms, %llu of one CPU "
+                "  deadline misses %llu, not explained by the host %llu; host held the most-held CPU %.0f ms (%.2f %%); stalls %llu (worst %.1f ms, %llu of one CPU "
                 "only); SAFE_HOLD entries %llu\n"
                 "  data age p50 %.1f ms p99 %.1f ms; planner p50 %.2f ms p99 %.2f ms\n",
                 static_cast<unsigned long long>(totals.misses), static_cast<unsigned long long>(totals.unexplained),
