@@ -17,6 +17,7 @@ add_executable(taut_unit_tests
   unit/test_process_usage.cpp
   unit/test_stall_monitor.cpp
   unit/test_endpoint_counters.cpp
+  unit/test_run_db.cpp
   unit/test_supervisor.cpp
   unit/test_args.cpp
   unit/test_reflect.cpp
@@ -28,7 +29,7 @@ add_executable(taut_unit_tests
   unit/test_nodes.cpp)
 target_link_libraries(taut_unit_tests PRIVATE taut::config taut::util taut::clock taut::dds
   taut::vehicle taut::control taut::geometry taut::scenario taut::sonar taut::mapping
-  taut::planning taut::nodes taut::launch taut::status
+  taut::planning taut::nodes taut::launch taut::status taut::recording
   taut_test_support GTest::gtest_main taut::warnings)
 gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 

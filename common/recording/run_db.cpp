@@ -71,6 +71,9 @@ RunDb::~RunDb() {
   } catch (const DbError&) {
   }
   sqlite3_finalize(insert_);
+  // A finished recording is one file: the write-ahead log goes back into it, and readers
+  // (read-only, which could not remove a log of their own) then need none.
+  if (insert_) sqlite3_exec(db_, "PRAGMA journal_mode=DELETE;", nullptr, nullptr, nullptr);
   sqlite3_close(db_);
 }
 
