@@ -42,7 +42,7 @@ struct EndpointCounters {
   // (two writers) are not gaps.
   void note_event(double unix_s) {
     std::lock_guard lock(mutex_);
-    if (last_event_s_ > 0 && deadline_s_ > 0 && unix_s - last_event_s_ > deadline_s_ - kTruncation) {
+    if (last_event_s_ > 0 && deadline_s_ > 0 && unix_s - last_event_s_ > late_after(deadline_s_)) {
       ++late_gaps_;
       if (recent_.size() < kRecentLateGaps) recent_.push_back({unix_s, unix_s - last_event_s_});
     }
@@ -62,7 +62,8 @@ struct EndpointCounters {
     return std::exchange(recent_, {});
   }
   static constexpr std::size_t kRecentLateGaps = 8;
-  static constexpr double kTruncation = 0.001;
+  // The gap beyond which Fast DDS 2.9's whole-millisecond deadline timer reports a miss.
+  static constexpr double late_after(double deadline_s) { return deadline_s - 0.001; }
 
   void set_last_rejection(std::string why) {
     std::lock_guard lock(mutex_);

@@ -492,7 +492,7 @@ Plan Planner::plan(const Problem& in) {
   // first, then the plan from there. A hair inside (tracking a path along the boundary) is
   // on the boundary: the plan starts from the nearest boundary point.
   std::optional<Segment> escape;
-  std::string on_boundary;  // "; on the ... boundary" when q(t) is a hair inside CB
+  std::string boundary_note;  // "on the C-obstacle boundary ..." when q(t) is a hair inside CB
   if (obs.strictly_inside(pr.start)) {
     // The nearest boundary points first; the way out of each goes along its edge's outward
     // normal (right of the edge: outer rings run counter-clockwise, holes clockwise), and
@@ -515,8 +515,8 @@ Plan Planner::plan(const Problem& in) {
     std::sort(exits.begin(), exits.end(), [](const Exit& a, const Exit& b) { return a.d < b.d; });
     if (!exits.empty() && exits.front().d <= p_.boundary_tolerance_m && !obs.strictly_inside(exits.front().on)) {
       char b[96];
-      std::snprintf(b, sizeof b, "; on the C-obstacle boundary (%.3f m inside): planned from it", exits.front().d);
-      on_boundary = b;
+      std::snprintf(b, sizeof b, "on the C-obstacle boundary (%.3f m inside): planned from it", exits.front().d);
+      boundary_note = b;
       pr.start = exits.front().on;
     } else {
       const Exit* found = nullptr;
@@ -550,7 +550,7 @@ Plan Planner::plan(const Problem& in) {
       chosen.status = escape ? Status::kEscaping : Status::kWallFollowing;
       chosen.reason = std::string("searching the ") + (side == Side::kRight ? "right" : "left") +
                       " side out to " + std::to_string(static_cast<int>(wf_leash_m_)) + " m (doubling)" +
-                      on_boundary;
+                      (boundary_note.empty() ? "" : "; " + boundary_note);
       if (escape) prepend(chosen, *escape);
       last_side_ = chosen.side;
       return chosen;
@@ -604,7 +604,7 @@ Plan Planner::plan(const Problem& in) {
   chosen.graph_nodes = nodes;
   chosen.graph_edges = edges;
   chosen.expansions = exp;
-  if (!on_boundary.empty()) chosen.reason = on_boundary.substr(2);
+  if (!boundary_note.empty()) chosen.reason = boundary_note;
   if (escape) {
     chosen.status = Status::kEscaping;
     chosen.reason = "inside a C-obstacle: leaving it by the shortest way first";

@@ -50,7 +50,7 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
     t.rejected(e->rejected);
     const double last = e->last_sample_s;
     t.last_sample_age_s(last < 0.0 ? -1.0 : std::max(0.0, now - last));
-    t.deadline_s(std::max(0.0, e->deadline_s()));
+    t.deadline_s(e->deadline_s());
     t.late_gaps(e->late_gaps());
     for (const auto& g : e->take_recent_late_gaps()) {
       msg::LateGap lg;

@@ -13,12 +13,43 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <map>
+#include <string>
 #include <vector>
 
+#include "common/util/text.hpp"
 #include "tools/taut/stall_monitor.hpp"
 
 namespace taut::cli {
+
+// The recording's text of host stalls or holdoffs, "start,duration,n;..." (Unix seconds,
+// seconds): n is how many CPUs saw a stall (HostStall::cpus) or which CPU saw a holdoff
+// (HostStall::cpu). Stalls recorded before per-CPU monitoring have no n.
+enum class SpanCount { kCpus, kCpu };
+
+inline std::string spans_text(const std::vector<HostStall>& spans, SpanCount n) {
+  std::string out;
+  for (const auto& h : spans) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%s%.6f,%.6f,%d", out.empty() ? "" : ";", h.start_wall_s, h.duration_s,
+                  n == SpanCount::kCpus ? h.cpus : h.cpu);
+    out += b;
+  }
+  return out;
+}
+
+inline std::vector<HostStall> parse_spans(const std::string& text, SpanCount n) {
+  std::vector<HostStall> out;
+  for (const auto& item : util::split(text, ';')) {
+    const auto parts = util::split(item, ',');
+    if (parts.size() != 2 && parts.size() != 3) continue;
+    HostStall h{std::stod(parts[0]), std::stod(parts[1])};
+    if (parts.size() == 3) (n == SpanCount::kCpus ? h.cpus : h.cpu) = std::stoi(parts[2]);
+    out.push_back(h);
+  }
+  return out;
+}
 
 class HostTime {
  public:
@@ -45,7 +76,6 @@ class HostTime {
     for (const auto& c : cpus_) most = std::max(most, c.held_until(b) - c.held_until(a));
     return most;
   }
-  bool empty() const { return cpus_.empty(); }
 
   // A gap over the deadline that the host's held time accounts for (see the file comment).
   bool explains(double end_s, double gap_s, double deadline_s) const {

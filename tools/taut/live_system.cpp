@@ -18,6 +18,7 @@
 #include "common/runtime/memory.hpp"
 #include "mission_setup.hpp"
 #include "recorder.hpp"
+#include "host_time.hpp"
 #include "stall_monitor.hpp"
 #include "tool_support.hpp"
 
@@ -206,25 +207,13 @@ struct LiveSystem::Impl {
   }
   // What happened to the host and the processes while this recording was open.
   void finish() {
-    std::string stalls;
-    for (const auto& st : stall_monitor.stalls()) {
-      if (st.start_wall_s < db_opened_wall) continue;  // the previous recording's
-      char b[64];
-      std::snprintf(b, sizeof b, "%s%.6f,%.6f,%d", stalls.empty() ? "" : ";", st.start_wall_s,
-                    st.duration_s, st.cpus);
-      stalls += b;
-    }
-    db->set_meta("host_stalls", stalls);
+    auto stalls = stall_monitor.stalls();
+    std::erase_if(stalls, [&](const HostStall& h) { return h.start_wall_s < db_opened_wall; });  // the previous recording's
+    db->set_meta("host_stalls", spans_text(stalls, SpanCount::kCpus));
     // The fine record deadline misses are weighed against (see host_time.hpp).
-    std::string holdoffs;
-    for (const auto& h : stall_monitor.holdoffs()) {
-      if (h.start_wall_s + h.duration_s < db_opened_wall) continue;
-      char b[64];
-      std::snprintf(b, sizeof b, "%s%.6f,%.6f,%d", holdoffs.empty() ? "" : ";", h.start_wall_s, h.duration_s,
-                    h.cpu);
-      holdoffs += b;
-    }
-    db->set_meta("host_holdoffs", holdoffs);
+    auto holdoffs = stall_monitor.holdoffs();
+    std::erase_if(holdoffs, [&](const HostStall& h) { return h.start_wall_s + h.duration_s < db_opened_wall; });
+    db->set_meta("host_holdoffs", spans_text(holdoffs, SpanCount::kCpu));
     db->set_meta("host_holdoff_threshold_s", config::format_number(stall_monitor.holdoff_threshold_s()));
     stall_monitor.discard_before(db_opened_wall);  // a soak's monitor runs for hours
     db->set_meta("stall_monitor", stall_monitor.describe());

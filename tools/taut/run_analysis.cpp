@@ -18,10 +18,14 @@
 namespace taut::cli {
 
 namespace {
+// Appends the decoded sample, or counts the record as undecodable.
 template <class T>
-bool decode_into(const recording::Record& r, std::vector<T>& out) {
+bool decode_into(const recording::Record& r, std::vector<T>& out, std::map<std::string, std::uint64_t>& undecodable) {
   T s;
-  if (!dds::from_cdr(r.cdr, s)) return false;
+  if (!dds::from_cdr(r.cdr, s)) {
+    ++undecodable[r.topic];
+    return false;
+  }
   out.push_back(std::move(s));
   return true;
 }
@@ -87,19 +91,15 @@ RunData load_run(const std::string& db_path) {
     stream.reception_s.push_back(r.reception_s);
     stream.seq.push_back(r.seq);
     if (r.topic == dds::topics::kVehicleState.name) {
-      if (!decode_into(r, d.states)) ++d.undecodable[r.topic];
+      decode_into(r, d.states, d.undecodable);
     } else if (r.topic == dds::topics::kPlannedPath.name) {
-      if (!decode_into(r, d.paths)) ++d.undecodable[r.topic];
+      decode_into(r, d.paths, d.undecodable);
     } else if (r.topic == dds::topics::kActuatorCommand.name) {
-      if (!decode_into(r, d.commands)) ++d.undecodable[r.topic];
+      decode_into(r, d.commands, d.undecodable);
     } else if (r.topic == dds::topics::kHealth.name) {
-      if (decode_into(r, d.health)) {
-        d.health_rx.push_back(r.reception_s);
-      } else {
-        ++d.undecodable[r.topic];
-      }
+      if (decode_into(r, d.health, d.undecodable)) d.health_rx.push_back(r.reception_s);
     } else if (r.topic == dds::topics::kMissionGoal.name) {
-      if (!decode_into(r, d.goals)) ++d.undecodable[r.topic];
+      decode_into(r, d.goals, d.undecodable);
     } else if (r.topic == dds::topics::kObstacleMap.name) {
       last_map = r.cdr;  // only the newest is drawn
     } else if (r.topic == dds::topics::kSonarImage.name) {
@@ -108,24 +108,9 @@ RunData load_run(const std::string& db_path) {
     return true;
   }, std::string(dds::topics::kSonarImage.name));
   if (!last_map.empty()) dds::from_cdr(last_map, d.last_map);
-  if (auto it = d.meta.find("host_stalls"); it != d.meta.end()) {
-    for (const auto& item : util::split(it->second, ';')) {
-      const auto parts = util::split(item, ',');
-      // start,duration[,cpus] (recordings before per-CPU monitoring have no cpus)
-      if (parts.size() == 2 || parts.size() == 3) {
-        d.host_stalls.push_back({std::stod(parts[0]), std::stod(parts[1]),
-                                 parts.size() == 3 ? std::stoi(parts[2]) : 1});
-      }
-    }
-  }
+  if (auto it = d.meta.find("host_stalls"); it != d.meta.end()) d.host_stalls = parse_spans(it->second, SpanCount::kCpus);
   if (auto it = d.meta.find("host_holdoffs"); it != d.meta.end()) {
-    d.have_holdoffs = true;
-    for (const auto& item : util::split(it->second, ';')) {
-      const auto parts = util::split(item, ',');
-      if (parts.size() == 3) {
-        d.host_holdoffs.push_back({std::stod(parts[0]), std::stod(parts[1]), 1, std::stoi(parts[2])});
-      }
-    }
+    d.host_holdoffs = parse_spans(it->second, SpanCount::kCpu);
   }
   d.holdoff_threshold_s = meta_number(d, "host_holdoff_threshold_s");
   if (auto it = d.meta.find("stall_monitor"); it != d.meta.end()) d.stall_monitor = it->second;
@@ -180,12 +165,9 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
 
   // What the host held: the monitor's holdoffs, when its threads ran pinned at SCHED_FIFO (its
   // stalls otherwise, and in older recordings).
-  const bool use_holdoffs = d.have_holdoffs && d.stall_monitor_cpus > 0;
-  std::vector<HostStall> held;
-  for (const auto& h : use_holdoffs ? d.host_holdoffs : d.host_stalls) {
-    held.push_back({h.start_s, h.duration_s, 1, use_holdoffs ? h.cpu : -1});
-  }
-  const HostTime host(held);
+  // (Stalls carry no CPU: they count as one.)
+  const bool use_holdoffs = d.holdoff_threshold_s > 0 && d.stall_monitor_cpus > 0;
+  const HostTime host(use_holdoffs ? d.host_holdoffs : d.host_stalls);
   s.holdoff_threshold_s = use_holdoffs ? d.holdoff_threshold_s : 0;
   s.undecodable = d.undecodable;
   s.host_held_s = host.within(goal_wall, end_wall);
@@ -218,7 +200,7 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
                                                          t.recent_late_gaps().size();
         e.intervals.push_back({d.health_rx[i], t.deadline_misses(), complete});
         e.late_gaps = t.late_gaps();
-        const double deadline = t.deadline_s() - dds::EndpointCounters::kTruncation;
+        const double deadline = dds::EndpointCounters::late_after(t.deadline_s());
         if (deadline <= 0) continue;
         for (const auto& g : t.recent_late_gaps()) {
           e.gaps.push_back({g.end_unix_s() - g.gap_s() + deadline,

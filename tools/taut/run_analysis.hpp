@@ -12,6 +12,7 @@
 #include "common/scenario/mission.hpp"
 #include "common/util/json.hpp"
 #include "common/util/stats.hpp"
+#include "tools/taut/host_time.hpp"
 
 namespace taut::cli {
 
@@ -26,20 +27,14 @@ struct RunData {
   std::vector<msg::ActuatorCommand> commands;
   std::vector<msg::Health> health;
   std::vector<double> health_rx;  // [s, Unix wall] reception of each Health sample
-  struct Stall {
-    double start_s, duration_s;  // [s, Unix wall] host stalls seen by the run's monitor threads
-    int cpus;                    // how many CPUs' monitor threads saw it
-    int cpu = -1;                // holdoffs: the CPU whose thread saw it
-  };
   std::string stall_monitor;  // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
   int stall_monitor_cpus = 0;  // CPUs it watched with a pinned thread each (0: one unpinned)
-  std::vector<Stall> host_stalls;
+  std::vector<HostStall> host_stalls;  // seen by the run's monitor threads, merged
   // Every late wake-up of a monitor thread over the holdoff threshold (1 ms), with its CPU:
-  // what deadline misses are weighed against (host_time.hpp). Absent from older recordings,
-  // and not used when the monitor ran unpinned at normal priority (its own wait for a CPU
-  // would count as the host's): the stalls stand in for them then.
-  std::vector<Stall> host_holdoffs;
-  bool have_holdoffs = false;
+  // what deadline misses are weighed against (host_time.hpp). Absent from older recordings
+  // (threshold 0), and not used when the monitor ran unpinned at normal priority (its own wait
+  // for a CPU would count as the host's): the stalls stand in for them then.
+  std::vector<HostStall> host_holdoffs;
   double holdoff_threshold_s = 0;
   std::vector<msg::MissionGoal> goals;
   msg::ObstacleMap last_map;  // the newest map (map_version 0 if none)

@@ -51,7 +51,7 @@ inline std::vector<HostStall> merge_stalls(std::vector<HostStall> all) {
 class StallMonitor {
  public:
   explicit StallMonitor(double threshold_s = 0.02, double holdoff_threshold_s = 0.001)
-      : threshold_s_(threshold_s), holdoff_threshold_s_(holdoff_threshold_s) {}
+      : threshold_s_(threshold_s), holdoff_threshold_s_(std::min(holdoff_threshold_s, threshold_s)) {}
   ~StallMonitor() { stop(); }
   StallMonitor(const StallMonitor&) = delete;
   StallMonitor& operator=(const StallMonitor&) = delete;
@@ -118,12 +118,14 @@ class StallMonitor {
   }
   // Stalls of any CPU in time order, merged (see merge_stalls).
   std::vector<HostStall> stalls() const {
-    std::vector<HostStall> all;
+    std::vector<HostStall> over;
     {
       std::lock_guard lock(mutex_);
-      all = stalls_;
+      for (const auto& h : holdoffs_) {
+        if (h.duration_s > threshold_s_) over.push_back(h);
+      }
     }
-    return merge_stalls(std::move(all));
+    return merge_stalls(std::move(over));
   }
   // Every wake-up later than the holdoff threshold, per CPU (`cpu` set), in time order.
   std::vector<HostStall> holdoffs() const {
@@ -142,14 +144,11 @@ class StallMonitor {
   void note_late_wake(double due_wall_s, double late_s, int cpu) {
     std::lock_guard lock(mutex_);
     if (late_s > holdoff_threshold_s_) holdoffs_.push_back({due_wall_s, late_s, 1, cpu});
-    if (late_s > threshold_s_) stalls_.push_back({due_wall_s, late_s, 1, cpu});
   }
   // Forgets what ended before `wall_s` (what was already written into a recording).
   void discard_before(double wall_s) {
     std::lock_guard lock(mutex_);
-    auto old = [&](const HostStall& s) { return s.start_wall_s + s.duration_s < wall_s; };
-    std::erase_if(stalls_, old);
-    std::erase_if(holdoffs_, old);
+    std::erase_if(holdoffs_, [&](const HostStall& s) { return s.start_wall_s + s.duration_s < wall_s; });
   }
 
  private:
@@ -178,8 +177,7 @@ class StallMonitor {
   std::size_t pinned_ = 0;
   std::vector<std::thread> threads_;
   mutable std::mutex mutex_;
-  std::vector<HostStall> stalls_;
-  std::vector<HostStall> holdoffs_;
+  std::vector<HostStall> holdoffs_;  // stalls are those over threshold_s_
 };
 
 }  // namespace taut::cli
