@@ -29,7 +29,7 @@ add_executable(taut_unit_tests
   unit/test_nodes.cpp)
 target_link_libraries(taut_unit_tests PRIVATE taut::config taut::util taut::clock taut::dds
   taut::vehicle taut::control taut::geometry taut::scenario taut::sonar taut::mapping
-  taut::planning taut::nodes taut::launch taut::status taut::recording
+  taut::planning taut::nodes taut::launch taut::status taut::recording taut::analysis
   taut_test_support GTest::gtest_main taut::warnings)
 gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 

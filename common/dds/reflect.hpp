@@ -22,6 +22,7 @@ template <class V> void visit(V& v, SampleHeader& m) {
   v.field("seq", m.seq());
   v.field("stamp_s", m.stamp_s());
   v.field("source_stamp_s", m.source_stamp_s());
+  v.field("nav_stamp_s", m.nav_stamp_s());
 }
 template <class V> void visit(V& v, Vec2& m) {
   v.field("x", m.x());
@@ -157,6 +158,13 @@ template <class V> void visit(V& v, Counter& m) {
   v.field("name", m.name());
   v.field("value", m.value());
 }
+template <class V> void visit(V& v, Latency& m) {
+  v.field("name", m.name());
+  v.field("count", m.count());
+  v.field("p50_s", m.p50_s());
+  v.field("p99_s", m.p99_s());
+  v.field("max_s", m.max_s());
+}
 template <class V> void visit(V& v, Health& m) {
   v.field("header", m.header());
   v.field("component_name", m.component_name());
@@ -172,6 +180,7 @@ template <class V> void visit(V& v, Health& m) {
   v.field("errors", m.errors());
   v.field("last_error", m.last_error());
   v.field("counters", m.counters());
+  v.field("latencies", m.latencies());
 }
 
 // Names of enumerators, in IDL order.

@@ -45,13 +45,15 @@ class Writer {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  // Stamps the header (next sequence number, stamp_s, source_stamp_s) and writes.
+  // Stamps the header (next sequence number, stamp_s, the ping it derives from and the
+  // navigation it used, both sim time; idl/common.idl) and writes.
   // Returns false if DDS refused the sample (counted as an error by the caller).
-  bool write(T& sample, double stamp_s, double source_stamp_s) {
+  bool write(T& sample, double stamp_s, double source_stamp_s, double nav_stamp_s) {
     auto& h = sample.header();
     h.seq(++seq_);
     h.stamp_s(stamp_s);
     h.source_stamp_s(source_stamp_s);
+    h.nav_stamp_s(nav_stamp_s);
     return write_as_is(sample, stamp_s);
   }
   // Writes without touching the header (replay, tests).

@@ -9,7 +9,7 @@ target_link_libraries(taut_clock PRIVATE taut::warnings)
 add_library(taut_status STATIC status.cpp data_path.cpp memory.cpp)
 add_library(taut::status ALIAS taut_status)
 target_include_directories(taut_status PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(taut_status PUBLIC Threads::Threads PRIVATE taut::warnings)
+target_link_libraries(taut_status PUBLIC taut::util Threads::Threads PRIVATE taut::warnings)
 target_compile_definitions(taut_status PRIVATE TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_library(taut_runtime STATIC signals.cpp component.cpp main.cpp)

@@ -73,6 +73,17 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
     c.value(value);
     h.counters().push_back(std::move(c));
   }
+  for (const auto& l : ctx.latencies()) {
+    msg::Latency m;
+    m.name(l.name);
+    m.count(l.count);
+    // Components measure in sim time; a monitor wants the wall time it took.
+    const double warp = ctx.clock().warp();
+    m.p50_s(l.p50_s / warp);
+    m.p99_s(l.p99_s / warp);
+    m.max_s(l.max_s / warp);
+    h.latencies().push_back(std::move(m));
+  }
   // Every component: its process's usage, for soaks and monitors on any machine.
   const ProcessUsage use = process_usage();
   for (const auto& [name, value] :
@@ -84,7 +95,7 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
     c.value(value);
     h.counters().push_back(std::move(c));
   }
-  writer_.write(h, now, now);
+  writer_.write(h, now, now, now);
 }
 
 int run_component(const ComponentInfo& info, std::unique_ptr<Component> component,
@@ -109,8 +120,7 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
     comp->activate(ctx);
 
     const Schedule sched = comp->schedule();
-    const double period_s = sched.rate_hz > 0.0 ? 1.0 / sched.rate_hz : 0.0;
-    double next_cycle = clock.now();
+    CycleTimer timer(sched, clock.now());
     double next_health = clock.now();
     const auto started = std::chrono::steady_clock::now();
     // With no rate, wake now and then anyway to publish Health and notice stop requests.
@@ -122,17 +132,16 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
               options.max_run_s) {
         break;
       }
-      double wake_at = next_health;
-      if (period_s > 0.0) wake_at = std::min(wake_at, next_cycle);
-      wake_at = std::min(wake_at, clock.now() + idle_s);
+      const double wake_at = std::min({next_health, timer.next_s(), clock.now() + idle_s});
       StopSignal::wait_until(clock.to_wall(wake_at),
                              [&] { return sched.on_trigger && ctx.triggered(); });
       if (StopSignal::requested()) break;
 
       double now = clock.now();
       const bool by_trigger = sched.on_trigger && ctx.consume_trigger();
-      const bool by_rate = period_s > 0.0 && now >= next_cycle;
-      if (by_trigger || by_rate) {
+      if (by_trigger || timer.due(now)) {
+        const Wake why = by_trigger ? Wake::kInput : Wake::kRate;
+        ctx.set_wake(why);
         const auto t0 = std::chrono::steady_clock::now();
         try {
           comp->cycle(ctx, now);
@@ -140,11 +149,7 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
           ctx.report_error(std::string("cycle: ") + e.what());
         }
         cycles.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        if (by_rate) {
-          next_cycle += period_s;
-          // Fell behind by more than a period: skip the missed ticks rather than burst.
-          if (next_cycle < now) next_cycle = now + period_s;
-        }
+        timer.ran(now, why);
       }
       now = clock.now();
       if (now >= next_health) {

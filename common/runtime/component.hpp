@@ -1,6 +1,6 @@
 #pragma once
 // The component lifecycle (PX4 modules, Nav2 lifecycle nodes): configure -> activate ->
-// run (at a rate, or on a trigger from a reader) -> deactivate. A Component is a thin shell:
+// run (on a trigger from a reader, at a rate, or both: schedule.hpp) -> deactivate. A Component is a thin shell:
 // it creates its readers and writers in configure() and hands samples to a pure library in
 // cycle(). The Executor owns the participant, the clock and the Health writer, publishes
 // Health at 1 Hz of sim time, and stops within a second of SIGINT or SIGTERM, deleting every
@@ -17,6 +17,7 @@
 #include "common/dds/topics.hpp"
 #include "common/dds/writer.hpp"
 #include "common/runtime/clock.hpp"
+#include "common/runtime/schedule.hpp"
 #include "common/runtime/status.hpp"
 #include "common/util/stats.hpp"
 
@@ -28,11 +29,6 @@ struct ComponentInfo {
   std::string summary;                   // one line
   std::vector<dds::TopicSpec> inputs;
   std::vector<dds::TopicSpec> outputs;   // Health is added by the runtime
-};
-
-struct Schedule {
-  double rate_hz = 10.0;       // sim-time rate of cycle(); 0 = only on trigger
-  bool on_trigger = false;     // also run cycle() when a reader wakes the loop
 };
 
 // What a component's cycle gets: its participant and clock, and the Status it reports.
@@ -47,12 +43,15 @@ class Context : public Status {
   void trigger();
   bool consume_trigger() { return triggered_.exchange(false); }
   bool triggered() const { return triggered_.load(); }
-
+  // Why the current cycle runs (set by the executor before cycle()).
+  Wake wake() const { return wake_; }
+  void set_wake(Wake w) { wake_ = w; }
 
  private:
   dds::Participant& participant_;
   const Clock& clock_;
   std::atomic<bool> triggered_{false};
+  Wake wake_ = Wake::kRate;
 };
 
 class Component {

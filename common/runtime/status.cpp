@@ -58,6 +58,28 @@ std::uint64_t Status::counter(const std::string& name) const {
   return 0;
 }
 
+void Status::add_latency(const std::string& name, double seconds) {
+  std::lock_guard lock(mutex_);
+  for (auto& [n, w] : latencies_) {
+    if (n == name) {
+      w.add(seconds);
+      return;
+    }
+  }
+  latencies_.emplace_back(name, util::Window(1000));
+  latencies_.back().second.add(seconds);
+}
+
+std::vector<Status::LatencyStats> Status::latencies() const {
+  std::lock_guard lock(mutex_);
+  std::vector<LatencyStats> out;
+  for (const auto& [n, w] : latencies_) {
+    const util::Summary s = w.summary();
+    out.push_back({n, w.total_count(), s.p50, s.p99, w.all_time_max()});
+  }
+  return out;
+}
+
 std::string Status::mode() const {
   std::lock_guard lock(mutex_);
   return mode_;

@@ -1,6 +1,6 @@
 #pragma once
 // What a component's logic reports about itself, shown in Health: a mode ("SAFE_HOLD"),
-// a degraded flag, errors and named event counters. Pure (no DDS), so the same logic runs
+// a degraded flag, errors, named event counters and named latencies. Pure (no DDS), so the same logic runs
 // inside a DDS component (runtime::Context is a Status) and inside `taut sim`.
 
 #include <atomic>
@@ -10,6 +10,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "common/util/stats.hpp"
 
 namespace taut::runtime {
 
@@ -33,6 +35,17 @@ class Status {
   std::vector<std::pair<std::string, std::uint64_t>> counters() const;
   std::uint64_t counter(const std::string& name) const;  // 0 if never set
 
+  // A latency of what the component publishes, e.g. "reaction" or "hop" [s, sim time]
+  // (created on first use, kept in order; the window holds the last 1000).
+  void add_latency(const std::string& name, double seconds);
+  struct LatencyStats {
+    std::string name;
+    std::uint64_t count = 0;         // since start
+    double p50_s = 0, p99_s = 0;     // over the window
+    double max_s = 0;                // since start
+  };
+  std::vector<LatencyStats> latencies() const;
+
  private:
   std::atomic<bool> degraded_{false};
   std::atomic<std::uint64_t> errors_{0};
@@ -40,6 +53,7 @@ class Status {
   std::string mode_;
   std::string last_error_;
   std::vector<std::pair<std::string, std::uint64_t>> counters_;
+  std::vector<std::pair<std::string, util::Window>> latencies_;
 };
 
 }  // namespace taut::runtime

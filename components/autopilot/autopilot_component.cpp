@@ -6,8 +6,12 @@ namespace taut::components {
 
 void AutopilotComponent::configure(runtime::Context& ctx) {
   auto& p = ctx.participant();
-  paths_ = std::make_unique<dds::Reader<msg::PlannedPath>>(p, dds::topics::kPlannedPath);
-  states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState);
+  typename dds::Reader<msg::PlannedPath>::Options wake_on_path;
+  wake_on_path.on_event = [&ctx] { ctx.trigger(); };
+  typename dds::Reader<msg::VehicleState>::Options wake_on_state;
+  wake_on_state.on_event = [&ctx] { ctx.trigger(); };
+  paths_ = std::make_unique<dds::Reader<msg::PlannedPath>>(p, dds::topics::kPlannedPath, wake_on_path);
+  states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState, wake_on_state);
   goals_ = std::make_unique<dds::Reader<msg::MissionGoal>>(p, dds::topics::kMissionGoal);
   commands_ = std::make_unique<dds::Writer<msg::ActuatorCommand>>(p, dds::topics::kActuatorCommand);
   ctx.set_mode(control::mode_name(node_.mode()));
@@ -22,9 +26,13 @@ void AutopilotComponent::cycle(runtime::Context& ctx, double now) {
   std::vector<msg::PlannedPath> paths;
   paths_->take(paths, now);
   for (const auto& p : paths) node_.on_path(p, now);
-  double source = now;
-  msg::ActuatorCommand cmd = node_.step(ctx, now, source);
-  commands_->write(cmd, now, source);
+  // A command per state and per path; the rate keeps the fail-safe's clock when both stop.
+  if (states.empty() && paths.empty() && ctx.wake() == runtime::Wake::kInput) return;
+  Provenance from;
+  msg::ActuatorCommand cmd = node_.step(ctx, now, from);
+  const double t = ctx.now();
+  commands_->write(cmd, t, from.ping_s, from.nav_s);
+  node_.published(ctx, t, from, paths.empty() ? -1.0 : paths.back().header().stamp_s());
 }
 
 }  // namespace taut::components

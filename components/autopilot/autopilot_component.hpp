@@ -1,6 +1,6 @@
 #pragma once
-// taut-autopilot: the autopilot (AutopilotNode) behind DDS: the newest PlannedPath and
-// VehicleState in at 20 Hz, ActuatorCommand out. The MissionGoal may carry the current.
+// taut-autopilot: the autopilot (AutopilotNode) behind DDS: PlannedPath and VehicleState in,
+// an ActuatorCommand out on each of them (at least at 20 Hz). The MissionGoal may carry the current.
 
 #include <memory>
 
@@ -13,14 +13,13 @@ namespace taut::components {
 
 class AutopilotComponent : public runtime::Component {
  public:
-  explicit AutopilotComponent(const AutopilotComponentParams& p) : params_(p), node_(p) {}
-  runtime::Schedule schedule() const override { return {params_.rate_hz, false}; }
+  explicit AutopilotComponent(const AutopilotComponentParams& p) : node_(p) {}
+  runtime::Schedule schedule() const override { return node_.schedule(); }
   void configure(runtime::Context& ctx) override;
   void activate(runtime::Context& ctx) override { node_.start(ctx); }
   void cycle(runtime::Context& ctx, double now_s) override;
 
  private:
-  AutopilotComponentParams params_;
   AutopilotNode node_;
   std::unique_ptr<dds::Reader<msg::PlannedPath>> paths_;
   std::unique_ptr<dds::Reader<msg::VehicleState>> states_;

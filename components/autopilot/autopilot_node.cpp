@@ -1,5 +1,6 @@
 #include "components/autopilot/autopilot_node.hpp"
 
+#include <algorithm>
 #include <numbers>
 
 #include "components/autopilot/conversions.hpp"
@@ -45,18 +46,35 @@ void AutopilotNode::on_goal(const msg::MissionGoal& goal) {
   }
 }
 
-void AutopilotNode::on_state(const msg::VehicleState& s) { autopilot_.on_nav(from_msg(s), s.header().stamp_s()); }
+void AutopilotNode::on_state(const msg::VehicleState& s) {
+  autopilot_.on_nav(from_msg(s), s.header().stamp_s());
+  nav_stamp_s_ = s.header().stamp_s();
+}
 
 void AutopilotNode::on_path(const msg::PlannedPath& p, double now) {
   autopilot_.on_path(from_msg(p), now);
   path_source_stamp_s_ = p.header().source_stamp_s();
+  path_from_map_ = p.map_version() > 0;
 }
 
-msg::ActuatorCommand AutopilotNode::step(runtime::Status& ctx, double now, double& source_s) {
+void AutopilotNode::published(runtime::Status& st, double stamp_s, const Provenance& from,
+                              double path_stamp_s) {
+  st.add_latency("nav_age", stamp_s - from.nav_s);
+  if (path_stamp_s >= 0.0) st.add_latency("hop", stamp_s - path_stamp_s);
+  if (autopilot_.mode() != control::Mode::kTracking) return;
+  st.add_latency("ping_age", stamp_s - from.ping_s);
+  if (path_from_map_ && from.ping_s != reacted_ping_s_) {
+    st.add_latency("reaction", stamp_s - from.ping_s);
+    reacted_ping_s_ = from.ping_s;
+  }
+}
+
+msg::ActuatorCommand AutopilotNode::step(runtime::Status& ctx, double now, Provenance& from) {
   const control::AutopilotOutput out = autopilot_.update(now);
   msg::ActuatorCommand cmd = to_msg(out);
   const bool steering = out.mode == control::Mode::kTracking;
-  source_s = steering ? path_source_stamp_s_ : now;
+  from.ping_s = steering ? std::min(path_source_stamp_s_, now) : now;
+  from.nav_s = nav_stamp_s_ >= 0.0 ? std::min(nav_stamp_s_, now) : now;
 
   std::string mode = control::mode_name(out.mode);
   if (!out.course_feasible) mode += " CURRENT_TOO_STRONG";

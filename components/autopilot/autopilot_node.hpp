@@ -1,12 +1,16 @@
 #pragma once
 // The autopilot's logic on Taut's samples, without DDS: MissionGoal (the current to assume),
-// VehicleState and PlannedPath in, an ActuatorCommand out per cycle from control::Autopilot.
-// taut-autopilot wraps it with DDS; `taut sim` calls it directly.
+// VehicleState and PlannedPath in, an ActuatorCommand out per step from control::Autopilot.
+// It steps on each VehicleState (its control loop) and on each PlannedPath (so a new plan
+// reaches the rudder at once), and at least at rate_hz (the fail-safe's clock when inputs
+// stop). taut-autopilot wraps it with DDS; `taut sim` calls it directly.
 
 #include <string>
 
 #include "common/control/autopilot.hpp"
+#include "common/runtime/schedule.hpp"
 #include "common/runtime/status.hpp"
+#include "components/common/provenance.hpp"
 #include "taut/msg/actuator_command.h"
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/planned_path.h"
@@ -59,7 +63,9 @@ struct AutopilotComponentParams {
   control::SpeedControllerParams speed;
 
   template <class V> void describe(V& v) {
-    v.number("rate_hz", rate_hz, 20.0, 200.0, "ActuatorCommand rate, sim time [Hz]");
+    v.number("rate_hz", rate_hz, 20.0, 200.0,
+             "the least ActuatorCommand rate (it commands on each VehicleState and PlannedPath, and "
+             "at this rate once neither came for 1.5 periods), sim time [Hz]");
     v.section("current", current, "the current eq. 7 compensates for");
     v.section("fail_safe", fail_safe, "stale-path handling");
     v.section("heading", heading, "heading controller");
@@ -74,14 +80,27 @@ class AutopilotNode {
   void on_goal(const msg::MissionGoal& g);
   void on_state(const msg::VehicleState& s);
   void on_path(const msg::PlannedPath& p, double now);
-  // One cycle at sim time `now`: the command to publish; `source_s` gets its source stamp.
-  msg::ActuatorCommand step(runtime::Status& st, double now, double& source_s);
+  // One step at sim time `now`: the command to publish, and where its data came from (the
+  // ping behind the path it follows, `now` when not tracking; the state it steered from).
+  msg::ActuatorCommand step(runtime::Status& st, double now, Provenance& from);
   control::Mode mode() const { return autopilot_.mode(); }
+  // When it steps: on each VehicleState and PlannedPath, at least at rate_hz.
+  runtime::Schedule schedule() const { return {params_.rate_hz, true}; }
+  // The command of the last step went out at `stamp_s`; `path_stamp_s` is the stamp of the
+  // path taken for it (< 0: none). Into st's latencies [s, sim time]:
+  //   reaction  the ping to the first command derived from it (a path planned on a map);
+  //   hop       a path's stamp to the command it produced;
+  //   ping_age  every tracking command's stamp less its ping's;
+  //   nav_age   every command's stamp less its navigation state's.
+  void published(runtime::Status& st, double stamp_s, const Provenance& from, double path_stamp_s);
 
  private:
   AutopilotComponentParams params_;
   control::Autopilot autopilot_;
   double path_source_stamp_s_ = 0.0;
+  double nav_stamp_s_ = -1.0;  // of the newest VehicleState; < 0 before the first
+  bool path_from_map_ = false; // the newest path was planned on an ObstacleMap
+  double reacted_ping_s_ = -1.0;  // the ping of the last reaction measured
 };
 
 }  // namespace taut::components

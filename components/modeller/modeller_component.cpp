@@ -43,7 +43,10 @@ void ModellerComponent::cycle(runtime::Context& ctx, double now) {
   images_->take(images, now);
   msg::ObstacleMap out;
   for (const auto& img : images) {
-    if (node_.on_image(ctx, img, out)) maps_->write(out, now, img.ping_stamp_s());
+    if (!node_.on_image(ctx, img, out)) continue;
+    const double t = ctx.now();
+    maps_->write(out, t, img.ping_stamp_s(), img.ping_stamp_s());
+    ctx.add_latency("hop", t - img.header().stamp_s());  // image written to map written
   }
 }
 

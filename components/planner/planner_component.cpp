@@ -6,7 +6,9 @@ namespace taut::components {
 
 void PlannerComponent::configure(runtime::Context& ctx) {
   auto& p = ctx.participant();
-  maps_ = std::make_unique<dds::Reader<msg::ObstacleMap>>(p, dds::topics::kObstacleMap);
+  typename dds::Reader<msg::ObstacleMap>::Options wake;
+  wake.on_event = [&ctx] { ctx.trigger(); };
+  maps_ = std::make_unique<dds::Reader<msg::ObstacleMap>>(p, dds::topics::kObstacleMap, wake);
   states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState);
   goals_ = std::make_unique<dds::Reader<msg::MissionGoal>>(p, dds::topics::kMissionGoal);
   paths_ = std::make_unique<dds::Writer<msg::PlannedPath>>(p, dds::topics::kPlannedPath);
@@ -19,10 +21,16 @@ void PlannerComponent::cycle(runtime::Context& ctx, double now) {
   msg::VehicleState s;
   if (states_->take_latest(s, now)) node_.on_state(s);
   msg::ObstacleMap m;
-  if (maps_->take_latest(m, now)) node_.on_map(m);
-  double source = now;
-  msg::PlannedPath out = node_.step(ctx, now, source);
-  paths_->write(out, now, source);
+  const bool fresh = maps_->take_latest(m, now);
+  if (fresh) node_.on_map(m);
+  // One path per map; the rate is the watchdog for when maps stop coming. A wake that
+  // brought no map (a match event, or a map an earlier cycle already took) plans nothing.
+  if (!fresh && ctx.wake() == runtime::Wake::kInput) return;
+  Provenance from;
+  msg::PlannedPath out = node_.step(ctx, now, from);
+  const double t = ctx.now();
+  paths_->write(out, t, from.ping_s, from.nav_s);
+  if (fresh) ctx.add_latency("hop", t - m.header().stamp_s());  // map written to path written
 }
 
 }  // namespace taut::components

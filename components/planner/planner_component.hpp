@@ -1,8 +1,9 @@
 #pragma once
-// taut-planner: at 15 Hz, plans from the vehicle's navigation pose (q_init = q(t), Remark 2)
-// to the MissionGoal through the newest ObstacleMap's C-obstacles and known area, with the
-// mission's current, and publishes PlannedPath (psi_d, u_d, cost, status, planning time,
-// graph size). A cycle over its compute budget is counted in Health, never silently.
+// taut-planner: on each ObstacleMap, plans from the vehicle's newest navigation pose
+// (q_init = q(t), Remark 2) to the MissionGoal through the map's C-obstacles and known area,
+// with the mission's current, and publishes PlannedPath; without maps it replans at rate_hz
+// (15 Hz) through the last one. PlannedPath carries psi_d, u_d, cost, status, planning time and
+// graph size. A cycle over its compute budget is counted in Health, never silently.
 // The logic is PlannerNode's; this shell moves samples between it and DDS.
 
 #include <memory>
@@ -16,14 +17,13 @@ namespace taut::components {
 
 class PlannerComponent : public runtime::Component {
  public:
-  explicit PlannerComponent(const PlannerComponentParams& p) : params_(p), node_(p) {}
-  runtime::Schedule schedule() const override { return {params_.rate_hz, false}; }
+  explicit PlannerComponent(const PlannerComponentParams& p) : node_(p) {}
+  runtime::Schedule schedule() const override { return node_.schedule(); }
   void configure(runtime::Context& ctx) override;
   void activate(runtime::Context& ctx) override { node_.start(ctx); }
   void cycle(runtime::Context& ctx, double now_s) override;
 
  private:
-  PlannerComponentParams params_;
   PlannerNode node_;
   std::unique_ptr<dds::Reader<msg::ObstacleMap>> maps_;
   std::unique_ptr<dds::Reader<msg::VehicleState>> states_;

@@ -26,6 +26,13 @@ void PlannerNode::start(runtime::Status& st) {
   st.set_mode("NO_GOAL");
   st.set_counter("cycles_over_budget", 0);
   st.set_counter("no_path_cycles", 0);
+  st.set_counter("map_late_cycles", 0);
+}
+
+std::string PlannerNode::config_rate() const {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g Hz", params_.rate_hz);
+  return b;
 }
 
 void PlannerNode::on_goal(const msg::MissionGoal& g) {
@@ -51,10 +58,25 @@ void PlannerNode::on_map(const msg::ObstacleMap& m) {
   from_msg(m, cb_, known_);
 }
 
-msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, double& source_s) {
+msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance& from) {
   const auto t0 = std::chrono::steady_clock::now();
   msg::PlannedPath out;
-  double source = now;
+  from.ping_s = map_ ? std::min(map_->header().source_stamp_s(), now) : now;
+  from.nav_s = state_ ? std::min(state_->header().stamp_s(), now) : now;
+  // Without a map for longer than its deadline the plan goes on from the vehicle's motion
+  // through the last map; say so, as a silent sonar is a fault worth seeing.
+  const double map_age = map_ ? now - map_->header().stamp_s() : -1.0;
+  const bool map_late = map_age > runtime::Schedule::kWatchdogPeriods / params_.rate_hz;
+  std::string map_note;
+  if (!map_) {
+    map_note = "no ObstacleMap yet: planned at " + config_rate() + " through unknown water";
+  } else if (map_late) {
+    char b[160];
+    std::snprintf(b, sizeof b, "no ObstacleMap for %.2f s: replanned at %s from the vehicle's motion "
+                               "through the map of ping %.2f s", map_age, config_rate().c_str(),
+                  map_->header().source_stamp_s());
+    map_note = b;
+  }
   if (!goal_ || !state_) {
     out.status(msg::PATH_NO_GOAL);
     out.reason(!goal_ ? "no MissionGoal received yet" : "no VehicleState received yet");
@@ -67,7 +89,6 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, double& sou
     out.start_m().y(state_->nav().y_m());
     out.goal_m(goal_->goal_m());
     out.desired_speed_mps(0.0);
-    source = state_->header().stamp_s();
     ctx.set_mode("GOAL_REACHED");
   } else {
     planning::Problem pr;
@@ -98,9 +119,11 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, double& sou
                         plan.status == planning::Status::kWallFollowing;
     out.desired_speed_mps(moving ? goal_->desired_speed_mps() : 0.0);
     if (map_) out.map_version(map_->map_version());
-    source = std::min(state_->header().stamp_s(), map_ ? map_->header().source_stamp_s() : now);
     if (plan.status == planning::Status::kNoPath) ctx.set_counter("no_path_cycles", ++no_path_);
-    ctx.set_mode(std::string(planning::status_name(plan.status)) + (remark1_ok_ ? "" : " REMARK1_VIOLATED"));
+    if (map_late) ctx.set_counter("map_late_cycles", ++map_late_);
+    if (!map_note.empty() && out.reason().empty()) out.reason(map_note);
+    ctx.set_mode(std::string(planning::status_name(plan.status)) + (remark1_ok_ ? "" : " REMARK1_VIOLATED") +
+                 (map_late ? " MAP_LATE" : ""));
   }
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.planning_time_s(took);
@@ -109,7 +132,6 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, double& sou
     ctx.report_error("cycle took " + std::to_string(took) + " s, over the " +
                      std::to_string(params_.budget_s) + " s budget");
   }
-  source_s = std::min(source, now);
   return out;
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 // The planner's logic on Taut's samples, without DDS: the MissionGoal, VehicleState and
-// ObstacleMap in, a PlannedPath out per cycle. taut-planner wraps it with DDS readers and a
-// writer; `taut sim` calls it directly.
+// ObstacleMap in, a PlannedPath out per step. It steps on every ObstacleMap (from the newest
+// navigation pose), and without maps at its rate (Schedule: on trigger, at least at
+// rate_hz). taut-planner wraps it with DDS readers and a writer; `taut sim` calls it directly.
 
 #include <optional>
 
 #include "common/planning/planner.hpp"
+#include "common/runtime/schedule.hpp"
 #include "common/runtime/status.hpp"
+#include "components/common/provenance.hpp"
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/obstacle_map.h"
 #include "taut/msg/planned_path.h"
@@ -27,7 +30,9 @@ struct PlannerComponentParams {
   double wall_progress_m = 10.0;
 
   template <class V> void describe(V& v) {
-    v.number("rate_hz", rate_hz, 1.0, 100.0, "replanning rate, sim time [Hz]");
+    v.number("rate_hz", rate_hz, 1.0, 100.0,
+             "replanning rate without ObstacleMaps (it replans on each map, and from the vehicle's "
+             "motion at this rate once none came for 1.5 periods), sim time [Hz]");
     v.number("budget_s", budget_s, 0.001, 10.0,
              "compute budget of one cycle [s, wall]; cycles over it are counted in Health");
     v.number("turn_rate_max_deg_s", turn_rate_max_deg_s, 0.1, 90.0,
@@ -57,8 +62,11 @@ class PlannerNode {
   void on_goal(const msg::MissionGoal& g);
   void on_state(const msg::VehicleState& s) { state_ = s; }
   void on_map(const msg::ObstacleMap& m);
-  // One cycle at sim time `now`: the path to publish; `source_s` gets its source stamp.
-  msg::PlannedPath step(runtime::Status& st, double now, double& source_s);
+  // One plan at sim time `now`: the path to publish, and where its data came from (the ping
+  // of the map it used, or `now` before the first map; the state it planned from).
+  msg::PlannedPath step(runtime::Status& st, double now, Provenance& from);
+  // When it steps: on each map, at least at rate_hz.
+  runtime::Schedule schedule() const { return {params_.rate_hz, true}; }
 
  private:
   PlannerComponentParams params_;
@@ -67,7 +75,8 @@ class PlannerNode {
   std::optional<msg::VehicleState> state_;
   std::optional<msg::ObstacleMap> map_;
   geometry::MultiPolygon cb_, known_;
-  std::uint64_t over_budget_ = 0, no_path_ = 0;
+  std::string config_rate() const;
+  std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0;
   bool remark1_ok_ = true;
   bool goal_reached_ = false;  // latched until the next MissionGoal: the mission is complete
 };

@@ -31,7 +31,7 @@ void SonarComponent::cycle(runtime::Context& ctx, double now) {
   msg::VehicleState s;
   if (states_->take_latest(s, now)) node_.on_state(s);
   msg::SonarImage img;
-  if (node_.step(ctx, now, img)) images_->write(img, now, now);
+  if (node_.step(ctx, now, img)) images_->write(img, now, now, node_.state_stamp_s());
 }
 
 }  // namespace taut::components

@@ -44,6 +44,8 @@ class SonarNode {
     state_ = s;
     have_state_ = true;
   }
+  // The stamp of the VehicleState the pings are placed from.
+  double state_stamp_s() const { return state_.header().stamp_s(); }
   // One ping at sim time `now`; false (nothing to publish) without a fresh enough state.
   bool step(runtime::Status& st, double now, msg::SonarImage& out);
 

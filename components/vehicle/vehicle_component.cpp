@@ -16,7 +16,7 @@ void VehicleComponent::cycle(runtime::Context& ctx, double now) {
   msg::ActuatorCommand latest;
   if (commands_->take_latest(latest, now)) node_.on_command(latest, ctx, now);
   msg::VehicleState out = node_.step(ctx, now);
-  states_->write(out, now, now);
+  states_->write(out, now, now, now);
 }
 
 }  // namespace taut::components

@@ -49,8 +49,8 @@ TEST(PlannerProcess, PlansAroundTheMappedCObstacleAndReportsNoPath) {
   auto pump = [&](double seconds, const auto& done) {
     const double until = clock.now() + seconds;
     while (clock.now() < until) {
-      states.write(st, clock.now(), clock.now());
-      maps.write(map, clock.now(), clock.now());
+      states.write(st, clock.now(), clock.now(), clock.now());
+      maps.write(map, clock.now(), clock.now(), clock.now());
       paths.take(got, clock.now());
       if (done()) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(12));  // 20 Hz of sim time at warp 4
@@ -69,7 +69,7 @@ TEST(PlannerProcess, PlansAroundTheMappedCObstacleAndReportsNoPath) {
   goal.clearance_m(40);  // above 2 R_min = 34.4 m: no Remark 1 warning
   goal.current_speed_mps(0.5);
   goal.current_direction_rad(M_PI);
-  goals.write(goal, clock.now(), clock.now());
+  goals.write(goal, clock.now(), clock.now(), clock.now());
   ASSERT_TRUE(pump(10.0, [&] { return got.back().status() == msg::PATH_OK; })) << planner.err();
   const auto& p = got.back();
   EXPECT_EQ(p.map_version(), 7u);
@@ -83,7 +83,7 @@ TEST(PlannerProcess, PlansAroundTheMappedCObstacleAndReportsNoPath) {
   EXPECT_LT(p.planning_time_s(), 0.0667);
 
   goal.goal_m().x(50);  // inside the C-obstacle
-  goals.write(goal, clock.now(), clock.now());
+  goals.write(goal, clock.now(), clock.now(), clock.now());
   ASSERT_TRUE(pump(10.0, [&] { return got.back().status() == msg::PATH_NO_PATH; }));
   EXPECT_EQ(got.back().reason(), "the goal lies inside a C-obstacle");
   EXPECT_EQ(got.back().desired_speed_mps(), 0.0);

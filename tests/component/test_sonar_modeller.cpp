@@ -77,7 +77,7 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
       st.ground_velocity_mps().x(speed * std::cos(psi));
       st.ground_velocity_mps().y(speed * std::sin(psi));
       std::this_thread::sleep_until(clock.to_wall(next));
-      states.write(st, next, next);
+      states.write(st, next, next, next);
       flown.push_back({next, {x, y, psi}});
       maps.take(got, clock.now());
       images.take(imgs, clock.now());

@@ -64,7 +64,7 @@ class Rig {
         p.status(msg::PATH_OK);
         p.desired_heading_rad(heading);
         p.desired_speed_mps(1.5);
-        paths_.write(p, now(), now());
+        paths_.write(p, now(), now(), now());
         next_path_ = now() + 1.0 / 15.0;
       }
       states_.take(states, now());

@@ -115,7 +115,7 @@ int stream(dds::Participant& p, const std::string& topic, double rate, long stal
         const double now = std::chrono::duration<double>(
                                std::chrono::system_clock::now().time_since_epoch())
                                .count();
-        w.write(sample, now, now);
+        w.write(sample, now, now, now);
       }
       ++n;
     } while (pacer.next());
@@ -154,8 +154,8 @@ int garbage(const dds::ParticipantOptions& base, double rate) {
   do {
     raw_state->write(&truncated);
     raw_sonar->write(&huge);
-    state.write(nan_state, 1.0, 1.0);
-    state.write(valid, 2.0, 2.0);
+    state.write(nan_state, 1.0, 1.0, 1.0);
+    state.write(valid, 2.0, 2.0, 2.0);
   } while (pacer.next());
   raw.publisher()->delete_datawriter(raw_state);
   raw.publisher()->delete_datawriter(raw_sonar);

@@ -8,4 +8,4 @@ add_executable(taut main.cpp topic_commands.cpp health_command.cpp plan_command.
 target_include_directories(taut PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(taut PRIVATE taut::runtime taut::dds taut::util taut::planning
   taut::scenario taut::config taut::launch taut::recording
-  taut::plot taut::geometry taut::nodes taut::warnings)
+  taut::plot taut::geometry taut::nodes taut::analysis taut::warnings)

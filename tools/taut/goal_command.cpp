@@ -70,7 +70,7 @@ int goal(const std::vector<std::string>& args) {
     g.current_speed_mps(cv);
     g.current_direction_rad(cdir * std::numbers::pi / 180.0);
     g.use_current_estimate(a.has("estimate-current"));
-    writer.write(g, clock.now(), clock.now());
+    writer.write(g, clock.now(), clock.now(), clock.now());
     std::printf("MissionGoal '%s' published: goal (%g, %g), %g m/s, d_c %g m, current %g m/s toward %g deg\n",
                 g.mission_id().c_str(), gx, gy, speed, clearance, cv, cdir);
     std::fflush(stdout);

@@ -312,7 +312,7 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   g.current_speed_mps(mp.current.speed_mps);
   g.current_direction_rad(mp.current.direction_deg * kDeg);
   g.use_current_estimate(mp.current.use_estimate);
-  m.goal_writer->write(g, r.goal_sim_s, r.goal_sim_s);
+  m.goal_writer->write(g, r.goal_sim_s, r.goal_sim_s, r.goal_sim_s);
   m.watch.flying = true;
   m.db->set_meta("goal_sim_s", config::format_number(r.goal_sim_s));
   m.db->set_meta("goal_wall_s", std::to_string(wall_now()));

@@ -21,7 +21,7 @@ Running a system:
   taut run MISSION.yaml        fly a mission with every component on this machine; records
                                every sample, writes a summary and plots into a run folder
   taut sim MISSION.yaml        the same mission in one process, no DDS, deterministic, fast
-  taut soak --minutes N        fly a mission back to back; deadline misses, data age, outcomes
+  taut soak --minutes N        fly a mission back to back; deadline misses, ping age, outcomes
   taut plot RUN                redraw a run folder's plots and summary from its recording
   taut export RUN --topic T    one topic of a recording as CSV (--csv) or JSON lines (--json)
   taut replay RUN              republish a recording on a DDS domain with its recorded timing

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
@@ -60,7 +61,7 @@ TopicMisses& TopicMisses::operator+=(const TopicMisses& o) {
   return *this;
 }
 
-std::vector<double> data_ages(const RunData& d) {
+std::vector<double> ping_ages(const RunData& d) {
   const double goal_sim = meta_number(d, "goal_sim_s");
   std::vector<double> ages;
   for (const auto& c : d.commands) {
@@ -69,6 +70,22 @@ std::vector<double> data_ages(const RunData& d) {
     }
   }
   return ages;
+}
+
+analysis::ChainLatency chain_latency(const RunData& d) {
+  const double goal_sim = meta_number(d, "goal_sim_s");
+  const double end_sim = meta_number(d, "end_sim_s", std::numeric_limits<double>::infinity());
+  // Only what derives from a ping: paths planned on a map, commands sent while tracking.
+  std::vector<analysis::Stamped> paths, commands;
+  for (const auto& p : d.paths) {
+    if (p.map_version() > 0) paths.push_back({p.header().stamp_s(), p.header().source_stamp_s()});
+  }
+  for (const auto& c : d.commands) {
+    if (c.mode() == msg::AutopilotMode::AUTOPILOT_TRACKING) {
+      commands.push_back({c.header().stamp_s(), c.header().source_stamp_s()});
+    }
+  }
+  return analysis::trace_chain(d.ping_stamps_s, d.map_stamps, paths, commands, goal_sim, end_sim);
 }
 
 std::vector<double> planner_times(const RunData& d) {
@@ -102,6 +119,7 @@ RunData load_run(const std::string& db_path) {
       decode_into(r, d.goals, d.undecodable);
     } else if (r.topic == dds::topics::kObstacleMap.name) {
       last_map = r.cdr;  // only the newest is drawn
+      d.map_stamps.push_back({r.stamp_s, r.source_stamp_s});
     } else if (r.topic == dds::topics::kSonarImage.name) {
       d.ping_stamps_s.push_back(r.source_stamp_s);  // images are large: stamps only
     }
@@ -272,7 +290,26 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
     s.deadline_misses_unexplained += tm.offered + tm.requested - std::min(tm.offered + tm.requested, tm.misses_by_host);
   }
 
-  s.data_age_s = util::summarize(data_ages(d));
+  {
+    const analysis::ChainLatency chain = chain_latency(d);
+    auto wall = [&](std::vector<double> v) {
+      for (double& x : v) x /= s.warp;
+      return util::summarize(v);
+    };
+    s.reaction_s = wall(chain.reaction_s);
+    s.ping_to_map_s = wall(chain.ping_to_map_s);
+    s.map_to_path_s = wall(chain.map_to_path_s);
+    s.path_to_command_s = wall(chain.path_to_command_s);
+    s.pings = chain.pings;
+  }
+  s.ping_age_s = util::summarize(ping_ages(d));
+  {
+    std::vector<double> nav;
+    for (const auto& c : d.commands) {
+      if (c.header().stamp_s() >= goal_sim) nav.push_back(c.header().stamp_s() - c.header().nav_stamp_s());
+    }
+    s.nav_age_s = util::summarize(nav);
+  }
   s.planner_time_s = util::summarize(planner_times(d));
   for (const auto& [k, v] : d.meta) {
     if (k.rfind("restarts.", 0) == 0) s.restarts[k.substr(9)] = std::stoull(v);
@@ -323,7 +360,16 @@ std::string summary_json(const RunSummary& s) {
     w.key("max"); w.value(u.max);
     w.end_object();
   };
-  summary("data_age_s", s.data_age_s);
+  w.key("pings"); w.value(s.pings);
+  summary("reaction_s", s.reaction_s);
+  w.key("hops_s");
+  w.begin_object();
+  summary("ping_to_map", s.ping_to_map_s);
+  summary("map_to_path", s.map_to_path_s);
+  summary("path_to_command", s.path_to_command_s);
+  w.end_object();
+  summary("ping_age_s", s.ping_age_s);
+  summary("nav_age_s", s.nav_age_s);
   summary("planner_time_s", s.planner_time_s);
   w.key("planner_cycles_over_budget"); w.value(s.planner_cycles_over_budget);
   w.key("autopilot");
@@ -369,11 +415,23 @@ std::string summary_text(const RunSummary& s) {
                 s.min_clearance_m, s.required_clearance_m, s.clearance_ok ? "ok" : "VIOLATED",
                 s.nav_error_max_m);
   o << b;
+  if (s.runner != "sim") {  // one clock: every hop takes no time
+    std::snprintf(b, sizeof b,
+                  "  reaction (sonar ping to the first actuator command steering by it, wall time) p50 %.2f ms, "
+                  "p99 %.2f ms, max %.2f ms, %zu of %llu pings\n"
+                  "    hops p50/p99: ping to map %.2f/%.2f ms, map to path %.2f/%.2f ms, path to command %.2f/%.2f ms\n",
+                  s.reaction_s.p50 * 1e3, s.reaction_s.p99 * 1e3, s.reaction_s.max * 1e3, s.reaction_s.count,
+                  static_cast<unsigned long long>(s.pings), s.ping_to_map_s.p50 * 1e3, s.ping_to_map_s.p99 * 1e3,
+                  s.map_to_path_s.p50 * 1e3, s.map_to_path_s.p99 * 1e3, s.path_to_command_s.p50 * 1e3,
+                  s.path_to_command_s.p99 * 1e3);
+    o << b;
+  }
   std::snprintf(b, sizeof b,
-                "  data age (sonar ping to actuator command) p50 %.1f ms, p99 %.1f ms; planner "
-                "p50 %.2f ms, p99 %.2f ms, %llu cycles over budget\n",
-                s.data_age_s.p50 * 1e3, s.data_age_s.p99 * 1e3, s.planner_time_s.p50 * 1e3,
-                s.planner_time_s.p99 * 1e3,
+                "  age of each actuator command's data (sim time): ping p50 %.1f ms, p99 %.1f ms; navigation "
+                "p50 %.1f ms, p99 %.1f ms\n"
+                "  planner p50 %.2f ms, p99 %.2f ms, %llu cycles over budget\n",
+                s.ping_age_s.p50 * 1e3, s.ping_age_s.p99 * 1e3, s.nav_age_s.p50 * 1e3, s.nav_age_s.p99 * 1e3,
+                s.planner_time_s.p50 * 1e3, s.planner_time_s.p99 * 1e3,
                 static_cast<unsigned long long>(s.planner_cycles_over_budget));
   o << b;
   std::snprintf(b, sizeof b, "  autopilot: %llu SAFE_HOLD, %llu SAFE_STOP entries, %llu resumes\n",

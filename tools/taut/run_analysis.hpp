@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/analysis/chain_latency.hpp"
 #include "common/dds/types.hpp"
 #include "common/recording/run_db.hpp"
 #include "common/scenario/mission.hpp"
@@ -39,6 +40,7 @@ struct RunData {
   std::vector<msg::MissionGoal> goals;
   msg::ObstacleMap last_map;  // the newest map (map_version 0 if none)
   std::vector<double> ping_stamps_s;
+  std::vector<analysis::Stamped> map_stamps;  // every ObstacleMap's header stamps
   double sonar_range_m = 100, sonar_fov_rad = 1.5708;
   // Per topic, per writer: reception wall times (for gaps) and sequence numbers (for losses).
   struct Stream {
@@ -90,7 +92,12 @@ struct RunSummary {
   std::uint64_t host_stalls_one_cpu = 0;  // ... seen on one CPU only (of several watched)
   double host_stall_worst_s = 0;
   std::string stall_monitor;         // how the monitor ran (recording meta)
-  util::Summary data_age_s;     // ActuatorCommand stamp - source stamp, while tracking
+  // The chain's reaction after the goal (common/analysis/chain_latency.hpp) [s, wall]: the
+  // ping to the first command derived from it, and each hop on the way.
+  util::Summary reaction_s, ping_to_map_s, map_to_path_s, path_to_command_s;
+  std::uint64_t pings = 0;      // pings after the goal, of which reaction_s.count reached a command
+  util::Summary ping_age_s;     // [s, sim] ActuatorCommand stamp - its ping's, while tracking
+  util::Summary nav_age_s;      // [s, sim] ActuatorCommand stamp - its VehicleState's
   util::Summary planner_time_s; // PlannedPath planning_time_s
   std::uint64_t safe_hold_entries = 0, safe_stop_entries = 0, resumes = 0;
   std::map<std::string, std::uint64_t> restarts;  // per process, from the launcher
@@ -100,8 +107,10 @@ struct RunSummary {
 
 // A number from the recording's metadata (`fallback` if absent or not a number).
 double meta_number(const RunData& d, const std::string& key, double fallback = 0);
-// Sonar ping to actuator command, for every command sent while tracking after the goal.
-std::vector<double> data_ages(const RunData& d);
+// Sonar ping to actuator command [s, sim], for every command sent while tracking after the goal.
+std::vector<double> ping_ages(const RunData& d);
+// The chain traced by source stamps after the goal [s, sim] (the summary divides by the warp).
+analysis::ChainLatency chain_latency(const RunData& d);
 // planning_time_s of every path planned after the goal.
 std::vector<double> planner_times(const RunData& d);
 

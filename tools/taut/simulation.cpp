@@ -24,16 +24,22 @@ P mission_params(const char* name, const scenario::Mission& m, std::uint32_t see
 
 // Stamps a sample's header as a Writer would.
 template <class T>
-void stamp(T& sample, std::uint64_t& seq, double now, double source) {
+void stamp(T& sample, std::uint64_t& seq, double now, double ping, double nav) {
   sample.header().seq(++seq);
   sample.header().stamp_s(now);
-  sample.header().source_stamp_s(std::min(source, now));
+  sample.header().source_stamp_s(ping);
+  sample.header().nav_stamp_s(nav);
+}
+template <class T>
+void stamp(T& sample, std::uint64_t& seq, double now, const components::Provenance& from) {
+  stamp(sample, seq, now, from.ping_s, from.nav_s);
 }
 
 msg::Health health_of(const std::string& name, const runtime::Status& st, double now) {
   msg::Health h;
   h.header().stamp_s(now);
   h.header().source_stamp_s(now);
+  h.header().nav_stamp_s(now);
   h.component_name("taut-" + name);
   h.state(msg::ComponentState::STATE_FINALIZED);
   h.mode(st.mode());
@@ -91,20 +97,41 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
   auto& d = r.data;
   MissionJudge judge(mission);
   const double timeout = o.timeout_s > 0 ? o.timeout_s : mission.params.timeout_s;
-  // Periodic nodes by tick count, so no time drifts from summing periods.
-  struct Clock {
+  // The vehicle and the sonar tick by count, so no time drifts from summing periods; the
+  // planner and the autopilot run as their components do (runtime/schedule.hpp): on each
+  // input, and at their rate once inputs stop. Every sample reaches its readers at once.
+  struct Ticks {
     double period;
     std::uint64_t k = 0;
     double next() const { return static_cast<double>(k) * period; }
   };
-  Clock cv{1.0 / vp.rate_hz}, cs{1.0 / sonar.ping_rate_hz()}, cp{1.0 / pp.rate_hz}, ca{1.0 / ap.rate_hz};
+  Ticks cv{1.0 / vp.rate_hz}, cs{1.0 / sonar.ping_rate_hz()};
+  runtime::CycleTimer tp(planner.schedule(), 0.0), ta(autopilot.schedule(), 0.0);
   std::uint64_t seq_state = 0, seq_image = 0, seq_map = 0, seq_path = 0, seq_cmd = 0, seq_goal = 0;
   bool goal_sent = false;
   double now = 0.0;
+  auto command = [&](runtime::Wake why, double path_stamp_s) {
+    Provenance from;
+    msg::ActuatorCommand cmd = autopilot.step(as, now, from);
+    stamp(cmd, seq_cmd, now, from);
+    autopilot.published(as, now, from, path_stamp_s);
+    ta.ran(now, why);
+    vehicle.on_command(cmd, vs, now);
+    d.commands.push_back(cmd);
+  };
+  auto plan = [&](runtime::Wake why) {
+    Provenance from;
+    msg::PlannedPath path = planner.step(ps, now, from);
+    stamp(path, seq_path, now, from);
+    tp.ran(now, why);
+    autopilot.on_path(path, now);
+    command(runtime::Wake::kInput, now);
+    d.paths.push_back(std::move(path));
+  };
   while (true) {
-    now = std::min({cv.next(), cs.next(), cp.next(), ca.next()});
+    now = std::min({cv.next(), cs.next(), tp.next_s(), ta.next_s()});
     if (!goal_sent && now >= o.goal_at_s) {
-      stamp(goal, seq_goal, now, now);
+      stamp(goal, seq_goal, now, now, now);
       modeller.on_goal(goal);
       planner.on_goal(goal);
       autopilot.on_goal(goal);
@@ -114,7 +141,7 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
     if (cv.next() <= now) {
       ++cv.k;
       msg::VehicleState s = vehicle.step(vs, now);
-      stamp(s, seq_state, now, now);
+      stamp(s, seq_state, now, now, now);
       sonar.on_state(s);
       modeller.on_state(s);
       planner.on_state(s);
@@ -122,37 +149,25 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
       if (goal_sent) judge.check(s);
       d.states.push_back(s);
       if (goal_sent && (judge.reached() || judge.collided())) break;
+      command(runtime::Wake::kInput, -1.0);
     }
     if (cs.next() <= now) {
       ++cs.k;
       msg::SonarImage img;
       if (sonar.step(ss, now, img)) {
-        stamp(img, seq_image, now, now);
+        stamp(img, seq_image, now, now, sonar.state_stamp_s());
         if (o.record_pings) d.ping_stamps_s.push_back(img.ping_stamp_s());
         msg::ObstacleMap map;
         if (modeller.on_image(ms, img, map)) {
-          stamp(map, seq_map, now, img.ping_stamp_s());
+          stamp(map, seq_map, now, img.ping_stamp_s(), img.ping_stamp_s());
           planner.on_map(map);
           d.last_map = std::move(map);
+          plan(runtime::Wake::kInput);
         }
       }
     }
-    if (cp.next() <= now) {
-      ++cp.k;
-      double source = now;
-      msg::PlannedPath path = planner.step(ps, now, source);
-      stamp(path, seq_path, now, source);
-      autopilot.on_path(path, now);
-      d.paths.push_back(std::move(path));
-    }
-    if (ca.next() <= now) {
-      ++ca.k;
-      double source = now;
-      msg::ActuatorCommand cmd = autopilot.step(as, now, source);
-      stamp(cmd, seq_cmd, now, source);
-      vehicle.on_command(cmd, vs, now);
-      d.commands.push_back(cmd);
-    }
+    if (tp.due(now)) plan(runtime::Wake::kRate);
+    if (ta.due(now)) command(runtime::Wake::kRate, -1.0);
     if (goal_sent && now - o.goal_at_s > timeout) break;
   }
   const double goal_s = o.goal_at_s;

@@ -1,5 +1,5 @@
 // taut soak --minutes N: one system, launched once, flies a mission there and back for N wall
-// minutes; deadline misses, data age and planner time over every leg, and each process's CPU
+// minutes; deadline misses, ping age and planner time over every leg, and each process's CPU
 // and RSS over time (its growth per hour) from their Health.
 #include <chrono>
 #include <cmath>
@@ -60,7 +60,7 @@ struct Totals {
       worst_stall = std::max(worst_stall, s.host_stall_worst_s);
       safe_holds += s.safe_hold_entries;
       sim_s += s.travel_time_s;
-      const auto a_leg = data_ages(data), p_leg = planner_times(data);
+      const auto a_leg = ping_ages(data), p_leg = planner_times(data);
       ages.insert(ages.end(), a_leg.begin(), a_leg.end());
       plan.insert(plan.end(), p_leg.begin(), p_leg.end());
       std::printf("  leg %d: %s, %.1f s sim, deadline misses %llu (%llu not explained by the host)\n",
@@ -114,7 +114,7 @@ int soak(const std::vector<std::string>& args) {
                              "back (start to goal, goal to start, ...) for N wall minutes at --warp "
                              "W, with the same processes throughout. Reports deadline misses per "
                              "topic (from Health and the recordings, those the host's held CPU time "
-                             "explains told apart), data age and planner time percentiles over all legs, each "
+                             "explains told apart), ping age and planner time percentiles over all legs, each "
                              "leg's outcome, and each process's CPU and RSS over time with RSS "
                              "growth per hour (fitted after the first leg). Exit 0 when every leg "
                              "reached its goal (the last may be cut by the end), every miss was the "
@@ -231,7 +231,7 @@ int soak(const std::vector<std::string>& args) {
   std::snprintf(b, sizeof b,
                 "  deadline misses %llu, not explained by the host %llu; host held the most-held CPU %.0f ms (%.2f %%); stalls %llu (worst %.1f ms, %llu of one CPU "
                 "only); SAFE_HOLD entries %llu\n"
-                "  data age p50 %.1f ms p99 %.1f ms; planner p50 %.2f ms p99 %.2f ms\n",
+                "  ping age p50 %.1f ms p99 %.1f ms; planner p50 %.2f ms p99 %.2f ms\n",
                 static_cast<unsigned long long>(totals.misses), static_cast<unsigned long long>(totals.unexplained),
                 totals.host_held_s * 1e3, totals.wall_s > 0 ? 100 * totals.host_held_s / totals.wall_s : 0.0,
                 static_cast<unsigned long long>(totals.stalls), totals.worst_stall * 1e3,
@@ -265,8 +265,8 @@ int soak(const std::vector<std::string>& args) {
   w.key("host_stalls"); w.value(totals.stalls);
   w.key("host_stalls_one_cpu"); w.value(totals.stalls_one_cpu);
   w.key("host_stall_worst_s"); w.value(totals.worst_stall);
-  w.key("data_age_p50_s"); w.value(age.p50);
-  w.key("data_age_p99_s"); w.value(age.p99);
+  w.key("ping_age_p50_s"); w.value(age.p50);
+  w.key("ping_age_p99_s"); w.value(age.p99);
   w.key("planner_p50_s"); w.value(pt.p50);
   w.key("planner_p99_s"); w.value(pt.p99);
   w.key("stop_ms"); w.value(stop_ms);
