@@ -149,7 +149,7 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
           ctx.report_error(std::string("cycle: ") + e.what());
         }
         cycles.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        timer.ran(now, why);
+        if (!ctx.was_idle()) timer.ran(now, why);
       }
       now = clock.now();
       if (now >= next_health) {

@@ -45,13 +45,21 @@ class Context : public Status {
   bool triggered() const { return triggered_.load(); }
   // Why the current cycle runs (set by the executor before cycle()).
   Wake wake() const { return wake_; }
-  void set_wake(Wake w) { wake_ = w; }
+  void set_wake(Wake w) {
+    wake_ = w;
+    idle_ = false;
+  }
+  // The cycle found no new input (a wake by a match event, or by data an earlier cycle took):
+  // it does not hold the rate's watchdog off.
+  void idle() { idle_ = true; }
+  bool was_idle() const { return idle_; }
 
  private:
   dds::Participant& participant_;
   const Clock& clock_;
   std::atomic<bool> triggered_{false};
   Wake wake_ = Wake::kRate;
+  bool idle_ = false;
 };
 
 class Component {

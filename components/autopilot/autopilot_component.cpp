@@ -27,7 +27,10 @@ void AutopilotComponent::cycle(runtime::Context& ctx, double now) {
   paths_->take(paths, now);
   for (const auto& p : paths) node_.on_path(p, now);
   // A command per state and per path; the rate keeps the fail-safe's clock when both stop.
-  if (states.empty() && paths.empty() && ctx.wake() == runtime::Wake::kInput) return;
+  if (states.empty() && paths.empty() && ctx.wake() == runtime::Wake::kInput) {
+    ctx.idle();
+    return;
+  }
   Provenance from;
   msg::ActuatorCommand cmd = node_.step(ctx, now, from);
   const double t = ctx.now();

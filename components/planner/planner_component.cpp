@@ -25,7 +25,10 @@ void PlannerComponent::cycle(runtime::Context& ctx, double now) {
   if (fresh) node_.on_map(m);
   // One path per map; the rate is the watchdog for when maps stop coming. A wake that
   // brought no map (a match event, or a map an earlier cycle already took) plans nothing.
-  if (!fresh && ctx.wake() == runtime::Wake::kInput) return;
+  if (!fresh && ctx.wake() == runtime::Wake::kInput) {
+    ctx.idle();
+    return;
+  }
   Provenance from;
   msg::PlannedPath out = node_.step(ctx, now, from);
   const double t = ctx.now();

@@ -4,6 +4,7 @@
 // and back. Everything runs time-warped, with every time below in sim seconds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -64,7 +65,7 @@ class Rig {
         p.status(msg::PATH_OK);
         p.desired_heading_rad(heading);
         p.desired_speed_mps(1.5);
-        paths_.write(p, now(), now(), now());
+        paths_.write(p, now(), frozen_ping_s >= 0 ? frozen_ping_s : now(), now());
         next_path_ = now() + 1.0 / 15.0;
       }
       states_.take(states, now());
@@ -81,6 +82,7 @@ class Rig {
 
   double heading = 0.0;
   bool publishing = true;
+  double frozen_ping_s = -1.0;  // >= 0: the paths' source ping stays this (a silent sonar)
   std::vector<msg::VehicleState> states;
   std::vector<msg::ActuatorCommand> commands;
 
@@ -210,6 +212,79 @@ TEST(VehicleAutopilot, WithheldPathsDriveTheSafeModesAndBack) {
   EXPECT_EQ(counter("safe_hold_entries"), 1);
   EXPECT_EQ(counter("safe_stop_entries"), 1);
   std::filesystem::remove(config);
+}
+
+// The sonar goes silent: the planner plans on through the last map, so paths keep coming but
+// their ping ages. The autopilot's fail-safe takes them as stale once the ping is older than
+// max_data_age_s (1 s): the same timing as when it ran on a clock.
+TEST(VehicleAutopilot, PathsFromASilentSonarAgeIntoSafeHold) {
+  Rig rig(23);
+  ASSERT_TRUE(rig.run(40.0, [&] {
+    return !rig.commands.empty() && rig.commands.back().mode() == msg::AUTOPILOT_TRACKING;
+  })) << rig.autopilot().err();
+  rig.frozen_ping_s = rig.now();
+  ASSERT_TRUE(rig.run(5.0, [&] { return rig.commands.back().mode() == msg::AUTOPILOT_SAFE_HOLD; }));
+  const double hold_after = rig.now() - rig.frozen_ping_s;
+  std::printf("[ measure ] ping frozen: SAFE_HOLD after %.2f s (sim), max_data_age_s 1.0\n", hold_after);
+  EXPECT_GT(hold_after, 1.0);
+  EXPECT_LT(hold_after, 1.3);  // a path or state period, and transport
+}
+
+// The test as the vehicle and the planner, the autopilot alone: states at 20 Hz, and a path
+// (from a map, with its own ping) half a state period after every other state. Each path is
+// commanded before the next state is due; before, the path waited for the 20 Hz tick.
+TEST(Autopilot, EachFreshPathIsCommandedBeforeTheNextState) {
+  constexpr double kWarp = 0.5;  // half a state period is 50 ms of wall time
+  const int domain = test::private_domain(26);
+  const double epoch = test::epoch_now();
+  const runtime::Clock clock(kWarp, epoch);
+  auto participant = test::test_participant(domain, kWarp);
+  dds::Writer<msg::VehicleState> states(*participant, dds::topics::kVehicleState);
+  dds::Writer<msg::PlannedPath> paths(*participant, dds::topics::kPlannedPath);
+  dds::Reader<msg::ActuatorCommand> commands(*participant, dds::topics::kActuatorCommand);
+  Process autopilot({test::bin("taut-autopilot"), "--domain", std::to_string(domain), "--warp",
+                     std::to_string(kWarp), "--epoch", std::to_string(epoch)});
+  msg::VehicleState st;
+  st.u_mps(1.5);
+  std::vector<msg::ActuatorCommand> got;
+  std::vector<double> pings;       // of the paths written, in order
+  int checked = 0, late = 0, tracking_from = -1;
+  double next_state = clock.now();
+  const double until = clock.now() + 25.0;
+  for (int k = 0; clock.now() < until; ++k) {
+    std::this_thread::sleep_until(clock.to_wall(next_state));
+    commands.take(got, clock.now());
+    // The path written half a period ago: commanded by now?
+    if (!pings.empty() && k % 2 == 1) {
+      const double ping = pings.back();
+      const bool commanded = std::any_of(got.begin(), got.end(), [&](const msg::ActuatorCommand& c) {
+        return c.mode() == msg::AUTOPILOT_TRACKING && c.header().source_stamp_s() == ping;
+      });
+      if (tracking_from < 0 && commanded) tracking_from = static_cast<int>(pings.size());
+      if (tracking_from >= 0) {
+        ++checked;
+        late += !commanded;
+      }
+      if (checked >= 60) break;
+    }
+    const double now = clock.now();
+    states.write(st, now, now, now);
+    next_state += 0.05;
+    if (k % 2 == 0) {
+      std::this_thread::sleep_until(clock.to_wall(next_state - 0.025));
+      msg::PlannedPath p;
+      p.status(msg::PATH_OK);
+      p.desired_speed_mps(1.5);
+      p.map_version(1);
+      const double t = clock.now();
+      pings.push_back(t - 0.01);
+      paths.write(p, t, pings.back(), now);
+    }
+  }
+  std::printf("[ measure ] %d paths while tracking, %d commanded only after the next state\n", checked,
+              late);
+  ASSERT_GE(checked, 60) << autopilot.err();
+  EXPECT_EQ(late, 0);
 }
 
 }  // namespace

@@ -77,6 +77,7 @@ TEST(Reflect, VisitListsEveryIdlMemberInOrder) {
       {"LateGap", visited_names<msg::LateGap>()},
       {"TopicHealth", visited_names<msg::TopicHealth>()},
       {"Counter", visited_names<msg::Counter>()},
+      {"Latency", visited_names<msg::Latency>()},
       {"Health", visited_names<msg::Health>()},
   };
   EXPECT_EQ(idl.size(), cpp.size()) << "a struct in the IDL has no visit() (or the reverse)";
