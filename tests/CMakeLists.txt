@@ -67,7 +67,8 @@ add_dependencies(taut_system_tests taut taut-sonar taut-modeller taut-planner ta
 gtest_discover_tests(taut_system_tests PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
   DISCOVERY_TIMEOUT 30)
 
-# perf: benchmarks (tools/bench). They report medians and spread; they assert nothing.
+# perf: benchmarks (tools/bench). They report medians and spread; the only verdicts are budgets
+# stated beside them (bench_reaction), never a unit test asserting on wall time.
 find_package(benchmark REQUIRED)
 add_executable(taut_bench_codec perf/bench_codec.cpp)
 target_link_libraries(taut_bench_codec PRIVATE taut::dds benchmark::benchmark taut::warnings)
@@ -109,3 +110,10 @@ add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host
   TIMEOUT 120)
+
+# perf: the chain's reaction over DDS (issue 14's budgets): five 60 s runs at warp 1, one
+# whole mission at warp 4; about 8 minutes. Prints each budget's verdict and fails on a miss.
+add_test(NAME bench_reaction
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perf/reaction.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench_reaction PROPERTIES LABELS perf RESOURCE_LOCK dds_host RUN_SERIAL TRUE
+  TIMEOUT 900)

@@ -191,6 +191,17 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   std::printf("[ measure ] Health samples missing from the recording by seq: %g of %g\n",
               json_number(json, "samples_missing_by_seq", "taut/health"), json_number(json, "samples", "taut/health"));
   EXPECT_GT(json_number(json, "p99", "planner_time_s"), 0);
+  // The chain reacts on arrival: a ping reaches the rudder's command in compute and transport
+  // time, milliseconds; waiting for periodic ticks made it 60-110 ms. The bound is generous so
+  // that this VM's noise does not fail it; the budget (p99 <= 10 ms at warp 4) is the perf
+  // tier's (tests/perf/reaction.sh).
+  const double reaction_p99 = json_number(json, "p99", "reaction_s");
+  std::printf("[ measure ] reaction (ping to command, wall): p50 %.2f ms, p99 %.2f ms over %g pings\n",
+              json_number(json, "p50", "reaction_s") * 1e3, reaction_p99 * 1e3,
+              json_number(json, "count", "reaction_s"));
+  EXPECT_GT(json_number(json, "count", "reaction_s"), 0.9 * json_number(json, "pings"));
+  EXPECT_GT(reaction_p99, 0.0);
+  EXPECT_LT(reaction_p99, 0.025);
   for (const char* f : {"map.png", "map.svg", "heading.png", "heading.svg", "summary.txt",
                         "recording.sqlite", "system.yaml", "logs/planner.log"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;

@@ -51,6 +51,13 @@ void print_table(const std::map<std::string, msg::Health>& latest, bool per_topi
                 static_cast<unsigned long long>(t.lost), static_cast<unsigned long long>(t.rejected),
                 static_cast<unsigned long long>(h.errors()),
                 h.last_error().empty() ? "-" : h.last_error().c_str());
+    if (!h.latencies().empty()) {  // wall ms: reaction, hop, ages of what it publishes
+      std::printf("    latency ms (p50/p99/max):");
+      for (const auto& l : h.latencies()) {
+        std::printf(" %s %.2f/%.2f/%.2f", l.name().c_str(), l.p50_s() * 1e3, l.p99_s() * 1e3, l.max_s() * 1e3);
+      }
+      std::printf("\n");
+    }
     if (per_topic) {
       for (const auto& e : h.topics()) {
         std::printf("    %-6s %-24s matched %u samples %llu deadline %.0fms misses %llu late_gaps %llu "
