@@ -10,7 +10,7 @@
 // water, low-pass filtered (beyond the paper).
 //
 // Fail-safe: paths are fresh while they keep arriving within path_deadline_s (at most
-// max_deadline_misses deadlines missed in a row) and their data age (now - source stamp)
+// max_deadline_misses deadlines missed in a row) and their ping age (now - source stamp)
 // stays within max_data_age_s. When they stop being fresh the autopilot enters SAFE_HOLD
 // (hold the last course at safe_speed_mps), then SAFE_STOP after safe_hold_s (propeller off,
 // rudder neutral). A fresh PATH_NO_PATH, or navigation older than max_nav_age_s, stops at
@@ -33,7 +33,7 @@ struct PathInput {
   PathKind kind = PathKind::kFollow;
   double course_rad = 0.0;      // psi_d: course over ground to make good
   double speed_mps = 0.0;       // u_d: speed through water
-  double source_stamp_s = 0.0;  // oldest source sample behind the path (sim time)
+  double source_stamp_s = 0.0;  // the sonar ping behind the path (sim time)
 };
 
 // What navigation said (from VehicleState).

@@ -18,7 +18,7 @@ void HeadingController::reset(double psi, double r) {
 
 double HeadingController::update(double psi_cmd, double psi, double r, double u, double dt) {
   if (!initialised_) reset(psi, r);
-  if (dt <= 0.0) dt = 1e-3;
+  dt = std::max(dt, 0.0);  // two updates at one instant: no time passed between them
 
   // Reference model: rate- and acceleration-limited approach to the commanded heading.
   const double e_ref = wrap_angle(psi_cmd - psi_ref_);

@@ -3,7 +3,11 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -16,15 +20,14 @@ using eprosima::fastrtps::Duration_t;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
 // Fast DDS 2.9 runs deadline and lease timers in whole milliseconds: below a few ms a scaled
-// QoS turns into a storm of false misses, so refuse the warp instead.
-constexpr long double kMinScaledS = 0.005L;
+// QoS turns into a storm of false misses, so refuse the warp instead (kMinScaledS).
 
 Duration_t scaled(const Duration_t& d, double warp, const std::string& what) {
   if (d == eprosima::fastrtps::c_TimeInfinite) return d;
   const long double s = static_cast<long double>(d.seconds) +
                         static_cast<long double>(d.nanosec) * 1e-9L;
   const long double out = s / static_cast<long double>(warp);
-  if (out < kMinScaledS || out > 2.0e9L) {
+  if (out < static_cast<long double>(kMinScaledS) || out > 2.0e9L) {
     throw DdsError(what + " of " + std::to_string(static_cast<double>(s)) + " s at warp " +
                    std::to_string(warp) + " would be " + std::to_string(static_cast<double>(out)) +
                    " s, outside [0.005 s, 2e9 s]: use a smaller warp");
@@ -74,6 +77,40 @@ void load_qos_file(const std::string& path) {
     throw DdsError(path + ": Fast DDS could not parse the QoS profile file");
   }
   loaded.insert(path);
+}
+
+WarpLimit warp_limit(const std::string& qos_file) {
+  namespace xml = eprosima::fastrtps::xmlparser;
+  load_qos_file(qos_file);
+  WarpLimit out;
+  out.max_warp = std::numeric_limits<double>::infinity();
+  auto consider = [&](const Duration_t& d, const std::string& what) {
+    const double s = seconds_or_zero(d);
+    if (s <= 0) return;
+    if (s / kMinScaledS < out.max_warp) {
+      out.max_warp = s / kMinScaledS;
+      char b[64];
+      std::snprintf(b, sizeof b, " %g s", s);
+      out.limited_by = what + b;
+    }
+  };
+  for (const auto& t : topics::kAll) {
+    const std::string profile(t.qos_profile);
+    eprosima::fastrtps::PublisherAttributes w;
+    if (xml::XMLProfileManager::fillPublisherAttributes(profile, w, false) == xml::XMLP_ret::XML_OK) {
+      const std::string name = "data_writer profile '" + profile + "': ";
+      consider(w.qos.m_deadline.period, name + "deadline");
+      consider(w.qos.m_liveliness.lease_duration, name + "liveliness lease");
+      consider(w.qos.m_liveliness.announcement_period, name + "liveliness announcement");
+    }
+    eprosima::fastrtps::SubscriberAttributes r;
+    if (xml::XMLProfileManager::fillSubscriberAttributes(profile, r, false) == xml::XMLP_ret::XML_OK) {
+      const std::string name = "data_reader profile '" + profile + "': ";
+      consider(r.qos.m_deadline.period, name + "deadline");
+      consider(r.qos.m_liveliness.lease_duration, name + "liveliness lease");
+    }
+  }
+  return out;
 }
 
 Participant::Participant(ParticipantOptions options) : options_(std::move(options)) {

@@ -51,6 +51,16 @@ void load_qos_file(const std::string& path);
 // A QoS duration in seconds; 0 for an infinite one (no deadline).
 double seconds_or_zero(const eprosima::fastrtps::Duration_t& d);
 
+// The highest warp a QoS file allows: every deadline, liveliness lease and announcement period
+// of the Taut topics' profiles, divided by the warp, must stay at or above kMinScaledS (Fast DDS
+// 2.9 runs its timers in whole milliseconds). `limited_by` names the shortest of them.
+inline constexpr double kMinScaledS = 0.005;
+struct WarpLimit {
+  double max_warp = 0;
+  std::string limited_by;  // e.g. "data_writer profile 'taut.vehicle_state': deadline 0.075 s"
+};
+WarpLimit warp_limit(const std::string& qos_file);
+
 class Participant {
  public:
   explicit Participant(ParticipantOptions options);

@@ -160,6 +160,7 @@ template <class V> void visit(V& v, Counter& m) {
 }
 template <class V> void visit(V& v, Latency& m) {
   v.field("name", m.name());
+  v.field("sim_time", m.sim_time());
   v.field("count", m.count());
   v.field("p50_s", m.p50_s());
   v.field("p99_s", m.p99_s());

@@ -215,6 +215,24 @@ void finish(Search& out, const std::vector<double>& g, const std::vector<int>& p
 
 bool enters(const MultiPolygon& cb, const Point& a, const Point& b) { return Obstacles(cb).enters(a, b); }
 
+double time_to_disc(const Plan& plan, const Point& goal, double radius) {
+  double t = 0;
+  for (const auto& s : plan.segments) {
+    // |a + u (b - a) - g| = radius, the smallest u in [0, 1].
+    const double dx = s.end.x() - s.start.x(), dy = s.end.y() - s.start.y();
+    const double fx = s.start.x() - goal.x(), fy = s.start.y() - goal.y();
+    const double a = dx * dx + dy * dy, b = 2 * (fx * dx + fy * dy), c = fx * fx + fy * fy - radius * radius;
+    if (c <= 0) return t;  // starts inside
+    const double disc = b * b - 4 * a * c;
+    if (a > 0 && disc >= 0) {
+      const double u = (-b - std::sqrt(disc)) / (2 * a);
+      if (u >= 0 && u <= 1) return t + u * s.travel_time_s;
+    }
+    t += s.travel_time_s;
+  }
+  return t;
+}
+
 namespace {
 // A* over CB prepared once per planning cycle (the cycle's searches share it).
 Search astar_over(const Obstacles& obs, const Problem& pr, Side restrict_to, double f_limit) {

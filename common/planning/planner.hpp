@@ -159,4 +159,10 @@ Graph rb_visibility_graph(const Problem& problem);
 // True when segment a-b enters the interior of CB (touching its boundary is allowed).
 bool enters(const geometry::MultiPolygon& cb, const geometry::Point& a, const geometry::Point& b);
 
+// The travelling time (eq. 6) along `plan` until it first comes within `radius` of `goal`: the
+// end condition a flight is judged by (the goal disc), not the goal point. Along a straight
+// segment under a uniform current the ground speed is constant, so the time is the segment's
+// share by length. The whole cost if the path never comes that close; 0 if it starts inside.
+double time_to_disc(const Plan& plan, const geometry::Point& goal, double radius);
+
 }  // namespace taut::planning

@@ -77,8 +77,10 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
     msg::Latency m;
     m.name(l.name);
     m.count(l.count);
-    // Components measure in sim time; a monitor wants the wall time it took.
-    const double warp = ctx.clock().warp();
+    // Components measure in sim time; a latency is compute and transport, so wall time; an age
+    // stays sim time, as the limits it is held to are.
+    const double warp = l.age ? 1.0 : ctx.clock().warp();
+    m.sim_time(l.age);
     m.p50_s(l.p50_s / warp);
     m.p99_s(l.p99_s / warp);
     m.max_s(l.max_s / warp);
@@ -143,13 +145,17 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
         const Wake why = by_trigger ? Wake::kInput : Wake::kRate;
         ctx.set_wake(why);
         const auto t0 = std::chrono::steady_clock::now();
+        bool took_input = false;
         try {
-          comp->cycle(ctx, now);
+          took_input = comp->cycle(ctx, now);
         } catch (const std::exception& e) {
           ctx.report_error(std::string("cycle: ") + e.what());
         }
-        cycles.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        if (!ctx.was_idle()) timer.ran(now, why);
+        // A wake that found nothing did no work: it is not a cycle of the statistics.
+        if (took_input || why == Wake::kRate) {
+          cycles.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        timer.ran(now, why, took_input);
       }
       now = clock.now();
       if (now >= next_health) {

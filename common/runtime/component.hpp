@@ -45,21 +45,13 @@ class Context : public Status {
   bool triggered() const { return triggered_.load(); }
   // Why the current cycle runs (set by the executor before cycle()).
   Wake wake() const { return wake_; }
-  void set_wake(Wake w) {
-    wake_ = w;
-    idle_ = false;
-  }
-  // The cycle found no new input (a wake by a match event, or by data an earlier cycle took):
-  // it does not hold the rate's watchdog off.
-  void idle() { idle_ = true; }
-  bool was_idle() const { return idle_; }
+  void set_wake(Wake w) { wake_ = w; }
 
  private:
   dds::Participant& participant_;
   const Clock& clock_;
   std::atomic<bool> triggered_{false};
   Wake wake_ = Wake::kRate;
-  bool idle_ = false;
 };
 
 class Component {
@@ -68,7 +60,9 @@ class Component {
   virtual Schedule schedule() const = 0;
   virtual void configure(Context& ctx) = 0;  // create readers and writers
   virtual void activate(Context& /*ctx*/) {}
-  virtual void cycle(Context& ctx, double now_s) = 0;
+  // One cycle; returns whether it found new input (schedule.hpp: what holds a triggered
+  // schedule's watchdog off). ctx.wake() says why it runs.
+  virtual bool cycle(Context& ctx, double now_s) = 0;
   virtual void deactivate(Context& /*ctx*/) {}
 };
 

@@ -33,16 +33,17 @@ class CycleTimer {
   double next_s() const { return next_; }
   bool due(double now_s) const { return now_s >= next_; }
 
-  // A cycle ran at `now_s` because of `why`.
-  void ran(double now_s, Wake why) {
+  // A cycle ran at `now_s`, woken for `why`; `took_input`: it found new input. Rate wakes
+  // advance by a period; new input holds a triggered schedule's watchdog off 1.5 periods (a
+  // wake that found nothing, a match event or data an earlier cycle took, does not).
+  void ran(double now_s, Wake why, bool took_input) {
     if (period_ <= 0.0) return;
-    if (why == Wake::kInput) {
-      if (on_trigger_) next_ = now_s + Schedule::kWatchdogPeriods * period_;
-      return;
+    if (why == Wake::kRate) {
+      next_ += period_;
+      // Fell behind by more than a period: skip the missed ticks rather than burst.
+      if (next_ < now_s) next_ = now_s + period_;
     }
-    next_ += period_;
-    // Fell behind by more than a period: skip the missed ticks rather than burst.
-    if (next_ < now_s) next_ = now_s + period_;
+    if (took_input && on_trigger_) next_ = now_s + Schedule::kWatchdogPeriods * period_;
   }
 
  private:

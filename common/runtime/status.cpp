@@ -58,24 +58,24 @@ std::uint64_t Status::counter(const std::string& name) const {
   return 0;
 }
 
-void Status::add_latency(const std::string& name, double seconds) {
+void Status::add(const std::string& name, double sim_s, bool age) {
   std::lock_guard lock(mutex_);
-  for (auto& [n, w] : latencies_) {
-    if (n == name) {
-      w.add(seconds);
+  for (auto& l : latencies_) {
+    if (l.name == name) {
+      l.window.add(sim_s);
       return;
     }
   }
-  latencies_.emplace_back(name, util::Window(1000));
-  latencies_.back().second.add(seconds);
+  latencies_.push_back({name, age, util::Window(1000)});
+  latencies_.back().window.add(sim_s);
 }
 
 std::vector<Status::LatencyStats> Status::latencies() const {
   std::lock_guard lock(mutex_);
   std::vector<LatencyStats> out;
-  for (const auto& [n, w] : latencies_) {
-    const util::Summary s = w.summary();
-    out.push_back({n, w.total_count(), s.p50, s.p99, w.all_time_max()});
+  for (const auto& l : latencies_) {
+    const util::Summary s = l.window.summary();
+    out.push_back({l.name, l.age, l.window.total_count(), s.p50, s.p99, l.window.all_time_max()});
   }
   return out;
 }

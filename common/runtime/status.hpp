@@ -35,14 +35,18 @@ class Status {
   std::vector<std::pair<std::string, std::uint64_t>> counters() const;
   std::uint64_t counter(const std::string& name) const;  // 0 if never set
 
-  // A latency of what the component publishes, e.g. "reaction" or "hop" [s, sim time]
-  // (created on first use, kept in order; the window holds the last 1000).
-  void add_latency(const std::string& name, double seconds);
+  // A latency of what the component publishes, e.g. "reaction" or "hop": compute and
+  // transport, which Health reports in wall time. Given in sim time, as every time here.
+  void add_latency(const std::string& name, double sim_s) { add(name, sim_s, false); }
+  // An age of the data behind what it publishes, e.g. "nav_age": how stale it is against the
+  // vehicle's motion, which Health reports in sim time (the fail-safe's limits are sim time).
+  void add_age(const std::string& name, double sim_s) { add(name, sim_s, true); }
   struct LatencyStats {
     std::string name;
+    bool age = false;                // true: an age (sim time); false: a latency (wall in Health)
     std::uint64_t count = 0;         // since start
-    double p50_s = 0, p99_s = 0;     // over the window
-    double max_s = 0;                // since start
+    double p50_s = 0, p99_s = 0;     // [s, sim time] over the window (the last 1000)
+    double max_s = 0;                // [s, sim time] since start
   };
   std::vector<LatencyStats> latencies() const;
 
@@ -53,7 +57,13 @@ class Status {
   std::string mode_;
   std::string last_error_;
   std::vector<std::pair<std::string, std::uint64_t>> counters_;
-  std::vector<std::pair<std::string, util::Window>> latencies_;
+  void add(const std::string& name, double sim_s, bool age);
+  struct Series {
+    std::string name;
+    bool age;
+    util::Window window;
+  };
+  std::vector<Series> latencies_;
 };
 
 }  // namespace taut::runtime

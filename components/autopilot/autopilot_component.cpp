@@ -17,7 +17,7 @@ void AutopilotComponent::configure(runtime::Context& ctx) {
   ctx.set_mode(control::mode_name(node_.mode()));
 }
 
-void AutopilotComponent::cycle(runtime::Context& ctx, double now) {
+bool AutopilotComponent::cycle(runtime::Context& ctx, double now) {
   msg::MissionGoal goal;
   if (goals_->take_latest(goal, now)) node_.on_goal(goal);
   std::vector<msg::VehicleState> states;
@@ -27,15 +27,14 @@ void AutopilotComponent::cycle(runtime::Context& ctx, double now) {
   paths_->take(paths, now);
   for (const auto& p : paths) node_.on_path(p, now);
   // A command per state and per path; the rate keeps the fail-safe's clock when both stop.
-  if (states.empty() && paths.empty() && ctx.wake() == runtime::Wake::kInput) {
-    ctx.idle();
-    return;
-  }
+  const bool took_input = !states.empty() || !paths.empty();
+  if (!took_input && ctx.wake() == runtime::Wake::kInput) return false;
   Provenance from;
   msg::ActuatorCommand cmd = node_.step(ctx, now, from);
   const double t = ctx.now();
-  commands_->write(cmd, t, from.ping_s, from.nav_s);
+  commands_->write(cmd, t, from.ping_or(t), from.nav_or(t));
   node_.published(ctx, t, from, paths.empty() ? -1.0 : paths.back().header().stamp_s());
+  return took_input;
 }
 
 }  // namespace taut::components

@@ -1,6 +1,5 @@
 #include "components/autopilot/autopilot_node.hpp"
 
-#include <algorithm>
 #include <numbers>
 
 #include "components/autopilot/conversions.hpp"
@@ -49,6 +48,7 @@ void AutopilotNode::on_goal(const msg::MissionGoal& goal) {
 void AutopilotNode::on_state(const msg::VehicleState& s) {
   autopilot_.on_nav(from_msg(s), s.header().stamp_s());
   nav_stamp_s_ = s.header().stamp_s();
+  have_nav_ = true;
 }
 
 void AutopilotNode::on_path(const msg::PlannedPath& p, double now) {
@@ -59,13 +59,13 @@ void AutopilotNode::on_path(const msg::PlannedPath& p, double now) {
 
 void AutopilotNode::published(runtime::Status& st, double stamp_s, const Provenance& from,
                               double path_stamp_s) {
-  st.add_latency("nav_age", stamp_s - from.nav_s);
+  if (from.nav_s) st.add_age("nav_age", stamp_s - *from.nav_s);
   if (path_stamp_s >= 0.0) st.add_latency("hop", stamp_s - path_stamp_s);
-  if (autopilot_.mode() != control::Mode::kTracking) return;
-  st.add_latency("ping_age", stamp_s - from.ping_s);
-  if (path_from_map_ && from.ping_s != reacted_ping_s_) {
-    st.add_latency("reaction", stamp_s - from.ping_s);
-    reacted_ping_s_ = from.ping_s;
+  if (!from.ping_s) return;  // not steering by a path planned on a map
+  st.add_age("ping_age", stamp_s - *from.ping_s);
+  if (*from.ping_s != reacted_ping_s_) {
+    st.add_latency("reaction", stamp_s - *from.ping_s);
+    reacted_ping_s_ = *from.ping_s;
   }
 }
 
@@ -73,8 +73,9 @@ msg::ActuatorCommand AutopilotNode::step(runtime::Status& ctx, double now, Prove
   const control::AutopilotOutput out = autopilot_.update(now);
   msg::ActuatorCommand cmd = to_msg(out);
   const bool steering = out.mode == control::Mode::kTracking;
-  from.ping_s = steering ? std::min(path_source_stamp_s_, now) : now;
-  from.nav_s = nav_stamp_s_ >= 0.0 ? std::min(nav_stamp_s_, now) : now;
+  from = {};
+  if (steering && path_from_map_) from.ping_s = path_source_stamp_s_;
+  if (have_nav_) from.nav_s = nav_stamp_s_;
 
   std::string mode = control::mode_name(out.mode);
   if (!out.course_feasible) mode += " CURRENT_TOO_STRONG";

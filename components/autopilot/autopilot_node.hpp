@@ -50,7 +50,7 @@ struct AutopilotComponentParams {
       v.integer("max_deadline_misses", max_deadline_misses, 0, 1000,
                 "deadlines missed in a row before SAFE_HOLD");
       v.number("max_data_age_s", max_data_age_s, 0.01, 60.0,
-               "a path whose oldest source is older than this is stale [s, sim time]");
+               "a path whose sonar ping (its source) is older than this is stale [s, sim time]");
       v.number("safe_speed_mps", safe_speed_mps, 0.0, 2.5, "SAFE_HOLD speed through water [m/s]");
       v.number("safe_hold_s", safe_hold_s, 0.0, 600.0, "SAFE_HOLD lasts this long, then SAFE_STOP [s]");
       v.integer("resume_after_paths", resume_after_paths, 1, 1000,
@@ -81,7 +81,8 @@ class AutopilotNode {
   void on_state(const msg::VehicleState& s);
   void on_path(const msg::PlannedPath& p, double now);
   // One step at sim time `now`: the command to publish, and where its data came from (the
-  // ping behind the path it follows, `now` when not tracking; the state it steered from).
+  // ping behind the path it follows, none unless tracking a path planned on a map; the state
+  // it steered from).
   msg::ActuatorCommand step(runtime::Status& st, double now, Provenance& from);
   control::Mode mode() const { return autopilot_.mode(); }
   // When it steps: on each VehicleState and PlannedPath, at least at rate_hz.
@@ -90,15 +91,16 @@ class AutopilotNode {
   // path taken for it (< 0: none). Into st's latencies [s, sim time]:
   //   reaction  the ping to the first command derived from it (a path planned on a map);
   //   hop       a path's stamp to the command it produced;
-  //   ping_age  every tracking command's stamp less its ping's;
-  //   nav_age   every command's stamp less its navigation state's.
+  //   ping_age  every command's stamp less its ping's, while tracking (an age: sim time);
+  //   nav_age   every command's stamp less its navigation state's (an age: sim time).
   void published(runtime::Status& st, double stamp_s, const Provenance& from, double path_stamp_s);
 
  private:
   AutopilotComponentParams params_;
   control::Autopilot autopilot_;
   double path_source_stamp_s_ = 0.0;
-  double nav_stamp_s_ = -1.0;  // of the newest VehicleState; < 0 before the first
+  double nav_stamp_s_ = 0.0;   // of the newest VehicleState
+  bool have_nav_ = false;
   bool path_from_map_ = false; // the newest path was planned on an ObstacleMap
   double reacted_ping_s_ = -1.0;  // the ping of the last reaction measured
 };

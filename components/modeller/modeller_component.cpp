@@ -33,7 +33,7 @@ void ModellerComponent::configure(runtime::Context& ctx) {
   ctx.set_mode("WAITING_FOR_SONAR");
 }
 
-void ModellerComponent::cycle(runtime::Context& ctx, double now) {
+bool ModellerComponent::cycle(runtime::Context& ctx, double now) {
   msg::MissionGoal goal;
   if (goals_->take_latest(goal, now)) node_.on_goal(goal);
   std::vector<msg::VehicleState> states;
@@ -48,6 +48,7 @@ void ModellerComponent::cycle(runtime::Context& ctx, double now) {
     maps_->write(out, t, img.ping_stamp_s(), img.ping_stamp_s());
     ctx.add_latency("hop", t - img.header().stamp_s());  // image written to map written
   }
+  return !images.empty();
 }
 
 }  // namespace taut::components

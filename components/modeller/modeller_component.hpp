@@ -18,7 +18,7 @@ class ModellerComponent : public runtime::Component {
   runtime::Schedule schedule() const override { return {0.0, true}; }
   void configure(runtime::Context& ctx) override;
   void activate(runtime::Context& ctx) override { node_.start(ctx); }
-  void cycle(runtime::Context& ctx, double now_s) override;
+  bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:
   ModellerNode node_;

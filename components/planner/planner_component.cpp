@@ -15,7 +15,7 @@ void PlannerComponent::configure(runtime::Context& ctx) {
   ctx.set_mode("NO_GOAL");
 }
 
-void PlannerComponent::cycle(runtime::Context& ctx, double now) {
+bool PlannerComponent::cycle(runtime::Context& ctx, double now) {
   msg::MissionGoal g;
   if (goals_->take_latest(g, now)) node_.on_goal(g);
   msg::VehicleState s;
@@ -25,15 +25,13 @@ void PlannerComponent::cycle(runtime::Context& ctx, double now) {
   if (fresh) node_.on_map(m);
   // One path per map; the rate is the watchdog for when maps stop coming. A wake that
   // brought no map (a match event, or a map an earlier cycle already took) plans nothing.
-  if (!fresh && ctx.wake() == runtime::Wake::kInput) {
-    ctx.idle();
-    return;
-  }
+  if (!fresh && ctx.wake() == runtime::Wake::kInput) return false;
   Provenance from;
   msg::PlannedPath out = node_.step(ctx, now, from);
   const double t = ctx.now();
-  paths_->write(out, t, from.ping_s, from.nav_s);
+  paths_->write(out, t, from.ping_or(t), from.nav_or(t));
   if (fresh) ctx.add_latency("hop", t - m.header().stamp_s());  // map written to path written
+  return fresh;
 }
 
 }  // namespace taut::components

@@ -21,7 +21,7 @@ class PlannerComponent : public runtime::Component {
   runtime::Schedule schedule() const override { return node_.schedule(); }
   void configure(runtime::Context& ctx) override;
   void activate(runtime::Context& ctx) override { node_.start(ctx); }
-  void cycle(runtime::Context& ctx, double now_s) override;
+  bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:
   PlannerNode node_;

@@ -55,18 +55,21 @@ void PlannerNode::on_goal(const msg::MissionGoal& g) {
 
 void PlannerNode::on_map(const msg::ObstacleMap& m) {
   map_ = m;
+  fresh_map_ = true;
   from_msg(m, cb_, known_);
 }
 
 msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance& from) {
   const auto t0 = std::chrono::steady_clock::now();
   msg::PlannedPath out;
-  from.ping_s = map_ ? std::min(map_->header().source_stamp_s(), now) : now;
-  from.nav_s = state_ ? std::min(state_->header().stamp_s(), now) : now;
-  // Without a map for longer than its deadline the plan goes on from the vehicle's motion
-  // through the last map; say so, as a silent sonar is a fault worth seeing.
+  from = {};
+  if (map_) from.ping_s = map_->header().source_stamp_s();
+  if (state_) from.nav_s = state_->header().stamp_s();
+  // A step on no fresh map is the watchdog's: no map came for 1.5 periods, and the plan goes
+  // on from the vehicle's motion through the last one. Say so: a silent sonar is a fault.
+  const bool map_late = map_ && !fresh_map_;
+  fresh_map_ = false;
   const double map_age = map_ ? now - map_->header().stamp_s() : -1.0;
-  const bool map_late = map_age > runtime::Schedule::kWatchdogPeriods / params_.rate_hz;
   std::string map_note;
   if (!map_) {
     map_note = "no ObstacleMap yet: planned at " + config_rate() + " through unknown water";

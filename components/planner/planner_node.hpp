@@ -63,7 +63,7 @@ class PlannerNode {
   void on_state(const msg::VehicleState& s) { state_ = s; }
   void on_map(const msg::ObstacleMap& m);
   // One plan at sim time `now`: the path to publish, and where its data came from (the ping
-  // of the map it used, or `now` before the first map; the state it planned from).
+  // of the map it used, none before the first map; the state it planned from).
   msg::PlannedPath step(runtime::Status& st, double now, Provenance& from);
   // When it steps: on each map, at least at rate_hz.
   runtime::Schedule schedule() const { return {params_.rate_hz, true}; }
@@ -74,6 +74,7 @@ class PlannerNode {
   std::optional<msg::MissionGoal> goal_;
   std::optional<msg::VehicleState> state_;
   std::optional<msg::ObstacleMap> map_;
+  bool fresh_map_ = false;  // a map came since the last step
   geometry::MultiPolygon cb_, known_;
   std::string config_rate() const;
   std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0;

@@ -27,11 +27,12 @@ void SonarComponent::configure(runtime::Context& ctx) {
   ctx.set_mode("WAITING_FOR_STATE");
 }
 
-void SonarComponent::cycle(runtime::Context& ctx, double now) {
+bool SonarComponent::cycle(runtime::Context& ctx, double now) {
   msg::VehicleState s;
   if (states_->take_latest(s, now)) node_.on_state(s);
   msg::SonarImage img;
   if (node_.step(ctx, now, img)) images_->write(img, now, now, node_.state_stamp_s());
+  return true;  // periodic: the ping is its own input
 }
 
 }  // namespace taut::components

@@ -17,7 +17,7 @@ class SonarComponent : public runtime::Component {
   runtime::Schedule schedule() const override { return {node_.ping_rate_hz(), false}; }
   void configure(runtime::Context& ctx) override;
   void activate(runtime::Context& ctx) override { node_.start(ctx); }
-  void cycle(runtime::Context& ctx, double now_s) override;
+  bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:
   SonarNode node_;

@@ -12,11 +12,12 @@ void VehicleComponent::configure(runtime::Context& ctx) {
   ctx.set_mode("UNCOMMANDED");
 }
 
-void VehicleComponent::cycle(runtime::Context& ctx, double now) {
+bool VehicleComponent::cycle(runtime::Context& ctx, double now) {
   msg::ActuatorCommand latest;
   if (commands_->take_latest(latest, now)) node_.on_command(latest, ctx, now);
   msg::VehicleState out = node_.step(ctx, now);
   states_->write(out, now, now, now);
+  return true;  // periodic: the plant steps whatever came
 }
 
 }  // namespace taut::components

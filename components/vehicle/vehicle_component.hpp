@@ -17,7 +17,7 @@ class VehicleComponent : public runtime::Component {
   runtime::Schedule schedule() const override { return {params_.rate_hz, false}; }
   void configure(runtime::Context& ctx) override;
   void activate(runtime::Context& ctx) override { node_.start(ctx, ctx.now()); }
-  void cycle(runtime::Context& ctx, double now_s) override;
+  bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:
   VehicleParams params_;

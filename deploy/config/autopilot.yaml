@@ -1,5 +1,5 @@
 # taut-autopilot config: every key is required; units are in the key names.
-rate_hz: 20  # ActuatorCommand rate, sim time [Hz]; a number in [20, 200]
+rate_hz: 20  # the least ActuatorCommand rate (it commands on each VehicleState and PlannedPath, and at this rate once neither came for 1.5 periods), sim time [Hz]; a number in [20, 200]
 # the current eq. 7 compensates for
 current:
   source: mission  # mission: the MissionGoal's assumption or estimate flag (until one arrives, the assumed values below); assumed: speed_mps and direction_deg (Assumption 2); estimate: ground velocity minus water velocity, filtered; one of: mission, assumed, estimate
@@ -10,7 +10,7 @@ current:
 fail_safe:
   path_deadline_s: 0.1  # a PlannedPath is due within this long of the previous one [s, sim time]; a number in [0.005, 10]
   max_deadline_misses: 3  # deadlines missed in a row before SAFE_HOLD; an integer in [0, 1000]
-  max_data_age_s: 1  # a path whose oldest source is older than this is stale [s, sim time]; a number in [0.01, 60]
+  max_data_age_s: 1  # a path whose sonar ping (its source) is older than this is stale [s, sim time]; a number in [0.01, 60]
   safe_speed_mps: 0.8  # SAFE_HOLD speed through water [m/s]; a number in [0, 2.5]
   safe_hold_s: 10  # SAFE_HOLD lasts this long, then SAFE_STOP [s]; a number in [0, 600]
   resume_after_paths: 3  # fresh paths in a row needed to leave a safe mode; an integer in [1, 1000]

@@ -1,5 +1,5 @@
 # taut-planner config: every key is required; units are in the key names.
-rate_hz: 15  # replanning rate, sim time [Hz]; a number in [1, 100]
+rate_hz: 15  # replanning rate without ObstacleMaps (it replans on each map, and from the vehicle's motion at this rate once none came for 1.5 periods), sim time [Hz]; a number in [1, 100]
 budget_s: 0.0667  # compute budget of one cycle [s, wall]; cycles over it are counted in Health; a number in [0.001, 10]
 turn_rate_max_deg_s: 5  # the autopilot's turn-rate limit r_max, for R_min = u / r_max (Remark 1: d_c > 2 R_min); a number in [0.1, 90]
 tie_tolerance: 0.001  # relative cost difference counted as a tie; a number in [0, 0.5]

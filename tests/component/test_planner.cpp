@@ -95,8 +95,9 @@ TEST(PlannerProcess, PlansAroundTheMappedCObstacleAndReportsNoPath) {
 }
 
 // The test as the vehicle (VehicleState at 20 Hz) and the modeller (ObstacleMap at 15 Hz,
-// each with its own ping stamp). At warp 0.5 a map is late (1.5 periods) only after 66 ms of
-// wall time without one, so the watchdog stays out of the first part.
+// each with its own ping stamp). The watchdog plans 1.5 periods after the last map: at warp
+// 0.5 a map must come 33 ms of sim time (66 ms of wall) behind its schedule for it to step in,
+// so it stays out of the first part.
 TEST(PlannerProcess, OnePathPerMapCarryingItsPingAndPlansOnWhenMapsStop) {
   constexpr double kWarp = 0.5;
   const int domain = test::private_domain(25);
@@ -121,6 +122,7 @@ TEST(PlannerProcess, OnePathPerMapCarryingItsPingAndPlansOnWhenMapsStop) {
   map.map_version(1);
   std::vector<msg::PlannedPath> got;
   std::vector<double> pings, state_stamps;
+  std::map<double, double> map_stamps;  // ping -> the map's stamp
   // Feeds states at 20 Hz, and maps at 15 Hz while `mapping`, for `seconds` (sim) or until
   // `done`.
   double next_state = clock.now(), next_map = clock.now();
@@ -132,12 +134,15 @@ TEST(PlannerProcess, OnePathPerMapCarryingItsPingAndPlansOnWhenMapsStop) {
         states.write(st, now, now, now);
         state_stamps.push_back(now);
         next_state += 0.05;
+        if (next_state < now) next_state = now + 0.05;
       }
       if (mapping && now >= next_map) {
         const double ping = now - 0.01;  // the sonar pinged 10 ms before the map was made
         maps.write(map, now, ping, ping);
         pings.push_back(ping);
+        map_stamps[ping] = now;
         next_map += 1.0 / 15.0;
+        if (next_map < now) next_map = now + 1.0 / 15.0;  // after a stall: no burst of maps
       }
       paths.take(got, now);
       if (done()) return true;
@@ -157,8 +162,13 @@ TEST(PlannerProcess, OnePathPerMapCarryingItsPingAndPlansOnWhenMapsStop) {
     return !got.empty() && got.back().header().source_stamp_s() == last_ping;
   })) << "no path for the last map";
   std::map<double, int> paths_of_ping;
+  double slowest = 0;
   for (const auto& p : got) {
-    ++paths_of_ping[p.header().source_stamp_s()];
+    const double ping = p.header().source_stamp_s();
+    ++paths_of_ping[ping];
+    // Planned on the map's arrival: within a quarter period of it (a planner on a 15 Hz
+    // tick waits 33 ms on average).
+    if (map_stamps.count(ping)) slowest = std::max(slowest, p.header().stamp_s() - map_stamps[ping]);
     // The state it planned from is traced apart from the ping: one the test wrote.
     EXPECT_TRUE(std::find(state_stamps.begin(), state_stamps.end(), p.header().nav_stamp_s()) !=
                 state_stamps.end()) << p.header().nav_stamp_s();
@@ -170,8 +180,10 @@ TEST(PlannerProcess, OnePathPerMapCarryingItsPingAndPlansOnWhenMapsStop) {
     missing += n == 0;
     repeated += n > 1;
   }
-  std::printf("[ measure ] %zu maps, %zu paths: %d maps without a path, %d with more than one\n",
-              pings.size() - first_ping, got.size(), missing, repeated);
+  std::printf("[ measure ] %zu maps, %zu paths: %d maps without a path, %d with more than one; "
+              "slowest map to path %.1f ms (sim)\n",
+              pings.size() - first_ping, got.size(), missing, repeated, slowest * 1e3);
+  EXPECT_LT(slowest, 0.25 / 15.0);
   EXPECT_EQ(missing, 0);
   EXPECT_EQ(repeated, 0);
   for (const auto& [ping, n] : paths_of_ping) {

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <set>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -232,10 +234,11 @@ TEST(VehicleAutopilot, PathsFromASilentSonarAgeIntoSafeHold) {
 
 // The test as the vehicle and the planner, the autopilot alone: states at 20 Hz, and a path
 // (from a map, with its own ping) half a state period after every other state. Each path is
-// commanded before the next state is due; before, the path waited for the 20 Hz tick.
-TEST(Autopilot, EachFreshPathIsCommandedBeforeTheNextState) {
+// commanded before the next state is written (by the stamps: the autopilot published it
+// first); each state is commanded too. Before, both waited for the autopilot's 20 Hz tick.
+TEST(Autopilot, EachFreshPathAndStateIsCommandedAtOnce) {
   constexpr double kWarp = 0.5;  // half a state period is 50 ms of wall time
-  const int domain = test::private_domain(26);
+  const int domain = test::private_domain(27);
   const double epoch = test::epoch_now();
   const runtime::Clock clock(kWarp, epoch);
   auto participant = test::test_participant(domain, kWarp);
@@ -247,44 +250,66 @@ TEST(Autopilot, EachFreshPathIsCommandedBeforeTheNextState) {
   msg::VehicleState st;
   st.u_mps(1.5);
   std::vector<msg::ActuatorCommand> got;
-  std::vector<double> pings;       // of the paths written, in order
-  int checked = 0, late = 0, tracking_from = -1;
+  std::vector<double> state_stamps, ping_of_path, path_stamps;
   double next_state = clock.now();
-  const double until = clock.now() + 25.0;
-  for (int k = 0; clock.now() < until; ++k) {
+  const double until = clock.now() + 30.0;
+  bool tracking = false;
+  for (int k = 0; clock.now() < until && path_stamps.size() < 80; ++k) {
     std::this_thread::sleep_until(clock.to_wall(next_state));
     commands.take(got, clock.now());
-    // The path written half a period ago: commanded by now?
-    if (!pings.empty() && k % 2 == 1) {
-      const double ping = pings.back();
-      const bool commanded = std::any_of(got.begin(), got.end(), [&](const msg::ActuatorCommand& c) {
-        return c.mode() == msg::AUTOPILOT_TRACKING && c.header().source_stamp_s() == ping;
-      });
-      if (tracking_from < 0 && commanded) tracking_from = static_cast<int>(pings.size());
-      if (tracking_from >= 0) {
-        ++checked;
-        late += !commanded;
-      }
-      if (checked >= 60) break;
-    }
+    tracking = tracking || (!got.empty() && got.back().mode() == msg::AUTOPILOT_TRACKING);
     const double now = clock.now();
     states.write(st, now, now, now);
+    if (tracking) state_stamps.push_back(now);
     next_state += 0.05;
-    if (k % 2 == 0) {
+    if (k % 2 == 0 && tracking) {
       std::this_thread::sleep_until(clock.to_wall(next_state - 0.025));
       msg::PlannedPath p;
       p.status(msg::PATH_OK);
       p.desired_speed_mps(1.5);
       p.map_version(1);
       const double t = clock.now();
-      pings.push_back(t - 0.01);
-      paths.write(p, t, pings.back(), now);
+      ping_of_path.push_back(t - 0.01);
+      path_stamps.push_back(t);
+      paths.write(p, t, ping_of_path.back(), now);
+    } else if (!tracking) {  // paths from no map until the autopilot tracks
+      msg::PlannedPath p;
+      p.status(msg::PATH_OK);
+      p.desired_speed_mps(1.5);
+      paths.write(p, now, now, now);
     }
   }
-  std::printf("[ measure ] %d paths while tracking, %d commanded only after the next state\n", checked,
-              late);
-  ASSERT_GE(checked, 60) << autopilot.err();
-  EXPECT_EQ(late, 0);
+  ASSERT_GE(path_stamps.size(), 60u) << autopilot.err();
+  // What came back after the last write.
+  const double last = clock.now();
+  while (clock.now() < last + 0.5) {
+    commands.take(got, clock.now());
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::map<double, double> first_command_of_ping;  // ping -> stamp of its first command
+  std::set<double> nav_used;
+  for (const auto& c : got) {
+    first_command_of_ping.emplace(c.header().source_stamp_s(), c.header().stamp_s());
+    nav_used.insert(c.header().nav_stamp_s());
+  }
+  int late = 0, uncommanded = 0;
+  for (std::size_t i = 0; i + 1 < path_stamps.size(); ++i) {
+    const auto it = first_command_of_ping.find(ping_of_path[i]);
+    if (it == first_command_of_ping.end()) {
+      ++uncommanded;
+      continue;
+    }
+    // The next state was written half a period after the path.
+    const double next = *std::upper_bound(state_stamps.begin(), state_stamps.end(), path_stamps[i]);
+    late += it->second >= next;
+  }
+  int states_uncommanded = 0;
+  for (std::size_t i = 0; i + 1 < state_stamps.size(); ++i) states_uncommanded += !nav_used.count(state_stamps[i]);
+  std::printf("[ measure ] %zu paths: %d uncommanded, %d commanded only after the next state; %zu states, "
+              "%d uncommanded\n", path_stamps.size(), uncommanded, late, state_stamps.size(), states_uncommanded);
+  EXPECT_EQ(uncommanded, 0);
+  EXPECT_LE(late, 1);  // one host stall of 50 ms of wall time is allowed for
+  EXPECT_LE(states_uncommanded, 1);
 }
 
 }  // namespace

@@ -16,8 +16,13 @@ trap 'rm -rf "$out"' EXIT
 mission="$src/deploy/missions/fig6a.yaml"
 domain=$((60 + $$ % 100))
 
-# reaction_s's "p50", "p99", "max" and "count" from a summary.json, in ms (count as is).
-field() { grep -o '"reaction_s":{[^}]*}' "$1" | grep -o "\"$2\":[-0-9.e+]*" | cut -d: -f2; }
+# reaction_s's "p50", "p99", "max" or "count" from a summary.json (seconds; count as is).
+field() {
+  local v
+  v=$(grep -o '"reaction_s":{[^}]*}' "$1" | grep -o "\"$2\":[-0-9.e+]*" | cut -d: -f2) || true
+  if [ -z "$v" ]; then echo "reaction.sh: no reaction_s.$2 in $1" >&2; exit 1; fi
+  echo "$v"
+}
 ms() { awk -v x="$1" 'BEGIN { printf "%.2f", x * 1000 }'; }
 
 fail=0

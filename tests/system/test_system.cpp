@@ -192,15 +192,16 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
               json_number(json, "samples_missing_by_seq", "taut/health"), json_number(json, "samples", "taut/health"));
   EXPECT_GT(json_number(json, "p99", "planner_time_s"), 0);
   // The chain reacts on arrival: a ping reaches the rudder's command in compute and transport
-  // time, milliseconds; waiting for periodic ticks made it 60-110 ms. The bound is generous so
-  // that this VM's noise does not fail it; the budget (p99 <= 10 ms at warp 4) is the perf
-  // tier's (tests/perf/reaction.sh).
-  const double reaction_p99 = json_number(json, "p99", "reaction_s");
+  // time, a few ms of wall time. Waiting for a 15 Hz planner and a 20 Hz autopilot tick
+  // made it 60-110 ms of sim time, 15-28 ms of wall time at this warp. The bounds are
+  // generous so that this VM's noise does not fail them; the budget (p99 <= 10 ms at warp 4)
+  // is the perf tier's (tests/perf/reaction.sh).
+  const double reaction_p50 = json_number(json, "p50", "reaction_s"), reaction_p99 = json_number(json, "p99", "reaction_s");
   std::printf("[ measure ] reaction (ping to command, wall): p50 %.2f ms, p99 %.2f ms over %g pings\n",
-              json_number(json, "p50", "reaction_s") * 1e3, reaction_p99 * 1e3,
-              json_number(json, "count", "reaction_s"));
+              reaction_p50 * 1e3, reaction_p99 * 1e3, json_number(json, "count", "reaction_s"));
   EXPECT_GT(json_number(json, "count", "reaction_s"), 0.9 * json_number(json, "pings"));
-  EXPECT_GT(reaction_p99, 0.0);
+  EXPECT_GT(reaction_p50, 0.0);
+  EXPECT_LT(reaction_p50, 0.008);
   EXPECT_LT(reaction_p99, 0.025);
   for (const char* f : {"map.png", "map.svg", "heading.png", "heading.svg", "summary.txt",
                         "recording.sqlite", "system.yaml", "logs/planner.log"}) {
@@ -223,6 +224,9 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   EXPECT_NEAR(t_sim, t_run, 0.02 * t_run);
   EXPECT_NEAR(json_number(sim_json, "path_length_m"), json_number(json, "path_length_m"),
               0.02 * json_number(json, "path_length_m"));
+  // One clock in the sim: every ping is followed to its command by its stamp, at no latency.
+  EXPECT_GT(json_number(sim_json, "count", "reaction_s"), 0.9 * json_number(sim_json, "pings"));
+  EXPECT_EQ(json_number(sim_json, "max", "reaction_s"), 0.0);
   fs::remove_all(sim_dir);
 
   // `taut plot` redraws from the recording alone.
@@ -406,13 +410,15 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const std::string csv = slurp(dir + "/batch.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 missions
-  EXPECT_NE(r.out.find("success 4 (100.0 %), collisions 0, timeouts 0"), std::string::npos);
+  EXPECT_NE(r.out.find("success 4 (100.0 %), collisions 0, timeouts 0, below the required clearance 0"),
+            std::string::npos);
   EXPECT_TRUE(fs::exists(dir + "/ratio_histogram.png"));
-  const std::regex ratio_re("competitive ratio \\(successful missions\\): p50 ([0-9.]+), p90 ([0-9.]+), max ([0-9.]+)");
+  const std::regex ratio_re("competitive ratio \\([^)]*\\): min ([0-9.]+), p50 ([0-9.]+), p90 ([0-9.]+), max ([0-9.]+)");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m, ratio_re)) << r.out;
-  EXPECT_GT(std::stod(m[1].str()), 0.95);  // the online run ends 5 m early (goal tolerance)
-  EXPECT_LT(std::stod(m[3].str()), 1.3);
+  // Both times end at the goal disc: the online flight cannot beat the offline optimum.
+  EXPECT_GE(std::stod(m[1].str()), 1.0);
+  EXPECT_LT(std::stod(m[4].str()), 1.3);
   fs::remove_all(dir);
 
   const auto w = run({bin("taut"), "sim", "--batch", "2", "--family", "wall", "--seed", "1", "--jobs", "2",
@@ -422,7 +428,8 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
   ASSERT_EQ(w.code, 0) << w.out << w.err;
   EXPECT_NE(w.out.find("success 2 (100.0 %), collisions 0"), std::string::npos);
   ASSERT_TRUE(std::regex_search(w.out, m, ratio_re)) << w.out;
-  EXPECT_LT(std::stod(m[3].str()), 9.0);
+  EXPECT_GE(std::stod(m[1].str()), 1.0);
+  EXPECT_LT(std::stod(m[4].str()), 9.0);
   fs::remove_all(dir);
 }
 

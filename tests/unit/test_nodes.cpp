@@ -76,15 +76,16 @@ TEST(PlannerNode, PathCarriesTheMapsPingAndTheStatesStampApart) {
   node.on_state(state_at(0, 0, 10.05));
   Provenance from;
   auto before_map = node.step(st, 10.06, from);
-  EXPECT_EQ(from.ping_s, 10.06) << "no map yet: derived from no ping";
+  EXPECT_FALSE(from.ping_s) << "no map yet: derived from no ping";
   EXPECT_NE(before_map.reason().find("no ObstacleMap yet"), std::string::npos) << before_map.reason();
   node.on_map(map_of_ping(10.0, 10.01));
   const auto p = node.step(st, 10.07, from);
   EXPECT_EQ(p.status(), msg::PATH_OK);
   EXPECT_EQ(from.ping_s, 10.0);
   EXPECT_EQ(from.nav_s, 10.05);
+  EXPECT_EQ(st.mode(), "OK");
   EXPECT_TRUE(p.reason().empty()) << p.reason();
-  // No map for longer than 1.5 periods: still planned, from the new pose, and it says why.
+  // The watchdog's step, on no fresh map: still planned, from the new pose, and it says why.
   node.on_state(state_at(1, 0, 10.5));
   const auto late = node.step(st, 10.5, from);
   EXPECT_EQ(late.status(), msg::PATH_OK);
@@ -155,12 +156,12 @@ namespace {
 TEST(CycleTimer, PeriodicTicksWithoutDriftAndSkipsWhenBehind) {
   CycleTimer t({10.0, false}, 0.0);
   EXPECT_TRUE(t.due(0.0));
-  t.ran(0.0, Wake::kRate);
+  t.ran(0.0, Wake::kRate, true);
   EXPECT_NEAR(t.next_s(), 0.1, 1e-12);
-  t.ran(0.1, Wake::kInput);  // no trigger schedule: inputs do not move the rate
+  t.ran(0.1, Wake::kInput, true);  // no trigger schedule: inputs do not move the rate
   EXPECT_NEAR(t.next_s(), 0.1, 1e-12);
-  t.ran(0.1, Wake::kRate);
-  t.ran(0.55, Wake::kRate);  // ran late, past the 0.3 tick
+  t.ran(0.1, Wake::kRate, true);
+  t.ran(0.55, Wake::kRate, true);  // ran late, past the 0.3 tick
   EXPECT_NEAR(t.next_s(), 0.65, 1e-12);
 }
 
@@ -169,13 +170,16 @@ TEST(CycleTimer, PeriodicTicksWithoutDriftAndSkipsWhenBehind) {
 TEST(CycleTimer, TriggeredTheRateIsAWatchdog) {
   CycleTimer t({15.0, true}, 0.0);
   const double period = 1.0 / 15.0;
-  t.ran(0.0, Wake::kInput);
+  t.ran(0.0, Wake::kInput, true);
   EXPECT_NEAR(t.next_s(), 1.5 * period, 1e-12);
-  t.ran(0.07, Wake::kInput);  // maps at 15 Hz with jitter: never a periodic cycle
+  t.ran(0.07, Wake::kInput, true);  // maps at 15 Hz with jitter: never a periodic cycle
   EXPECT_FALSE(t.due(0.07 + period * 1.4));
+  t.ran(0.08, Wake::kInput, false);  // a wake that found nothing holds nothing off
   EXPECT_TRUE(t.due(0.07 + period * 1.5));
-  t.ran(0.07 + 1.5 * period, Wake::kRate);  // the sonar went silent
+  t.ran(0.07 + 1.5 * period, Wake::kRate, false);  // the sonar went silent
   EXPECT_NEAR(t.next_s(), 0.07 + 2.5 * period, 1e-12);
+  t.ran(0.07 + 2.5 * period, Wake::kRate, true);  // a map came as the watchdog woke
+  EXPECT_NEAR(t.next_s(), 0.07 + 4.0 * period, 1e-12);
   CycleTimer none({0.0, true}, 0.0);
   EXPECT_FALSE(none.due(1e9));
 }

@@ -70,6 +70,30 @@ TEST(Planner, FreeWaterIsTheStraightLine) {
   EXPECT_EQ(p.unknown_m, p.length_m);  // no known area: all of it is unknown
 }
 
+// The time a flight is judged by ends at the goal disc: along the last straight segment, at
+// the share of its length outside the disc (constant ground speed on a straight line).
+TEST(Planner, TimeToTheGoalDiscEndsWhereThePathEntersIt) {
+  Planner planner;
+  Problem pr;
+  pr.start = {0, 0};
+  pr.goal = {300, 400};
+  pr.c_v_mps = 0.5;
+  pr.psi_c_rad = kPi;
+  const Plan p = planner.plan(pr);
+  ASSERT_EQ(p.segments.size(), 1u);
+  EXPECT_NEAR(time_to_disc(p, pr.goal, 5.0), p.cost_s * 495.0 / 500.0, 1e-9);
+  EXPECT_NEAR(time_to_disc(p, pr.goal, 0.0), p.cost_s, 1e-9);
+  EXPECT_EQ(time_to_disc(p, pr.goal, 600.0), 0.0);  // starts inside
+  // Around an obstacle: the disc is entered on the last segment, after the others in full.
+  pr.cb = MultiPolygon{{{{140, 180}, {160, 180}, {160, 220}, {140, 220}, {140, 180}}}};
+  bg::correct(pr.cb);
+  const Plan around = planner.plan(pr);
+  ASSERT_GE(around.segments.size(), 2u);
+  const auto& last = around.segments.back();
+  const double before = around.cost_s - last.travel_time_s;
+  EXPECT_NEAR(time_to_disc(around, pr.goal, 5.0), before + last.travel_time_s * (1 - 5.0 / last.length_m), 1e-9);
+}
+
 // Dijkstra over a built graph's links, with eq. (6) as the cost: the graph's optimum.
 double graph_optimum(const Graph& g, const Problem& pr) {
   std::vector<double> d(g.nodes.size(), std::numeric_limits<double>::infinity());

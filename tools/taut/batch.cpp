@@ -95,7 +95,9 @@ double optimal_time(const scenario::Mission& m) {
   pr.psi_c_rad = m.params.current.direction_deg * kDeg;
   planning::Planner planner;
   const auto plan = planner.plan(pr);
-  return plan.status == planning::Status::kNoPath ? std::numeric_limits<double>::infinity() : plan.cost_s;
+  if (plan.status == planning::Status::kNoPath) return std::numeric_limits<double>::infinity();
+  // To the same end condition as the flight: the goal disc, not the goal point.
+  return planning::time_to_disc(plan, m.scenario.goal, m.params.goal_tolerance_m);
 }
 
 void histogram(const std::vector<double>& ratios, const std::string& title, const std::string& path) {
@@ -135,6 +137,7 @@ int run_batch(const BatchOptions& o) {
     double current_mps = 0, current_deg = 0;
     std::string outcome;
     double travel_s = 0, optimal_s = 0, ratio = 0, clearance_m = 0, length_m = 0;
+    bool clearance_ok = false;  // at least d_c less the navigation tolerance all along
     double planner_p99_s = 0;
     std::vector<double> planner_times;
     double wall_s = 0;
@@ -187,6 +190,7 @@ int run_batch(const BatchOptions& o) {
       r.optimal_s = optimal_time(m);
       r.ratio = sr.outcome == "goal_reached" ? r.travel_s / r.optimal_s : std::numeric_limits<double>::infinity();
       r.clearance_m = s.min_clearance_m;
+      r.clearance_ok = s.clearance_ok;
       r.length_m = s.path_length_m;
       r.planner_p99_s = s.planner_time_s.p99;
       for (const auto& p : sr.data.paths) r.planner_times.push_back(p.planning_time_s());
@@ -204,16 +208,19 @@ int run_batch(const BatchOptions& o) {
   // CSV, one row per mission.
   std::ofstream csv(o.out_dir + "/batch.csv");
   csv << "seed,obstacles,current_mps,current_dir_deg,outcome,travel_time_s,optimal_time_s,"
-         "competitive_ratio,min_clearance_m,path_length_m,planner_p99_s,wall_s\n";
+         "competitive_ratio,min_clearance_m,clearance_ok,path_length_m,planner_p99_s,wall_s\n";
   std::vector<double> ratios, clearances, planner;
-  int success = 0, collisions = 0, timeouts = 0;
+  int success = 0, collisions = 0, timeouts = 0, too_close = 0;
   for (const auto& r : rows) {
     char b[512];
-    std::snprintf(b, sizeof b, "%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%.2f,%.6f,%.2f\n", r.seed,
+    std::snprintf(b, sizeof b, "%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%d,%.2f,%.6f,%.2f\n", r.seed,
                   r.obstacles, r.current_mps, r.current_deg, r.outcome.c_str(), r.travel_s,
-                  r.optimal_s, r.ratio, r.clearance_m, r.length_m, r.planner_p99_s, r.wall_s);
+                  r.optimal_s, r.ratio, r.clearance_m, r.clearance_ok ? 1 : 0, r.length_m,
+                  r.planner_p99_s, r.wall_s);
     csv << b;
-    if (r.outcome == "goal_reached") {
+    // A mission that reached the goal closer to an obstacle than the clearance allows failed.
+    if (r.outcome == "goal_reached" && !r.clearance_ok) ++too_close;
+    if (r.outcome == "goal_reached" && r.clearance_ok) {
       ++success;
       ratios.push_back(r.ratio);
     }
@@ -233,12 +240,14 @@ int run_batch(const BatchOptions& o) {
   char b[1024];
   std::snprintf(b, sizeof b,
                 "taut sim --batch: %d missions, %s, seeds %u..%u\n"
-                "  success %d (%.1f %%), collisions %d, timeouts %d\n"
+                "  success %d (%.1f %%), collisions %d, timeouts %d, below the required clearance %d\n"
                 "  minimum clearance over all missions %.2f m (d_c %g m)\n"
-                "  competitive ratio (successful missions): p50 %.3f, p90 %.3f, max %.3f\n"
+                "  competitive ratio (successful missions; travel time to the goal disc over the offline "
+                "optimum to it): min %.3f, p50 %.3f, p90 %.3f, max %.3f\n"
                 "  planner time over %zu cycles: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
                 o.count, family.c_str(), o.seed, o.seed + static_cast<std::uint32_t>(o.count) - 1,
-                success, o.count ? 100.0 * success / o.count : 0.0, collisions, timeouts, min_clear, clearance, p50,
+                success, o.count ? 100.0 * success / o.count : 0.0, collisions, timeouts, too_close, min_clear,
+                clearance, ratios.empty() ? 0.0 : ratios.front(), p50,
                 p90, worst, pt.count, pt.p50 * 1e3, pt.p99 * 1e3, pt.max * 1e3);
   std::string text = b;
   text += wall ? "  distributions: wall 100 m ahead across the way, short end U(40, 300) m on a random side, "
@@ -250,7 +259,7 @@ int run_batch(const BatchOptions& o) {
   std::ofstream(o.out_dir + "/batch.txt") << text;
   std::printf("%s  written: %s/batch.csv, batch.txt, ratio_histogram.png/.svg\n", text.c_str(),
               o.out_dir.c_str());
-  return collisions == 0 ? 0 : 1;
+  return collisions == 0 && too_close == 0 ? 0 : 1;
 }
 
 }  // namespace taut::cli

@@ -51,10 +51,11 @@ void print_table(const std::map<std::string, msg::Health>& latest, bool per_topi
                 static_cast<unsigned long long>(t.lost), static_cast<unsigned long long>(t.rejected),
                 static_cast<unsigned long long>(h.errors()),
                 h.last_error().empty() ? "-" : h.last_error().c_str());
-    if (!h.latencies().empty()) {  // wall ms: reaction, hop, ages of what it publishes
-      std::printf("    latency ms (p50/p99/max):");
+    if (!h.latencies().empty()) {  // latencies (wall) and ages (sim) of what it publishes
+      std::printf("    ms p50/p99/max:");
       for (const auto& l : h.latencies()) {
-        std::printf(" %s %.2f/%.2f/%.2f", l.name().c_str(), l.p50_s() * 1e3, l.p99_s() * 1e3, l.max_s() * 1e3);
+        std::printf(" %s %.2f/%.2f/%.2f%s", l.name().c_str(), l.p50_s() * 1e3, l.p99_s() * 1e3,
+                    l.max_s() * 1e3, l.sim_time() ? " (sim)" : "");
       }
       std::printf("\n");
     }

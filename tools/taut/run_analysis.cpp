@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -63,9 +64,12 @@ TopicMisses& TopicMisses::operator+=(const TopicMisses& o) {
 
 std::vector<double> ping_ages(const RunData& d) {
   const double goal_sim = meta_number(d, "goal_sim_s");
+  const std::set<double> pings(d.ping_stamps_s.begin(), d.ping_stamps_s.end());
   std::vector<double> ages;
   for (const auto& c : d.commands) {
-    if (c.mode() == msg::AutopilotMode::AUTOPILOT_TRACKING && c.header().stamp_s() >= goal_sim) {
+    // Steering by a path planned on a map: its source is a ping's stamp.
+    if (c.mode() == msg::AutopilotMode::AUTOPILOT_TRACKING && c.header().stamp_s() >= goal_sim &&
+        pings.count(c.header().source_stamp_s())) {
       ages.push_back(c.header().stamp_s() - c.header().source_stamp_s());
     }
   }
@@ -156,6 +160,7 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   s.reason = get("reason");
   s.runner = get("runner");
   s.warp = meta_number(d, "warp", 1);
+  s.flown = d.meta.count("goal_sim_s") > 0;
   const double goal_sim = meta_number(d, "goal_sim_s");
   const double end_sim = meta_number(d, "end_sim_s");
   const double goal_wall = meta_number(d, "goal_wall_s");
@@ -325,14 +330,17 @@ std::string summary_json(const RunSummary& s) {
   w.key("outcome"); w.value(std::string_view(s.outcome));
   w.key("reason"); w.value(std::string_view(s.reason));
   w.key("warp"); w.value(s.warp);
-  w.key("travel_time_s"); w.value(s.travel_time_s);
-  w.key("path_length_m"); w.value(s.path_length_m);
-  w.key("straight_line_m"); w.value(s.straight_line_m);
-  w.key("final_distance_m"); w.value(s.final_distance_m);
-  w.key("min_clearance_m"); w.value(s.min_clearance_m);
-  w.key("required_clearance_m"); w.value(s.required_clearance_m);
-  w.key("clearance_ok"); w.value(s.clearance_ok);
-  w.key("nav_error_max_m"); w.value(s.nav_error_max_m);
+  w.key("flown"); w.value(s.flown);
+  if (s.flown) {  // a run that never began has no travel time and no clearance
+    w.key("travel_time_s"); w.value(s.travel_time_s);
+    w.key("path_length_m"); w.value(s.path_length_m);
+    w.key("straight_line_m"); w.value(s.straight_line_m);
+    w.key("final_distance_m"); w.value(s.final_distance_m);
+    w.key("min_clearance_m"); w.value(s.min_clearance_m);
+    w.key("required_clearance_m"); w.value(s.required_clearance_m);
+    w.key("clearance_ok"); w.value(s.clearance_ok);
+    w.key("nav_error_max_m"); w.value(s.nav_error_max_m);
+  }
   w.key("deadline_misses_total"); w.value(s.deadline_misses_total);
   w.key("deadline_misses_unexplained"); w.value(s.deadline_misses_unexplained);
   w.key("host_held_s"); w.value(s.host_held_s);
@@ -402,6 +410,17 @@ std::string summary_text(const RunSummary& s) {
   std::snprintf(b, sizeof b, "mission %s: %s (%s)\n", s.mission.c_str(), s.outcome.c_str(),
                 s.reason.c_str());
   o << b;
+  auto restarts_line = [&] {
+    if (s.restarts.empty()) return;
+    o << "  restarts:";
+    for (const auto& [k, v] : s.restarts) o << " " << k << " " << v;
+    o << "\n";
+  };
+  if (!s.flown) {
+    o << "  the mission was never flown: no travel time, clearance or latency to report\n";
+    restarts_line();
+    return o.str();
+  }
   const std::string how = s.runner == "sim" ? std::string("taut sim")
                                             : "warp " + config::format_number(s.warp);
   std::snprintf(b, sizeof b,
@@ -471,11 +490,7 @@ std::string summary_text(const RunSummary& s) {
       o << "\n";
     }
   }
-  if (!s.restarts.empty()) {
-    o << "  restarts:";
-    for (const auto& [k, v] : s.restarts) o << " " << k << " " << v;
-    o << "\n";
-  }
+  restarts_line();
   return o.str();
 }
 

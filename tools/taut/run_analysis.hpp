@@ -71,6 +71,8 @@ struct TopicMisses {
 struct RunSummary {
   std::string mission, outcome, reason;
   std::string runner;  // "sim" for taut sim, else taut run
+  bool flown = false;   // a MissionGoal went out: there is a flight to judge (not when the
+                        // components never started)
   double warp = 1;
   double travel_time_s = 0;     // [s, sim] goal published to end
   double path_length_m = 0;     // [m] true track length
@@ -107,7 +109,8 @@ struct RunSummary {
 
 // A number from the recording's metadata (`fallback` if absent or not a number).
 double meta_number(const RunData& d, const std::string& key, double fallback = 0);
-// Sonar ping to actuator command [s, sim], for every command sent while tracking after the goal.
+// Sonar ping to actuator command [s, sim], for every command sent after the goal while tracking
+// a path planned on a map.
 std::vector<double> ping_ages(const RunData& d);
 // The chain traced by source stamps after the goal [s, sim] (the summary divides by the warp).
 analysis::ChainLatency chain_latency(const RunData& d);

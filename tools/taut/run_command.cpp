@@ -48,6 +48,7 @@ int run_mission(const std::vector<std::string>& args) {
   const auto& mp = mission.params;
   const auto opts = runtime::runtime_options(a);
   const double warp = opts.warp;
+  if (!warp_supported("taut run", opts)) return 2;
   const double timeout_s = a.get_double("timeout") > 0 ? a.get_double("timeout") : mp.timeout_s;
   const std::string dir = a.get("out").empty() ? "runs/" + mp.name + "-" + local_timestamp() : a.get("out");
   std::printf("taut run: mission %s (%s), warp %g, DDS domain %d\n  run folder %s\n",
@@ -68,7 +69,7 @@ int run_mission(const std::vector<std::string>& args) {
     LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
     std::string reason = sys.wait_ready(a.get_double("start-timeout"));
     if (!reason.empty()) {
-      outcome = runtime::StopSignal::requested() ? "interrupted" : "failed";
+      outcome = runtime::StopSignal::requested() ? "interrupted" : "failed_to_start";
       sys.abandon(outcome, reason);
     } else {
       const LegResult r = sys.fly(mission, timeout_s);

@@ -32,7 +32,7 @@ void stamp(T& sample, std::uint64_t& seq, double now, double ping, double nav) {
 }
 template <class T>
 void stamp(T& sample, std::uint64_t& seq, double now, const components::Provenance& from) {
-  stamp(sample, seq, now, from.ping_s, from.nav_s);
+  stamp(sample, seq, now, from.ping_or(now), from.nav_or(now));
 }
 
 msg::Health health_of(const std::string& name, const runtime::Status& st, double now) {
@@ -50,6 +50,16 @@ msg::Health health_of(const std::string& name, const runtime::Status& st, double
     c.name(k);
     c.value(v);
     h.counters().push_back(std::move(c));
+  }
+  for (const auto& l : st.latencies()) {  // one clock: sim time is wall time here
+    msg::Latency m;
+    m.name(l.name);
+    m.sim_time(l.age);
+    m.count(l.count);
+    m.p50_s(l.p50_s);
+    m.p99_s(l.p99_s);
+    m.max_s(l.max_s);
+    h.latencies().push_back(std::move(m));
   }
   return h;
 }
@@ -110,23 +120,24 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
   std::uint64_t seq_state = 0, seq_image = 0, seq_map = 0, seq_path = 0, seq_cmd = 0, seq_goal = 0;
   bool goal_sent = false;
   double now = 0.0;
-  auto command = [&](runtime::Wake why, double path_stamp_s) {
+  // One instant's inputs make one step of each node, as a component's cycle takes every
+  // sample that is waiting.
+  auto plan = [&](runtime::Wake why, bool fresh_map) {
+    Provenance from;
+    msg::PlannedPath path = planner.step(ps, now, from);
+    stamp(path, seq_path, now, from);
+    tp.ran(now, why, fresh_map);
+    autopilot.on_path(path, now);
+    d.paths.push_back(std::move(path));
+  };
+  auto command = [&](runtime::Wake why, bool took_input, double path_stamp_s) {
     Provenance from;
     msg::ActuatorCommand cmd = autopilot.step(as, now, from);
     stamp(cmd, seq_cmd, now, from);
     autopilot.published(as, now, from, path_stamp_s);
-    ta.ran(now, why);
+    ta.ran(now, why, took_input);
     vehicle.on_command(cmd, vs, now);
     d.commands.push_back(cmd);
-  };
-  auto plan = [&](runtime::Wake why) {
-    Provenance from;
-    msg::PlannedPath path = planner.step(ps, now, from);
-    stamp(path, seq_path, now, from);
-    tp.ran(now, why);
-    autopilot.on_path(path, now);
-    command(runtime::Wake::kInput, now);
-    d.paths.push_back(std::move(path));
   };
   while (true) {
     now = std::min({cv.next(), cs.next(), tp.next_s(), ta.next_s()});
@@ -138,6 +149,8 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
       d.goals.push_back(goal);
       goal_sent = true;
     }
+    bool state_in = false;
+    double path_stamp = -1.0;  // a path went to the autopilot at this instant
     if (cv.next() <= now) {
       ++cv.k;
       msg::VehicleState s = vehicle.step(vs, now);
@@ -149,7 +162,7 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
       if (goal_sent) judge.check(s);
       d.states.push_back(s);
       if (goal_sent && (judge.reached() || judge.collided())) break;
-      command(runtime::Wake::kInput, -1.0);
+      state_in = true;
     }
     if (cs.next() <= now) {
       ++cs.k;
@@ -160,14 +173,20 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
         msg::ObstacleMap map;
         if (modeller.on_image(ms, img, map)) {
           stamp(map, seq_map, now, img.ping_stamp_s(), img.ping_stamp_s());
+          if (o.record_pings) d.map_stamps.push_back({now, img.ping_stamp_s()});
           planner.on_map(map);
           d.last_map = std::move(map);
-          plan(runtime::Wake::kInput);
+          plan(runtime::Wake::kInput, true);
+          path_stamp = now;
         }
       }
     }
-    if (tp.due(now)) plan(runtime::Wake::kRate);
-    if (ta.due(now)) command(runtime::Wake::kRate, -1.0);
+    if (tp.due(now)) {
+      plan(runtime::Wake::kRate, false);
+      path_stamp = now;
+    }
+    const bool took = state_in || path_stamp >= 0.0;
+    if (took || ta.due(now)) command(ta.due(now) ? runtime::Wake::kRate : runtime::Wake::kInput, took, path_stamp);
     if (goal_sent && now - o.goal_at_s > timeout) break;
   }
   const double goal_s = o.goal_at_s;

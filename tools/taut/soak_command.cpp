@@ -129,9 +129,11 @@ int soak(const std::vector<std::string>& args) {
   }
   scenario::Mission mission;
   if (!load_mission_or_report("taut soak", a.get("mission"), mission)) return 2;
+  const auto opts = runtime::runtime_options(a);
+  if (!warp_supported("taut soak", opts)) return 2;  // before anything is removed or started
+  const double warp = opts.warp;
   const std::string dir = a.get("out");
   remove_soak_outputs(dir);
-  const double warp = runtime::runtime_options(a).warp;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const auto end = t0 + std::chrono::milliseconds(static_cast<long>(minutes * 60000));

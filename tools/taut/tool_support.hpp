@@ -104,4 +104,18 @@ inline std::unique_ptr<dds::Participant> tool_participant(
   return std::make_unique<dds::Participant>(o.participant);
 }
 
+// A warp the QoS file cannot run at is refused before anything starts: prints which duration
+// limits it, and returns false (the caller exits 2).
+inline bool warp_supported(const char* command, const runtime::ExecutorOptions& o) {
+  const std::string qos = o.participant.qos_file.empty() ? dds::default_qos_file() : o.participant.qos_file;
+  const dds::WarpLimit l = dds::warp_limit(qos);
+  if (o.warp <= l.max_warp) return true;
+  std::fprintf(stderr,
+               "%s: --warp %g is above %g, the highest %s allows: its %s would be %.2f ms, under the "
+               "%g ms the runtime's timers support (Fast DDS 2.9 counts in whole milliseconds)\n",
+               command, o.warp, std::floor(l.max_warp * 100) / 100, qos.c_str(), l.limited_by.c_str(),
+               1e3 * (l.max_warp * dds::kMinScaledS) / o.warp, 1e3 * dds::kMinScaledS);
+  return false;
+}
+
 }  // namespace taut::cli
