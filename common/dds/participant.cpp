@@ -27,7 +27,7 @@ Duration_t scaled(const Duration_t& d, double warp, const std::string& what) {
   const long double s = static_cast<long double>(d.seconds) +
                         static_cast<long double>(d.nanosec) * 1e-9L;
   const long double out = s / static_cast<long double>(warp);
-  if (out < static_cast<long double>(kMinScaledS) || out > 2.0e9L) {
+  if (!warp_allows(static_cast<double>(s), warp) || out > 2.0e9L) {
     throw DdsError(what + " of " + std::to_string(static_cast<double>(s)) + " s at warp " +
                    std::to_string(warp) + " would be " + std::to_string(static_cast<double>(out)) +
                    " s, outside [0.005 s, 2e9 s]: use a smaller warp");

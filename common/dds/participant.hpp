@@ -55,6 +55,11 @@ double seconds_or_zero(const eprosima::fastrtps::Duration_t& d);
 // of the Taut topics' profiles, divided by the warp, must stay at or above kMinScaledS (Fast DDS
 // 2.9 runs its timers in whole milliseconds). `limited_by` names the shortest of them.
 inline constexpr double kMinScaledS = 0.005;
+// Whether `duration_s` at `warp` stays at or above kMinScaledS (to rounding: 75 ms at warp 15
+// is 5 ms).
+inline bool warp_allows(double duration_s, double warp) {
+  return duration_s / warp >= kMinScaledS * (1.0 - 1e-9);
+}
 struct WarpLimit {
   double max_warp = 0;
   std::string limited_by;  // e.g. "data_writer profile 'taut.vehicle_state': deadline 0.075 s"

@@ -16,9 +16,11 @@ enum class Wake {
 struct Schedule {
   double rate_hz = 10.0;    // [Hz, sim time] periodic cycles; 0: none
   bool on_trigger = false;  // also cycle when a reader wakes the loop
-  // With on_trigger and a rate, the rate is a floor, a watchdog: periodic cycles pause while
-  // inputs come, start 1.5 periods after the last input (the QoS deadline of a stream at
-  // that rate, deploy/qos/taut_qos.xml) and follow at the rate until the next input.
+  // With on_trigger and a rate: true, the rate is a floor, a watchdog: periodic cycles pause
+  // while inputs come, start 1.5 periods after the last input (the QoS deadline of a stream
+  // at that rate, deploy/qos/taut_qos.xml) and follow at the rate until the next input.
+  // false: the rate is a clock that inputs do not move (the vehicle's plant).
+  bool rate_is_watchdog = true;
   static constexpr double kWatchdogPeriods = 1.5;
 };
 
@@ -26,7 +28,7 @@ struct Schedule {
 class CycleTimer {
  public:
   CycleTimer(const Schedule& s, double start_s)
-      : period_(s.rate_hz > 0.0 ? 1.0 / s.rate_hz : 0.0), on_trigger_(s.on_trigger),
+      : period_(s.rate_hz > 0.0 ? 1.0 / s.rate_hz : 0.0), watchdog_(s.on_trigger && s.rate_is_watchdog),
         next_(period_ > 0.0 ? start_s : kNever) {}
 
   // [s, sim time] when the next periodic cycle is due; +inf without a rate.
@@ -43,13 +45,13 @@ class CycleTimer {
       // Fell behind by more than a period: skip the missed ticks rather than burst.
       if (next_ < now_s) next_ = now_s + period_;
     }
-    if (took_input && on_trigger_) next_ = now_s + Schedule::kWatchdogPeriods * period_;
+    if (took_input && watchdog_) next_ = now_s + Schedule::kWatchdogPeriods * period_;
   }
 
  private:
   static constexpr double kNever = std::numeric_limits<double>::infinity();
   double period_;
-  bool on_trigger_;
+  bool watchdog_;
   double next_;
 };
 

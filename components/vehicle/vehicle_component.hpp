@@ -1,6 +1,6 @@
 #pragma once
 // taut-vehicle: the REMUS 100 simulator (VehicleNode) behind DDS: ActuatorCommand in,
-// VehicleState out at its rate.
+// VehicleState out at its rate; each command acts the moment it arrives.
 
 #include <memory>
 
@@ -13,14 +13,13 @@ namespace taut::components {
 
 class VehicleComponent : public runtime::Component {
  public:
-  explicit VehicleComponent(const VehicleParams& p) : params_(p), node_(p) {}
-  runtime::Schedule schedule() const override { return {params_.rate_hz, false}; }
+  explicit VehicleComponent(const VehicleParams& p) : node_(p) {}
+  runtime::Schedule schedule() const override { return node_.schedule(); }
   void configure(runtime::Context& ctx) override;
   void activate(runtime::Context& ctx) override { node_.start(ctx, ctx.now()); }
   bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:
-  VehicleParams params_;
   VehicleNode node_;
   std::unique_ptr<dds::Reader<msg::ActuatorCommand>> commands_;
   std::unique_ptr<dds::Writer<msg::VehicleState>> states_;

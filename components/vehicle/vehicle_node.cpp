@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "components/vehicle/conversions.hpp"
 
@@ -45,6 +46,7 @@ void VehicleNode::start(runtime::Status& st, double now) {
 }
 
 void VehicleNode::on_command(const msg::ActuatorCommand& c, runtime::Status& ctx, double now) {
+  advance(ctx, now);  // the previous command acted until this one arrived
   command_ = c;
   command_received_s_ = now;
   if (stale_) {
@@ -55,6 +57,15 @@ void VehicleNode::on_command(const msg::ActuatorCommand& c, runtime::Status& ctx
 }
 
 msg::VehicleState VehicleNode::step(runtime::Status& ctx, double now) {
+  advance(ctx, now);
+  const vehicle::Current c = current_.value();
+  const vehicle::Current g = model_.ground_velocity(c);
+  const auto& s = model_.state();
+  const vehicle::NavFix fix = nav_.fix(std::exchange(integrated_s_, 0.0), s.x_m, s.y_m, g.north_mps, g.east_mps);
+  return to_msg(s, c, fix, params_.depth_m);
+}
+
+void VehicleNode::advance(runtime::Status& ctx, double now) {
   if (command_ && !stale_ && now - command_received_s_ > params_.command_timeout_s) {
     stale_ = true;
     ++stale_events_;
@@ -75,19 +86,12 @@ msg::VehicleState VehicleNode::step(runtime::Status& ctx, double now) {
   }
   sim_s_ = now;
   pending_s_ += std::max(0.0, gap);
-  double integrated = 0.0;
   while (pending_s_ >= params_.step_s) {
     const vehicle::Current c = current_.step(params_.step_s);
     model_.step(params_.step_s, thrust, rudder, c);
     pending_s_ -= params_.step_s;
-    integrated += params_.step_s;
+    integrated_s_ += params_.step_s;
   }
-
-  const vehicle::Current c = current_.value();
-  const vehicle::Current g = model_.ground_velocity(c);
-  const auto& s = model_.state();
-  const vehicle::NavFix fix = nav_.fix(integrated, s.x_m, s.y_m, g.north_mps, g.east_mps);
-  return to_msg(s, c, fix, params_.depth_m);
 }
 
 }  // namespace taut::components

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "common/runtime/schedule.hpp"
 #include "common/runtime/status.hpp"
 #include "common/vehicle/current_model.hpp"
 #include "common/vehicle/navigation.hpp"
@@ -66,9 +67,13 @@ class VehicleNode {
  public:
   explicit VehicleNode(const VehicleParams& p);
   void start(runtime::Status& st, double now);
+  // A command acts from the moment it arrives: the model first runs up to `now` on the
+  // previous one (in whole integration steps), as the actuators would have.
   void on_command(const msg::ActuatorCommand& c, runtime::Status& st, double now);
   // Integrates up to `now` and returns the state to publish.
   msg::VehicleState step(runtime::Status& st, double now);
+  // The plant steps at rate_hz; each command acts as it arrives.
+  runtime::Schedule schedule() const { return {params_.rate_hz, true, false}; }
 
  private:
   VehicleParams params_;
@@ -81,6 +86,8 @@ class VehicleNode {
   std::uint64_t stale_events_ = 0, catch_up_clamps_ = 0;
   double sim_s_ = 0.0;     // model time
   double pending_s_ = 0.0; // time not yet integrated (less than one step)
+  double integrated_s_ = 0.0;  // integrated since the last published state (for the nav model)
+  void advance(runtime::Status& st, double now);
 };
 
 }  // namespace taut::components

@@ -76,6 +76,20 @@ TEST(QosProfiles, WarpThatWouldBreakMillisecondTimersIsRefused) {
   }
 }
 
+// The highest warp the shipped file allows is what a participant accepts: 75 ms at warp 15 is
+// 5 ms (to rounding), one more and it is refused.
+TEST(QosProfiles, WarpLimitIsTheShortestDurationOverTheFloor) {
+  const dds::WarpLimit l = dds::warp_limit(dds::default_qos_file());
+  EXPECT_NEAR(l.max_warp, 15.0, 1e-9);
+  EXPECT_NE(l.limited_by.find("deadline 0.075 s"), std::string::npos) << l.limited_by;
+  auto p15 = test::test_participant(test::private_domain(15), 15.0);
+  for (const auto& t : dds::topics::kAll) {
+    EXPECT_NO_THROW(p15->writer_qos(t)) << t.name;
+    EXPECT_NO_THROW(p15->reader_qos(t)) << t.name;
+  }
+  EXPECT_FALSE(dds::warp_allows(0.075, 15.01));
+}
+
 TEST(QosProfiles, ParticipantDropsACrashedPeerWithinThreeSeconds) {
   fdds::DomainParticipantQos q;
   dds::load_qos_file(dds::default_qos_file());

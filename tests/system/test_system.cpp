@@ -161,6 +161,40 @@ TEST(Launch, BadSystemFileIsRefusedWithFileLineAndKey) {
   fs::remove_all(dir);
 }
 
+// A warp under which a deadline would fall below the runtime's 5 ms is refused before
+// anything starts, naming the limit; warp 16 once started five processes that exited and
+// were restarted five times, and a summary of a flight that never began.
+TEST(Run, WarpTheQosCannotRunAtIsRefusedBeforeAnythingStarts) {
+  const std::string dir = temp_dir("warp16");
+  const auto r = run({bin("taut"), "run", mission("fig6a"), "--warp", "16", "--domain",
+                      std::to_string(private_domain(5)), "--out", dir},
+                     30);
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--warp 16 is above 15"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'taut.vehicle_state': deadline 0.075 s would be 4.69 ms"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_TRUE(pids_with(dir).empty());
+}
+
+// Components that never report (here: given 50 ms to start): the run says it failed to
+// start and reports no travel time or clearance, where it used to report a flight.
+TEST(Run, ComponentsThatNeverStartReportNoFlight) {
+  const std::string dir = temp_dir("nostart");
+  const auto r = run({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--start-timeout", "0.05",
+                      "--domain", std::to_string(private_domain(6)), "--out", dir, "--no-plots"},
+                     60);
+  EXPECT_EQ(r.code, 5) << r.out << r.err;
+  const std::string json = slurp(dir + "/summary.json");
+  EXPECT_EQ(json_text(json, "outcome"), "failed_to_start") << json;
+  EXPECT_NE(json.find("\"flown\":false"), std::string::npos) << json;
+  for (const char* k : {"travel_time_s", "min_clearance_m", "clearance_ok"}) {
+    EXPECT_EQ(json.find(std::string("\"") + k + "\""), std::string::npos) << k << " in " << json;
+  }
+  EXPECT_NE(r.out.find("never flown"), std::string::npos) << r.out;
+  EXPECT_TRUE(pids_with(dir).empty());
+  fs::remove_all(dir);
+}
+
 // A whole mission over the five processes at warp 4: goal reached, clearance kept, run folder
 // complete, nothing of ours left running or in /dev/shm.
 TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
@@ -425,11 +459,34 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
                       "--out", dir},
                      280);
   std::printf("%s", w.out.c_str());
-  ASSERT_EQ(w.code, 0) << w.out << w.err;
-  EXPECT_NE(w.out.find("success 2 (100.0 %), collisions 0"), std::string::npos);
-  ASSERT_TRUE(std::regex_search(w.out, m, ratio_re)) << w.out;
-  EXPECT_GE(std::stod(m[1].str()), 1.0);
-  EXPECT_LT(std::stod(m[4].str()), 9.0);
+  // Around the end of a long wall the vehicle's turn can take it inside d_c (seed 2 passes
+  // 29.9 m from the wall with 39 m required; the code before this change did the same at
+  // 32.7 m, unflagged). Such a mission is a failure in the table and the exit status.
+  const std::regex counts_re("success ([0-9]+) .*collisions ([0-9]+), timeouts ([0-9]+), below the required "
+                             "clearance ([0-9]+)");
+  ASSERT_TRUE(std::regex_search(w.out, m, counts_re)) << w.out;
+  const int ok = std::stoi(m[1].str()), too_close = std::stoi(m[4].str());
+  EXPECT_EQ(ok + std::stoi(m[2].str()) + std::stoi(m[3].str()) + too_close, 2);
+  EXPECT_EQ(w.code, too_close > 0 ? 1 : 0) << w.err;
+  // The csv's verdict agrees with its clearance column (39 m required: d_c 40 less 1 m).
+  std::istringstream rows(slurp(dir + "/batch.csv"));
+  std::string line;
+  std::getline(rows, line);
+  int flagged = 0;
+  while (std::getline(rows, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 13u) << line;
+    EXPECT_EQ(f[9] == "1", std::stod(f[8]) >= 39.0) << line;
+    flagged += f[4] == "goal_reached" && f[9] == "0";
+  }
+  EXPECT_EQ(flagged, too_close);
+  if (ok > 0) {
+    ASSERT_TRUE(std::regex_search(w.out, m, ratio_re)) << w.out;
+    EXPECT_GE(std::stod(m[1].str()), 1.0);
+    EXPECT_LT(std::stod(m[4].str()), 9.0);
+  }
   fs::remove_all(dir);
 }
 

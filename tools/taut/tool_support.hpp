@@ -109,7 +109,7 @@ inline std::unique_ptr<dds::Participant> tool_participant(
 inline bool warp_supported(const char* command, const runtime::ExecutorOptions& o) {
   const std::string qos = o.participant.qos_file.empty() ? dds::default_qos_file() : o.participant.qos_file;
   const dds::WarpLimit l = dds::warp_limit(qos);
-  if (o.warp <= l.max_warp) return true;
+  if (dds::warp_allows(l.max_warp * dds::kMinScaledS, o.warp)) return true;
   std::fprintf(stderr,
                "%s: --warp %g is above %g, the highest %s allows: its %s would be %.2f ms, under the "
                "%g ms the runtime's timers support (Fast DDS 2.9 counts in whole milliseconds)\n",
