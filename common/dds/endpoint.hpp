@@ -7,15 +7,8 @@
 #include <mutex>
 #include <string>
 #include <utility>
-#include <vector>
 
 namespace taut::dds {
-
-// A stretch between two writes or two receptions longer than the deadline (see health.idl).
-struct LateGapRecord {
-  double end_unix_s = 0;  // [s, Unix wall]
-  double gap_s = 0;       // [s, wall]
-};
 
 struct EndpointCounters {
   EndpointCounters(std::string topic_name, bool writer)
@@ -32,38 +25,16 @@ struct EndpointCounters {
   std::atomic<std::uint64_t> rejected{0};              // readers only: malformed or invalid
   std::atomic<double> last_sample_s{-1.0};             // sim time of the last sample, -1: none
 
-  // The endpoint's deadline [s, wall]; 0 (the default) or less: none, no gap is late.
-  void set_deadline(double wall_s) {
-    std::lock_guard lock(mutex_);
-    deadline_s_ = wall_s;
-  }
-  // A write or reception at `unix_s`: the gap since the previous one is late when it exceeds the
-  // deadline less a millisecond, as Fast DDS's truncated timer counts it. Out-of-order times
-  // (two writers) are not gaps.
+  // The endpoint's deadline [s, wall]; 0: none. Set once, when the endpoint is made.
+  std::atomic<double> deadline_s{0.0};
+  // The longest time between two writes (writer) or two receptions (reader) [s, wall]: what a
+  // deadline miss looks like from here. Out-of-order times (two writers) are not gaps.
+  std::atomic<double> max_gap_s{0.0};
+  // A write or reception at `unix_s` [s, Unix wall]; called by the owner's thread only.
   void note_event(double unix_s) {
-    std::lock_guard lock(mutex_);
-    if (last_event_s_ > 0 && deadline_s_ > 0 && unix_s - last_event_s_ > late_after(deadline_s_)) {
-      ++late_gaps_;
-      if (recent_.size() < kRecentLateGaps) recent_.push_back({unix_s, unix_s - last_event_s_});
-    }
+    if (last_event_s_ > 0 && unix_s - last_event_s_ > max_gap_s) max_gap_s = unix_s - last_event_s_;
     if (unix_s > last_event_s_) last_event_s_ = unix_s;
   }
-  double deadline_s() const {
-    std::lock_guard lock(mutex_);
-    return deadline_s_;
-  }
-  std::uint64_t late_gaps() const {
-    std::lock_guard lock(mutex_);
-    return late_gaps_;
-  }
-  // The late gaps since the previous call (at most kRecentLateGaps; late_gaps() counts them all).
-  std::vector<LateGapRecord> take_recent_late_gaps() {
-    std::lock_guard lock(mutex_);
-    return std::exchange(recent_, {});
-  }
-  static constexpr std::size_t kRecentLateGaps = 8;
-  // The gap beyond which Fast DDS 2.9's whole-millisecond deadline timer reports a miss.
-  static constexpr double late_after(double deadline_s) { return deadline_s - 0.001; }
 
   void set_last_rejection(std::string why) {
     std::lock_guard lock(mutex_);
@@ -75,12 +46,9 @@ struct EndpointCounters {
   }
 
  private:
-  mutable std::mutex mutex_;
+  mutable std::mutex mutex_;  // the rejection text only
   std::string last_rejection_;
-  double deadline_s_ = 0;
   double last_event_s_ = 0;
-  std::uint64_t late_gaps_ = 0;
-  std::vector<LateGapRecord> recent_;
 };
 
 }  // namespace taut::dds

@@ -61,7 +61,7 @@ class Reader {
     reader_ = p.subscriber()->create_datareader(topic, qos, &listener_,
                                                 fdds::StatusMask::all());
     if (!reader_) throw DdsError("could not create a reader for " + std::string(spec.name));
-    counters_->set_deadline(seconds_or_zero(reader_->get_qos().deadline().period));
+    counters_->deadline_s = seconds_or_zero(reader_->get_qos().deadline().period);
   }
   ~Reader() {
     reader_->set_listener(nullptr);
@@ -93,8 +93,7 @@ class Reader {
       const double received = static_cast<double>(info.reception_timestamp.seconds()) +
                               static_cast<double>(info.reception_timestamp.nanosec()) * 1e-9;
       // The requested deadline counts invalid samples too. Not noted: a sample that did not
-      // decode (no reception time), or one a KEEP_LAST history replaced before it was taken;
-      // either widens a late gap here that Fast DDS did not see.
+      // decode (no reception time), or one a KEEP_LAST history replaced before it was taken.
       counters_->note_event(received);
       std::string why = validate_sample(sample);
       if (why.empty() && options_.validator) why = options_.validator(sample);

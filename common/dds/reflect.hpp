@@ -135,10 +135,6 @@ template <class V> void visit(V& v, MissionGoal& m) {
   v.field("current_direction_rad", m.current_direction_rad());
   v.field("use_current_estimate", m.use_current_estimate());
 }
-template <class V> void visit(V& v, LateGap& m) {
-  v.field("end_unix_s", m.end_unix_s());
-  v.field("gap_s", m.gap_s());
-}
 template <class V> void visit(V& v, TopicHealth& m) {
   v.field("topic", m.topic());
   v.field("is_writer", m.is_writer());
@@ -151,8 +147,7 @@ template <class V> void visit(V& v, TopicHealth& m) {
   v.field("rejected", m.rejected());
   v.field("last_sample_age_s", m.last_sample_age_s());
   v.field("deadline_s", m.deadline_s());
-  v.field("late_gaps", m.late_gaps());
-  v.field("recent_late_gaps", m.recent_late_gaps());
+  v.field("max_gap_s", m.max_gap_s());
 }
 template <class V> void visit(V& v, Counter& m) {
   v.field("name", m.name());

@@ -36,7 +36,7 @@ class Writer {
     writer_ = p.publisher()->create_datawriter(topic, qos ? *qos : p.writer_qos(spec), &listener_,
                                                fdds::StatusMask::all());
     if (!writer_) throw DdsError("could not create a writer for " + std::string(spec.name));
-    counters_->set_deadline(seconds_or_zero(writer_->get_qos().deadline().period));
+    counters_->deadline_s = seconds_or_zero(writer_->get_qos().deadline().period);
   }
   ~Writer() {
     writer_->set_listener(nullptr);
@@ -59,7 +59,7 @@ class Writer {
   // Writes without touching the header (replay, tests).
   bool write_as_is(T& sample, double now_s) {
     if (!writer_->write(&sample)) return false;
-    // The offered deadline timer restarted inside write(): for the late gaps Health reports.
+    // The offered deadline timer restarted inside write(): for the longest gap Health reports.
     counters_->note_event(std::chrono::duration<double>(
         std::chrono::system_clock::now().time_since_epoch()).count());
     ++counters_->samples;

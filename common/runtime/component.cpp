@@ -50,14 +50,8 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
     t.rejected(e->rejected);
     const double last = e->last_sample_s;
     t.last_sample_age_s(last < 0.0 ? -1.0 : std::max(0.0, now - last));
-    t.deadline_s(e->deadline_s());
-    t.late_gaps(e->late_gaps());
-    for (const auto& g : e->take_recent_late_gaps()) {
-      msg::LateGap lg;
-      lg.end_unix_s(g.end_unix_s);
-      lg.gap_s(g.gap_s);
-      t.recent_late_gaps().push_back(lg);
-    }
+    t.deadline_s(e->deadline_s);
+    t.max_gap_s(e->max_gap_s);
     h.topics().push_back(std::move(t));
   }
   const auto s = cycles.summary();

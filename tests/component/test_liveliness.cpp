@@ -68,17 +68,9 @@ TEST(Deadline, OnTimeWritersReportNoFalseMisses) {
   EXPECT_GE(cmd_misses, ce.low);
   EXPECT_LE(cmd_misses, ce.high) << "false misses at 20 Hz; largest gap " << ce.max_gap_s;
   EXPECT_EQ(path.counters().liveliness_changes, 0u);
-  // The reader's own record of late gaps, which Health carries, is the same arrivals' gaps
-  // over the deadline less Fast DDS's millisecond.
-  auto late = [](const std::vector<dds::SampleMeta>& m, double deadline_s) {
-    std::uint64_t n = 0;
-    for (std::size_t i = 1; i < m.size(); ++i) {
-      n += m[i].reception_wall_s - m[i - 1].reception_wall_s > deadline_s - 0.001;
-    }
-    return n;
-  };
-  EXPECT_EQ(path.counters().late_gaps(), late(path_meta, 0.100));
-  EXPECT_EQ(cmd.counters().late_gaps(), late(cmd_meta, 0.075));
+  // The reader's longest gap, which Health carries, is the same arrivals' longest gap.
+  EXPECT_NEAR(path.counters().max_gap_s, pe.max_gap_s, 1e-9);
+  EXPECT_NEAR(cmd.counters().max_gap_s, ce.max_gap_s, 1e-9);
 }
 
 TEST(Deadline, StalledWriterIsCountedAndLosesLiveliness) {

@@ -271,14 +271,14 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   fs::remove_all(dir);
 }
 
-// 60 s at 15 Hz (warp 1): no deadline missed on any topic, from the components' Health
-// (offered and requested misses) and from the recording (reception gaps, samples missing by
-// seq), except where the host held the CPUs: a monitor thread per CPU, above the components,
-// records every wake-up it got over 1 ms late, and a late gap is the host's when, less the time
-// so held within it, it met the deadline. On this VM the host holds each CPU for 1-1.5 % of
-// the time in slices of a few ms even with nothing running; summed within one period they cost
-// a 20 Hz writer its 25 ms of margin now and then, without any single stall of 20 ms.
-TEST(Run, SixtySecondSoakWritersMeetEveryDeadline) {
+// 60 s at 15 Hz (warp 1): every deadline miss counts, raw, against a budget stated here and in
+// the README: at most 50 misses per 10,000 samples of the topics with a deadline (measured
+// here: 0-1 in most minutes; 20 in one where the host stalled a CPU for 109 ms, since one late
+// sample is a miss for its writer and for each reader). No sample may go missing from the
+// recording, and the autopilot may not enter SAFE_HOLD. The host's stall profile is printed
+// beside the figures as a diagnostic; it excuses nothing.
+TEST(Run, SixtySecondSoakStaysWithinTheMissBudget) {
+  constexpr double kBudgetPer10k = 50;
   const std::string dir = temp_dir("soak");
   const auto r = run({bin("taut"), "run", mission("fig6a"), "--warp", "1", "--timeout", "60",
                       "--domain", std::to_string(private_domain(4)), "--out", dir, "--no-plots"},
@@ -288,32 +288,22 @@ TEST(Run, SixtySecondSoakWritersMeetEveryDeadline) {
   const std::string json = slurp(dir + "/summary.json");
   EXPECT_EQ(json_text(json, "outcome"), "timeout");
   EXPECT_GE(json_number(json, "travel_time_s"), 60.0);
-  // Misses are excused only by the time a real-time monitor on every CPU saw the host hold them
-  // (see host_time.hpp): a late gap is the host's when, less that time, it met its deadline.
-  EXPECT_NE(json_text(json, "stall_monitor").find("CPUs pinned, SCHED_FIFO"), std::string::npos)
-      << json_text(json, "stall_monitor");
-  EXPECT_GT(json_number(json, "host_holdoff_threshold_s"), 0) << "no holdoffs recorded";
-  std::printf("[ measure ] 60 s soak: %g deadline misses in all, %g not explained by the host; host held "
-              "its most-held CPU %.0f ms (%.2f %%); %g stalls (worst %.1f ms, %g of one CPU only)\n",
-              json_number(json, "deadline_misses_total"), json_number(json, "deadline_misses_unexplained"),
-              1e3 * json_number(json, "host_held_s"), 100 * json_number(json, "host_held_fraction"),
-              json_number(json, "host_stalls"), 1e3 * json_number(json, "host_stall_worst_s"),
-              json_number(json, "host_stalls_one_cpu"));
-  EXPECT_EQ(json_number(json, "deadline_misses_unexplained"), 0);
+  const double per_10k = json_number(json, "misses_per_10k");
+  std::printf("[ measure ] 60 s soak: %g deadline misses over %g samples, %.1f per 10,000 (budget %g); host "
+              "stalls %g, worst %.1f ms\n",
+              json_number(json, "deadline_misses_total"), json_number(json, "deadline_samples"), per_10k,
+              kBudgetPer10k, json_number(json, "host_stalls"), 1e3 * json_number(json, "host_stall_worst_s"));
+  EXPECT_LE(per_10k, kBudgetPer10k);
+  EXPECT_EQ(json_number(json, "samples_lost"), 0);
+  EXPECT_EQ(json_number(json, "safe_hold_entries", "autopilot"), 0);
+  EXPECT_NE(json.find("\"host_wakeups\":[{"), std::string::npos) << "no stall profile recorded";
   for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
                         "taut/planned_path", "taut/actuator_command"}) {
-    const double misses = json_number(json, "offered_deadline_misses", t) +
-                          json_number(json, "requested_deadline_misses", t);
-    const double by_host = json_number(json, "misses_by_host", t);
-    EXPECT_EQ(misses, by_host) << t << ": " << misses << " misses, " << by_host << " explained by the host";
-    EXPECT_EQ(json_number(json, "recording_gaps_over_deadline", t),
-              json_number(json, "recording_gaps_by_host", t)) << t;
     EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
     EXPECT_GT(json_number(json, "samples", t), 800) << t;  // 60 s at 15-20 Hz
-    std::printf("[ measure ] %s: offered %g, requested %g, the host's %g; recording gaps %g, the host's %g\n", t,
+    std::printf("[ measure ] %s: offered %g, requested %g; recording gaps over the deadline %g, longest %.1f ms\n", t,
                 json_number(json, "offered_deadline_misses", t), json_number(json, "requested_deadline_misses", t),
-                by_host, json_number(json, "recording_gaps_over_deadline", t),
-                json_number(json, "recording_gaps_by_host", t));
+                json_number(json, "recording_gaps_over_deadline", t), 1e3 * json_number(json, "max_reception_gap_s", t));
   }
   fs::remove_all(dir);
 }
@@ -403,13 +393,12 @@ TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
   EXPECT_GE(json_number(json, "safe_hold_entries"), 1) << json;
   EXPECT_GE(json_number(json, "resumes"), 1) << json;
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
-  // The planner's absence is Taut's, not the host's: the readers' misses it caused are not
-  // explained by the time the host held the CPUs. (The recording's gaps are per writer, and
-  // the restarted planner is a new one.)
+  // The planner's absence is counted, and the verdict says the run broke its contract.
   const std::string pp = "taut/planned_path";
-  EXPECT_GE(json_number(json, "requested_deadline_misses", pp) - json_number(json, "misses_by_host", pp), 5)
+  EXPECT_GE(json_number(json, "requested_deadline_misses", pp), 5)
       << json;  // a restart takes far over 125 ms, 5 deadlines of 25 ms at warp 4 (52 in one run)
-  EXPECT_GT(json_number(json, "deadline_misses_unexplained"), 0) << json;
+  EXPECT_NE(json.find("\"pass\":false"), std::string::npos) << json;
+  EXPECT_NE(json.find("planner restarted 1 times"), std::string::npos) << json;
   EXPECT_TRUE(pids_with(dir).empty());
   fs::remove_all(dir);
 }

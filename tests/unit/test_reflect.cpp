@@ -74,7 +74,6 @@ TEST(Reflect, VisitListsEveryIdlMemberInOrder) {
       {"PlannedPath", visited_names<msg::PlannedPath>()},
       {"ActuatorCommand", visited_names<msg::ActuatorCommand>()},
       {"MissionGoal", visited_names<msg::MissionGoal>()},
-      {"LateGap", visited_names<msg::LateGap>()},
       {"TopicHealth", visited_names<msg::TopicHealth>()},
       {"Counter", visited_names<msg::Counter>()},
       {"Latency", visited_names<msg::Latency>()},

@@ -3,7 +3,6 @@
 #include <sched.h>
 #include <unistd.h>
 
-#include "tools/taut/host_time.hpp"
 #include "tools/taut/stall_monitor.hpp"
 
 namespace taut::cli {
@@ -45,76 +44,39 @@ TEST(StallMonitor, WatchesEveryAllowedCpuOrFallsBackToOneThread) {
   EXPECT_EQ(monitor.cpus_pinned(), fifo ? static_cast<std::size_t>(CPU_COUNT(&allowed)) : 0u);  // for the summary
 }
 
-// Held time is, per CPU, the union of its holdoffs; a stretch counts its most-held CPU.
-TEST(HostTime, CountsTheMostHeldCpuWithinAStretch) {
-  const HostTime h({{10.000, 0.003, 1, 0}, {10.001, 0.003, 1, 0}, {10.020, 0.002, 1, 0},
-                    {11.0, 0.010, 1, 1}, {10.002, 0.001, 1, 1}});
-  EXPECT_NEAR(h.within(9.0, 12.0), 0.011, 1e-12);                // CPU 1: 11 ms against CPU 0's 6
-  EXPECT_NEAR(h.within(10.002, 10.021), 0.002 + 0.001, 1e-12);  // CPU 0: 10.002-10.004, 10.020-10.021
-  EXPECT_NEAR(h.within(10.005, 10.019), 0.0, 1e-12);
-  EXPECT_NEAR(h.within(11.005, 11.5), 0.005, 1e-12);
-  EXPECT_EQ(h.within(10.5, 10.4), 0.0);
-  EXPECT_EQ(HostTime().within(0, 100), 0.0);
-}
-
-// A 77.5 ms gap for a 75 ms deadline: the host's when one CPU was held for the 2.5 ms over,
-// Taut's when it was held for less.
-TEST(HostTime, ExplainsAGapOnlyWhenOneCpusHeldTimeCoversTheOverrun) {
-  const double end = 100.0775, gap = 0.0775, deadline = 0.075;
-  EXPECT_TRUE(HostTime({{100.020, 0.003, 1, 0}}).explains(end, gap, deadline));
-  EXPECT_FALSE(HostTime({{100.020, 0.002, 1, 0}}).explains(end, gap, deadline));
-  EXPECT_FALSE(HostTime({{99.0, 0.050, 1, 0}}).explains(end, gap, deadline));  // before the gap
-  EXPECT_TRUE(HostTime().explains(end, 0.070, deadline));  // no miss to explain
-  // One CPU held twice adds up ...
-  EXPECT_TRUE(HostTime({{100.010, 0.0015, 1, 1}, {100.040, 0.0015, 1, 1}}).explains(end, gap, deadline));
-  // ... two CPUs held 1.5 ms each do not: which one the stream ran on is not known.
-  EXPECT_FALSE(HostTime({{100.010, 0.0015, 1, 0}, {100.040, 0.0015, 1, 1}}).explains(end, gap, deadline));
-}
-
-// Health at 1 Hz: each interval's miss growth is matched to the late gaps that reached their
-// deadline in it, Taut's own gaps charged first.
-TEST(HostTime, ChargesEachIntervalsMissesToItsGapsTautsFirst) {
-  using I = MissInterval;
-  using G = LateGapCharge;
-  // Interval (1, 2]: one miss, from a gap the host explains; the gap ended after the Health
-  // at 2.0 and came with the next one, which changes nothing.
-  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}, I{3.0, 1}}, {G{1.99, 1, true}}, 0.0), 1u);
-  // The same miss with Taut's own gap beside the host's: Taut's is charged.
-  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}}, {G{1.5, 1, true}, G{1.6, 1, false}}, 0.0), 0u);
-  // Two misses, one gap of each: one is the host's.
-  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 2}}, {G{1.5, 1, true}, G{1.6, 1, false}}, 0.0), 1u);
-  // A host gap is spent once, and not on another interval's misses.
-  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}, I{3.0, 2}}, {G{1.5, 1, true}}, 0.0), 1u);
-  // One gap spanning three deadlines explains three misses.
-  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 3}}, {G{1.5, 3, true}}, 0.0), 3u);
-  // Before the mission: not counted.
-  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}}, {G{1.5, 1, true}}, 2.0), 0u);
-  // A sample that carried fewer gaps than it counted: no excuse in it or the interval before.
-  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}, I{3.0, 1, false}}, {G{1.5, 1, true}}, 0.0), 0u);
-  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1, false}}, {G{1.5, 1, true}}, 0.0), 0u);
-  // A miss with no gap at all (the count grew, the gap not seen) is Taut's.
-  EXPECT_EQ(misses_the_host_explains({I{1.0, 0}, I{2.0, 1}}, {}, 0.0), 0u);
-}
-
-// Holdoffs are the fine record; stalls (over the 20 ms threshold) are a subset.
-TEST(StallMonitor, RecordsHoldoffsFinerThanStalls) {
-  StallMonitor monitor(0.02, 0.001);
-  monitor.note_late_wake(10.0, 0.0005, 0);  // timer noise: neither
-  monitor.note_late_wake(12.01, 0.004, 1);   // the other CPU, within the stall below
-  monitor.note_late_wake(11.0, 0.003, 0);
-  monitor.note_late_wake(12.0, 0.025, 0);
-  const auto h = monitor.holdoffs();  // per CPU, in time order
-  ASSERT_EQ(h.size(), 3u);
-  EXPECT_DOUBLE_EQ(h[0].start_wall_s, 11.0);
-  EXPECT_DOUBLE_EQ(h[1].duration_s, 0.025);
-  EXPECT_EQ(h[2].cpu, 1);
-  ASSERT_EQ(monitor.stalls().size(), 1u);
+// Every wake-up goes into its CPU's histogram, as cyclictest counts them; stalls (over the 20 ms
+// threshold) are also kept with their times. Both survive the recording's text, and reset()
+// starts a soak's next leg afresh.
+TEST(StallMonitor, HistogramPerCpuAndStallsOverTheThreshold) {
+  StallMonitor monitor(0.02);
+  monitor.note_wake(10.0, 0.0005, 0);  // timer noise: on time
+  monitor.note_wake(11.0, 0.003, 0);   // 2-5 ms
+  monitor.note_wake(12.0, 0.025, 0);   // 20-50 ms: a stall
+  monitor.note_wake(12.01, 0.004, 1);  // the other CPU
+  monitor.note_wake(13.0, 0.080, 1);   // over 50 ms: a stall
+  const auto hs = monitor.histograms();
+  ASSERT_EQ(hs.size(), 2u);
+  EXPECT_EQ(hs[0].cpu, 0);
+  EXPECT_EQ(hs[0].wakeups, 3u);
+  EXPECT_EQ(hs[0].late, (std::array<std::uint64_t, 6>{0, 1, 0, 0, 1, 0}));
+  EXPECT_DOUBLE_EQ(hs[0].worst_s, 0.025);
+  EXPECT_EQ(hs[1].late, (std::array<std::uint64_t, 6>{0, 1, 0, 0, 0, 1}));
+  ASSERT_EQ(monitor.stalls().size(), 2u);
   EXPECT_DOUBLE_EQ(monitor.stalls()[0].start_wall_s, 12.0);
-  monitor.discard_before(11.5);  // written into the previous recording
-  EXPECT_EQ(monitor.holdoffs().size(), 2u);
-  EXPECT_EQ(monitor.stalls().size(), 1u);
-  monitor.discard_before(13.0);
-  EXPECT_TRUE(monitor.holdoffs().empty());
+
+  const auto back = parse_histograms(histograms_text(hs));
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].cpu, 1);
+  EXPECT_EQ(back[1].wakeups, 2u);
+  EXPECT_EQ(back[1].late, hs[1].late);
+  EXPECT_NEAR(back[1].worst_s, 0.080, 1e-9);
+  const auto stalls = parse_stalls(stalls_text(monitor.stalls()));
+  ASSERT_EQ(stalls.size(), 2u);
+  EXPECT_NEAR(stalls[1].duration_s, 0.080, 1e-9);
+  EXPECT_TRUE(parse_histograms("garbage;1:2").empty());
+
+  monitor.reset();
+  EXPECT_TRUE(monitor.histograms().empty());
   EXPECT_TRUE(monitor.stalls().empty());
 }
 

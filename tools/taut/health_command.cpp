@@ -61,12 +61,12 @@ void print_table(const std::map<std::string, msg::Health>& latest, bool per_topi
     }
     if (per_topic) {
       for (const auto& e : h.topics()) {
-        std::printf("    %-6s %-24s matched %u samples %llu deadline %.0fms misses %llu late_gaps %llu "
+        std::printf("    %-6s %-24s matched %u samples %llu deadline %.0fms misses %llu max_gap %.0fms "
                     "liveliness %llu lost %llu rejected %llu age %.3fs\n",
                     e.is_writer() ? "out" : "in", e.topic().c_str(), e.matched(),
                     static_cast<unsigned long long>(e.samples()), e.deadline_s() * 1e3,
                     static_cast<unsigned long long>(e.deadline_misses()),
-                    static_cast<unsigned long long>(e.late_gaps()),
+                    e.max_gap_s() * 1e3,
                     static_cast<unsigned long long>(e.liveliness_changes()),
                     static_cast<unsigned long long>(e.lost()),
                     static_cast<unsigned long long>(e.rejected()), e.last_sample_age_s());

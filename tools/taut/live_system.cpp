@@ -18,7 +18,6 @@
 #include "common/runtime/memory.hpp"
 #include "mission_setup.hpp"
 #include "recorder.hpp"
-#include "host_time.hpp"
 #include "stall_monitor.hpp"
 #include "tool_support.hpp"
 
@@ -150,7 +149,6 @@ struct LiveSystem::Impl {
   double epoch_unix_s = 0;
   runtime::Clock clock;
   std::unique_ptr<recording::RunDb> db;
-  double db_opened_wall = 0;
   std::map<std::string, int> restarts_at_open;
   std::uint64_t lost_at_open = 0;
   std::unique_ptr<dds::Participant> participant;
@@ -191,7 +189,6 @@ struct LiveSystem::Impl {
       recorder->switch_to(*fresh);
     }
     db = std::move(fresh);
-    db_opened_wall = wall_now();
     if (sup) {
       for (const auto& s : sup->status()) restarts_at_open[s.name] = s.restarts;
     }
@@ -207,17 +204,11 @@ struct LiveSystem::Impl {
   }
   // What happened to the host and the processes while this recording was open.
   void finish() {
-    auto stalls = stall_monitor.stalls();
-    std::erase_if(stalls, [&](const HostStall& h) { return h.start_wall_s < db_opened_wall; });  // the previous recording's
-    db->set_meta("host_stalls", spans_text(stalls, SpanCount::kCpus));
-    // The fine record deadline misses are weighed against (see host_time.hpp).
-    auto holdoffs = stall_monitor.holdoffs();
-    std::erase_if(holdoffs, [&](const HostStall& h) { return h.start_wall_s + h.duration_s < db_opened_wall; });
-    db->set_meta("host_holdoffs", spans_text(holdoffs, SpanCount::kCpu));
-    db->set_meta("host_holdoff_threshold_s", config::format_number(stall_monitor.holdoff_threshold_s()));
-    stall_monitor.discard_before(db_opened_wall);  // a soak's monitor runs for hours
+    // The host's stall profile while this recording was open: a diagnostic beside the misses.
+    db->set_meta("host_stalls", stalls_text(stall_monitor.stalls()));
+    db->set_meta("host_wakeups", histograms_text(stall_monitor.histograms()));
+    stall_monitor.reset();  // a soak's next leg counts afresh
     db->set_meta("stall_monitor", stall_monitor.describe());
-    db->set_meta("stall_monitor_cpus", std::to_string(stall_monitor.cpus_pinned()));
     for (const auto& s : sup->status()) {
       db->set_meta("restarts." + s.name, std::to_string(s.restarts - restarts_at_open[s.name]));
     }

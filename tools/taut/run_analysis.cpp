@@ -15,7 +15,6 @@
 #include "common/geometry/geometry.hpp"
 #include "common/util/json.hpp"
 #include "common/util/text.hpp"
-#include "tools/taut/host_time.hpp"
 
 namespace taut::cli {
 
@@ -57,8 +56,7 @@ TopicMisses& TopicMisses::operator+=(const TopicMisses& o) {
   max_gap_s = std::max(max_gap_s, o.max_gap_s);
   seq_gaps += o.seq_gaps;
   samples += o.samples;
-  misses_by_host += o.misses_by_host;
-  gaps_by_host += o.gaps_by_host;
+  reader_lost += o.reader_lost;
   return *this;
 }
 
@@ -130,13 +128,9 @@ RunData load_run(const std::string& db_path) {
     return true;
   }, std::string(dds::topics::kSonarImage.name));
   if (!last_map.empty()) dds::from_cdr(last_map, d.last_map);
-  if (auto it = d.meta.find("host_stalls"); it != d.meta.end()) d.host_stalls = parse_spans(it->second, SpanCount::kCpus);
-  if (auto it = d.meta.find("host_holdoffs"); it != d.meta.end()) {
-    d.host_holdoffs = parse_spans(it->second, SpanCount::kCpu);
-  }
-  d.holdoff_threshold_s = meta_number(d, "host_holdoff_threshold_s");
+  if (auto it = d.meta.find("host_stalls"); it != d.meta.end()) d.host_stalls = parse_stalls(it->second);
+  if (auto it = d.meta.find("host_wakeups"); it != d.meta.end()) d.host_wakeups = parse_histograms(it->second);
   if (auto it = d.meta.find("stall_monitor"); it != d.meta.end()) d.stall_monitor = it->second;
-  if (auto it = d.meta.find("stall_monitor_cpus"); it != d.meta.end()) d.stall_monitor_cpus = std::stoi(it->second);
   // The sonar geometry from the first image.
   db.for_each(std::string(dds::topics::kSonarImage.name), [&](const recording::Record& r) {
     msg::SonarImage img;
@@ -149,7 +143,29 @@ RunData load_run(const std::string& db_path) {
   return d;
 }
 
-RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
+Verdict judge(const RunSummary& s, const Budget& b) {
+  Verdict v;
+  auto fail = [&](std::string why) { v.failures.push_back(std::move(why)); };
+  char buf[160];
+  if (s.outcome != "goal_reached") fail("outcome " + s.outcome + ", not goal_reached");
+  if (s.flown && !s.clearance_ok) fail("closer to a true obstacle than the required clearance");
+  if (s.runner != "sim") {  // one process: no deadlines, nothing to lose
+    if (s.misses_per_10k > b.misses_per_10k) {
+      std::snprintf(buf, sizeof buf, "%.1f deadline misses per 10,000 samples, over the budget of %g",
+                    s.misses_per_10k, b.misses_per_10k);
+      fail(buf);
+    }
+    if (s.samples_lost > 0) fail(std::to_string(s.samples_lost) + " data samples missing from the recording");
+  }
+  if (s.safe_hold_entries > 0) fail(std::to_string(s.safe_hold_entries) + " SAFE_HOLD entries");
+  for (const auto& [name, n] : s.restarts) {
+    if (n > 0) fail(name + " restarted " + std::to_string(n) + " times");
+  }
+  v.pass = v.failures.empty();
+  return v;
+}
+
+RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, const Budget& budget) {
   RunSummary s;
   auto get = [&](const std::string& k) {
     auto it = d.meta.find(k);
@@ -186,56 +202,12 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   s.required_clearance_m = mission.params.clearance_m - mission.params.navigation.tolerance_m;
   s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
 
-  // What the host held: the monitor's holdoffs, when its threads ran pinned at SCHED_FIFO (its
-  // stalls otherwise, and in older recordings).
-  // (Stalls carry no CPU: they count as one.)
-  const bool use_holdoffs = d.holdoff_threshold_s > 0 && d.stall_monitor_cpus > 0;
-  const HostTime host(use_holdoffs ? d.host_holdoffs : d.host_stalls);
-  s.holdoff_threshold_s = use_holdoffs ? d.holdoff_threshold_s : 0;
   s.undecodable = d.undecodable;
-  s.host_held_s = host.within(goal_wall, end_wall);
   s.mission_wall_s = std::max(0.0, end_wall - goal_wall);
-  s.host_held_fraction = s.mission_wall_s > 0 ? s.host_held_s / s.mission_wall_s : 0;
   s.host_stalls = d.host_stalls.size();
   s.stall_monitor = d.stall_monitor;
-  const bool per_cpu = d.stall_monitor_cpus > 0;
-  for (const auto& st : d.host_stalls) {
-    s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
-    if (per_cpu && st.cpus == 1) ++s.host_stalls_one_cpu;
-  }
-  // Misses the host explains, per endpoint of each process: a miss grew the count between two
-  // Health samples, and the endpoint's late gaps say when; Fast DDS counts it when the gap
-  // reaches the deadline, so a gap explains the misses of the Health interval its deadline
-  // fell in (Health carries it in that interval's sample or the next), one per deadline it
-  // spans, when the host's held time explains the gap.
-  {
-    struct Endpoint {
-      std::vector<MissInterval> intervals;
-      std::vector<LateGapCharge> gaps;
-      std::uint64_t late_gaps = 0;
-    };
-    std::map<std::tuple<std::string, std::uint32_t, std::string, bool>, Endpoint> endpoints;
-    for (std::size_t i = 0; i < d.health.size(); ++i) {
-      const auto& h = d.health[i];
-      for (const auto& t : h.topics()) {
-        auto& e = endpoints[{h.component_name(), h.pid(), t.topic(), t.is_writer()}];
-        const bool complete = e.intervals.empty() || t.late_gaps() - std::min(t.late_gaps(), e.late_gaps) <=
-                                                         t.recent_late_gaps().size();
-        e.intervals.push_back({d.health_rx[i], t.deadline_misses(), complete});
-        e.late_gaps = t.late_gaps();
-        const double deadline = dds::EndpointCounters::late_after(t.deadline_s());
-        if (deadline <= 0) continue;
-        for (const auto& g : t.recent_late_gaps()) {
-          e.gaps.push_back({g.end_unix_s() - g.gap_s() + deadline,
-                            std::max<std::uint64_t>(1, static_cast<std::uint64_t>(g.gap_s() / deadline)),
-                            host.explains(g.end_unix_s(), g.gap_s(), deadline)});
-        }
-      }
-    }
-    for (auto& [key, e] : endpoints) {
-      s.topics[std::get<2>(key)].misses_by_host += misses_the_host_explains(e.intervals, std::move(e.gaps), goal_wall);
-    }
-  }
+  s.host_wakeups = d.host_wakeups;
+  for (const auto& st : d.host_stalls) s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
 
   // Health counts from each process's start. What the mission saw is, per process incarnation
   // (component, pid), its last sample less its last sample from before the goal (none when it
@@ -261,6 +233,13 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
       }
       auto& tm = s.topics[t.topic()];
       (t.is_writer() ? tm.offered : tm.requested) += t.deadline_misses() - std::min(before, t.deadline_misses());
+      std::uint64_t lost_before = 0;
+      if (base && !t.is_writer()) {
+        for (const auto& bt : base->topics()) {
+          if (bt.topic() == t.topic() && !bt.is_writer()) lost_before = bt.lost();
+        }
+      }
+      if (!t.is_writer()) tm.reader_lost += t.lost() - std::min(lost_before, t.lost());
     }
     if (key.first == "taut-autopilot") {
       s.safe_hold_entries += grown("safe_hold_entries");
@@ -283,17 +262,21 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
         if (st.reception_s[i - 1] < goal_wall || st.reception_s[i] > end_wall) continue;
         const double gap = st.reception_s[i] - st.reception_s[i - 1];
         tm.max_gap_s = std::max(tm.max_gap_s, gap);
-        if (gap > deadline_wall) {
-          ++tm.recording_gaps;
-          if (host.explains(st.reception_s[i], gap, deadline_wall)) ++tm.gaps_by_host;
-        }
+        if (gap > deadline_wall) ++tm.recording_gaps;
       }
     }
   }
   for (const auto& [t, tm] : s.topics) {
-    s.deadline_misses_total += tm.offered + tm.requested;
-    s.deadline_misses_unexplained += tm.offered + tm.requested - std::min(tm.offered + tm.requested, tm.misses_by_host);
+    s.deadline_misses_total += tm.misses();
+    const auto* spec = dds::find_topic(t);
+    if (spec && spec->nominal_rate_hz > 0) {  // the data topics, each with a deadline
+      s.deadline_samples += tm.samples;
+      s.samples_lost += tm.seq_gaps;
+    }
   }
+  s.misses_per_10k = s.deadline_samples ? 1e4 * static_cast<double>(s.deadline_misses_total) /
+                                              static_cast<double>(s.deadline_samples)
+                                        : 0;
 
   {
     const analysis::ChainLatency chain = chain_latency(d);
@@ -319,6 +302,7 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission) {
   for (const auto& [k, v] : d.meta) {
     if (k.rfind("restarts.", 0) == 0) s.restarts[k.substr(9)] = std::stoull(v);
   }
+  s.verdict = judge(s, budget);
   return s;
 }
 
@@ -342,13 +326,37 @@ std::string summary_json(const RunSummary& s) {
     w.key("nav_error_max_m"); w.value(s.nav_error_max_m);
   }
   w.key("deadline_misses_total"); w.value(s.deadline_misses_total);
-  w.key("deadline_misses_unexplained"); w.value(s.deadline_misses_unexplained);
-  w.key("host_held_s"); w.value(s.host_held_s);
-  w.key("host_held_fraction"); w.value(s.host_held_fraction);
-  w.key("host_holdoff_threshold_s"); w.value(s.holdoff_threshold_s);
+  w.key("deadline_samples"); w.value(s.deadline_samples);
+  w.key("misses_per_10k"); w.value(s.misses_per_10k);
+  w.key("samples_lost"); w.value(s.samples_lost);
+  w.key("verdict");
+  w.begin_object();
+  w.key("pass"); w.value(s.verdict.pass);
+  w.key("failures");
+  w.begin_array();
+  for (const auto& f : s.verdict.failures) w.value(std::string_view(f));
+  w.end_array();
+  w.end_object();
   w.key("host_stalls"); w.value(s.host_stalls);
-  w.key("host_stalls_one_cpu"); w.value(s.host_stalls_one_cpu);
   w.key("host_stall_worst_s"); w.value(s.host_stall_worst_s);
+  w.key("host_wakeups");
+  w.begin_array();
+  for (const auto& h : s.host_wakeups) {
+    w.begin_object();
+    w.key("cpu"); w.value(static_cast<std::int64_t>(h.cpu));
+    w.key("wakeups"); w.value(h.wakeups);
+    w.key("late_ms_upper");
+    w.begin_array();
+    for (const double u : WakeupHistogram::kUpperMs) w.value(u);
+    w.end_array();
+    w.key("late");
+    w.begin_array();
+    for (const auto n : h.late) w.value(n);
+    w.end_array();
+    w.key("worst_s"); w.value(h.worst_s);
+    w.end_object();
+  }
+  w.end_array();
   w.key("stall_monitor"); w.value(s.stall_monitor);
   w.key("undecodable_samples");
   w.begin_object();
@@ -460,22 +468,13 @@ std::string summary_text(const RunSummary& s) {
   o << b;
   if (s.runner != "sim") {  // one process, one clock: no DDS, no deadlines
     std::snprintf(b, sizeof b,
-                  "  deadline misses: %llu (Health, all topics), %llu of them not explained by the host\n",
+                  "  deadline misses: %llu over %llu samples of the topics with a deadline (Health, every "
+                  "endpoint, none excused): %.1f per 10,000; data samples missing from the recording: %llu\n",
                   static_cast<unsigned long long>(s.deadline_misses_total),
-                  static_cast<unsigned long long>(s.deadline_misses_unexplained));
+                  static_cast<unsigned long long>(s.deadline_samples), s.misses_per_10k,
+                  static_cast<unsigned long long>(s.samples_lost));
     o << b;
-    if (s.holdoff_threshold_s > 0) {
-      std::snprintf(b, sizeof b, "  host held the most-held CPU %.0f ms of the mission (%.2f %%, holdoffs over %.0f ms); ",
-                    s.host_held_s * 1e3, s.host_held_fraction * 100, s.holdoff_threshold_s * 1e3);
-    } else {
-      std::snprintf(b, sizeof b, "  host held a CPU %.0f ms of the mission (stalls only: no pinned real-time monitor); ",
-                    s.host_held_s * 1e3);
-    }
-    o << b;
-    std::snprintf(b, sizeof b, "stalls: %llu (worst %.1f ms, %llu of one CPU only)\n",
-                  static_cast<unsigned long long>(s.host_stalls), s.host_stall_worst_s * 1e3,
-                  static_cast<unsigned long long>(s.host_stalls_one_cpu));
-    o << b;
+    o << host_profile(s.host_wakeups, s.host_stalls, s.host_stall_worst_s);
     if (!s.stall_monitor.empty()) o << "  host stall monitor: " << s.stall_monitor << "\n";
     for (const auto& [topic, n] : s.undecodable) {
       std::snprintf(b, sizeof b, "  warning: %llu %s samples do not decode into this build's types (a recording "
@@ -491,7 +490,29 @@ std::string summary_text(const RunSummary& s) {
     }
   }
   restarts_line();
+  o << "  verdict: " << (s.verdict.pass ? "PASS" : "FAIL");
+  for (std::size_t i = 0; i < s.verdict.failures.size(); ++i) o << (i ? "; " : ": ") << s.verdict.failures[i];
+  o << "\n";
   return o.str();
+}
+
+std::string host_profile(const std::vector<WakeupHistogram>& wakeups, std::uint64_t stalls, double worst_s) {
+  std::string out;
+  char b[256];
+  std::snprintf(b, sizeof b, "  host (a diagnostic, never subtracted): %llu stalls over 20 ms, worst %.1f ms; late "
+                "wake-ups of the 2 ms monitor per CPU (ms: 1-2 2-5 5-10 10-20 20-50 >50):\n",
+                static_cast<unsigned long long>(stalls), worst_s * 1e3);
+  out += b;
+  for (const auto& h : wakeups) {
+    std::snprintf(b, sizeof b, "    cpu %-3s %9llu wake-ups: %6llu %6llu %6llu %6llu %6llu %6llu, worst %.1f ms\n",
+                  h.cpu < 0 ? "any" : std::to_string(h.cpu).c_str(), static_cast<unsigned long long>(h.wakeups),
+                  static_cast<unsigned long long>(h.late[0]), static_cast<unsigned long long>(h.late[1]),
+                  static_cast<unsigned long long>(h.late[2]), static_cast<unsigned long long>(h.late[3]),
+                  static_cast<unsigned long long>(h.late[4]), static_cast<unsigned long long>(h.late[5]),
+                  h.worst_s * 1e3);
+    out += b;
+  }
+  return out;
 }
 
 void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& topics) {
@@ -505,8 +526,8 @@ void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& 
     w.key("recording_gaps_over_deadline"); w.value(m.recording_gaps);
     w.key("max_reception_gap_s"); w.value(m.max_gap_s);
     w.key("samples_missing_by_seq"); w.value(m.seq_gaps);
-    w.key("misses_by_host"); w.value(m.misses_by_host);
-    w.key("recording_gaps_by_host"); w.value(m.gaps_by_host);
+    w.key("misses_per_10k"); w.value(m.samples ? 1e4 * static_cast<double>(m.misses()) / static_cast<double>(m.samples) : 0.0);
+    w.key("reader_lost"); w.value(m.reader_lost);
     w.end_object();
   }
   w.end_object();
@@ -515,20 +536,17 @@ void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& 
 std::string topic_table(const std::map<std::string, TopicMisses>& topics) {
   std::string out;
   char b[256];
-  // "host's": of the misses (offered + requested) and of the recording's gaps, those the
-  // host's held time explains.
-  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %7s %9s %7s %10s %8s\n", "topic", "samples", "offered",
-                "requested", "host's", "rec. gaps", "host's", "max gap ms", "missing");
+  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %9s %10s %8s %6s\n", "topic", "samples", "offered",
+                "requested", "per 10k", "rec. gaps", "max gap ms", "missing", "lost");
   out += b;
   for (const auto& [t, m] : topics) {
-    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %7llu %9llu %7llu %10.1f %8llu\n", t.c_str(),
+    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9.1f %9llu %10.1f %8llu %6llu\n", t.c_str(),
                   static_cast<unsigned long long>(m.samples),
                   static_cast<unsigned long long>(m.offered),
                   static_cast<unsigned long long>(m.requested),
-                  static_cast<unsigned long long>(m.misses_by_host),
-                  static_cast<unsigned long long>(m.recording_gaps),
-                  static_cast<unsigned long long>(m.gaps_by_host), m.max_gap_s * 1e3,
-                  static_cast<unsigned long long>(m.seq_gaps));
+                  m.samples ? 1e4 * static_cast<double>(m.misses()) / static_cast<double>(m.samples) : 0.0,
+                  static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
+                  static_cast<unsigned long long>(m.seq_gaps), static_cast<unsigned long long>(m.reader_lost));
     out += b;
   }
   return out;

@@ -13,7 +13,7 @@
 #include "common/scenario/mission.hpp"
 #include "common/util/json.hpp"
 #include "common/util/stats.hpp"
-#include "tools/taut/host_time.hpp"
+#include "tools/taut/stall_monitor.hpp"
 
 namespace taut::cli {
 
@@ -31,12 +31,7 @@ struct RunData {
   std::string stall_monitor;  // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
   int stall_monitor_cpus = 0;  // CPUs it watched with a pinned thread each (0: one unpinned)
   std::vector<HostStall> host_stalls;  // seen by the run's monitor threads, merged
-  // Every late wake-up of a monitor thread over the holdoff threshold (1 ms), with its CPU:
-  // what deadline misses are weighed against (host_time.hpp). Absent from older recordings
-  // (threshold 0), and not used when the monitor ran unpinned at normal priority (its own wait
-  // for a CPU would count as the host's): the stalls stand in for them then.
-  std::vector<HostStall> host_holdoffs;
-  double holdoff_threshold_s = 0;
+  std::vector<WakeupHistogram> host_wakeups;  // per CPU: its monitor thread's late wake-ups
   std::vector<msg::MissionGoal> goals;
   msg::ObstacleMap last_map;  // the newest map (map_version 0 if none)
   std::vector<double> ping_stamps_s;
@@ -59,13 +54,27 @@ RunData load_run(const std::string& db_path);
 struct TopicMisses {
   std::uint64_t offered = 0;     // writers' offered-deadline misses (Health)
   std::uint64_t requested = 0;   // readers' requested-deadline misses (Health)
+  std::uint64_t reader_lost = 0; // samples the components' readers lost (Health)
   std::uint64_t recording_gaps = 0;  // reception gaps longer than the deadline in the recording
   double max_gap_s = 0;          // [s, wall] longest reception gap in the mission window
   std::uint64_t seq_gaps = 0;    // samples missing by sequence number in the recording
-  std::uint64_t misses_by_host = 0;  // of offered + requested: late gaps the host's held time explains
-  std::uint64_t gaps_by_host = 0;    // of recording_gaps: ... the same for the recorder's gaps
   std::uint64_t samples = 0;
+  std::uint64_t misses() const { return offered + requested; }
   TopicMisses& operator+=(const TopicMisses& o);  // totals over runs (max gap: the largest)
+};
+
+// What a run is held to: stated in the README and the tests, from measurements on the
+// development machine (2 cores, shared). Every deadline miss counts; none is excused.
+struct Budget {
+  // Offered and requested misses, summed over every endpoint of the topics with a deadline,
+  // per 10,000 samples of those topics. 60 s at warp 1 here: 0-1 per run, 20 when the host
+  // stalled one CPU for 109 ms (one late sample is a miss for its writer and each reader).
+  double misses_per_10k = 50;
+};
+
+struct Verdict {
+  bool pass = false;
+  std::vector<std::string> failures;  // what broke the budget, for people
 };
 
 struct RunSummary {
@@ -84,16 +93,16 @@ struct RunSummary {
   double nav_error_max_m = 0;
   std::map<std::string, TopicMisses> topics;
   std::uint64_t deadline_misses_total = 0;  // offered + requested over all topics (Health)
-  std::uint64_t deadline_misses_unexplained = 0;  // ... that the host's held time does not explain
+  std::uint64_t deadline_samples = 0;        // samples of the topics with a deadline
+  double misses_per_10k = 0;                 // deadline_misses_total per 10,000 of them
+  std::uint64_t samples_lost = 0;            // data topics: missing by seq in the recording
   double mission_wall_s = 0;         // [s, wall] goal published to end
-  double host_held_s = 0;            // [s, wall] of the mission in which the host held its most-held CPU
-  double host_held_fraction = 0;     // ... over the mission's wall time
-  double holdoff_threshold_s = 0;    // shortest holdoff counted (0: stalls stood in)
   std::map<std::string, std::uint64_t> undecodable;  // per topic (RunData::undecodable)
   std::uint64_t host_stalls = 0;     // wake-ups of a monitor thread late by > 20 ms (merged)
-  std::uint64_t host_stalls_one_cpu = 0;  // ... seen on one CPU only (of several watched)
   double host_stall_worst_s = 0;
+  std::vector<WakeupHistogram> host_wakeups;  // a diagnostic beside the misses, never subtracted
   std::string stall_monitor;         // how the monitor ran (recording meta)
+  Verdict verdict;                   // against the Budget summarize_run was given
   // The chain's reaction after the goal (common/analysis/chain_latency.hpp) [s, wall]: the
   // ping to the first command derived from it, and each hop on the way.
   util::Summary reaction_s, ping_to_map_s, map_to_path_s, path_to_command_s;
@@ -117,9 +126,14 @@ analysis::ChainLatency chain_latency(const RunData& d);
 // planning_time_s of every path planned after the goal.
 std::vector<double> planner_times(const RunData& d);
 
-RunSummary summarize_run(const RunData& data, const scenario::Mission& mission);
+RunSummary summarize_run(const RunData& data, const scenario::Mission& mission, const Budget& budget = {});
 // The per-topic deadline table of summary.txt, and the "topics" object of summary.json.
 std::string topic_table(const std::map<std::string, TopicMisses>& topics);
+// The host's stall profile, a diagnostic printed beside the misses (cyclictest's histogram).
+std::string host_profile(const std::vector<WakeupHistogram>& wakeups, std::uint64_t stalls, double worst_s);
+// The summary against a budget: goal reached, clearance kept, misses within the budget, no data
+// sample missing, no SAFE_HOLD, no restart.
+Verdict judge(const RunSummary& s, const Budget& b);
 void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& topics);
 std::string summary_json(const RunSummary& s);
 std::string summary_text(const RunSummary& s);

@@ -36,9 +36,9 @@ struct Totals {
   std::map<std::string, TopicMisses> topics;
   std::map<std::string, int> outcomes;
   std::vector<double> ages, plan;
-  std::uint64_t misses = 0, unexplained = 0, stalls = 0, stalls_one_cpu = 0, safe_holds = 0;
+  std::uint64_t misses = 0, deadline_samples = 0, lost = 0, stalls = 0, safe_holds = 0;
   double worst_stall = 0, sim_s = 0;
-  double host_held_s = 0, wall_s = 0;  // [s, wall] the host held a CPU; of the legs' wall time
+  std::map<int, WakeupHistogram> wakeups;  // per CPU, over the legs
   int failed = 0;
 
   // Summarizes a finished leg from its recording into leg.dir (then deletes the recording
@@ -52,21 +52,27 @@ struct Totals {
       const RunSummary& s = out.summary;
       for (const auto& [t, tm] : s.topics) topics[t] += tm;
       misses += s.deadline_misses_total;
-      unexplained += s.deadline_misses_unexplained;
+      deadline_samples += s.deadline_samples;
+      lost += s.samples_lost;
       stalls += s.host_stalls;
-      host_held_s += s.host_held_s;
-      wall_s += s.mission_wall_s;
-      stalls_one_cpu += s.host_stalls_one_cpu;
+      for (const auto& h : s.host_wakeups) {
+        auto& t = wakeups[h.cpu];
+        t.cpu = h.cpu;
+        t.wakeups += h.wakeups;
+        for (std::size_t i = 0; i < h.late.size(); ++i) t.late[i] += h.late[i];
+        t.worst_s = std::max(t.worst_s, h.worst_s);
+      }
       worst_stall = std::max(worst_stall, s.host_stall_worst_s);
       safe_holds += s.safe_hold_entries;
       sim_s += s.travel_time_s;
       const auto a_leg = ping_ages(data), p_leg = planner_times(data);
       ages.insert(ages.end(), a_leg.begin(), a_leg.end());
       plan.insert(plan.end(), p_leg.begin(), p_leg.end());
-      std::printf("  leg %d: %s, %.1f s sim, deadline misses %llu (%llu not explained by the host)\n",
+      std::printf("  leg %d: %s, %.1f s sim, deadline misses %llu (%.1f per 10,000 samples), %llu samples "
+                  "missing\n",
                   leg.number, leg.result.outcome.c_str(), s.travel_time_s,
-                  static_cast<unsigned long long>(s.deadline_misses_total),
-                  static_cast<unsigned long long>(s.deadline_misses_unexplained));
+                  static_cast<unsigned long long>(s.deadline_misses_total), s.misses_per_10k,
+                  static_cast<unsigned long long>(s.samples_lost));
       std::fflush(stdout);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "taut soak: leg %d: %s\n", leg.number, e.what());
@@ -113,12 +119,13 @@ int soak(const std::vector<std::string>& args) {
                              "Launches the five components once and flies the mission there and "
                              "back (start to goal, goal to start, ...) for N wall minutes at --warp "
                              "W, with the same processes throughout. Reports deadline misses per "
-                             "topic (from Health and the recordings, those the host's held CPU time "
-                             "explains told apart), ping age and planner time percentiles over all legs, each "
+                             "topic (raw, from Health and the recordings) beside the host's stall "
+                             "profile, ping age and planner time percentiles over all legs, each "
                              "leg's outcome, and each process's CPU and RSS over time with RSS "
                              "growth per hour (fitted after the first leg). Exit 0 when every leg "
-                             "reached its goal (the last may be cut by the end), every miss was the "
-                             "host's and no process restarted.");
+                             "reached its goal (the last may be cut by the end), the misses stayed "
+                             "within the budget (50 per 10,000 samples), no sample went missing, no "
+                             "SAFE_HOLD and no restart.");
       rc >= 0) {
     return rc;
   }
@@ -230,17 +237,24 @@ int soak(const std::vector<std::string>& args) {
     std::snprintf(b, sizeof b, "  %-14s %d\n", o.c_str(), n);
     text += b;
   }
+  const Budget budget;
+  const double per_10k = totals.deadline_samples ? 1e4 * static_cast<double>(totals.misses) /
+                                                       static_cast<double>(totals.deadline_samples)
+                                                 : 0.0;
   std::snprintf(b, sizeof b,
-                "  deadline misses %llu, not explained by the host %llu; host held the most-held CPU %.0f ms (%.2f %%); stalls %llu (worst %.1f ms, %llu of one CPU "
-                "only); SAFE_HOLD entries %llu\n"
+                "  deadline misses %llu over %llu samples: %.1f per 10,000 (budget %g); data samples missing "
+                "from the recordings %llu; SAFE_HOLD entries %llu\n"
                 "  ping age p50 %.1f ms p99 %.1f ms; planner p50 %.2f ms p99 %.2f ms\n",
-                static_cast<unsigned long long>(totals.misses), static_cast<unsigned long long>(totals.unexplained),
-                totals.host_held_s * 1e3, totals.wall_s > 0 ? 100 * totals.host_held_s / totals.wall_s : 0.0,
-                static_cast<unsigned long long>(totals.stalls), totals.worst_stall * 1e3,
-                static_cast<unsigned long long>(totals.stalls_one_cpu),
-                static_cast<unsigned long long>(totals.safe_holds), age.p50 * 1e3, age.p99 * 1e3,
-                pt.p50 * 1e3, pt.p99 * 1e3);
+                static_cast<unsigned long long>(totals.misses),
+                static_cast<unsigned long long>(totals.deadline_samples), per_10k, budget.misses_per_10k,
+                static_cast<unsigned long long>(totals.lost), static_cast<unsigned long long>(totals.safe_holds),
+                age.p50 * 1e3, age.p99 * 1e3, pt.p50 * 1e3, pt.p99 * 1e3);
   text += b;
+  {
+    std::vector<WakeupHistogram> hs;
+    for (const auto& [cpu, h] : totals.wakeups) hs.push_back(h);
+    text += host_profile(hs, totals.stalls, totals.worst_stall);
+  }
   text += topic_table(totals.topics);
   text += "  processes (from their Health; RSS growth fitted after the first leg):\n";
   text += usage_table(procs);
@@ -262,10 +276,12 @@ int soak(const std::vector<std::string>& args) {
   w.end_object();
   w.key("sim_s"); w.value(totals.sim_s);
   w.key("deadline_misses_total"); w.value(totals.misses);
-  w.key("deadline_misses_unexplained"); w.value(totals.unexplained);
-  w.key("host_held_s"); w.value(totals.host_held_s);
+  w.key("deadline_samples"); w.value(totals.deadline_samples);
+  w.key("misses_per_10k"); w.value(per_10k);
+  w.key("misses_budget_per_10k"); w.value(budget.misses_per_10k);
+  w.key("samples_lost"); w.value(totals.lost);
+  w.key("safe_hold_entries"); w.value(totals.safe_holds);
   w.key("host_stalls"); w.value(totals.stalls);
-  w.key("host_stalls_one_cpu"); w.value(totals.stalls_one_cpu);
   w.key("host_stall_worst_s"); w.value(totals.worst_stall);
   w.key("ping_age_p50_s"); w.value(age.p50);
   w.key("ping_age_p99_s"); w.value(age.p99);
@@ -306,7 +322,8 @@ int soak(const std::vector<std::string>& args) {
   std::printf("\n%s  written to %s: soak.txt, soak.json, processes.csv, rss.png, cpu.png\n",
               text.c_str(), dir.c_str());
   if (runtime::StopSignal::requested()) return 130;
-  return failure.empty() && totals.unexplained == 0 && totals.failed == 0 && total_restarts == 0 ? 0 : 1;
+  const bool within = per_10k <= budget.misses_per_10k && totals.lost == 0 && totals.safe_holds == 0;
+  return failure.empty() && within && totals.failed == 0 && total_restarts == 0 ? 0 : 1;
 }
 
 }  // namespace taut::cli

@@ -1,25 +1,27 @@
 #pragma once
 // A host stall monitor, like cyclictest --smp: one thread per CPU, pinned to it, sleeps 2 ms at a
-// time and records every wake-up later than a threshold. A CPU held by the kernel or the
-// hypervisor (interrupts, softirqs, a descheduled vCPU) holds whatever runs there; a single
-// unpinned thread on the other CPU would not see it.
-//
-// Two thresholds. Stalls (20 ms) are what a person reads in a summary. Holdoffs (1 ms) are what
-// a deadline miss is weighed against: on a shared VM the host takes the CPUs in slices of a few
-// milliseconds (measured here, with nothing else running: 1-1.5 % of each CPU, wake-ups late by
-// over 2 ms about 1.5 times a second, the worst 34 ms), and several slices within one period can
-// cost a writer its deadline without any single one reaching 20 ms. See HostTime.
+// time and notes how late each wake-up was. A CPU held by the kernel or the hypervisor
+// (interrupts, softirqs, a descheduled vCPU) holds whatever runs there; a single unpinned
+// thread on the other CPU would not see it. What it reports is a diagnostic beside the raw
+// deadline misses, never subtracted from them: per CPU a histogram of late wake-ups (as
+// cyclictest prints), and every stall over 20 ms with its time.
 
 #include <pthread.h>
 #include <sched.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <cstdint>
+#include <map>
 #include <chrono>
+#include <cstdio>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "common/util/text.hpp"
 
 namespace taut::cli {
 
@@ -27,7 +29,7 @@ struct HostStall {
   double start_wall_s = 0;  // Unix seconds when the late sleep was due
   double duration_s = 0;    // how much later than due the thread woke
   int cpus = 1;             // how many CPUs' threads saw it (after merge_stalls)
-  int cpu = -1;             // holdoffs: the CPU whose thread saw it (-1: the unpinned fallback)
+  int cpu = -1;             // the CPU whose thread saw it (-1: the unpinned fallback)
 };
 
 // In time order, overlapping stalls (the whole host held, seen by every CPU's thread) merged
@@ -48,10 +50,84 @@ inline std::vector<HostStall> merge_stalls(std::vector<HostStall> all) {
   return merged;
 }
 
+// Late wake-ups of one CPU's thread, by how late [ms]: (1, 2], (2, 5], (5, 10], (10, 20],
+// (20, 50], over 50.
+struct WakeupHistogram {
+  static constexpr std::array<double, 5> kUpperMs{2, 5, 10, 20, 50};
+  int cpu = -1;                      // -1: the unpinned fallback thread
+  std::uint64_t wakeups = 0;         // all of them, on time or not
+  std::array<std::uint64_t, 6> late{};
+  double worst_s = 0;
+  void add(double late_s) {
+    ++wakeups;
+    worst_s = std::max(worst_s, late_s);
+    if (late_s <= 0.001) return;
+    std::size_t i = 0;
+    while (i < kUpperMs.size() && late_s * 1e3 > kUpperMs[i]) ++i;
+    ++late[i];
+  }
+};
+
+// The recording's text of what the monitor saw (recording meta "host_stalls" and
+// "host_wakeups"): stalls as "start,duration,cpus;..." and histograms as
+// "cpu:wakeups:l0,l1,l2,l3,l4,l5:worst;...". Parsing skips what it cannot read.
+inline std::string stalls_text(const std::vector<HostStall>& stalls) {
+  std::string out;
+  for (const auto& h : stalls) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%s%.6f,%.6f,%d", out.empty() ? "" : ";", h.start_wall_s, h.duration_s, h.cpus);
+    out += b;
+  }
+  return out;
+}
+inline std::vector<HostStall> parse_stalls(const std::string& text) {
+  std::vector<HostStall> out;
+  for (const auto& item : util::split(text, ';')) {
+    const auto f = util::split(item, ',');
+    if (f.size() != 3) continue;
+    try {
+      out.push_back({std::stod(f[0]), std::stod(f[1]), std::stoi(f[2])});
+    } catch (const std::exception&) {
+    }
+  }
+  return out;
+}
+inline std::string histograms_text(const std::vector<WakeupHistogram>& hs) {
+  std::string out;
+  for (const auto& h : hs) {
+    if (!out.empty()) out += ";";
+    out += std::to_string(h.cpu) + ":" + std::to_string(h.wakeups) + ":";
+    for (std::size_t i = 0; i < h.late.size(); ++i) out += (i ? "," : "") + std::to_string(h.late[i]);
+    char b[32];
+    std::snprintf(b, sizeof b, ":%.6f", h.worst_s);
+    out += b;
+  }
+  return out;
+}
+inline std::vector<WakeupHistogram> parse_histograms(const std::string& text) {
+  std::vector<WakeupHistogram> out;
+  for (const auto& item : util::split(text, ';')) {
+    const auto f = util::split(item, ':');
+    if (f.size() != 4) continue;
+    const auto late = util::split(f[2], ',');
+    WakeupHistogram h;
+    if (late.size() != h.late.size()) continue;
+    try {
+      h.cpu = std::stoi(f[0]);
+      h.wakeups = std::stoull(f[1]);
+      for (std::size_t i = 0; i < late.size(); ++i) h.late[i] = std::stoull(late[i]);
+      h.worst_s = std::stod(f[3]);
+    } catch (const std::exception&) {
+      continue;
+    }
+    out.push_back(h);
+  }
+  return out;
+}
+
 class StallMonitor {
  public:
-  explicit StallMonitor(double threshold_s = 0.02, double holdoff_threshold_s = 0.001)
-      : threshold_s_(threshold_s), holdoff_threshold_s_(std::min(holdoff_threshold_s, threshold_s)) {}
+  explicit StallMonitor(double threshold_s = 0.02) : threshold_s_(threshold_s) {}
   ~StallMonitor() { stop(); }
   StallMonitor(const StallMonitor&) = delete;
   StallMonitor& operator=(const StallMonitor&) = delete;
@@ -116,39 +192,31 @@ class StallMonitor {
     return pinned_ > 0 ? std::to_string(pinned_) + " CPUs pinned, SCHED_FIFO " + std::to_string(priority_)
                  : "1 thread, normal priority (SCHED_FIFO or pinning refused)";
   }
-  // Stalls of any CPU in time order, merged (see merge_stalls).
+  // Stalls of any CPU since the last reset, in time order, merged (see merge_stalls).
   std::vector<HostStall> stalls() const {
-    std::vector<HostStall> over;
-    {
-      std::lock_guard lock(mutex_);
-      for (const auto& h : holdoffs_) {
-        if (h.duration_s > threshold_s_) over.push_back(h);
-      }
-    }
-    return merge_stalls(std::move(over));
+    std::lock_guard lock(mutex_);
+    return merge_stalls(stalls_);
   }
-  // Every wake-up later than the holdoff threshold, per CPU (`cpu` set), in time order.
-  std::vector<HostStall> holdoffs() const {
-    std::vector<HostStall> all;
-    {
-      std::lock_guard lock(mutex_);  // held briefly: the watching threads take it too
-      all = holdoffs_;
-    }
-    std::stable_sort(all.begin(), all.end(), [](const HostStall& a, const HostStall& b) {
-      return a.start_wall_s < b.start_wall_s;
-    });
-    return all;
+  // Per CPU, its late wake-ups since the last reset, by CPU.
+  std::vector<WakeupHistogram> histograms() const {
+    std::lock_guard lock(mutex_);
+    std::vector<WakeupHistogram> out;
+    for (const auto& [cpu, h] : histograms_) out.push_back(h);
+    return out;
   }
-  double holdoff_threshold_s() const { return holdoff_threshold_s_; }
+  // Starts counting afresh (a soak's next leg).
+  void reset() {
+    std::lock_guard lock(mutex_);
+    stalls_.clear();
+    histograms_.clear();
+  }
   // The wake-up of CPU `cpu`'s thread due at `due_wall_s` (Unix seconds) came `late_s` late.
-  void note_late_wake(double due_wall_s, double late_s, int cpu) {
-    std::lock_guard lock(mutex_);
-    if (late_s > holdoff_threshold_s_) holdoffs_.push_back({due_wall_s, late_s, 1, cpu});
-  }
-  // Forgets what ended before `wall_s` (what was already written into a recording).
-  void discard_before(double wall_s) {
-    std::lock_guard lock(mutex_);
-    std::erase_if(holdoffs_, [&](const HostStall& s) { return s.start_wall_s + s.duration_s < wall_s; });
+  void note_wake(double due_wall_s, double late_s, int cpu) {
+    std::lock_guard lock(mutex_);  // held briefly: readers take it too
+    auto& h = histograms_[cpu];
+    h.cpu = cpu;
+    h.add(late_s);
+    if (late_s > threshold_s_) stalls_.push_back({due_wall_s, late_s, 1, cpu});
   }
 
  private:
@@ -161,15 +229,12 @@ class StallMonitor {
       std::this_thread::sleep_until(due);
       const auto now = steady_clock::now();
       const double late = duration<double>(now - due).count();
-      if (late > holdoff_threshold_s_) {
-        note_late_wake(duration<double>(system_clock::now().time_since_epoch()).count() - late, late, cpu);
-      }
+      note_wake(duration<double>(system_clock::now().time_since_epoch()).count() - late, late, cpu);
       due = now + period;
     }
   }
 
   double threshold_s_;
-  double holdoff_threshold_s_;
   std::atomic<bool> running_{false};
   std::atomic<bool> go_{false};
   bool fifo_ = false;
@@ -177,7 +242,8 @@ class StallMonitor {
   std::size_t pinned_ = 0;
   std::vector<std::thread> threads_;
   mutable std::mutex mutex_;
-  std::vector<HostStall> holdoffs_;  // stalls are those over threshold_s_
+  std::vector<HostStall> stalls_;
+  std::map<int, WakeupHistogram> histograms_;
 };
 
 }  // namespace taut::cli
