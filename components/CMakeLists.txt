@@ -15,13 +15,13 @@ add_library(taut_nodes STATIC
 add_library(taut::nodes ALIAS taut_nodes)
 target_include_directories(taut_nodes PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_nodes PUBLIC taut::msgs taut::status taut::vehicle taut::control
-  taut::sonar taut::mapping taut::planning taut::polygon_msgs PRIVATE taut::warnings)
+  taut::sonar taut::mapping taut::planning taut::scenario taut::polygon_msgs PRIVATE taut::warnings)
 
 add_executable(taut-planner planner/main.cpp planner/planner_component.cpp)
 target_link_libraries(taut-planner PRIVATE taut::runtime taut::dds taut::nodes taut::warnings)
 
 add_executable(taut-vehicle vehicle/main.cpp vehicle/vehicle_component.cpp)
-target_link_libraries(taut-vehicle PRIVATE taut::runtime taut::dds taut::nodes taut::warnings)
+target_link_libraries(taut-vehicle PRIVATE taut::runtime taut::dds taut::nodes taut::scenario taut::warnings)
 
 add_executable(taut-autopilot autopilot/main.cpp autopilot/autopilot_component.cpp)
 target_link_libraries(taut-autopilot PRIVATE taut::runtime taut::dds taut::nodes taut::warnings)

@@ -52,6 +52,10 @@ template <class V> void visit(V& v, VehicleState& m) {
   v.field("thrust_n", m.thrust_n());
   v.field("rudder_rad", m.rudder_rad());
   v.field("nav_error_m", m.nav_error_m());
+  v.field("goal_stamp_s", m.goal_stamp_s());
+  v.field("goal_reached_s", m.goal_reached_s());
+  v.field("collided_s", m.collided_s());
+  v.field("min_clearance_m", m.min_clearance_m());
 }
 template <class V> void visit(V& v, SonarImage& m) {
   v.field("header", m.header());

@@ -1,6 +1,7 @@
 #pragma once
-// taut-vehicle: the REMUS 100 simulator (VehicleNode) behind DDS: ActuatorCommand in,
-// VehicleState out at its rate; each command acts the moment it arrives.
+// taut-vehicle: the REMUS 100 simulator (VehicleNode) behind DDS: ActuatorCommand and
+// MissionGoal in, VehicleState out at its rate; each command acts the moment it arrives, and
+// the mission is judged from the truth at every step (VehicleState.goal_reached_s, ...).
 
 #include <memory>
 
@@ -13,7 +14,7 @@ namespace taut::components {
 
 class VehicleComponent : public runtime::Component {
  public:
-  explicit VehicleComponent(const VehicleParams& p) : node_(p) {}
+  explicit VehicleComponent(const VehicleParams& p);
   runtime::Schedule schedule() const override { return node_.schedule(); }
   void configure(runtime::Context& ctx) override;
   void activate(runtime::Context& ctx) override { node_.start(ctx, ctx.now()); }
@@ -22,6 +23,7 @@ class VehicleComponent : public runtime::Component {
  private:
   VehicleNode node_;
   std::unique_ptr<dds::Reader<msg::ActuatorCommand>> commands_;
+  std::unique_ptr<dds::Reader<msg::MissionGoal>> goals_;
   std::unique_ptr<dds::Writer<msg::VehicleState>> states_;
 };
 

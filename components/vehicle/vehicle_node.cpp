@@ -28,8 +28,9 @@ vehicle::CurrentParams current_params(const VehicleParams::Current& c) {
 
 }  // namespace
 
-VehicleNode::VehicleNode(const VehicleParams& p)
-    : params_(p), current_(current_params(p.current)), nav_(p.navigation) {
+VehicleNode::VehicleNode(const VehicleParams& p, geometry::MultiPolygon true_obstacles)
+    : params_(p), current_(current_params(p.current)), nav_(p.navigation),
+      judge_(std::move(true_obstacles), p.judge.collision_distance_m) {
   vehicle::VehicleState s;
   s.x_m = p.start.x_m;
   s.y_m = p.start.y_m;
@@ -56,13 +57,26 @@ void VehicleNode::on_command(const msg::ActuatorCommand& c, runtime::Status& ctx
   ctx.set_mode("COMMANDED");
 }
 
+void VehicleNode::on_goal(const msg::MissionGoal& g) {
+  if (g.header().stamp_s() == goal_stamp_s_) return;  // the same goal again (a late joiner's copy)
+  goal_stamp_s_ = g.header().stamp_s();
+  judge_.set_goal({g.goal_m().x(), g.goal_m().y()}, g.goal_tolerance_m());
+  const auto& s = model_.state();
+  judge_.check(s.x_m, s.y_m, sim_s_);
+}
+
 msg::VehicleState VehicleNode::step(runtime::Status& ctx, double now) {
   advance(ctx, now);
   const vehicle::Current c = current_.value();
   const vehicle::Current g = model_.ground_velocity(c);
   const auto& s = model_.state();
   const vehicle::NavFix fix = nav_.fix(std::exchange(integrated_s_, 0.0), s.x_m, s.y_m, g.north_mps, g.east_mps);
-  return to_msg(s, c, fix, params_.depth_m);
+  msg::VehicleState out = to_msg(s, c, fix, params_.depth_m);
+  out.goal_stamp_s(goal_stamp_s_);
+  out.goal_reached_s(judge_.reached_s().value_or(-1.0));
+  out.collided_s(judge_.collided_s().value_or(-1.0));
+  out.min_clearance_m(judge_.min_clearance_m().value_or(-1.0));
+  return out;
 }
 
 void VehicleNode::advance(runtime::Status& ctx, double now) {
@@ -91,6 +105,7 @@ void VehicleNode::advance(runtime::Status& ctx, double now) {
     model_.step(params_.step_s, thrust, rudder, c);
     pending_s_ -= params_.step_s;
     integrated_s_ += params_.step_s;
+    judge_.check(model_.state().x_m, model_.state().y_m, now - pending_s_);
   }
 }
 

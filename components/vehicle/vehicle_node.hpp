@@ -8,11 +8,13 @@
 #include <string>
 
 #include "common/runtime/schedule.hpp"
+#include "common/scenario/judge.hpp"
 #include "common/runtime/status.hpp"
 #include "common/vehicle/current_model.hpp"
 #include "common/vehicle/navigation.hpp"
 #include "common/vehicle/remus_model.hpp"
 #include "taut/msg/actuator_command.h"
+#include "taut/msg/mission_goal.h"
 #include "taut/msg/vehicle_state.h"
 
 namespace taut::components {
@@ -50,6 +52,16 @@ struct VehicleParams {
     }
   } current;
   vehicle::NavigationParams navigation;
+  struct Judge {
+    std::string scenario;
+    double collision_distance_m = 1.0;
+    template <class V> void describe(V& v) {
+      v.text("scenario", scenario, "scenario file with the true obstacles to judge collisions and "
+                                   "clearance against (empty: the goal only)");
+      v.number("collision_distance_m", collision_distance_m, 0.0, 1000.0,
+               "the true position this close to a true obstacle is a collision [m]");
+    }
+  } judge;
 
   template <class V> void describe(V& v) {
     v.number("rate_hz", rate_hz, 1.0, 200.0, "VehicleState publishing rate, sim time [Hz]");
@@ -58,6 +70,7 @@ struct VehicleParams {
              "without an ActuatorCommand for this long: propeller off, rudder neutral [s]");
     v.number("depth_m", depth_m, 0.0, 100.0, "depth the vehicle holds [m]");
     v.section("start", start, "initial state");
+    v.section("judge", judge, "the mission judged from the truth at every step, carried in VehicleState");
     v.section("current", current, "ocean current");
     v.section("navigation", navigation, "navigation estimate errors");
   }
@@ -65,7 +78,10 @@ struct VehicleParams {
 
 class VehicleNode {
  public:
-  explicit VehicleNode(const VehicleParams& p);
+  // `true_obstacles`: what the judge measures clearance and collisions against.
+  explicit VehicleNode(const VehicleParams& p, geometry::MultiPolygon true_obstacles = {});
+  // A new mission: judged from the truth from now on (goal, tolerance; scenario/judge.hpp).
+  void on_goal(const msg::MissionGoal& g);
   void start(runtime::Status& st, double now);
   // A command acts from the moment it arrives: the model first runs up to `now` on the
   // previous one (in whole integration steps), as the actuators would have.
@@ -87,6 +103,8 @@ class VehicleNode {
   double sim_s_ = 0.0;     // model time
   double pending_s_ = 0.0; // time not yet integrated (less than one step)
   double integrated_s_ = 0.0;  // integrated since the last published state (for the nav model)
+  scenario::MissionJudge judge_;
+  double goal_stamp_s_ = -1.0;
   void advance(runtime::Status& st, double now);
 };
 

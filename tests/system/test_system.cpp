@@ -161,6 +161,32 @@ TEST(Launch, BadSystemFileIsRefusedWithFileLineAndKey) {
   fs::remove_all(dir);
 }
 
+// The recorder stops taking samples for 50 s of sim time around the goal (at warp 8 its
+// readers overflow: what the writers no longer hold is lost to the recording). The outcome
+// comes from the vehicle, which judges the truth at every step and carries it latched in each
+// state: still goal_reached, at the time it happened, and the summary says what was lost.
+// Judged from the recorded states, as before, this run would have missed the goal disc.
+TEST(Run, OutcomeHoldsWhenTheRecorderIsPausedAcrossTheGoal) {
+  const std::string dir = temp_dir("paused");
+  const auto r = run({bin("taut"), "run", mission("fig6a"), "--warp", "8", "--pause-recorder", "290,50",
+                      "--domain", std::to_string(private_domain(7)), "--out", dir, "--no-plots"},
+                     200);
+  std::printf("%s", r.out.c_str());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const std::string json = slurp(dir + "/summary.json");
+  EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
+  const double t = json_number(json, "travel_time_s");
+  std::printf("[ measure ] recorder paused 290-340 s: travel time %.2f s, %g data samples missing\n", t,
+              json_number(json, "samples_lost"));
+  EXPECT_GT(t, 300.0);
+  EXPECT_LT(t, 325.0) << "the end is when the vehicle reached the goal, not when the recorder heard of it";
+  EXPECT_GT(json_number(json, "samples_lost"), 0) << "the pause cost the recording nothing?";
+  EXPECT_NE(json.find("data samples missing from the recording"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
+  EXPECT_TRUE(pids_with(dir).empty());
+  fs::remove_all(dir);
+}
+
 // A warp under which a deadline would fall below the runtime's 5 ms is refused before
 // anything starts, naming the limit; warp 16 once started five processes that exited and
 // were restarted five times, and a summary of a flight that never began.

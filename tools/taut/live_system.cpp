@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <numbers>
 #include <sstream>
 
@@ -93,14 +94,16 @@ struct Watch {
   double planner_time_s = 0;
   std::map<std::string, msg::Health> health;  // latest per component
   bool flying = false;
-  MissionJudge judge;
+  double goal_stamp_s = -1;          // the MissionGoal of the leg flying
+  scenario::MissionParams params;
+  std::optional<Judged> ended;       // the leg's end, as the vehicle judged the truth
   std::function<void(const msg::Health&)> on_health;
-  explicit Watch(const scenario::Mission& m) : judge(m) {}
 
   void operator()(const msg::VehicleState& s) {
     state = s;
     have_state = true;
-    if (flying) judge.check(s);
+    // Any later state carries the judgment, latched: a lost sample loses nothing.
+    if (flying && !ended) ended = judged(s, goal_stamp_s, params);
   }
   void operator()(const msg::PlannedPath& p) {
     status = p.status();
@@ -161,7 +164,7 @@ struct LiveSystem::Impl {
   bool stopped = false;
 
   Impl(const Options& opts, const scenario::Mission& m, double w, double epoch)
-      : o(opts), mission(m), warp(w), epoch_unix_s(epoch), clock(w, epoch), watch(m) {}
+      : o(opts), mission(m), warp(w), epoch_unix_s(epoch), clock(w, epoch) {}
 
   void pump() {
     signal.clear();
@@ -194,8 +197,9 @@ struct LiveSystem::Impl {
     }
   }
   // The end of a leg (flown or not) in the recording.
-  void end(LegResult& r) {
-    r.end_sim_s = clock.now();
+  // `at_s`: when the vehicle judged it ended (the state that told us came later).
+  void end(LegResult& r, std::optional<double> at_s = std::nullopt) {
+    r.end_sim_s = at_s.value_or(clock.now());
     db->set_meta("end_sim_s", config::format_number(r.end_sim_s));
     db->set_meta("end_wall_s", std::to_string(wall_now()));
     db->set_meta("outcome", r.outcome);
@@ -291,8 +295,10 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   auto& m = *impl_;
   const auto& mp = leg.params;
   LegResult r;
-  m.watch.judge = MissionJudge(leg);
   r.goal_sim_s = m.clock.now();
+  m.watch.goal_stamp_s = r.goal_sim_s;
+  m.watch.params = mp;
+  m.watch.ended.reset();
   msg::MissionGoal g;
   g.mission_id(mp.name);
   g.goal_m().x(leg.scenario.goal.x());
@@ -317,17 +323,17 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   auto last_print = std::chrono::steady_clock::now() - std::chrono::hours(1);
   while (r.outcome.empty()) {
     m.signal.wait_for(std::chrono::milliseconds(50));
-    m.pump();
-    m.db->commit();
     const double t = m.clock.now() - r.goal_sim_s;
-    if (m.watch.judge.collided()) {
-      r.outcome = "collision";
-      r.reason = "the true position came within " + config::format_number(mp.collision_distance_m) +
-                 " m of a true obstacle";
-    } else if (m.watch.judge.reached()) {
-      r.outcome = "goal_reached";
-      r.reason = "within " + config::format_number(mp.goal_tolerance_m) + " m of the goal";
-    } else if (t > timeout_sim_s) {
+    const bool paused = t >= m.o.pause_recorder_at_s && t < m.o.pause_recorder_at_s + m.o.pause_recorder_for_s;
+    if (paused) {
+      m.signal.clear();  // the samples wait in the readers, and what overflows is lost
+    } else {
+      m.pump();
+    }
+    m.db->commit();
+    if (m.watch.ended) {
+      r.outcome = m.watch.ended->outcome;
+      r.reason = m.watch.ended->reason;    } else if (t > timeout_sim_s) {
       r.outcome = "timeout";
       r.reason = "goal not reached after " + config::format_number(timeout_sim_s) + " s (sim)";
     } else if (runtime::StopSignal::requested()) {
@@ -356,7 +362,7 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   }
   if (tty) std::printf("\n");
   m.watch.flying = false;
-  m.end(r);
+  m.end(r, m.watch.ended ? std::optional<double>(m.watch.ended->at_s) : std::nullopt);
   return r;
 }
 

@@ -40,6 +40,9 @@ class LiveSystem {
     std::string runner = "run";  // recorded as the recordings' "runner"
     std::string label;       // progress line prefix, e.g. "leg 3"
     std::string recorder_profile;  // participant profile of the recorder (empty: the system's)
+    // Fault injection: the recorder takes nothing for this long [s, sim] from this long after
+    // the goal (0: never).
+    double pause_recorder_at_s = 0, pause_recorder_for_s = 0;
   };
 
   // Writes the configs for `mission` and system.yaml, opens `recording` and starts the

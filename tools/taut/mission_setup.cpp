@@ -20,6 +20,8 @@ YAML::Node mission_config(const std::string& name, const std::string& example_ya
   for (const auto& o : sc.obstacles) any_known = any_known || o.known;
   YAML::Node y = YAML::Load(example_yaml);
   if (name == "vehicle") {
+    y["judge"]["scenario"] = scenario_file;
+    y["judge"]["collision_distance_m"] = p.collision_distance_m;
     y["start"]["x_m"] = sc.start.x();
     y["start"]["y_m"] = sc.start.y();
     y["start"]["heading_deg"] = sc.start_heading_rad * 180.0 / std::numbers::pi;
@@ -43,20 +45,19 @@ YAML::Node mission_config(const std::string& name, const std::string& example_ya
   return y;
 }
 
-MissionJudge::MissionJudge(const scenario::Mission& m)
-    : obstacles_(m.scenario.obstacle_union()),
-      goal_(m.scenario.goal),
-      tolerance_m_(m.params.goal_tolerance_m),
-      collision_m_(m.params.collision_distance_m) {}
-
-void MissionJudge::check(const msg::VehicleState& s) {
-  const geometry::Point p(s.truth().x_m(), s.truth().y_m());
-  if (!obstacles_.empty()) {
-    const double c = geometry::distance(p, obstacles_);
-    min_clearance_m_ = std::min(min_clearance_m_, c);
-    if (c <= collision_m_) collided_ = true;
+std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s, const scenario::MissionParams& p) {
+  if (s.goal_stamp_s() != goal_stamp_s) return std::nullopt;  // judged against another goal
+  const double hit = s.collided_s(), reached = s.goal_reached_s();
+  if (hit >= 0 && (reached < 0 || hit <= reached)) {
+    return Judged{"collision",
+                  "the true position came within " + config::format_number(p.collision_distance_m) +
+                      " m of a true obstacle",
+                  hit};
   }
-  if (geometry::bg::distance(p, goal_) <= tolerance_m_) reached_ = true;
+  if (reached >= 0) {
+    return Judged{"goal_reached", "within " + config::format_number(p.goal_tolerance_m) + " m of the goal", reached};
+  }
+  return std::nullopt;
 }
 
 scenario::Mission return_leg(const scenario::Mission& m) {

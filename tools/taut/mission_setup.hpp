@@ -1,9 +1,10 @@
 #pragma once
 // What `taut run` and `taut sim` share about a mission: each component's config with the
 // mission's values put in (same keys, same values, whether written to a file for a process or
-// loaded in-process), and the judge that ends a mission (goal reached, collision).
+// loaded in-process), and how a mission ended, read from the vehicle's judgment of the truth.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -31,21 +32,14 @@ bool load_mission_or_report(const char* tool, const std::string& path, scenario:
 // processes).
 scenario::Mission return_leg(const scenario::Mission& m);
 
-// Ends a mission from the true vehicle state.
-class MissionJudge {
- public:
-  explicit MissionJudge(const scenario::Mission& m);
-  void check(const msg::VehicleState& s);
-  bool reached() const { return reached_; }
-  bool collided() const { return collided_; }
-  double min_clearance_m() const { return min_clearance_m_; }
-
- private:
-  geometry::MultiPolygon obstacles_;
-  geometry::Point goal_;
-  double tolerance_m_, collision_m_;
-  double min_clearance_m_ = 1e18;
-  bool reached_ = false, collided_ = false;
+// How a leg ended, as the vehicle judged it from the truth (VehicleState.goal_reached_s and
+// collided_s for the MissionGoal stamped `goal_stamp_s`): the same for `taut run`, whose
+// recorder may lose samples, and `taut sim`. None while it flies on.
+struct Judged {
+  std::string outcome;  // goal_reached or collision
+  std::string reason;
+  double at_s = 0;      // [s, sim time] when
 };
+std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s, const scenario::MissionParams& p);
 
 }  // namespace taut::cli

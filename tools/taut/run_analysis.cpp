@@ -199,6 +199,12 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
     s.final_distance_m = geometry::bg::distance(p, sc.goal);
   }
   if (!std::isfinite(s.min_clearance_m)) s.min_clearance_m = obstacles.empty() ? 1e9 : 0;
+  // The vehicle judged the truth at every integration step, and carries it latched in every
+  // later state: that holds even where the recording lost states.
+  for (const auto& st : d.states) {
+    const bool in_leg = end_sim <= 0 || st.header().stamp_s() <= end_sim + 0.1;  // not the drift after
+    if (in_leg && st.goal_stamp_s() == goal_sim && st.min_clearance_m() >= 0) s.min_clearance_m = st.min_clearance_m();
+  }
   s.required_clearance_m = mission.params.clearance_m - mission.params.navigation.tolerance_m;
   s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
 

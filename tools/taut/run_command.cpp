@@ -31,6 +31,10 @@ int run_mission(const std::vector<std::string>& args) {
       .option("recorder-profile", "NAME", "participant profile of the recorder and the goal "
                                           "writer (default: taut.participant.udp with the default "
                                           "--participant-profile, else that profile)", "")
+      .option("pause-recorder", "AT,FOR", "fault injection: the recorder takes nothing for FOR "
+                                          "seconds from AT seconds after the goal (sim time); the "
+                                          "outcome must not depend on it, and the summary says "
+                                          "what the recording lost", "")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
       .flag("no-plots", "do not draw the plots");
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
@@ -49,6 +53,13 @@ int run_mission(const std::vector<std::string>& args) {
   const auto opts = runtime::runtime_options(a);
   const double warp = opts.warp;
   if (!warp_supported("taut run", opts)) return 2;
+  double pause_at = 0, pause_for = 0;
+  if (!a.get("pause-recorder").empty() &&
+      (!parse_pair(a.get("pause-recorder"), pause_at, pause_for) || pause_at < 0 || pause_for <= 0)) {
+    std::fprintf(stderr, "taut run: --pause-recorder: expected AT,FOR in seconds of sim time (AT >= 0, FOR > 0), "
+                 "got '%s'\n", a.get("pause-recorder").c_str());
+    return 2;
+  }
   const double timeout_s = a.get_double("timeout") > 0 ? a.get_double("timeout") : mp.timeout_s;
   const std::string dir = a.get("out").empty() ? "runs/" + mp.name + "-" + local_timestamp() : a.get("out");
   std::printf("taut run: mission %s (%s), warp %g, DDS domain %d\n  run folder %s\n",
@@ -66,6 +77,8 @@ int run_mission(const std::vector<std::string>& args) {
     lo.rt_priority = static_cast<int>(a.get_int("rt-priority"));
     lo.show_logs = a.has("show-logs");
     lo.recorder_profile = recorder_profile(a);
+    lo.pause_recorder_at_s = pause_at;
+    lo.pause_recorder_for_s = pause_for;
     LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
     std::string reason = sys.wait_ready(a.get_double("start-timeout"));
     if (!reason.empty()) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "common/config/config.hpp"
 #include "components/autopilot/autopilot_node.hpp"
@@ -80,7 +81,7 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
   const auto mp = mission_params<ModellerComponentParams>("modeller", mission, o.seed);
   const auto pp = mission_params<PlannerComponentParams>("planner", mission, o.seed);
   const auto ap = mission_params<AutopilotComponentParams>("autopilot", mission, o.seed);
-  VehicleNode vehicle(vp);
+  VehicleNode vehicle(vp, sc.obstacle_union());
   SonarNode sonar(sp, world);
   ModellerNode modeller(mp, known);
   PlannerNode planner(pp);
@@ -105,7 +106,7 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
 
   SimResult r;
   auto& d = r.data;
-  MissionJudge judge(mission);
+  std::optional<Judged> ended;  // as the vehicle judged the truth
   const double timeout = o.timeout_s > 0 ? o.timeout_s : mission.params.timeout_s;
   // The vehicle and the sonar tick by count, so no time drifts from summing periods; the
   // planner and the autopilot run as their components do (runtime/schedule.hpp): on each
@@ -143,6 +144,7 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
     now = std::min({cv.next(), cs.next(), tp.next_s(), ta.next_s()});
     if (!goal_sent && now >= o.goal_at_s) {
       stamp(goal, seq_goal, now, now, now);
+      vehicle.on_goal(goal);
       modeller.on_goal(goal);
       planner.on_goal(goal);
       autopilot.on_goal(goal);
@@ -159,9 +161,8 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
       modeller.on_state(s);
       planner.on_state(s);
       autopilot.on_state(s);
-      if (goal_sent) judge.check(s);
       d.states.push_back(s);
-      if (goal_sent && (judge.reached() || judge.collided())) break;
+      if (goal_sent && (ended = judged(s, goal.header().stamp_s(), mission.params))) break;
       state_in = true;
     }
     if (cs.next() <= now) {
@@ -190,13 +191,10 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
     if (goal_sent && now - o.goal_at_s > timeout) break;
   }
   const double goal_s = o.goal_at_s;
-  if (judge.collided()) {
-    r.outcome = "collision";
-    r.reason = "the true position came within " +
-               config::format_number(mission.params.collision_distance_m) + " m of a true obstacle";
-  } else if (judge.reached()) {
-    r.outcome = "goal_reached";
-    r.reason = "within " + config::format_number(mission.params.goal_tolerance_m) + " m of the goal";
+  if (ended) {
+    r.outcome = ended->outcome;
+    r.reason = ended->reason;
+    now = ended->at_s;  // the step it happened at, not the state that carried it
   } else {
     r.outcome = "timeout";
     r.reason = "goal not reached after " + config::format_number(timeout) + " s (sim)";
