@@ -117,3 +117,9 @@ add_test(NAME bench_reaction
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perf/reaction.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench_reaction PROPERTIES LABELS perf RESOURCE_LOCK dds_host RUN_SERIAL TRUE
   TIMEOUT 900)
+
+# perf: the highest warp at which Fig. 6(a) holds its contract (issue 15's budget: warp 10).
+add_test(NAME bench_warp
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perf/warp.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench_warp PROPERTIES LABELS perf RESOURCE_LOCK dds_host RUN_SERIAL TRUE
+  TIMEOUT 900)

@@ -70,9 +70,9 @@ struct VehicleParams {
              "without an ActuatorCommand for this long: propeller off, rudder neutral [s]");
     v.number("depth_m", depth_m, 0.0, 100.0, "depth the vehicle holds [m]");
     v.section("start", start, "initial state");
-    v.section("judge", judge, "the mission judged from the truth at every step, carried in VehicleState");
     v.section("current", current, "ocean current");
     v.section("navigation", navigation, "navigation estimate errors");
+    v.section("judge", judge, "the mission judged from the truth at every step, carried in VehicleState");
   }
 };
 

@@ -24,3 +24,7 @@ navigation:
   drift_north_mps: 0  # north velocity bias, integrated into the position error [m/s]; a number in [-1, 1]
   drift_east_mps: 0  # east velocity bias, integrated into the position error [m/s]; a number in [-1, 1]
   seed: 1  # random seed of the noise; an integer in [0, 4294967295]
+# the mission judged from the truth at every step, carried in VehicleState
+judge:
+  scenario: ""  # scenario file with the true obstacles to judge collisions and clearance against (empty: the goal only); a string
+  collision_distance_m: 1  # the true position this close to a true obstacle is a collision [m]; a number in [0, 1000]

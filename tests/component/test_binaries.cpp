@@ -55,7 +55,7 @@ TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
   EXPECT_EQ(u.code, 2);
   EXPECT_EQ(u.err, unknown + ":" + std::to_string(example_lines + 1) +
                        ": rate: unknown key (did you mean 'rate_hz'?); known keys here: rate_hz, "
-                       "step_s, command_timeout_s, depth_m, start, current, navigation\n");
+                       "step_s, command_timeout_s, depth_m, start, current, navigation, judge\n");
   const std::string missing = test::write_temp("missing.yaml", "{}\n");
   const auto m = test::run({test::bin("taut-sonar"), "--config", missing});
   EXPECT_EQ(m.code, 2);

@@ -188,8 +188,12 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   s.min_clearance_m = std::numeric_limits<double>::infinity();
   bool have_prev = false;
   geometry::Point prev;
+  // The leg ends when the vehicle judged it did (between two states): the first state at or
+  // after that is the one that carried the judgment, and is the last of the track.
+  bool past_end = false;
   for (const auto& st : d.states) {
-    if (st.header().stamp_s() < goal_sim || (end_sim > 0 && st.header().stamp_s() > end_sim)) continue;
+    if (st.header().stamp_s() < goal_sim || past_end) continue;
+    past_end = end_sim > 0 && st.header().stamp_s() >= end_sim;
     const geometry::Point p(st.truth().x_m(), st.truth().y_m());
     if (have_prev) s.path_length_m += geometry::bg::distance(prev, p);
     prev = p;
