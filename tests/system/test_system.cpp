@@ -298,7 +298,7 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
 }
 
 // 60 s at 15 Hz (warp 1): every deadline miss counts, raw, against a budget stated here and in
-// the README: at most 50 misses per 10,000 samples of the topics with a deadline (measured
+// docs/commands.md: at most 50 misses per 10,000 samples of the topics with a deadline (measured
 // here: 0-1 in most minutes; 20 in one where the host stalled a CPU for 109 ms, since one late
 // sample is a miss for its writer and for each reader). No sample may go missing from the
 // recording, and the autopilot may not enter SAFE_HOLD. The host's stall profile is printed

@@ -63,7 +63,7 @@ struct TopicMisses {
   TopicMisses& operator+=(const TopicMisses& o);  // totals over runs (max gap: the largest)
 };
 
-// What a run is held to: stated in the README and the tests, from measurements on the
+// What a run is held to: stated in docs/commands.md and the tests, from measurements on the
 // development machine (2 cores, shared). Every deadline miss counts; none is excused.
 struct Budget {
   // Offered and requested misses, summed over every endpoint of the topics with a deadline,
