@@ -36,7 +36,6 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
   h.host(host_);
   h.pid(static_cast<std::uint32_t>(getpid()));
   h.state(state);
-  h.mode(ctx.mode());
   for (const auto& e : participant_.endpoints()) {
     msg::TopicHealth t;
     t.topic(e->topic);
@@ -59,27 +58,7 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
   h.cycle_p50_s(s.p50);
   h.cycle_p99_s(s.p99);
   h.cycle_max_s(cycles.all_time_max());
-  h.errors(ctx.errors());
-  h.last_error(ctx.last_error());
-  for (const auto& [name, value] : ctx.counters()) {
-    msg::Counter c;
-    c.name(name);
-    c.value(value);
-    h.counters().push_back(std::move(c));
-  }
-  for (const auto& l : ctx.latencies()) {
-    msg::Latency m;
-    m.name(l.name);
-    m.count(l.count);
-    // Components measure in sim time; a latency is compute and transport, so wall time; an age
-    // stays sim time, as the limits it is held to are.
-    const double warp = l.age ? 1.0 : ctx.clock().warp();
-    m.sim_time(l.age);
-    m.p50_s(l.p50_s / warp);
-    m.p99_s(l.p99_s / warp);
-    m.max_s(l.max_s / warp);
-    h.latencies().push_back(std::move(m));
-  }
+  fill_status(h, ctx, ctx.clock().warp());
   // Every component: its process's usage, for soaks and monitors on any machine.
   const ProcessUsage use = process_usage();
   for (const auto& [name, value] :
@@ -92,6 +71,31 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
     h.counters().push_back(std::move(c));
   }
   writer_.write(h, now, now, now);
+}
+
+void fill_status(msg::Health& h, const Status& st, double warp) {
+  h.mode(st.mode());
+  h.errors(st.errors());
+  h.last_error(st.last_error());
+  for (const auto& [name, value] : st.counters()) {
+    msg::Counter c;
+    c.name(name);
+    c.value(value);
+    h.counters().push_back(std::move(c));
+  }
+  for (const auto& l : st.latencies()) {
+    msg::Latency m;
+    m.name(l.name);
+    m.count(l.count);
+    // Components measure in sim time; a latency is compute and transport, so wall time; an age
+    // stays sim time, as the limits it is held to are.
+    const double w = l.age ? 1.0 : warp;
+    m.sim_time(l.age);
+    m.p50_s(l.p50_s / w);
+    m.p99_s(l.p99_s / w);
+    m.max_s(l.max_s / w);
+    h.latencies().push_back(std::move(m));
+  }
 }
 
 int run_component(const ComponentInfo& info, std::unique_ptr<Component> component,

@@ -78,6 +78,11 @@ struct ExecutorOptions {
 int run_component(const ComponentInfo& info, std::unique_ptr<Component> component,
                   const ExecutorOptions& options);
 
+// What a component's logic reports (mode, errors, counters, latencies) into a Health sample;
+// latencies go from sim time to wall time at `warp`, ages stay sim time. The executor's
+// HealthReporter and `taut sim` share it.
+void fill_status(msg::Health& h, const Status& st, double warp);
+
 // Builds and publishes Health samples for a participant's endpoints.
 class HealthReporter {
  public:

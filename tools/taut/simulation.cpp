@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "common/config/config.hpp"
+#include "common/runtime/component.hpp"
 #include "components/autopilot/autopilot_node.hpp"
 #include "components/modeller/modeller_node.hpp"
 #include "components/planner/planner_node.hpp"
@@ -43,25 +44,7 @@ msg::Health health_of(const std::string& name, const runtime::Status& st, double
   h.header().nav_stamp_s(now);
   h.component_name("taut-" + name);
   h.state(msg::ComponentState::STATE_FINALIZED);
-  h.mode(st.mode());
-  h.errors(st.errors());
-  h.last_error(st.last_error());
-  for (const auto& [k, v] : st.counters()) {
-    msg::Counter c;
-    c.name(k);
-    c.value(v);
-    h.counters().push_back(std::move(c));
-  }
-  for (const auto& l : st.latencies()) {  // one clock: sim time is wall time here
-    msg::Latency m;
-    m.name(l.name);
-    m.sim_time(l.age);
-    m.count(l.count);
-    m.p50_s(l.p50_s);
-    m.p99_s(l.p99_s);
-    m.max_s(l.max_s);
-    h.latencies().push_back(std::move(m));
-  }
+  runtime::fill_status(h, st, 1.0);  // one clock: sim time is wall time here
   return h;
 }
 
