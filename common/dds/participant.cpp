@@ -149,7 +149,16 @@ Participant::~Participant() {
 
 fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
   std::lock_guard lock(mutex_);
-  if (auto it = topics_.find(spec.name); it != topics_.end()) return it->second;
+  const std::type_index support(typeid(*type.get()));
+  if (auto it = topics_.find(spec.name); it != topics_.end()) {
+    // One topic per name in a participant: its endpoints share one type support, so a
+    // pass-through reader and a typed writer of one topic need two participants.
+    if (it->second.support != support) {
+      throw DdsError("topic " + std::string(spec.name) +
+                     " is already used with another type support in this participant");
+    }
+    return it->second.topic;
+  }
   if (type.get_type_name() != spec.type_name) {
     throw DdsError("topic " + std::string(spec.name) + " carries " + std::string(spec.type_name) +
                    ", not " + type.get_type_name());
@@ -160,7 +169,7 @@ fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
   fdds::Topic* t = participant_->create_topic(std::string(spec.name), std::string(spec.type_name),
                                               fdds::TOPIC_QOS_DEFAULT);
   if (!t) throw DdsError("could not create topic " + std::string(spec.name));
-  topics_.emplace(std::string(spec.name), t);
+  topics_.emplace(std::string(spec.name), TopicEntry{t, support});
   return t;
 }
 

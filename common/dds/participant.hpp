@@ -18,6 +18,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <typeindex>
 #include <vector>
 
 #include "common/dds/endpoint.hpp"
@@ -95,7 +96,11 @@ class Participant {
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
-  std::map<std::string, fdds::Topic*, std::less<>> topics_;
+  struct TopicEntry {
+    fdds::Topic* topic;
+    std::type_index support;  // decoded (the generated type) or pass-through (RawType)
+  };
+  std::map<std::string, TopicEntry, std::less<>> topics_;
   mutable std::mutex mutex_;
   std::vector<std::shared_ptr<EndpointCounters>> endpoints_;
 };

@@ -38,7 +38,9 @@ RunDb::RunDb(const std::string& path, Mode mode) : path_(path) {
     fail(mode == Mode::kCreate ? "cannot create" : "cannot open");
   }
   if (mode == Mode::kCreate) {
-    exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;"
+    // 64 KiB pages: a 128 KB sonar image is 2 page writes instead of 32 (before WAL, which
+    // fixes the page size).
+    exec("PRAGMA page_size=65536; PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;"
          "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
          "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT UNIQUE, type TEXT);"
          "CREATE TABLE samples(id INTEGER PRIMARY KEY, topic_id INTEGER, reception_s REAL,"

@@ -1,5 +1,6 @@
 #include "common/runtime/memory.hpp"
 
+#include <malloc.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
 
@@ -16,6 +17,8 @@
 namespace taut::runtime {
 
 std::string lock_memory() {
+  ::mallopt(M_TRIM_THRESHOLD, -1);
+  ::mallopt(M_MMAP_MAX, 0);
   if (::mlockall(MCL_CURRENT | MCL_FUTURE | MCL_ONFAULT) == 0) return {};
   const int err = errno;
   return std::string("mlockall: ") + std::strerror(err) +

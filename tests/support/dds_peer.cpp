@@ -5,8 +5,6 @@
 //   garbage --rate HZ                         malformed payloads and invalid samples on
 //                                             taut/vehicle_state and taut/sonar_image,
 //                                             interleaved with valid ones
-#include <fastdds/dds/topic/TopicDataType.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +13,7 @@
 #include <thread>
 
 #include "common/dds/msg_codec.hpp"
+#include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/runtime/main.hpp"
 #include "common/runtime/signals.hpp"
@@ -22,31 +21,6 @@
 
 namespace taut {
 namespace {
-
-// Writes arbitrary bytes under a Taut type name: what a buggy or hostile peer could send.
-class RawBytesType : public eprosima::fastdds::dds::TopicDataType {
- public:
-  explicit RawBytesType(std::string_view name) {
-    setName(std::string(name).c_str());
-    m_typeSize = 1 << 16;
-    m_isGetKeyDefined = false;
-  }
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
-    auto* bytes = static_cast<std::vector<unsigned char>*>(data);
-    if (bytes->size() > payload->max_size) return false;
-    std::memcpy(payload->data, bytes->data(), bytes->size());
-    payload->length = static_cast<uint32_t>(bytes->size());
-    payload->encapsulation = CDR_LE;
-    return true;
-  }
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
-  std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
-    return [data] { return static_cast<uint32_t>(static_cast<std::vector<unsigned char>*>(data)->size()); };
-  }
-  void* createData() override { return new std::vector<unsigned char>(); }
-  void deleteData(void* data) override { delete static_cast<std::vector<unsigned char>*>(data); }
-  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
-};
 
 class Pacer {
  public:
@@ -131,7 +105,8 @@ int garbage(const dds::ParticipantOptions& base, double rate) {
   dds::Participant good(base);
   namespace fdds = eprosima::fastdds::dds;
   auto make_raw = [&](const dds::TopicSpec& spec) {
-    fdds::TypeSupport type(new RawBytesType(spec.type_name));
+    // Arbitrary bytes under a Taut type name: what a buggy or hostile peer could send.
+    fdds::TypeSupport type(new dds::RawType(spec.type_name, 1 << 16));
     fdds::Topic* t = raw.topic(spec, type);
     return raw.publisher()->create_datawriter(t, raw.writer_qos(spec));
   };
@@ -140,11 +115,11 @@ int garbage(const dds::ParticipantOptions& base, double rate) {
   dds::Writer<msg::VehicleState> state(good, dds::topics::kVehicleState);
 
   // Too short for a VehicleState: encapsulation header and 6 bytes.
-  std::vector<unsigned char> truncated{0x00, 0x01, 0x00, 0x00, 1, 2, 3, 4, 5, 6};
+  dds::RawSample truncated{{0x00, 0x01, 0x00, 0x00, 1, 2, 3, 4, 5, 6}, {}};
   // A SonarImage whose sequence claims 4 billion floats.
-  std::vector<unsigned char> huge{0x00, 0x01, 0x00, 0x00};
-  huge.resize(4 + 24 + 8 + 8, 0);  // encapsulation, header, ping stamp, beam and bin counts
-  for (int i = 0; i < 4; ++i) huge.push_back(0xFF);  // beam_angles_rad length: 2^32 - 1
+  dds::RawSample huge{{0x00, 0x01, 0x00, 0x00}, {}};
+  huge.cdr.resize(4 + 32 + 8 + 4 + 4, 0);  // encapsulation, header, ping stamp, beam and bin counts
+  for (int i = 0; i < 4; ++i) huge.cdr.push_back(0xFF);  // beam_angles_rad length: 2^32 - 1
   msg::VehicleState nan_state = dds::filled_sample<msg::VehicleState>(3);
   nan_state.nav().x_m(std::numeric_limits<double>::quiet_NaN());
   msg::VehicleState valid = dds::filled_sample<msg::VehicleState>(4);

@@ -2,14 +2,18 @@
 // operations built on it: CDR round trips of every type, validation, JSON.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
 
+#include "common/dds/cdr.hpp"
+#include "common/dds/cdr_header.hpp"
 #include "common/dds/checked_type.hpp"
 #include "common/dds/msg_codec.hpp"
+#include "common/dds/reader.hpp"
 #include "common/dds/topics.hpp"
 
 namespace taut {
@@ -120,6 +124,66 @@ TYPED_TEST(EveryType, TruncatedPayloadIsRefusedNotThrown) {
   T back;
   EXPECT_FALSE(type.deserialize(&payload, &back));
   EXPECT_EQ(dds::detail::thread_deserialize_failures(), before + 1);
+}
+
+TYPED_TEST(EveryType, HeaderReadsFromTheBytesWithoutDecoding) {
+  using T = TypeParam;
+  T sample = dds::filled_sample<T>(11);
+  sample.header().seq(0x0102030405060708ull);
+  sample.header().stamp_s(12.5);
+  sample.header().source_stamp_s(-3.25);
+  sample.header().nav_stamp_s(1e9 + 0.125);
+  const auto cdr = dds::to_cdr(sample);
+  const auto h = dds::cdr_header(cdr);
+  ASSERT_TRUE(h.has_value());
+  EXPECT_EQ(h->seq, 0x0102030405060708ull);
+  EXPECT_EQ(h->stamp_s, 12.5);
+  EXPECT_EQ(h->source_stamp_s, -3.25);
+  EXPECT_EQ(h->nav_stamp_s, 1e9 + 0.125);
+  EXPECT_EQ(dds::cdr_header_problem(cdr), "");
+}
+
+TYPED_TEST(EveryType, PassThroughTypeKeepsTheBytesExactly) {
+  using T = TypeParam;
+  const auto cdr = dds::to_cdr(dds::filled_sample<T>(5));
+  dds::RawType raw(dds::MsgTraits<T>::name, 64);
+  EXPECT_EQ(raw.getName(), std::string(dds::MsgTraits<T>::name)) << "it must match T's writers";
+  dds::RawSample in{cdr, {}};
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(raw.getSerializedSizeProvider(&in)());
+  ASSERT_TRUE(raw.serialize(&in, &payload));
+  dds::RawSample out;
+  ASSERT_TRUE(raw.deserialize(&payload, &out));
+  EXPECT_EQ(out.cdr, cdr);
+  T back;
+  ASSERT_TRUE(dds::from_cdr(out.cdr, back));
+  EXPECT_TRUE(back == dds::filled_sample<T>(5));
+}
+
+TEST(CdrHeader, BigEndianAndRefusals) {
+  std::vector<std::uint8_t> be{0x00, 0x00, 0x00, 0x00};  // big-endian CDR
+  auto put = [&](std::uint64_t v) {
+    for (int i = 7; i >= 0; --i) be.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  };
+  put(42);
+  put(std::bit_cast<std::uint64_t>(2.5));
+  put(std::bit_cast<std::uint64_t>(-1.0));
+  put(std::bit_cast<std::uint64_t>(7.75));
+  const auto h = dds::cdr_header(be);
+  ASSERT_TRUE(h.has_value());
+  EXPECT_EQ(h->seq, 42u);
+  EXPECT_EQ(h->stamp_s, 2.5);
+  EXPECT_EQ(h->source_stamp_s, -1.0);
+  EXPECT_EQ(h->nav_stamp_s, 7.75);
+
+  const std::vector<std::uint8_t> short_one(be.begin(), be.begin() + 35);
+  EXPECT_FALSE(dds::cdr_header(short_one));
+  EXPECT_EQ(dds::cdr_header_problem(short_one),
+            "payload of 35 bytes, shorter than a sample header (36)");
+  // XCDR2 little-endian: another alignment, not what our writers send.
+  std::vector<std::uint8_t> cdr2{0x00, 0x07};
+  cdr2.insert(cdr2.end(), be.begin() + 2, be.end());
+  EXPECT_FALSE(dds::cdr_header(cdr2));
+  EXPECT_EQ(dds::cdr_header_problem(cdr2), "payload encapsulation 0,7 is not plain CDR (0,0 or 0,1)");
 }
 
 TEST(Validate, NamesTheNonFiniteField) {

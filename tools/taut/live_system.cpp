@@ -13,6 +13,7 @@
 #include <optional>
 #include <numbers>
 #include <sstream>
+#include <thread>
 
 #include "common/dds/writer.hpp"
 #include "common/launch/system.hpp"
@@ -113,8 +114,6 @@ struct Watch {
     health[h.component_name()] = h;
     if (on_health) on_health(h);
   }
-  template <class T>
-  void operator()(const T&) {}
 
   std::uint64_t deadline_misses() const {
     std::uint64_t n = 0;
@@ -154,8 +153,8 @@ struct LiveSystem::Impl {
   std::unique_ptr<recording::RunDb> db;
   std::map<std::string, int> restarts_at_open;
   std::uint64_t lost_at_open = 0;
-  std::unique_ptr<dds::Participant> participant;
-  DataSignal signal;
+  std::unique_ptr<dds::Participant> participant;       // the recorder's: pass-through readers
+  std::unique_ptr<dds::Participant> goal_participant;  // typed MissionGoal, so a second one
   std::unique_ptr<Recorder> recorder;
   std::unique_ptr<dds::Writer<msg::MissionGoal>> goal_writer;
   std::unique_ptr<launch::Supervisor> sup;
@@ -166,10 +165,16 @@ struct LiveSystem::Impl {
   Impl(const Options& opts, const scenario::Mission& m, double w, double epoch)
       : o(opts), mission(m), warp(w), epoch_unix_s(epoch), clock(w, epoch) {}
 
+  // Records what arrived since the last call, on a fixed period: the readers hold what
+  // arrives in between (taut.recorder keeps 256 samples per topic), so the recorder wakes
+  // 40 times a second instead of on every sample (each wake-up costs this host ~0.1 ms).
   void pump() {
-    signal.clear();
+    std::this_thread::sleep_until(next_pump);
+    next_pump = std::max(next_pump + kPumpPeriod, std::chrono::steady_clock::now());
     recorder->drain(clock.now(), watch);
   }
+  static constexpr std::chrono::milliseconds kPumpPeriod{25};
+  std::chrono::steady_clock::time_point next_pump = std::chrono::steady_clock::now();
   std::string gave_up() const {
     for (const auto& s : sup->status()) {
       if (s.gave_up) return s.name;
@@ -250,8 +255,10 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   recorder_opts.name = "taut-" + o.runner;
   if (!o.recorder_profile.empty()) recorder_opts.profile = o.recorder_profile;
   m.participant = std::make_unique<dds::Participant>(recorder_opts);
-  m.recorder = std::make_unique<Recorder>(*m.participant, *m.db, m.signal.callback());
-  m.goal_writer = std::make_unique<dds::Writer<msg::MissionGoal>>(*m.participant, dds::topics::kMissionGoal);
+  m.recorder = std::make_unique<Recorder>(*m.participant, *m.db);
+  recorder_opts.name += "-goal";
+  m.goal_participant = std::make_unique<dds::Participant>(recorder_opts);
+  m.goal_writer = std::make_unique<dds::Writer<msg::MissionGoal>>(*m.goal_participant, dds::topics::kMissionGoal);
 
   launch::Supervisor::Options so;
   so.output = o.show_logs ? stdout : nullptr;
@@ -282,7 +289,6 @@ std::string LiveSystem::wait_ready(double timeout_wall_s) {
                         std::chrono::milliseconds(static_cast<long>(timeout_wall_s * 1000));
   while (!m.watch.all_active() && !runtime::StopSignal::requested() && m.gave_up().empty() &&
          std::chrono::system_clock::now() < deadline) {
-    m.signal.wait_for(std::chrono::milliseconds(50));
     m.pump();
   }
   if (m.watch.all_active()) return {};
@@ -321,19 +327,26 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
 
   const bool tty = ::isatty(1);
   auto last_print = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  auto last_commit = std::chrono::steady_clock::now();
   while (r.outcome.empty()) {
-    m.signal.wait_for(std::chrono::milliseconds(50));
     const double t = m.clock.now() - r.goal_sim_s;
     const bool paused = t >= m.o.pause_recorder_at_s && t < m.o.pause_recorder_at_s + m.o.pause_recorder_for_s;
     if (paused) {
-      m.signal.clear();  // the samples wait in the readers, and what overflows is lost
+      // The samples wait in the readers, and what overflows is lost.
+      std::this_thread::sleep_for(Impl::kPumpPeriod);
     } else {
       m.pump();
     }
-    m.db->commit();
+    // A transaction per half second: a crash loses at most that much of the recording, and
+    // each commit rewrites the table's last pages and takes the file's locks.
+    if (const auto now = std::chrono::steady_clock::now(); now - last_commit >= std::chrono::milliseconds(500)) {
+      m.db->commit();
+      last_commit = now;
+    }
     if (m.watch.ended) {
       r.outcome = m.watch.ended->outcome;
-      r.reason = m.watch.ended->reason;    } else if (t > timeout_sim_s) {
+      r.reason = m.watch.ended->reason;
+    } else if (t > timeout_sim_s) {
       r.outcome = "timeout";
       r.reason = "goal not reached after " + config::format_number(timeout_sim_s) + " s (sim)";
     } else if (runtime::StopSignal::requested()) {
@@ -393,10 +406,7 @@ double LiveSystem::stop() {
   m.sup->stop();
   const double stop_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  for (int i = 0; i < 5; ++i) {
-    m.signal.wait_for(std::chrono::milliseconds(40));
-    m.pump();
-  }
+  for (int i = 0; i < 8; ++i) m.pump();
   m.stall_monitor.stop();
   m.db->set_meta("stop_ms", config::format_number(stop_ms));
   m.finish();

@@ -1,7 +1,9 @@
 #pragma once
-// Records every Taut topic into a RunDb: one reliable reader per topic ("taut.recorder"
-// profile), each taken sample serialized back to CDR and inserted with its stamps and writer.
-// The owner's thread calls drain(); it also hands each decoded sample to an observer.
+// Records every Taut topic into a RunDb: one reliable pass-through reader per topic
+// ("taut.recorder" profile). Each sample is stored as the bytes that came off the wire, with
+// the stamps read from its header and the writer's GUID: nothing is decoded or re-encoded.
+// The owner's thread calls drain() (it polls; the readers hold what arrives between polls);
+// the observer gets the samples of the types it takes, decoded (and validated) for it alone.
 // switch_to() moves recording to another RunDb (one per soak leg) without a sample lost.
 
 #include <cstdio>
@@ -30,28 +32,29 @@ inline std::string handle_text(const dds::fdds::InstanceHandle_t& h) {
 
 class Recorder {
  public:
-  Recorder(dds::Participant& p, recording::RunDb& db, std::function<void()> wake)
+  Recorder(dds::Participant& p, recording::RunDb& db)
       : db_(&db),
-        readers_(make<msg::VehicleState>(p, dds::topics::kVehicleState, wake),
-                 make<msg::SonarImage>(p, dds::topics::kSonarImage, wake),
-                 make<msg::ObstacleMap>(p, dds::topics::kObstacleMap, wake),
-                 make<msg::PlannedPath>(p, dds::topics::kPlannedPath, wake),
-                 make<msg::ActuatorCommand>(p, dds::topics::kActuatorCommand, wake),
-                 make<msg::MissionGoal>(p, dds::topics::kMissionGoal, wake),
-                 make<msg::Health>(p, dds::topics::kHealth, wake)) {}
+        readers_(make<msg::VehicleState>(p, dds::topics::kVehicleState),
+                 make<msg::SonarImage>(p, dds::topics::kSonarImage),
+                 make<msg::ObstacleMap>(p, dds::topics::kObstacleMap),
+                 make<msg::PlannedPath>(p, dds::topics::kPlannedPath),
+                 make<msg::ActuatorCommand>(p, dds::topics::kActuatorCommand),
+                 make<msg::MissionGoal>(p, dds::topics::kMissionGoal),
+                 make<msg::Health>(p, dds::topics::kHealth)) {}
 
-  // Records every waiting sample; calls observer(sample) for each. Returns how many.
+  // Records every waiting sample; hands observer(sample) each one of a type it takes.
+  // Returns how many were recorded.
   template <class Observer>
   std::size_t drain(double now_s, Observer&& observer) {
     std::size_t n = 0;
-    std::apply([&](auto&... r) { ((n += drain_one(*r, now_s, observer)), ...); }, readers_);
+    std::apply([&](auto&... r) { ((n += drain_one(r, now_s, observer)), ...); }, readers_);
     return n;
   }
 
   // Samples lost or refused by our readers, over all topics.
   std::uint64_t lost() const {
     std::uint64_t n = 0;
-    std::apply([&](const auto&... r) { ((n += r->counters().lost), ...); }, readers_);
+    std::apply([&](const auto&... r) { ((n += r.reader->counters().lost), ...); }, readers_);
     return n;
   }
   std::uint64_t recorded() const { return recorded_; }
@@ -65,51 +68,57 @@ class Recorder {
 
  private:
   template <class T>
-  static std::unique_ptr<dds::Reader<T>> make(dds::Participant& p, const dds::TopicSpec& spec,
-                                              const std::function<void()>& wake) {
+  struct Topic {
+    std::unique_ptr<dds::RawReader> reader;
+  };
+
+  template <class T>
+  static Topic<T> make(dds::Participant& p, const dds::TopicSpec& spec) {
     dds::TopicSpec rec = spec;
     rec.qos_profile = "taut.recorder";
     const auto qos = p.reader_qos(rec);
-    typename dds::Reader<T>::Options o;
-    o.on_event = wake;
-    o.qos = &qos;
-    return std::make_unique<dds::Reader<T>>(p, spec, o);
+    return {dds::RawReader::of<T>(p, spec, {nullptr, &qos})};
   }
 
   template <class T, class Observer>
-  std::size_t drain_one(dds::Reader<T>& r, double now_s, Observer& observer) {
-    std::vector<T> samples;
-    meta_.clear();
-    r.take(samples, now_s, &meta_);
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      const T& s = samples[i];
-      recording::Record rec;
+  std::size_t drain_one(Topic<T>& topic, double now_s, Observer& observer) {
+    dds::RawReader& r = *topic.reader;
+    return r.take(now_s, [&](dds::RawSample& s, const dds::SampleMeta& meta) {
+      recording::Record& rec = record_;
       rec.topic = std::string(r.spec().name);
       rec.type = std::string(dds::MsgTraits<T>::name);
-      rec.reception_s = meta_[i].reception_wall_s;
-      rec.stamp_s = s.header().stamp_s();
-      rec.source_stamp_s = s.header().source_stamp_s();
-      rec.seq = s.header().seq();
-      rec.writer = handle_text(meta_[i].publication);
-      rec.cdr = dds::to_cdr(s);
+      rec.reception_s = meta.reception_wall_s;
+      rec.stamp_s = s.header.stamp_s;
+      rec.source_stamp_s = s.header.source_stamp_s;
+      rec.seq = s.header.seq;
+      rec.writer = handle_text(meta.publication);
+      rec.cdr.swap(s.cdr);  // two buffers take turns, each keeping its capacity: no copy
       db_->insert(rec);
-      if constexpr (std::is_same_v<T, msg::Health>) last_health_[s.host() + "/" + s.component_name()] = rec;
       ++recorded_;
-      observer(s);
-    }
-    return samples.size();
+      constexpr bool observed = std::is_invocable_v<Observer&, const T&>;
+      if constexpr (observed || std::is_same_v<T, msg::Health>) {
+        T decoded;
+        const std::string why = dds::from_cdr(rec.cdr, decoded)
+                                    ? dds::validate_sample(decoded)
+                                    : "malformed payload (CDR deserialization failed)";
+        if (!why.empty()) {
+          r.refused(why + " (recorded as received)");
+          return;
+        }
+        if constexpr (std::is_same_v<T, msg::Health>) {
+          last_health_[decoded.host() + "/" + decoded.component_name()] = rec;
+        }
+        if constexpr (observed) observer(decoded);
+      }
+    });
   }
 
   recording::RunDb* db_;
-  std::tuple<std::unique_ptr<dds::Reader<msg::VehicleState>>,
-             std::unique_ptr<dds::Reader<msg::SonarImage>>,
-             std::unique_ptr<dds::Reader<msg::ObstacleMap>>,
-             std::unique_ptr<dds::Reader<msg::PlannedPath>>,
-             std::unique_ptr<dds::Reader<msg::ActuatorCommand>>,
-             std::unique_ptr<dds::Reader<msg::MissionGoal>>,
-             std::unique_ptr<dds::Reader<msg::Health>>>
+  std::tuple<Topic<msg::VehicleState>, Topic<msg::SonarImage>, Topic<msg::ObstacleMap>,
+             Topic<msg::PlannedPath>, Topic<msg::ActuatorCommand>, Topic<msg::MissionGoal>,
+             Topic<msg::Health>>
       readers_;
-  std::vector<dds::SampleMeta> meta_;
+  recording::Record record_;  // reused: its buffer keeps its capacity
   std::map<std::string, recording::Record> last_health_;  // per host/component: its newest process
   std::uint64_t recorded_ = 0;
 };

@@ -510,7 +510,7 @@ std::string host_profile(const std::vector<WakeupHistogram>& wakeups, std::uint6
   std::string out;
   char b[256];
   std::snprintf(b, sizeof b, "  host (a diagnostic, never subtracted): %llu stalls over 20 ms, worst %.1f ms; late "
-                "wake-ups of the 2 ms monitor per CPU (ms: 1-2 2-5 5-10 10-20 20-50 >50):\n",
+                "wake-ups of the monitor per CPU (ms: 1-2 2-5 5-10 10-20 20-50 >50):\n",
                 static_cast<unsigned long long>(stalls), worst_s * 1e3);
   out += b;
   for (const auto& h : wakeups) {

@@ -1,6 +1,8 @@
 #pragma once
-// A host stall monitor, like cyclictest --smp: one thread per CPU, pinned to it, sleeps 2 ms at a
-// time and notes how late each wake-up was. A CPU held by the kernel or the hypervisor
+// A host stall monitor, like cyclictest --smp: one thread per CPU, pinned to it, sleeps 5 ms at a
+// time and notes how late each wake-up was (each wake-up costs the host about 0.1 ms of CPU
+// here: 2 ms cost 2 % of a core, 5 ms costs 0.8 %; a stall longer than the period is always
+// seen). A CPU held by the kernel or the hypervisor
 // (interrupts, softirqs, a descheduled vCPU) holds whatever runs there; a single unpinned
 // thread on the other CPU would not see it. What it reports is a diagnostic beside the raw
 // deadline misses, never subtracted from them: per CPU a histogram of late wake-ups (as
@@ -24,6 +26,8 @@
 #include "common/util/text.hpp"
 
 namespace taut::cli {
+
+inline constexpr double kStallMonitorPeriodS = 0.005;  // [s] each monitor thread's sleep
 
 struct HostStall {
   double start_wall_s = 0;  // Unix seconds when the late sleep was due
@@ -189,8 +193,10 @@ class StallMonitor {
   std::size_t cpus_pinned() const { return pinned_; }
   // How it ran, for people: "2 CPUs pinned, SCHED_FIFO 31" or the fallback.
   std::string describe() const {
-    return pinned_ > 0 ? std::to_string(pinned_) + " CPUs pinned, SCHED_FIFO " + std::to_string(priority_)
-                 : "1 thread, normal priority (SCHED_FIFO or pinning refused)";
+    const std::string sleeps = ", " + std::to_string(static_cast<int>(kStallMonitorPeriodS * 1e3 + 0.5)) + " ms sleeps";
+    return (pinned_ > 0 ? std::to_string(pinned_) + " CPUs pinned, SCHED_FIFO " + std::to_string(priority_)
+                        : "1 thread, normal priority (SCHED_FIFO or pinning refused)") +
+           sleeps;
   }
   // Stalls of any CPU since the last reset, in time order, merged (see merge_stalls).
   std::vector<HostStall> stalls() const {
@@ -223,7 +229,7 @@ class StallMonitor {
   void run(int cpu) {
     using namespace std::chrono;
     while (!go_) std::this_thread::sleep_for(milliseconds(1));
-    constexpr auto period = milliseconds(2);
+    constexpr auto period = duration_cast<nanoseconds>(duration<double>(kStallMonitorPeriodS));
     auto due = steady_clock::now() + period;
     while (running_) {
       std::this_thread::sleep_until(due);
