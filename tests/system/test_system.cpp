@@ -263,6 +263,16 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   EXPECT_GT(reaction_p50, 0.0);
   EXPECT_LT(reaction_p50, 0.008);
   EXPECT_LT(reaction_p99, 0.025);
+  // CPU while flying, per process, the recorder's own included (the budget, 10 % of one core
+  // for the whole system at warp 1, is the perf tier's: tests/perf/warp.sh).
+  for (const char* c : {"taut-sonar", "taut-modeller", "taut-planner", "taut-autopilot", "taut-vehicle",
+                        "taut run"}) {
+    const double cpu = json_number(json, c, "cpu_percent");
+    EXPECT_GT(cpu, 0.0) << c;
+    EXPECT_LT(cpu, 100.0) << c;
+  }
+  std::printf("[ measure ] CPU while flying at warp 4, all processes: %.1f %% of one core\n",
+              json_number(json, "cpu_percent_total"));
   for (const char* f : {"map.png", "map.svg", "heading.png", "heading.svg", "summary.txt",
                         "recording.sqlite", "system.yaml", "logs/planner.log"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;

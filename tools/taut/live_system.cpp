@@ -207,6 +207,7 @@ struct LiveSystem::Impl {
     r.end_sim_s = at_s.value_or(clock.now());
     db->set_meta("end_sim_s", config::format_number(r.end_sim_s));
     db->set_meta("end_wall_s", std::to_string(wall_now()));
+    db->set_meta("harness_cpu_end_s", std::to_string(runtime::process_usage().cpu_s));
     db->set_meta("outcome", r.outcome);
     db->set_meta("reason", r.reason);
     db->commit();
@@ -319,6 +320,7 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   m.watch.flying = true;
   m.db->set_meta("goal_sim_s", config::format_number(r.goal_sim_s));
   m.db->set_meta("goal_wall_s", std::to_string(wall_now()));
+  m.db->set_meta("harness_cpu_goal_s", std::to_string(runtime::process_usage().cpu_s));
   std::printf("  %sgoal (%g, %g) sent at sim %.1f s; d_c %g m, %g m/s, current %g m/s toward %g deg\n",
               m.o.label.empty() ? "" : (m.o.label + ": ").c_str(), leg.scenario.goal.x(),
               leg.scenario.goal.y(), r.goal_sim_s, mp.clearance_m, mp.speed_mps,

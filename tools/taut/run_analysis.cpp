@@ -222,14 +222,30 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   // Health counts from each process's start. What the mission saw is, per process incarnation
   // (component, pid), its last sample less its last sample from before the goal (none when it
   // started during the mission): a process that flew earlier legs of a soak is not counted twice.
-  std::map<std::pair<std::string, std::uint32_t>, std::pair<const msg::Health*, const msg::Health*>> span;
+  struct Ends {
+    const msg::Health* base = nullptr;
+    const msg::Health* last = nullptr;
+    double base_rx = 0, last_rx = 0;
+  };
+  std::map<std::pair<std::string, std::uint32_t>, Ends> span;
   for (std::size_t i = 0; i < d.health.size(); ++i) {
-    auto& [base, last] = span[{d.health[i].component_name(), d.health[i].pid()}];
-    if (d.health_rx[i] <= goal_wall) base = &d.health[i];
-    last = &d.health[i];
+    auto& e = span[{d.health[i].component_name(), d.health[i].pid()}];
+    if (d.health_rx[i] <= goal_wall || !e.base) {
+      e.base = &d.health[i];
+      e.base_rx = d.health_rx[i];
+    }
+    e.last = &d.health[i];
+    e.last_rx = d.health_rx[i];
   }
-  for (const auto& [key, ends] : span) {
-    const auto& [base, h] = ends;
+  std::map<std::string, std::pair<double, double>> cpu;  // per component: CPU s, wall s
+  for (const auto& [key, e] : span) {
+    const msg::Health* base = e.base && e.base_rx <= goal_wall ? e.base : nullptr;
+    const msg::Health* h = e.last;
+    if (e.last_rx > e.base_rx && counter(*e.last, "cpu_time_ms") >= counter(*e.base, "cpu_time_ms")) {
+      auto& [cpu_s, wall_s] = cpu[key.first];
+      cpu_s += 1e-3 * static_cast<double>(counter(*e.last, "cpu_time_ms") - counter(*e.base, "cpu_time_ms"));
+      wall_s += e.last_rx - e.base_rx;
+    }
     auto grown = [&](const std::string& name) {
       const std::uint64_t now = counter(*h, name), before = base ? counter(*base, name) : 0;
       return now > before ? now - before : 0;
@@ -259,6 +275,14 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
     if (key.first == "taut-planner") s.planner_cycles_over_budget += grown("cycles_over_budget");
     s.major_page_faults[key.first] += grown("major_page_faults");
   }
+  // taut sim runs every node in one process: its Health counters are that process's.
+  if (s.runner == "sim") cpu.clear();
+  for (const auto& [name, c] : cpu) s.cpu_percent[name] = 100 * c.first / c.second;
+  if (const double harness_s = meta_number(d, "harness_cpu_end_s") - meta_number(d, "harness_cpu_goal_s");
+      d.meta.count("harness_cpu_end_s") && s.mission_wall_s > 0) {
+    s.cpu_percent["taut " + s.runner] = 100 * harness_s / s.mission_wall_s;
+  }
+  for (const auto& [name, pct] : s.cpu_percent) s.cpu_percent_total += pct;
   // The recording: reception gaps longer than the deadline within the mission window.
   for (const auto& [topic, writers] : d.streams) {
     auto& tm = s.topics[topic];
@@ -404,6 +428,14 @@ std::string summary_json(const RunSummary& s) {
   w.key("safe_stop_entries"); w.value(s.safe_stop_entries);
   w.key("resumes"); w.value(s.resumes);
   w.end_object();
+  w.key("cpu_percent");
+  w.begin_object();
+  for (const auto& [k, v] : s.cpu_percent) {
+    w.key(k);
+    w.value(v);
+  }
+  w.end_object();
+  w.key("cpu_percent_total"); w.value(s.cpu_percent_total);
   w.key("major_page_faults");
   w.begin_object();
   for (const auto& [k, v] : s.major_page_faults) {
@@ -493,6 +525,16 @@ std::string summary_text(const RunSummary& s) {
       o << b;
     }
     o << topic_table(s.topics);
+    if (!s.cpu_percent.empty()) {
+      o << "  CPU while flying (% of one core):";
+      char pct[32];
+      for (const auto& [k, v] : s.cpu_percent) {
+        std::snprintf(pct, sizeof pct, " %.1f", v);
+        o << " " << k << pct;
+      }
+      std::snprintf(pct, sizeof pct, "; all %.1f\n", s.cpu_percent_total);
+      o << pct;
+    }
     if (!s.major_page_faults.empty()) {
       o << "  major page faults (pages read back from disk):";
       for (const auto& [k, v] : s.major_page_faults) o << " " << k << " " << v;

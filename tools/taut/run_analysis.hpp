@@ -114,6 +114,11 @@ struct RunSummary {
   std::map<std::string, std::uint64_t> restarts;  // per process, from the launcher
   std::map<std::string, std::uint64_t> major_page_faults;  // per component (Health)
   std::uint64_t planner_cycles_over_budget = 0;
+  // [% of one core] CPU while flying, per process: the components from their Health
+  // (cpu_time_ms between the last Health before the goal and the last one), `taut run`
+  // itself (recorder, monitor) from the recording's meta; and their sum.
+  std::map<std::string, double> cpu_percent;
+  double cpu_percent_total = 0;
 };
 
 // A number from the recording's metadata (`fallback` if absent or not a number).
