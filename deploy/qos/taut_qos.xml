@@ -42,9 +42,15 @@
         <type>SHM</type>
         <segment_size>4194304</segment_size>
       </transport_descriptor>
+      <!-- Loopback UDP: the recorder's transport. 4 MiB socket buffers (about 30 sonar images;
+           the kernel caps them at net.core.rmem_max and wmem_max): with the default 208 KiB
+           one late wake-up of the recorder's receive thread at warp 10 overflowed the socket
+           and dropped fragments the writers no longer held (5 samples lost in one run). -->
       <transport_descriptor>
         <transport_id>taut.udp.loopback</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

@@ -1,5 +1,7 @@
 #include "live_system.hpp"
 
+#include <pthread.h>
+#include <sched.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -255,8 +257,23 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   auto recorder_opts = opts.participant;
   recorder_opts.name = "taut-" + o.runner;
   if (!o.recorder_profile.empty()) recorder_opts.profile = o.recorder_profile;
-  m.participant = std::make_unique<dds::Participant>(recorder_opts);
-  m.recorder = std::make_unique<Recorder>(*m.participant, *m.db);
+  {
+    // The recorder's DDS threads (socket receive, events) inherit this thread's policy when
+    // the participant creates them: at SCHED_FIFO one below every component, they take each
+    // sample off the socket and acknowledge it at once, ahead of every normal process. This
+    // thread, which writes SQLite, goes back to normal scheduling.
+    const int fifo = o.rt_priority > 1 ? o.rt_priority - 1 : 0;
+    sched_param sp{};
+    sp.sched_priority = fifo;
+    if (fifo > 0 && ::pthread_setschedparam(::pthread_self(), SCHED_FIFO, &sp) != 0) {
+      std::fprintf(stderr, "taut %s: warning: recorder at normal priority (SCHED_FIFO %d refused)\n",
+                   o.runner.c_str(), fifo);
+    }
+    m.participant = std::make_unique<dds::Participant>(recorder_opts);
+    m.recorder = std::make_unique<Recorder>(*m.participant, *m.db);
+    sp.sched_priority = 0;
+    ::pthread_setschedparam(::pthread_self(), SCHED_OTHER, &sp);
+  }
   recorder_opts.name += "-goal";
   m.goal_participant = std::make_unique<dds::Participant>(recorder_opts);
   m.goal_writer = std::make_unique<dds::Writer<msg::MissionGoal>>(*m.goal_participant, dds::topics::kMissionGoal);
