@@ -38,9 +38,11 @@ RunDb::RunDb(const std::string& path, Mode mode) : path_(path) {
     fail(mode == Mode::kCreate ? "cannot create" : "cannot open");
   }
   if (mode == Mode::kCreate) {
-    // 64 KiB pages: a 128 KB sonar image is 2 page writes instead of 32 (before WAL, which
-    // fixes the page size).
+    // 64 KiB pages: a 128 KB sonar image is 2 page writes instead of 32 (set before WAL,
+    // which fixes the page size). The WAL is checkpointed every 64 pages (4 MiB, as SQLite's
+    // default of 1000 4 KiB pages), not every 64 MiB: each checkpoint is short.
     exec("PRAGMA page_size=65536; PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;"
+         "PRAGMA wal_autocheckpoint=64;"
          "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
          "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT UNIQUE, type TEXT);"
          "CREATE TABLE samples(id INTEGER PRIMARY KEY, topic_id INTEGER, reception_s REAL,"

@@ -42,7 +42,8 @@
         <type>SHM</type>
         <segment_size>4194304</segment_size>
       </transport_descriptor>
-      <!-- Loopback UDP: the recorder's transport. 4 MiB socket buffers (about 30 sonar images;
+      <!-- Loopback UDP: the recorder's only transport, and the components' second (beside
+           shared memory; they send to the recorder over it). 4 MiB socket buffers (about 30 sonar images;
            the kernel caps them at net.core.rmem_max and wmem_max): with the default 208 KiB
            one late wake-up of the recorder's receive thread at warp 10 overflowed the socket
            and dropped fragments the writers no longer held (5 samples lost in one run). -->

@@ -145,6 +145,31 @@ std::string recorder_profile(const util::Args& a) {
   return ours && (o.profile == "taut.participant" || o.profile.empty()) ? "taut.participant.udp" : o.profile;
 }
 
+namespace {
+// The calling thread at SCHED_FIFO `priority` (0: unchanged) while it lives; then back to
+// the policy it had, on every path out.
+class ScopedFifo {
+ public:
+  explicit ScopedFifo(int priority) {
+    if (priority <= 0 || ::pthread_getschedparam(::pthread_self(), &policy_, &saved_) != 0) return;
+    sched_param sp{};
+    sp.sched_priority = priority;
+    raised_ = ::pthread_setschedparam(::pthread_self(), SCHED_FIFO, &sp) == 0;
+  }
+  ~ScopedFifo() {
+    if (raised_) ::pthread_setschedparam(::pthread_self(), policy_, &saved_);
+  }
+  ScopedFifo(const ScopedFifo&) = delete;
+  ScopedFifo& operator=(const ScopedFifo&) = delete;
+  bool raised() const { return raised_; }
+
+ private:
+  int policy_ = SCHED_OTHER;
+  sched_param saved_{};
+  bool raised_ = false;
+};
+}  // namespace
+
 struct LiveSystem::Impl {
   Options o;
   scenario::Mission mission;
@@ -263,16 +288,13 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
     // sample off the socket and acknowledge it at once, ahead of every normal process. This
     // thread, which writes SQLite, goes back to normal scheduling.
     const int fifo = o.rt_priority > 1 ? o.rt_priority - 1 : 0;
-    sched_param sp{};
-    sp.sched_priority = fifo;
-    if (fifo > 0 && ::pthread_setschedparam(::pthread_self(), SCHED_FIFO, &sp) != 0) {
+    ScopedFifo raised(fifo);
+    if (fifo > 0 && !raised.raised()) {
       std::fprintf(stderr, "taut %s: warning: recorder at normal priority (SCHED_FIFO %d refused)\n",
                    o.runner.c_str(), fifo);
     }
     m.participant = std::make_unique<dds::Participant>(recorder_opts);
     m.recorder = std::make_unique<Recorder>(*m.participant, *m.db);
-    sp.sched_priority = 0;
-    ::pthread_setschedparam(::pthread_self(), SCHED_OTHER, &sp);
   }
   recorder_opts.name += "-goal";
   m.goal_participant = std::make_unique<dds::Participant>(recorder_opts);

@@ -51,7 +51,7 @@ class Recorder {
     return n;
   }
 
-  // Samples lost or refused by our readers, over all topics.
+  // Samples our readers lost (a writer no longer held them), over all topics.
   std::uint64_t lost() const {
     std::uint64_t n = 0;
     std::apply([&](const auto&... r) { ((n += r.reader->counters().lost), ...); }, readers_);
@@ -92,7 +92,9 @@ class Recorder {
       rec.source_stamp_s = s.header.source_stamp_s;
       rec.seq = s.header.seq;
       rec.writer = handle_text(meta.publication);
-      rec.cdr.swap(s.cdr);  // two buffers take turns, each keeping its capacity: no copy
+      // Swapped, not copied: record_ and the readers' buffers trade places and keep their
+      // capacity, so recording allocates nothing once each has held a sonar image.
+      rec.cdr.swap(s.cdr);
       db_->insert(rec);
       ++recorded_;
       constexpr bool observed = std::is_invocable_v<Observer&, const T&>;
@@ -102,7 +104,7 @@ class Recorder {
                                     ? dds::validate_sample(decoded)
                                     : "malformed payload (CDR deserialization failed)";
         if (!why.empty()) {
-          r.refused(why + " (recorded as received)");
+          r.refused(why + " (recorded as received)");  // taken, so also counted as a sample
           return;
         }
         if constexpr (std::is_same_v<T, msg::Health>) {

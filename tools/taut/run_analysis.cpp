@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "common/dds/cdr.hpp"
+#include "common/dds/msg_codec.hpp"
 #include "common/dds/endpoint.hpp"
 #include "common/config/config.hpp"
 #include "common/dds/topics.hpp"
@@ -19,12 +20,17 @@
 namespace taut::cli {
 
 namespace {
-// Appends the decoded sample, or counts the record as undecodable.
+// Appends the decoded sample if it is valid (the recording keeps what the wire carried, so a
+// peer's malformed or invalid samples are in it); counts the others, by topic.
 template <class T>
-bool decode_into(const recording::Record& r, std::vector<T>& out, std::map<std::string, std::uint64_t>& undecodable) {
+bool decode_into(const recording::Record& r, std::vector<T>& out, RunData& d) {
   T s;
   if (!dds::from_cdr(r.cdr, s)) {
-    ++undecodable[r.topic];
+    ++d.undecodable[r.topic];
+    return false;
+  }
+  if (!dds::validate_sample(s).empty()) {
+    ++d.invalid[r.topic];
     return false;
   }
   out.push_back(std::move(s));
@@ -110,15 +116,15 @@ RunData load_run(const std::string& db_path) {
     stream.reception_s.push_back(r.reception_s);
     stream.seq.push_back(r.seq);
     if (r.topic == dds::topics::kVehicleState.name) {
-      decode_into(r, d.states, d.undecodable);
+      decode_into(r, d.states, d);
     } else if (r.topic == dds::topics::kPlannedPath.name) {
-      decode_into(r, d.paths, d.undecodable);
+      decode_into(r, d.paths, d);
     } else if (r.topic == dds::topics::kActuatorCommand.name) {
-      decode_into(r, d.commands, d.undecodable);
+      decode_into(r, d.commands, d);
     } else if (r.topic == dds::topics::kHealth.name) {
-      if (decode_into(r, d.health, d.undecodable)) d.health_rx.push_back(r.reception_s);
+      if (decode_into(r, d.health, d)) d.health_rx.push_back(r.reception_s);
     } else if (r.topic == dds::topics::kMissionGoal.name) {
-      decode_into(r, d.goals, d.undecodable);
+      decode_into(r, d.goals, d);
     } else if (r.topic == dds::topics::kObstacleMap.name) {
       last_map = r.cdr;  // only the newest is drawn
       d.map_stamps.push_back({r.stamp_s, r.source_stamp_s});
@@ -213,6 +219,7 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
 
   s.undecodable = d.undecodable;
+  s.invalid = d.invalid;
   s.mission_wall_s = std::max(0.0, end_wall - goal_wall);
   s.host_stalls = d.host_stalls.size();
   s.stall_monitor = d.stall_monitor;
@@ -279,7 +286,7 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   if (s.runner == "sim") cpu.clear();
   for (const auto& [name, c] : cpu) s.cpu_percent[name] = 100 * c.first / c.second;
   if (const double harness_s = meta_number(d, "harness_cpu_end_s") - meta_number(d, "harness_cpu_goal_s");
-      d.meta.count("harness_cpu_end_s") && s.mission_wall_s > 0) {
+      d.meta.count("harness_cpu_goal_s") && d.meta.count("harness_cpu_end_s") && s.mission_wall_s > 0) {
     s.cpu_percent["taut " + s.runner] = 100 * harness_s / s.mission_wall_s;
   }
   for (const auto& [name, pct] : s.cpu_percent) s.cpu_percent_total += pct;
@@ -395,6 +402,13 @@ std::string summary_json(const RunSummary& s) {
   w.key("undecodable_samples");
   w.begin_object();
   for (const auto& [topic, n] : s.undecodable) {
+    w.key(topic);
+    w.value(n);
+  }
+  w.end_object();
+  w.key("invalid_samples");
+  w.begin_object();
+  for (const auto& [topic, n] : s.invalid) {
     w.key(topic);
     w.value(n);
   }
@@ -521,6 +535,12 @@ std::string summary_text(const RunSummary& s) {
     for (const auto& [topic, n] : s.undecodable) {
       std::snprintf(b, sizeof b, "  warning: %llu %s samples do not decode into this build's types (a recording "
                     "by another version of Taut?); what they carry is missing above\n",
+                    static_cast<unsigned long long>(n), topic.c_str());
+      o << b;
+    }
+    for (const auto& [topic, n] : s.invalid) {
+      std::snprintf(b, sizeof b, "  warning: %llu %s samples were recorded as received but are invalid (a "
+                    "non-finite field, an unknown enumerator...); left out above\n",
                     static_cast<unsigned long long>(n), topic.c_str());
       o << b;
     }

@@ -46,6 +46,8 @@ struct RunData {
   std::map<std::string, std::uint64_t> samples_per_topic;
   // Samples whose CDR did not decode into this build's types (a recording by another version).
   std::map<std::string, std::uint64_t> undecodable;
+  // Samples that decode but fail validation (dds::validate_sample), left out of the above.
+  std::map<std::string, std::uint64_t> invalid;
 };
 
 // Reads a run's recording; throws recording::DbError.
@@ -98,6 +100,7 @@ struct RunSummary {
   std::uint64_t samples_lost = 0;            // data topics: missing by seq in the recording
   double mission_wall_s = 0;         // [s, wall] goal published to end
   std::map<std::string, std::uint64_t> undecodable;  // per topic (RunData::undecodable)
+  std::map<std::string, std::uint64_t> invalid;      // per topic (RunData::invalid)
   std::uint64_t host_stalls = 0;     // wake-ups of a monitor thread late by > 20 ms (merged)
   double host_stall_worst_s = 0;
   std::vector<WakeupHistogram> host_wakeups;  // a diagnostic beside the misses, never subtracted
@@ -114,9 +117,10 @@ struct RunSummary {
   std::map<std::string, std::uint64_t> restarts;  // per process, from the launcher
   std::map<std::string, std::uint64_t> major_page_faults;  // per component (Health)
   std::uint64_t planner_cycles_over_budget = 0;
-  // [% of one core] CPU while flying, per process: the components from their Health
-  // (cpu_time_ms between the last Health before the goal and the last one), `taut run`
-  // itself (recorder, monitor) from the recording's meta; and their sum.
+  // [% of one core] CPU per process: each component's from its Health (cpu_time_ms over its
+  // span: from its last Health before the goal, or its first if it started later, to its
+  // last Health, which may be sent while stopping); `taut run` itself (recorder, monitor,
+  // watcher) from the goal to the end, from the recording's meta; and their sum.
   std::map<std::string, double> cpu_percent;
   double cpu_percent_total = 0;
 };
