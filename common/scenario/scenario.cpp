@@ -5,6 +5,8 @@
 #include <numbers>
 #include <set>
 
+#include <yaml-cpp/yaml.h>
+
 #include "common/config/config.hpp"
 
 namespace taut::scenario {
@@ -78,8 +80,24 @@ geometry::MultiPolygon Scenario::obstacle_union() const {
 
 Scenario load_scenario(const std::string& path) {
   config::Source src;
-  const auto p = config::load_file<ScenarioParams>(path, &src);
-  return build(p, src);
+  try {
+    const auto p = config::load_file<ScenarioParams>(path, &src);
+    return build(p, src);
+  } catch (const config::ConfigError& e) {
+    // A mission file names its scenario (and has no obstacles of its own): say so first.
+    bool mission = false;
+    try {
+      const YAML::Node n = YAML::LoadFile(path);
+      mission = n.IsMap() && n["scenario"] && n["scenario"].IsScalar() && !n["obstacles"];
+    } catch (const YAML::Exception&) {
+    }
+    if (!mission) throw;
+    std::vector<std::string> problems{
+        path + ": this looks like a mission file (its 'scenario' key names the scenario); give "
+               "that scenario file here, or fly the mission with taut run or taut sim"};
+    problems.insert(problems.end(), e.problems().begin(), e.problems().end());
+    throw config::ConfigError(std::move(problems));
+  }
 }
 
 Scenario load_scenario_text(const std::string& text, const std::string& name) {

@@ -40,6 +40,23 @@ TEST(Binaries, ExampleConfigValidatesAndHelpDocumentsFlags) {
   }
 }
 
+// Every `taut` command and command group answers --help on stdout with exit 0.
+TEST(Binaries, EveryTautCommandAnswersHelp) {
+  const std::vector<std::vector<std::string>> commands = {
+      {"topic"}, {"topic", "list"}, {"topic", "echo"}, {"topic", "hz"}, {"health"}, {"run"},
+      {"sim"}, {"soak"}, {"plot"}, {"export"}, {"replay"}, {"launch"}, {"plan"},
+      {"scenario"}, {"scenario", "random"}, {"goal"}};
+  for (const auto& c : commands) {
+    std::vector<std::string> argv{test::bin("taut")};
+    argv.insert(argv.end(), c.begin(), c.end());
+    argv.push_back("--help");
+    const auto r = test::run(argv);
+    SCOPED_TRACE(c.size() > 1 ? c[0] + " " + c[1] : c[0]);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("usage: taut " + c[0]), std::string::npos) << r.out;
+  }
+}
+
 TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
   const std::string bad =
       test::write_temp("bad.yaml", test::edited_example("taut-planner", "rate_hz: 15", "rate_hz: fast"));

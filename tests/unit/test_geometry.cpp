@@ -141,5 +141,20 @@ TEST(Scenario, EveryShippedScenarioLoads) {
   }
 }
 
+// A mission file where a scenario is expected: the first line says what it is.
+TEST(Scenario, AMissionFileGetsAHint) {
+  const std::string path = std::string(TAUT_SOURCE_DIR) + "/deploy/missions/fig6a.yaml";
+  try {
+    scenario::load_scenario(path);
+    FAIL() << "a mission file loaded as a scenario";
+  } catch (const config::ConfigError& e) {
+    ASSERT_FALSE(e.problems().empty());
+    EXPECT_EQ(e.problems().front(), path + ": this looks like a mission file (its 'scenario' key names the "
+                                           "scenario); give that scenario file here, or fly the mission with "
+                                           "taut run or taut sim");
+    EXPECT_GT(e.problems().size(), 1u) << "the key-by-key problems follow";
+  }
+}
+
 }  // namespace
 }  // namespace taut

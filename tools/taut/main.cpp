@@ -36,20 +36,28 @@ Planning:
 Components are separate binaries: taut-sonar, taut-modeller, taut-planner, taut-autopilot,
 taut-vehicle (each with --help).
 )";
+constexpr const char* kTopicUsage = R"(usage: taut topic SUBCOMMAND [options]
+  taut topic list              topics and types on the domain, with writer and reader counts
+  taut topic echo TOPIC        print samples as readable text or JSON lines (--json)
+  taut topic hz TOPIC          receive rate with min, max and standard deviation of the period
+Each takes --domain N and --help.
+)";
+
+bool is_help(const std::string& a) { return a == "--help" || a == "-h" || a == "help"; }
 }  // namespace
 
 int main(int argc, char** argv) {
   taut::runtime::StopSignal::install();
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+  if (args.empty() || is_help(args[0])) {
     std::cout << kUsage;
     return args.empty() ? 2 : 0;
   }
   const std::string cmd = args[0];
   if (cmd == "topic") {
-    if (args.size() < 2) {
-      std::fprintf(stderr, "taut topic: expected list, echo or hz\n");
-      return 2;
+    if (args.size() < 2 || is_help(args[1])) {
+      (args.size() < 2 ? std::cerr : std::cout) << kTopicUsage;
+      return args.size() < 2 ? 2 : 0;
     }
     const std::string sub = args[1];
     std::vector<std::string> rest(args.begin() + 2, args.end());
@@ -68,6 +76,11 @@ int main(int argc, char** argv) {
   if (cmd == "plot") return taut::cli::plot_run({args.begin() + 1, args.end()});
   if (cmd == "export") return taut::cli::export_run({args.begin() + 1, args.end()});
   if (cmd == "scenario") {
+    if (args.size() >= 2 && is_help(args[1])) {
+      std::cout << "usage: taut scenario random [options]: write a random obstacle field (seeded) as a "
+                   "scenario file (taut scenario random --help for its options)\n";
+      return 0;
+    }
     if (args.size() < 2 || args[1] != "random") {
       std::fprintf(stderr, "taut scenario: expected 'random'\n");
       return 2;
