@@ -111,8 +111,8 @@ add_test(NAME two_hosts_monitoring
 set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host
   TIMEOUT 120)
 
-# perf: the chain's reaction over DDS (issue 14's budgets): five 60 s runs at warp 1, one
-# whole mission at warp 4; about 8 minutes. Prints each budget's verdict and fails on a miss.
+# perf: the chain's reaction over DDS (issue 14's budgets) and the whole system's CPU at warp 1
+# (issue 15's): five 60 s runs at warp 1, one whole mission at warp 4; about 8 minutes. Prints each budget's verdict and fails on a miss.
 add_test(NAME bench_reaction
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perf/reaction.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench_reaction PROPERTIES LABELS perf RESOURCE_LOCK dds_host RUN_SERIAL TRUE

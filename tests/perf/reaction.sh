@@ -5,6 +5,8 @@
 #   warp 1, Fig. 6(a), 60 s of the mission, five runs: p50 <= 3 ms, p99 <= 5 ms each, and the
 #   p50s within 2 ms of each other (no start-up phase decides the latency);
 #   warp 4, the whole mission: p99 <= 10 ms.
+# And issue 15's: the whole system (the five components and `taut run`, recorder included)
+# at warp 1 uses <= 10 % of one core while flying (summary.json "cpu_percent_total"), each run.
 # Prints every run's figures and each budget's verdict; exits 1 if one is missed.
 #   reaction.sh BIN_DIR SOURCE_DIR [RUNS]
 set -euo pipefail
@@ -31,8 +33,9 @@ verdict() {  # verdict NAME MET(0|1) DETAIL
 }
 
 echo "reaction latency, ping to the first actuator command (wall ms)"
-printf '%-10s %8s %8s %8s %8s\n' run pings p50 p99 max
+printf '%-10s %8s %8s %8s %8s %8s\n' run pings p50 p99 max "CPU %"
 p50s=()
+cpus=()
 p99_ok=1
 for i in $(seq 1 "$runs"); do
   d="$out/w1-$i"
@@ -45,8 +48,10 @@ for i in $(seq 1 "$runs"); do
   fi
   s="$d/summary.json"
   p50=$(field "$s" p50); p99=$(field "$s" p99)
-  printf '%-10s %8s %8s %8s %8s\n' "warp1-$i" "$(field "$s" count)" "$(ms "$p50")" "$(ms "$p99")" \
-    "$(ms "$(field "$s" max)")"
+  cpu=$(grep -o '"cpu_percent_total":[-0-9.e+]*' "$s" | cut -d: -f2)
+  printf '%-10s %8s %8s %8s %8s %8.1f\n' "warp1-$i" "$(field "$s" count)" "$(ms "$p50")" "$(ms "$p99")" \
+    "$(ms "$(field "$s" max)")" "$cpu"
+  cpus+=("$cpu")
   p50s+=("$p50")
   awk -v x="$p99" 'BEGIN { exit !(x <= 0.005) }' || p99_ok=0
 done
@@ -55,6 +60,9 @@ p50_ok=1
 for p in "${p50s[@]}"; do awk -v x="$p" 'BEGIN { exit !(x <= 0.003) }' || p50_ok=0; done
 verdict "warp 1 p50 <= 3 ms" "$p50_ok" "$(for p in "${p50s[@]}"; do printf '%s ' "$(ms "$p")"; done)ms"
 verdict "warp 1 p99 <= 5 ms" "$p99_ok" "every run above"
+cpu_ok=1
+for c in "${cpus[@]}"; do awk -v x="$c" 'BEGIN { exit !(x <= 10) }' || cpu_ok=0; done
+verdict "warp 1 whole system CPU <= 10 % of one core" "$cpu_ok" "$(printf '%.1f ' "${cpus[@]}")%"
 verdict "p50 spread over $runs runs <= 2 ms" "$(awk -v x="$spread" 'BEGIN { print (x <= 0.002) }')" "$(ms "$spread") ms"
 
 d="$out/w4"
