@@ -18,11 +18,11 @@ struct Stamped {
 
 struct ChainLatency {
   // Per ping that reached that far [s, sim time]; in ping order.
-  std::vector<double> ping_to_map_s;       // the first map's stamp less the ping's
-  std::vector<double> map_to_path_s;       // the first path's stamp less that map's
-  std::vector<double> path_to_command_s;   // the first command's stamp less that path's
-  std::vector<double> reaction_s;          // the first command's stamp less the ping's
-  std::size_t pings = 0;                   // pings considered
+  std::vector<double> ping_to_map_s;      // the first map's stamp less the ping's
+  std::vector<double> map_to_path_s;      // the first path's stamp less that map's
+  std::vector<double> path_to_command_s;  // the first command's stamp less that path's
+  std::vector<double> reaction_s;         // the first command's stamp less the ping's
+  std::size_t pings = 0;                  // pings considered
 };
 
 // `pings`: ping stamps; `maps`, `paths`, `commands`: the samples derived from pings (paths

@@ -60,7 +60,8 @@ std::string format_number(double v) {
 
 std::string describe_number(double min, double max) {
   const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
-  if (has_min && has_max) return "a number in [" + format_number(min) + ", " + format_number(max) + "]";
+  if (has_min && has_max)
+    return "a number in [" + format_number(min) + ", " + format_number(max) + "]";
   if (has_min) return "a number >= " + format_number(min);
   if (has_max) return "a number <= " + format_number(max);
   return "a number";

@@ -210,7 +210,9 @@ class Checker {
 };
 
 template <class P>
-concept Validatable = requires(const P& p, Checker& c) { p.validate(c); };
+concept Validatable = requires(const P& p, Checker& c) {
+  p.validate(c);
+};
 
 // Loads a Params struct from parsed YAML; throws ConfigError with every problem found.
 template <class P>

@@ -10,15 +10,20 @@ namespace taut::control {
 
 const char* mode_name(Mode m) {
   switch (m) {
-    case Mode::kIdle: return "IDLE";
-    case Mode::kTracking: return "TRACKING";
-    case Mode::kSafeHold: return "SAFE_HOLD";
-    case Mode::kSafeStop: return "SAFE_STOP";
+    case Mode::kIdle:
+      return "IDLE";
+    case Mode::kTracking:
+      return "TRACKING";
+    case Mode::kSafeHold:
+      return "SAFE_HOLD";
+    case Mode::kSafeStop:
+      return "SAFE_STOP";
   }
   return "?";
 }
 
-Autopilot::Autopilot(AutopilotParams p) : p_(std::move(p)), heading_(p_.heading), speed_(p_.speed) {}
+Autopilot::Autopilot(AutopilotParams p)
+    : p_(std::move(p)), heading_(p_.heading), speed_(p_.speed) {}
 
 void Autopilot::set_current_assumption(const CurrentAssumption& c, bool use_estimate) {
   p_.current = c;
@@ -73,7 +78,8 @@ void Autopilot::enter(Mode m, double now) {
   }
   if (m == Mode::kTracking || m == Mode::kSafeHold) {
     // Entering a steering mode from a neutral one: start the reference where the vehicle is.
-    if (mode_ == Mode::kIdle || mode_ == Mode::kSafeStop) heading_.reset(nav_.psi_rad, nav_.r_radps);
+    if (mode_ == Mode::kIdle || mode_ == Mode::kSafeStop)
+      heading_.reset(nav_.psi_rad, nav_.r_radps);
   }
   if (m == Mode::kSafeHold || m == Mode::kSafeStop) fresh_streak_ = 0;
   mode_ = m;
@@ -148,7 +154,8 @@ AutopilotOutput Autopilot::update(double now) {
     tracked_once_ = true;
   } else {
     course = tracked_once_ ? hold_course_rad_ : nav_.psi_rad;
-    speed = std::min(p_.safe_speed_mps, path_.speed_mps > 0.0 ? path_.speed_mps : p_.safe_speed_mps);
+    speed =
+        std::min(p_.safe_speed_mps, path_.speed_mps > 0.0 ? path_.speed_mps : p_.safe_speed_mps);
   }
   // Eq. (7) with the vehicle's actual speed through water (the triangle's c_u); before the
   // vehicle is moving, the commanded speed.

@@ -38,8 +38,8 @@ struct PathInput {
 
 // What navigation said (from VehicleState).
 struct NavInput {
-  double psi_rad = 0.0, r_radps = 0.0;   // heading, yaw rate
-  double u_mps = 0.0, v_mps = 0.0;       // velocity through water, body
+  double psi_rad = 0.0, r_radps = 0.0;                   // heading, yaw rate
+  double u_mps = 0.0, v_mps = 0.0;                       // velocity through water, body
   double ground_north_mps = 0.0, ground_east_mps = 0.0;  // velocity over ground, world
 };
 
@@ -51,16 +51,16 @@ struct CurrentAssumption {
 struct AutopilotParams {
   HeadingControllerParams heading;
   SpeedControllerParams speed;
-  bool estimate_current = false;           // false: the assumed current; true: the estimate
-  CurrentAssumption current;               // used unless estimate_current
+  bool estimate_current = false;  // false: the assumed current; true: the estimate
+  CurrentAssumption current;      // used unless estimate_current
   double current_filter_time_constant_s = 20.0;
-  double path_deadline_s = 0.1;            // 1.5 periods of 15 Hz
+  double path_deadline_s = 0.1;  // 1.5 periods of 15 Hz
   int max_deadline_misses = 3;
   double max_data_age_s = 1.0;
   double safe_speed_mps = 0.8;
   double safe_hold_s = 10.0;
   int resume_after_paths = 3;
-  double max_nav_age_s = 0.5;              // older navigation: SAFE_STOP
+  double max_nav_age_s = 0.5;  // older navigation: SAFE_STOP
 };
 
 struct AutopilotOutput {
@@ -69,7 +69,7 @@ struct AutopilotOutput {
   Mode mode = Mode::kIdle;
   double heading_ref_rad = 0.0;  // psi_r after current compensation
   double speed_ref_mps = 0.0;
-  bool course_feasible = true;   // false: the current is too strong for the course
+  bool course_feasible = true;  // false: the current is too strong for the course
   double current_north_mps = 0.0, current_east_mps = 0.0;  // current used by eq. 7
 };
 

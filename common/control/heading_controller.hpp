@@ -10,16 +10,16 @@
 namespace taut::control {
 
 struct HeadingControllerParams {
-  double kp = 1.2;                      // [rad rudder / rad error] at nominal speed
-  double ki = 0.08;                     // [rad rudder / (rad s)]
-  double kd = 1.6;                      // [rad rudder / (rad/s) rate error]
-  double integral_limit_rad = 0.08;     // [rad rudder] largest integral contribution
-  double turn_rate_max_radps = 0.0873;  // [rad/s] 5 deg/s, Fossen's REMUS examples
-  double turn_accel_max_radps2 = 0.035; // [rad/s^2] reference turn acceleration limit
-  double ref_gain_1ps = 0.5;            // [1/s] k of the reference model near the target
-  double rudder_max_rad = 0.2618;       // [rad] 15 deg
-  double nominal_speed_mps = 1.5;       // [m/s] speed the gains are given at
-  double min_schedule_speed_mps = 0.5;  // [m/s] below this the gains stop growing
+  double kp = 1.2;                       // [rad rudder / rad error] at nominal speed
+  double ki = 0.08;                      // [rad rudder / (rad s)]
+  double kd = 1.6;                       // [rad rudder / (rad/s) rate error]
+  double integral_limit_rad = 0.08;      // [rad rudder] largest integral contribution
+  double turn_rate_max_radps = 0.0873;   // [rad/s] 5 deg/s, Fossen's REMUS examples
+  double turn_accel_max_radps2 = 0.035;  // [rad/s^2] reference turn acceleration limit
+  double ref_gain_1ps = 0.5;             // [1/s] k of the reference model near the target
+  double rudder_max_rad = 0.2618;        // [rad] 15 deg
+  double nominal_speed_mps = 1.5;        // [m/s] speed the gains are given at
+  double min_schedule_speed_mps = 0.5;   // [m/s] below this the gains stop growing
 
   template <class V>
   void describe(V& v) {
@@ -35,7 +35,8 @@ struct HeadingControllerParams {
     v.number("ref_gain_1ps", ref_gain_1ps, 0.01, 10.0,
              "reference model gain near the commanded heading [1/s]");
     v.number("rudder_max_rad", rudder_max_rad, 0.01, 0.8, "rudder angle limit [rad]");
-    v.number("nominal_speed_mps", nominal_speed_mps, 0.3, 3.0, "speed the gains are given at [m/s]");
+    v.number("nominal_speed_mps", nominal_speed_mps, 0.3, 3.0,
+             "speed the gains are given at [m/s]");
     v.number("min_schedule_speed_mps", min_schedule_speed_mps, 0.1, 3.0,
              "gain scheduling holds the gains constant below this speed [m/s]");
   }

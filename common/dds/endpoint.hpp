@@ -17,13 +17,13 @@ struct EndpointCounters {
   const std::string topic;
   const bool is_writer;
   std::atomic<std::uint32_t> matched{0};
-  std::atomic<std::uint32_t> alive_writers{0};         // readers only
-  std::atomic<std::uint64_t> samples{0};               // written, or received and accepted
-  std::atomic<std::uint64_t> deadline_misses{0};       // offered or requested
-  std::atomic<std::uint64_t> liveliness_changes{0};    // readers: writers lost; writers: lost
-  std::atomic<std::uint64_t> lost{0};                  // readers only
-  std::atomic<std::uint64_t> rejected{0};              // readers only: malformed or invalid
-  std::atomic<double> last_sample_s{-1.0};             // sim time of the last sample, -1: none
+  std::atomic<std::uint32_t> alive_writers{0};       // readers only
+  std::atomic<std::uint64_t> samples{0};             // written, or received and accepted
+  std::atomic<std::uint64_t> deadline_misses{0};     // offered or requested
+  std::atomic<std::uint64_t> liveliness_changes{0};  // readers: writers lost; writers: lost
+  std::atomic<std::uint64_t> lost{0};                // readers only
+  std::atomic<std::uint64_t> rejected{0};            // readers only: malformed or invalid
+  std::atomic<double> last_sample_s{-1.0};           // sim time of the last sample, -1: none
 
   // The endpoint's deadline [s, wall]; 0: none. Set once, when the endpoint is made.
   std::atomic<double> deadline_s{0.0};

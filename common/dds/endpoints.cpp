@@ -56,7 +56,9 @@ void ReaderListener::notify() {
 
 ReaderEndpoint::ReaderEndpoint(Participant& p, const TopicSpec& spec, fdds::TypeSupport type,
                                const fdds::DataReaderQos* qos, std::function<void()> on_event)
-    : participant_(p), spec_(spec), counters_(p.add_endpoint(spec, false)),
+    : participant_(p),
+      spec_(spec),
+      counters_(p.add_endpoint(spec, false)),
       listener_(counters_, std::move(on_event)) {
   fdds::Topic* topic = p.topic(spec, std::move(type));
   reader_ = p.subscriber()->create_datareader(topic, qos ? *qos : p.reader_qos(spec), &listener_,

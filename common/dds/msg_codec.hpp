@@ -79,8 +79,8 @@ class TextVisitor {
         out_ << (x.empty() ? " []\n" : "\n");
         for (std::size_t i = 0; i < x.size(); ++i) {
           if (i == max_array_) {
-            out_ << std::string(static_cast<std::size_t>(indent_ + 2), ' ') << "... ("
-                 << x.size() << " entries)\n";
+            out_ << std::string(static_cast<std::size_t>(indent_ + 2), ' ') << "... (" << x.size()
+                 << " entries)\n";
             break;
           }
           out_ << std::string(static_cast<std::size_t>(indent_ + 2), ' ') << "- [" << i << "]\n";
@@ -228,17 +228,19 @@ std::string to_text(T sample, std::size_t max_array = 16) {
 inline std::string check_consistency(const msg::SonarImage& s) {
   const std::uint64_t cells = static_cast<std::uint64_t>(s.beam_count()) * s.bin_count();
   if (s.intensity().size() != cells) {
-    return "intensity has " + std::to_string(s.intensity().size()) + " cells, expected beam_count x bin_count = " +
-           std::to_string(cells);
+    return "intensity has " + std::to_string(s.intensity().size()) +
+           " cells, expected beam_count x bin_count = " + std::to_string(cells);
   }
   if (s.beam_angles_rad().size() != s.beam_count()) {
     return "beam_angles_rad has " + std::to_string(s.beam_angles_rad().size()) +
            " entries, expected beam_count = " + std::to_string(s.beam_count());
   }
-  if (s.beam_count() == 0 || s.bin_count() == 0) return "an empty image (beam_count or bin_count is 0)";
+  if (s.beam_count() == 0 || s.bin_count() == 0)
+    return "an empty image (beam_count or bin_count is 0)";
   for (std::size_t i = 1; i < s.beam_angles_rad().size(); ++i) {
     if (!(s.beam_angles_rad()[i] > s.beam_angles_rad()[i - 1])) {
-      return "beam_angles_rad must increase from port to starboard (entry " + std::to_string(i) + ")";
+      return "beam_angles_rad must increase from port to starboard (entry " + std::to_string(i) +
+             ")";
     }
   }
   if (!(s.range_resolution_m() > 0.0) || !(s.range_max_m() > s.range_min_m())) {

@@ -5,13 +5,13 @@
 
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <set>
-#include <unistd.h>
 
 namespace taut::dds {
 
@@ -24,8 +24,8 @@ using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
 Duration_t scaled(const Duration_t& d, double warp, const std::string& what) {
   if (d == eprosima::fastrtps::c_TimeInfinite) return d;
-  const long double s = static_cast<long double>(d.seconds) +
-                        static_cast<long double>(d.nanosec) * 1e-9L;
+  const long double s =
+      static_cast<long double>(d.seconds) + static_cast<long double>(d.nanosec) * 1e-9L;
   const long double out = s / static_cast<long double>(warp);
   if (!warp_allows(static_cast<double>(s), warp) || out > 2.0e9L) {
     throw DdsError(what + " of " + std::to_string(static_cast<double>(s)) + " s at warp " +
@@ -97,14 +97,16 @@ WarpLimit warp_limit(const std::string& qos_file) {
   for (const auto& t : topics::kAll) {
     const std::string profile(t.qos_profile);
     eprosima::fastrtps::PublisherAttributes w;
-    if (xml::XMLProfileManager::fillPublisherAttributes(profile, w, false) == xml::XMLP_ret::XML_OK) {
+    if (xml::XMLProfileManager::fillPublisherAttributes(profile, w, false) ==
+        xml::XMLP_ret::XML_OK) {
       const std::string name = "data_writer profile '" + profile + "': ";
       consider(w.qos.m_deadline.period, name + "deadline");
       consider(w.qos.m_liveliness.lease_duration, name + "liveliness lease");
       consider(w.qos.m_liveliness.announcement_period, name + "liveliness announcement");
     }
     eprosima::fastrtps::SubscriberAttributes r;
-    if (xml::XMLProfileManager::fillSubscriberAttributes(profile, r, false) == xml::XMLP_ret::XML_OK) {
+    if (xml::XMLProfileManager::fillSubscriberAttributes(profile, r, false) ==
+        xml::XMLP_ret::XML_OK) {
       const std::string name = "data_reader profile '" + profile + "': ";
       consider(r.qos.m_deadline.period, name + "deadline");
       consider(r.qos.m_liveliness.lease_duration, name + "liveliness lease");

@@ -34,11 +34,11 @@ class DdsError : public std::runtime_error {
 };
 
 struct ParticipantOptions {
-  int domain_id = 0;                            // 0..232
-  std::string qos_file;                         // empty: default_qos_file()
-  std::string profile = "taut.participant";     // participant profile in the XML file
-  std::string name = "taut";                    // participant name seen by others
-  double warp = 1.0;                            // deadlines and leases are divided by it
+  int domain_id = 0;                                    // 0..232
+  std::string qos_file;                                 // empty: default_qos_file()
+  std::string profile = "taut.participant";             // participant profile in the XML file
+  std::string name = "taut";                            // participant name seen by others
+  double warp = 1.0;                                    // deadlines and leases are divided by it
   fdds::DomainParticipantListener* listener = nullptr;  // discovery events (tools)
 };
 

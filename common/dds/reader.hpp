@@ -114,9 +114,9 @@ template <Message T>
 class Reader {
  public:
   struct Options {
-    std::function<void()> on_event;                   // data, match or liveliness change
-    std::function<std::string(const T&)> validator;   // extra checks; non-empty = reject
-    const fdds::DataReaderQos* qos = nullptr;         // override of the topic profile
+    std::function<void()> on_event;                  // data, match or liveliness change
+    std::function<std::string(const T&)> validator;  // extra checks; non-empty = reject
+    const fdds::DataReaderQos* qos = nullptr;        // override of the topic profile
   };
 
   Reader(Participant& p, const TopicSpec& spec, Options options = {})

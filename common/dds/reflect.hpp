@@ -18,27 +18,35 @@
 
 namespace taut::msg {
 
-template <class V> void visit(V& v, SampleHeader& m) {
+template <class V>
+void visit(V& v, SampleHeader& m) {
   v.field("seq", m.seq());
   v.field("stamp_s", m.stamp_s());
   v.field("source_stamp_s", m.source_stamp_s());
   v.field("nav_stamp_s", m.nav_stamp_s());
 }
-template <class V> void visit(V& v, Vec2& m) {
+template <class V>
+void visit(V& v, Vec2& m) {
   v.field("x", m.x());
   v.field("y", m.y());
 }
-template <class V> void visit(V& v, Pose2& m) {
+template <class V>
+void visit(V& v, Pose2& m) {
   v.field("x_m", m.x_m());
   v.field("y_m", m.y_m());
   v.field("psi_rad", m.psi_rad());
 }
-template <class V> void visit(V& v, Ring& m) { v.field("points", m.points()); }
-template <class V> void visit(V& v, Polygon& m) {
+template <class V>
+void visit(V& v, Ring& m) {
+  v.field("points", m.points());
+}
+template <class V>
+void visit(V& v, Polygon& m) {
   v.field("outer", m.outer());
   v.field("holes", m.holes());
 }
-template <class V> void visit(V& v, VehicleState& m) {
+template <class V>
+void visit(V& v, VehicleState& m) {
   v.field("header", m.header());
   v.field("nav", m.nav());
   v.field("truth", m.truth());
@@ -57,7 +65,8 @@ template <class V> void visit(V& v, VehicleState& m) {
   v.field("collided_s", m.collided_s());
   v.field("min_clearance_m", m.min_clearance_m());
 }
-template <class V> void visit(V& v, SonarImage& m) {
+template <class V>
+void visit(V& v, SonarImage& m) {
   v.field("header", m.header());
   v.field("ping_stamp_s", m.ping_stamp_s());
   v.field("beam_count", m.beam_count());
@@ -71,7 +80,8 @@ template <class V> void visit(V& v, SonarImage& m) {
   v.field("sound_speed_mps", m.sound_speed_mps());
   v.field("intensity", m.intensity());
 }
-template <class V> void visit(V& v, Obstacle& m) {
+template <class V>
+void visit(V& v, Obstacle& m) {
   v.field("id", m.id());
   v.field("shape", m.shape());
   v.field("hits", m.hits());
@@ -80,11 +90,13 @@ template <class V> void visit(V& v, Obstacle& m) {
   v.field("first_seen_s", m.first_seen_s());
   v.field("last_seen_s", m.last_seen_s());
 }
-template <class V> void visit(V& v, CObstacle& m) {
+template <class V>
+void visit(V& v, CObstacle& m) {
   v.field("shape", m.shape());
   v.field("obstacle_ids", m.obstacle_ids());
 }
-template <class V> void visit(V& v, ObstacleMap& m) {
+template <class V>
+void visit(V& v, ObstacleMap& m) {
   v.field("header", m.header());
   v.field("map_version", m.map_version());
   v.field("clearance_m", m.clearance_m());
@@ -92,7 +104,8 @@ template <class V> void visit(V& v, ObstacleMap& m) {
   v.field("c_obstacles", m.c_obstacles());
   v.field("known_area", m.known_area());
 }
-template <class V> void visit(V& v, PathSegment& m) {
+template <class V>
+void visit(V& v, PathSegment& m) {
   v.field("kind", m.kind());
   v.field("start_m", m.start_m());
   v.field("end_m", m.end_m());
@@ -104,7 +117,8 @@ template <class V> void visit(V& v, PathSegment& m) {
   v.field("along_obstacle", m.along_obstacle());
   v.field("in_unknown", m.in_unknown());
 }
-template <class V> void visit(V& v, PlannedPath& m) {
+template <class V>
+void visit(V& v, PlannedPath& m) {
   v.field("header", m.header());
   v.field("status", m.status());
   v.field("reason", m.reason());
@@ -120,7 +134,8 @@ template <class V> void visit(V& v, PlannedPath& m) {
   v.field("graph_edges", m.graph_edges());
   v.field("map_version", m.map_version());
 }
-template <class V> void visit(V& v, ActuatorCommand& m) {
+template <class V>
+void visit(V& v, ActuatorCommand& m) {
   v.field("header", m.header());
   v.field("thrust_n", m.thrust_n());
   v.field("rudder_rad", m.rudder_rad());
@@ -128,7 +143,8 @@ template <class V> void visit(V& v, ActuatorCommand& m) {
   v.field("heading_ref_rad", m.heading_ref_rad());
   v.field("speed_ref_mps", m.speed_ref_mps());
 }
-template <class V> void visit(V& v, MissionGoal& m) {
+template <class V>
+void visit(V& v, MissionGoal& m) {
   v.field("header", m.header());
   v.field("mission_id", m.mission_id());
   v.field("goal_m", m.goal_m());
@@ -139,7 +155,8 @@ template <class V> void visit(V& v, MissionGoal& m) {
   v.field("current_direction_rad", m.current_direction_rad());
   v.field("use_current_estimate", m.use_current_estimate());
 }
-template <class V> void visit(V& v, TopicHealth& m) {
+template <class V>
+void visit(V& v, TopicHealth& m) {
   v.field("topic", m.topic());
   v.field("is_writer", m.is_writer());
   v.field("matched", m.matched());
@@ -153,11 +170,13 @@ template <class V> void visit(V& v, TopicHealth& m) {
   v.field("deadline_s", m.deadline_s());
   v.field("max_gap_s", m.max_gap_s());
 }
-template <class V> void visit(V& v, Counter& m) {
+template <class V>
+void visit(V& v, Counter& m) {
   v.field("name", m.name());
   v.field("value", m.value());
 }
-template <class V> void visit(V& v, Latency& m) {
+template <class V>
+void visit(V& v, Latency& m) {
   v.field("name", m.name());
   v.field("sim_time", m.sim_time());
   v.field("count", m.count());
@@ -165,7 +184,8 @@ template <class V> void visit(V& v, Latency& m) {
   v.field("p99_s", m.p99_s());
   v.field("max_s", m.max_s());
 }
-template <class V> void visit(V& v, Health& m) {
+template <class V>
+void visit(V& v, Health& m) {
   v.field("header", m.header());
   v.field("component_name", m.component_name());
   v.field("host", m.host());
@@ -185,9 +205,9 @@ template <class V> void visit(V& v, Health& m) {
 
 // Names of enumerators, in IDL order.
 inline std::span<const std::string_view> enum_names(PathStatus) {
-  static constexpr std::array<std::string_view, 6> n{"PATH_OK",         "PATH_NO_PATH",
+  static constexpr std::array<std::string_view, 6> n{"PATH_OK",           "PATH_NO_PATH",
                                                      "PATH_GOAL_REACHED", "PATH_ESCAPING",
-                                                     "PATH_NO_GOAL",    "PATH_WALL_FOLLOWING"};
+                                                     "PATH_NO_GOAL",      "PATH_WALL_FOLLOWING"};
   return n;
 }
 inline std::span<const std::string_view> enum_names(SegmentKind) {
@@ -200,9 +220,8 @@ inline std::span<const std::string_view> enum_names(AutopilotMode) {
   return n;
 }
 inline std::span<const std::string_view> enum_names(ComponentState) {
-  static constexpr std::array<std::string_view, 5> n{"STATE_UNCONFIGURED", "STATE_INACTIVE",
-                                                     "STATE_ACTIVE", "STATE_DEGRADED",
-                                                     "STATE_FINALIZED"};
+  static constexpr std::array<std::string_view, 5> n{
+      "STATE_UNCONFIGURED", "STATE_INACTIVE", "STATE_ACTIVE", "STATE_DEGRADED", "STATE_FINALIZED"};
   return n;
 }
 
@@ -218,7 +237,9 @@ std::string_view enum_name(E e) {
 namespace taut::dds {
 
 template <class T>
-concept Reflectable = requires(T& t, int& v) { taut::msg::visit(v, t); };
+concept Reflectable = requires(T& t, int& v) {
+  taut::msg::visit(v, t);
+};
 
 template <class T>
 concept IdlEnum = std::is_enum_v<T>;

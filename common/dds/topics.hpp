@@ -30,7 +30,7 @@ inline constexpr TopicSpec kMissionGoal{"taut/mission_goal", "taut::msg::Mission
                                         "taut.mission_goal", 0.0};
 inline constexpr TopicSpec kHealth{"taut/health", "taut::msg::Health", "taut.health", 1.0};
 
-inline constexpr std::array kAll{kVehicleState, kSonarImage,  kObstacleMap, kPlannedPath,
+inline constexpr std::array kAll{kVehicleState,    kSonarImage,  kObstacleMap, kPlannedPath,
                                  kActuatorCommand, kMissionGoal, kHealth};
 }  // namespace topics
 

@@ -62,7 +62,9 @@ struct MsgTraits<msg::Health> {
 };
 
 template <class T>
-concept Message = requires { MsgTraits<T>::name; };
+concept Message = requires {
+  MsgTraits<T>::name;
+};
 
 // Calls f(std::type_identity<T>{}) for the type registered as `type_name`; false if unknown.
 template <class F>

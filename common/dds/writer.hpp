@@ -60,8 +60,8 @@ class Writer {
   bool write_as_is(T& sample, double now_s) {
     if (!writer_->write(&sample)) return false;
     // The offered deadline timer restarted inside write(): for the longest gap Health reports.
-    counters_->note_event(std::chrono::duration<double>(
-        std::chrono::system_clock::now().time_since_epoch()).count());
+    counters_->note_event(
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
     ++counters_->samples;
     counters_->last_sample_s = now_s;
     return true;
@@ -72,8 +72,9 @@ class Writer {
   // deleted is otherwise not guaranteed to leave the process.
   bool flush(double timeout_s) {
     const auto ns = static_cast<std::int64_t>(timeout_s * 1e9);
-    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
-               static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000))) ==
+    return writer_->wait_for_acknowledgments(
+               eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
+                                              static_cast<std::uint32_t>(ns % 1000000000))) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
 

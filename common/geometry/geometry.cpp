@@ -81,14 +81,16 @@ MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o) {
   namespace bs = bg::strategy::buffer;
   MultiPolygon out;
   bg::buffer(shapes, out, bs::distance_symmetric<double>(r), bs::side_straight(),
-             bs::join_round(static_cast<std::size_t>(n)), bs::end_round(static_cast<std::size_t>(n)),
+             bs::join_round(static_cast<std::size_t>(n)),
+             bs::end_round(static_cast<std::size_t>(n)),
              bs::point_circle(static_cast<std::size_t>(n)));
   if (o.simplify_m > 0.0) {
     // Douglas-Peucker moves the boundary inward by at most the tolerance: grow by that much
     // more, then simplify, and the result still holds every point within d.
     MultiPolygon wider;
     bg::buffer(shapes, wider, bs::distance_symmetric<double>(r + o.simplify_m), bs::side_straight(),
-               bs::join_round(static_cast<std::size_t>(n)), bs::end_round(static_cast<std::size_t>(n)),
+               bs::join_round(static_cast<std::size_t>(n)),
+               bs::end_round(static_cast<std::size_t>(n)),
                bs::point_circle(static_cast<std::size_t>(n)));
     MultiPolygon simple = simplify(wider, o.simplify_m);
     if (validity_problem(simple).empty()) out = std::move(simple);

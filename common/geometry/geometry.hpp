@@ -12,11 +12,11 @@
 // (outputs are checked, and repaired or refused).
 
 #include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
-#include <boost/geometry/geometries/multi_polygon.hpp>
 #include <boost/geometry/geometries/segment.hpp>
-#include <boost/geometry/geometries/box.hpp>
 
 #include <array>
 #include <string>
@@ -54,8 +54,8 @@ std::string validity_problem(const Polygon& p);
 std::string validity_problem(const MultiPolygon& mp);
 
 struct GrowOptions {
-  int points_per_circle = 16;   // round joins: vertices per full circle
-  double simplify_m = 0.0;      // simplify the result by this tolerance, outward-safe
+  int points_per_circle = 16;  // round joins: vertices per full circle
+  double simplify_m = 0.0;     // simplify the result by this tolerance, outward-safe
 };
 
 // Grows by d (Minkowski sum with a disc, as isotropic growth by d_c): round joins whose

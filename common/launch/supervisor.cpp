@@ -32,9 +32,12 @@ RestartPolicy parse_restart_policy(const std::string& text) {
 
 const char* to_string(RestartPolicy p) {
   switch (p) {
-    case RestartPolicy::kNever: return "never";
-    case RestartPolicy::kOnFailure: return "on-failure";
-    case RestartPolicy::kAlways: return "always";
+    case RestartPolicy::kNever:
+      return "never";
+    case RestartPolicy::kOnFailure:
+      return "on-failure";
+    case RestartPolicy::kAlways:
+      return "always";
   }
   return "?";
 }
@@ -116,8 +119,8 @@ void Supervisor::add(ChildSpec spec) {
   if (!spec.log_file.empty()) {
     c->log = std::fopen(spec.log_file.c_str(), "a");
     if (!c->log) {
-      throw std::runtime_error("child '" + spec.name + "': cannot open log file " +
-                               spec.log_file + ": " + std::strerror(errno));
+      throw std::runtime_error("child '" + spec.name + "': cannot open log file " + spec.log_file +
+                               ": " + std::strerror(errno));
     }
   }
   c->spec = std::move(spec);
@@ -193,7 +196,9 @@ void Supervisor::spawn(Child& c) {
     ::dup2(fds[1], 1);
     ::dup2(fds[1], 2);
     if (nice != 0 && ::setpriority(PRIO_PROCESS, 0, nice) != 0) {
-      const char* msg = "-- could not set the configured niceness (needs root or CAP_SYS_NICE); running at the launcher's\n";
+      const char* msg =
+          "-- could not set the configured niceness (needs root or CAP_SYS_NICE); running at the "
+          "launcher's\n";
       (void)!::write(2, msg, std::strlen(msg));
     }
     if (rt_priority > 0) {
@@ -201,7 +206,9 @@ void Supervisor::spawn(Child& c) {
       sched_param sp{};
       sp.sched_priority = rt_priority;
       if (::sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
-        const char* msg = "-- could not set the configured SCHED_FIFO priority (needs root or CAP_SYS_NICE); running without it\n";
+        const char* msg =
+            "-- could not set the configured SCHED_FIFO priority (needs root or CAP_SYS_NICE); "
+            "running without it\n";
         (void)!::write(2, msg, std::strlen(msg));
       }
     }
@@ -269,11 +276,13 @@ void Supervisor::reap(Child& c, int wait_status) {
     c.fd = -1;
   }
   c.pid = 0;
-  c.last_exit = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status)
-                                       : 128 + (WIFSIGNALED(wait_status) ? WTERMSIG(wait_status) : 0);
+  c.last_exit = WIFEXITED(wait_status)
+                    ? WEXITSTATUS(wait_status)
+                    : 128 + (WIFSIGNALED(wait_status) ? WTERMSIG(wait_status) : 0);
   const std::string how = WIFSIGNALED(wait_status)
-                              ? std::string("killed by signal ") + std::to_string(WTERMSIG(wait_status)) +
-                                    " (" + strsignal(WTERMSIG(wait_status)) + ")"
+                              ? std::string("killed by signal ") +
+                                    std::to_string(WTERMSIG(wait_status)) + " (" +
+                                    strsignal(WTERMSIG(wait_status)) + ")"
                               : "exited with status " + std::to_string(c.last_exit);
   if (stopping_) {
     event(c, how);
@@ -299,8 +308,8 @@ void Supervisor::reap(Child& c, int wait_status) {
   ++c.consecutive;
   ++c.restarts;
   c.restart_pending = true;
-  c.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double>(delay));
+  c.restart_at = Clock::now() +
+                 std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay));
   char text[64];
   std::snprintf(text, sizeof text, "%.2f", delay);
   event(c, how + "; restart " + std::to_string(c.restarts) + " in " + text + " s");
@@ -317,7 +326,8 @@ void Supervisor::run() {
       for (auto& c : children_) {
         if (c->fd >= 0) pfds.push_back({c->fd, POLLIN, 0});
         if (c->restart_pending) {
-          const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(c->restart_at - now);
+          const auto ms =
+              std::chrono::duration_cast<std::chrono::milliseconds>(c->restart_at - now);
           timeout_ms = std::clamp(static_cast<int>(ms.count()), 0, timeout_ms);
         }
       }
@@ -360,7 +370,8 @@ void Supervisor::stop(std::chrono::milliseconds grace) {
   while (Clock::now() < deadline) {
     {
       std::lock_guard lock(mutex_);
-      if (std::none_of(children_.begin(), children_.end(), [](const auto& c) { return c->pid > 0; })) {
+      if (std::none_of(children_.begin(), children_.end(),
+                       [](const auto& c) { return c->pid > 0; })) {
         break;
       }
     }
@@ -383,8 +394,8 @@ std::vector<ChildStatus> Supervisor::status() const {
   std::lock_guard lock(mutex_);
   std::vector<ChildStatus> out;
   for (const auto& c : children_) {
-    out.push_back({c->spec.name, c->pid, c->starts, c->restarts, c->last_exit, c->pid > 0,
-                   c->gave_up});
+    out.push_back(
+        {c->spec.name, c->pid, c->starts, c->restarts, c->last_exit, c->pid > 0, c->gave_up});
   }
   return out;
 }

@@ -27,38 +27,38 @@ RestartPolicy parse_restart_policy(const std::string& text);  // throws std::inv
 const char* to_string(RestartPolicy p);
 
 struct Backoff {
-  double initial_s = 0.5;    // delay before the first restart
-  double max_s = 8.0;        // the delay doubles per consecutive restart up to this
+  double initial_s = 0.5;        // delay before the first restart
+  double max_s = 8.0;            // the delay doubles per consecutive restart up to this
   double stable_after_s = 30.0;  // a child that ran this long starts again from initial_s
-  int max_restarts = 5;      // restarts per child before giving up (-1: unlimited)
+  int max_restarts = 5;          // restarts per child before giving up (-1: unlimited)
 };
 
 struct ChildSpec {
-  std::string name;                // unique; the prefix of its output lines
-  std::vector<std::string> argv;   // argv[0]: the program, a path or a name on PATH
-  std::vector<std::string> env;    // extra KEY=VALUE entries over our environment
+  std::string name;               // unique; the prefix of its output lines
+  std::vector<std::string> argv;  // argv[0]: the program, a path or a name on PATH
+  std::vector<std::string> env;   // extra KEY=VALUE entries over our environment
   RestartPolicy restart = RestartPolicy::kOnFailure;
-  std::string log_file;            // the child's output is also appended here (empty: not)
-  int nice = 0;                    // scheduling niceness of the child (negative needs root or
-                                   // CAP_SYS_NICE; refused, the child runs at ours and says so)
-  int rt_priority = 0;             // 1-99: SCHED_FIFO at this priority, every thread (needs
-                                   // root or CAP_SYS_NICE; refused, it runs as above and says so)
+  std::string log_file;  // the child's output is also appended here (empty: not)
+  int nice = 0;          // scheduling niceness of the child (negative needs root or
+                         // CAP_SYS_NICE; refused, the child runs at ours and says so)
+  int rt_priority = 0;   // 1-99: SCHED_FIFO at this priority, every thread (needs
+                         // root or CAP_SYS_NICE; refused, it runs as above and says so)
 };
 
 struct ChildStatus {
   std::string name;
-  pid_t pid = 0;            // 0 while not running
-  int starts = 0;           // times started (first start included)
-  int restarts = 0;         // starts after the first
-  int last_exit = -1;       // last exit status (128 + signal for a signal), -1 before any
+  pid_t pid = 0;       // 0 while not running
+  int starts = 0;      // times started (first start included)
+  int restarts = 0;    // starts after the first
+  int last_exit = -1;  // last exit status (128 + signal for a signal), -1 before any
   bool running = false;
-  bool gave_up = false;     // exited and will not be restarted
+  bool gave_up = false;  // exited and will not be restarted
 };
 
 class Supervisor {
  public:
   struct Options {
-    std::FILE* output = stdout;   // prefixed lines go here (nullptr: only to log files)
+    std::FILE* output = stdout;  // prefixed lines go here (nullptr: only to log files)
     Backoff backoff;
     // Called from the supervisor thread on every start, exit and restart decision.
     std::function<void(const std::string& child, const std::string& event)> on_event;

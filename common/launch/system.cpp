@@ -72,16 +72,16 @@ std::vector<ChildSpec> machine_children(const System& system, const LaunchOption
     }
   }
   if (!machine) {
-    throw std::runtime_error(
-        system.file + ": " +
-        (options.machine.empty() ? std::string("several machines; choose one with --machine")
-                                 : "no machine named '" + options.machine + "'") +
-        " (machines: " + util::join(names, ", ") + ")");
+    throw std::runtime_error(system.file + ": " +
+                             (options.machine.empty()
+                                  ? std::string("several machines; choose one with --machine")
+                                  : "no machine named '" + options.machine + "'") +
+                             " (machines: " + util::join(names, ", ") + ")");
   }
   double epoch = options.epoch_unix_s;
   if (epoch <= 0) {
-    epoch = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-                .count();
+    epoch =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   }
   char epoch_text[64];
   std::snprintf(epoch_text, sizeof epoch_text, "%.6f", epoch);
@@ -104,9 +104,15 @@ std::vector<ChildSpec> machine_children(const System& system, const LaunchOption
   if (p.discovery.mode == "server" && p.discovery.server_machine == machine->name) {
     ChildSpec s;
     s.name = "discovery-server";
-    s.argv = {"fast-discovery-server", "-i", "0", "-l", p.discovery.server_address, "-p",
+    s.argv = {"fast-discovery-server",
+              "-i",
+              "0",
+              "-l",
+              p.discovery.server_address,
+              "-p",
               std::to_string(p.discovery.server_port)};
-    const std::string qos = p.qos_file.empty() ? options.default_qos_file : resolve(system, p.qos_file);
+    const std::string qos =
+        p.qos_file.empty() ? options.default_qos_file : resolve(system, p.qos_file);
     if (!qos.empty()) {
       s.argv.push_back("-x");
       s.argv.push_back("taut.discovery_server@" + qos);

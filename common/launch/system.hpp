@@ -15,15 +15,15 @@ namespace taut::launch {
 struct ComponentEntry {
   std::string name = "planner";
   std::string program = "taut-planner";
-  std::string config;   // relative to the system file's directory; empty: built-in defaults
-  std::string args;     // extra arguments, separated by spaces
+  std::string config;  // relative to the system file's directory; empty: built-in defaults
+  std::string args;    // extra arguments, separated by spaces
   std::string restart = "on-failure";
   int nice = 0;
   int rt_priority = 0;
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.text("name", name, "name of this process, unique on its machine (prefix of its log lines)");
-    v.text("program", program,
-           "executable: a name found next to `taut` or on PATH, or a path");
+    v.text("program", program, "executable: a name found next to `taut` or on PATH, or a path");
     v.text("config", config,
            "config file passed as --config (relative: to this file's directory; empty: the "
            "component's built-in defaults)");
@@ -43,7 +43,8 @@ struct ComponentEntry {
 struct MachineEntry {
   std::string name = "local";
   std::vector<ComponentEntry> components{ComponentEntry{}};
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.text("name", name, "machine name, chosen with `taut launch --machine NAME`");
     v.list("components", components, 0, "processes this machine runs");
   }
@@ -54,7 +55,8 @@ struct DiscoveryParams {
   std::string server_machine;
   std::string server_address = "127.0.0.1";
   int server_port = 11811;
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.choice("mode", mode, {"simple", "server"},
              "simple: every process on one host with the default participant profile; server: "
              "Fast DDS discovery server (fast-discovery-server), for several hosts");
@@ -70,7 +72,8 @@ struct RestartParams {
   double backoff_max_s = 8;
   double stable_after_s = 30;
   int max_restarts = 5;
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.number("backoff_initial_s", backoff_initial_s, 0, 600,
              "delay before the first restart of a process [s, wall]");
     v.number("backoff_max_s", backoff_max_s, 0, 3600,
@@ -78,7 +81,7 @@ struct RestartParams {
     v.number("stable_after_s", stable_after_s, 0, 86400,
              "a process that ran this long restarts from the initial delay again [s, wall]");
     v.integer("max_restarts", max_restarts, -1, 1000000,
-             "restarts per process before giving up (-1: unlimited)");
+              "restarts per process before giving up (-1: unlimited)");
   }
 };
 
@@ -91,7 +94,8 @@ struct SystemParams {
   DiscoveryParams discovery;
   RestartParams restart;
   std::vector<MachineEntry> machines{MachineEntry{}};
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.text("name", name, "system name");
     v.integer("domain", domain, 0, 232, "DDS domain id of every process");
     v.text("qos_file", qos_file,
@@ -118,11 +122,11 @@ struct System {
 System load_system(const std::string& path);
 
 struct LaunchOptions {
-  std::string machine;      // empty: the only machine of the file
-  double epoch_unix_s = 0;  // shared epoch of sim time; 0: now
-  std::string log_dir;      // each process's log file goes here (empty: none)
+  std::string machine;                 // empty: the only machine of the file
+  double epoch_unix_s = 0;             // shared epoch of sim time; 0: now
+  std::string log_dir;                 // each process's log file goes here (empty: none)
   std::vector<std::string> extra_env;  // KEY=VALUE for every child
-  std::string default_qos_file;  // the QoS file when the system names none (for the server)
+  std::string default_qos_file;        // the QoS file when the system names none (for the server)
 };
 
 // The children of one machine: components, plus the discovery server on its machine.

@@ -20,7 +20,8 @@ EvalResult evaluate(const Map& map, const std::vector<TruthObstacle>& truth,
   EvalResult r;
   MultiPolygon modelled;
   for (const auto& o : map.obstacles) modelled.push_back(o.shape);
-  MultiPolygon united_model = geometry::unite(std::vector<geometry::Polygon>(modelled.begin(), modelled.end()));
+  MultiPolygon united_model =
+      geometry::unite(std::vector<geometry::Polygon>(modelled.begin(), modelled.end()));
   std::vector<geometry::Polygon> truth_shapes;
   for (const auto& t : truth) truth_shapes.push_back(t.shape);
   const MultiPolygon true_union = geometry::unite(truth_shapes);
@@ -48,7 +49,8 @@ EvalResult evaluate(const Map& map, const std::vector<TruthObstacle>& truth,
       if (d <= tol) ++per_obstacle_covered[best];
     }
   }
-  r.covered_fraction = seen.empty() ? 1.0 : static_cast<double>(covered) / static_cast<double>(seen.size());
+  r.covered_fraction =
+      seen.empty() ? 1.0 : static_cast<double>(covered) / static_cast<double>(seen.size());
   for (std::size_t i = 0; i < truth.size(); ++i) {
     if (per_obstacle[i] < min_points) continue;
     ++r.obstacles_seen;
@@ -59,7 +61,8 @@ EvalResult evaluate(const Map& map, const std::vector<TruthObstacle>& truth,
   for (const auto& o : map.obstacles) {
     if (o.known_a_priori) continue;
     for (const auto& v : o.shape.outer()) {
-      r.hausdorff_m = std::max(r.hausdorff_m, true_union.empty() ? 0.0 : bg::distance(v, true_union));
+      r.hausdorff_m =
+          std::max(r.hausdorff_m, true_union.empty() ? 0.0 : bg::distance(v, true_union));
     }
   }
 
@@ -85,8 +88,9 @@ std::string to_string(const EvalResult& r) {
   std::snprintf(buf, sizeof buf,
                 "seen boundary %zu points, covered %.2f %%, false area %.1f m2 (%.3f %% of %.0f m2 "
                 "known), Hausdorff %.2f m, obstacles seen %d, unmodelled %zu",
-                r.seen_points, 100.0 * r.covered_fraction, r.false_area_m2, 100.0 * r.false_fraction,
-                r.known_area_m2, r.hausdorff_m, r.obstacles_seen, r.unmodelled.size());
+                r.seen_points, 100.0 * r.covered_fraction, r.false_area_m2,
+                100.0 * r.false_fraction, r.known_area_m2, r.hausdorff_m, r.obstacles_seen,
+                r.unmodelled.size());
   return buf;
 }
 

@@ -20,16 +20,20 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 std::int64_t key_of(std::int32_t ix, std::int32_t iy) {
-  return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(iy));
+  return (static_cast<std::int64_t>(ix) << 32) ^
+         static_cast<std::int64_t>(static_cast<std::uint32_t>(iy));
 }
 std::int32_t kx(std::int64_t k) { return static_cast<std::int32_t>(k >> 32); }
-std::int32_t ky(std::int64_t k) { return static_cast<std::int32_t>(static_cast<std::uint32_t>(k & 0xffffffff)); }
+std::int32_t ky(std::int64_t k) {
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(k & 0xffffffff));
+}
 
 // Outline tracing of a bitmap (w x h, row-major by iy, cells (ix, iy) at origin ox, oy):
 // boundary edges with the filled cell on the left, linked into rings; at a vertex where two
 // cells touch only diagonally the left turn keeps them apart (4-connectivity). Outer rings
 // come out counter-clockwise, holes clockwise.
-std::vector<std::vector<std::array<int, 2>>> trace(const std::vector<std::uint8_t>& bm, int w, int h) {
+std::vector<std::vector<std::array<int, 2>>> trace(const std::vector<std::uint8_t>& bm, int w,
+                                                   int h) {
   auto filled = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < w && y < h && bm[static_cast<std::size_t>(y * w + x)] != 0;
   };
@@ -121,7 +125,8 @@ struct Modeller::Grid {
   std::uint64_t frame = 0;
 };
 
-Modeller::Modeller(ModellerParams p, std::vector<Polygon> known) : p_(std::move(p)), grid_(std::make_unique<Grid>()) {
+Modeller::Modeller(ModellerParams p, std::vector<Polygon> known)
+    : p_(std::move(p)), grid_(std::make_unique<Grid>()) {
   map_.clearance_m = p_.clearance_m;
   for (auto& k : known) {
     ModelledObstacle o;
@@ -148,7 +153,8 @@ Modeller::~Modeller() = default;
 Modeller::Modeller(Modeller&&) noexcept = default;
 Modeller& Modeller::operator=(Modeller&&) noexcept = default;
 
-bool Modeller::seen_through(const SonarScan& scan, const Pose& pose, const Point& q, double far_limit_m) const {
+bool Modeller::seen_through(const SonarScan& scan, const Pose& pose, const Point& q,
+                            double far_limit_m) const {
   const double dx = q.x() - pose.x_m, dy = q.y() - pose.y_m, r = std::hypot(dx, dy);
   if (r <= scan.range_min_m || r >= far_limit_m) return false;
   const float* angles = scan.beam_angles_rad;
@@ -214,7 +220,8 @@ void Modeller::detect(const SonarScan& s, const Pose& pose) {
       }
       if (hit && !in_echo) {
         const double r = s.range_min_m + (static_cast<double>(i) + 0.5) * s.range_resolution_m;
-        if (!std::isfinite(first_range_[static_cast<std::size_t>(b)])) first_range_[static_cast<std::size_t>(b)] = r;
+        if (!std::isfinite(first_range_[static_cast<std::size_t>(b)]))
+          first_range_[static_cast<std::size_t>(b)] = r;
         detections_.emplace_back(pose.x_m + r * cb, pose.y_m + r * sb);
       }
       in_echo = hit;
@@ -319,7 +326,8 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
     // Its id: the most common previous id among its cells that no cluster labelled before it
     // (in the grid's order) took.
     std::unordered_map<std::uint32_t, int> votes;
-    std::int32_t x0 = std::numeric_limits<std::int32_t>::max(), y0 = x0, x1 = std::numeric_limits<std::int32_t>::min(), y1 = x1;
+    std::int32_t x0 = std::numeric_limits<std::int32_t>::max(), y0 = x0,
+                 x1 = std::numeric_limits<std::int32_t>::min(), y1 = x1;
     for (auto k : cluster) {
       const auto id = g.cells[k].id;
       if (id != 0) ++votes[id];
@@ -359,7 +367,9 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
     const int pad = L + 1;
     const int w = x1 - x0 + 1 + 2 * pad, h = y1 - y0 + 1 + 2 * pad;
     std::vector<std::uint8_t> bm(static_cast<std::size_t>(w * h), 0);
-    auto at = [&](int x, int y) -> std::uint8_t& { return bm[static_cast<std::size_t>(y * w + x)]; };
+    auto at = [&](int x, int y) -> std::uint8_t& {
+      return bm[static_cast<std::size_t>(y * w + x)];
+    };
     for (auto k : cluster) at(kx(k) - x0 + pad, ky(k) - y0 + pad) = 1;
     if (rad > 0) {
       auto morph = [&](const std::vector<std::uint8_t>& in, bool dilate) {
@@ -380,7 +390,8 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
         return out;
       };
       const auto closed = morph(morph(bm, true), false);
-      for (std::size_t i = 0; i < bm.size(); ++i) bm[i] = static_cast<std::uint8_t>(bm[i] | closed[i]);
+      for (std::size_t i = 0; i < bm.size(); ++i)
+        bm[i] = static_cast<std::uint8_t>(bm[i] | closed[i]);
     }
     for (int y = 0; y + 1 < h; ++y) {
       for (int x = 0; x + 1 < w; ++x) {
@@ -406,7 +417,8 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
         holes.push_back(geometry::make_polygon(pts));
       }
     }
-    std::sort(pieces.begin(), pieces.end(), [](const Polygon& a, const Polygon& b) { return bg::area(a) > bg::area(b); });
+    std::sort(pieces.begin(), pieces.end(),
+              [](const Polygon& a, const Polygon& b) { return bg::area(a) > bg::area(b); });
     // A cluster of several pieces is rebuilt every time (reuse keeps one obstacle per id).
     if (pieces.size() > 1) cluster_cells_[id] = std::numeric_limits<std::size_t>::max();
     for (auto& hp : holes) {
@@ -418,52 +430,57 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
       }
     }
     for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
-    Polygon poly = std::move(pieces[pi]);
-    const std::uint32_t piece_id = pi == 0 ? id : next_id_++;
-    bg::correct(poly);
-    if (!geometry::validity_problem(poly).empty()) poly.inners().clear();
-    // Bounded vertex count.
-    double tol = p_.simplify_m;
-    Polygon simple = geometry::simplify(poly, tol);
-    while (geometry::vertex_count(simple) > static_cast<std::size_t>(p_.max_vertices) && tol < 50.0) {
-      tol = std::max(tol * 1.5, c);
-      simple = geometry::simplify(poly, tol);
-    }
-    // Convex as in the paper, unless the hull covers water seen free (sticky per obstacle).
-    // The hull of the unsimplified outline holds every cell.
-    Polygon hull;
-    bg::convex_hull(poly, hull);
-    bool& concave = concave_[piece_id];
-    const double extra = bg::area(hull) - bg::area(simple);
-    if (!concave && extra > 2.0 * c * c) {
-      geometry::Box box;
-      bg::envelope(hull, box);
-      const double bw = box.max_corner().x() - box.min_corner().x();
-      const double bh = box.max_corner().y() - box.min_corner().y();
-      const double step = std::max(c, std::sqrt(bw * bh / 2000.0));
-      int free_samples = 0;
-      for (double x = box.min_corner().x() + step / 2; x < box.max_corner().x() && free_samples < 2; x += step) {
-        for (double y = box.min_corner().y() + step / 2; y < box.max_corner().y(); y += step) {
-          const Point q(x, y);
-          if (!bg::within(q, hull) || bg::distance(q, simple) < c) continue;
-          if (seen_through(scan, pose, q, scan.range_max_m)) ++free_samples;
-        }
+      Polygon poly = std::move(pieces[pi]);
+      const std::uint32_t piece_id = pi == 0 ? id : next_id_++;
+      bg::correct(poly);
+      if (!geometry::validity_problem(poly).empty()) poly.inners().clear();
+      // Bounded vertex count.
+      double tol = p_.simplify_m;
+      Polygon simple = geometry::simplify(poly, tol);
+      while (geometry::vertex_count(simple) > static_cast<std::size_t>(p_.max_vertices) &&
+             tol < 50.0) {
+        tol = std::max(tol * 1.5, c);
+        simple = geometry::simplify(poly, tol);
       }
-      if (free_samples >= 2) concave = true;
-    }
-    const bool use_hull = !concave && geometry::vertex_count(hull) >= 3 &&
-                          geometry::vertex_count(hull) <= static_cast<std::size_t>(p_.max_vertices);
-    ModelledObstacle o;
-    if (auto it = previous.find(piece_id); it != previous.end()) o = it->second;
-    o.id = piece_id;
-    o.shape = use_hull ? hull : simple;
-    o.convex = use_hull;
-    o.outline_tolerance_m = use_hull ? 0.0 : (geometry::vertex_count(simple) < geometry::vertex_count(poly) ? tol : 0.0);
-    o.confirmed = true;
-    if (o.first_seen_s == 0.0) o.first_seen_s = t;
-    if (o.hits == 0) o.hits = 1;
-    if (o.last_seen_s == 0.0) o.last_seen_s = t;
-    result.push_back(std::move(o));
+      // Convex as in the paper, unless the hull covers water seen free (sticky per obstacle).
+      // The hull of the unsimplified outline holds every cell.
+      Polygon hull;
+      bg::convex_hull(poly, hull);
+      bool& concave = concave_[piece_id];
+      const double extra = bg::area(hull) - bg::area(simple);
+      if (!concave && extra > 2.0 * c * c) {
+        geometry::Box box;
+        bg::envelope(hull, box);
+        const double bw = box.max_corner().x() - box.min_corner().x();
+        const double bh = box.max_corner().y() - box.min_corner().y();
+        const double step = std::max(c, std::sqrt(bw * bh / 2000.0));
+        int free_samples = 0;
+        for (double x = box.min_corner().x() + step / 2;
+             x < box.max_corner().x() && free_samples < 2; x += step) {
+          for (double y = box.min_corner().y() + step / 2; y < box.max_corner().y(); y += step) {
+            const Point q(x, y);
+            if (!bg::within(q, hull) || bg::distance(q, simple) < c) continue;
+            if (seen_through(scan, pose, q, scan.range_max_m)) ++free_samples;
+          }
+        }
+        if (free_samples >= 2) concave = true;
+      }
+      const bool use_hull =
+          !concave && geometry::vertex_count(hull) >= 3 &&
+          geometry::vertex_count(hull) <= static_cast<std::size_t>(p_.max_vertices);
+      ModelledObstacle o;
+      if (auto it = previous.find(piece_id); it != previous.end()) o = it->second;
+      o.id = piece_id;
+      o.shape = use_hull ? hull : simple;
+      o.convex = use_hull;
+      o.outline_tolerance_m =
+          use_hull ? 0.0
+                   : (geometry::vertex_count(simple) < geometry::vertex_count(poly) ? tol : 0.0);
+      o.confirmed = true;
+      if (o.first_seen_s == 0.0) o.first_seen_s = t;
+      if (o.hits == 0) o.hits = 1;
+      if (o.last_seen_s == 0.0) o.last_seen_s = t;
+      result.push_back(std::move(o));
     }
   }
   map_.obstacles = std::move(result);
@@ -534,7 +551,8 @@ void Modeller::rebuild_c_obstacles() {
   };
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
-      if (!bg::disjoint(grown[i].box, grown[j].box) && bg::intersects(grown[i].shape, grown[j].shape)) {
+      if (!bg::disjoint(grown[i].box, grown[j].box) &&
+          bg::intersects(grown[i].shape, grown[j].shape)) {
         parent[find(i)] = find(j);
       }
     }
@@ -555,7 +573,8 @@ void Modeller::rebuild_c_obstacles() {
     if (auto it = unions_.find(ids); all_cached && it != unions_.end()) {
       acc = it->second;  // same members, none regrown: same union
     } else {
-      for (auto i : members) acc = acc.empty() ? grown[i].shape : geometry::unite(acc, grown[i].shape);
+      for (auto i : members)
+        acc = acc.empty() ? grown[i].shape : geometry::unite(acc, grown[i].shape);
     }
     unions[ids] = acc;
     for (auto& poly : acc) map_.c_obstacles.push_back({std::move(poly), ids});
@@ -568,7 +587,8 @@ void Modeller::rebuild_c_obstacles() {
 void Modeller::add_footprint(const SonarScan& s, const Pose& pose) {
   if (have_footprint_pose_) {
     const double moved = std::hypot(pose.x_m - footprint_pose_.x_m, pose.y_m - footprint_pose_.y_m);
-    const double turned = std::abs(wrap(pose.psi_rad - footprint_pose_.psi_rad)) * 180.0 / std::numbers::pi;
+    const double turned =
+        std::abs(wrap(pose.psi_rad - footprint_pose_.psi_rad)) * 180.0 / std::numbers::pi;
     if (moved < p_.known_area_min_move_m && turned < p_.known_area_min_turn_deg) return;
   }
   have_footprint_pose_ = true;

@@ -8,9 +8,9 @@
 //               age out, cells seen through more often than hit are cleared
 //   polygons    connected confirmed cells (gaps up to `link_cells` bridged by a closing,
 //               diagonal steps filled), traced into rectilinear outlines (concave shapes and
-//               one-sided walls stay thin; every piece kept) and simplified; a compact cluster becomes its
-//               convex hull, as in the paper, unless the hull would swallow water the sonar
-//               has seen to be free
+//               one-sided walls stay thin; every piece kept) and simplified; a compact cluster
+//               becomes its convex hull, as in the paper, unless the hull would swallow water the
+//               sonar has seen to be free
 //   C-obstacles each polygon grown by d_c (round joins outside the true offset), then the
 //               union of overlapping ones (Fig. 2); vertex counts bounded
 //   known area  the union of the sonar footprints seen so far, simplified
@@ -44,10 +44,11 @@ struct ModellerParams {
   double clearance_m = 5.0;            // d_c
   int points_per_circle = 16;          // round joins of the growth
   double known_area_simplify_m = 1.0;
-  double known_area_min_move_m = 1.0;  // add a footprint after this much motion...
-  double known_area_min_turn_deg = 3.0;// ...or this much turn
+  double known_area_min_move_m = 1.0;    // add a footprint after this much motion...
+  double known_area_min_turn_deg = 3.0;  // ...or this much turn
 
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.choice("detector", detector, {"threshold", "cfar"},
              "threshold: amplitude above `threshold`; cfar: cell-averaging CFAR along each beam");
     v.number("threshold", threshold, 1.0, 255.0, "detection amplitude [0..255]");
@@ -78,8 +79,8 @@ struct SonarScan {
   int beams = 0, bins = 0;
   double range_min_m = 0, range_resolution_m = 0, range_max_m = 0;
   double fov_rad = 0;
-  const float* beam_angles_rad = nullptr;       // beams
-  const std::uint8_t* intensity = nullptr;      // beams x bins, beam-major
+  const float* beam_angles_rad = nullptr;   // beams
+  const std::uint8_t* intensity = nullptr;  // beams x bins, beam-major
 };
 
 struct Pose {
@@ -89,11 +90,11 @@ struct Pose {
 struct ModelledObstacle {
   std::uint32_t id = 0;
   geometry::Polygon shape;
-  std::uint32_t hits = 0;   // frames in which it was detected
+  std::uint32_t hits = 0;  // frames in which it was detected
   bool confirmed = false;
   bool known_a_priori = false;
   double first_seen_s = 0, last_seen_s = 0;
-  bool convex = false;      // modelled as its convex hull
+  bool convex = false;             // modelled as its convex hull
   double outline_tolerance_m = 0;  // the outline may lie this far inside the evidence (its
                                    // simplification); C-obstacles grow by d_c plus this
 };
@@ -157,10 +158,10 @@ class Modeller {
   bool have_footprint_pose_ = false;
   Pose footprint_pose_;
   std::unordered_map<std::uint32_t, bool> concave_;  // sticky: hull would swallow free water
-  std::unordered_map<std::uint32_t, geometry::MultiPolygon> grown_;  // growth cache by id...
-  std::unordered_map<std::uint32_t, geometry::Polygon> cached_shapes_;  // ...of this outline
+  std::unordered_map<std::uint32_t, geometry::MultiPolygon> grown_;      // growth cache by id...
+  std::unordered_map<std::uint32_t, geometry::Polygon> cached_shapes_;   // ...of this outline
   std::unordered_map<std::uint32_t, double> cached_tolerance_;           // ...and tolerance
-  std::unordered_map<std::uint32_t, std::size_t> cluster_cells_;  // cells per id, last build
+  std::unordered_map<std::uint32_t, std::size_t> cluster_cells_;         // cells per id, last build
   std::map<std::vector<std::uint32_t>, geometry::MultiPolygon> unions_;  // by member ids
 };
 

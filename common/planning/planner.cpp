@@ -21,11 +21,16 @@ using geometry::Point;
 
 const char* status_name(Status s) {
   switch (s) {
-    case Status::kOk: return "OK";
-    case Status::kNoPath: return "NO_PATH";
-    case Status::kGoalReached: return "GOAL_REACHED";
-    case Status::kEscaping: return "ESCAPING";
-    case Status::kWallFollowing: return "WALL_FOLLOWING";
+    case Status::kOk:
+      return "OK";
+    case Status::kNoPath:
+      return "NO_PATH";
+    case Status::kGoalReached:
+      return "GOAL_REACHED";
+    case Status::kEscaping:
+      return "ESCAPING";
+    case Status::kWallFollowing:
+      return "WALL_FOLLOWING";
   }
   return "?";
 }
@@ -62,7 +67,8 @@ class Obstacles {
       // Distinct consecutive vertices only (buffer output can repeat a point).
       std::vector<Point> r;
       for (std::size_t i = 0; i + 1 < closed.size(); ++i) {
-        if (r.empty() || bg::comparable_distance(r.back(), closed[i]) > 1e-18) r.push_back(closed[i]);
+        if (r.empty() || bg::comparable_distance(r.back(), closed[i]) > 1e-18)
+          r.push_back(closed[i]);
       }
       while (r.size() > 1 && bg::comparable_distance(r.back(), r.front()) <= 1e-18) r.pop_back();
       const int n = static_cast<int>(r.size());
@@ -195,25 +201,31 @@ bool tangent(const Obstacles::Corner& c, const Point& q) {
 }
 
 // Rule 2's "tangent segment to CB": every corner end of u-v (null: q_init or q_goal) is tangent.
-bool tangent_at_ends(const Obstacles::Corner* cu, const Point& u, const Obstacles::Corner* cv, const Point& v) {
+bool tangent_at_ends(const Obstacles::Corner* cu, const Point& u, const Obstacles::Corner* cv,
+                     const Point& v) {
   return (!cu || tangent(*cu, v)) && (!cv || tangent(*cv, u));
 }
 
 int side_of(const Problem& pr, const Point& p) {
-  return orient(pr.start, pr.goal, p, kEps * std::max(1.0, bg::comparable_distance(pr.start, pr.goal)));
+  return orient(pr.start, pr.goal, p,
+                kEps * std::max(1.0, bg::comparable_distance(pr.start, pr.goal)));
 }
 
 // The goal's (node 1) cost and the node sequence start (node 0) ... goal, if reached.
-void finish(Search& out, const std::vector<double>& g, const std::vector<int>& parent, const std::vector<Point>& pts) {
+void finish(Search& out, const std::vector<double>& g, const std::vector<int>& parent,
+            const std::vector<Point>& pts) {
   if (!std::isfinite(g[1])) return;
   out.cost_s = g[1];
-  for (int v = 1; v >= 0; v = parent[static_cast<std::size_t>(v)]) out.points.push_back(pts[static_cast<std::size_t>(v)]);
+  for (int v = 1; v >= 0; v = parent[static_cast<std::size_t>(v)])
+    out.points.push_back(pts[static_cast<std::size_t>(v)]);
   std::reverse(out.points.begin(), out.points.end());
 }
 
 }  // namespace
 
-bool enters(const MultiPolygon& cb, const Point& a, const Point& b) { return Obstacles(cb).enters(a, b); }
+bool enters(const MultiPolygon& cb, const Point& a, const Point& b) {
+  return Obstacles(cb).enters(a, b);
+}
 
 double time_to_disc(const Plan& plan, const Point& goal, double radius) {
   double t = 0;
@@ -221,7 +233,8 @@ double time_to_disc(const Plan& plan, const Point& goal, double radius) {
     // |a + u (b - a) - g| = radius, the smallest u in [0, 1].
     const double dx = s.end.x() - s.start.x(), dy = s.end.y() - s.start.y();
     const double fx = s.start.x() - goal.x(), fy = s.start.y() - goal.y();
-    const double a = dx * dx + dy * dy, b = 2 * (fx * dx + fy * dy), c = fx * fx + fy * fy - radius * radius;
+    const double a = dx * dx + dy * dy, b = 2 * (fx * dx + fy * dy),
+                 c = fx * fx + fy * fy - radius * radius;
     if (c <= 0) return t;  // starts inside
     const double disc = b * b - 4 * a * c;
     if (a > 0 && disc >= 0) {
@@ -251,7 +264,9 @@ Search astar_over(const Obstacles& obs, const Problem& pr, Side restrict_to, dou
   const std::size_t n = pts.size();
   out.nodes = n;
   // A node's id in the cycle's graph (the same in every search of the cycle).
-  const auto id = [&](std::size_t k) { return corner_of[k] >= 0 ? 2 + static_cast<std::size_t>(corner_of[k]) : k; };
+  const auto id = [&](std::size_t k) {
+    return corner_of[k] >= 0 ? 2 + static_cast<std::size_t>(corner_of[k]) : k;
+  };
   const auto corner = [&](std::size_t k) {
     return corner_of[k] >= 0 ? &corners[static_cast<std::size_t>(corner_of[k])] : nullptr;
   };
@@ -294,7 +309,8 @@ Search astar(const Problem& pr, Side restrict_to, double f_limit) {
 
 bool Graph::linked(std::size_t a, std::size_t b) const {
   const auto key = std::minmax(a, b);
-  return std::find(links.begin(), links.end(), std::pair<std::size_t, std::size_t>(key.first, key.second)) != links.end();
+  return std::find(links.begin(), links.end(),
+                   std::pair<std::size_t, std::size_t>(key.first, key.second)) != links.end();
 }
 
 std::size_t Graph::node_at(const Point& p) const {
@@ -407,7 +423,8 @@ Plan to_plan(const Problem& pr, const Search& s, const Obstacles& obs, double ca
     left = std::max(left, -c);
   }
   const double scale = kEps * std::max(1.0, bg::comparable_distance(pr.start, pr.goal));
-  p.side = right > scale && right >= left ? Side::kRight : (left > scale ? Side::kLeft : Side::kStraight);
+  p.side = right > scale && right >= left ? Side::kRight
+                                          : (left > scale ? Side::kLeft : Side::kStraight);
   // psi_d: toward the first node at least the capture radius away (else the last one).
   // Passing a node early cuts its corner by at most capture_radius_m x sin(turn).
   for (const auto& seg : p.segments) {
@@ -482,7 +499,8 @@ Side Planner::search_side(const Problem& pr) {
   const double ux = goal_.x() - wf_origin_.x(), uy = goal_.y() - wf_origin_.y();
   const double n = std::max(1e-9, std::hypot(ux, uy));
   // Across the line origin -> goal: positive to the right (starboard of the course).
-  const double lateral = (ux * (pr.start.y() - wf_origin_.y()) - uy * (pr.start.x() - wf_origin_.x())) / n;
+  const double lateral =
+      (ux * (pr.start.y() - wf_origin_.y()) - uy * (pr.start.x() - wf_origin_.x())) / n;
   if (wf_leash_m_ == 0) wf_leash_m_ = std::max(p_.wall_trigger_m, std::abs(lateral));
   const double out = wf_side_ == Side::kRight ? lateral : -lateral;
   if (out >= wf_leash_m_) {
@@ -524,16 +542,19 @@ Plan Planner::plan(const Problem& in) {
       const double ex = e.b.x() - e.a.x(), ey = e.b.y() - e.a.y();
       const double l2 = ex * ex + ey * ey;
       if (l2 <= 0.0) continue;
-      const double t = std::clamp(((pr.start.x() - e.a.x()) * ex + (pr.start.y() - e.a.y()) * ey) / l2, 0.0, 1.0);
+      const double t = std::clamp(
+          ((pr.start.x() - e.a.x()) * ex + (pr.start.y() - e.a.y()) * ey) / l2, 0.0, 1.0);
       const Point q(e.a.x() + t * ex, e.a.y() + t * ey);
       const double l = std::sqrt(l2);
       const Point out(q.x() + p_.escape_margin_m * ey / l, q.y() - p_.escape_margin_m * ex / l);
       exits.push_back({bg::distance(q, pr.start), q, out});
     }
     std::sort(exits.begin(), exits.end(), [](const Exit& a, const Exit& b) { return a.d < b.d; });
-    if (!exits.empty() && exits.front().d <= p_.boundary_tolerance_m && !obs.strictly_inside(exits.front().on)) {
+    if (!exits.empty() && exits.front().d <= p_.boundary_tolerance_m &&
+        !obs.strictly_inside(exits.front().on)) {
       char b[96];
-      std::snprintf(b, sizeof b, "on the C-obstacle boundary (%.3f m inside): planned from it", exits.front().d);
+      std::snprintf(b, sizeof b, "on the C-obstacle boundary (%.3f m inside): planned from it",
+                    exits.front().d);
       boundary_note = b;
       pr.start = exits.front().on;
     } else {
@@ -567,8 +588,8 @@ Plan Planner::plan(const Problem& in) {
       Plan chosen = to_plan(pr, s, obs, p_.capture_radius_m, in.start);
       chosen.status = escape ? Status::kEscaping : Status::kWallFollowing;
       chosen.reason = std::string("searching the ") + (side == Side::kRight ? "right" : "left") +
-                      " side out to " + std::to_string(static_cast<int>(wf_leash_m_)) + " m (doubling)" +
-                      (boundary_note.empty() ? "" : "; " + boundary_note);
+                      " side out to " + std::to_string(static_cast<int>(wf_leash_m_)) +
+                      " m (doubling)" + (boundary_note.empty() ? "" : "; " + boundary_note);
       if (escape) prepend(chosen, *escape);
       last_side_ = chosen.side;
       return chosen;
@@ -578,7 +599,8 @@ Plan Planner::plan(const Problem& in) {
   // The best path, and the best on each side of the line start-goal; ties ranked.
   const Search best = astar_over(obs, pr, Side::kStraight, kInf);
   if (!std::isfinite(best.cost_s)) {
-    failed.reason = pr.c_v_mps >= pr.c_u_mps ? "no path: the current is too strong" : "no path in the current model";
+    failed.reason = pr.c_v_mps >= pr.c_u_mps ? "no path: the current is too strong"
+                                             : "no path in the current model";
     failed.graph_nodes = best.nodes;
     failed.graph_edges = best.edges;
     return failed;
@@ -592,12 +614,14 @@ Plan Planner::plan(const Problem& in) {
     const Side other = best_side == Side::kRight ? Side::kLeft : Side::kRight;
     const double slack = std::max(p_.tie_tolerance, last_side_ == other ? p_.hysteresis : 0.0);
     const Search s = astar_over(obs, pr, other, c_best * (1.0 + slack) * (1.0 + 1e-12));
-    if (std::isfinite(s.cost_s)) candidates.push_back(to_plan(pr, s, obs, p_.capture_radius_m, in.start));
+    if (std::isfinite(s.cost_s))
+      candidates.push_back(to_plan(pr, s, obs, p_.capture_radius_m, in.start));
   }
   const auto rank = [&](const Plan& a, const Plan& b) {
     const double tol = p_.tie_tolerance * c_best;
     if (std::abs(a.cost_s - b.cost_s) > tol) return a.cost_s < b.cost_s;
-    if (std::abs(a.along_obstacle_m - b.along_obstacle_m) > 1e-6) return a.along_obstacle_m < b.along_obstacle_m;
+    if (std::abs(a.along_obstacle_m - b.along_obstacle_m) > 1e-6)
+      return a.along_obstacle_m < b.along_obstacle_m;
     if (std::abs(a.unknown_m - b.unknown_m) > 1e-6) return a.unknown_m < b.unknown_m;
     return (a.side == Side::kRight) > (b.side == Side::kRight);
   };

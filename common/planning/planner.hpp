@@ -77,7 +77,7 @@ struct Segment {
   geometry::Point start, end;
   double length_m = 0, travel_time_s = 0;
   bool along_obstacle = false;
-  bool in_unknown = false;      // some of it lies outside the known area
+  bool in_unknown = false;  // some of it lies outside the known area
   double unknown_length_m = 0;
 };
 

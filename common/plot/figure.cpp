@@ -68,15 +68,21 @@ void Figure::set_limits(double x0, double x1, double y0, double y1, bool equal_a
   }
 }
 
-void Figure::polygon(const Points& ring, const Style& s) { items_.push_back({Item::kPolygon, ring, s, 0, ""}); }
-void Figure::polyline(const Points& pts, const Style& s) { items_.push_back({Item::kPolyline, pts, s, 0, ""}); }
+void Figure::polygon(const Points& ring, const Style& s) {
+  items_.push_back({Item::kPolygon, ring, s, 0, ""});
+}
+void Figure::polyline(const Points& pts, const Style& s) {
+  items_.push_back({Item::kPolyline, pts, s, 0, ""});
+}
 void Figure::marker(double x, double y, const Style& s, double size_px, std::string label) {
   items_.push_back({Item::kMarker, {{x, y}}, s, size_px, std::move(label)});
 }
 void Figure::arrow(double x0, double y0, double x1, double y1, const Style& s, std::string label) {
   items_.push_back({Item::kArrow, {{x0, y0}, {x1, y1}}, s, 10, std::move(label)});
 }
-void Figure::legend(std::string label, const Style& s) { legend_.emplace_back(std::move(label), s); }
+void Figure::legend(std::string label, const Style& s) {
+  legend_.emplace_back(std::move(label), s);
+}
 
 void Figure::render(void* cairo) const {
   auto* cr = static_cast<cairo_t*>(cairo);

@@ -16,8 +16,8 @@ struct Color {
 
 struct Style {
   Color stroke{0, 0, 0, 1};
-  Color fill{0, 0, 0, 0};  // alpha 0: not filled
-  double width = 1.0;      // [px]
+  Color fill{0, 0, 0, 0};    // alpha 0: not filled
+  double width = 1.0;        // [px]
   std::vector<double> dash;  // [px] on/off lengths; empty: solid
 };
 

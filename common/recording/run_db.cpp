@@ -32,8 +32,8 @@ RunDb::RunDb(const std::string& path, Mode mode) : path_(path) {
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (mode == Mode::kCreate && exists) throw DbError(path + ": already exists; not overwritten");
   if (mode == Mode::kRead && !exists) throw DbError(path + ": no such file");
-  const int flags = mode == Mode::kCreate ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
-                                          : SQLITE_OPEN_READONLY;
+  const int flags =
+      mode == Mode::kCreate ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     fail(mode == Mode::kCreate ? "cannot create" : "cannot open");
   }
@@ -41,13 +41,14 @@ RunDb::RunDb(const std::string& path, Mode mode) : path_(path) {
     // 64 KiB pages: a 128 KB sonar image is 2 page writes instead of 32 (set before WAL,
     // which fixes the page size). The WAL is checkpointed every 64 pages (4 MiB, as SQLite's
     // default of 1000 4 KiB pages), not every 64 MiB: each checkpoint is short.
-    exec("PRAGMA page_size=65536; PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;"
-         "PRAGMA wal_autocheckpoint=64;"
-         "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
-         "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT UNIQUE, type TEXT);"
-         "CREATE TABLE samples(id INTEGER PRIMARY KEY, topic_id INTEGER, reception_s REAL,"
-         " stamp_s REAL, source_stamp_s REAL, seq INTEGER, writer TEXT, cdr BLOB);"
-         "CREATE INDEX samples_topic ON samples(topic_id, id);");
+    exec(
+        "PRAGMA page_size=65536; PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;"
+        "PRAGMA wal_autocheckpoint=64;"
+        "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
+        "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT UNIQUE, type TEXT);"
+        "CREATE TABLE samples(id INTEGER PRIMARY KEY, topic_id INTEGER, reception_s REAL,"
+        " stamp_s REAL, source_stamp_s REAL, seq INTEGER, writer TEXT, cdr BLOB);"
+        "CREATE INDEX samples_topic ON samples(topic_id, id);");
     set_meta("taut_recording", kSchemaVersion);
     if (sqlite3_prepare_v2(db_,
                            "INSERT INTO samples(topic_id, reception_s, stamp_s, source_stamp_s,"
@@ -64,7 +65,8 @@ RunDb::RunDb(const std::string& path, Mode mode) : path_(path) {
     }
     if (version.empty()) throw DbError(path + ": not a Taut recording (no taut_recording key)");
     if (version != kSchemaVersion) {
-      throw DbError(path + ": recording schema " + version + ", this build reads " + kSchemaVersion);
+      throw DbError(path + ": recording schema " + version + ", this build reads " +
+                    kSchemaVersion);
     }
   }
 }
@@ -175,9 +177,10 @@ void RunDb::for_each(const std::string& topic, const std::function<bool(const Re
                      const std::string& skip_payload_of) const {
   Stmt s;
   const std::string sql =
-      std::string("SELECT t.name, t.type, s.reception_s, s.stamp_s, s.source_stamp_s, s.seq,"
-                  " s.writer, CASE WHEN t.name = ?1 THEN NULL ELSE s.cdr END FROM samples s"
-                  " JOIN topics t ON s.topic_id = t.id") +
+      std::string(
+          "SELECT t.name, t.type, s.reception_s, s.stamp_s, s.source_stamp_s, s.seq,"
+          " s.writer, CASE WHEN t.name = ?1 THEN NULL ELSE s.cdr END FROM samples s"
+          " JOIN topics t ON s.topic_id = t.id") +
       (topic.empty() ? "" : " WHERE t.name = ?2") + " ORDER BY s.id";
   if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &s.s, nullptr) != SQLITE_OK) {
     fail("cannot read samples");

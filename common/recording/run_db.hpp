@@ -30,11 +30,11 @@ class DbError : public std::runtime_error {
 struct Record {
   std::string topic;
   std::string type;
-  double reception_s = 0;     // [s, Unix wall] when our reader received it
-  double stamp_s = 0;         // [s, sim] header.stamp_s
-  double source_stamp_s = 0;  // [s, sim] header.source_stamp_s
-  std::uint64_t seq = 0;      // header.seq
-  std::string writer;         // writer GUID (text)
+  double reception_s = 0;         // [s, Unix wall] when our reader received it
+  double stamp_s = 0;             // [s, sim] header.stamp_s
+  double source_stamp_s = 0;      // [s, sim] header.source_stamp_s
+  std::uint64_t seq = 0;          // header.seq
+  std::string writer;             // writer GUID (text)
   std::vector<std::uint8_t> cdr;  // the serialized sample (CDR, with encapsulation header)
 };
 

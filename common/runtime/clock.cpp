@@ -17,8 +17,7 @@ Clock::Clock(double warp, double epoch_unix_s) : warp_(warp), epoch_unix_s_(epoc
 }
 
 double Clock::to_sim(WallClock::time_point wall) const {
-  const double unix_s =
-      std::chrono::duration<double>(wall.time_since_epoch()).count();
+  const double unix_s = std::chrono::duration<double>(wall.time_since_epoch()).count();
   return warp_ * (unix_s - epoch_unix_s_);
 }
 
@@ -26,8 +25,8 @@ double Clock::now() const { return to_sim(WallClock::now()); }
 
 Clock::WallClock::time_point Clock::to_wall(double sim_s) const {
   const double unix_s = sim_s / warp_ + epoch_unix_s_;
-  return WallClock::time_point(std::chrono::duration_cast<WallClock::duration>(
-      std::chrono::duration<double>(unix_s)));
+  return WallClock::time_point(
+      std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(unix_s)));
 }
 
 std::chrono::nanoseconds Clock::wall_duration(double sim_span_s) const {

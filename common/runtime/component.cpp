@@ -25,7 +25,9 @@ std::string host_name() {
 }  // namespace
 
 HealthReporter::HealthReporter(dds::Participant& p, std::string component_name)
-    : writer_(p, dds::topics::kHealth), participant_(p), name_(std::move(component_name)),
+    : writer_(p, dds::topics::kHealth),
+      participant_(p),
+      name_(std::move(component_name)),
       host_(host_name()) {}
 
 void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
@@ -62,7 +64,8 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
   // Every component: its process's usage, for soaks and monitors on any machine.
   const ProcessUsage use = process_usage();
   for (const auto& [name, value] :
-       {std::pair<const char*, std::uint64_t>{"cpu_time_ms", static_cast<std::uint64_t>(use.cpu_s * 1e3)},
+       {std::pair<const char*, std::uint64_t>{"cpu_time_ms",
+                                              static_cast<std::uint64_t>(use.cpu_s * 1e3)},
         {"rss_kib", use.rss_bytes / 1024},
         {"major_page_faults", use.major_faults}}) {  // pages read back from disk (stalls)
     msg::Counter c;

@@ -1,8 +1,8 @@
 #pragma once
 // The component lifecycle (PX4 modules, Nav2 lifecycle nodes): configure -> activate ->
-// run (on a trigger from a reader, at a rate, or both: schedule.hpp) -> deactivate. A Component is a thin shell:
-// it creates its readers and writers in configure() and hands samples to a pure library in
-// cycle(). The Executor owns the participant, the clock and the Health writer, publishes
+// run (on a trigger from a reader, at a rate, or both: schedule.hpp) -> deactivate. A Component is
+// a thin shell: it creates its readers and writers in configure() and hands samples to a pure
+// library in cycle(). The Executor owns the participant, the clock and the Health writer, publishes
 // Health at 1 Hz of sim time, and stops within a second of SIGINT or SIGTERM, deleting every
 // DDS entity on the way out.
 
@@ -25,10 +25,10 @@ namespace taut::runtime {
 
 // What a component is, for --help, --print-interface and Health.
 struct ComponentInfo {
-  std::string name;                      // binary and Health name, e.g. "taut-planner"
-  std::string summary;                   // one line
+  std::string name;     // binary and Health name, e.g. "taut-planner"
+  std::string summary;  // one line
   std::vector<dds::TopicSpec> inputs;
-  std::vector<dds::TopicSpec> outputs;   // Health is added by the runtime
+  std::vector<dds::TopicSpec> outputs;  // Health is added by the runtime
 };
 
 // What a component's cycle gets: its participant and clock, and the Status it reports.

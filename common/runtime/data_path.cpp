@@ -17,7 +17,8 @@ std::string find_data_file(const std::string& path) {
   const fs::path source = fs::path(TAUT_SOURCE_DIR) / p;
   if (fs::exists(source)) return source.string();
   const std::string a = here.parent_path().string(), b = source.parent_path().string();
-  throw std::runtime_error(path + ": no such file (looked in " + a + (a == b ? "" : " and " + b) + ")");
+  throw std::runtime_error(path + ": no such file (looked in " + a + (a == b ? "" : " and " + b) +
+                           ")");
 }
 
 }  // namespace taut::runtime

@@ -73,7 +73,8 @@ int component_main(int argc, char** argv, const ComponentInfo& info,
     return 0;
   }
   if (args.has("print-example-config")) {
-    std::cout << "# " << info.name << " config: every key is required; units are in the key names.\n"
+    std::cout << "# " << info.name
+              << " config: every key is required; units are in the key names.\n"
               << factory.example_config();
     return 0;
   }

@@ -36,7 +36,8 @@ ProcessUsage process_usage() {
   if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
     unsigned long size = 0, resident = 0;
     if (std::fscanf(f, "%lu %lu", &size, &resident) == 2) {
-      p.rss_bytes = static_cast<std::uint64_t>(resident) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+      p.rss_bytes = static_cast<std::uint64_t>(resident) *
+                    static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
     }
     std::fclose(f);
   }

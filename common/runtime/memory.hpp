@@ -19,9 +19,9 @@ std::string lock_memory();
 // What this process has used so far, as every component's Health reports it (soaks chart
 // CPU and RSS over time from it, on any machine).
 struct ProcessUsage {
-  double cpu_s = 0;               // [s] user + system CPU time since start
-  std::uint64_t rss_bytes = 0;    // [B] resident set now
-  std::uint64_t major_faults = 0; // [count] pages read back from disk since start
+  double cpu_s = 0;                // [s] user + system CPU time since start
+  std::uint64_t rss_bytes = 0;     // [B] resident set now
+  std::uint64_t major_faults = 0;  // [count] pages read back from disk since start
 };
 ProcessUsage process_usage();
 

@@ -28,7 +28,8 @@ struct Schedule {
 class CycleTimer {
  public:
   CycleTimer(const Schedule& s, double start_s)
-      : period_(s.rate_hz > 0.0 ? 1.0 / s.rate_hz : 0.0), watchdog_(s.on_trigger && s.rate_is_watchdog),
+      : period_(s.rate_hz > 0.0 ? 1.0 / s.rate_hz : 0.0),
+        watchdog_(s.on_trigger && s.rate_is_watchdog),
         next_(period_ > 0.0 ? start_s : kNever) {}
 
   // [s, sim time] when the next periodic cycle is due; +inf without a rate.

@@ -1,7 +1,7 @@
 #pragma once
 // What a component's logic reports about itself, shown in Health: a mode ("SAFE_HOLD"),
-// a degraded flag, errors, named event counters and named latencies. Pure (no DDS), so the same logic runs
-// inside a DDS component (runtime::Context is a Status) and inside `taut sim`.
+// a degraded flag, errors, named event counters and named latencies. Pure (no DDS), so the same
+// logic runs inside a DDS component (runtime::Context is a Status) and inside `taut sim`.
 
 #include <atomic>
 #include <cstdint>
@@ -43,10 +43,10 @@ class Status {
   void add_age(const std::string& name, double sim_s) { add(name, sim_s, true); }
   struct LatencyStats {
     std::string name;
-    bool age = false;                // true: an age (sim time); false: a latency (wall in Health)
-    std::uint64_t count = 0;         // since start
-    double p50_s = 0, p99_s = 0;     // [s, sim time] over the window (the last 1000)
-    double max_s = 0;                // [s, sim time] since start
+    bool age = false;             // true: an age (sim time); false: a latency (wall in Health)
+    std::uint64_t count = 0;      // since start
+    double p50_s = 0, p99_s = 0;  // [s, sim time] over the window (the last 1000)
+    double max_s = 0;             // [s, sim time] since start
   };
   std::vector<LatencyStats> latencies() const;
 

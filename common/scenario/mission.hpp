@@ -11,10 +11,11 @@ namespace taut::scenario {
 
 struct MissionCurrentParams {
   std::string model = "constant";
-  double speed_mps = 0.5144;  // 1 knot, the paper's section IV
+  double speed_mps = 0.5144;   // 1 knot, the paper's section IV
   double direction_deg = 180;  // psi_c = pi: flowing toward south
   bool use_estimate = false;
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.choice("model", model, {"constant", "gauss_markov"},
              "true current of the simulated sea: constant or Gauss-Markov around the mean");
     v.number("speed_mps", speed_mps, 0, 3, "mean current speed u_c [m/s]");
@@ -30,7 +31,8 @@ struct MissionNavigationParams {
   double drift_north_mps = 0;
   double drift_east_mps = 0;
   double tolerance_m = 1;
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.number("position_noise_m", position_noise_m, 0, 50,
              "standard deviation per axis of the navigation position noise [m]");
     v.number("drift_north_mps", drift_north_mps, -1, 1, "north velocity bias of navigation [m/s]");
@@ -52,7 +54,8 @@ struct MissionParams {
   double collision_distance_m = 0.8;
   MissionCurrentParams current;
   MissionNavigationParams navigation;
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.text("name", name, "mission name (MissionGoal.mission_id, the run folder's prefix)");
     v.text("description", description, "what the mission shows");
     v.text("scenario", scenario,
@@ -74,7 +77,7 @@ struct MissionParams {
 struct Mission {
   MissionParams params;
   std::string file;
-  Scenario scenario;  // loaded from params.scenario
+  Scenario scenario;          // loaded from params.scenario
   std::string scenario_file;  // where it was found
 };
 

@@ -41,9 +41,11 @@ Scenario random_field(const RandomFieldParams& p) {
       if (!ok) continue;
       placed.push_back({x, y, r});
       // A convex polygon: vertices at sorted random angles on the circle, then the hull.
-      const int n = p.vertices_min + static_cast<int>(unit(rng) * (p.vertices_max - p.vertices_min + 1));
+      const int n =
+          p.vertices_min + static_cast<int>(unit(rng) * (p.vertices_max - p.vertices_min + 1));
       std::vector<double> angles;
-      for (int k = 0; k < std::min(n, p.vertices_max); ++k) angles.push_back(uniform(0, 2 * std::numbers::pi));
+      for (int k = 0; k < std::min(n, p.vertices_max); ++k)
+        angles.push_back(uniform(0, 2 * std::numbers::pi));
       std::sort(angles.begin(), angles.end());
       geometry::bg::model::multi_point<geometry::Point> pts;
       for (double a : angles) {
@@ -76,9 +78,10 @@ std::string scenario_yaml(const Scenario& s) {
   std::ostringstream o;
   o.precision(10);
   o << "# " << s.description << "\nname: " << s.name << "\ndescription: \"" << s.description
-    << "\"\nstart_m: [" << s.start.x() << ", " << s.start.y() << "]\nstart_heading_deg: "
-    << s.start_heading_rad * 180.0 / std::numbers::pi << "\ngoal_m: [" << s.goal.x() << ", "
-    << s.goal.y() << "]\nobstacles:" << (s.obstacles.empty() ? " []\n" : "\n");
+    << "\"\nstart_m: [" << s.start.x() << ", " << s.start.y()
+    << "]\nstart_heading_deg: " << s.start_heading_rad * 180.0 / std::numbers::pi << "\ngoal_m: ["
+    << s.goal.x() << ", " << s.goal.y()
+    << "]\nobstacles:" << (s.obstacles.empty() ? " []\n" : "\n");
   for (const auto& ob : s.obstacles) {
     o << "  - name: " << ob.name << "\n    points_m: [";
     const auto& ring = ob.shape.outer();

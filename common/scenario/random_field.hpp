@@ -14,9 +14,9 @@ namespace taut::scenario {
 struct RandomFieldParams {
   std::uint32_t seed = 1;
   int obstacles = 8;
-  double length_m = 400;     // start to goal, northward
-  double width_m = 200;      // the field spans east -width/2 .. +width/2
-  double size_min_m = 10;    // obstacle diameter range
+  double length_m = 400;   // start to goal, northward
+  double width_m = 200;    // the field spans east -width/2 .. +width/2
+  double size_min_m = 10;  // obstacle diameter range
   double size_max_m = 40;
   int vertices_min = 4;
   int vertices_max = 8;

@@ -49,7 +49,8 @@ Scenario build(const ScenarioParams& p, const config::Source& src) {
     }
     geometry::Polygon poly = geometry::make_polygon(o.points_m);
     if (const auto why = geometry::validity_problem(poly); !why.empty()) {
-      problems.push_back(at(pts_key) + "obstacle '" + o.name + "' is not a valid polygon (" + why + ")");
+      problems.push_back(at(pts_key) + "obstacle '" + o.name + "' is not a valid polygon (" + why +
+                         ")");
       continue;
     }
     if (area < 0.0) {
@@ -93,8 +94,9 @@ Scenario load_scenario(const std::string& path) {
     }
     if (!mission) throw;
     std::vector<std::string> problems{
-        path + ": this looks like a mission file (its 'scenario' key names the scenario); give "
-               "that scenario file here, or fly the mission with taut run or taut sim"};
+        path +
+        ": this looks like a mission file (its 'scenario' key names the scenario); give "
+        "that scenario file here, or fly the mission with taut run or taut sim"};
     problems.insert(problems.end(), e.problems().begin(), e.problems().end());
     throw config::ConfigError(std::move(problems));
   }

@@ -20,7 +20,8 @@ struct ObstacleParams {
   std::string name = "OB1";
   std::vector<std::array<double, 2>> points_m{{40, -10}, {40, 10}, {60, 10}, {60, -10}};
   bool known = false;
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.text("name", name, "obstacle name, unique in the scenario");
     v.points("points_m", points_m, 3, 10000, -1e6, 1e6,
              "vertices [north, east] in metres, in order around the outline (either direction)");
@@ -35,7 +36,8 @@ struct ScenarioParams {
   double start_heading_deg = 0.0;
   std::vector<double> goal_m{100.0, 0.0};
   std::vector<ObstacleParams> obstacles{ObstacleParams{}};
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.text("name", name, "scenario name");
     v.text("description", description, "what the scenario shows");
     v.numbers("start_m", start_m, 2, 2, -1e6, 1e6, "start position [north, east] in metres");

@@ -51,7 +51,9 @@ Hit cast_ray(double x, double y, double a, double max_range,
 }
 
 Emulator::Emulator(SonarParams p)
-    : p_(p), state_(0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(p.seed) * 0xBF58476D1CE4E5B9ull + 1)),
+    : p_(p),
+      state_(0x9E3779B97F4A7C15ull ^
+             (static_cast<std::uint64_t>(p.seed) * 0xBF58476D1CE4E5B9ull + 1)),
       gauss_rng_(p.seed) {
   // Inverse CDF of Rayleigh with E[x^2] = 2 sigma^2 = 1: x = sqrt(-ln(1 - u)), at bin centres.
   for (std::size_t i = 0; i < rayleigh_table_.size(); ++i) {
@@ -99,9 +101,11 @@ Frame Emulator::ping(const Pose& pose, double stamp_s, const World& world) {
   world.edges_near(pose.x_m, pose.y_m, p_.range_max_m, scratch_);
 
   // Additive noise over the whole image first (the dominant cost: a table and xorshift).
-  const float sigma_noise = static_cast<float>(p_.noise_sigma * std::sqrt(2.0));  // table is E[x^2]=1
+  const float sigma_noise =
+      static_cast<float>(p_.noise_sigma * std::sqrt(2.0));  // table is E[x^2]=1
   for (auto& px : f.intensity) {
-    px = static_cast<std::uint8_t>(std::min(255.0f, sigma_noise * static_cast<float>(rayleigh_unit())));
+    px = static_cast<std::uint8_t>(
+        std::min(255.0f, sigma_noise * static_cast<float>(rayleigh_unit())));
   }
   auto echo = [&](std::size_t beam, double range, double mean) {
     const double pos = (range - p_.range_min_m) / f.range_resolution_m;
@@ -123,7 +127,8 @@ Frame Emulator::ping(const Pose& pose, double stamp_s, const World& world) {
     f.true_range_m[b] = hit.range_m;
     const bool dropped = uniform() < p_.dropout_rate;
     if (std::isfinite(hit.range_m) && hit.range_m >= p_.range_min_m) {
-      const double r = std::max(hit.range_m + p_.range_jitter_m * normal_(gauss_rng_), p_.range_min_m);
+      const double r =
+          std::max(hit.range_m + p_.range_jitter_m * normal_(gauss_rng_), p_.range_min_m);
       f.true_echo_mean[b] = mean_echo(hit.range_m, hit.cos_incidence);
       if (!dropped) echo(b, r, mean_echo(r, hit.cos_incidence));
       // Shadow: behind the first hit only noise (already there).

@@ -29,21 +29,23 @@ struct SonarParams {
   double range_min_m = 1.0;
   double range_max_m = 100.0;
   double sound_speed_mps = 1500.0;
-  double echo_at_max_range = 140.0;   // mean amplitude of a normal-incidence echo at R_max
-  double spreading_exponent = 1.0;    // amplitude ~ r^-n (after the sonar's own gain)
-  double absorption_db_per_m = 0.035; // one-way, about 900 kHz
-  double incidence_exponent = 1.0;    // amplitude ~ cos(incidence)^m (Lambert-like)
-  double noise_sigma = 8.0;           // additive Rayleigh noise, amplitude units
+  double echo_at_max_range = 140.0;    // mean amplitude of a normal-incidence echo at R_max
+  double spreading_exponent = 1.0;     // amplitude ~ r^-n (after the sonar's own gain)
+  double absorption_db_per_m = 0.035;  // one-way, about 900 kHz
+  double incidence_exponent = 1.0;     // amplitude ~ cos(incidence)^m (Lambert-like)
+  double noise_sigma = 8.0;            // additive Rayleigh noise, amplitude units
   double range_jitter_m = 0.1;
-  double dropout_rate = 0.02;         // per beam and ping: the beam returns noise only
-  double false_return_rate = 0.005;   // per beam and ping: a spurious echo at a random range
-  int echo_bins = 2;                  // bins an echo spans (pulse length)
+  double dropout_rate = 0.02;        // per beam and ping: the beam returns noise only
+  double false_return_rate = 0.005;  // per beam and ping: a spurious echo at a random range
+  int echo_bins = 2;                 // bins an echo spans (pulse length)
   unsigned seed = 1;
 
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.integer("beams", beams, 8, 2048, "number of beams N");
     v.integer("bins", bins, 16, 4096, "range bins per beam M");
-    v.number("fov_horizontal_deg", fov_horizontal_deg, 1.0, 180.0, "horizontal field of view [deg]");
+    v.number("fov_horizontal_deg", fov_horizontal_deg, 1.0, 180.0,
+             "horizontal field of view [deg]");
     v.number("fov_vertical_deg", fov_vertical_deg, 1.0, 90.0, "vertical field of view [deg]");
     v.number("range_min_m", range_min_m, 0.0, 50.0, "near edge of bin 0 [m]");
     v.number("range_max_m", range_max_m, 1.0, 500.0, "far edge of the last bin [m]");
@@ -55,7 +57,8 @@ struct SonarParams {
     v.number("incidence_exponent", incidence_exponent, 0.0, 4.0,
              "amplitude falls as cos(incidence)^m");
     v.number("noise_sigma", noise_sigma, 0.0, 100.0, "additive Rayleigh noise sigma [amplitude]");
-    v.number("range_jitter_m", range_jitter_m, 0.0, 5.0, "standard deviation of the echo range [m]");
+    v.number("range_jitter_m", range_jitter_m, 0.0, 5.0,
+             "standard deviation of the echo range [m]");
     v.number("dropout_rate", dropout_rate, 0.0, 1.0, "probability a beam returns noise only");
     v.number("false_return_rate", false_return_rate, 0.0, 1.0,
              "probability a beam carries a spurious echo");
@@ -71,13 +74,13 @@ struct Pose {
 // One ping: the image plus what the emulator knows to be true (for evaluation only).
 struct Frame {
   double ping_stamp_s = 0.0;
-  Pose pose;                          // true pose at the ping
+  Pose pose;  // true pose at the ping
   int beams = 0, bins = 0;
   double range_min_m = 0, range_resolution_m = 0, range_max_m = 0;
-  std::vector<float> beam_angles_rad; // body bearings, port negative
+  std::vector<float> beam_angles_rad;   // body bearings, port negative
   std::vector<std::uint8_t> intensity;  // beams x bins, beam-major
-  std::vector<double> true_range_m;   // per beam: first true hit, +inf if none within range
-  std::vector<double> true_echo_mean; // per beam: mean echo amplitude of that hit (0: none)
+  std::vector<double> true_range_m;     // per beam: first true hit, +inf if none within range
+  std::vector<double> true_echo_mean;   // per beam: mean echo amplitude of that hit (0: none)
 };
 
 // Obstacle edges prepared for ray casting.
@@ -102,7 +105,8 @@ struct Hit {
   double range_m;
   double cos_incidence;
 };
-Hit cast_ray(double x, double y, double a, double max_range, const std::vector<const World::Edge*>& edges);
+Hit cast_ray(double x, double y, double a, double max_range,
+             const std::vector<const World::Edge*>& edges);
 
 class Emulator {
  public:
@@ -116,7 +120,7 @@ class Emulator {
   double mean_echo(double r_m, double cos_incidence) const;
 
  private:
-  double uniform();  // [0, 1)
+  double uniform();        // [0, 1)
   double rayleigh_unit();  // Rayleigh with E[x^2] = 1
   SonarParams p_;
   std::uint64_t state_;  // xorshift64* state

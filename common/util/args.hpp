@@ -20,14 +20,16 @@ class Args {
   // value_name empty: a flag without value.
   Args& option(std::string name, std::string value_name, std::string help,
                std::string default_value = "");
-  Args& flag(std::string name, std::string help) { return option(std::move(name), "", std::move(help)); }
+  Args& flag(std::string name, std::string help) {
+    return option(std::move(name), "", std::move(help));
+  }
   Args& positional(std::string name, std::string help, bool required = true);
 
   // Parses argv[first..argc); throws ArgError.
   void parse(int argc, char** argv, int first = 1);
   void parse(const std::vector<std::string>& args);
 
-  bool has(const std::string& name) const;  // given on the command line (or a flag set)
+  bool has(const std::string& name) const;         // given on the command line (or a flag set)
   std::string get(const std::string& name) const;  // value or default
   double get_double(const std::string& name) const;
   long get_int(const std::string& name) const;

@@ -19,7 +19,8 @@ double percentile(std::vector<double> values, double q) {
 }
 
 double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() != y.size()) throw std::invalid_argument("least_squares_slope: x and y differ in size");
+  if (x.size() != y.size())
+    throw std::invalid_argument("least_squares_slope: x and y differ in size");
   const std::size_t n = x.size();
   if (n < 2) return 0.0;
   double mx = 0, my = 0;

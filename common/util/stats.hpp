@@ -23,7 +23,8 @@ struct Summary {
 Summary summarize(const std::vector<double>& values);
 
 // Slope of the least-squares line through (x, y): e.g. a process's memory growth per second.
-// 0 with fewer than two points or no spread in x. Throws std::invalid_argument on sizes that differ.
+// 0 with fewer than two points or no spread in x. Throws std::invalid_argument on sizes that
+// differ.
 double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y);
 
 // Keeps the last `capacity` samples (a ring) plus the all-time maximum and count.

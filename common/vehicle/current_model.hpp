@@ -9,10 +9,10 @@
 namespace taut::vehicle {
 
 struct CurrentParams {
-  double speed_mps = 0.0;          // mean speed
-  double direction_rad = 0.0;      // mean direction the water flows toward, world NED
-  bool gauss_markov = false;       // false: constant
-  double speed_sigma_mps = 0.05;   // stationary standard deviation of the speed
+  double speed_mps = 0.0;         // mean speed
+  double direction_rad = 0.0;     // mean direction the water flows toward, world NED
+  bool gauss_markov = false;      // false: constant
+  double speed_sigma_mps = 0.05;  // stationary standard deviation of the speed
   double direction_sigma_rad = 0.1;
   double time_constant_s = 60.0;
   unsigned seed = 1;

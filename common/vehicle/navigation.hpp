@@ -27,7 +27,7 @@ struct NavigationParams {
 };
 
 struct NavFix {
-  double x_m, y_m;                    // estimated position, world NED
+  double x_m, y_m;                           // estimated position, world NED
   double ground_north_mps, ground_east_mps;  // estimated velocity over ground
 };
 

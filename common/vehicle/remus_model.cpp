@@ -12,13 +12,15 @@ RemusModel::Deriv RemusModel::derivative(const VehicleState& s, const Current& c
   const double u = s.u_mps, v = s.v_mps, r = s.r_radps, m = c_.mass_kg;
   const double delta = -s.rudder_rad;  // Prestero's sign
   // Forces without the added-mass terms (Prestero, horizontal plane, x_g = y_g = 0).
-  const double fx = c_.x_uu * u * std::abs(u) + (c_.x_vr + m) * v * r + c_.x_rr * r * r + s.thrust_n;
+  const double fx =
+      c_.x_uu * u * std::abs(u) + (c_.x_vr + m) * v * r + c_.x_rr * r * r + s.thrust_n;
   const double fy = c_.y_vv * v * std::abs(v) + c_.y_rr * r * std::abs(r) + c_.y_uv * u * v +
                     (c_.y_ur - m) * u * r + c_.y_uudr * u * u * delta;
   const double fn = c_.n_vv * v * std::abs(v) + c_.n_rr * r * std::abs(r) + c_.n_uv * u * v +
                     c_.n_ur * u * r + c_.n_uudr * u * u * delta;
   // Mass matrix: [m - Y_vdot, -Y_rdot; -N_vdot, Izz - N_rdot] [vdot; rdot] = [fy; fn]
-  const double a11 = m - c_.y_vdot, a12 = -c_.y_rdot, a21 = -c_.n_vdot, a22 = c_.izz_kgm2 - c_.n_rdot;
+  const double a11 = m - c_.y_vdot, a12 = -c_.y_rdot, a21 = -c_.n_vdot,
+               a22 = c_.izz_kgm2 - c_.n_rdot;
   const double det = a11 * a22 - a12 * a21;
   Deriv d{};
   d.u = fx / (m - c_.x_udot);

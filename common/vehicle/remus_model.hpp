@@ -14,31 +14,31 @@ namespace taut::vehicle {
 
 // Horizontal-plane coefficients, SI, Prestero's tables C.2-C.10 (sway-yaw in his sign).
 struct RemusCoefficients {
-  double mass_kg = 30.48;   // W = 299 N
+  double mass_kg = 30.48;  // W = 299 N
   double izz_kgm2 = 3.45;
   double x_udot = -0.93, y_vdot = -35.5, y_rdot = 1.93, n_vdot = 1.93, n_rdot = -4.88;
-  double x_uu = -1.62;      // caveat 4: other sources give -2.94 and about -6.1
+  double x_uu = -1.62;  // caveat 4: other sources give -2.94 and about -6.1
   double x_vr = 35.5, x_rr = -1.93;
-  double y_vv = -131.0;     // caveat 1: the thesis prints -1310; its method gives Y_vv = Z_ww = -131
+  double y_vv = -131.0;  // caveat 1: the thesis prints -1310; its method gives Y_vv = Z_ww = -131
   double y_rr = 0.632, y_uv = -28.6, y_ur = 5.22, y_uudr = 9.64;
   double n_vv = -3.18;
-  double n_rr = -94.0;      // caveat 2: M_qq = -188 by the same method; some copies use -9.4
+  double n_rr = -94.0;  // caveat 2: M_qq = -188 by the same method; some copies use -9.4
   double n_uv = -24.0, n_ur = -2.00, n_uudr = -6.15;  // N_uudr = x_fin * Y_uudr, x_fin = -0.638 m
 };
 
 struct ActuatorParams {
-  double rudder_max_rad = 0.2618;        // 15 deg, Fossen's model (the thesis fixes none)
-  double rudder_rate_max_radps = 0.5236; // 30 deg/s fin servo slew
-  double thrust_time_constant_s = 1.0;   // first-order propeller response (Fossen: 1 s)
-  double thrust_max_n = 12.0;            // covers 2.5 m/s at Prestero's drag (10.1 N)
-  double thrust_min_n = 0.0;             // no astern thrust
+  double rudder_max_rad = 0.2618;         // 15 deg, Fossen's model (the thesis fixes none)
+  double rudder_rate_max_radps = 0.5236;  // 30 deg/s fin servo slew
+  double thrust_time_constant_s = 1.0;    // first-order propeller response (Fossen: 1 s)
+  double thrust_max_n = 12.0;             // covers 2.5 m/s at Prestero's drag (10.1 N)
+  double thrust_min_n = 0.0;              // no astern thrust
 };
 
 struct VehicleState {
-  double x_m = 0, y_m = 0, psi_rad = 0;  // world NED
+  double x_m = 0, y_m = 0, psi_rad = 0;      // world NED
   double u_mps = 0, v_mps = 0, r_radps = 0;  // body, relative to the water
-  double thrust_n = 0;                   // acting now
-  double rudder_rad = 0;                 // acting now
+  double thrust_n = 0;                       // acting now
+  double rudder_rad = 0;                     // acting now
 };
 
 // Current velocity in the world frame [m/s].

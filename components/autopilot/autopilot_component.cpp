@@ -10,8 +10,10 @@ void AutopilotComponent::configure(runtime::Context& ctx) {
   wake_on_path.on_event = [&ctx] { ctx.trigger(); };
   typename dds::Reader<msg::VehicleState>::Options wake_on_state;
   wake_on_state.on_event = [&ctx] { ctx.trigger(); };
-  paths_ = std::make_unique<dds::Reader<msg::PlannedPath>>(p, dds::topics::kPlannedPath, wake_on_path);
-  states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState, wake_on_state);
+  paths_ =
+      std::make_unique<dds::Reader<msg::PlannedPath>>(p, dds::topics::kPlannedPath, wake_on_path);
+  states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState,
+                                                             wake_on_state);
   goals_ = std::make_unique<dds::Reader<msg::MissionGoal>>(p, dds::topics::kMissionGoal);
   commands_ = std::make_unique<dds::Writer<msg::ActuatorCommand>>(p, dds::topics::kActuatorCommand);
   ctx.set_mode(control::mode_name(node_.mode()));

@@ -1,6 +1,7 @@
 #pragma once
 // taut-autopilot: the autopilot (AutopilotNode) behind DDS: PlannedPath and VehicleState in,
-// an ActuatorCommand out on each of them (at least at 20 Hz). The MissionGoal may carry the current.
+// an ActuatorCommand out on each of them (at least at 20 Hz). The MissionGoal may carry the
+// current.
 
 #include <memory>
 

@@ -33,7 +33,8 @@ AutopilotNode::AutopilotNode(const AutopilotComponentParams& p)
 
 void AutopilotNode::start(runtime::Status& st) {
   st.set_mode(control::mode_name(autopilot_.mode()));
-  for (const char* name : {"safe_hold_entries", "safe_stop_entries", "resumes", "infeasible_cycles"}) {
+  for (const char* name :
+       {"safe_hold_entries", "safe_stop_entries", "resumes", "infeasible_cycles"}) {
     st.set_counter(name, 0);
   }
 }

@@ -24,7 +24,8 @@ struct AutopilotComponentParams {
     std::string source = "mission";
     double speed_mps = 0.0, direction_deg = 0.0;
     double filter_time_constant_s = 20.0;
-    template <class V> void describe(V& v) {
+    template <class V>
+    void describe(V& v) {
       v.choice("source", source, {"mission", "assumed", "estimate"},
                "mission: the MissionGoal's assumption or estimate flag (until one arrives, the "
                "assumed values below); assumed: speed_mps and direction_deg (Assumption 2); "
@@ -44,7 +45,8 @@ struct AutopilotComponentParams {
     double safe_hold_s = 10.0;
     int resume_after_paths = 3;
     double max_nav_age_s = 0.5;
-    template <class V> void describe(V& v) {
+    template <class V>
+    void describe(V& v) {
       v.number("path_deadline_s", path_deadline_s, 0.005, 10.0,
                "a PlannedPath is due within this long of the previous one [s, sim time]");
       v.integer("max_deadline_misses", max_deadline_misses, 0, 1000,
@@ -52,20 +54,24 @@ struct AutopilotComponentParams {
       v.number("max_data_age_s", max_data_age_s, 0.01, 60.0,
                "a path whose sonar ping (its source) is older than this is stale [s, sim time]");
       v.number("safe_speed_mps", safe_speed_mps, 0.0, 2.5, "SAFE_HOLD speed through water [m/s]");
-      v.number("safe_hold_s", safe_hold_s, 0.0, 600.0, "SAFE_HOLD lasts this long, then SAFE_STOP [s]");
+      v.number("safe_hold_s", safe_hold_s, 0.0, 600.0,
+               "SAFE_HOLD lasts this long, then SAFE_STOP [s]");
       v.integer("resume_after_paths", resume_after_paths, 1, 1000,
                 "fresh paths in a row needed to leave a safe mode");
-      v.number("max_nav_age_s", max_nav_age_s, 0.05, 60.0,
-               "VehicleState older than this: SAFE_STOP (steering blind is not safe) [s, sim time]");
+      v.number(
+          "max_nav_age_s", max_nav_age_s, 0.05, 60.0,
+          "VehicleState older than this: SAFE_STOP (steering blind is not safe) [s, sim time]");
     }
   } fail_safe;
   control::HeadingControllerParams heading;
   control::SpeedControllerParams speed;
 
-  template <class V> void describe(V& v) {
-    v.number("rate_hz", rate_hz, 20.0, 200.0,
-             "the least ActuatorCommand rate (it commands on each VehicleState and PlannedPath, and "
-             "at this rate once neither came for 1.5 periods), sim time [Hz]");
+  template <class V>
+  void describe(V& v) {
+    v.number(
+        "rate_hz", rate_hz, 20.0, 200.0,
+        "the least ActuatorCommand rate (it commands on each VehicleState and PlannedPath, and "
+        "at this rate once neither came for 1.5 periods), sim time [Hz]");
     v.section("current", current, "the current eq. 7 compensates for");
     v.section("fail_safe", fail_safe, "stale-path handling");
     v.section("heading", heading, "heading controller");
@@ -99,9 +105,9 @@ class AutopilotNode {
   AutopilotComponentParams params_;
   control::Autopilot autopilot_;
   double path_source_stamp_s_ = 0.0;
-  double nav_stamp_s_ = 0.0;   // of the newest VehicleState
+  double nav_stamp_s_ = 0.0;  // of the newest VehicleState
   bool have_nav_ = false;
-  bool path_from_map_ = false; // the newest path was planned on an ObstacleMap
+  bool path_from_map_ = false;    // the newest path was planned on an ObstacleMap
   double reacted_ping_s_ = -1.0;  // the ping of the last reaction measured
 };
 

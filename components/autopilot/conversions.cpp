@@ -7,10 +7,18 @@ control::PathInput from_msg(const msg::PlannedPath& p) {
   switch (p.status()) {
     case msg::PATH_OK:
     case msg::PATH_ESCAPING:
-    case msg::PATH_WALL_FOLLOWING: in.kind = control::PathKind::kFollow; break;
-    case msg::PATH_GOAL_REACHED: in.kind = control::PathKind::kGoalReached; break;
-    case msg::PATH_NO_GOAL: in.kind = control::PathKind::kNoGoal; break;
-    case msg::PATH_NO_PATH: in.kind = control::PathKind::kNoPath; break;
+    case msg::PATH_WALL_FOLLOWING:
+      in.kind = control::PathKind::kFollow;
+      break;
+    case msg::PATH_GOAL_REACHED:
+      in.kind = control::PathKind::kGoalReached;
+      break;
+    case msg::PATH_NO_GOAL:
+      in.kind = control::PathKind::kNoGoal;
+      break;
+    case msg::PATH_NO_PATH:
+      in.kind = control::PathKind::kNoPath;
+      break;
   }
   in.course_rad = p.desired_heading_rad();
   in.speed_mps = p.desired_speed_mps();
@@ -19,16 +27,21 @@ control::PathInput from_msg(const msg::PlannedPath& p) {
 }
 
 control::NavInput from_msg(const msg::VehicleState& s) {
-  return {s.nav().psi_rad(), s.r_radps(), s.u_mps(), s.v_mps(),
-          s.ground_velocity_mps().x(), s.ground_velocity_mps().y()};
+  return {
+      s.nav().psi_rad(),          s.r_radps(), s.u_mps(), s.v_mps(), s.ground_velocity_mps().x(),
+      s.ground_velocity_mps().y()};
 }
 
 msg::AutopilotMode to_msg(control::Mode m) {
   switch (m) {
-    case control::Mode::kIdle: return msg::AUTOPILOT_IDLE;
-    case control::Mode::kTracking: return msg::AUTOPILOT_TRACKING;
-    case control::Mode::kSafeHold: return msg::AUTOPILOT_SAFE_HOLD;
-    case control::Mode::kSafeStop: return msg::AUTOPILOT_SAFE_STOP;
+    case control::Mode::kIdle:
+      return msg::AUTOPILOT_IDLE;
+    case control::Mode::kTracking:
+      return msg::AUTOPILOT_TRACKING;
+    case control::Mode::kSafeHold:
+      return msg::AUTOPILOT_SAFE_HOLD;
+    case control::Mode::kSafeStop:
+      return msg::AUTOPILOT_SAFE_STOP;
   }
   return msg::AUTOPILOT_IDLE;
 }

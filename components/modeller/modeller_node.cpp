@@ -22,7 +22,8 @@ void ModellerNode::on_state(const msg::VehicleState& s) {
   poses_.add(s.header().stamp_s(), {s.nav().x_m(), s.nav().y_m(), s.nav().psi_rad()});
 }
 
-bool ModellerNode::on_image(runtime::Status& ctx, const msg::SonarImage& img, msg::ObstacleMap& out) {
+bool ModellerNode::on_image(runtime::Status& ctx, const msg::SonarImage& img,
+                            msg::ObstacleMap& out) {
   // The reader keeps the newest frames (KEEP_LAST): a frame it overwrote before this cycle
   // took it shows as a gap in the sonar's sequence numbers, and is counted.
   const auto seq = img.header().seq();

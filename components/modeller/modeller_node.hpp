@@ -21,7 +21,8 @@ struct ModellerComponentParams {
   double max_pose_gap_s = 0.25;
   mapping::ModellerParams modeller;
 
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.text("known_obstacles_scenario", known_obstacles_scenario,
            "scenario whose obstacles flagged known are on the prior map (empty: none)");
     v.number("max_pose_gap_s", max_pose_gap_s, 0.01, 5.0,

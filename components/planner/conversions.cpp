@@ -4,7 +4,8 @@
 
 namespace taut::components {
 
-void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb, geometry::MultiPolygon& known) {
+void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb,
+              geometry::MultiPolygon& known) {
   // The C-obstacles arrive united (ObstacleMap's contract, the modeller's output): taken
   // as they are, not united again on every map.
   cb.clear();
@@ -15,11 +16,16 @@ void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb, geometry::M
 
 msg::PathStatus to_msg(planning::Status s) {
   switch (s) {
-    case planning::Status::kOk: return msg::PATH_OK;
-    case planning::Status::kNoPath: return msg::PATH_NO_PATH;
-    case planning::Status::kGoalReached: return msg::PATH_GOAL_REACHED;
-    case planning::Status::kEscaping: return msg::PATH_ESCAPING;
-    case planning::Status::kWallFollowing: return msg::PATH_WALL_FOLLOWING;
+    case planning::Status::kOk:
+      return msg::PATH_OK;
+    case planning::Status::kNoPath:
+      return msg::PATH_NO_PATH;
+    case planning::Status::kGoalReached:
+      return msg::PATH_GOAL_REACHED;
+    case planning::Status::kEscaping:
+      return msg::PATH_ESCAPING;
+    case planning::Status::kWallFollowing:
+      return msg::PATH_WALL_FOLLOWING;
   }
   return msg::PATH_NO_PATH;
 }
@@ -41,7 +47,8 @@ void fill(msg::PlannedPath& out, const planning::Plan& p) {
     m.in_unknown(s.in_unknown);
     out.segments().push_back(m);
   }
-  const bool has_path = p.status == planning::Status::kOk || p.status == planning::Status::kEscaping ||
+  const bool has_path = p.status == planning::Status::kOk ||
+                        p.status == planning::Status::kEscaping ||
                         p.status == planning::Status::kWallFollowing;
   // +inf never appears on the wire (an escape against too strong a current can cost it).
   out.cost_s(has_path && std::isfinite(p.cost_s) ? p.cost_s : 0.0);

@@ -41,13 +41,15 @@ void PlannerNode::on_goal(const msg::MissionGoal& g) {
   planner_.reset();
   // Remark 1: d_c > 2 R_min, R_min = u / r_max at the mission's speed.
   vehicle::RemusModel model;
-  const double r_min = vehicle::min_turning_radius(model, std::max(g.desired_speed_mps(), 0.3),
-                                                   params_.turn_rate_max_deg_s * std::numbers::pi / 180.0);
+  const double r_min =
+      vehicle::min_turning_radius(model, std::max(g.desired_speed_mps(), 0.3),
+                                  params_.turn_rate_max_deg_s * std::numbers::pi / 180.0);
   remark1_ok_ = g.clearance_m() > 2.0 * r_min;
   if (!remark1_ok_) {
     char b[320];
-    std::snprintf(b, sizeof b, "taut-planner: warning: d_c = %.1f m is not above 2 R_min = %.1f m (Remark 1; "
-                               "R_min = u / r_max at %.2f m/s and %.1f deg/s): turns may cut the clearance",
+    std::snprintf(b, sizeof b,
+                  "taut-planner: warning: d_c = %.1f m is not above 2 R_min = %.1f m (Remark 1; "
+                  "R_min = u / r_max at %.2f m/s and %.1f deg/s): turns may cut the clearance",
                   g.clearance_m(), 2.0 * r_min, g.desired_speed_mps(), params_.turn_rate_max_deg_s);
     runtime::warn(b);
   }
@@ -75,9 +77,10 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
     map_note = "no ObstacleMap yet: planned at " + config_rate() + " through unknown water";
   } else if (map_late) {
     char b[160];
-    std::snprintf(b, sizeof b, "no ObstacleMap for %.2f s: replanned at %s from the vehicle's motion "
-                               "through the map of ping %.2f s", map_age, config_rate().c_str(),
-                  map_->header().source_stamp_s());
+    std::snprintf(b, sizeof b,
+                  "no ObstacleMap for %.2f s: replanned at %s from the vehicle's motion "
+                  "through the map of ping %.2f s",
+                  map_age, config_rate().c_str(), map_->header().source_stamp_s());
     map_note = b;
   }
   if (!goal_ || !state_) {
@@ -118,15 +121,16 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
     out.start_m().x(pr.start.x());
     out.start_m().y(pr.start.y());
     out.goal_m(goal_->goal_m());
-    const bool moving = plan.status == planning::Status::kOk || plan.status == planning::Status::kEscaping ||
+    const bool moving = plan.status == planning::Status::kOk ||
+                        plan.status == planning::Status::kEscaping ||
                         plan.status == planning::Status::kWallFollowing;
     out.desired_speed_mps(moving ? goal_->desired_speed_mps() : 0.0);
     if (map_) out.map_version(map_->map_version());
     if (plan.status == planning::Status::kNoPath) ctx.set_counter("no_path_cycles", ++no_path_);
     if (map_late) ctx.set_counter("map_late_cycles", ++map_late_);
     if (!map_note.empty() && out.reason().empty()) out.reason(map_note);
-    ctx.set_mode(std::string(planning::status_name(plan.status)) + (remark1_ok_ ? "" : " REMARK1_VIOLATED") +
-                 (map_late ? " MAP_LATE" : ""));
+    ctx.set_mode(std::string(planning::status_name(plan.status)) +
+                 (remark1_ok_ ? "" : " REMARK1_VIOLATED") + (map_late ? " MAP_LATE" : ""));
   }
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.planning_time_s(took);

@@ -29,21 +29,25 @@ struct PlannerComponentParams {
   double wall_trigger_m = 150.0;
   double wall_progress_m = 10.0;
 
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.number("rate_hz", rate_hz, 1.0, 100.0,
              "replanning rate without ObstacleMaps (it replans on each map, and from the vehicle's "
              "motion at this rate once none came for 1.5 periods), sim time [Hz]");
     v.number("budget_s", budget_s, 0.001, 10.0,
              "compute budget of one cycle [s, wall]; cycles over it are counted in Health");
-    v.number("turn_rate_max_deg_s", turn_rate_max_deg_s, 0.1, 90.0,
-             "the autopilot's turn-rate limit r_max, for R_min = u / r_max (Remark 1: d_c > 2 R_min)");
+    v.number(
+        "turn_rate_max_deg_s", turn_rate_max_deg_s, 0.1, 90.0,
+        "the autopilot's turn-rate limit r_max, for R_min = u / r_max (Remark 1: d_c > 2 R_min)");
     v.number("tie_tolerance", tie_tolerance, 0.0, 0.5, "relative cost difference counted as a tie");
-    v.number("hysteresis", hysteresis, 0.0, 1.0, "keep last cycle's side while within this of the best");
+    v.number("hysteresis", hysteresis, 0.0, 1.0,
+             "keep last cycle's side while within this of the best");
     v.number("escape_margin_m", escape_margin_m, 0.0, 10.0,
              "inside a C-obstacle: the escape leg ends this far outside [m]");
-    v.number("boundary_tolerance_m", boundary_tolerance_m, 0.0, 5.0,
-             "inside a C-obstacle by at most this counts as on its boundary: planned from there, no "
-             "escape [m]");
+    v.number(
+        "boundary_tolerance_m", boundary_tolerance_m, 0.0, 5.0,
+        "inside a C-obstacle by at most this counts as on its boundary: planned from there, no "
+        "escape [m]");
     v.number("capture_radius_m", capture_radius_m, 0.0, 5.0,
              "psi_d aims at the first path node at least this far away; a nearer one counts as "
              "reached (its corner is cut by at most this x sin(turn)) [m]");

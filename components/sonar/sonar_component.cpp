@@ -19,11 +19,14 @@ std::vector<geometry::Polygon> true_obstacles(const std::string& path) {
 
 }  // namespace
 
-SonarComponent::SonarComponent(const SonarComponentParams& p) : node_(p, true_obstacles(p.scenario)) {}
+SonarComponent::SonarComponent(const SonarComponentParams& p)
+    : node_(p, true_obstacles(p.scenario)) {}
 
 void SonarComponent::configure(runtime::Context& ctx) {
-  states_ = std::make_unique<dds::Reader<msg::VehicleState>>(ctx.participant(), dds::topics::kVehicleState);
-  images_ = std::make_unique<dds::Writer<msg::SonarImage>>(ctx.participant(), dds::topics::kSonarImage);
+  states_ = std::make_unique<dds::Reader<msg::VehicleState>>(ctx.participant(),
+                                                             dds::topics::kVehicleState);
+  images_ =
+      std::make_unique<dds::Writer<msg::SonarImage>>(ctx.participant(), dds::topics::kSonarImage);
   ctx.set_mode("WAITING_FOR_STATE");
 }
 

@@ -14,11 +14,14 @@ SonarNode::SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygo
     char b[320];
     if (p.rate_limit == "enforce") {
       ping_rate_hz_ = limit;
-      std::snprintf(b, sizeof b, "taut-sonar: rate_hz %g is above the single-ping limit c/(2R) = %.2f Hz; "
-                                 "pinging at %.2f Hz (rate_limit: enforce)", p.rate_hz, limit, limit);
+      std::snprintf(b, sizeof b,
+                    "taut-sonar: rate_hz %g is above the single-ping limit c/(2R) = %.2f Hz; "
+                    "pinging at %.2f Hz (rate_limit: enforce)",
+                    p.rate_hz, limit, limit);
     } else {
-      std::snprintf(b, sizeof b, "taut-sonar: warning: rate_hz %g is above the single-ping limit c/(2R) = "
-                                 "%.2f Hz at range_max_m %g; pinging at %g Hz anyway (rate_limit: warn)",
+      std::snprintf(b, sizeof b,
+                    "taut-sonar: warning: rate_hz %g is above the single-ping limit c/(2R) = "
+                    "%.2f Hz at range_max_m %g; pinging at %g Hz anyway (rate_limit: warn)",
                     p.rate_hz, limit, p.sonar.range_max_m, p.rate_hz);
     }
     runtime::warn(b);
@@ -40,7 +43,8 @@ bool SonarNode::step(runtime::Status& ctx, double now, msg::SonarImage& out) {
     return false;
   }
   ctx.set_degraded(false);
-  ctx.set_mode(ping_rate_hz_ > emulator_.max_ping_rate_hz() ? "PINGING_ABOVE_PING_LIMIT" : "PINGING");
+  ctx.set_mode(ping_rate_hz_ > emulator_.max_ping_rate_hz() ? "PINGING_ABOVE_PING_LIMIT"
+                                                            : "PINGING");
   // The true pose at the ping: the newest state dead-reckoned over its age.
   const double dt = std::max(0.0, age);
   const sonar::Pose pose{state_.truth().x_m() + (state_.ground_velocity_mps().x()) * dt,

@@ -21,13 +21,16 @@ struct SonarComponentParams {
   double max_state_age_s = 0.5;
   sonar::SonarParams sonar;
 
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.number("rate_hz", rate_hz, 0.1, 100.0, "ping rate, sim time [Hz]");
-    v.choice("rate_limit", rate_limit, {"warn", "enforce"},
-             "a single-ping sonar cannot ping faster than c / (2 range_max_m) (7.5 Hz at 100 m): "
-             "warn (ping at rate_hz anyway, as the paper's 15 Hz does) or enforce (ping at the limit)");
-    v.text("scenario", scenario, "scenario file with the true obstacles (relative: to the working "
-                                 "directory, else to the source tree)");
+    v.choice(
+        "rate_limit", rate_limit, {"warn", "enforce"},
+        "a single-ping sonar cannot ping faster than c / (2 range_max_m) (7.5 Hz at 100 m): "
+        "warn (ping at rate_hz anyway, as the paper's 15 Hz does) or enforce (ping at the limit)");
+    v.text("scenario", scenario,
+           "scenario file with the true obstacles (relative: to the working "
+           "directory, else to the source tree)");
     v.number("max_state_age_s", max_state_age_s, 0.01, 10.0,
              "no ping when the newest VehicleState is older than this [s]");
     v.section("sonar", sonar, "sonar geometry, physics and noise");

@@ -14,14 +14,16 @@ geometry::MultiPolygon true_obstacles(const std::string& path) {
 
 }  // namespace
 
-VehicleComponent::VehicleComponent(const VehicleParams& p) : node_(p, true_obstacles(p.judge.scenario)) {}
+VehicleComponent::VehicleComponent(const VehicleParams& p)
+    : node_(p, true_obstacles(p.judge.scenario)) {}
 
 void VehicleComponent::configure(runtime::Context& ctx) {
   typename dds::Reader<msg::ActuatorCommand>::Options wake;
   wake.on_event = [&ctx] { ctx.trigger(); };
-  commands_ = std::make_unique<dds::Reader<msg::ActuatorCommand>>(ctx.participant(),
-                                                                  dds::topics::kActuatorCommand, wake);
-  goals_ = std::make_unique<dds::Reader<msg::MissionGoal>>(ctx.participant(), dds::topics::kMissionGoal);
+  commands_ = std::make_unique<dds::Reader<msg::ActuatorCommand>>(
+      ctx.participant(), dds::topics::kActuatorCommand, wake);
+  goals_ =
+      std::make_unique<dds::Reader<msg::MissionGoal>>(ctx.participant(), dds::topics::kMissionGoal);
   states_ = std::make_unique<dds::Writer<msg::VehicleState>>(ctx.participant(),
                                                              dds::topics::kVehicleState);
   ctx.set_mode("UNCOMMANDED");

@@ -29,7 +29,9 @@ vehicle::CurrentParams current_params(const VehicleParams::Current& c) {
 }  // namespace
 
 VehicleNode::VehicleNode(const VehicleParams& p, geometry::MultiPolygon true_obstacles)
-    : params_(p), current_(current_params(p.current)), nav_(p.navigation),
+    : params_(p),
+      current_(current_params(p.current)),
+      nav_(p.navigation),
       judge_(std::move(true_obstacles), p.judge.collision_distance_m) {
   vehicle::VehicleState s;
   s.x_m = p.start.x_m;
@@ -70,7 +72,8 @@ msg::VehicleState VehicleNode::step(runtime::Status& ctx, double now) {
   const vehicle::Current c = current_.value();
   const vehicle::Current g = model_.ground_velocity(c);
   const auto& s = model_.state();
-  const vehicle::NavFix fix = nav_.fix(std::exchange(integrated_s_, 0.0), s.x_m, s.y_m, g.north_mps, g.east_mps);
+  const vehicle::NavFix fix =
+      nav_.fix(std::exchange(integrated_s_, 0.0), s.x_m, s.y_m, g.north_mps, g.east_mps);
   msg::VehicleState out = to_msg(s, c, fix, params_.depth_m);
   out.goal_stamp_s(goal_stamp_s_);
   out.goal_reached_s(judge_.reached_s().value_or(-1.0));

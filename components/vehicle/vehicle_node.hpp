@@ -8,8 +8,8 @@
 #include <string>
 
 #include "common/runtime/schedule.hpp"
-#include "common/scenario/judge.hpp"
 #include "common/runtime/status.hpp"
+#include "common/scenario/judge.hpp"
 #include "common/vehicle/current_model.hpp"
 #include "common/vehicle/navigation.hpp"
 #include "common/vehicle/remus_model.hpp"
@@ -20,13 +20,14 @@
 namespace taut::components {
 
 struct VehicleParams {
-  double rate_hz = 20.0;            // VehicleState publishing rate, sim time
-  double step_s = 0.01;             // RK4 step, sim time (>= 50 Hz)
-  double command_timeout_s = 0.5;   // no ActuatorCommand for this long: neutral
+  double rate_hz = 20.0;           // VehicleState publishing rate, sim time
+  double step_s = 0.01;            // RK4 step, sim time (>= 50 Hz)
+  double command_timeout_s = 0.5;  // no ActuatorCommand for this long: neutral
   double depth_m = 5.0;
   struct Start {
     double x_m = 0.0, y_m = 0.0, heading_deg = 0.0, speed_mps = 0.0;
-    template <class V> void describe(V& v) {
+    template <class V>
+    void describe(V& v) {
       v.number("x_m", x_m, -1e6, 1e6, "north [m]");
       v.number("y_m", y_m, -1e6, 1e6, "east [m]");
       v.number("heading_deg", heading_deg, -360.0, 360.0, "heading, clockwise from north [deg]");
@@ -38,9 +39,11 @@ struct VehicleParams {
     double speed_mps = 0.0, direction_deg = 0.0;
     double speed_sigma_mps = 0.05, direction_sigma_deg = 5.0, time_constant_s = 60.0;
     int seed = 1;
-    template <class V> void describe(V& v) {
-      v.choice("model", model, {"constant", "gauss_markov"},
-               "constant (the paper's Assumption 2) or first-order Gauss-Markov speed and direction");
+    template <class V>
+    void describe(V& v) {
+      v.choice(
+          "model", model, {"constant", "gauss_markov"},
+          "constant (the paper's Assumption 2) or first-order Gauss-Markov speed and direction");
       v.number("speed_mps", speed_mps, 0.0, 3.0, "mean current speed [m/s]");
       v.number("direction_deg", direction_deg, -360.0, 360.0,
                "mean direction the water flows toward, clockwise from north [deg]");
@@ -55,15 +58,18 @@ struct VehicleParams {
   struct Judge {
     std::string scenario;
     double collision_distance_m = 1.0;
-    template <class V> void describe(V& v) {
-      v.text("scenario", scenario, "scenario file with the true obstacles to judge collisions and "
-                                   "clearance against (empty: the goal only)");
+    template <class V>
+    void describe(V& v) {
+      v.text("scenario", scenario,
+             "scenario file with the true obstacles to judge collisions and "
+             "clearance against (empty: the goal only)");
       v.number("collision_distance_m", collision_distance_m, 0.0, 1000.0,
                "the true position this close to a true obstacle is a collision [m]");
     }
   } judge;
 
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.number("rate_hz", rate_hz, 1.0, 200.0, "VehicleState publishing rate, sim time [Hz]");
     v.number("step_s", step_s, 0.001, 0.02, "integration step, sim time [s] (at least 50 Hz)");
     v.number("command_timeout_s", command_timeout_s, 0.05, 60.0,
@@ -72,7 +78,8 @@ struct VehicleParams {
     v.section("start", start, "initial state");
     v.section("current", current, "ocean current");
     v.section("navigation", navigation, "navigation estimate errors");
-    v.section("judge", judge, "the mission judged from the truth at every step, carried in VehicleState");
+    v.section("judge", judge,
+              "the mission judged from the truth at every step, carried in VehicleState");
   }
 };
 
@@ -100,8 +107,8 @@ class VehicleNode {
   double command_received_s_ = 0.0;
   bool stale_ = false;
   std::uint64_t stale_events_ = 0, catch_up_clamps_ = 0;
-  double sim_s_ = 0.0;     // model time
-  double pending_s_ = 0.0; // time not yet integrated (less than one step)
+  double sim_s_ = 0.0;         // model time
+  double pending_s_ = 0.0;     // time not yet integrated (less than one step)
   double integrated_s_ = 0.0;  // integrated since the last published state (for the nav model)
   scenario::MissionJudge judge_;
   double goal_stamp_s_ = -1.0;

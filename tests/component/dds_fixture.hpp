@@ -49,8 +49,8 @@ inline long health_counter(const std::vector<msg::Health>& samples, const std::s
 
 // A file in the temp directory, named after this process, holding `text`.
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("taut-" + std::to_string(getpid()) + "-" + name);
+  const auto path =
+      std::filesystem::temp_directory_path() / ("taut-" + std::to_string(getpid()) + "-" + name);
   std::ofstream(path) << text;
   return path.string();
 }

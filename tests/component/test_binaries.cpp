@@ -17,7 +17,6 @@ using test::Process;
 const std::vector<std::string> kComponents = {"taut-sonar", "taut-modeller", "taut-planner",
                                               "taut-autopilot", "taut-vehicle"};
 
-
 TEST(Binaries, ExampleConfigValidatesAndHelpDocumentsFlags) {
   for (const auto& c : kComponents) {
     SCOPED_TRACE(c);
@@ -43,9 +42,10 @@ TEST(Binaries, ExampleConfigValidatesAndHelpDocumentsFlags) {
 // Every `taut` command and command group answers --help on stdout with exit 0.
 TEST(Binaries, EveryTautCommandAnswersHelp) {
   const std::vector<std::vector<std::string>> commands = {
-      {"topic"}, {"topic", "list"}, {"topic", "echo"}, {"topic", "hz"}, {"health"}, {"run"},
-      {"sim"}, {"soak"}, {"plot"}, {"export"}, {"replay"}, {"launch"}, {"plan"},
-      {"scenario"}, {"scenario", "random"}, {"goal"}};
+      {"topic"},  {"topic", "list"}, {"topic", "echo"}, {"topic", "hz"}, {"health"},
+      {"run"},    {"sim"},           {"soak"},          {"plot"},        {"export"},
+      {"replay"}, {"launch"},        {"plan"},          {"scenario"},    {"scenario", "random"},
+      {"goal"}};
   for (const auto& c : commands) {
     std::vector<std::string> argv{test::bin("taut")};
     argv.insert(argv.end(), c.begin(), c.end());
@@ -58,8 +58,8 @@ TEST(Binaries, EveryTautCommandAnswersHelp) {
 }
 
 TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
-  const std::string bad =
-      test::write_temp("bad.yaml", test::edited_example("taut-planner", "rate_hz: 15", "rate_hz: fast"));
+  const std::string bad = test::write_temp(
+      "bad.yaml", test::edited_example("taut-planner", "rate_hz: 15", "rate_hz: fast"));
   const auto r = test::run({test::bin("taut-planner"), "--config", bad, "--domain",
                             std::to_string(test::private_domain(10))});
   EXPECT_EQ(r.code, 2);
@@ -83,8 +83,9 @@ TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
                        missing + ":1: sonar: missing key; expected a mapping\n");
   const auto arg = test::run({test::bin("taut-sonar"), "--domian", "3"});
   EXPECT_EQ(arg.code, 2);
-  EXPECT_EQ(arg.err, "taut-sonar: unknown option --domian (did you mean --domain?)\n"
-                     "try 'taut-sonar --help'\n");
+  EXPECT_EQ(arg.err,
+            "taut-sonar: unknown option --domian (did you mean --domain?)\n"
+            "try 'taut-sonar --help'\n");
   for (const auto& f : {bad, unknown, missing}) std::filesystem::remove(f);
 }
 
@@ -93,7 +94,8 @@ TEST(Binaries, EachRunsAloneOnItsExampleConfigAndStopsCleanly) {
   for (const auto& c : kComponents) {
     SCOPED_TRACE(c);
     const int domain = test::private_domain(11);
-    const std::string config = test::write_temp(c + ".yaml", test::run({test::bin(c), "--print-example-config"}).out);
+    const std::string config =
+        test::write_temp(c + ".yaml", test::run({test::bin(c), "--print-example-config"}).out);
     std::vector<msg::Health> health;
     {
       auto p = test::test_participant(domain);
@@ -116,10 +118,12 @@ TEST(Binaries, EachRunsAloneOnItsExampleConfigAndStopsCleanly) {
       EXPECT_EQ(code, 0) << proc.err();
       EXPECT_LT(stop_s, 1.0) << "SIGINT took " << stop_s << " s";
       std::printf("%s stopped %.0f ms after SIGINT\n", c.c_str(), stop_s * 1e3);
-      test::wait_until([&] {
-        reader.take(health, 0.0);
-        return !health.empty() && health.back().state() == msg::STATE_FINALIZED;
-      }, 2.0);
+      test::wait_until(
+          [&] {
+            reader.take(health, 0.0);
+            return !health.empty() && health.back().state() == msg::STATE_FINALIZED;
+          },
+          2.0);
       ASSERT_FALSE(health.empty());
       EXPECT_EQ(health.back().state(), msg::STATE_FINALIZED) << "no last Health on the way out";
       for (const auto& h : health) {

@@ -11,8 +11,7 @@ using test::Process;
 
 template <class T>
 struct Check {
-  explicit Check(dds::Participant& p)
-      : reader(p, test::spec_of(dds::MsgTraits<T>::name)) {}
+  explicit Check(dds::Participant& p) : reader(p, test::spec_of(dds::MsgTraits<T>::name)) {}
   bool poll() {
     reader.take(got, 0.0);
     return !got.empty();
@@ -36,7 +35,8 @@ TEST(Exchange, EveryTypeArrivesIntactFromAnotherProcess) {
   const bool all = test::wait_until(
       [&] {
         // Poll every reader each time, so none is starved by an earlier one.
-        const bool r[] = {c1.poll(), c2.poll(), c3.poll(), c4.poll(), c5.poll(), c6.poll(), c7.poll()};
+        const bool r[] = {c1.poll(), c2.poll(), c3.poll(), c4.poll(),
+                          c5.poll(), c6.poll(), c7.poll()};
         for (bool b : r) {
           if (!b) return false;
         }
@@ -47,7 +47,8 @@ TEST(Exchange, EveryTypeArrivesIntactFromAnotherProcess) {
   auto expect_intact = [](const auto& check, auto expected, const char* name) {
     for (const auto& s : check.got) {
       EXPECT_TRUE(s == expected) << name << " changed on the way:\n"
-                                 << dds::to_json(s) << "\nexpected\n" << dds::to_json(expected);
+                                 << dds::to_json(s) << "\nexpected\n"
+                                 << dds::to_json(expected);
     }
     EXPECT_EQ(check.reader.counters().rejected, 0u) << name;
   };
@@ -105,7 +106,8 @@ TEST(Exchange, PassThroughReadersGetTheWritersBytes) {
                 "--seed", "42", "--rate", "20"});
   const bool all = test::wait_until(
       [&] {
-        const bool r[] = {c1.poll(), c2.poll(), c3.poll(), c4.poll(), c5.poll(), c6.poll(), c7.poll()};
+        const bool r[] = {c1.poll(), c2.poll(), c3.poll(), c4.poll(),
+                          c5.poll(), c6.poll(), c7.poll()};
         for (bool b : r) {
           if (!b) return false;
         }
@@ -131,8 +133,8 @@ TEST(Exchange, PassThroughReaderRefusesPayloadsWithoutAHeader) {
   auto p = test::test_participant(domain);
   auto state = dds::RawReader::of<msg::VehicleState>(*p, dds::topics::kVehicleState);
   auto sonar = dds::RawReader::of<msg::SonarImage>(*p, dds::topics::kSonarImage);
-  Process peer({test::bin("taut-test-peer"), "garbage", "--domain", std::to_string(domain),
-                "--rate", "20"});
+  Process peer(
+      {test::bin("taut-test-peer"), "garbage", "--domain", std::to_string(domain), "--rate", "20"});
   std::vector<dds::RawSample> states, images;
   std::vector<dds::SampleMeta> meta;
   const bool seen = test::wait_until(
@@ -143,7 +145,8 @@ TEST(Exchange, PassThroughReaderRefusesPayloadsWithoutAHeader) {
       },
       20.0);
   ASSERT_TRUE(seen) << "took " << states.size() << " states (" << state->counters().rejected
-                    << " refused), " << images.size() << " images; peer:\n" << peer.err();
+                    << " refused), " << images.size() << " images; peer:\n"
+                    << peer.err();
   EXPECT_EQ(state->counters().last_rejection(),
             "payload of 12 bytes, shorter than a sample header (36)")
       << "10 bytes sent, padded to 12 on the wire";
@@ -170,8 +173,8 @@ TEST(Exchange, MalformedAndInvalidSamplesAreRejectedAndCounted) {
   auto p = test::test_participant(domain);
   dds::Reader<msg::VehicleState> state(*p, dds::topics::kVehicleState);
   dds::Reader<msg::SonarImage> sonar(*p, dds::topics::kSonarImage);
-  Process peer({test::bin("taut-test-peer"), "garbage", "--domain", std::to_string(domain),
-                "--rate", "20"});
+  Process peer(
+      {test::bin("taut-test-peer"), "garbage", "--domain", std::to_string(domain), "--rate", "20"});
   std::vector<msg::VehicleState> good;
   std::vector<msg::SonarImage> sonar_got;
   const bool seen = test::wait_until(

@@ -38,7 +38,7 @@ TEST(Deadline, OnTimeWritersReportNoFalseMisses) {
   // count must then match it, neither more nor less.
   const int domain = test::private_domain(3);
   auto p = test::test_participant(domain);
-  dds::Reader<msg::PlannedPath> path(*p, dds::topics::kPlannedPath);        // 15 Hz, 100 ms
+  dds::Reader<msg::PlannedPath> path(*p, dds::topics::kPlannedPath);         // 15 Hz, 100 ms
   dds::Reader<msg::ActuatorCommand> cmd(*p, dds::topics::kActuatorCommand);  // 20 Hz, 75 ms
   Process a({test::bin("taut-test-peer"), "stream", "--domain", std::to_string(domain), "--topic",
              "taut/planned_path", "--rate", "15"});
@@ -59,10 +59,11 @@ TEST(Deadline, OnTimeWritersReportNoFalseMisses) {
   const auto cmd_misses = cmd.counters().deadline_misses.load();
   const auto pe = expected_misses(path_meta, 0.100);
   const auto ce = expected_misses(cmd_meta, 0.075);
-  std::printf("[ measure ] on-time writers: largest gap between arrivals %.1f ms at 15 Hz, "
-              "%.1f ms at 20 Hz; misses %llu and %llu\n", pe.max_gap_s * 1e3, ce.max_gap_s * 1e3,
-              static_cast<unsigned long long>(path_misses),
-              static_cast<unsigned long long>(cmd_misses));
+  std::printf(
+      "[ measure ] on-time writers: largest gap between arrivals %.1f ms at 15 Hz, "
+      "%.1f ms at 20 Hz; misses %llu and %llu\n",
+      pe.max_gap_s * 1e3, ce.max_gap_s * 1e3, static_cast<unsigned long long>(path_misses),
+      static_cast<unsigned long long>(cmd_misses));
   EXPECT_GE(path_misses, pe.low);
   EXPECT_LE(path_misses, pe.high) << "false misses at 15 Hz; largest gap " << pe.max_gap_s;
   EXPECT_GE(cmd_misses, ce.low);
@@ -87,23 +88,32 @@ TEST(Deadline, StalledWriterIsCountedAndLosesLiveliness) {
   };
   // The on-time part (40 samples, some written before the match): the misses so far are
   // only those real gaps explain.
-  ASSERT_TRUE(test::wait_until([&] {
-    poll();
-    return peer.out().find("stalled after 40") != std::string::npos;
-  }, 20.0)) << peer.err();
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        poll();
+        return peer.out().find("stalled after 40") != std::string::npos;
+      },
+      20.0))
+      << peer.err();
   poll();
   const auto before = state.counters().deadline_misses.load();
   const auto explained = expected_misses(meta, 0.075);
-  EXPECT_LE(before, explained.high) << "misses while the writer was on time; largest gap "
-                                    << explained.max_gap_s;
-  ASSERT_TRUE(test::wait_until([&] { poll(); return state.counters().deadline_misses > before; }, 5.0));
+  EXPECT_LE(before, explained.high)
+      << "misses while the writer was on time; largest gap " << explained.max_gap_s;
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        poll();
+        return state.counters().deadline_misses > before;
+      },
+      5.0));
   const double miss_after = test::since(last_arrival);
   EXPECT_LE(got.size(), 40u) << "a sample after the stall";
   ASSERT_TRUE(test::wait_until([&] { return state.counters().liveliness_changes > 0; }, 5.0));
   const double lost_after = test::since(last_arrival);
-  std::printf("stalled writer: first deadline miss %.0f ms, liveliness lost %.0f ms after the "
-              "last sample (deadline 75 ms, lease 500 ms)\n",
-              miss_after * 1e3, lost_after * 1e3);
+  std::printf(
+      "stalled writer: first deadline miss %.0f ms, liveliness lost %.0f ms after the "
+      "last sample (deadline 75 ms, lease 500 ms)\n",
+      miss_after * 1e3, lost_after * 1e3);
   ::testing::Test::RecordProperty("deadline_miss_ms", static_cast<int>(miss_after * 1e3));
   ::testing::Test::RecordProperty("liveliness_lost_ms", static_cast<int>(lost_after * 1e3));
   EXPECT_LT(miss_after, 0.5);
@@ -111,20 +121,27 @@ TEST(Deadline, StalledWriterIsCountedAndLosesLiveliness) {
   EXPECT_LT(lost_after, 1.5);
   // The timer re-arms every period while nothing comes.
   const auto misses = state.counters().deadline_misses.load();
-  ASSERT_TRUE(test::wait_until([&] { return state.counters().deadline_misses >= misses + 3; }, 2.0));
+  ASSERT_TRUE(
+      test::wait_until([&] { return state.counters().deadline_misses >= misses + 3; }, 2.0));
   EXPECT_EQ(state.counters().alive_writers, 0u);
 }
 
 TEST(Liveliness, KilledWriterIsNoticedWithinTheLease) {
   const int domain = test::private_domain(5);
   auto p = test::test_participant(domain);
-  auto state_reader = std::make_unique<dds::Reader<msg::VehicleState>>(*p, dds::topics::kVehicleState);
+  auto state_reader =
+      std::make_unique<dds::Reader<msg::VehicleState>>(*p, dds::topics::kVehicleState);
   auto& state = *state_reader;
   const auto shm_before = test::shm_files();
   Process peer({test::bin("taut-test-peer"), "stream", "--domain", std::to_string(domain),
                 "--topic", "taut/vehicle_state", "--rate", "20"});
   std::vector<msg::VehicleState> got;
-  ASSERT_TRUE(test::wait_until([&] { state.take(got, 0.0); return got.size() >= 10; }, 20.0));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        state.take(got, 0.0);
+        return got.size() >= 10;
+      },
+      20.0));
   EXPECT_EQ(state.counters().alive_writers, 1u);
   const auto killed = Clock::now();
   peer.signal(SIGKILL);
@@ -132,9 +149,10 @@ TEST(Liveliness, KilledWriterIsNoticedWithinTheLease) {
   const double lost_after = test::since(killed);
   ASSERT_TRUE(test::wait_until([&] { return state.counters().matched == 0; }, 10.0));
   const double unmatched_after = test::since(killed);
-  std::printf("SIGKILLed writer: liveliness lost %.0f ms, writer dropped %.0f ms after the kill "
-              "(lease 500 ms, participant lease 3 s)\n",
-              lost_after * 1e3, unmatched_after * 1e3);
+  std::printf(
+      "SIGKILLed writer: liveliness lost %.0f ms, writer dropped %.0f ms after the kill "
+      "(lease 500 ms, participant lease 3 s)\n",
+      lost_after * 1e3, unmatched_after * 1e3);
   ::testing::Test::RecordProperty("kill_liveliness_ms", static_cast<int>(lost_after * 1e3));
   ::testing::Test::RecordProperty("kill_unmatched_ms", static_cast<int>(unmatched_after * 1e3));
   EXPECT_LT(lost_after, 1.5);

@@ -16,9 +16,9 @@ class MonitorCli : public ::testing::Test {
     domain_ = std::to_string(test::private_domain(12));
     vehicle_ = std::make_unique<Process>(
         std::vector<std::string>{test::bin("taut-vehicle"), "--domain", domain_});
-    stream_ = std::make_unique<Process>(std::vector<std::string>{
-        test::bin("taut-test-peer"), "stream", "--domain", domain_, "--topic",
-        "taut/sonar_image", "--rate", "15"});
+    stream_ = std::make_unique<Process>(
+        std::vector<std::string>{test::bin("taut-test-peer"), "stream", "--domain", domain_,
+                                 "--topic", "taut/sonar_image", "--rate", "15"});
   }
   void TearDown() override {
     vehicle_->signal(SIGTERM);
@@ -37,20 +37,22 @@ class MonitorCli : public ::testing::Test {
 };
 
 TEST_F(MonitorCli, TopicListShowsTypesAndCounts) {
-  const auto r = taut({"topic", "list", "--expect", "taut/health,taut/sonar_image,taut/actuator_command",
-                         "--wait", "15"});
+  const auto r = taut({"topic", "list", "--expect",
+                       "taut/health,taut/sonar_image,taut/actuator_command", "--wait", "15"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(taut/health\s+taut::msg::Health\s+1\s+0)")))
       << r.out;
   EXPECT_TRUE(std::regex_search(
       r.out, std::regex(R"(taut/actuator_command\s+taut::msg::ActuatorCommand\s+0\s+1)")))
       << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(taut/sonar_image\s+taut::msg::SonarImage\s+1)")))
+  EXPECT_TRUE(
+      std::regex_search(r.out, std::regex(R"(taut/sonar_image\s+taut::msg::SonarImage\s+1)")))
       << r.out;
 }
 
 TEST_F(MonitorCli, EchoPrintsJsonLinesAndText) {
-  const auto j = taut({"topic", "echo", "taut/health", "--json", "--count", "2", "--timeout", "15"});
+  const auto j =
+      taut({"topic", "echo", "taut/health", "--json", "--count", "2", "--timeout", "15"});
   ASSERT_EQ(j.code, 0) << j.err;
   std::istringstream lines(j.out);
   std::string line;
@@ -71,8 +73,9 @@ TEST_F(MonitorCli, EchoPrintsJsonLinesAndText) {
 TEST_F(MonitorCli, EchoOfAnAbsentTopicFailsClearly) {
   const auto r = taut({"topic", "echo", "taut/vehicle_stat", "--timeout", "1"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, "taut topic echo: no writer of 'taut/vehicle_stat' found (did you mean "
-                   "taut/vehicle_state?)\n");
+  EXPECT_EQ(r.err,
+            "taut topic echo: no writer of 'taut/vehicle_stat' found (did you mean "
+            "taut/vehicle_state?)\n");
 }
 
 TEST_F(MonitorCli, HzMeasuresTheRate) {
@@ -81,7 +84,8 @@ TEST_F(MonitorCli, HzMeasuresTheRate) {
   std::smatch m;
   std::string last;
   std::string::const_iterator from = r.out.cbegin();
-  const std::regex rate(R"(average rate: ([0-9.]+)\n\tmin: ([0-9.]+)s max: ([0-9.]+)s std dev: ([0-9.]+)s window: (\d+))");
+  const std::regex rate(
+      R"(average rate: ([0-9.]+)\n\tmin: ([0-9.]+)s max: ([0-9.]+)s std dev: ([0-9.]+)s window: (\d+))");
   while (std::regex_search(from, r.out.cend(), m, rate)) {
     last = m[1];
     from = m.suffix().first;
@@ -93,7 +97,8 @@ TEST_F(MonitorCli, HzMeasuresTheRate) {
 TEST_F(MonitorCli, HealthTableListsTheComponent) {
   const auto r = taut({"health", "--expect", "taut-vehicle", "--wait", "15", "--topics"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(taut-vehicle\s+\S+\s+\d+\s+ACTIVE)"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(taut-vehicle\s+\S+\s+\d+\s+ACTIVE)")))
+      << r.out;
   EXPECT_NE(r.out.find("in     taut/actuator_command"), std::string::npos) << r.out;
 }
 
@@ -105,14 +110,17 @@ namespace {
 
 TEST(GoalCli, PublishesADurableMissionGoalForLateJoiners) {
   const std::string domain = std::to_string(test::private_domain(25));
-  test::Process goal({test::bin("taut"), "goal", "--to", "120,-30", "--clearance", "12", "--current",
-                      "0.5,90", "--mission", "by-hand", "--for", "20", "--domain", domain});
+  test::Process goal({test::bin("taut"), "goal", "--to", "120,-30", "--clearance", "12",
+                      "--current", "0.5,90", "--mission", "by-hand", "--for", "20", "--domain",
+                      domain});
   // A reader that joins after the goal was written still receives it (transient local).
-  ASSERT_TRUE(test::wait_until([&] { return goal.out().find("published") != std::string::npos; }, 10.0))
+  ASSERT_TRUE(
+      test::wait_until([&] { return goal.out().find("published") != std::string::npos; }, 10.0))
       << goal.err();
-  const auto r = test::run({test::bin("taut"), "topic", "echo", "taut/mission_goal", "--count", "1",
-                            "--timeout", "10", "--json", "--qos-profile", "taut.monitor.durable", "--domain", domain},
-                           30.0);
+  const auto r = test::run(
+      {test::bin("taut"), "topic", "echo", "taut/mission_goal", "--count", "1", "--timeout", "10",
+       "--json", "--qos-profile", "taut.monitor.durable", "--domain", domain},
+      30.0);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find(R"("mission_id":"by-hand")"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(R"("goal_m":{"x":120,"y":-30})"), std::string::npos) << r.out;

@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
-#include <cmath>
 #include <thread>
 
 #include "common/dds/reader.hpp"
@@ -146,7 +146,8 @@ TEST(PlannerProcess, OnePathPerMapCarryingItsPingAndPlansOnWhenMapsStop) {
       }
       paths.take(got, now);
       if (done()) return true;
-      std::this_thread::sleep_until(clock.to_wall(std::min(next_state, mapping ? next_map : next_state)));
+      std::this_thread::sleep_until(
+          clock.to_wall(std::min(next_state, mapping ? next_map : next_state)));
     }
     return false;
   };
@@ -168,10 +169,12 @@ TEST(PlannerProcess, OnePathPerMapCarryingItsPingAndPlansOnWhenMapsStop) {
     ++paths_of_ping[ping];
     // Planned on the map's arrival: within a quarter period of it (a planner on a 15 Hz
     // tick waits 33 ms on average).
-    if (map_stamps.count(ping)) slowest = std::max(slowest, p.header().stamp_s() - map_stamps[ping]);
+    if (map_stamps.count(ping))
+      slowest = std::max(slowest, p.header().stamp_s() - map_stamps[ping]);
     // The state it planned from is traced apart from the ping: one the test wrote.
     EXPECT_TRUE(std::find(state_stamps.begin(), state_stamps.end(), p.header().nav_stamp_s()) !=
-                state_stamps.end()) << p.header().nav_stamp_s();
+                state_stamps.end())
+        << p.header().nav_stamp_s();
     EXPECT_NE(p.header().nav_stamp_s(), p.header().source_stamp_s());
   }
   int missing = 0, repeated = 0;
@@ -180,9 +183,10 @@ TEST(PlannerProcess, OnePathPerMapCarryingItsPingAndPlansOnWhenMapsStop) {
     missing += n == 0;
     repeated += n > 1;
   }
-  std::printf("[ measure ] %zu maps, %zu paths: %d maps without a path, %d with more than one; "
-              "slowest map to path %.1f ms (sim)\n",
-              pings.size() - first_ping, got.size(), missing, repeated, slowest * 1e3);
+  std::printf(
+      "[ measure ] %zu maps, %zu paths: %d maps without a path, %d with more than one; "
+      "slowest map to path %.1f ms (sim)\n",
+      pings.size() - first_ping, got.size(), missing, repeated, slowest * 1e3);
   EXPECT_LT(slowest, 0.25 / 15.0);
   EXPECT_EQ(missing, 0);
   EXPECT_EQ(repeated, 0);

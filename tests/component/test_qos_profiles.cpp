@@ -49,7 +49,8 @@ TEST(QosProfiles, EveryWriterHoldsHalfASecondForRepair) {
     const auto w = p->writer_qos(t);
     ASSERT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
     const double held_s = static_cast<double>(w.history().depth) / t.nominal_rate_hz;
-    EXPECT_GE(held_s, 0.5 - 1e-9) << "a reliable recorder that lost a fragment could not be repaired";
+    EXPECT_GE(held_s, 0.5 - 1e-9)
+        << "a reliable recorder that lost a fragment could not be repaired";
   }
 }
 

@@ -41,9 +41,9 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
   dds::Reader<msg::SonarImage> images(*participant, dds::topics::kSonarImage, {{}, {}, &image_qos});
   dds::Reader<msg::Health> health(*participant, dds::topics::kHealth);
   auto start = [&](const std::string& name) {
-    return std::make_unique<Process>(std::vector<std::string>{
-        test::bin(name), "--domain", std::to_string(domain), "--warp", std::to_string(kWarp),
-        "--epoch", std::to_string(epoch)});
+    return std::make_unique<Process>(
+        std::vector<std::string>{test::bin(name), "--domain", std::to_string(domain), "--warp",
+                                 std::to_string(kWarp), "--epoch", std::to_string(epoch)});
   };
   auto sonar = start("taut-sonar");        // example config: fig6a, 15 Hz, 256 x 500
   auto modeller = start("taut-modeller");  // example config: d_c 5 m
@@ -84,15 +84,18 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
       next += 0.05;  // 20 Hz
     }
   }
-  test::wait_until([&] {
-    maps.take(got, clock.now());
-    images.take(imgs, clock.now());
-    return !imgs.empty() && !got.empty() &&
-           got.back().header().source_stamp_s() >= imgs.back().ping_stamp_s();
-  }, 2.0);
+  test::wait_until(
+      [&] {
+        maps.take(got, clock.now());
+        images.take(imgs, clock.now());
+        return !imgs.empty() && !got.empty() &&
+               got.back().header().source_stamp_s() >= imgs.back().ping_stamp_s();
+      },
+      2.0);
   ASSERT_FALSE(got.empty()) << modeller->err();
-  std::printf("[ measure ] over DDS at warp %.0f: %zu sonar images, %zu obstacle maps in %.0f s (sim)\n",
-              kWarp, imgs.size(), got.size(), clock.now() - t0);
+  std::printf(
+      "[ measure ] over DDS at warp %.0f: %zu sonar images, %zu obstacle maps in %.0f s (sim)\n",
+      kWarp, imgs.size(), got.size(), clock.now() - t0);
   // One map per frame from the modeller's first map on (earlier pings may predate its match).
   // A frame its KEEP_LAST reader overwrote under load is counted in its Health, never lost
   // silently: maps + overwritten = frames.
@@ -103,25 +106,33 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
   std::vector<msg::Health> hs;
   // Wait for a Health sample that accounts for every frame: overwrites are counted when the
   // modeller next takes its reader, and published with its next Health.
-  test::wait_until([&] {
-    health.take(hs, clock.now());
-    return test::health_counter(hs, "taut-modeller", "frames") >= static_cast<long>(got.size()) &&
-           got.size() +
-                   static_cast<std::size_t>(
-                       std::max(0L, test::health_counter(hs, "taut-modeller", "frames_overwritten")) +
-                       std::max(0L, test::health_counter(hs, "taut-modeller", "no_pose_for_ping"))) >=
-               static_cast<std::size_t>(frames_since);
-  }, 5.0);
+  test::wait_until(
+      [&] {
+        health.take(hs, clock.now());
+        return test::health_counter(hs, "taut-modeller", "frames") >=
+                   static_cast<long>(got.size()) &&
+               got.size() + static_cast<std::size_t>(
+                                std::max(0L, test::health_counter(hs, "taut-modeller",
+                                                                  "frames_overwritten")) +
+                                std::max(0L, test::health_counter(hs, "taut-modeller",
+                                                                  "no_pose_for_ping"))) >=
+                   static_cast<std::size_t>(frames_since);
+      },
+      5.0);
   // A frame is mapped, or overwritten in the reader, or skipped for want of a pose at its
   // ping (navigation more than max_pose_gap_s away under load): the last two are counted.
-  const long overwritten = test::health_counter(hs, "taut-modeller", "frames_overwritten") +
-                           std::max(0L, test::health_counter(hs, "taut-modeller", "no_pose_for_ping"));
+  const long overwritten =
+      test::health_counter(hs, "taut-modeller", "frames_overwritten") +
+      std::max(0L, test::health_counter(hs, "taut-modeller", "no_pose_for_ping"));
   ASSERT_GE(overwritten, 0) << "no Health from the modeller after the last map";
-  std::printf("[ measure ] %zu frames since the first map: %zu maps, %ld overwritten or without pose under load\n",
-              static_cast<std::size_t>(frames_since), got.size(), overwritten);
+  std::printf(
+      "[ measure ] %zu frames since the first map: %zu maps, %ld overwritten or without pose under "
+      "load\n",
+      static_cast<std::size_t>(frames_since), got.size(), overwritten);
   // The counters run from the modeller's start, so they may also count frames before the
   // first map: every frame in the window is mapped or counted, none lost silently.
-  EXPECT_LE(static_cast<std::size_t>(frames_since), got.size() + static_cast<std::size_t>(overwritten))
+  EXPECT_LE(static_cast<std::size_t>(frames_since),
+            got.size() + static_cast<std::size_t>(overwritten))
       << "frames neither mapped nor counted";
   EXPECT_LT(overwritten, frames_since / 20) << "more than 5 % of the frames overwritten";
   for (std::size_t i = 1; i < got.size(); ++i) {
@@ -130,7 +141,8 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
   }
 
   // The seen true boundary: the emulator's geometry along the flown path at the ping times.
-  const auto sc = scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/fig6a.yaml");
+  const auto sc =
+      scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/fig6a.yaml");
   sonar::Emulator emu(sonar::SonarParams{});
   const sonar::World world(test::shapes(sc, false));
   mapping::SeenBoundary seen;
@@ -153,10 +165,12 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
     mo.id = o.id();
     mo.shape = from_msg(o.shape());
     EXPECT_GT(geometry::signed_area([&] {
-      std::vector<std::array<double, 2>> pts;
-      for (const auto& v : o.shape().outer().points()) pts.push_back({v.x(), v.y()});
-      return pts;
-    }()), 0.0) << "outer rings run counter-clockwise in (north, east)";
+                std::vector<std::array<double, 2>> pts;
+                for (const auto& v : o.shape().outer().points()) pts.push_back({v.x(), v.y()});
+                return pts;
+              }()),
+              0.0)
+        << "outer rings run counter-clockwise in (north, east)";
     map.obstacles.push_back(std::move(mo));
   }
   for (const auto& k : got.back().known_area()) map.known_area.push_back(from_msg(k));

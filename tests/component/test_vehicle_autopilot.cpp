@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <map>
-#include <set>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <map>
 #include <numbers>
+#include <set>
 #include <thread>
 
 #include "common/dds/reader.hpp"
@@ -44,9 +44,9 @@ class Rig {
   }
 
   std::unique_ptr<Process> start(const std::string& name, const std::string& config) {
-    std::vector<std::string> argv{test::bin(name), "--domain", std::to_string(domain_),
-                                  "--warp", std::to_string(warp_), "--epoch",
-                                  std::to_string(epoch_)};
+    std::vector<std::string> argv{
+        test::bin(name),       "--domain", std::to_string(domain_), "--warp",
+        std::to_string(warp_), "--epoch",  std::to_string(epoch_)};
     if (!config.empty()) {
       argv.push_back("--config");
       argv.push_back(config);
@@ -104,16 +104,18 @@ class Rig {
 std::string describe(const Rig& rig) {
   if (rig.states.empty()) return "no VehicleState";
   const auto& s = rig.states.back();
-  return "rudder " + std::to_string(s.rudder_rad()) + " rad, thrust " + std::to_string(s.thrust_n()) +
-         " N, u " + std::to_string(s.u_mps()) + " m/s, " + std::to_string(rig.commands.size()) +
-         " commands, last mode " +
-         (rig.commands.empty() ? "-" : std::to_string(static_cast<int>(rig.commands.back().mode())));
+  return "rudder " + std::to_string(s.rudder_rad()) + " rad, thrust " +
+         std::to_string(s.thrust_n()) + " N, u " + std::to_string(s.u_mps()) + " m/s, " +
+         std::to_string(rig.commands.size()) + " commands, last mode " +
+         (rig.commands.empty() ? "-"
+                               : std::to_string(static_cast<int>(rig.commands.back().mode())));
 }
 
 TEST(VehicleAutopilot, FollowHeadingScheduleOverDds) {
   Rig rig(20, 8.0);
   const auto heading_now = [&] { return rig.states.back().nav().psi_rad(); };
-  ASSERT_TRUE(rig.run(40.0, [&] { return !rig.states.empty() && rig.states.back().u_mps() > 1.45; }))
+  ASSERT_TRUE(
+      rig.run(40.0, [&] { return !rig.states.empty() && rig.states.back().u_mps() > 1.45; }))
       << rig.vehicle().err() << rig.autopilot().err();
   for (double target_deg : {90.0, -45.0, 180.0}) {
     rig.heading = target_deg * kDeg;
@@ -123,12 +125,14 @@ TEST(VehicleAutopilot, FollowHeadingScheduleOverDds) {
     const bool held = rig.run(90.0, [&] {
       if (rig.states.empty()) return false;
       const double err = std::abs(wrap(heading_now() - rig.heading));
-      if (err > 1.0 * kDeg) settled_at = -1.0;
-      else if (settled_at < 0) settled_at = rig.now();
+      if (err > 1.0 * kDeg)
+        settled_at = -1.0;
+      else if (settled_at < 0)
+        settled_at = rig.now();
       return settled_at > 0 && rig.now() - settled_at > 3.0;
     });
-    ASSERT_TRUE(held) << "heading " << target_deg << " deg not held; at "
-                      << heading_now() / kDeg << " deg";
+    ASSERT_TRUE(held) << "heading " << target_deg << " deg not held; at " << heading_now() / kDeg
+                      << " deg";
     std::printf("[ measure ] heading %6.1f deg reached within 1 deg after %.1f s (sim)\n",
                 target_deg, settled_at - t0);
     EXPECT_EQ(rig.commands.back().mode(), msg::AUTOPILOT_TRACKING);
@@ -141,9 +145,9 @@ TEST(VehicleAutopilot, FollowHeadingScheduleOverDds) {
 
 TEST(VehicleAutopilot, KilledAutopilotLeavesTheVehicleNeutralWithinTheTimeout) {
   Rig rig(21);
-  ASSERT_TRUE(rig.run(40.0, [&] {
-    return !rig.states.empty() && rig.states.back().thrust_n() > 3.0;
-  })) << describe(rig) << rig.vehicle().err() << rig.autopilot().err();
+  ASSERT_TRUE(
+      rig.run(40.0, [&] { return !rig.states.empty() && rig.states.back().thrust_n() > 3.0; }))
+      << describe(rig) << rig.vehicle().err() << rig.autopilot().err();
   rig.heading = 60 * kDeg;  // turning, so the rudder is off centre when the autopilot dies
   rig.run(3.0, [] { return false; });  // 3 s into the turn
   ASSERT_NE(rig.states.back().rudder_rad(), 0.0) << "the rudder is centred under control";
@@ -153,15 +157,19 @@ TEST(VehicleAutopilot, KilledAutopilotLeavesTheVehicleNeutralWithinTheTimeout) {
   rig.states.clear();
   // Neutral: the rudder back at 0 and the propeller's thrust decaying toward 0 (1 s lag).
   double neutral_at = -1.0;
-  ASSERT_TRUE(rig.run(10.0, [&] {
-    if (rig.states.empty()) return false;
-    const auto& s = rig.states.back();
-    if (neutral_at < 0 && s.rudder_rad() == 0.0) neutral_at = rig.now();
-    return neutral_at > 0 && s.thrust_n() < 0.5 * thrust_before;
-  })) << "never neutral: " << describe(rig) << rig.vehicle().err();
+  ASSERT_TRUE(rig.run(10.0,
+                      [&] {
+                        if (rig.states.empty()) return false;
+                        const auto& s = rig.states.back();
+                        if (neutral_at < 0 && s.rudder_rad() == 0.0) neutral_at = rig.now();
+                        return neutral_at > 0 && s.thrust_n() < 0.5 * thrust_before;
+                      }))
+      << "never neutral: " << describe(rig) << rig.vehicle().err();
   const double timeout = 0.5;  // taut-vehicle's default command_timeout_s
-  std::printf("[ measure ] autopilot SIGKILLed: vehicle rudder neutral after %.2f s (sim), "
-              "command timeout %.1f s\n", neutral_at - killed_at, timeout);
+  std::printf(
+      "[ measure ] autopilot SIGKILLed: vehicle rudder neutral after %.2f s (sim), "
+      "command timeout %.1f s\n",
+      neutral_at - killed_at, timeout);
   EXPECT_GT(neutral_at - killed_at, timeout - 0.1) << "neutral before the timeout";
   EXPECT_LT(neutral_at - killed_at, timeout + 0.5);
   // Counted in the vehicle's Health.
@@ -180,9 +188,9 @@ TEST(VehicleAutopilot, KilledAutopilotLeavesTheVehicleNeutralWithinTheTimeout) {
 }
 
 TEST(VehicleAutopilot, WithheldPathsDriveTheSafeModesAndBack) {
-  const std::string config = test::write_temp(
-      "autopilot-safe.yaml", test::edited_example("taut-autopilot", "safe_hold_s: 10",
-                                                  "safe_hold_s: 3"));
+  const std::string config =
+      test::write_temp("autopilot-safe.yaml",
+                       test::edited_example("taut-autopilot", "safe_hold_s: 10", "safe_hold_s: 3"));
   Rig rig(22, 4.0, config);
   dds::Reader<msg::Health> health(rig.participant(), dds::topics::kHealth);
   ASSERT_TRUE(rig.run(40.0, [&] {
@@ -199,9 +207,10 @@ TEST(VehicleAutopilot, WithheldPathsDriveTheSafeModesAndBack) {
   rig.publishing = true;
   const double resumed = rig.now();
   ASSERT_TRUE(rig.run(5.0, [&] { return rig.commands.back().mode() == msg::AUTOPILOT_TRACKING; }));
-  std::printf("[ measure ] paths withheld: SAFE_HOLD after %.2f s, SAFE_STOP after %.2f s, "
-              "TRACKING again %.2f s after paths resumed (sim)\n",
-              hold_after, stop_after, rig.now() - resumed);
+  std::printf(
+      "[ measure ] paths withheld: SAFE_HOLD after %.2f s, SAFE_STOP after %.2f s, "
+      "TRACKING again %.2f s after paths resumed (sim)\n",
+      hold_after, stop_after, rig.now() - resumed);
   EXPECT_LT(hold_after, 0.6);  // 3 missed deadlines of 0.1 s, plus a cycle and transport
   EXPECT_NEAR(stop_after, hold_after + 3.0, 0.3);
   // The autopilot's Health says so.
@@ -227,7 +236,8 @@ TEST(VehicleAutopilot, PathsFromASilentSonarAgeIntoSafeHold) {
   rig.frozen_ping_s = rig.now();
   ASSERT_TRUE(rig.run(5.0, [&] { return rig.commands.back().mode() == msg::AUTOPILOT_SAFE_HOLD; }));
   const double hold_after = rig.now() - rig.frozen_ping_s;
-  std::printf("[ measure ] ping frozen: SAFE_HOLD after %.2f s (sim), max_data_age_s 1.0\n", hold_after);
+  std::printf("[ measure ] ping frozen: SAFE_HOLD after %.2f s (sim), max_data_age_s 1.0\n",
+              hold_after);
   EXPECT_GT(hold_after, 1.0);
   EXPECT_LT(hold_after, 1.3);  // a path or state period, and transport
 }
@@ -304,9 +314,12 @@ TEST(Autopilot, EachFreshPathAndStateIsCommandedAtOnce) {
     late += it->second >= next;
   }
   int states_uncommanded = 0;
-  for (std::size_t i = 0; i + 1 < state_stamps.size(); ++i) states_uncommanded += !nav_used.count(state_stamps[i]);
-  std::printf("[ measure ] %zu paths: %d uncommanded, %d commanded only after the next state; %zu states, "
-              "%d uncommanded\n", path_stamps.size(), uncommanded, late, state_stamps.size(), states_uncommanded);
+  for (std::size_t i = 0; i + 1 < state_stamps.size(); ++i)
+    states_uncommanded += !nav_used.count(state_stamps[i]);
+  std::printf(
+      "[ measure ] %zu paths: %d uncommanded, %d commanded only after the next state; %zu states, "
+      "%d uncommanded\n",
+      path_stamps.size(), uncommanded, late, state_stamps.size(), states_uncommanded);
   EXPECT_EQ(uncommanded, 0);
   EXPECT_LE(late, 1);  // one host stall of 50 ms of wall time is allowed for
   EXPECT_LE(states_uncommanded, 1);

@@ -25,13 +25,15 @@ namespace og = ompl::geometric;
 
 double travel(const planning::Problem& pr, double ax, double ay, double bx, double by) {
   const double len = std::hypot(bx - ax, by - ay);
-  return vehicle::travel_time(len, pr.c_u_mps, pr.c_v_mps, pr.psi_c_rad - std::atan2(by - ay, bx - ax));
+  return vehicle::travel_time(len, pr.c_u_mps, pr.c_v_mps,
+                              pr.psi_c_rad - std::atan2(by - ay, bx - ax));
 }
 
 // Eq. (6) travel time as the motion cost.
 class TravelTime : public ob::OptimizationObjective {
  public:
-  TravelTime(const ob::SpaceInformationPtr& si, const planning::Problem& pr) : ob::OptimizationObjective(si), pr_(pr) {}
+  TravelTime(const ob::SpaceInformationPtr& si, const planning::Problem& pr)
+      : ob::OptimizationObjective(si), pr_(pr) {}
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   ob::Cost motionCost(const ob::State* a, const ob::State* b) const override {
     const auto* p = a->as<ob::RealVectorStateSpace::StateType>();
@@ -45,13 +47,15 @@ class TravelTime : public ob::OptimizationObjective {
 
 class ExactMotions : public ob::MotionValidator {
  public:
-  ExactMotions(const ob::SpaceInformationPtr& si, const planning::Problem& pr) : ob::MotionValidator(si), pr_(pr) {}
+  ExactMotions(const ob::SpaceInformationPtr& si, const planning::Problem& pr)
+      : ob::MotionValidator(si), pr_(pr) {}
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
     const auto* p = a->as<ob::RealVectorStateSpace::StateType>();
     const auto* q = b->as<ob::RealVectorStateSpace::StateType>();
     return !planning::enters(pr_.cb, {p->values[0], p->values[1]}, {q->values[0], q->values[1]});
   }
-  bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>&) const override {
+  bool checkMotion(const ob::State* a, const ob::State* b,
+                   std::pair<ob::State*, double>&) const override {
     return checkMotion(a, b);
   }
 
@@ -128,8 +132,16 @@ void BM_Ompl(benchmark::State& state) {
   state.counters["mean_solve_ms"] = 1e3 * time_sum / runs;
   state.counters["cb_vertices"] = static_cast<double>(m.vertices);
 }
-BENCHMARK_TEMPLATE(BM_Ompl, og::RRTstar)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK_TEMPLATE(BM_Ompl, og::PRMstar)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK_TEMPLATE(BM_Ompl, og::RRTstar)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10);
+BENCHMARK_TEMPLATE(BM_Ompl, og::PRMstar)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10);
 
 }  // namespace
 

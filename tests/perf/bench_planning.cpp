@@ -9,9 +9,9 @@
 #include <map>
 #include <random>
 
-#include "tests/support/bench_counters.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/planning/planner.hpp"
+#include "tests/support/bench_counters.hpp"
 #include "tests/support/planning_maps.hpp"
 
 namespace {
@@ -50,13 +50,22 @@ void BM_TautPlan(benchmark::State& state) {
     return planner.plan(pr).cost_s;
   });
 }
-BENCHMARK(BM_TautPlan)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(50);
+BENCHMARK(BM_TautPlan)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
 
 void BM_NaiveVisibilityGraphDijkstra(benchmark::State& state) {
   bench(state, [](const planning::Problem& pr) { return planning::naive_dijkstra(pr).cost_s; });
 }
 // O(n^3): 10,000 vertices would take hours, so the baseline stops at 1,000.
-BENCHMARK(BM_NaiveVisibilityGraphDijkstra)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_NaiveVisibilityGraphDijkstra)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 
 // Travelling-time ratio Taut / optimal (the baseline is exact over the full graph), on the
 // same problems.
@@ -83,7 +92,11 @@ void BM_CostRatioAgainstFullGraph(benchmark::State& state) {
   state.counters["mean_ratio"] = sum / n;
   state.counters["max_ratio"] = worst;
 }
-BENCHMARK(BM_CostRatioAgainstFullGraph)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_CostRatioAgainstFullGraph)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 
 }  // namespace
 

@@ -60,7 +60,8 @@ void BM_ModellerFrameWith50Obstacles(benchmark::State& state) {
   std::vector<std::pair<sonar::Pose, double>> poses;
   for (double y : {-70.0, 0.0, 70.0}) {
     const bool north = y != 0.0;
-    for (double s = 0; s < 640; s += 0.1) poses.push_back({{north ? s : 640 - s, y, north ? 0.0 : 3.14159265}, 0});
+    for (double s = 0; s < 640; s += 0.1)
+      poses.push_back({{north ? s : 640 - s, y, north ? 0.0 : 3.14159265}, 0});
   }
   std::size_t i = 0;
   double t = 0;

@@ -86,9 +86,9 @@ int stream(dds::Participant& p, const std::string& topic, double rate, long stal
         std::fflush(stdout);
       }
       if (stall_after < 0 || n < stall_after) {
-        const double now = std::chrono::duration<double>(
-                               std::chrono::system_clock::now().time_since_epoch())
-                               .count();
+        const double now =
+            std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+                .count();
         w.write(sample, now, now, now);
       }
       ++n;

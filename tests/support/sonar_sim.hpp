@@ -31,7 +31,7 @@ struct Survey {
   mapping::ModellerParams modeller;
   double speed_mps = 1.5;
   double rate_hz = 15.0;
-  double nav_noise_m = 0.0;  // white noise on the pose the modeller is given
+  double nav_noise_m = 0.0;        // white noise on the pose the modeller is given
   double detect_threshold = 50.0;  // seen boundary: true hits with a mean echo above this
 };
 
@@ -50,8 +50,8 @@ inline std::vector<geometry::Polygon> shapes(const scenario::Scenario& s, bool k
   return out;
 }
 
-inline SurveyResult fly_survey(const scenario::Scenario& sc, const std::vector<geometry::Point>& waypoints,
-                               const Survey& cfg) {
+inline SurveyResult fly_survey(const scenario::Scenario& sc,
+                               const std::vector<geometry::Point>& waypoints, const Survey& cfg) {
   sonar::Emulator emu(cfg.sonar);
   const sonar::World world(shapes(sc, false));
   mapping::Modeller modeller(cfg.modeller, shapes(sc, true));
@@ -78,7 +78,8 @@ inline SurveyResult fly_survey(const scenario::Scenario& sc, const std::vector<g
         seen.add({truth.x_m + f.true_range_m[kb] * std::cos(bearing),
                   truth.y_m + f.true_range_m[kb] * std::sin(bearing)});
       }
-      mapping::Pose nav{truth.x_m + cfg.nav_noise_m * noise(rng), truth.y_m + cfg.nav_noise_m * noise(rng), psi};
+      mapping::Pose nav{truth.x_m + cfg.nav_noise_m * noise(rng),
+                        truth.y_m + cfg.nav_noise_m * noise(rng), psi};
       modeller.update(scan_of(f, cfg.sonar), nav, t);
       ++r.frames;
       t += dt;
@@ -91,7 +92,8 @@ inline SurveyResult fly_survey(const scenario::Scenario& sc, const std::vector<g
   std::vector<geometry::Point> seen_unknown;  // known obstacles are on the map by definition
   for (const auto& p : r.seen) {
     bool on_known = false;
-    for (const auto& o : sc.obstacles) on_known = on_known || (o.known && boost::geometry::distance(p, o.shape) < 0.5);
+    for (const auto& o : sc.obstacles)
+      on_known = on_known || (o.known && boost::geometry::distance(p, o.shape) < 0.5);
     if (!on_known) seen_unknown.push_back(p);
   }
   r.seen = std::move(seen_unknown);

@@ -24,8 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string temp_dir(const std::string& tag) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("taut-system-" + std::to_string(::getpid()) + "-" + tag);
+  const fs::path p =
+      fs::temp_directory_path() / ("taut-system-" + std::to_string(::getpid()) + "-" + tag);
   fs::remove_all(p);
   return p.string();
 }
@@ -84,7 +84,8 @@ std::vector<std::string> new_shm_files(const std::vector<std::string>& before) {
 int started_pid(const std::string& out, const std::string& name, int nth) {
   const std::regex re("\\[" + name + "\\] -- started, pid ([0-9]+)");
   int i = 0;
-  for (auto it = std::sregex_iterator(out.begin(), out.end(), re); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), re); it != std::sregex_iterator();
+       ++it) {
     if (i++ == nth) return std::stoi((*it)[1].str());
   }
   return 0;
@@ -98,11 +99,15 @@ void write(const std::string& path, const std::string& text) {
 std::string two_component_system(int domain) {
   return "name: test\ndomain: " + std::to_string(domain) +
          "\nqos_file: \"\"\nwarp: 1\nparticipant_profile: taut.participant\n"
-         "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: 11811}\n"
-         "restart: {backoff_initial_s: 0.2, backoff_max_s: 1, stable_after_s: 30, max_restarts: 3}\n"
+         "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: "
+         "11811}\n"
+         "restart: {backoff_initial_s: 0.2, backoff_max_s: 1, stable_after_s: 30, max_restarts: "
+         "3}\n"
          "machines:\n  - name: here\n    components:\n"
-         "      - {name: vehicle, program: taut-vehicle, config: \"\", args: \"\", restart: on-failure, nice: 0, rt_priority: 0}\n"
-         "      - {name: autopilot, program: taut-autopilot, config: \"\", args: \"\", restart: on-failure, nice: 0, rt_priority: 0}\n";
+         "      - {name: vehicle, program: taut-vehicle, config: \"\", args: \"\", restart: "
+         "on-failure, nice: 0, rt_priority: 0}\n"
+         "      - {name: autopilot, program: taut-autopilot, config: \"\", args: \"\", restart: "
+         "on-failure, nice: 0, rt_priority: 0}\n";
 }
 
 TEST(Launch, RestartsAKilledProcessForwardsSigtermAndLeavesNothing) {
@@ -111,8 +116,12 @@ TEST(Launch, RestartsAKilledProcessForwardsSigtermAndLeavesNothing) {
   write(dir + "/system.yaml", two_component_system(private_domain(1)));
   const auto shm_before = shm_files();
   Process launch({bin("taut"), "launch", dir + "/system.yaml", "--log-dir", dir + "/logs"});
-  ASSERT_TRUE(wait_until([&] { return started_pid(launch.out(), "autopilot", 0) > 0 &&
-                                      started_pid(launch.out(), "vehicle", 0) > 0; }, 10))
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return started_pid(launch.out(), "autopilot", 0) > 0 &&
+               started_pid(launch.out(), "vehicle", 0) > 0;
+      },
+      10))
       << launch.out() << launch.err();
   const int vehicle = started_pid(launch.out(), "vehicle", 0);
   const int autopilot = started_pid(launch.out(), "autopilot", 0);
@@ -152,7 +161,8 @@ TEST(Launch, BadSystemFileIsRefusedWithFileLineAndKey) {
   write(dir + "/system.yaml", text);
   const auto r = run({bin("taut"), "launch", dir + "/system.yaml"}, 10);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(dir + "/system.yaml:4: warp: expected a number"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(dir + "/system.yaml:4: warp: expected a number"), std::string::npos)
+      << r.err;
   // An unknown machine is named with the ones that exist.
   write(dir + "/system.yaml", two_component_system(private_domain(2)));
   const auto r2 = run({bin("taut"), "launch", dir + "/system.yaml", "--machine", "there"}, 10);
@@ -168,18 +178,21 @@ TEST(Launch, BadSystemFileIsRefusedWithFileLineAndKey) {
 // Judged from the recorded states, as before, this run would have missed the goal disc.
 TEST(Run, OutcomeHoldsWhenTheRecorderIsPausedAcrossTheGoal) {
   const std::string dir = temp_dir("paused");
-  const auto r = run({bin("taut"), "run", mission("fig6a"), "--warp", "8", "--pause-recorder", "290,50",
-                      "--domain", std::to_string(private_domain(7)), "--out", dir, "--no-plots"},
-                     200);
+  const auto r =
+      run({bin("taut"), "run", mission("fig6a"), "--warp", "8", "--pause-recorder", "290,50",
+           "--domain", std::to_string(private_domain(7)), "--out", dir, "--no-plots"},
+          200);
   std::printf("%s", r.out.c_str());
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const std::string json = slurp(dir + "/summary.json");
   EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
   const double t = json_number(json, "travel_time_s");
-  std::printf("[ measure ] recorder paused 290-340 s: travel time %.2f s, %g data samples missing\n", t,
-              json_number(json, "samples_lost"));
+  std::printf(
+      "[ measure ] recorder paused 290-340 s: travel time %.2f s, %g data samples missing\n", t,
+      json_number(json, "samples_lost"));
   EXPECT_GT(t, 300.0);
-  EXPECT_LT(t, 325.0) << "the end is when the vehicle reached the goal, not when the recorder heard of it";
+  EXPECT_LT(t, 325.0)
+      << "the end is when the vehicle reached the goal, not when the recorder heard of it";
   EXPECT_GT(json_number(json, "samples_lost"), 0) << "the pause cost the recording nothing?";
   EXPECT_NE(json.find("data samples missing from the recording"), std::string::npos) << json;
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
@@ -197,7 +210,9 @@ TEST(Run, WarpTheQosCannotRunAtIsRefusedBeforeAnythingStarts) {
                      30);
   EXPECT_EQ(r.code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("--warp 16 is above 15"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("'taut.vehicle_state': deadline 0.075 s would be 4.69 ms"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'taut.vehicle_state': deadline 0.075 s would be 4.69 ms"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(dir));
   EXPECT_TRUE(pids_with(dir).empty());
 }
@@ -206,9 +221,10 @@ TEST(Run, WarpTheQosCannotRunAtIsRefusedBeforeAnythingStarts) {
 // start and reports no travel time or clearance, where it used to report a flight.
 TEST(Run, ComponentsThatNeverStartReportNoFlight) {
   const std::string dir = temp_dir("nostart");
-  const auto r = run({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--start-timeout", "0.05",
-                      "--domain", std::to_string(private_domain(6)), "--out", dir, "--no-plots"},
-                     60);
+  const auto r =
+      run({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--start-timeout", "0.05",
+           "--domain", std::to_string(private_domain(6)), "--out", dir, "--no-plots"},
+          60);
   EXPECT_EQ(r.code, 5) << r.out << r.err;
   const std::string json = slurp(dir + "/summary.json");
   EXPECT_EQ(json_text(json, "outcome"), "failed_to_start") << json;
@@ -249,24 +265,27 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
     EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
   }
   std::printf("[ measure ] Health samples missing from the recording by seq: %g of %g\n",
-              json_number(json, "samples_missing_by_seq", "taut/health"), json_number(json, "samples", "taut/health"));
+              json_number(json, "samples_missing_by_seq", "taut/health"),
+              json_number(json, "samples", "taut/health"));
   EXPECT_GT(json_number(json, "p99", "planner_time_s"), 0);
   // The chain reacts on arrival: a ping reaches the rudder's command in compute and transport
   // time, a few ms of wall time. Waiting for a 15 Hz planner and a 20 Hz autopilot tick
   // made it 60-110 ms of sim time, 15-28 ms of wall time at this warp. The bounds are
   // generous so that this VM's noise does not fail them; the budget (p99 <= 10 ms at warp 4)
   // is the perf tier's (tests/perf/reaction.sh).
-  const double reaction_p50 = json_number(json, "p50", "reaction_s"), reaction_p99 = json_number(json, "p99", "reaction_s");
-  std::printf("[ measure ] reaction (ping to command, wall): p50 %.2f ms, p99 %.2f ms over %g pings\n",
-              reaction_p50 * 1e3, reaction_p99 * 1e3, json_number(json, "count", "reaction_s"));
+  const double reaction_p50 = json_number(json, "p50", "reaction_s"),
+               reaction_p99 = json_number(json, "p99", "reaction_s");
+  std::printf(
+      "[ measure ] reaction (ping to command, wall): p50 %.2f ms, p99 %.2f ms over %g pings\n",
+      reaction_p50 * 1e3, reaction_p99 * 1e3, json_number(json, "count", "reaction_s"));
   EXPECT_GT(json_number(json, "count", "reaction_s"), 0.9 * json_number(json, "pings"));
   EXPECT_GT(reaction_p50, 0.0);
   EXPECT_LT(reaction_p50, 0.008);
   EXPECT_LT(reaction_p99, 0.025);
   // CPU while flying, per process, the recorder's own included (the budget, 10 % of one core
   // for the whole system at warp 1, is the perf tier's: tests/perf/warp.sh).
-  for (const char* c : {"taut-sonar", "taut-modeller", "taut-planner", "taut-autopilot", "taut-vehicle",
-                        "taut run"}) {
+  for (const char* c : {"taut-sonar", "taut-modeller", "taut-planner", "taut-autopilot",
+                        "taut-vehicle", "taut run"}) {
     const double cpu = json_number(json, c, "cpu_percent");
     EXPECT_GT(cpu, 0.0) << c;
     EXPECT_LT(cpu, 100.0) << c;
@@ -288,9 +307,10 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   ASSERT_EQ(sim.code, 0) << sim.out << sim.err;
   const std::string sim_json = slurp(sim_dir + "/summary.json");
   EXPECT_EQ(json_text(sim_json, "outcome"), "goal_reached");
-  const double t_run = json_number(json, "travel_time_s"), t_sim = json_number(sim_json, "travel_time_s");
-  std::printf("[ measure ] fig6a travel time: taut run %.2f s, taut sim %.2f s (%.2f %%)\n", t_run, t_sim,
-              100.0 * (t_sim - t_run) / t_run);
+  const double t_run = json_number(json, "travel_time_s"),
+               t_sim = json_number(sim_json, "travel_time_s");
+  std::printf("[ measure ] fig6a travel time: taut run %.2f s, taut sim %.2f s (%.2f %%)\n", t_run,
+              t_sim, 100.0 * (t_sim - t_run) / t_run);
   EXPECT_NEAR(t_sim, t_run, 0.02 * t_run);
   EXPECT_NEAR(json_number(sim_json, "path_length_m"), json_number(json, "path_length_m"),
               0.02 * json_number(json, "path_length_m"));
@@ -325,10 +345,13 @@ TEST(Run, SixtySecondSoakStaysWithinTheMissBudget) {
   EXPECT_EQ(json_text(json, "outcome"), "timeout");
   EXPECT_GE(json_number(json, "travel_time_s"), 60.0);
   const double per_10k = json_number(json, "misses_per_10k");
-  std::printf("[ measure ] 60 s soak: %g deadline misses over %g samples, %.1f per 10,000 (budget %g); host "
-              "stalls %g, worst %.1f ms\n",
-              json_number(json, "deadline_misses_total"), json_number(json, "deadline_samples"), per_10k,
-              kBudgetPer10k, json_number(json, "host_stalls"), 1e3 * json_number(json, "host_stall_worst_s"));
+  std::printf(
+      "[ measure ] 60 s soak: %g deadline misses over %g samples, %.1f per 10,000 (budget %g); "
+      "host "
+      "stalls %g, worst %.1f ms\n",
+      json_number(json, "deadline_misses_total"), json_number(json, "deadline_samples"), per_10k,
+      kBudgetPer10k, json_number(json, "host_stalls"),
+      1e3 * json_number(json, "host_stall_worst_s"));
   EXPECT_LE(per_10k, kBudgetPer10k);
   EXPECT_EQ(json_number(json, "samples_lost"), 0);
   EXPECT_EQ(json_number(json, "safe_hold_entries", "autopilot"), 0);
@@ -337,9 +360,13 @@ TEST(Run, SixtySecondSoakStaysWithinTheMissBudget) {
                         "taut/planned_path", "taut/actuator_command"}) {
     EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
     EXPECT_GT(json_number(json, "samples", t), 800) << t;  // 60 s at 15-20 Hz
-    std::printf("[ measure ] %s: offered %g, requested %g; recording gaps over the deadline %g, longest %.1f ms\n", t,
-                json_number(json, "offered_deadline_misses", t), json_number(json, "requested_deadline_misses", t),
-                json_number(json, "recording_gaps_over_deadline", t), 1e3 * json_number(json, "max_reception_gap_s", t));
+    std::printf(
+        "[ measure ] %s: offered %g, requested %g; recording gaps over the deadline %g, longest "
+        "%.1f ms\n",
+        t, json_number(json, "offered_deadline_misses", t),
+        json_number(json, "requested_deadline_misses", t),
+        json_number(json, "recording_gaps_over_deadline", t),
+        1e3 * json_number(json, "max_reception_gap_s", t));
   }
   fs::remove_all(dir);
 }
@@ -385,7 +412,8 @@ TEST(Soak, OneLaunchFliesThereAndBackAndChartsEveryProcess) {
     pids[f[1]].insert(f[3]);
     ++rows[f[1]];
   }
-  for (const char* c : {"taut-vehicle", "taut-sonar", "taut-modeller", "taut-planner", "taut-autopilot"}) {
+  for (const char* c :
+       {"taut-vehicle", "taut-sonar", "taut-modeller", "taut-planner", "taut-autopilot"}) {
     EXPECT_EQ(pids[c].size(), 1u) << c;
     EXPECT_GE(rows[c], 300) << c;  // Health at 1 Hz sim, warp 4, for about 3 minutes
     EXPECT_EQ(json_number(json, "incarnations", c), 1) << c;
@@ -414,8 +442,8 @@ TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
   Process runp({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--domain",
                 std::to_string(private_domain(5)), "--out", dir, "--no-plots"});
   // Wait until the vehicle is under way (40 s of sim time after the goal).
-  ASSERT_TRUE(wait_until([&] { return std::regex_search(runp.out(), std::regex("t +[4-9][0-9]\\.[0-9] s")); },
-                         120))
+  ASSERT_TRUE(wait_until(
+      [&] { return std::regex_search(runp.out(), std::regex("t +[4-9][0-9]\\.[0-9] s")); }, 120))
       << runp.out() << runp.err();
   const auto planners = pids_with(dir + "/config/planner.yaml");
   ASSERT_EQ(planners.size(), 1u);
@@ -444,7 +472,8 @@ TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
 TEST(Sim, SameSeedSameFlightOtherSeedDiffers) {
   auto fly = [&](const std::string& seed, const std::string& tag) {
     const std::string dir = temp_dir("sim-" + tag);
-    const auto r = run({bin("taut"), "sim", mission("fig6a"), "--seed", seed, "--out", dir, "--no-plots"}, 120);
+    const auto r = run(
+        {bin("taut"), "sim", mission("fig6a"), "--seed", seed, "--out", dir, "--no-plots"}, 120);
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     const std::string json = slurp(dir + "/summary.json");
     fs::remove_all(dir);
@@ -469,10 +498,12 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const std::string csv = slurp(dir + "/batch.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 missions
-  EXPECT_NE(r.out.find("success 4 (100.0 %), collisions 0, timeouts 0, below the required clearance 0"),
-            std::string::npos);
+  EXPECT_NE(
+      r.out.find("success 4 (100.0 %), collisions 0, timeouts 0, below the required clearance 0"),
+      std::string::npos);
   EXPECT_TRUE(fs::exists(dir + "/ratio_histogram.png"));
-  const std::regex ratio_re("competitive ratio \\([^)]*\\): min ([0-9.]+), p50 ([0-9.]+), p90 ([0-9.]+), max ([0-9.]+)");
+  const std::regex ratio_re(
+      "competitive ratio \\([^)]*\\): min ([0-9.]+), p50 ([0-9.]+), p90 ([0-9.]+), max ([0-9.]+)");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m, ratio_re)) << r.out;
   // Both times end at the goal disc: the online flight cannot beat the offline optimum.
@@ -480,15 +511,16 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
   EXPECT_LT(std::stod(m[4].str()), 1.3);
   fs::remove_all(dir);
 
-  const auto w = run({bin("taut"), "sim", "--batch", "2", "--family", "wall", "--seed", "1", "--jobs", "2",
-                      "--out", dir},
+  const auto w = run({bin("taut"), "sim", "--batch", "2", "--family", "wall", "--seed", "1",
+                      "--jobs", "2", "--out", dir},
                      280);
   std::printf("%s", w.out.c_str());
   // Around the end of a long wall the vehicle's turn can take it inside d_c (seed 2 passes
   // 29.9 m from the wall with 39 m required; the code before this change did the same at
   // 32.7 m, unflagged). Such a mission is a failure in the table and the exit status.
-  const std::regex counts_re("success ([0-9]+) .*collisions ([0-9]+), timeouts ([0-9]+), below the required "
-                             "clearance ([0-9]+)");
+  const std::regex counts_re(
+      "success ([0-9]+) .*collisions ([0-9]+), timeouts ([0-9]+), below the required "
+      "clearance ([0-9]+)");
   ASSERT_TRUE(std::regex_search(w.out, m, counts_re)) << w.out;
   const int ok = std::stoi(m[1].str()), too_close = std::stoi(m[4].str());
   EXPECT_EQ(ok + std::stoi(m[2].str()) + std::stoi(m[3].str()) + too_close, 2);

@@ -12,7 +12,8 @@ using taut::config::ConfigError;
 struct Noise {
   double sigma_m = 0.5;
   bool enabled = true;
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.number("sigma_m", sigma_m, 0.0, 10.0, "position noise");
     v.flag("enabled", enabled, "add noise");
   }
@@ -21,7 +22,8 @@ struct Noise {
 struct Point {
   std::string name = "p";
   std::vector<double> xy_m{0.0, 0.0};
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.text("name", name, "point name");
     v.numbers("xy_m", xy_m, 2, 2, -1e6, 1e6, "north, east");
   }
@@ -35,7 +37,8 @@ struct Params {
   double max_range_m = 100.0;
   Noise noise;
   std::vector<Point> points{Point{}};
-  template <class V> void describe(V& v) {
+  template <class V>
+  void describe(V& v) {
     v.number("rate_hz", rate_hz, 0.1, 50.0, "ping rate");
     v.integer("beams", beams, 1, 4096, "beam count");
     v.choice("mode", mode, {"pid", "ism"}, "controller");
@@ -126,8 +129,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"list item", replace(kGood, "xy_m: [3.5, -4]", "xy_m: [3.5]"),
                 "cfg.yaml:13: points[1].xy_m: expected a list of 2 numbers, each number in "
                 "[-1000000, 1000000], got a list"},
-        BadCase{"section not a map", replace(kGood, "noise:\n  sigma_m: 0.25\n  enabled: false",
-                                             "noise: 3"),
+        BadCase{"section not a map",
+                replace(kGood, "noise:\n  sigma_m: 0.25\n  enabled: false", "noise: 3"),
                 "cfg.yaml:6: noise: expected a mapping, got '3'"},
         BadCase{"cross-field", replace(kGood, "max_range_m: 90", "max_range_m: 1"),
                 "cfg.yaml:5: max_range_m: must be greater than min_range_m"},

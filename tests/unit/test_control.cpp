@@ -63,7 +63,8 @@ struct Loop {
     }
   }
   void fly(double seconds, double chi, double u, bool paths = true) {
-    fly(seconds, chi, u, [](Loop&) {}, paths);
+    fly(
+        seconds, chi, u, [](Loop&) {}, paths);
   }
   double psi() const { return model.state().psi_rad; }
 };
@@ -87,7 +88,8 @@ TEST(VelocityTriangle, Eq6MatchesTheLawOfCosines) {
 // The paper's printed eq. (7), with its case split on psi_d - psi_c.
 double paper_eq7(double psi_d, double u_d, double u_c, double psi_c) {
   const double u = vehicle::speed_made_good(u_d, u_c, psi_c - psi_d);
-  const double a = std::acos(std::clamp((u_d * u_d + u * u - u_c * u_c) / (2 * u_d * u), -1.0, 1.0));
+  const double a =
+      std::acos(std::clamp((u_d * u_d + u * u - u_c * u_c) / (2 * u_d * u), -1.0, 1.0));
   const double diff = wrap_angle(psi_d - psi_c);
   return wrap_angle(diff >= 0.0 && diff <= kPi ? psi_d + a : psi_d - a);
 }
@@ -116,9 +118,8 @@ TEST(HeadingControl, HeldHeadingHasUnderHalfADegreeSteadyError) {
   Loop loop;
   loop.fly(60.0, 30 * kDeg, 1.5);
   double worst = 0.0;
-  loop.fly(30.0, 30 * kDeg, 1.5, [&](Loop& l) {
-    worst = std::max(worst, std::abs(wrap_angle(l.psi() - 30 * kDeg)));
-  });
+  loop.fly(30.0, 30 * kDeg, 1.5,
+           [&](Loop& l) { worst = std::max(worst, std::abs(wrap_angle(l.psi() - 30 * kDeg))); });
   std::printf("[ measure ] held heading: worst error over 30 s %.4f deg\n", worst / kDeg);
   EXPECT_LT(worst, 0.5 * kDeg);
 }
@@ -131,12 +132,15 @@ TEST(HeadingControl, NinetyDegreeStepSettlesWithUnderFiveDegreesOvershoot) {
   loop.fly(80.0, 90 * kDeg, 1.5, [&](Loop& l) {
     const double err = wrap_angle(l.psi() - 90 * kDeg);
     overshoot = std::max(overshoot, err);
-    if (std::abs(err) > 2 * kDeg) settled_at = -1.0;
-    else if (settled_at < 0) settled_at = l.t - t0;
+    if (std::abs(err) > 2 * kDeg)
+      settled_at = -1.0;
+    else if (settled_at < 0)
+      settled_at = l.t - t0;
   });
-  std::printf("[ measure ] 90 deg step at 1.5 m/s: overshoot %.3f deg, settling (2 deg) %.2f s, "
-              "final error %.4f deg\n", overshoot / kDeg, settled_at,
-              wrap_angle(loop.psi() - 90 * kDeg) / kDeg);
+  std::printf(
+      "[ measure ] 90 deg step at 1.5 m/s: overshoot %.3f deg, settling (2 deg) %.2f s, "
+      "final error %.4f deg\n",
+      overshoot / kDeg, settled_at, wrap_angle(loop.psi() - 90 * kDeg) / kDeg);
   EXPECT_LT(overshoot, 5 * kDeg);
   EXPECT_GT(settled_at, 0.0);
   EXPECT_LT(settled_at, 40.0);
@@ -148,9 +152,8 @@ TEST(HeadingControl, StepsAreStableAcrossTheSpeedRange) {
     Loop loop;
     loop.fly(40.0, 0.0, u);
     double overshoot = 0.0;
-    loop.fly(120.0, -90 * kDeg, u, [&](Loop& l) {
-      overshoot = std::max(overshoot, -wrap_angle(l.psi() + 90 * kDeg));
-    });
+    loop.fly(120.0, -90 * kDeg, u,
+             [&](Loop& l) { overshoot = std::max(overshoot, -wrap_angle(l.psi() + 90 * kDeg)); });
     std::printf("[ measure ] -90 deg step at %.1f m/s: overshoot %.3f deg\n", u, overshoot / kDeg);
     EXPECT_LT(overshoot, 5 * kDeg) << "u " << u;
     EXPECT_NEAR(wrap_angle(loop.psi() + 90 * kDeg), 0.0, 0.5 * kDeg) << "u " << u;
@@ -171,11 +174,13 @@ TEST(CurrentCompensation, CrossCurrentDriftUnderOneMetreOver500m) {
     const double x0 = loop.model.state().x_m, y0 = loop.model.state().y_m;
     double worst = 0.0;
     loop.fly(400.0, 0.0, 1.5, [&](Loop& l) {
-      if (l.model.state().x_m - x0 <= 500.0) worst = std::max(worst, std::abs(l.model.state().y_m - y0));
+      if (l.model.state().x_m - x0 <= 500.0)
+        worst = std::max(worst, std::abs(l.model.state().y_m - y0));
     });
-    std::printf("[ measure ] 0.5 m/s cross current, %s current: drift over 500 m %.3f m, "
-                "heading %.2f deg (eq. 7: %.2f deg)\n", estimate ? "estimated" : "assumed",
-                worst, loop.psi() / kDeg, -std::asin(0.5 / 1.5) / kDeg);
+    std::printf(
+        "[ measure ] 0.5 m/s cross current, %s current: drift over 500 m %.3f m, "
+        "heading %.2f deg (eq. 7: %.2f deg)\n",
+        estimate ? "estimated" : "assumed", worst, loop.psi() / kDeg, -std::asin(0.5 / 1.5) / kDeg);
     ASSERT_GT(loop.model.state().x_m - x0, 500.0);
     EXPECT_LT(worst, 1.0) << (estimate ? "estimated" : "assumed");
     EXPECT_TRUE(loop.last.course_feasible);
@@ -203,7 +208,8 @@ TEST(CurrentCompensation, GroundSpeedAlongCourseIsEq6) {
                 along, eq6);
     EXPECT_NEAR(along, eq6, 0.01 * eq6) << alpha_deg;
     EXPECT_NEAR(along, vehicle::speed_made_good(1.5, cv, alpha_deg * kDeg),
-                0.01 * vehicle::speed_made_good(1.5, cv, alpha_deg * kDeg)) << alpha_deg;
+                0.01 * vehicle::speed_made_good(1.5, cv, alpha_deg * kDeg))
+        << alpha_deg;
   }
 }
 
@@ -239,12 +245,16 @@ TEST(FailSafe, StalePathsHoldThenStopThenResume) {
   ASSERT_EQ(loop.ap.mode(), Mode::kTracking);
   // Paths stop: after max_deadline_misses deadlines, SAFE_HOLD on the last course.
   double entered_hold = -1.0;
-  loop.fly(4.0, 0.0, 1.5, [&](Loop& l) {
-    if (entered_hold < 0 && l.last.mode == Mode::kSafeHold) entered_hold = l.t;
-  }, false);
+  loop.fly(
+      4.0, 0.0, 1.5,
+      [&](Loop& l) {
+        if (entered_hold < 0 && l.last.mode == Mode::kSafeHold) entered_hold = l.t;
+      },
+      false);
   const double stopped_paths_at = 20.0;
   ASSERT_GT(entered_hold, 0.0);
-  EXPECT_NEAR(entered_hold - stopped_paths_at, (p.max_deadline_misses + 1) * p.path_deadline_s, 0.06);
+  EXPECT_NEAR(entered_hold - stopped_paths_at, (p.max_deadline_misses + 1) * p.path_deadline_s,
+              0.06);
   EXPECT_NEAR(loop.last.speed_ref_mps, 0.8, 1e-12);
   EXPECT_NEAR(loop.psi(), 45 * kDeg, 1 * kDeg);  // the last safe heading, not the new request
   loop.fly(3.0, 0.0, 1.5, false);

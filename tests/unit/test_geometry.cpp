@@ -16,7 +16,8 @@ using geometry::Point;
 using geometry::Polygon;
 
 Polygon square(double x0, double y0, double side) {
-  return geometry::make_polygon({{x0, y0}, {x0 + side, y0}, {x0 + side, y0 + side}, {x0, y0 + side}});
+  return geometry::make_polygon(
+      {{x0, y0}, {x0 + side, y0}, {x0 + side, y0 + side}, {x0, y0 + side}});
 }
 
 TEST(Geometry, ClockwiseInputIsCorrectedNotEmptied) {
@@ -30,7 +31,8 @@ TEST(Geometry, ClockwiseInputIsCorrectedNotEmptied) {
 
 TEST(Geometry, GrowthContainsEveryPointWithinTheClearance) {
   const double d = 5.0;
-  const Polygon p = geometry::make_polygon({{0, 0}, {30, 0}, {30, 4}, {4, 4}, {4, 20}, {0, 20}});  // an L
+  const Polygon p =
+      geometry::make_polygon({{0, 0}, {30, 0}, {30, 4}, {4, 4}, {4, 20}, {0, 20}});  // an L
   for (int n : {8, 16, 32}) {
     geometry::GrowOptions o;
     o.points_per_circle = n;
@@ -45,7 +47,8 @@ TEST(Geometry, GrowthContainsEveryPointWithinTheClearance) {
       }
     }
     // And not much more: the area is close to the exact Minkowski sum's.
-    const double exact = bg::area(p) + static_cast<double>(bg::perimeter(p)) * d + std::numbers::pi * d * d;
+    const double exact =
+        bg::area(p) + static_cast<double>(bg::perimeter(p)) * d + std::numbers::pi * d * d;
     EXPECT_LT(bg::area(g), exact * 1.06) << n;
     EXPECT_GT(bg::area(g), exact * 0.97) << n;
   }
@@ -111,8 +114,9 @@ TEST(Scenario, LoadsAndCorrectsOrientationWithANote) {
   EXPECT_TRUE(s.obstacles[1].known);
   EXPECT_NEAR(bg::area(s.obstacles[0].shape), 400.0, 1e-9);
   ASSERT_EQ(s.notes.size(), 1u);  // A is listed clockwise in (north, east)
-  EXPECT_EQ(s.notes[0], "s.yaml:8: obstacles[0].points_m: note: obstacle 'A' is listed clockwise "
-                        "in (north, east); its vertex order was reversed");
+  EXPECT_EQ(s.notes[0],
+            "s.yaml:8: obstacles[0].points_m: note: obstacle 'A' is listed clockwise "
+            "in (north, east); its vertex order was reversed");
 }
 
 TEST(Scenario, BadGeometryIsRefusedWithFileLineAndName) {
@@ -135,7 +139,8 @@ TEST(Scenario, BadGeometryIsRefusedWithFileLineAndName) {
 
 TEST(Scenario, EveryShippedScenarioLoads) {
   for (const char* name : {"fig6a", "fig6b", "fig4_tie", "fig5_wall", "basin", "concave"}) {
-    const auto s = scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/" + name + ".yaml");
+    const auto s = scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/" +
+                                           name + ".yaml");
     EXPECT_FALSE(s.obstacles.empty()) << name;
     EXPECT_EQ(s.name, name);
   }
@@ -149,9 +154,11 @@ TEST(Scenario, AMissionFileGetsAHint) {
     FAIL() << "a mission file loaded as a scenario";
   } catch (const config::ConfigError& e) {
     ASSERT_FALSE(e.problems().empty());
-    EXPECT_EQ(e.problems().front(), path + ": this looks like a mission file (its 'scenario' key names the "
-                                           "scenario); give that scenario file here, or fly the mission with "
-                                           "taut run or taut sim");
+    EXPECT_EQ(e.problems().front(),
+              path +
+                  ": this looks like a mission file (its 'scenario' key names the "
+                  "scenario); give that scenario file here, or fly the mission with "
+                  "taut run or taut sim");
     EXPECT_GT(e.problems().size(), 1u) << "the key-by-key problems follow";
   }
 }

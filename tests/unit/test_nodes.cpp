@@ -4,10 +4,10 @@
 
 #include <filesystem>
 
-#include "common/launch/system.hpp"
-#include "common/scenario/mission.hpp"
 #include "common/analysis/chain_latency.hpp"
+#include "common/launch/system.hpp"
 #include "common/runtime/schedule.hpp"
+#include "common/scenario/mission.hpp"
 #include "components/autopilot/autopilot_node.hpp"
 #include "components/planner/planner_node.hpp"
 
@@ -77,7 +77,8 @@ TEST(PlannerNode, PathCarriesTheMapsPingAndTheStatesStampApart) {
   Provenance from;
   auto before_map = node.step(st, 10.06, from);
   EXPECT_FALSE(from.ping_s) << "no map yet: derived from no ping";
-  EXPECT_NE(before_map.reason().find("no ObstacleMap yet"), std::string::npos) << before_map.reason();
+  EXPECT_NE(before_map.reason().find("no ObstacleMap yet"), std::string::npos)
+      << before_map.reason();
   node.on_map(map_of_ping(10.0, 10.01));
   const auto p = node.step(st, 10.07, from);
   EXPECT_EQ(p.status(), msg::PATH_OK);
@@ -225,7 +226,9 @@ TEST(ShippedFiles, SystemsAndMissionsLoad) {
       o.machine = m.name;
       EXPECT_EQ(launch::machine_children(s, o).size(),
                 m.components.size() + (s.params.discovery.mode == "server" &&
-                                               s.params.discovery.server_machine == m.name ? 1u : 0u))
+                                               s.params.discovery.server_machine == m.name
+                                           ? 1u
+                                           : 0u))
           << e.path();
     }
     ++systems;

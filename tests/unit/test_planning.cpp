@@ -25,7 +25,8 @@ MultiPolygon grown(const scenario::Scenario& s, double d_c) {
 }
 
 scenario::Scenario load(const char* name) {
-  return scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/" + name + ".yaml");
+  return scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/" + name +
+                                 ".yaml");
 }
 
 // No part of the path lies strictly inside CB (sampled every 5 cm, independent of enters()).
@@ -34,7 +35,8 @@ void expect_clear(const Plan& p, const MultiPolygon& cb, const std::string& what
     const int n = std::max(2, static_cast<int>(s.length_m / 0.05));
     for (int k = 1; k < n; ++k) {
       const double t = static_cast<double>(k) / n;
-      const Point q(s.start.x() + t * (s.end.x() - s.start.x()), s.start.y() + t * (s.end.y() - s.start.y()));
+      const Point q(s.start.x() + t * (s.end.x() - s.start.x()),
+                    s.start.y() + t * (s.end.y() - s.start.y()));
       bool inside = false;
       for (const auto& poly : cb) {
         if (!bg::within(q, poly)) continue;
@@ -91,7 +93,8 @@ TEST(Planner, TimeToTheGoalDiscEndsWhereThePathEntersIt) {
   ASSERT_GE(around.segments.size(), 2u);
   const auto& last = around.segments.back();
   const double before = around.cost_s - last.travel_time_s;
-  EXPECT_NEAR(time_to_disc(around, pr.goal, 5.0), before + last.travel_time_s * (1 - 5.0 / last.length_m), 1e-9);
+  EXPECT_NEAR(time_to_disc(around, pr.goal, 5.0),
+              before + last.travel_time_s * (1 - 5.0 / last.length_m), 1e-9);
 }
 
 // Dijkstra over a built graph's links, with eq. (6) as the cost: the graph's optimum.
@@ -111,7 +114,8 @@ double graph_optimum(const Graph& g, const Problem& pr) {
       const std::size_t v = a == u ? b : a;
       const Point &p = g.nodes[u], &q = g.nodes[v];
       const double theta = std::atan2(q.y() - p.y(), q.x() - p.x());
-      d[v] = std::min(d[v], d[u] + vehicle::travel_time(bg::distance(p, q), pr.c_u_mps, pr.c_v_mps, pr.psi_c_rad - theta));
+      d[v] = std::min(d[v], d[u] + vehicle::travel_time(bg::distance(p, q), pr.c_u_mps, pr.c_v_mps,
+                                                        pr.psi_c_rad - theta));
     }
   }
   return d[1];
@@ -123,7 +127,8 @@ void expect_band(const Graph& g, const std::vector<Point>& band, const std::stri
     const std::size_t a = g.node_at(band[i]), b = g.node_at(band[i + 1]);
     ASSERT_LT(a, g.nodes.size()) << what << ": no node at " << bg::wkt(band[i]);
     ASSERT_LT(b, g.nodes.size()) << what << ": no node at " << bg::wkt(band[i + 1]);
-    EXPECT_TRUE(g.linked(a, b)) << what << ": " << bg::wkt(band[i]) << " - " << bg::wkt(band[i + 1]) << " is not a link";
+    EXPECT_TRUE(g.linked(a, b)) << what << ": " << bg::wkt(band[i]) << " - " << bg::wkt(band[i + 1])
+                                << " is not a link";
   }
 }
 
@@ -139,8 +144,8 @@ TEST(Graph, Fig3TwoObstaclesHoldTheBandConfigurations) {
   Problem pr;
   pr.start = {0, 30};
   pr.goal = {200, -20};
-  pr.cb = {geometry::make_polygon({{60, 10}, {120, 10}, {120, 50}, {60, 50}}),       // X
-           geometry::make_polygon({{70, -60}, {130, -60}, {130, -5}, {70, -5}})};   // Y
+  pr.cb = {geometry::make_polygon({{60, 10}, {120, 10}, {120, 50}, {60, 50}}),     // X
+           geometry::make_polygon({{70, -60}, {130, -60}, {130, -5}, {70, -5}})};  // Y
   const Graph g = rb_visibility_graph(pr);
   ASSERT_EQ(g.nodes.size(), 2u + 8u);  // q_init, q_goal and the eight convex corners
   EXPECT_FALSE(g.linked(0, 1));        // q_init-q_goal crosses X
@@ -160,7 +165,8 @@ TEST(Graph, Fig3TwoObstaclesHoldTheBandConfigurations) {
   EXPECT_NEAR(s.cost_s, graph_optimum(g, pr), 1e-9 * s.cost_s);
   pr.c_v_mps = 0.5;  // and under a current
   pr.psi_c_rad = kPi / 3;
-  EXPECT_NEAR(astar(pr).cost_s, graph_optimum(rb_visibility_graph(pr), pr), 1e-9 * astar(pr).cost_s);
+  EXPECT_NEAR(astar(pr).cost_s, graph_optimum(rb_visibility_graph(pr), pr),
+              1e-9 * astar(pr).cost_s);
 }
 
 // Two obstacles whose C-obstacles join (Fig. 2) make one region with a pocket: the concave
@@ -230,8 +236,9 @@ TEST(Planner, Fig6ArrangementsGiveDifferentPaths) {
   const Plan pa = plan_of(a), pb = plan_of(b);
   ASSERT_EQ(pa.status, Status::kOk);
   ASSERT_EQ(pb.status, Status::kOk);
-  std::printf("[ measure ] fig6a: %zu segments, %.1f m, %.1f s; fig6b: %zu segments, %.1f m, %.1f s\n",
-              pa.segments.size(), pa.length_m, pa.cost_s, pb.segments.size(), pb.length_m, pb.cost_s);
+  std::printf(
+      "[ measure ] fig6a: %zu segments, %.1f m, %.1f s; fig6b: %zu segments, %.1f m, %.1f s\n",
+      pa.segments.size(), pa.length_m, pa.cost_s, pb.segments.size(), pb.length_m, pb.cost_s);
   bool differ = pa.segments.size() != pb.segments.size();
   for (std::size_t i = 0; !differ && i < pa.segments.size(); ++i) {
     differ = bg::distance(pa.segments[i].end, pb.segments[i].end) > 1.0;
@@ -285,7 +292,8 @@ TEST(Planner, AHairInsideTheBoundaryIsOnItNotAnEscape) {
   const Plan hair = Planner().plan(in);
   EXPECT_EQ(hair.status, Status::kOk) << hair.reason;
   EXPECT_NE(hair.reason.find("on the C-obstacle boundary"), std::string::npos) << hair.reason;
-  EXPECT_LT(std::abs(std::remainder(hair.first_heading_rad - along.first_heading_rad, 2 * kPi)), 0.05);
+  EXPECT_LT(std::abs(std::remainder(hair.first_heading_rad - along.first_heading_rad, 2 * kPi)),
+            0.05);
   expect_clear(hair, pr.cb, "a hair inside");
   // 0.3 m inside, beyond the 0.25 m tolerance: the escape stays.
   Problem deep = pr;
@@ -295,8 +303,10 @@ TEST(Planner, AHairInsideTheBoundaryIsOnItNotAnEscape) {
   // an edge, the course points back out toward the path.
   const Segment& edge = along.segments[0];
   const Point mid((edge.start.x() + edge.end.x()) / 2, (edge.start.y() + edge.end.y()) / 2);
-  const double ex = edge.end.x() - edge.start.x(), ey = edge.end.y() - edge.start.y(), el = std::hypot(ex, ey);
-  double nx = -ey / el, ny = ex / el;  // the edge's normal into CB (the path may run either way round)
+  const double ex = edge.end.x() - edge.start.x(), ey = edge.end.y() - edge.start.y(),
+               el = std::hypot(ex, ey);
+  double nx = -ey / el,
+         ny = ex / el;  // the edge's normal into CB (the path may run either way round)
   if (!bg::within(Point(mid.x() + 0.2 * nx, mid.y() + 0.2 * ny), pr.cb)) nx = -nx, ny = -ny;
   Problem drifted = pr;
   drifted.start = Point(mid.x() + 0.2 * nx, mid.y() + 0.2 * ny);
@@ -311,7 +321,8 @@ TEST(Planner, AHairInsideTheBoundaryIsOnItNotAnEscape) {
   strict.boundary_tolerance_m = 0;
   const Plan escape = Planner(strict).plan(in);
   EXPECT_EQ(escape.status, Status::kEscaping);
-  EXPECT_GT(std::abs(std::remainder(escape.first_heading_rad - along.first_heading_rad, 2 * kPi)), 0.5);
+  EXPECT_GT(std::abs(std::remainder(escape.first_heading_rad - along.first_heading_rad, 2 * kPi)),
+            0.5);
 }
 
 // A node closer than the capture radius counts as reached: psi_d aims past it, so the course
@@ -331,18 +342,21 @@ TEST(Planner, PsiDAimsPastANodeWithinTheCaptureRadius) {
   ASSERT_GE(near.segments.size(), 2u);
   ASSERT_LT(near.segments[0].length_m, 1.0);
   const Point next = near.segments[1].end;
-  EXPECT_NEAR(near.first_heading_rad, std::atan2(next.y() - pr.start.y(), next.x() - pr.start.x()), 1e-9);
+  EXPECT_NEAR(near.first_heading_rad, std::atan2(next.y() - pr.start.y(), next.x() - pr.start.x()),
+              1e-9);
   PlannerParams no_capture;
   no_capture.capture_radius_m = 0;
   const Plan raw = Planner(no_capture).plan(pr);
   const Point first = raw.segments[0].end;
-  EXPECT_NEAR(raw.first_heading_rad, std::atan2(first.y() - pr.start.y(), first.x() - pr.start.x()), 1e-9);
+  EXPECT_NEAR(raw.first_heading_rad, std::atan2(first.y() - pr.start.y(), first.x() - pr.start.x()),
+              1e-9);
   // Far from every node the two agree.
   EXPECT_NEAR(far.first_heading_rad, std::atan2(dy, dx), 1e-9);
 }
 
 TEST(Planner, EdgeCasesHaveAStatusNotACrash) {
-  const MultiPolygon cb = geometry::grow(geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}}), 5.0);
+  const MultiPolygon cb =
+      geometry::grow(geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}}), 5.0);
   Planner planner;
   Problem pr;
   pr.cb = cb;
@@ -363,19 +377,24 @@ TEST(Planner, EdgeCasesHaveAStatusNotACrash) {
   // Inside the notch where two grown obstacles overlap: the nearest boundary point is the
   // notch's reflex vertex, and the way out must not lead back into the other disc.
   Problem notch;
-  notch.cb = geometry::grow(geometry::unite({geometry::make_polygon({{-0.1, 3.9}, {0.1, 3.9}, {0.1, 4.1}, {-0.1, 4.1}}),
-                                             geometry::make_polygon({{-0.1, -4.1}, {0.1, -4.1}, {0.1, -3.9}, {-0.1, -3.9}})}),
-                            5.0);
+  notch.cb = geometry::grow(
+      geometry::unite(
+          {geometry::make_polygon({{-0.1, 3.9}, {0.1, 3.9}, {0.1, 4.1}, {-0.1, 4.1}}),
+           geometry::make_polygon({{-0.1, -4.1}, {0.1, -4.1}, {0.1, -3.9}, {-0.1, -3.9}})}),
+      5.0);
   notch.start = {2.86, 0.14};
   notch.goal = {50, 0};
   p = planner.plan(notch);
   ASSERT_EQ(p.status, Status::kEscaping) << p.reason;
   bool exit_inside = false;
-  for (const auto& poly : notch.cb) exit_inside = exit_inside || bg::within(p.segments.front().end, poly);
+  for (const auto& poly : notch.cb)
+    exit_inside = exit_inside || bg::within(p.segments.front().end, poly);
   EXPECT_FALSE(exit_inside);
   // A goal enclosed by a ring of C-obstacle.
-  const MultiPolygon ring = geometry::grow(
-      geometry::make_polygon({{80, -30}, {140, -30}, {140, 30}, {80, 30}}, {{{90, -20}, {90, 20}, {130, 20}, {130, -20}}}), 1.0);
+  const MultiPolygon ring =
+      geometry::grow(geometry::make_polygon({{80, -30}, {140, -30}, {140, 30}, {80, 30}},
+                                            {{{90, -20}, {90, 20}, {130, 20}, {130, -20}}}),
+                     1.0);
   pr.cb = ring;
   pr.start = {0, 0};
   pr.goal = {110, 0};
@@ -419,7 +438,8 @@ geometry::Polygon star(std::mt19937_64& rng, double cx, double cy, double r) {
 }
 
 Problem random_problem(std::mt19937_64& rng, int obstacles, bool grow) {
-  std::uniform_real_distribution<double> ux(20, 280), uy(-100, 100), ur(5, 30), uc(0, 1.2), ud(-kPi, kPi);
+  std::uniform_real_distribution<double> ux(20, 280), uy(-100, 100), ur(5, 30), uc(0, 1.2),
+      ud(-kPi, kPi);
   std::vector<geometry::Polygon> shapes;
   for (int i = 0; i < obstacles; ++i) shapes.push_back(star(rng, ux(rng), uy(rng), ur(rng)));
   Problem pr;
@@ -448,11 +468,13 @@ TEST(Planner, AStarMatchesBruteForceDijkstraOnRandomMaps) {
       ++unreachable;
       continue;
     }
-    ASSERT_TRUE(std::isfinite(a.cost_s)) << "map " << i << ": A* found nothing, Dijkstra " << d.cost_s;
+    ASSERT_TRUE(std::isfinite(a.cost_s))
+        << "map " << i << ": A* found nothing, Dijkstra " << d.cost_s;
     EXPECT_NEAR(a.cost_s, d.cost_s, 1e-9 * d.cost_s) << "map " << i;
     ++compared;
   }
-  std::printf("[ measure ] A* = Dijkstra on %d random maps (%d unreachable)\n", compared, unreachable);
+  std::printf("[ measure ] A* = Dijkstra on %d random maps (%d unreachable)\n", compared,
+              unreachable);
   EXPECT_GT(compared, 200);
 }
 
@@ -489,16 +511,17 @@ struct Flight {
   double flown_m = 0;
   int wall_cycles = 0;
 };
-Flight fly_online(const MultiPolygon& truth, Point start, Point goal, PlannerParams pp, double max_s = 4000,
-                  double range = 100) {
+Flight fly_online(const MultiPolygon& truth, Point start, Point goal, PlannerParams pp,
+                  double max_s = 4000, double range = 100) {
   Planner planner(pp);
   MultiPolygon seen;
   Point q = start, last_disc(1e9, 1e9);
   Flight f;
   for (double t = 0; t < max_s; t += 1.0) {
     if (bg::distance(q, last_disc) > 10.0) {
-      seen = seen.empty() ? MultiPolygon{geometry::sector(q, 0, kPi, 0, range, 33)}
-                          : geometry::unite(seen, MultiPolygon{geometry::sector(q, 0, kPi, 0, range, 33)});
+      seen = seen.empty()
+                 ? MultiPolygon{geometry::sector(q, 0, kPi, 0, range, 33)}
+                 : geometry::unite(seen, MultiPolygon{geometry::sector(q, 0, kPi, 0, range, 33)});
       seen = geometry::simplify(seen, 0.5);
       last_disc = q;
     }
@@ -540,7 +563,8 @@ TEST(WallFollowing, DoublingKeepsTheLongWallFamilyWithinABoundedFactor) {
   double worst = 0;
   for (const auto& w : family) {
     const MultiPolygon truth = geometry::grow(
-        geometry::make_polygon({{100, -w.left}, {102, -w.left}, {102, w.right}, {100, w.right}}), 5.0);
+        geometry::make_polygon({{100, -w.left}, {102, -w.left}, {102, w.right}, {100, w.right}}),
+        5.0);
     const Point start(0, 0), goal(200, 0);
     Problem full;
     full.cb = truth;
@@ -552,13 +576,16 @@ TEST(WallFollowing, DoublingKeepsTheLongWallFamilyWithinABoundedFactor) {
     plain.wall_trigger_m = 0;  // the paper's method
     const Flight with = fly_online(truth, start, goal, PlannerParams{});
     const Flight without = fly_online(truth, start, goal, plain);
-    const double ratio = with.reached ? with.flown_m / best : std::numeric_limits<double>::infinity();
-    std::printf("[ measure ] wall %4.0f m left, %4.0f m right: optimum %.0f m; doubling %s %.0f m (ratio "
-                "%.2f, %d cycles wall following); plain %s %.0f m\n",
-                w.left, w.right, best, with.reached ? "reached in" : "NOT reached,", with.flown_m, ratio,
-                with.wall_cycles, without.reached ? "reached in" : "NOT reached,", without.flown_m);
+    const double ratio =
+        with.reached ? with.flown_m / best : std::numeric_limits<double>::infinity();
+    std::printf(
+        "[ measure ] wall %4.0f m left, %4.0f m right: optimum %.0f m; doubling %s %.0f m (ratio "
+        "%.2f, %d cycles wall following); plain %s %.0f m\n",
+        w.left, w.right, best, with.reached ? "reached in" : "NOT reached,", with.flown_m, ratio,
+        with.wall_cycles, without.reached ? "reached in" : "NOT reached,", without.flown_m);
     EXPECT_TRUE(with.reached);
-    EXPECT_LE(ratio, 9.0 + 2.0 * PlannerParams{}.wall_trigger_m / best);  // 9-competitive after the trigger
+    EXPECT_LE(ratio, 9.0 + 2.0 * PlannerParams{}.wall_trigger_m /
+                               best);  // 9-competitive after the trigger
     worst = std::max(worst, ratio);
   }
   std::printf("[ measure ] long-wall family: worst ratio %.2f\n", worst);

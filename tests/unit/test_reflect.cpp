@@ -93,9 +93,9 @@ TEST(Reflect, VisitListsEveryIdlMemberInOrder) {
 
 template <class T>
 class EveryType : public ::testing::Test {};
-using Types = ::testing::Types<msg::VehicleState, msg::SonarImage, msg::ObstacleMap,
-                               msg::PlannedPath, msg::ActuatorCommand, msg::MissionGoal,
-                               msg::Health>;
+using Types =
+    ::testing::Types<msg::VehicleState, msg::SonarImage, msg::ObstacleMap, msg::PlannedPath,
+                     msg::ActuatorCommand, msg::MissionGoal, msg::Health>;
 TYPED_TEST_SUITE(EveryType, Types);
 
 TYPED_TEST(EveryType, CdrRoundTripKeepsEveryField) {
@@ -183,7 +183,8 @@ TEST(CdrHeader, BigEndianAndRefusals) {
   std::vector<std::uint8_t> cdr2{0x00, 0x07};
   cdr2.insert(cdr2.end(), be.begin() + 2, be.end());
   EXPECT_FALSE(dds::cdr_header(cdr2));
-  EXPECT_EQ(dds::cdr_header_problem(cdr2), "payload encapsulation 0,7 is not plain CDR (0,0 or 0,1)");
+  EXPECT_EQ(dds::cdr_header_problem(cdr2),
+            "payload encapsulation 0,7 is not plain CDR (0,0 or 0,1)");
 }
 
 TEST(Validate, NamesTheNonFiniteField) {

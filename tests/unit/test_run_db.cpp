@@ -27,7 +27,8 @@ TEST(RunDb, AFinishedRecordingIsOneFileAndReadingItLeavesNoneBeside) {
   }
   auto beside = [&] {
     std::size_t n = 0;
-    for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename() != "recording.sqlite";
+    for (const auto& e : fs::directory_iterator(dir))
+      n += e.path().filename() != "recording.sqlite";
     return n;
   };
   EXPECT_EQ(beside(), 0u) << "a -wal or -shm file left by the writer";

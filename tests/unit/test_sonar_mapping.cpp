@@ -56,7 +56,7 @@ int first_bin_over(const sonar::Frame& f, int beam, int threshold) {
 
 TEST(SonarImage, NearestObstacleOccludesTheOneBehind) {
   auto shapes = one_square();
-  shapes.push_back(geometry::make_polygon({{80, -5}, {90, -5}, {90, 5}, {80, 5}}));  // behind
+  shapes.push_back(geometry::make_polygon({{80, -5}, {90, -5}, {90, 5}, {80, 5}}));    // behind
   shapes.push_back(geometry::make_polygon({{70, 30}, {80, 30}, {80, 40}, {70, 40}}));  // aside
   const sonar::World world(shapes);
   sonar::Emulator emu(clean_sonar());
@@ -153,7 +153,8 @@ struct Case {
 };
 
 scenario::Scenario load(const char* name) {
-  return scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/" + name + ".yaml");
+  return scenario::load_scenario(std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/" + name +
+                                 ".yaml");
 }
 
 TEST(Modeller, MapsTheShippedScenariosWithinTheAccuracyThresholds) {
@@ -198,7 +199,8 @@ bool inside_any(const mapping::Map& m, const geometry::Point& p) {
 }
 
 TEST(Modeller, ConcaveShapesAndOneSidedWallsDoNotSwallowFreeWater) {
-  const auto u = test::fly_survey(load("concave"), {{0, 0}, {70, 0}, {90, 0}, {90, -50}}, test::Survey{});
+  const auto u =
+      test::fly_survey(load("concave"), {{0, 0}, {70, 0}, {90, 0}, {90, -50}}, test::Survey{});
   EXPECT_FALSE(inside_any(u.map, {120, 0})) << "the inside of the U, seen free, was modelled solid";
   EXPECT_TRUE(inside_any(u.map, {135.3, 0})) << "the face of the U's base is missing";
   bool any_concave = false;
@@ -216,9 +218,9 @@ TEST(Modeller, ConcaveShapesAndOneSidedWallsDoNotSwallowFreeWater) {
 TEST(Modeller, WallsAtAnAngleToTheGridStayWhole) {
   // Echo cells of a slanted wall touch only diagonally; they must make one outline, not be
   // cut into pieces with all but the largest dropped.
-  for (const char* wall : {"[[80, -40], [81, -41], [141, 19], [140, 20]]",     // 45 deg
+  for (const char* wall : {"[[80, -40], [81, -41], [141, 19], [140, 20]]",        // 45 deg
                            "[[80, -40], [80.5, -41], [140.5, -11], [140, -10]]",  // 26.6 deg
-                           "[[88, -12], [89, -13], [104, 2], [103, 3]]"}) {  // 45 deg at ~95 m
+                           "[[88, -12], [89, -13], [104, 2], [103, 3]]"}) {       // 45 deg at ~95 m
     auto sc = scenario::load_scenario_text(std::string(R"(name: slant
 description: "a thin slanted wall"
 start_m: [0, 0]
@@ -228,10 +230,11 @@ obstacles:
   - name: wall
     points_m: )") + wall + "\n    known: false\n");
     const bool far = std::string(wall).find("[88") == 0;
-    const auto r = test::fly_survey(sc, far ? std::vector<Point>{{0, 0}, {4, 0}} : std::vector<Point>{{0, 0}, {50, 0}},
-                                    test::Survey{});
-    std::printf("[ measure ] slanted wall %s: %s; %zu obstacles\n", wall, mapping::to_string(r.eval).c_str(),
-                r.map.obstacles.size());
+    const auto r = test::fly_survey(
+        sc, far ? std::vector<Point>{{0, 0}, {4, 0}} : std::vector<Point>{{0, 0}, {50, 0}},
+        test::Survey{});
+    std::printf("[ measure ] slanted wall %s: %s; %zu obstacles\n", wall,
+                mapping::to_string(r.eval).c_str(), r.map.obstacles.size());
     EXPECT_GE(r.eval.covered_fraction, 0.95) << wall;
     EXPECT_LE(r.map.obstacles.size(), 2u) << wall;
   }

@@ -11,8 +11,8 @@ namespace {
 // A stall of the whole host is seen by every CPU's thread: one stall, spanning them all.
 // Stalls of one CPU at other times stay apart, in time order.
 TEST(StallMonitor, OverlappingStallsOfSeveralCpusAreOne) {
-  const auto m = merge_stalls({{10.035, 0.045}, {10.000, 0.040}, {10.030, 0.010}, {12.0, 0.025},
-                               {11.0, 0.021}});
+  const auto m = merge_stalls(
+      {{10.035, 0.045}, {10.000, 0.040}, {10.030, 0.010}, {12.0, 0.025}, {11.0, 0.021}});
   ASSERT_EQ(m.size(), 3u);
   EXPECT_DOUBLE_EQ(m[0].start_wall_s, 10.000);
   EXPECT_NEAR(m[0].duration_s, 0.080, 1e-12);  // 10.000 to 10.080
@@ -41,7 +41,8 @@ TEST(StallMonitor, WatchesEveryAllowedCpuOrFallsBackToOneThread) {
   }
   monitor.stop();
   EXPECT_EQ(monitor.threads(), 0u);
-  EXPECT_EQ(monitor.cpus_pinned(), fifo ? static_cast<std::size_t>(CPU_COUNT(&allowed)) : 0u);  // for the summary
+  EXPECT_EQ(monitor.cpus_pinned(),
+            fifo ? static_cast<std::size_t>(CPU_COUNT(&allowed)) : 0u);  // for the summary
 }
 
 // Every wake-up goes into its CPU's histogram, as cyclictest counts them; stalls (over the 20 ms

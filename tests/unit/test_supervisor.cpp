@@ -30,7 +30,8 @@ std::pair<int, int> rt_of(pid_t pid) {
 TEST(Supervisor, StartsAChildSchedFifoAtItsPriority) {
   sched_param probe{};
   probe.sched_priority = 3;
-  if (::sched_setscheduler(0, SCHED_FIFO, &probe) != 0) GTEST_SKIP() << "SCHED_FIFO needs root or CAP_SYS_NICE";
+  if (::sched_setscheduler(0, SCHED_FIFO, &probe) != 0)
+    GTEST_SKIP() << "SCHED_FIFO needs root or CAP_SYS_NICE";
   probe.sched_priority = 0;
   ASSERT_EQ(::sched_setscheduler(0, SCHED_OTHER, &probe), 0);
 

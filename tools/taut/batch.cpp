@@ -46,10 +46,10 @@ scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double cl
     f.seed = seed;
     f.obstacles = 4 + static_cast<int>(unit(rng) * 11);  // 4..14
     f.size_min_m = 10;
-    f.size_max_m = 20 + 30 * unit(rng);                   // up to 20..50 m across
+    f.size_max_m = 20 + 30 * unit(rng);  // up to 20..50 m across
     f.length_m = 400;
     f.width_m = 200;
-    p.current.speed_mps = 0.75 * unit(rng);               // up to half of c_u
+    p.current.speed_mps = 0.75 * unit(rng);  // up to half of c_u
     p.current.direction_deg = 360 * unit(rng);
     p.timeout_s = 1200;
     while (true) {
@@ -100,7 +100,8 @@ double optimal_time(const scenario::Mission& m) {
   return planning::time_to_disc(plan, m.scenario.goal, m.params.goal_tolerance_m);
 }
 
-void histogram(const std::vector<double>& ratios, const std::string& title, const std::string& path) {
+void histogram(const std::vector<double>& ratios, const std::string& title,
+               const std::string& path) {
   plot::Figure f(900, 500, title);
   f.set_labels("competitive ratio (online travel time / optimal travel time)", "missions");
   std::vector<double> finite;
@@ -120,7 +121,11 @@ void histogram(const std::vector<double>& ratios, const std::string& title, cons
   for (int i = 0; i < bins; ++i) {
     if (counts[i] == 0) continue;
     const double x0 = lo + i * w, x1 = x0 + w;
-    f.polygon({{x0, 0}, {x1, 0}, {x1, static_cast<double>(counts[i])}, {x0, static_cast<double>(counts[i])}}, bar);
+    f.polygon({{x0, 0},
+               {x1, 0},
+               {x1, static_cast<double>(counts[i])},
+               {x0, static_cast<double>(counts[i])}},
+              bar);
   }
   f.save_png(path + ".png");
   f.save_svg(path + ".svg");
@@ -188,7 +193,8 @@ int run_batch(const BatchOptions& o) {
       r.outcome = sr.outcome;
       r.travel_s = s.travel_time_s;
       r.optimal_s = optimal_time(m);
-      r.ratio = sr.outcome == "goal_reached" ? r.travel_s / r.optimal_s : std::numeric_limits<double>::infinity();
+      r.ratio = sr.outcome == "goal_reached" ? r.travel_s / r.optimal_s
+                                             : std::numeric_limits<double>::infinity();
       r.clearance_m = s.min_clearance_m;
       r.clearance_ok = s.clearance_ok;
       r.length_m = s.path_length_m;
@@ -213,8 +219,8 @@ int run_batch(const BatchOptions& o) {
   int success = 0, collisions = 0, timeouts = 0, too_close = 0;
   for (const auto& r : rows) {
     char b[512];
-    std::snprintf(b, sizeof b, "%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%d,%.2f,%.6f,%.2f\n", r.seed,
-                  r.obstacles, r.current_mps, r.current_deg, r.outcome.c_str(), r.travel_s,
+    std::snprintf(b, sizeof b, "%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%d,%.2f,%.6f,%.2f\n",
+                  r.seed, r.obstacles, r.current_mps, r.current_deg, r.outcome.c_str(), r.travel_s,
                   r.optimal_s, r.ratio, r.clearance_m, r.clearance_ok ? 1 : 0, r.length_m,
                   r.planner_p99_s, r.wall_s);
     csv << b;
@@ -233,26 +239,30 @@ int run_batch(const BatchOptions& o) {
   const double p50 = util::percentile(ratios, 0.5), p90 = util::percentile(ratios, 0.9);
   const double worst = ratios.empty() ? 0 : ratios.back();
   const auto pt = util::summarize(planner);
-  const double min_clear = clearances.empty() ? 0 : *std::min_element(clearances.begin(), clearances.end());
+  const double min_clear =
+      clearances.empty() ? 0 : *std::min_element(clearances.begin(), clearances.end());
   const std::string family = wall ? "long-wall family (Fig. 5)" : "random obstacle fields";
   histogram(ratios, "Competitive ratio, " + family + ", " + std::to_string(o.count) + " missions",
             o.out_dir + "/ratio_histogram");
   char b[1024];
-  std::snprintf(b, sizeof b,
-                "taut sim --batch: %d missions, %s, seeds %u..%u\n"
-                "  success %d (%.1f %%), collisions %d, timeouts %d, below the required clearance %d\n"
-                "  minimum clearance over all missions %.2f m (d_c %g m)\n"
-                "  competitive ratio (successful missions; travel time to the goal disc over the offline "
-                "optimum to it): min %.3f, p50 %.3f, p90 %.3f, max %.3f\n"
-                "  planner time over %zu cycles: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
-                o.count, family.c_str(), o.seed, o.seed + static_cast<std::uint32_t>(o.count) - 1,
-                success, o.count ? 100.0 * success / o.count : 0.0, collisions, timeouts, too_close, min_clear,
-                clearance, ratios.empty() ? 0.0 : ratios.front(), p50,
-                p90, worst, pt.count, pt.p50 * 1e3, pt.p99 * 1e3, pt.max * 1e3);
+  std::snprintf(
+      b, sizeof b,
+      "taut sim --batch: %d missions, %s, seeds %u..%u\n"
+      "  success %d (%.1f %%), collisions %d, timeouts %d, below the required clearance %d\n"
+      "  minimum clearance over all missions %.2f m (d_c %g m)\n"
+      "  competitive ratio (successful missions; travel time to the goal disc over the offline "
+      "optimum to it): min %.3f, p50 %.3f, p90 %.3f, max %.3f\n"
+      "  planner time over %zu cycles: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
+      o.count, family.c_str(), o.seed, o.seed + static_cast<std::uint32_t>(o.count) - 1, success,
+      o.count ? 100.0 * success / o.count : 0.0, collisions, timeouts, too_close, min_clear,
+      clearance, ratios.empty() ? 0.0 : ratios.front(), p50, p90, worst, pt.count, pt.p50 * 1e3,
+      pt.p99 * 1e3, pt.max * 1e3);
   std::string text = b;
-  text += wall ? "  distributions: wall 100 m ahead across the way, short end U(40, 300) m on a random side, "
+  text += wall ? "  distributions: wall 100 m ahead across the way, short end U(40, 300) m on a "
+                 "random side, "
                  "long end U(400, 2000) m; c_u 1.5 m/s, current 0.5144 m/s toward 180 deg\n"
-               : "  distributions: U{4..14} convex obstacles of 10 m to U(20, 50) m across in a 400 x 200 m "
+               : "  distributions: U{4..14} convex obstacles of 10 m to U(20, 50) m across in a "
+                 "400 x 200 m "
                  "field (start and goal 40 m clear); current U(0, 0.75) m/s toward U(0, 360) deg; "
                  "c_u 1.5 m/s\n";
   for (const auto& w : warnings) text += "  (every mission) " + w + "\n";

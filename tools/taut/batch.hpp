@@ -13,12 +13,12 @@ enum class BatchFamily { kRandom, kWall };
 
 struct BatchOptions {
   int count = 10;
-  std::uint32_t seed = 1;     // mission i uses seed + i
-  int jobs = 1;               // missions in parallel
+  std::uint32_t seed = 1;  // mission i uses seed + i
+  int jobs = 1;            // missions in parallel
   BatchFamily family = BatchFamily::kRandom;
   std::string out_dir = "runs/batch";
-  bool plots = false;         // also each mission's summary and plots in DIR/SEED/
-  double clearance_m = 0;     // d_c; 0: 10 m for random fields, 40 m (> 2 R_min, Remark 1) for walls
+  bool plots = false;      // also each mission's summary and plots in DIR/SEED/
+  double clearance_m = 0;  // d_c; 0: 10 m for random fields, 40 m (> 2 R_min, Remark 1) for walls
 };
 
 // Returns the exit code: 0 without collisions, 1 with any.

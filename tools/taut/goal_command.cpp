@@ -21,8 +21,10 @@ int goal(const std::vector<std::string>& args) {
       .option("speed", "MPS", "desired speed through water c_u [m/s]", "1.5")
       .option("tolerance", "M", "goal tolerance [m]", "5")
       .option("clearance", "M", "d_c: growth of obstacles into C-obstacles [m]", "5")
-      .option("current", "SPEED,DIR_DEG", "assumed current: speed [m/s] and the direction it flows "
-                                          "toward [deg, clockwise from north]", "0,0")
+      .option("current", "SPEED,DIR_DEG",
+              "assumed current: speed [m/s] and the direction it flows "
+              "toward [deg, clockwise from north]",
+              "0,0")
       .flag("estimate-current", "use the navigation's current estimate instead of the assumption")
       .option("for", "S", "stop after S wall seconds (default: until SIGINT)", "0");
   if (int rc = parse_or_exit(a, args, "taut goal --to X,Y [options]",
@@ -33,7 +35,8 @@ int goal(const std::vector<std::string>& args) {
   }
   double gx = 0, gy = 0, cv = 0, cdir = 0;
   if (!a.has("to") || !parse_pair(a.get("to"), gx, gy)) {
-    std::fprintf(stderr, "taut goal: --to X,Y is required, in metres (got '%s')\n", a.get("to").c_str());
+    std::fprintf(stderr, "taut goal: --to X,Y is required, in metres (got '%s')\n",
+                 a.get("to").c_str());
     return 2;
   }
   if (!parse_pair(a.get("current"), cv, cdir) || cv < 0) {
@@ -52,7 +55,8 @@ int goal(const std::vector<std::string>& args) {
     return 2;
   }
   if (!(speed > 0) || !(tolerance > 0) || !(clearance >= 0) || !(seconds >= 0)) {
-    std::fprintf(stderr, "taut goal: --speed and --tolerance must be > 0, --clearance and --for >= 0\n");
+    std::fprintf(stderr,
+                 "taut goal: --speed and --tolerance must be > 0, --clearance and --for >= 0\n");
     return 2;
   }
   try {
@@ -71,14 +75,18 @@ int goal(const std::vector<std::string>& args) {
     g.current_direction_rad(cdir * std::numbers::pi / 180.0);
     g.use_current_estimate(a.has("estimate-current"));
     writer.write(g, clock.now(), clock.now(), clock.now());
-    std::printf("MissionGoal '%s' published: goal (%g, %g), %g m/s, d_c %g m, current %g m/s toward %g deg\n",
-                g.mission_id().c_str(), gx, gy, speed, clearance, cv, cdir);
+    std::printf(
+        "MissionGoal '%s' published: goal (%g, %g), %g m/s, d_c %g m, current %g m/s toward %g "
+        "deg\n",
+        g.mission_id().c_str(), gx, gy, speed, clearance, cv, cdir);
     std::fflush(stdout);
-    const auto until = std::chrono::system_clock::now() + std::chrono::duration_cast<std::chrono::system_clock::duration>(
-                                                                std::chrono::duration<double>(seconds > 0 ? seconds : 1e9));
+    const auto until = std::chrono::system_clock::now() +
+                       std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                           std::chrono::duration<double>(seconds > 0 ? seconds : 1e9));
     while (!runtime::StopSignal::requested() && std::chrono::system_clock::now() < until) {
-      runtime::StopSignal::wait_until(std::min(until, std::chrono::system_clock::now() + std::chrono::seconds(1)),
-                                      [] { return false; });
+      runtime::StopSignal::wait_until(
+          std::min(until, std::chrono::system_clock::now() + std::chrono::seconds(1)),
+          [] { return false; });
     }
     writer.flush(0.5);
   } catch (const std::exception& e) {

@@ -5,10 +5,10 @@
 #include <set>
 
 #include "commands.hpp"
-#include "common/util/text.hpp"
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/reader.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/util/text.hpp"
 #include "tool_support.hpp"
 
 namespace taut::cli {
@@ -34,23 +34,22 @@ std::string key_of(const msg::Health& h) {
 }
 
 void print_table(const std::map<std::string, msg::Health>& latest, bool per_topic) {
-  std::printf("%-16s %-12s %7s %-12s %-16s %8s %8s %8s %8s %6s %5s %5s %5s %5s  %s\n",
-              "COMPONENT", "HOST", "PID", "STATE", "MODE", "CYCLES", "P50_MS", "P99_MS",
-              "MAX_MS", "DLMISS", "LIVE", "LOST", "REJ", "ERR", "LAST_ERROR");
+  std::printf("%-16s %-12s %7s %-12s %-16s %8s %8s %8s %8s %6s %5s %5s %5s %5s  %s\n", "COMPONENT",
+              "HOST", "PID", "STATE", "MODE", "CYCLES", "P50_MS", "P99_MS", "MAX_MS", "DLMISS",
+              "LIVE", "LOST", "REJ", "ERR", "LAST_ERROR");
   for (const auto& [key, h] : latest) {
     const Totals t = totals(h);
     std::string state(msg::enum_name(h.state()));
     if (state.rfind("STATE_", 0) == 0) state = state.substr(6);
-    std::printf("%-16s %-12s %7u %-12s %-16s %8llu %8.3f %8.3f %8.3f %6llu %5llu %5llu %5llu %5llu  %s\n",
-                h.component_name().c_str(), h.host().substr(0, 12).c_str(), h.pid(),
-                state.c_str(), h.mode().empty() ? "-" : h.mode().c_str(),
-                static_cast<unsigned long long>(h.cycles()), h.cycle_p50_s() * 1e3,
-                h.cycle_p99_s() * 1e3, h.cycle_max_s() * 1e3,
-                static_cast<unsigned long long>(t.deadline_misses),
-                static_cast<unsigned long long>(t.liveliness),
-                static_cast<unsigned long long>(t.lost), static_cast<unsigned long long>(t.rejected),
-                static_cast<unsigned long long>(h.errors()),
-                h.last_error().empty() ? "-" : h.last_error().c_str());
+    std::printf(
+        "%-16s %-12s %7u %-12s %-16s %8llu %8.3f %8.3f %8.3f %6llu %5llu %5llu %5llu %5llu  %s\n",
+        h.component_name().c_str(), h.host().substr(0, 12).c_str(), h.pid(), state.c_str(),
+        h.mode().empty() ? "-" : h.mode().c_str(), static_cast<unsigned long long>(h.cycles()),
+        h.cycle_p50_s() * 1e3, h.cycle_p99_s() * 1e3, h.cycle_max_s() * 1e3,
+        static_cast<unsigned long long>(t.deadline_misses),
+        static_cast<unsigned long long>(t.liveliness), static_cast<unsigned long long>(t.lost),
+        static_cast<unsigned long long>(t.rejected), static_cast<unsigned long long>(h.errors()),
+        h.last_error().empty() ? "-" : h.last_error().c_str());
     if (!h.latencies().empty()) {  // latencies (wall) and ages (sim) of what it publishes
       std::printf("    ms p50/p99/max:");
       for (const auto& l : h.latencies()) {
@@ -61,15 +60,15 @@ void print_table(const std::map<std::string, msg::Health>& latest, bool per_topi
     }
     if (per_topic) {
       for (const auto& e : h.topics()) {
-        std::printf("    %-6s %-24s matched %u samples %llu deadline %.0fms misses %llu max_gap %.0fms "
-                    "liveliness %llu lost %llu rejected %llu age %.3fs\n",
-                    e.is_writer() ? "out" : "in", e.topic().c_str(), e.matched(),
-                    static_cast<unsigned long long>(e.samples()), e.deadline_s() * 1e3,
-                    static_cast<unsigned long long>(e.deadline_misses()),
-                    e.max_gap_s() * 1e3,
-                    static_cast<unsigned long long>(e.liveliness_changes()),
-                    static_cast<unsigned long long>(e.lost()),
-                    static_cast<unsigned long long>(e.rejected()), e.last_sample_age_s());
+        std::printf(
+            "    %-6s %-24s matched %u samples %llu deadline %.0fms misses %llu max_gap %.0fms "
+            "liveliness %llu lost %llu rejected %llu age %.3fs\n",
+            e.is_writer() ? "out" : "in", e.topic().c_str(), e.matched(),
+            static_cast<unsigned long long>(e.samples()), e.deadline_s() * 1e3,
+            static_cast<unsigned long long>(e.deadline_misses()), e.max_gap_s() * 1e3,
+            static_cast<unsigned long long>(e.liveliness_changes()),
+            static_cast<unsigned long long>(e.lost()),
+            static_cast<unsigned long long>(e.rejected()), e.last_sample_age_s());
       }
     }
   }
@@ -80,7 +79,8 @@ void print_table(const std::map<std::string, msg::Health>& latest, bool per_topi
 int health(const std::vector<std::string>& args) {
   util::Args a;
   a.option("wait", "S", "collect Health samples this long, seconds", "2.5")
-      .option("expect", "NAME[,NAME]", "return as soon as these components report past configuration")
+      .option("expect", "NAME[,NAME]",
+              "return as soon as these components report past configuration")
       .flag("topics", "also show each component's per-topic counters")
       .flag("json", "print the latest Health sample of each component as JSON lines")
       .flag("watch", "reprint the table every second until stopped");

@@ -43,10 +43,11 @@ int launch_system(const std::vector<std::string>& args) {
   a.positional("FILE", "system description (YAML), e.g. deploy/systems/local.yaml")
       .option("machine", "NAME", "which machine of the file this is (needed if it has several)")
       .option("log-dir", "DIR", "also write each process's output to DIR/NAME.log")
-      .option("epoch", "S", "shared epoch of sim time, Unix seconds (0: now); give every "
-                            "machine of one system the same value", "0")
-      .option("for", "S", "stop everything after S wall seconds (0: run until SIGINT/SIGTERM)",
+      .option("epoch", "S",
+              "shared epoch of sim time, Unix seconds (0: now); give every "
+              "machine of one system the same value",
               "0")
+      .option("for", "S", "stop everything after S wall seconds (0: run until SIGINT/SIGTERM)", "0")
       .flag("quiet", "do not copy the processes' output to stdout")
       .flag("print-example", "print an example system description and exit");
   if (int rc = parse_or_exit(a, args, "taut launch FILE [options]",
@@ -96,10 +97,11 @@ int launch_system(const std::vector<std::string>& args) {
     std::fprintf(stderr, "taut launch: %s\n", e.what());
     return 2;
   }
-  std::printf("taut launch: %s, machine %s: %zu processes on domain %d at warp %s\n",
-              system.params.name.c_str(), a.get("machine").empty() ? system.params.machines[0].name.c_str()
-                                                                   : a.get("machine").c_str(),
-              children.size(), system.params.domain, config::format_number(system.params.warp).c_str());
+  std::printf(
+      "taut launch: %s, machine %s: %zu processes on domain %d at warp %s\n",
+      system.params.name.c_str(),
+      a.get("machine").empty() ? system.params.machines[0].name.c_str() : a.get("machine").c_str(),
+      children.size(), system.params.domain, config::format_number(system.params.warp).c_str());
   std::fflush(stdout);
   sup.start();
   const double run_for = a.get_double("for");

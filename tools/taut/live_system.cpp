@@ -12,8 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <optional>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -49,13 +49,14 @@ void write_file(const std::string& path, const std::string& text) {
 void write_configs(const std::string& dir, const scenario::Mission& m, std::uint32_t seed,
                    const std::string& runner) {
   for (const char* c : kComponentNames) {
-    const std::string program = launch::find_program(std::string("taut-") + c, {launch::self_dir()});
+    const std::string program =
+        launch::find_program(std::string("taut-") + c, {launch::self_dir()});
     if (program.empty()) throw std::runtime_error(std::string("taut-") + c + " not found");
     YAML::Emitter e;
     e << mission_config(c, capture("'" + program + "' --print-example-config"), m, seed);
-    write_file(dir + "/config/" + c + ".yaml", "# taut-" + std::string(c) + " config written by `taut " +
-                                                   runner + "` for mission " + m.params.name +
-                                                   "\n" + e.c_str() + "\n");
+    write_file(dir + "/config/" + c + ".yaml",
+               "# taut-" + std::string(c) + " config written by `taut " + runner +
+                   "` for mission " + m.params.name + "\n" + e.c_str() + "\n");
   }
 }
 
@@ -64,17 +65,22 @@ void write_configs(const std::string& dir, const scenario::Mission& m, std::uint
 // perception frame on each core then never holds the autopilot back.
 int component_rt_priority(const std::string& component, int base) {
   if (base <= 0) return 0;
-  const int offset = component == "vehicle" || component == "autopilot" ? 10 : component == "planner" ? 5 : 0;
+  const int offset = component == "vehicle" || component == "autopilot" ? 10
+                     : component == "planner"                           ? 5
+                                                                        : 0;
   return std::min(98, base + offset);
 }
 
 std::string system_yaml(const std::string& name, const std::string& runner, int domain, double warp,
-                        const std::string& qos, const std::string& profile, int nice, int rt_priority) {
+                        const std::string& qos, const std::string& profile, int nice,
+                        int rt_priority) {
   std::ostringstream o;
-  o << "# The system `taut " << runner << "` launched (relaunch it with `taut launch system.yaml`).\n"
-    << "name: " << name << "\ndomain: " << domain << "\nqos_file: \"" << qos << "\"\nwarp: "
-    << config::format_number(warp) << "\nparticipant_profile: " << profile << "\n"
-    << "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: 11811}\n"
+  o << "# The system `taut " << runner
+    << "` launched (relaunch it with `taut launch system.yaml`).\n"
+    << "name: " << name << "\ndomain: " << domain << "\nqos_file: \"" << qos
+    << "\"\nwarp: " << config::format_number(warp) << "\nparticipant_profile: " << profile << "\n"
+    << "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: "
+       "11811}\n"
     << "restart: {backoff_initial_s: 0.5, backoff_max_s: 4, stable_after_s: 30, max_restarts: 5}\n"
     << "machines:\n  - name: local\n    components:\n";
   for (const char* c : kComponentNames) {
@@ -97,9 +103,9 @@ struct Watch {
   double planner_time_s = 0;
   std::map<std::string, msg::Health> health;  // latest per component
   bool flying = false;
-  double goal_stamp_s = -1;          // the MissionGoal of the leg flying
+  double goal_stamp_s = -1;  // the MissionGoal of the leg flying
   scenario::MissionParams params;
-  std::optional<Judged> ended;       // the leg's end, as the vehicle judged the truth
+  std::optional<Judged> ended;  // the leg's end, as the vehicle judged the truth
   std::function<void(const msg::Health&)> on_health;
 
   void operator()(const msg::VehicleState& s) {
@@ -142,7 +148,8 @@ std::string recorder_profile(const util::Args& a) {
   const auto o = runtime::runtime_options(a).participant;
   // Only our own QoS file is known to define taut.participant.udp.
   const bool ours = o.qos_file.empty() || o.qos_file == dds::default_qos_file();
-  return ours && (o.profile == "taut.participant" || o.profile.empty()) ? "taut.participant.udp" : o.profile;
+  return ours && (o.profile == "taut.participant" || o.profile.empty()) ? "taut.participant.udp"
+                                                                        : o.profile;
 }
 
 namespace {
@@ -290,7 +297,8 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
     const int fifo = o.rt_priority > 1 ? o.rt_priority - 1 : 0;
     ScopedFifo raised(fifo);
     if (fifo > 0 && !raised.raised()) {
-      std::fprintf(stderr, "taut %s: warning: recorder at normal priority (SCHED_FIFO %d refused)\n",
+      std::fprintf(stderr,
+                   "taut %s: warning: recorder at normal priority (SCHED_FIFO %d refused)\n",
                    o.runner.c_str(), fifo);
     }
     m.participant = std::make_unique<dds::Participant>(recorder_opts);
@@ -298,7 +306,8 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   }
   recorder_opts.name += "-goal";
   m.goal_participant = std::make_unique<dds::Participant>(recorder_opts);
-  m.goal_writer = std::make_unique<dds::Writer<msg::MissionGoal>>(*m.goal_participant, dds::topics::kMissionGoal);
+  m.goal_writer = std::make_unique<dds::Writer<msg::MissionGoal>>(*m.goal_participant,
+                                                                  dds::topics::kMissionGoal);
 
   launch::Supervisor::Options so;
   so.output = o.show_logs ? stdout : nullptr;
@@ -306,8 +315,11 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   m.sup = std::make_unique<launch::Supervisor>(so);
   for (auto& c : launch::machine_children(system, lo)) m.sup->add(c);
   // Above every component (SCHED_FIFO 1 still outranks components at a niceness).
-  if (!m.stall_monitor.start(o.rt_priority > 0 ? component_rt_priority("vehicle", o.rt_priority) + 1 : 1)) {
-    std::fprintf(stderr, "taut %s: warning: the host stall monitor runs as one thread without SCHED_FIFO (refused)\n",
+  if (!m.stall_monitor.start(o.rt_priority > 0 ? component_rt_priority("vehicle", o.rt_priority) + 1
+                                               : 1)) {
+    std::fprintf(stderr,
+                 "taut %s: warning: the host stall monitor runs as one thread without SCHED_FIFO "
+                 "(refused)\n",
                  o.runner.c_str());
   }
   m.sup->start();
@@ -360,10 +372,11 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   m.db->set_meta("goal_sim_s", config::format_number(r.goal_sim_s));
   m.db->set_meta("goal_wall_s", std::to_string(wall_now()));
   m.db->set_meta("harness_cpu_goal_s", std::to_string(runtime::process_usage().cpu_s));
-  std::printf("  %sgoal (%g, %g) sent at sim %.1f s; d_c %g m, %g m/s, current %g m/s toward %g deg\n",
-              m.o.label.empty() ? "" : (m.o.label + ": ").c_str(), leg.scenario.goal.x(),
-              leg.scenario.goal.y(), r.goal_sim_s, mp.clearance_m, mp.speed_mps,
-              mp.current.speed_mps, mp.current.direction_deg);
+  std::printf(
+      "  %sgoal (%g, %g) sent at sim %.1f s; d_c %g m, %g m/s, current %g m/s toward %g deg\n",
+      m.o.label.empty() ? "" : (m.o.label + ": ").c_str(), leg.scenario.goal.x(),
+      leg.scenario.goal.y(), r.goal_sim_s, mp.clearance_m, mp.speed_mps, mp.current.speed_mps,
+      mp.current.direction_deg);
   std::fflush(stdout);
 
   const bool tty = ::isatty(1);
@@ -371,7 +384,8 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   auto last_commit = std::chrono::steady_clock::now();
   while (r.outcome.empty()) {
     const double t = m.clock.now() - r.goal_sim_s;
-    const bool paused = t >= m.o.pause_recorder_at_s && t < m.o.pause_recorder_at_s + m.o.pause_recorder_for_s;
+    const bool paused =
+        t >= m.o.pause_recorder_at_s && t < m.o.pause_recorder_at_s + m.o.pause_recorder_for_s;
     if (paused) {
       // The samples wait in the readers, and what overflows is lost.
       std::this_thread::sleep_for(Impl::kPumpPeriod);
@@ -380,7 +394,8 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
     }
     // A transaction per half second: a crash loses at most that much of the recording, and
     // each commit rewrites the table's last pages and takes the file's locks.
-    if (const auto now = std::chrono::steady_clock::now(); now - last_commit >= std::chrono::milliseconds(500)) {
+    if (const auto now = std::chrono::steady_clock::now();
+        now - last_commit >= std::chrono::milliseconds(500)) {
       m.db->commit();
       last_commit = now;
     }
@@ -404,13 +419,13 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
       const auto& s = m.watch.state;
       const double dist = std::hypot(s.truth().x_m() - leg.scenario.goal.x(),
                                      s.truth().y_m() - leg.scenario.goal.y());
-      std::printf("%s%s%st %7.1f s  to goal %6.1f m  u %4.2f m/s  psi %6.1f deg  misses %llu  "
-                  "plan %5.2f ms  %s%s",
-                  tty ? "\r\033[K  " : "  ", m.o.label.c_str(), m.o.label.empty() ? "" : "  ", t,
-                  dist, s.u_mps(), s.truth().psi_rad() / kDeg,
-                  static_cast<unsigned long long>(m.watch.deadline_misses()),
-                  m.watch.planner_time_s * 1e3, std::string(msg::enum_name(m.watch.status)).c_str(),
-                  tty ? "" : "\n");
+      std::printf(
+          "%s%s%st %7.1f s  to goal %6.1f m  u %4.2f m/s  psi %6.1f deg  misses %llu  "
+          "plan %5.2f ms  %s%s",
+          tty ? "\r\033[K  " : "  ", m.o.label.c_str(), m.o.label.empty() ? "" : "  ", t, dist,
+          s.u_mps(), s.truth().psi_rad() / kDeg,
+          static_cast<unsigned long long>(m.watch.deadline_misses()), m.watch.planner_time_s * 1e3,
+          std::string(msg::enum_name(m.watch.status)).c_str(), tty ? "" : "\n");
       std::fflush(stdout);
     }
   }

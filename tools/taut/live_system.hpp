@@ -23,22 +23,22 @@ struct LegResult {
 };
 
 // The recorder's participant profile from --recorder-profile: by default, with the components
-// on the default profile (shared memory and loopback UDP) of our QoS file, loopback UDP only. A shared-memory
-// reader shares a lock with each writer (its port), and the recorder runs below the components'
-// SCHED_FIFO: a writer waiting on a port the preempted recorder holds is late (priority
+// on the default profile (shared memory and loopback UDP) of our QoS file, loopback UDP only. A
+// shared-memory reader shares a lock with each writer (its port), and the recorder runs below the
+// components' SCHED_FIFO: a writer waiting on a port the preempted recorder holds is late (priority
 // inversion). Over UDP a writer never waits on the recorder.
 std::string recorder_profile(const util::Args& a);
 
 class LiveSystem {
  public:
   struct Options {
-    std::string dir;         // config/, logs/ and system.yaml are written here
-    std::uint32_t seed = 0;  // non-zero: replaces every random seed in the configs
-    int nice = -5;           // niceness of the component processes
-    int rt_priority = 20;    // 1-99: SCHED_FIFO for the component processes (0: normal)
-    bool show_logs = false;  // also copy the components' output to stdout
-    std::string runner = "run";  // recorded as the recordings' "runner"
-    std::string label;       // progress line prefix, e.g. "leg 3"
+    std::string dir;               // config/, logs/ and system.yaml are written here
+    std::uint32_t seed = 0;        // non-zero: replaces every random seed in the configs
+    int nice = -5;                 // niceness of the component processes
+    int rt_priority = 20;          // 1-99: SCHED_FIFO for the component processes (0: normal)
+    bool show_logs = false;        // also copy the components' output to stdout
+    std::string runner = "run";    // recorded as the recordings' "runner"
+    std::string label;             // progress line prefix, e.g. "leg 3"
     std::string recorder_profile;  // participant profile of the recorder (empty: the system's)
     // Fault injection: the recorder takes nothing for this long [s, sim] from this long after
     // the goal (0: never).

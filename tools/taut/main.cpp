@@ -77,8 +77,9 @@ int main(int argc, char** argv) {
   if (cmd == "export") return taut::cli::export_run({args.begin() + 1, args.end()});
   if (cmd == "scenario") {
     if (args.size() >= 2 && is_help(args[1])) {
-      std::cout << "usage: taut scenario random [options]: write a random obstacle field (seeded) as a "
-                   "scenario file (taut scenario random --help for its options)\n";
+      std::cout
+          << "usage: taut scenario random [options]: write a random obstacle field (seeded) as a "
+             "scenario file (taut scenario random --help for its options)\n";
       return 0;
     }
     if (args.size() < 2 || args[1] != "random") {

@@ -45,7 +45,8 @@ YAML::Node mission_config(const std::string& name, const std::string& example_ya
   return y;
 }
 
-std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s, const scenario::MissionParams& p) {
+std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s,
+                             const scenario::MissionParams& p) {
   if (s.goal_stamp_s() != goal_stamp_s) return std::nullopt;  // judged against another goal
   const double hit = s.collided_s(), reached = s.goal_reached_s();
   if (hit >= 0 && (reached < 0 || hit <= reached)) {
@@ -55,7 +56,9 @@ std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s, co
                   hit};
   }
   if (reached >= 0) {
-    return Judged{"goal_reached", "within " + config::format_number(p.goal_tolerance_m) + " m of the goal", reached};
+    return Judged{"goal_reached",
+                  "within " + config::format_number(p.goal_tolerance_m) + " m of the goal",
+                  reached};
   }
   return std::nullopt;
 }

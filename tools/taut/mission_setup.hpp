@@ -38,8 +38,9 @@ scenario::Mission return_leg(const scenario::Mission& m);
 struct Judged {
   std::string outcome;  // goal_reached or collision
   std::string reason;
-  double at_s = 0;      // [s, sim time] when
+  double at_s = 0;  // [s, sim time] when
 };
-std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s, const scenario::MissionParams& p);
+std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s,
+                             const scenario::MissionParams& p);
 
 }  // namespace taut::cli

@@ -21,15 +21,18 @@ int plan(const std::vector<std::string>& args) {
   a.option("scenario", "FILE", "scenario with the obstacles (required)")
       .option("from", "X,Y", "start [north, east] in metres (default: the scenario's start)")
       .option("to", "X,Y", "goal [north, east] in metres (default: the scenario's goal)")
-      .option("current", "SPEED,DIR_DEG", "current speed [m/s] and the direction it flows toward "
-                                          "[deg, clockwise from north]", "0,0")
+      .option("current", "SPEED,DIR_DEG",
+              "current speed [m/s] and the direction it flows toward "
+              "[deg, clockwise from north]",
+              "0,0")
       .option("speed", "MPS", "vehicle speed through water c_u [m/s]", "1.5")
       .option("clearance", "M", "d_c: growth of the obstacles into C-obstacles [m]", "5")
       .flag("json", "print the plan as one JSON object");
-  if (int rc = parse_or_exit(a, args, "taut plan --scenario FILE [options]",
-                             "Plans once on a scenario's obstacles, treated as fully known, and prints "
-                             "the path, its cost, the graph size and the planning time.",
-                             false);
+  if (int rc =
+          parse_or_exit(a, args, "taut plan --scenario FILE [options]",
+                        "Plans once on a scenario's obstacles, treated as fully known, and prints "
+                        "the path, its cost, the graph size and the planning time.",
+                        false);
       rc >= 0) {
     return rc;
   }
@@ -53,14 +56,16 @@ int plan(const std::vector<std::string>& args) {
   double x, y, cv = 0, dir = 0;
   if (a.has("from")) {
     if (!parse_pair(a.get("from"), x, y)) {
-      std::fprintf(stderr, "taut plan: --from: expected X,Y in metres, got '%s'\n", a.get("from").c_str());
+      std::fprintf(stderr, "taut plan: --from: expected X,Y in metres, got '%s'\n",
+                   a.get("from").c_str());
       return 2;
     }
     pr.start = {x, y};
   }
   if (a.has("to")) {
     if (!parse_pair(a.get("to"), x, y)) {
-      std::fprintf(stderr, "taut plan: --to: expected X,Y in metres, got '%s'\n", a.get("to").c_str());
+      std::fprintf(stderr, "taut plan: --to: expected X,Y in metres, got '%s'\n",
+                   a.get("to").c_str());
       return 2;
     }
     pr.goal = {x, y};
@@ -105,14 +110,20 @@ int plan(const std::vector<std::string>& args) {
     field("status", std::string_view(planning::status_name(p.status)));
     field("reason", std::string_view(p.reason));
     j.key("cost_s");
-    if (std::isfinite(p.cost_s) && p.status != planning::Status::kNoPath) j.value(p.cost_s); else j.null();
+    if (std::isfinite(p.cost_s) && p.status != planning::Status::kNoPath)
+      j.value(p.cost_s);
+    else
+      j.null();
     field("length_m", p.length_m);
     field("first_heading_deg", p.first_heading_rad * 180.0 / std::numbers::pi);
     field("graph_nodes", static_cast<std::uint64_t>(p.graph_nodes));
     field("graph_links_evaluated", static_cast<std::uint64_t>(p.graph_edges));
     field("cb_vertices", static_cast<std::uint64_t>(geometry::vertex_count(pr.cb)));
     j.key("min_fillet_radius_m");
-    if (std::isfinite(p.min_fillet_radius_m)) j.value(p.min_fillet_radius_m); else j.null();
+    if (std::isfinite(p.min_fillet_radius_m))
+      j.value(p.min_fillet_radius_m);
+    else
+      j.null();
     field("planning_time_s", plan_s);
     field("growth_time_s", grow_s);
     j.key("path");
@@ -135,8 +146,8 @@ int plan(const std::vector<std::string>& args) {
       std::printf("path (north, east) [m]:\n  %.2f, %.2f\n", p.segments.front().start.x(),
                   p.segments.front().start.y());
       for (const auto& s : p.segments) {
-        std::printf("  %.2f, %.2f   (%.1f m, %.1f s%s)\n", s.end.x(), s.end.y(), s.length_m, s.travel_time_s,
-                    s.along_obstacle ? ", along an obstacle" : "");
+        std::printf("  %.2f, %.2f   (%.1f m, %.1f s%s)\n", s.end.x(), s.end.y(), s.length_m,
+                    s.travel_time_s, s.along_obstacle ? ", along an obstacle" : "");
       }
     }
     if (!p.segments.empty()) {
@@ -144,15 +155,14 @@ int plan(const std::vector<std::string>& args) {
                   p.first_heading_rad * 180.0 / std::numbers::pi);
     }
     if (std::isfinite(p.min_fillet_radius_m)) {
-      std::printf("tightest corner: an arc of radius %.1f m fits (compare R_min)\n", p.min_fillet_radius_m);
+      std::printf("tightest corner: an arc of radius %.1f m fits (compare R_min)\n",
+                  p.min_fillet_radius_m);
     }
     std::printf("graph: %zu nodes, %zu links evaluated; C-obstacles: %zu vertices (d_c %g m)\n",
                 p.graph_nodes, p.graph_edges, geometry::vertex_count(pr.cb), clearance);
     std::printf("time: planning %.3f ms, growth %.3f ms\n", plan_s * 1e3, grow_s * 1e3);
   }
-  return p.status != planning::Status::kNoPath
-             ? 0
-             : 1;
+  return p.status != planning::Status::kNoPath ? 0 : 1;
 }
 
 }  // namespace taut::cli

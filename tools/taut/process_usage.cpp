@@ -30,7 +30,8 @@ bool usage_of(const msg::Health& h, double t_s, UsageSample& out) {
 }
 
 namespace {
-std::map<std::string, std::vector<const UsageSample*>> by_component(const std::vector<UsageSample>& samples) {
+std::map<std::string, std::vector<const UsageSample*>> by_component(
+    const std::vector<UsageSample>& samples) {
   std::map<std::string, std::vector<const UsageSample*>> out;
   for (const auto& s : samples) out[s.component].push_back(&s);
   for (auto& [name, v] : out) {
@@ -40,7 +41,8 @@ std::map<std::string, std::vector<const UsageSample*>> by_component(const std::v
 }
 }  // namespace
 
-std::vector<UsageSummary> summarize_usage(const std::vector<UsageSample>& samples, double warm_up_s) {
+std::vector<UsageSummary> summarize_usage(const std::vector<UsageSample>& samples,
+                                          double warm_up_s) {
   std::vector<UsageSummary> out;
   for (const auto& [name, all] : by_component(samples)) {
     UsageSummary u;
@@ -87,7 +89,8 @@ std::vector<UsageSummary> summarize_usage(const std::vector<UsageSample>& sample
 
 std::string usage_table(const std::vector<UsageSummary>& s) {
   std::string out =
-      "    process          host          pid  CPU %  RSS first   last    max MiB  growth MiB/h  fit from\n";
+      "    process          host          pid  CPU %  RSS first   last    max MiB  growth MiB/h  "
+      "fit from\n";
   char b[256];
   for (const auto& u : s) {
     std::snprintf(b, sizeof b, "    %-16s %-12s %5u %6.1f %10.1f %6.1f %6.1f %+13.2f  %6.0f s%s\n",
@@ -105,18 +108,20 @@ void write_usage_csv(const std::vector<UsageSample>& samples, const std::string&
   f << "t_s,component,host,pid,cpu_s,rss_kib\n";
   char b[256];
   for (const auto& s : samples) {
-    std::snprintf(b, sizeof b, "%.3f,%s,%s,%u,%.3f,%.0f\n", s.t_s, s.component.c_str(), s.host.c_str(),
-                  s.pid, s.cpu_s, s.rss_kib);
+    std::snprintf(b, sizeof b, "%.3f,%s,%s,%u,%.3f,%.0f\n", s.t_s, s.component.c_str(),
+                  s.host.c_str(), s.pid, s.cpu_s, s.rss_kib);
     f << b;
   }
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-std::vector<std::string> draw_usage_plots(const std::vector<UsageSample>& samples, const std::string& dir) {
+std::vector<std::string> draw_usage_plots(const std::vector<UsageSample>& samples,
+                                          const std::string& dir) {
   using plot::Points;
   using plot::Style;
-  const plot::Color palette[] = {{0.12, 0.47, 0.71, 1}, {1.0, 0.5, 0.05, 1}, {0.17, 0.63, 0.17, 1},
-                                 {0.84, 0.15, 0.16, 1}, {0.58, 0.4, 0.74, 1}, {0.55, 0.34, 0.29, 1}};
+  const plot::Color palette[] = {{0.12, 0.47, 0.71, 1}, {1.0, 0.5, 0.05, 1},
+                                 {0.17, 0.63, 0.17, 1}, {0.84, 0.15, 0.16, 1},
+                                 {0.58, 0.4, 0.74, 1},  {0.55, 0.34, 0.29, 1}};
   plot::Figure rss(1100, 500, "Resident memory of each process");
   rss.set_labels("time since the soak started [min, wall]", "RSS [MiB]");
   plot::Figure cpu(1100, 500, "CPU of each process (10 s windows; 100 % = one core)");
@@ -148,7 +153,8 @@ std::vector<std::string> draw_usage_plots(const std::vector<UsageSample>& sample
   }
   rss.set_limits(0, t_max, 0, rss_max * 1.15, false);
   cpu.set_limits(0, t_max, 0, cpu_max * 1.15, false);
-  std::vector<std::string> files{dir + "/rss.png", dir + "/rss.svg", dir + "/cpu.png", dir + "/cpu.svg"};
+  std::vector<std::string> files{dir + "/rss.png", dir + "/rss.svg", dir + "/cpu.png",
+                                 dir + "/cpu.svg"};
   rss.save_png(files[0]);
   rss.save_svg(files[1]);
   cpu.save_png(files[2]);

@@ -24,8 +24,8 @@ bool usage_of(const msg::Health& h, double t_s, UsageSample& out);
 
 struct UsageSummary {
   std::string component, host;
-  std::uint32_t pid = 0;   // the last incarnation's (the totals are over it)
-  int incarnations = 0;    // pids seen
+  std::uint32_t pid = 0;  // the last incarnation's (the totals are over it)
+  int incarnations = 0;   // pids seen
   std::size_t samples = 0;
   double span_s = 0;       // [s, wall] first to last sample
   double cpu_percent = 0;  // CPU time / wall time over the span, 100 = one core
@@ -36,12 +36,14 @@ struct UsageSummary {
 
 // One summary per component, by name. The fit skips samples before `warm_up_s` unless fewer
 // than ten would remain (then it uses them all and says so in fit_from_s).
-std::vector<UsageSummary> summarize_usage(const std::vector<UsageSample>& samples, double warm_up_s);
+std::vector<UsageSummary> summarize_usage(const std::vector<UsageSample>& samples,
+                                          double warm_up_s);
 
 std::string usage_table(const std::vector<UsageSummary>& s);
 // processes.csv: t_s,component,host,pid,cpu_s,rss_kib. Throws std::runtime_error naming the file.
 void write_usage_csv(const std::vector<UsageSample>& samples, const std::string& path);
 // rss.png/svg (RSS over time) and cpu.png/svg (CPU % over 10 s windows) in `dir`; their paths.
-std::vector<std::string> draw_usage_plots(const std::vector<UsageSample>& samples, const std::string& dir);
+std::vector<std::string> draw_usage_plots(const std::vector<UsageSample>& samples,
+                                          const std::string& dir);
 
 }  // namespace taut::cli

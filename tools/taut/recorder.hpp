@@ -120,7 +120,7 @@ class Recorder {
              Topic<msg::PlannedPath>, Topic<msg::ActuatorCommand>, Topic<msg::MissionGoal>,
              Topic<msg::Health>>
       readers_;
-  recording::Record record_;  // reused: its buffer keeps its capacity
+  recording::Record record_;                              // reused: its buffer keeps its capacity
   std::map<std::string, recording::Record> last_health_;  // per host/component: its newest process
   std::uint64_t recorded_ = 0;
 };

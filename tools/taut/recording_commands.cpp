@@ -20,7 +20,8 @@ namespace {
 
 std::string db_path(const std::string& run) {
   const std::string suffix = ".sqlite";
-  if (run.size() > suffix.size() && run.compare(run.size() - suffix.size(), suffix.size(), suffix) == 0) {
+  if (run.size() > suffix.size() &&
+      run.compare(run.size() - suffix.size(), suffix.size(), suffix) == 0) {
     return run;
   }
   return run + "/recording.sqlite";
@@ -112,9 +113,11 @@ int export_run(const std::vector<std::string>& args) {
   const std::string topic = a.get("topic");
   const auto* spec = dds::find_topic(topic);
   if (!spec) {
-    std::fprintf(stderr, "taut export: --topic: unknown topic '%s' (Taut topics: taut/vehicle_state, "
-                         "taut/sonar_image, taut/obstacle_map, taut/planned_path, "
-                         "taut/actuator_command, taut/mission_goal, taut/health)\n", topic.c_str());
+    std::fprintf(stderr,
+                 "taut export: --topic: unknown topic '%s' (Taut topics: taut/vehicle_state, "
+                 "taut/sonar_image, taut/obstacle_map, taut/planned_path, "
+                 "taut/actuator_command, taut/mission_goal, taut/health)\n",
+                 topic.c_str());
     return 2;
   }
   try {
@@ -158,7 +161,8 @@ int export_run(const std::vector<std::string>& args) {
                  topic.c_str());
     if (undecodable) {
       std::fprintf(stderr, "taut export: %llu recorded payloads did not decode as %s\n",
-                   static_cast<unsigned long long>(undecodable), std::string(spec->type_name).c_str());
+                   static_cast<unsigned long long>(undecodable),
+                   std::string(spec->type_name).c_str());
       return 1;
     }
   } catch (const std::exception& e) {
@@ -173,8 +177,10 @@ int replay_run(const std::vector<std::string>& args) {
   a.positional("RUN", "run folder (or its recording.sqlite)")
       .option("speed", "X", "replay X times as fast as recorded (wall time)", "1")
       .option("topics", "T[,T]", "replay only these topics (default: all but taut/health)")
-      .option("delay", "S", "wall seconds between creating the writers and the first sample, "
-                            "so readers can match", "1");
+      .option("delay", "S",
+              "wall seconds between creating the writers and the first sample, "
+              "so readers can match",
+              "1");
   if (int rc = parse_or_exit(a, args, "taut replay RUN [options]",
                              "Republishes a run's recording on a DDS domain with its recorded "
                              "timing, headers and stamps as they were, for monitors and "
@@ -230,8 +236,9 @@ int replay_run(const std::vector<std::string>& args) {
       if (first_rx < 0) first_rx = r.reception_s;
       const auto due = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                 std::chrono::duration<double>((r.reception_s - first_rx) / speed));
-      runtime::StopSignal::wait_until(std::chrono::system_clock::now() + (due - std::chrono::steady_clock::now()),
-                                      [] { return false; });
+      runtime::StopSignal::wait_until(
+          std::chrono::system_clock::now() + (due - std::chrono::steady_clock::now()),
+          [] { return false; });
       (w->second(r) ? sent : failed)++;
       return true;
     });

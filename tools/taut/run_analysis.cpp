@@ -8,10 +8,10 @@
 #include <sstream>
 #include <tuple>
 
-#include "common/dds/cdr.hpp"
-#include "common/dds/msg_codec.hpp"
-#include "common/dds/endpoint.hpp"
 #include "common/config/config.hpp"
+#include "common/dds/cdr.hpp"
+#include "common/dds/endpoint.hpp"
+#include "common/dds/msg_codec.hpp"
 #include "common/dds/topics.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/util/json.hpp"
@@ -110,32 +110,37 @@ RunData load_run(const std::string& db_path) {
   RunData d;
   d.meta = db.all_meta();
   std::vector<std::uint8_t> last_map;
-  db.for_each("", [&](const recording::Record& r) {
-    ++d.samples_per_topic[r.topic];
-    auto& stream = d.streams[r.topic][r.writer];
-    stream.reception_s.push_back(r.reception_s);
-    stream.seq.push_back(r.seq);
-    if (r.topic == dds::topics::kVehicleState.name) {
-      decode_into(r, d.states, d);
-    } else if (r.topic == dds::topics::kPlannedPath.name) {
-      decode_into(r, d.paths, d);
-    } else if (r.topic == dds::topics::kActuatorCommand.name) {
-      decode_into(r, d.commands, d);
-    } else if (r.topic == dds::topics::kHealth.name) {
-      if (decode_into(r, d.health, d)) d.health_rx.push_back(r.reception_s);
-    } else if (r.topic == dds::topics::kMissionGoal.name) {
-      decode_into(r, d.goals, d);
-    } else if (r.topic == dds::topics::kObstacleMap.name) {
-      last_map = r.cdr;  // only the newest is drawn
-      d.map_stamps.push_back({r.stamp_s, r.source_stamp_s});
-    } else if (r.topic == dds::topics::kSonarImage.name) {
-      d.ping_stamps_s.push_back(r.source_stamp_s);  // images are large: stamps only
-    }
-    return true;
-  }, std::string(dds::topics::kSonarImage.name));
+  db.for_each(
+      "",
+      [&](const recording::Record& r) {
+        ++d.samples_per_topic[r.topic];
+        auto& stream = d.streams[r.topic][r.writer];
+        stream.reception_s.push_back(r.reception_s);
+        stream.seq.push_back(r.seq);
+        if (r.topic == dds::topics::kVehicleState.name) {
+          decode_into(r, d.states, d);
+        } else if (r.topic == dds::topics::kPlannedPath.name) {
+          decode_into(r, d.paths, d);
+        } else if (r.topic == dds::topics::kActuatorCommand.name) {
+          decode_into(r, d.commands, d);
+        } else if (r.topic == dds::topics::kHealth.name) {
+          if (decode_into(r, d.health, d)) d.health_rx.push_back(r.reception_s);
+        } else if (r.topic == dds::topics::kMissionGoal.name) {
+          decode_into(r, d.goals, d);
+        } else if (r.topic == dds::topics::kObstacleMap.name) {
+          last_map = r.cdr;  // only the newest is drawn
+          d.map_stamps.push_back({r.stamp_s, r.source_stamp_s});
+        } else if (r.topic == dds::topics::kSonarImage.name) {
+          d.ping_stamps_s.push_back(r.source_stamp_s);  // images are large: stamps only
+        }
+        return true;
+      },
+      std::string(dds::topics::kSonarImage.name));
   if (!last_map.empty()) dds::from_cdr(last_map, d.last_map);
-  if (auto it = d.meta.find("host_stalls"); it != d.meta.end()) d.host_stalls = parse_stalls(it->second);
-  if (auto it = d.meta.find("host_wakeups"); it != d.meta.end()) d.host_wakeups = parse_histograms(it->second);
+  if (auto it = d.meta.find("host_stalls"); it != d.meta.end())
+    d.host_stalls = parse_stalls(it->second);
+  if (auto it = d.meta.find("host_wakeups"); it != d.meta.end())
+    d.host_wakeups = parse_histograms(it->second);
   if (auto it = d.meta.find("stall_monitor"); it != d.meta.end()) d.stall_monitor = it->second;
   // The sonar geometry from the first image.
   db.for_each(std::string(dds::topics::kSonarImage.name), [&](const recording::Record& r) {
@@ -157,11 +162,13 @@ Verdict judge(const RunSummary& s, const Budget& b) {
   if (s.flown && !s.clearance_ok) fail("closer to a true obstacle than the required clearance");
   if (s.runner != "sim") {  // one process: no deadlines, nothing to lose
     if (s.misses_per_10k > b.misses_per_10k) {
-      std::snprintf(buf, sizeof buf, "%.1f deadline misses per 10,000 samples, over the budget of %g",
+      std::snprintf(buf, sizeof buf,
+                    "%.1f deadline misses per 10,000 samples, over the budget of %g",
                     s.misses_per_10k, b.misses_per_10k);
       fail(buf);
     }
-    if (s.samples_lost > 0) fail(std::to_string(s.samples_lost) + " data samples missing from the recording");
+    if (s.samples_lost > 0)
+      fail(std::to_string(s.samples_lost) + " data samples missing from the recording");
   }
   if (s.safe_hold_entries > 0) fail(std::to_string(s.safe_hold_entries) + " SAFE_HOLD entries");
   for (const auto& [name, n] : s.restarts) {
@@ -204,7 +211,8 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
     if (have_prev) s.path_length_m += geometry::bg::distance(prev, p);
     prev = p;
     have_prev = true;
-    if (!obstacles.empty()) s.min_clearance_m = std::min(s.min_clearance_m, geometry::distance(p, obstacles));
+    if (!obstacles.empty())
+      s.min_clearance_m = std::min(s.min_clearance_m, geometry::distance(p, obstacles));
     s.nav_error_max_m = std::max(s.nav_error_max_m, st.nav_error_m());
     s.final_distance_m = geometry::bg::distance(p, sc.goal);
   }
@@ -212,8 +220,10 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   // The vehicle judged the truth at every integration step, and carries it latched in every
   // later state: that holds even where the recording lost states.
   for (const auto& st : d.states) {
-    const bool in_leg = end_sim <= 0 || st.header().stamp_s() <= end_sim + 0.1;  // not the drift after
-    if (in_leg && st.goal_stamp_s() == goal_sim && st.min_clearance_m() >= 0) s.min_clearance_m = st.min_clearance_m();
+    const bool in_leg =
+        end_sim <= 0 || st.header().stamp_s() <= end_sim + 0.1;  // not the drift after
+    if (in_leg && st.goal_stamp_s() == goal_sim && st.min_clearance_m() >= 0)
+      s.min_clearance_m = st.min_clearance_m();
   }
   s.required_clearance_m = mission.params.clearance_m - mission.params.navigation.tolerance_m;
   s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
@@ -224,7 +234,8 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   s.host_stalls = d.host_stalls.size();
   s.stall_monitor = d.stall_monitor;
   s.host_wakeups = d.host_wakeups;
-  for (const auto& st : d.host_stalls) s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
+  for (const auto& st : d.host_stalls)
+    s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
 
   // Health counts from each process's start. What the mission saw is, per process incarnation
   // (component, pid), its last sample less its last sample from before the goal (none when it
@@ -248,9 +259,11 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   for (const auto& [key, e] : span) {
     const msg::Health* base = e.base && e.base_rx <= goal_wall ? e.base : nullptr;
     const msg::Health* h = e.last;
-    if (e.last_rx > e.base_rx && counter(*e.last, "cpu_time_ms") >= counter(*e.base, "cpu_time_ms")) {
+    if (e.last_rx > e.base_rx &&
+        counter(*e.last, "cpu_time_ms") >= counter(*e.base, "cpu_time_ms")) {
       auto& [cpu_s, wall_s] = cpu[key.first];
-      cpu_s += 1e-3 * static_cast<double>(counter(*e.last, "cpu_time_ms") - counter(*e.base, "cpu_time_ms"));
+      cpu_s += 1e-3 * static_cast<double>(counter(*e.last, "cpu_time_ms") -
+                                          counter(*e.base, "cpu_time_ms"));
       wall_s += e.last_rx - e.base_rx;
     }
     auto grown = [&](const std::string& name) {
@@ -261,11 +274,13 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
       std::uint64_t before = 0;
       if (base) {
         for (const auto& bt : base->topics()) {
-          if (bt.topic() == t.topic() && bt.is_writer() == t.is_writer()) before = bt.deadline_misses();
+          if (bt.topic() == t.topic() && bt.is_writer() == t.is_writer())
+            before = bt.deadline_misses();
         }
       }
       auto& tm = s.topics[t.topic()];
-      (t.is_writer() ? tm.offered : tm.requested) += t.deadline_misses() - std::min(before, t.deadline_misses());
+      (t.is_writer() ? tm.offered : tm.requested) +=
+          t.deadline_misses() - std::min(before, t.deadline_misses());
       std::uint64_t lost_before = 0;
       if (base && !t.is_writer()) {
         for (const auto& bt : base->topics()) {
@@ -285,8 +300,10 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   // taut sim runs every node in one process: its Health counters are that process's.
   if (s.runner == "sim") cpu.clear();
   for (const auto& [name, c] : cpu) s.cpu_percent[name] = 100 * c.first / c.second;
-  if (const double harness_s = meta_number(d, "harness_cpu_end_s") - meta_number(d, "harness_cpu_goal_s");
-      d.meta.count("harness_cpu_goal_s") && d.meta.count("harness_cpu_end_s") && s.mission_wall_s > 0) {
+  if (const double harness_s =
+          meta_number(d, "harness_cpu_end_s") - meta_number(d, "harness_cpu_goal_s");
+      d.meta.count("harness_cpu_goal_s") && d.meta.count("harness_cpu_end_s") &&
+      s.mission_wall_s > 0) {
     s.cpu_percent["taut " + s.runner] = 100 * harness_s / s.mission_wall_s;
   }
   for (const auto& [name, pct] : s.cpu_percent) s.cpu_percent_total += pct;
@@ -335,7 +352,8 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   {
     std::vector<double> nav;
     for (const auto& c : d.commands) {
-      if (c.header().stamp_s() >= goal_sim) nav.push_back(c.header().stamp_s() - c.header().nav_stamp_s());
+      if (c.header().stamp_s() >= goal_sim)
+        nav.push_back(c.header().stamp_s() - c.header().nav_stamp_s());
     }
     s.nav_age_s = util::summarize(nav);
   }
@@ -350,42 +368,65 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
 std::string summary_json(const RunSummary& s) {
   util::JsonWriter w;
   w.begin_object();
-  w.key("mission"); w.value(std::string_view(s.mission));
-  w.key("runner"); w.value(std::string_view(s.runner));
-  w.key("outcome"); w.value(std::string_view(s.outcome));
-  w.key("reason"); w.value(std::string_view(s.reason));
-  w.key("warp"); w.value(s.warp);
-  w.key("flown"); w.value(s.flown);
+  w.key("mission");
+  w.value(std::string_view(s.mission));
+  w.key("runner");
+  w.value(std::string_view(s.runner));
+  w.key("outcome");
+  w.value(std::string_view(s.outcome));
+  w.key("reason");
+  w.value(std::string_view(s.reason));
+  w.key("warp");
+  w.value(s.warp);
+  w.key("flown");
+  w.value(s.flown);
   if (s.flown) {  // a run that never began has no travel time and no clearance
-    w.key("travel_time_s"); w.value(s.travel_time_s);
-    w.key("path_length_m"); w.value(s.path_length_m);
-    w.key("straight_line_m"); w.value(s.straight_line_m);
-    w.key("final_distance_m"); w.value(s.final_distance_m);
-    w.key("min_clearance_m"); w.value(s.min_clearance_m);
-    w.key("required_clearance_m"); w.value(s.required_clearance_m);
-    w.key("clearance_ok"); w.value(s.clearance_ok);
-    w.key("nav_error_max_m"); w.value(s.nav_error_max_m);
+    w.key("travel_time_s");
+    w.value(s.travel_time_s);
+    w.key("path_length_m");
+    w.value(s.path_length_m);
+    w.key("straight_line_m");
+    w.value(s.straight_line_m);
+    w.key("final_distance_m");
+    w.value(s.final_distance_m);
+    w.key("min_clearance_m");
+    w.value(s.min_clearance_m);
+    w.key("required_clearance_m");
+    w.value(s.required_clearance_m);
+    w.key("clearance_ok");
+    w.value(s.clearance_ok);
+    w.key("nav_error_max_m");
+    w.value(s.nav_error_max_m);
   }
-  w.key("deadline_misses_total"); w.value(s.deadline_misses_total);
-  w.key("deadline_samples"); w.value(s.deadline_samples);
-  w.key("misses_per_10k"); w.value(s.misses_per_10k);
-  w.key("samples_lost"); w.value(s.samples_lost);
+  w.key("deadline_misses_total");
+  w.value(s.deadline_misses_total);
+  w.key("deadline_samples");
+  w.value(s.deadline_samples);
+  w.key("misses_per_10k");
+  w.value(s.misses_per_10k);
+  w.key("samples_lost");
+  w.value(s.samples_lost);
   w.key("verdict");
   w.begin_object();
-  w.key("pass"); w.value(s.verdict.pass);
+  w.key("pass");
+  w.value(s.verdict.pass);
   w.key("failures");
   w.begin_array();
   for (const auto& f : s.verdict.failures) w.value(std::string_view(f));
   w.end_array();
   w.end_object();
-  w.key("host_stalls"); w.value(s.host_stalls);
-  w.key("host_stall_worst_s"); w.value(s.host_stall_worst_s);
+  w.key("host_stalls");
+  w.value(s.host_stalls);
+  w.key("host_stall_worst_s");
+  w.value(s.host_stall_worst_s);
   w.key("host_wakeups");
   w.begin_array();
   for (const auto& h : s.host_wakeups) {
     w.begin_object();
-    w.key("cpu"); w.value(static_cast<std::int64_t>(h.cpu));
-    w.key("wakeups"); w.value(h.wakeups);
+    w.key("cpu");
+    w.value(static_cast<std::int64_t>(h.cpu));
+    w.key("wakeups");
+    w.value(h.wakeups);
     w.key("late_ms_upper");
     w.begin_array();
     for (const double u : WakeupHistogram::kUpperMs) w.value(u);
@@ -394,11 +435,13 @@ std::string summary_json(const RunSummary& s) {
     w.begin_array();
     for (const auto n : h.late) w.value(n);
     w.end_array();
-    w.key("worst_s"); w.value(h.worst_s);
+    w.key("worst_s");
+    w.value(h.worst_s);
     w.end_object();
   }
   w.end_array();
-  w.key("stall_monitor"); w.value(s.stall_monitor);
+  w.key("stall_monitor");
+  w.value(s.stall_monitor);
   w.key("undecodable_samples");
   w.begin_object();
   for (const auto& [topic, n] : s.undecodable) {
@@ -418,13 +461,18 @@ std::string summary_json(const RunSummary& s) {
   auto summary = [&](const char* name, const util::Summary& u) {
     w.key(name);
     w.begin_object();
-    w.key("count"); w.value(static_cast<std::uint64_t>(u.count));
-    w.key("p50"); w.value(u.p50);
-    w.key("p99"); w.value(u.p99);
-    w.key("max"); w.value(u.max);
+    w.key("count");
+    w.value(static_cast<std::uint64_t>(u.count));
+    w.key("p50");
+    w.value(u.p50);
+    w.key("p99");
+    w.value(u.p99);
+    w.key("max");
+    w.value(u.max);
     w.end_object();
   };
-  w.key("pings"); w.value(s.pings);
+  w.key("pings");
+  w.value(s.pings);
   summary("reaction_s", s.reaction_s);
   w.key("hops_s");
   w.begin_object();
@@ -435,12 +483,16 @@ std::string summary_json(const RunSummary& s) {
   summary("ping_age_s", s.ping_age_s);
   summary("nav_age_s", s.nav_age_s);
   summary("planner_time_s", s.planner_time_s);
-  w.key("planner_cycles_over_budget"); w.value(s.planner_cycles_over_budget);
+  w.key("planner_cycles_over_budget");
+  w.value(s.planner_cycles_over_budget);
   w.key("autopilot");
   w.begin_object();
-  w.key("safe_hold_entries"); w.value(s.safe_hold_entries);
-  w.key("safe_stop_entries"); w.value(s.safe_stop_entries);
-  w.key("resumes"); w.value(s.resumes);
+  w.key("safe_hold_entries");
+  w.value(s.safe_hold_entries);
+  w.key("safe_stop_entries");
+  w.value(s.safe_stop_entries);
+  w.key("resumes");
+  w.value(s.resumes);
   w.end_object();
   w.key("cpu_percent");
   w.begin_object();
@@ -449,7 +501,8 @@ std::string summary_json(const RunSummary& s) {
     w.value(v);
   }
   w.end_object();
-  w.key("cpu_percent_total"); w.value(s.cpu_percent_total);
+  w.key("cpu_percent_total");
+  w.value(s.cpu_percent_total);
   w.key("major_page_faults");
   w.begin_object();
   for (const auto& [k, v] : s.major_page_faults) {
@@ -485,12 +538,13 @@ std::string summary_text(const RunSummary& s) {
     restarts_line();
     return o.str();
   }
-  const std::string how = s.runner == "sim" ? std::string("taut sim")
-                                            : "warp " + config::format_number(s.warp);
+  const std::string how =
+      s.runner == "sim" ? std::string("taut sim") : "warp " + config::format_number(s.warp);
   std::snprintf(b, sizeof b,
                 "  travel time %.1f s (sim time, %s), path %.1f m (straight line %.1f m), final "
                 "distance to goal %.1f m\n",
-                s.travel_time_s, how.c_str(), s.path_length_m, s.straight_line_m, s.final_distance_m);
+                s.travel_time_s, how.c_str(), s.path_length_m, s.straight_line_m,
+                s.final_distance_m);
   o << b;
   std::snprintf(b, sizeof b,
                 "  minimum clearance %.2f m to the true obstacles (required %.2f m: %s); "
@@ -500,22 +554,26 @@ std::string summary_text(const RunSummary& s) {
   o << b;
   if (s.runner != "sim") {  // one clock: every hop takes no time
     std::snprintf(b, sizeof b,
-                  "  reaction (sonar ping to the first actuator command steering by it, wall time) p50 %.2f ms, "
+                  "  reaction (sonar ping to the first actuator command steering by it, wall time) "
+                  "p50 %.2f ms, "
                   "p99 %.2f ms, max %.2f ms, %zu of %llu pings\n"
-                  "    hops p50/p99: ping to map %.2f/%.2f ms, map to path %.2f/%.2f ms, path to command %.2f/%.2f ms\n",
-                  s.reaction_s.p50 * 1e3, s.reaction_s.p99 * 1e3, s.reaction_s.max * 1e3, s.reaction_s.count,
-                  static_cast<unsigned long long>(s.pings), s.ping_to_map_s.p50 * 1e3, s.ping_to_map_s.p99 * 1e3,
-                  s.map_to_path_s.p50 * 1e3, s.map_to_path_s.p99 * 1e3, s.path_to_command_s.p50 * 1e3,
+                  "    hops p50/p99: ping to map %.2f/%.2f ms, map to path %.2f/%.2f ms, path to "
+                  "command %.2f/%.2f ms\n",
+                  s.reaction_s.p50 * 1e3, s.reaction_s.p99 * 1e3, s.reaction_s.max * 1e3,
+                  s.reaction_s.count, static_cast<unsigned long long>(s.pings),
+                  s.ping_to_map_s.p50 * 1e3, s.ping_to_map_s.p99 * 1e3, s.map_to_path_s.p50 * 1e3,
+                  s.map_to_path_s.p99 * 1e3, s.path_to_command_s.p50 * 1e3,
                   s.path_to_command_s.p99 * 1e3);
     o << b;
   }
-  std::snprintf(b, sizeof b,
-                "  age of each actuator command's data (sim time): ping p50 %.1f ms, p99 %.1f ms; navigation "
-                "p50 %.1f ms, p99 %.1f ms\n"
-                "  planner p50 %.2f ms, p99 %.2f ms, %llu cycles over budget\n",
-                s.ping_age_s.p50 * 1e3, s.ping_age_s.p99 * 1e3, s.nav_age_s.p50 * 1e3, s.nav_age_s.p99 * 1e3,
-                s.planner_time_s.p50 * 1e3, s.planner_time_s.p99 * 1e3,
-                static_cast<unsigned long long>(s.planner_cycles_over_budget));
+  std::snprintf(
+      b, sizeof b,
+      "  age of each actuator command's data (sim time): ping p50 %.1f ms, p99 %.1f ms; navigation "
+      "p50 %.1f ms, p99 %.1f ms\n"
+      "  planner p50 %.2f ms, p99 %.2f ms, %llu cycles over budget\n",
+      s.ping_age_s.p50 * 1e3, s.ping_age_s.p99 * 1e3, s.nav_age_s.p50 * 1e3, s.nav_age_s.p99 * 1e3,
+      s.planner_time_s.p50 * 1e3, s.planner_time_s.p99 * 1e3,
+      static_cast<unsigned long long>(s.planner_cycles_over_budget));
   o << b;
   std::snprintf(b, sizeof b, "  autopilot: %llu SAFE_HOLD, %llu SAFE_STOP entries, %llu resumes\n",
                 static_cast<unsigned long long>(s.safe_hold_entries),
@@ -523,23 +581,26 @@ std::string summary_text(const RunSummary& s) {
                 static_cast<unsigned long long>(s.resumes));
   o << b;
   if (s.runner != "sim") {  // one process, one clock: no DDS, no deadlines
-    std::snprintf(b, sizeof b,
-                  "  deadline misses: %llu over %llu samples of the topics with a deadline (Health, every "
-                  "endpoint, none excused): %.1f per 10,000; data samples missing from the recording: %llu\n",
-                  static_cast<unsigned long long>(s.deadline_misses_total),
-                  static_cast<unsigned long long>(s.deadline_samples), s.misses_per_10k,
-                  static_cast<unsigned long long>(s.samples_lost));
+    std::snprintf(
+        b, sizeof b,
+        "  deadline misses: %llu over %llu samples of the topics with a deadline (Health, every "
+        "endpoint, none excused): %.1f per 10,000; data samples missing from the recording: %llu\n",
+        static_cast<unsigned long long>(s.deadline_misses_total),
+        static_cast<unsigned long long>(s.deadline_samples), s.misses_per_10k,
+        static_cast<unsigned long long>(s.samples_lost));
     o << b;
     o << host_profile(s.host_wakeups, s.host_stalls, s.host_stall_worst_s);
     if (!s.stall_monitor.empty()) o << "  host stall monitor: " << s.stall_monitor << "\n";
     for (const auto& [topic, n] : s.undecodable) {
-      std::snprintf(b, sizeof b, "  warning: %llu %s samples do not decode into this build's types (a recording "
+      std::snprintf(b, sizeof b,
+                    "  warning: %llu %s samples do not decode into this build's types (a recording "
                     "by another version of Taut?); what they carry is missing above\n",
                     static_cast<unsigned long long>(n), topic.c_str());
       o << b;
     }
     for (const auto& [topic, n] : s.invalid) {
-      std::snprintf(b, sizeof b, "  warning: %llu %s samples were recorded as received but are invalid (a "
+      std::snprintf(b, sizeof b,
+                    "  warning: %llu %s samples were recorded as received but are invalid (a "
                     "non-finite field, an unknown enumerator...); left out above\n",
                     static_cast<unsigned long long>(n), topic.c_str());
       o << b;
@@ -563,25 +624,31 @@ std::string summary_text(const RunSummary& s) {
   }
   restarts_line();
   o << "  verdict: " << (s.verdict.pass ? "PASS" : "FAIL");
-  for (std::size_t i = 0; i < s.verdict.failures.size(); ++i) o << (i ? "; " : ": ") << s.verdict.failures[i];
+  for (std::size_t i = 0; i < s.verdict.failures.size(); ++i)
+    o << (i ? "; " : ": ") << s.verdict.failures[i];
   o << "\n";
   return o.str();
 }
 
-std::string host_profile(const std::vector<WakeupHistogram>& wakeups, std::uint64_t stalls, double worst_s) {
+std::string host_profile(const std::vector<WakeupHistogram>& wakeups, std::uint64_t stalls,
+                         double worst_s) {
   std::string out;
   char b[256];
-  std::snprintf(b, sizeof b, "  host (a diagnostic, never subtracted): %llu stalls over 20 ms, worst %.1f ms; late "
-                "wake-ups of the monitor per CPU (ms: 1-2 2-5 5-10 10-20 20-50 >50):\n",
-                static_cast<unsigned long long>(stalls), worst_s * 1e3);
+  std::snprintf(
+      b, sizeof b,
+      "  host (a diagnostic, never subtracted): %llu stalls over 20 ms, worst %.1f ms; late "
+      "wake-ups of the monitor per CPU (ms: 1-2 2-5 5-10 10-20 20-50 >50):\n",
+      static_cast<unsigned long long>(stalls), worst_s * 1e3);
   out += b;
   for (const auto& h : wakeups) {
-    std::snprintf(b, sizeof b, "    cpu %-3s %9llu wake-ups: %6llu %6llu %6llu %6llu %6llu %6llu, worst %.1f ms\n",
-                  h.cpu < 0 ? "any" : std::to_string(h.cpu).c_str(), static_cast<unsigned long long>(h.wakeups),
-                  static_cast<unsigned long long>(h.late[0]), static_cast<unsigned long long>(h.late[1]),
-                  static_cast<unsigned long long>(h.late[2]), static_cast<unsigned long long>(h.late[3]),
-                  static_cast<unsigned long long>(h.late[4]), static_cast<unsigned long long>(h.late[5]),
-                  h.worst_s * 1e3);
+    std::snprintf(
+        b, sizeof b,
+        "    cpu %-3s %9llu wake-ups: %6llu %6llu %6llu %6llu %6llu %6llu, worst %.1f ms\n",
+        h.cpu < 0 ? "any" : std::to_string(h.cpu).c_str(),
+        static_cast<unsigned long long>(h.wakeups), static_cast<unsigned long long>(h.late[0]),
+        static_cast<unsigned long long>(h.late[1]), static_cast<unsigned long long>(h.late[2]),
+        static_cast<unsigned long long>(h.late[3]), static_cast<unsigned long long>(h.late[4]),
+        static_cast<unsigned long long>(h.late[5]), h.worst_s * 1e3);
     out += b;
   }
   return out;
@@ -592,14 +659,23 @@ void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& 
   for (const auto& [t, m] : topics) {
     w.key(t);
     w.begin_object();
-    w.key("samples"); w.value(m.samples);
-    w.key("offered_deadline_misses"); w.value(m.offered);
-    w.key("requested_deadline_misses"); w.value(m.requested);
-    w.key("recording_gaps_over_deadline"); w.value(m.recording_gaps);
-    w.key("max_reception_gap_s"); w.value(m.max_gap_s);
-    w.key("samples_missing_by_seq"); w.value(m.seq_gaps);
-    w.key("misses_per_10k"); w.value(m.samples ? 1e4 * static_cast<double>(m.misses()) / static_cast<double>(m.samples) : 0.0);
-    w.key("reader_lost"); w.value(m.reader_lost);
+    w.key("samples");
+    w.value(m.samples);
+    w.key("offered_deadline_misses");
+    w.value(m.offered);
+    w.key("requested_deadline_misses");
+    w.value(m.requested);
+    w.key("recording_gaps_over_deadline");
+    w.value(m.recording_gaps);
+    w.key("max_reception_gap_s");
+    w.value(m.max_gap_s);
+    w.key("samples_missing_by_seq");
+    w.value(m.seq_gaps);
+    w.key("misses_per_10k");
+    w.value(m.samples ? 1e4 * static_cast<double>(m.misses()) / static_cast<double>(m.samples)
+                      : 0.0);
+    w.key("reader_lost");
+    w.value(m.reader_lost);
     w.end_object();
   }
   w.end_object();
@@ -608,17 +684,18 @@ void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& 
 std::string topic_table(const std::map<std::string, TopicMisses>& topics) {
   std::string out;
   char b[256];
-  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %9s %10s %8s %6s\n", "topic", "samples", "offered",
-                "requested", "per 10k", "rec. gaps", "max gap ms", "missing", "lost");
+  std::snprintf(b, sizeof b, "    %-24s %8s %8s %9s %9s %9s %10s %8s %6s\n", "topic", "samples",
+                "offered", "requested", "per 10k", "rec. gaps", "max gap ms", "missing", "lost");
   out += b;
   for (const auto& [t, m] : topics) {
-    std::snprintf(b, sizeof b, "    %-24s %8llu %8llu %9llu %9.1f %9llu %10.1f %8llu %6llu\n", t.c_str(),
-                  static_cast<unsigned long long>(m.samples),
-                  static_cast<unsigned long long>(m.offered),
-                  static_cast<unsigned long long>(m.requested),
-                  m.samples ? 1e4 * static_cast<double>(m.misses()) / static_cast<double>(m.samples) : 0.0,
-                  static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
-                  static_cast<unsigned long long>(m.seq_gaps), static_cast<unsigned long long>(m.reader_lost));
+    std::snprintf(
+        b, sizeof b, "    %-24s %8llu %8llu %9llu %9.1f %9llu %10.1f %8llu %6llu\n", t.c_str(),
+        static_cast<unsigned long long>(m.samples), static_cast<unsigned long long>(m.offered),
+        static_cast<unsigned long long>(m.requested),
+        m.samples ? 1e4 * static_cast<double>(m.misses()) / static_cast<double>(m.samples) : 0.0,
+        static_cast<unsigned long long>(m.recording_gaps), m.max_gap_s * 1e3,
+        static_cast<unsigned long long>(m.seq_gaps),
+        static_cast<unsigned long long>(m.reader_lost));
     out += b;
   }
   return out;

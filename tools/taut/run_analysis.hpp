@@ -28,9 +28,9 @@ struct RunData {
   std::vector<msg::ActuatorCommand> commands;
   std::vector<msg::Health> health;
   std::vector<double> health_rx;  // [s, Unix wall] reception of each Health sample
-  std::string stall_monitor;  // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
-  int stall_monitor_cpus = 0;  // CPUs it watched with a pinned thread each (0: one unpinned)
-  std::vector<HostStall> host_stalls;  // seen by the run's monitor threads, merged
+  std::string stall_monitor;      // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
+  int stall_monitor_cpus = 0;     // CPUs it watched with a pinned thread each (0: one unpinned)
+  std::vector<HostStall> host_stalls;         // seen by the run's monitor threads, merged
   std::vector<WakeupHistogram> host_wakeups;  // per CPU: its monitor thread's late wake-ups
   std::vector<msg::MissionGoal> goals;
   msg::ObstacleMap last_map;  // the newest map (map_version 0 if none)
@@ -54,12 +54,12 @@ struct RunData {
 RunData load_run(const std::string& db_path);
 
 struct TopicMisses {
-  std::uint64_t offered = 0;     // writers' offered-deadline misses (Health)
-  std::uint64_t requested = 0;   // readers' requested-deadline misses (Health)
-  std::uint64_t reader_lost = 0; // samples the components' readers lost (Health)
+  std::uint64_t offered = 0;         // writers' offered-deadline misses (Health)
+  std::uint64_t requested = 0;       // readers' requested-deadline misses (Health)
+  std::uint64_t reader_lost = 0;     // samples the components' readers lost (Health)
   std::uint64_t recording_gaps = 0;  // reception gaps longer than the deadline in the recording
-  double max_gap_s = 0;          // [s, wall] longest reception gap in the mission window
-  std::uint64_t seq_gaps = 0;    // samples missing by sequence number in the recording
+  double max_gap_s = 0;              // [s, wall] longest reception gap in the mission window
+  std::uint64_t seq_gaps = 0;        // samples missing by sequence number in the recording
   std::uint64_t samples = 0;
   std::uint64_t misses() const { return offered + requested; }
   TopicMisses& operator+=(const TopicMisses& o);  // totals over runs (max gap: the largest)
@@ -82,39 +82,39 @@ struct Verdict {
 struct RunSummary {
   std::string mission, outcome, reason;
   std::string runner;  // "sim" for taut sim, else taut run
-  bool flown = false;   // a MissionGoal went out: there is a flight to judge (not when the
-                        // components never started)
+  bool flown = false;  // a MissionGoal went out: there is a flight to judge (not when the
+                       // components never started)
   double warp = 1;
-  double travel_time_s = 0;     // [s, sim] goal published to end
-  double path_length_m = 0;     // [m] true track length
-  double straight_line_m = 0;   // [m] start to goal
-  double min_clearance_m = 0;   // [m] closest approach of the true position to a true obstacle
+  double travel_time_s = 0;         // [s, sim] goal published to end
+  double path_length_m = 0;         // [m] true track length
+  double straight_line_m = 0;       // [m] start to goal
+  double min_clearance_m = 0;       // [m] closest approach of the true position to a true obstacle
   double required_clearance_m = 0;  // d_c minus the navigation tolerance
   bool clearance_ok = false;
   double final_distance_m = 0;  // [m] true position to goal at the end
   double nav_error_max_m = 0;
   std::map<std::string, TopicMisses> topics;
-  std::uint64_t deadline_misses_total = 0;  // offered + requested over all topics (Health)
-  std::uint64_t deadline_samples = 0;        // samples of the topics with a deadline
-  double misses_per_10k = 0;                 // deadline_misses_total per 10,000 of them
-  std::uint64_t samples_lost = 0;            // data topics: missing by seq in the recording
-  double mission_wall_s = 0;         // [s, wall] goal published to end
+  std::uint64_t deadline_misses_total = 0;           // offered + requested over all topics (Health)
+  std::uint64_t deadline_samples = 0;                // samples of the topics with a deadline
+  double misses_per_10k = 0;                         // deadline_misses_total per 10,000 of them
+  std::uint64_t samples_lost = 0;                    // data topics: missing by seq in the recording
+  double mission_wall_s = 0;                         // [s, wall] goal published to end
   std::map<std::string, std::uint64_t> undecodable;  // per topic (RunData::undecodable)
   std::map<std::string, std::uint64_t> invalid;      // per topic (RunData::invalid)
-  std::uint64_t host_stalls = 0;     // wake-ups of a monitor thread late by > 20 ms (merged)
+  std::uint64_t host_stalls = 0;  // wake-ups of a monitor thread late by > 20 ms (merged)
   double host_stall_worst_s = 0;
   std::vector<WakeupHistogram> host_wakeups;  // a diagnostic beside the misses, never subtracted
-  std::string stall_monitor;         // how the monitor ran (recording meta)
-  Verdict verdict;                   // against the Budget summarize_run was given
+  std::string stall_monitor;                  // how the monitor ran (recording meta)
+  Verdict verdict;                            // against the Budget summarize_run was given
   // The chain's reaction after the goal (common/analysis/chain_latency.hpp) [s, wall]: the
   // ping to the first command derived from it, and each hop on the way.
   util::Summary reaction_s, ping_to_map_s, map_to_path_s, path_to_command_s;
-  std::uint64_t pings = 0;      // pings after the goal, of which reaction_s.count reached a command
-  util::Summary ping_age_s;     // [s, sim] ActuatorCommand stamp - its ping's, while tracking
-  util::Summary nav_age_s;      // [s, sim] ActuatorCommand stamp - its VehicleState's
-  util::Summary planner_time_s; // PlannedPath planning_time_s
+  std::uint64_t pings = 0;   // pings after the goal, of which reaction_s.count reached a command
+  util::Summary ping_age_s;  // [s, sim] ActuatorCommand stamp - its ping's, while tracking
+  util::Summary nav_age_s;   // [s, sim] ActuatorCommand stamp - its VehicleState's
+  util::Summary planner_time_s;  // PlannedPath planning_time_s
   std::uint64_t safe_hold_entries = 0, safe_stop_entries = 0, resumes = 0;
-  std::map<std::string, std::uint64_t> restarts;  // per process, from the launcher
+  std::map<std::string, std::uint64_t> restarts;           // per process, from the launcher
   std::map<std::string, std::uint64_t> major_page_faults;  // per component (Health)
   std::uint64_t planner_cycles_over_budget = 0;
   // [% of one core] CPU per process: each component's from its Health (cpu_time_ms over its
@@ -135,11 +135,13 @@ analysis::ChainLatency chain_latency(const RunData& d);
 // planning_time_s of every path planned after the goal.
 std::vector<double> planner_times(const RunData& d);
 
-RunSummary summarize_run(const RunData& data, const scenario::Mission& mission, const Budget& budget = {});
+RunSummary summarize_run(const RunData& data, const scenario::Mission& mission,
+                         const Budget& budget = {});
 // The per-topic deadline table of summary.txt, and the "topics" object of summary.json.
 std::string topic_table(const std::map<std::string, TopicMisses>& topics);
 // The host's stall profile, a diagnostic printed beside the misses (cyclictest's histogram).
-std::string host_profile(const std::vector<WakeupHistogram>& wakeups, std::uint64_t stalls, double worst_s);
+std::string host_profile(const std::vector<WakeupHistogram>& wakeups, std::uint64_t stalls,
+                         double worst_s);
 // The summary against a budget: goal reached, clearance kept, misses within the budget, no data
 // sample missing, no SAFE_HOLD, no restart.
 Verdict judge(const RunSummary& s, const Budget& b);

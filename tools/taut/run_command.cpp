@@ -18,23 +18,32 @@ int run_mission(const std::vector<std::string>& args) {
       .option("out", "DIR", "run folder (default: runs/MISSION-YYYYmmdd-HHMMSS)")
       .option("timeout", "S", "end the run after S seconds of sim time (default: the mission's)",
               "0")
-      .option("start-timeout", "S", "wall seconds to wait for every component's first Health",
-              "30")
-      .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
-                           "errors (0: the configs' own)", "0")
-      .option("nice", "N", "niceness of the component processes: below the recorder's 0 they "
-                           "win the CPU from it (needs root or CAP_SYS_NICE)", "-5")
-      .option("rt-priority", "P", "1-88: run the component processes SCHED_FIFO, ahead of every "
-                                  "normal process: sonar and modeller at P, planner P+5, vehicle "
-                                  "and autopilot P+10 (needs root or CAP_SYS_NICE); 0: normal "
-                                  "scheduling", "20")
-      .option("recorder-profile", "NAME", "participant profile of the recorder and the goal "
-                                          "writer (default: taut.participant.udp with the default "
-                                          "--participant-profile, else that profile)", "")
-      .option("pause-recorder", "AT,FOR", "fault injection: the recorder takes nothing for FOR "
-                                          "seconds from AT seconds after the goal (sim time); the "
-                                          "outcome must not depend on it, and the summary says "
-                                          "what the recording lost", "")
+      .option("start-timeout", "S", "wall seconds to wait for every component's first Health", "30")
+      .option("seed", "S",
+              "random seed of the sonar noise, the current and the navigation "
+              "errors (0: the configs' own)",
+              "0")
+      .option("nice", "N",
+              "niceness of the component processes: below the recorder's 0 they "
+              "win the CPU from it (needs root or CAP_SYS_NICE)",
+              "-5")
+      .option("rt-priority", "P",
+              "1-88: run the component processes SCHED_FIFO, ahead of every "
+              "normal process: sonar and modeller at P, planner P+5, vehicle "
+              "and autopilot P+10 (needs root or CAP_SYS_NICE); 0: normal "
+              "scheduling",
+              "20")
+      .option("recorder-profile", "NAME",
+              "participant profile of the recorder and the goal "
+              "writer (default: taut.participant.udp with the default "
+              "--participant-profile, else that profile)",
+              "")
+      .option("pause-recorder", "AT,FOR",
+              "fault injection: the recorder takes nothing for FOR "
+              "seconds from AT seconds after the goal (sim time); the "
+              "outcome must not depend on it, and the summary says "
+              "what the recording lost",
+              "")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
       .flag("no-plots", "do not draw the plots");
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
@@ -55,15 +64,21 @@ int run_mission(const std::vector<std::string>& args) {
   if (!warp_supported("taut run", opts)) return 2;
   double pause_at = 0, pause_for = 0;
   if (!a.get("pause-recorder").empty() &&
-      (!parse_pair(a.get("pause-recorder"), pause_at, pause_for) || pause_at < 0 || pause_for <= 0)) {
-    std::fprintf(stderr, "taut run: --pause-recorder: expected AT,FOR in seconds of sim time (AT >= 0, FOR > 0), "
-                 "got '%s'\n", a.get("pause-recorder").c_str());
+      (!parse_pair(a.get("pause-recorder"), pause_at, pause_for) || pause_at < 0 ||
+       pause_for <= 0)) {
+    std::fprintf(
+        stderr,
+        "taut run: --pause-recorder: expected AT,FOR in seconds of sim time (AT >= 0, FOR > 0), "
+        "got '%s'\n",
+        a.get("pause-recorder").c_str());
     return 2;
   }
   const double timeout_s = a.get_double("timeout") > 0 ? a.get_double("timeout") : mp.timeout_s;
-  const std::string dir = a.get("out").empty() ? "runs/" + mp.name + "-" + local_timestamp() : a.get("out");
+  const std::string dir =
+      a.get("out").empty() ? "runs/" + mp.name + "-" + local_timestamp() : a.get("out");
   std::printf("taut run: mission %s (%s), warp %g, DDS domain %d\n  run folder %s\n",
-              mp.name.c_str(), mp.description.c_str(), warp, opts.participant.domain_id, dir.c_str());
+              mp.name.c_str(), mp.description.c_str(), warp, opts.participant.domain_id,
+              dir.c_str());
   std::fflush(stdout);
 
   const auto shm_before = launch::fastdds_shm_files();
@@ -105,7 +120,8 @@ int run_mission(const std::vector<std::string>& args) {
   }
 
   try {
-    const auto out = write_run_outputs(load_run(dir + "/recording.sqlite"), mission, dir, !a.has("no-plots"));
+    const auto out =
+        write_run_outputs(load_run(dir + "/recording.sqlite"), mission, dir, !a.has("no-plots"));
     std::printf("\n%s", out.text.c_str());
     for (const auto& f : out.plots) std::printf("  plot %s\n", f.c_str());
     std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
@@ -137,12 +153,15 @@ int plot_run(const std::vector<std::string>& args) {
     std::string mission_file = a.get("mission");
     if (mission_file.empty()) {
       auto it = data.meta.find("mission_file");
-      if (it == data.meta.end()) throw std::runtime_error(dir + ": the recording names no mission; give --mission");
+      if (it == data.meta.end())
+        throw std::runtime_error(dir + ": the recording names no mission; give --mission");
       mission_file = it->second;
     }
     auto mission = scenario::load_mission(mission_file);
-    if (data.meta.count("reversed") && data.meta.at("reversed") == "1") mission = return_leg(mission);  // a soak's way back
-    for (const auto& f : write_run_outputs(data, mission, dir, true).plots) std::printf("%s\n", f.c_str());
+    if (data.meta.count("reversed") && data.meta.at("reversed") == "1")
+      mission = return_leg(mission);  // a soak's way back
+    for (const auto& f : write_run_outputs(data, mission, dir, true).plots)
+      std::printf("%s\n", f.c_str());
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -100,18 +100,22 @@ std::vector<std::string> draw_run_plots(const RunData& d, const scenario::Missio
     next_ping = t + 10.0;
     const auto* s = state_at(d.states, t);
     if (!s) continue;
-    const auto sec = geometry::sector(geometry::Point(s->nav().x_m(), s->nav().y_m()),
-                                      s->nav().psi_rad(), d.sonar_fov_rad / 2, 1.0, d.sonar_range_m, 12);
+    const auto sec =
+        geometry::sector(geometry::Point(s->nav().x_m(), s->nav().y_m()), s->nav().psi_rad(),
+                         d.sonar_fov_rad / 2, 1.0, d.sonar_range_m, 12);
     map.polygon(ring_points(sec.outer()), sonar);
   }
   for (const auto& o : sc.obstacles) map.polygon(ring_points(o.shape.outer()), truth_obstacle);
-  for (const auto& c : d.last_map.c_obstacles()) map.polygon(ring_points(c.shape().outer()), c_obstacle);
-  for (const auto& o : d.last_map.obstacles()) map.polygon(ring_points(o.shape().outer()), modelled);
+  for (const auto& c : d.last_map.c_obstacles())
+    map.polygon(ring_points(c.shape().outer()), c_obstacle);
+  for (const auto& o : d.last_map.obstacles())
+    map.polygon(ring_points(o.shape().outer()), modelled);
   // Planned paths over time: one every 10 s of sim time, then the last.
   double next_path = -1e18;
   const msg::PlannedPath* last = nullptr;
   for (const auto& p : d.paths) {
-    if (p.header().stamp_s() < goal_sim || p.header().stamp_s() > end_sim || p.segments().empty()) continue;
+    if (p.header().stamp_s() < goal_sim || p.header().stamp_s() > end_sim || p.segments().empty())
+      continue;
     last = &p;
     if (p.header().stamp_s() < next_path) continue;
     next_path = p.header().stamp_s() + 10.0;
@@ -151,7 +155,9 @@ std::vector<std::string> draw_run_plots(const RunData& d, const scenario::Missio
   map.legend("true track", track_style);
 
   // ---- Headings (Fig. 7) ----
-  plot::Figure heading(1100, 500, "Headings: desired course psi_d, heading reference psi_r (eq. 7), vehicle heading psi");
+  plot::Figure heading(
+      1100, 500,
+      "Headings: desired course psi_d, heading reference psi_r (eq. 7), vehicle heading psi");
   heading.set_labels("time since the goal was sent [s, sim]", "angle [deg, clockwise from north]");
   Points psi, psi_d, psi_r;
   double lo = 1e18, hi = -1e18, prev = 0;
@@ -208,8 +214,8 @@ RunOutputs write_run_outputs(const RunData& data, const scenario::Mission& missi
   RunOutputs out;
   out.summary = summarize_run(data, mission);
   out.text = summary_text(out.summary);
-  const std::pair<std::string, std::string> files[] = {{dir + "/summary.json", summary_json(out.summary)},
-                                                       {dir + "/summary.txt", out.text}};
+  const std::pair<std::string, std::string> files[] = {
+      {dir + "/summary.json", summary_json(out.summary)}, {dir + "/summary.txt", out.text}};
   for (const auto& [path, text] : files) {
     std::ofstream f(path);
     f << text;

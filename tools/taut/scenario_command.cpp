@@ -13,8 +13,10 @@ int scenario_random(const std::vector<std::string>& args) {
   util::Args a;
   a.option("seed", "S", "random seed", std::to_string(d.seed))
       .option("obstacles", "N", "number of obstacles", std::to_string(d.obstacles))
-      .option("length", "M", "start (0, 0) to goal (M, 0), northward [m]", config::format_number(d.length_m))
-      .option("width", "M", "the field spans east -M/2 .. M/2 [m]", config::format_number(d.width_m))
+      .option("length", "M", "start (0, 0) to goal (M, 0), northward [m]",
+              config::format_number(d.length_m))
+      .option("width", "M", "the field spans east -M/2 .. M/2 [m]",
+              config::format_number(d.width_m))
       .option("size", "MIN,MAX", "obstacle diameter range [m]",
               config::format_number(d.size_min_m) + "," + config::format_number(d.size_max_m))
       .option("keep-clear", "M", "no obstacle within M of the start or goal [m]",
@@ -42,7 +44,8 @@ int scenario_random(const std::vector<std::string>& args) {
     return 2;
   }
   if (!parse_pair(a.get("size"), smin, smax) || !(smin > 0) || smax < smin) {
-    std::fprintf(stderr, "taut scenario random: --size: expected MIN,MAX with 0 < MIN <= MAX, got '%s'\n",
+    std::fprintf(stderr,
+                 "taut scenario random: --size: expected MIN,MAX with 0 < MIN <= MAX, got '%s'\n",
                  a.get("size").c_str());
     return 2;
   }

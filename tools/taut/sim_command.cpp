@@ -18,24 +18,31 @@ namespace taut::cli {
 int sim_mission(const std::vector<std::string>& args) {
   util::Args a;
   a.positional("MISSION", "mission file, e.g. deploy/missions/fig6a.yaml (not with --batch)", false)
-      .option("batch", "N", "fly N missions drawn at random instead (see --family); 0: one mission", "0")
-      .option("family", "F", "--batch: random (obstacle fields) or wall (Fig. 5's long wall)", "random")
+      .option("batch", "N", "fly N missions drawn at random instead (see --family); 0: one mission",
+              "0")
+      .option("family", "F", "--batch: random (obstacle fields) or wall (Fig. 5's long wall)",
+              "random")
       .option("jobs", "J", "--batch: missions in parallel", "1")
       .flag("plots", "--batch: also each mission's summary, scenario and plots in DIR/SEED/")
-      .option("clearance", "M", "--batch: d_c [m] (0: 10 for random fields, 40 for walls, where "
-                                "Remark 1's d_c > 2 R_min = 34.4 m matters)", "0")
-      .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
-                           "errors (0: the configs' own)", "0")
+      .option("clearance", "M",
+              "--batch: d_c [m] (0: 10 for random fields, 40 for walls, where "
+              "Remark 1's d_c > 2 R_min = 34.4 m matters)",
+              "0")
+      .option("seed", "S",
+              "random seed of the sonar noise, the current and the navigation "
+              "errors (0: the configs' own)",
+              "0")
       .option("out", "DIR", "run folder (default: runs/MISSION-sim-YYYYmmdd-HHMMSS)")
       .option("timeout", "S", "end after S seconds of sim time (default: the mission's)", "0")
       .flag("no-plots", "do not draw the plots");
-  if (int rc = parse_or_exit(a, args, "taut sim MISSION.yaml [options] | taut sim --batch N [options]",
-                             "Flies a mission with the five component nodes in this one process, "
-                             "no DDS, on one sim clock, as fast as the CPU allows; the same seed "
-                             "gives the same flight. Writes summary.json, summary.txt and the map "
-                             "and heading plots.\nExit status: 0 goal reached, 3 collision, 4 "
-                             "timeout, 2 bad input.",
-                             false);
+  if (int rc =
+          parse_or_exit(a, args, "taut sim MISSION.yaml [options] | taut sim --batch N [options]",
+                        "Flies a mission with the five component nodes in this one process, "
+                        "no DDS, on one sim clock, as fast as the CPU allows; the same seed "
+                        "gives the same flight. Writes summary.json, summary.txt and the map "
+                        "and heading plots.\nExit status: 0 goal reached, 3 collision, 4 "
+                        "timeout, 2 bad input.",
+                        false);
       rc >= 0) {
     return rc;
   }
@@ -45,7 +52,8 @@ int sim_mission(const std::vector<std::string>& args) {
     b.seed = a.get_int("seed") > 0 ? static_cast<std::uint32_t>(a.get_int("seed")) : 1u;
     b.jobs = static_cast<int>(std::max(1L, a.get_int("jobs")));
     if (a.get("family") != "random" && a.get("family") != "wall") {
-      std::fprintf(stderr, "taut sim: --family: expected random or wall, got '%s'\n", a.get("family").c_str());
+      std::fprintf(stderr, "taut sim: --family: expected random or wall, got '%s'\n",
+                   a.get("family").c_str());
       return 2;
     }
     b.family = a.get("family") == "wall" ? BatchFamily::kWall : BatchFamily::kRandom;
@@ -74,9 +82,10 @@ int sim_mission(const std::vector<std::string>& args) {
     std::filesystem::create_directories(dir);
     const SimResult r = simulate(mission, o);
     const auto out = write_run_outputs(r.data, mission, dir, !a.has("no-plots"));
-    std::printf("taut sim: %s: %s in %.1f s of sim time, %.2f s of wall time (%.0fx real time)\n\n%s",
-                mission.params.name.c_str(), r.outcome.c_str(), r.sim_s, r.wall_s,
-                r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, out.text.c_str());
+    std::printf(
+        "taut sim: %s: %s in %.1f s of sim time, %.2f s of wall time (%.0fx real time)\n\n%s",
+        mission.params.name.c_str(), r.outcome.c_str(), r.sim_s, r.wall_s,
+        r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, out.text.c_str());
     for (const auto& f : out.plots) std::printf("  plot %s\n", f.c_str());
     std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
     if (r.outcome == "goal_reached") return 0;

@@ -170,7 +170,8 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
       path_stamp = now;
     }
     const bool took = state_in || path_stamp >= 0.0;
-    if (took || ta.due(now)) command(ta.due(now) ? runtime::Wake::kRate : runtime::Wake::kInput, took, path_stamp);
+    if (took || ta.due(now))
+      command(ta.due(now) ? runtime::Wake::kRate : runtime::Wake::kInput, took, path_stamp);
     if (goal_sent && now - o.goal_at_s > timeout) break;
   }
   const double goal_s = o.goal_at_s;

@@ -12,19 +12,19 @@
 namespace taut::cli {
 
 struct SimOptions {
-  std::uint32_t seed = 0;     // 0: the configs' own seeds
-  double timeout_s = 0;       // sim seconds after the goal; 0: the mission's
-  double goal_at_s = 2.0;     // sim time the MissionGoal is sent (the nodes start at 0)
+  std::uint32_t seed = 0;  // 0: the configs' own seeds
+  double timeout_s = 0;    // sim seconds after the goal; 0: the mission's
+  double goal_at_s = 2.0;  // sim time the MissionGoal is sent (the nodes start at 0)
   // Per-node overrides of the mission's configs, as taut run would write them; empty: none.
-  bool record_pings = true;   // keep ping stamps (sonar footprints in the map plot)
+  bool record_pings = true;  // keep ping stamps (sonar footprints in the map plot)
 };
 
 struct SimResult {
-  RunData data;        // what a run's recording would hold (no SonarImage payloads)
-  std::string outcome; // goal_reached, collision, timeout
+  RunData data;         // what a run's recording would hold (no SonarImage payloads)
+  std::string outcome;  // goal_reached, collision, timeout
   std::string reason;
-  double wall_s = 0;   // how long the simulation took
-  double sim_s = 0;    // sim time flown after the goal
+  double wall_s = 0;  // how long the simulation took
+  double sim_s = 0;   // sim time flown after the goal
 };
 
 // Throws config::ConfigError if a config built from the mission does not load.

@@ -48,7 +48,8 @@ struct Totals {
     ++outcomes[cut ? "cut_at_end" : leg.result.outcome];
     try {
       const RunData data = load_run(leg.dir + "/recording.sqlite");
-      const auto out = write_run_outputs(data, leg.reversed ? return_leg(mission) : mission, leg.dir, plots);
+      const auto out =
+          write_run_outputs(data, leg.reversed ? return_leg(mission) : mission, leg.dir, plots);
       const RunSummary& s = out.summary;
       for (const auto& [t, tm] : s.topics) topics[t] += tm;
       misses += s.deadline_misses_total;
@@ -68,11 +69,12 @@ struct Totals {
       const auto a_leg = ping_ages(data), p_leg = planner_times(data);
       ages.insert(ages.end(), a_leg.begin(), a_leg.end());
       plan.insert(plan.end(), p_leg.begin(), p_leg.end());
-      std::printf("  leg %d: %s, %.1f s sim, deadline misses %llu (%.1f per 10,000 samples), %llu samples "
-                  "missing\n",
-                  leg.number, leg.result.outcome.c_str(), s.travel_time_s,
-                  static_cast<unsigned long long>(s.deadline_misses_total), s.misses_per_10k,
-                  static_cast<unsigned long long>(s.samples_lost));
+      std::printf(
+          "  leg %d: %s, %.1f s sim, deadline misses %llu (%.1f per 10,000 samples), %llu samples "
+          "missing\n",
+          leg.number, leg.result.outcome.c_str(), s.travel_time_s,
+          static_cast<unsigned long long>(s.deadline_misses_total), s.misses_per_10k,
+          static_cast<unsigned long long>(s.samples_lost));
       std::fflush(stdout);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "taut soak: leg %d: %s\n", leg.number, e.what());
@@ -88,9 +90,9 @@ void remove_soak_outputs(const std::string& dir) {
   if (!fs::is_directory(dir)) return;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
-    const bool ours = n.rfind("leg-", 0) == 0 || n == "config" || n == "logs" || n == "system.yaml" ||
-                      n == "processes.csv" || n.rfind("soak.", 0) == 0 || n.rfind("rss.", 0) == 0 ||
-                      n.rfind("cpu.", 0) == 0;
+    const bool ours = n.rfind("leg-", 0) == 0 || n == "config" || n == "logs" ||
+                      n == "system.yaml" || n == "processes.csv" || n.rfind("soak.", 0) == 0 ||
+                      n.rfind("rss.", 0) == 0 || n.rfind("cpu.", 0) == 0;
     if (ours) fs::remove_all(e.path());
   }
 }
@@ -100,32 +102,41 @@ int soak(const std::vector<std::string>& args) {
   util::Args a;
   a.option("minutes", "N", "wall minutes to keep flying (the last leg is cut at the end)", "1")
       .option("mission", "FILE", "mission to fly there and back", "deploy/missions/fig6a.yaml")
-      .option("out", "DIR", "soak folder: config/, logs/, leg-N/ (summary of each leg), "
-                            "soak.txt, soak.json, processes.csv, rss and cpu plots", "runs/soak")
-      .option("seed", "S", "random seed of the sonar noise, the current and the navigation "
-                           "errors (0: the configs' own)", "0")
+      .option("out", "DIR",
+              "soak folder: config/, logs/, leg-N/ (summary of each leg), "
+              "soak.txt, soak.json, processes.csv, rss and cpu plots",
+              "runs/soak")
+      .option("seed", "S",
+              "random seed of the sonar noise, the current and the navigation "
+              "errors (0: the configs' own)",
+              "0")
       .option("nice", "N", "niceness of the component processes", "-5")
-      .option("rt-priority", "P", "1-88: SCHED_FIFO for the component processes as `taut run` "
-                                  "sets it (sonar, modeller P; planner P+5; vehicle, autopilot "
-                                  "P+10); 0: normal scheduling", "20")
+      .option("rt-priority", "P",
+              "1-88: SCHED_FIFO for the component processes as `taut run` "
+              "sets it (sonar, modeller P; planner P+5; vehicle, autopilot "
+              "P+10); 0: normal scheduling",
+              "20")
       .option("start-timeout", "S", "wall seconds to wait for every component's first Health", "30")
-      .option("recorder-profile", "NAME", "participant profile of the recorder and the goal "
-                                          "writer (default: "
-                                          "taut.participant.udp with the default "
-                                          "--participant-profile, else that profile)", "")
+      .option("recorder-profile", "NAME",
+              "participant profile of the recorder and the goal "
+              "writer (default: "
+              "taut.participant.udp with the default "
+              "--participant-profile, else that profile)",
+              "")
       .flag("plots", "draw each leg's map and heading plots")
       .flag("keep-recordings", "keep every leg's recording.sqlite (about 2 MB per sim second)");
-  if (int rc = parse_or_exit(a, args, "taut soak [options]",
-                             "Launches the five components once and flies the mission there and "
-                             "back (start to goal, goal to start, ...) for N wall minutes at --warp "
-                             "W, with the same processes throughout. Reports deadline misses per "
-                             "topic (raw, from Health and the recordings) beside the host's stall "
-                             "profile, ping age and planner time percentiles over all legs, each "
-                             "leg's outcome, and each process's CPU and RSS over time with RSS "
-                             "growth per hour (fitted after the first leg). Exit 0 when every leg "
-                             "reached its goal (the last may be cut by the end), the misses stayed "
-                             "within the budget (50 per 10,000 samples), no sample went missing, no "
-                             "SAFE_HOLD and no restart.");
+  if (int rc =
+          parse_or_exit(a, args, "taut soak [options]",
+                        "Launches the five components once and flies the mission there and "
+                        "back (start to goal, goal to start, ...) for N wall minutes at --warp "
+                        "W, with the same processes throughout. Reports deadline misses per "
+                        "topic (raw, from Health and the recordings) beside the host's stall "
+                        "profile, ping age and planner time percentiles over all legs, each "
+                        "leg's outcome, and each process's CPU and RSS over time with RSS "
+                        "growth per hour (fitted after the first leg). Exit 0 when every leg "
+                        "reached its goal (the last may be cut by the end), the misses stayed "
+                        "within the budget (50 per 10,000 samples), no sample went missing, no "
+                        "SAFE_HOLD and no restart.");
       rc >= 0) {
     return rc;
   }
@@ -230,8 +241,8 @@ int soak(const std::vector<std::string>& args) {
   std::snprintf(b, sizeof b,
                 "soak: %zu legs of %s there and back at warp %g, %.0f s of sim time, %.1f wall "
                 "minutes; one launch, %d restarts%s\n",
-                legs.size(), mission.params.name.c_str(), warp, totals.sim_s, wall_s / 60, total_restarts,
-                failure.empty() ? "" : ("; " + failure).c_str());
+                legs.size(), mission.params.name.c_str(), warp, totals.sim_s, wall_s / 60,
+                total_restarts, failure.empty() ? "" : ("; " + failure).c_str());
   text += b;
   for (const auto& [o, n] : totals.outcomes) {
     std::snprintf(b, sizeof b, "  %-14s %d\n", o.c_str(), n);
@@ -241,14 +252,16 @@ int soak(const std::vector<std::string>& args) {
   const double per_10k = totals.deadline_samples ? 1e4 * static_cast<double>(totals.misses) /
                                                        static_cast<double>(totals.deadline_samples)
                                                  : 0.0;
-  std::snprintf(b, sizeof b,
-                "  deadline misses %llu over %llu samples: %.1f per 10,000 (budget %g); data samples missing "
-                "from the recordings %llu; SAFE_HOLD entries %llu\n"
-                "  ping age p50 %.1f ms p99 %.1f ms; planner p50 %.2f ms p99 %.2f ms\n",
-                static_cast<unsigned long long>(totals.misses),
-                static_cast<unsigned long long>(totals.deadline_samples), per_10k, budget.misses_per_10k,
-                static_cast<unsigned long long>(totals.lost), static_cast<unsigned long long>(totals.safe_holds),
-                age.p50 * 1e3, age.p99 * 1e3, pt.p50 * 1e3, pt.p99 * 1e3);
+  std::snprintf(
+      b, sizeof b,
+      "  deadline misses %llu over %llu samples: %.1f per 10,000 (budget %g); data samples missing "
+      "from the recordings %llu; SAFE_HOLD entries %llu\n"
+      "  ping age p50 %.1f ms p99 %.1f ms; planner p50 %.2f ms p99 %.2f ms\n",
+      static_cast<unsigned long long>(totals.misses),
+      static_cast<unsigned long long>(totals.deadline_samples), per_10k, budget.misses_per_10k,
+      static_cast<unsigned long long>(totals.lost),
+      static_cast<unsigned long long>(totals.safe_holds), age.p50 * 1e3, age.p99 * 1e3,
+      pt.p50 * 1e3, pt.p99 * 1e3);
   text += b;
   {
     std::vector<WakeupHistogram> hs;
@@ -261,12 +274,18 @@ int soak(const std::vector<std::string>& args) {
 
   util::JsonWriter w;
   w.begin_object();
-  w.key("mission"); w.value(std::string_view(mission.params.name));
-  w.key("warp"); w.value(warp);
-  w.key("wall_s"); w.value(wall_s);
-  w.key("legs"); w.value(static_cast<std::int64_t>(legs.size()));
-  w.key("failed_legs"); w.value(static_cast<std::int64_t>(totals.failed));
-  w.key("restarts"); w.value(static_cast<std::int64_t>(total_restarts));
+  w.key("mission");
+  w.value(std::string_view(mission.params.name));
+  w.key("warp");
+  w.value(warp);
+  w.key("wall_s");
+  w.value(wall_s);
+  w.key("legs");
+  w.value(static_cast<std::int64_t>(legs.size()));
+  w.key("failed_legs");
+  w.value(static_cast<std::int64_t>(totals.failed));
+  w.key("restarts");
+  w.value(static_cast<std::int64_t>(total_restarts));
   w.key("outcomes");
   w.begin_object();
   for (const auto& [o, n] : totals.outcomes) {
@@ -274,36 +293,61 @@ int soak(const std::vector<std::string>& args) {
     w.value(static_cast<std::int64_t>(n));
   }
   w.end_object();
-  w.key("sim_s"); w.value(totals.sim_s);
-  w.key("deadline_misses_total"); w.value(totals.misses);
-  w.key("deadline_samples"); w.value(totals.deadline_samples);
-  w.key("misses_per_10k"); w.value(per_10k);
-  w.key("misses_budget_per_10k"); w.value(budget.misses_per_10k);
-  w.key("samples_lost"); w.value(totals.lost);
-  w.key("safe_hold_entries"); w.value(totals.safe_holds);
-  w.key("host_stalls"); w.value(totals.stalls);
-  w.key("host_stall_worst_s"); w.value(totals.worst_stall);
-  w.key("ping_age_p50_s"); w.value(age.p50);
-  w.key("ping_age_p99_s"); w.value(age.p99);
-  w.key("planner_p50_s"); w.value(pt.p50);
-  w.key("planner_p99_s"); w.value(pt.p99);
-  w.key("stop_ms"); w.value(stop_ms);
+  w.key("sim_s");
+  w.value(totals.sim_s);
+  w.key("deadline_misses_total");
+  w.value(totals.misses);
+  w.key("deadline_samples");
+  w.value(totals.deadline_samples);
+  w.key("misses_per_10k");
+  w.value(per_10k);
+  w.key("misses_budget_per_10k");
+  w.value(budget.misses_per_10k);
+  w.key("samples_lost");
+  w.value(totals.lost);
+  w.key("safe_hold_entries");
+  w.value(totals.safe_holds);
+  w.key("host_stalls");
+  w.value(totals.stalls);
+  w.key("host_stall_worst_s");
+  w.value(totals.worst_stall);
+  w.key("ping_age_p50_s");
+  w.value(age.p50);
+  w.key("ping_age_p99_s");
+  w.value(age.p99);
+  w.key("planner_p50_s");
+  w.value(pt.p50);
+  w.key("planner_p99_s");
+  w.value(pt.p99);
+  w.key("stop_ms");
+  w.value(stop_ms);
   w.key("processes");
   w.begin_object();
   for (const auto& u : procs) {
     w.key(u.component);
     w.begin_object();
-    w.key("host"); w.value(std::string_view(u.host));
-    w.key("pid"); w.value(static_cast<std::int64_t>(u.pid));
-    w.key("incarnations"); w.value(static_cast<std::int64_t>(u.incarnations));
-    w.key("samples"); w.value(static_cast<std::int64_t>(u.samples));
-    w.key("span_s"); w.value(u.span_s);
-    w.key("cpu_percent"); w.value(u.cpu_percent);
-    w.key("rss_first_kib"); w.value(u.rss_first_kib);
-    w.key("rss_last_kib"); w.value(u.rss_last_kib);
-    w.key("rss_max_kib"); w.value(u.rss_max_kib);
-    w.key("rss_growth_kib_per_h"); w.value(u.rss_growth_kib_per_h);
-    w.key("fit_from_s"); w.value(u.fit_from_s);
+    w.key("host");
+    w.value(std::string_view(u.host));
+    w.key("pid");
+    w.value(static_cast<std::int64_t>(u.pid));
+    w.key("incarnations");
+    w.value(static_cast<std::int64_t>(u.incarnations));
+    w.key("samples");
+    w.value(static_cast<std::int64_t>(u.samples));
+    w.key("span_s");
+    w.value(u.span_s);
+    w.key("cpu_percent");
+    w.value(u.cpu_percent);
+    w.key("rss_first_kib");
+    w.value(u.rss_first_kib);
+    w.key("rss_last_kib");
+    w.value(u.rss_last_kib);
+    w.key("rss_max_kib");
+    w.value(u.rss_max_kib);
+    w.key("rss_growth_kib_per_h");
+    w.value(u.rss_growth_kib_per_h);
+    w.key("fit_from_s");
+    w.value(u.fit_from_s);
     w.end_object();
   }
   w.end_object();
@@ -322,7 +366,8 @@ int soak(const std::vector<std::string>& args) {
   std::printf("\n%s  written to %s: soak.txt, soak.json, processes.csv, rss.png, cpu.png\n",
               text.c_str(), dir.c_str());
   if (runtime::StopSignal::requested()) return 130;
-  const bool within = per_10k <= budget.misses_per_10k && totals.lost == 0 && totals.safe_holds == 0;
+  const bool within =
+      per_10k <= budget.misses_per_10k && totals.lost == 0 && totals.safe_holds == 0;
   return failure.empty() && within && totals.failed == 0 && total_restarts == 0 ? 0 : 1;
 }
 

@@ -14,10 +14,10 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cstdint>
-#include <map>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -43,7 +43,8 @@ inline std::vector<HostStall> merge_stalls(std::vector<HostStall> all) {
             [](const HostStall& a, const HostStall& b) { return a.start_wall_s < b.start_wall_s; });
   std::vector<HostStall> merged;
   for (const auto& s : all) {
-    if (!merged.empty() && s.start_wall_s <= merged.back().start_wall_s + merged.back().duration_s) {
+    if (!merged.empty() &&
+        s.start_wall_s <= merged.back().start_wall_s + merged.back().duration_s) {
       auto& m = merged.back();
       m.duration_s = std::max(m.duration_s, s.start_wall_s + s.duration_s - m.start_wall_s);
       m.cpus += s.cpus;
@@ -58,8 +59,8 @@ inline std::vector<HostStall> merge_stalls(std::vector<HostStall> all) {
 // (20, 50], over 50.
 struct WakeupHistogram {
   static constexpr std::array<double, 5> kUpperMs{2, 5, 10, 20, 50};
-  int cpu = -1;                      // -1: the unpinned fallback thread
-  std::uint64_t wakeups = 0;         // all of them, on time or not
+  int cpu = -1;               // -1: the unpinned fallback thread
+  std::uint64_t wakeups = 0;  // all of them, on time or not
   std::array<std::uint64_t, 6> late{};
   double worst_s = 0;
   void add(double late_s) {
@@ -79,7 +80,8 @@ inline std::string stalls_text(const std::vector<HostStall>& stalls) {
   std::string out;
   for (const auto& h : stalls) {
     char b[64];
-    std::snprintf(b, sizeof b, "%s%.6f,%.6f,%d", out.empty() ? "" : ";", h.start_wall_s, h.duration_s, h.cpus);
+    std::snprintf(b, sizeof b, "%s%.6f,%.6f,%d", out.empty() ? "" : ";", h.start_wall_s,
+                  h.duration_s, h.cpus);
     out += b;
   }
   return out;
@@ -101,7 +103,8 @@ inline std::string histograms_text(const std::vector<WakeupHistogram>& hs) {
   for (const auto& h : hs) {
     if (!out.empty()) out += ";";
     out += std::to_string(h.cpu) + ":" + std::to_string(h.wakeups) + ":";
-    for (std::size_t i = 0; i < h.late.size(); ++i) out += (i ? "," : "") + std::to_string(h.late[i]);
+    for (std::size_t i = 0; i < h.late.size(); ++i)
+      out += (i ? "," : "") + std::to_string(h.late[i]);
     char b[32];
     std::snprintf(b, sizeof b, ":%.6f", h.worst_s);
     out += b;
@@ -193,9 +196,11 @@ class StallMonitor {
   std::size_t cpus_pinned() const { return pinned_; }
   // How it ran, for people: "2 CPUs pinned, SCHED_FIFO 31" or the fallback.
   std::string describe() const {
-    const std::string sleeps = ", " + std::to_string(static_cast<int>(kStallMonitorPeriodS * 1e3 + 0.5)) + " ms sleeps";
-    return (pinned_ > 0 ? std::to_string(pinned_) + " CPUs pinned, SCHED_FIFO " + std::to_string(priority_)
-                        : "1 thread, normal priority (SCHED_FIFO or pinning refused)") +
+    const std::string sleeps =
+        ", " + std::to_string(static_cast<int>(kStallMonitorPeriodS * 1e3 + 0.5)) + " ms sleeps";
+    return (pinned_ > 0
+                ? std::to_string(pinned_) + " CPUs pinned, SCHED_FIFO " + std::to_string(priority_)
+                : "1 thread, normal priority (SCHED_FIFO or pinning refused)") +
            sleeps;
   }
   // Stalls of any CPU since the last reset, in time order, merged (see merge_stalls).

@@ -1,9 +1,9 @@
 #pragma once
 // Shared pieces of the monitoring commands: option parsing and a participant for tools.
+#include <sys/wait.h>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <ctime>
@@ -68,9 +68,7 @@ class DataSignal {
   void wait_until(std::chrono::system_clock::time_point deadline) {
     runtime::StopSignal::wait_until(deadline, [this] { return pending_.load(); });
   }
-  void wait_for(std::chrono::milliseconds ms) {
-    wait_until(std::chrono::system_clock::now() + ms);
-  }
+  void wait_for(std::chrono::milliseconds ms) { wait_until(std::chrono::system_clock::now() + ms); }
 
  private:
   std::atomic<bool> pending_{true};
@@ -107,14 +105,16 @@ inline std::unique_ptr<dds::Participant> tool_participant(
 // A warp the QoS file cannot run at is refused before anything starts: prints which duration
 // limits it, and returns false (the caller exits 2).
 inline bool warp_supported(const char* command, const runtime::ExecutorOptions& o) {
-  const std::string qos = o.participant.qos_file.empty() ? dds::default_qos_file() : o.participant.qos_file;
+  const std::string qos =
+      o.participant.qos_file.empty() ? dds::default_qos_file() : o.participant.qos_file;
   const dds::WarpLimit l = dds::warp_limit(qos);
   if (dds::warp_allows(l.max_warp * dds::kMinScaledS, o.warp)) return true;
-  std::fprintf(stderr,
-               "%s: --warp %g is above %g, the highest %s allows: its %s would be %.2f ms, under the "
-               "%g ms the runtime's timers support (Fast DDS 2.9 counts in whole milliseconds)\n",
-               command, o.warp, std::floor(l.max_warp * 100) / 100, qos.c_str(), l.limited_by.c_str(),
-               1e3 * (l.max_warp * dds::kMinScaledS) / o.warp, 1e3 * dds::kMinScaledS);
+  std::fprintf(
+      stderr,
+      "%s: --warp %g is above %g, the highest %s allows: its %s would be %.2f ms, under the "
+      "%g ms the runtime's timers support (Fast DDS 2.9 counts in whole milliseconds)\n",
+      command, o.warp, std::floor(l.max_warp * 100) / 100, qos.c_str(), l.limited_by.c_str(),
+      1e3 * (l.max_warp * dds::kMinScaledS) / o.warp, 1e3 * dds::kMinScaledS);
   return false;
 }
 

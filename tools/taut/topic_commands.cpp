@@ -7,8 +7,8 @@
 #include <iostream>
 #include <map>
 #include <mutex>
-#include <thread>
 #include <set>
+#include <thread>
 
 #include "commands.hpp"
 #include "common/dds/msg_codec.hpp"
@@ -22,8 +22,8 @@
 namespace taut::cli {
 
 namespace {
-using std::chrono::steady_clock;
 using eprosima::fastrtps::rtps::GUID_t;
+using std::chrono::steady_clock;
 
 // Remote endpoints by topic, from the participant's discovery callbacks.
 class Discovery : public dds::fdds::DomainParticipantListener {
@@ -37,14 +37,14 @@ class Discovery : public dds::fdds::DomainParticipantListener {
   void on_publisher_discovery(dds::fdds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
-    update(info.info.topicName().to_string(), info.info.typeName().to_string(),
-           info.info.guid(), true, info.status != S::REMOVED_WRITER);
+    update(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
+           true, info.status != S::REMOVED_WRITER);
   }
   void on_subscriber_discovery(dds::fdds::DomainParticipant*,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERY_STATUS;
-    update(info.info.topicName().to_string(), info.info.typeName().to_string(),
-           info.info.guid(), false, info.status != S::REMOVED_READER);
+    update(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
+           false, info.status != S::REMOVED_READER);
   }
 
   std::map<std::string, Topic> snapshot() const {
@@ -84,16 +84,16 @@ class Discovery : public dds::fdds::DomainParticipantListener {
 
 // Waits until done() or the timeout; false on timeout or stop request.
 bool wait_for(double timeout_s, const std::function<bool()>& done) {
-  const auto deadline =
-      std::chrono::system_clock::now() +
-      std::chrono::duration_cast<std::chrono::system_clock::duration>(
-          std::chrono::duration<double>(timeout_s));
+  const auto deadline = std::chrono::system_clock::now() +
+                        std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                            std::chrono::duration<double>(timeout_s));
   while (!done()) {
     if (runtime::StopSignal::requested() || std::chrono::system_clock::now() >= deadline) {
       return done();
     }
     runtime::StopSignal::wait_until(
-        std::min(deadline, std::chrono::system_clock::now() + std::chrono::milliseconds(100)), done);
+        std::min(deadline, std::chrono::system_clock::now() + std::chrono::milliseconds(100)),
+        done);
   }
   return true;
 }
