@@ -357,16 +357,7 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   m.watch.goal_stamp_s = r.goal_sim_s;
   m.watch.params = mp;
   m.watch.ended.reset();
-  msg::MissionGoal g;
-  g.mission_id(mp.name);
-  g.goal_m().x(leg.scenario.goal.x());
-  g.goal_m().y(leg.scenario.goal.y());
-  g.goal_tolerance_m(mp.goal_tolerance_m);
-  g.desired_speed_mps(mp.speed_mps);
-  g.clearance_m(mp.clearance_m);
-  g.current_speed_mps(mp.current.speed_mps);
-  g.current_direction_rad(mp.current.direction_deg * kDeg);
-  g.use_current_estimate(mp.current.use_estimate);
+  msg::MissionGoal g = mission_goal(leg);
   m.goal_writer->write(g, r.goal_sim_s, r.goal_sim_s, r.goal_sim_s);
   m.watch.flying = true;
   m.db->set_meta("goal_sim_s", config::format_number(r.goal_sim_s));

@@ -45,6 +45,21 @@ YAML::Node mission_config(const std::string& name, const std::string& example_ya
   return y;
 }
 
+msg::MissionGoal mission_goal(const scenario::Mission& m) {
+  const auto& p = m.params;
+  msg::MissionGoal g;
+  g.mission_id(p.name);
+  g.goal_m().x(m.scenario.goal.x());
+  g.goal_m().y(m.scenario.goal.y());
+  g.goal_tolerance_m(p.goal_tolerance_m);
+  g.desired_speed_mps(p.speed_mps);
+  g.clearance_m(p.clearance_m);
+  g.current_speed_mps(p.current.speed_mps);
+  g.current_direction_rad(p.current.direction_deg * std::numbers::pi / 180.0);
+  g.use_current_estimate(p.current.use_estimate);
+  return g;
+}
+
 std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s,
                              const scenario::MissionParams& p) {
   if (s.goal_stamp_s() != goal_stamp_s) return std::nullopt;  // judged against another goal

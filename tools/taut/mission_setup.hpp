@@ -11,6 +11,7 @@
 
 #include "common/geometry/geometry.hpp"
 #include "common/scenario/mission.hpp"
+#include "taut/msg/mission_goal.h"
 #include "taut/msg/vehicle_state.h"
 
 namespace taut::cli {
@@ -31,6 +32,10 @@ bool load_mission_or_report(const char* tool, const std::string& path, scenario:
 // The way back: `m` with start and goal swapped (a soak flies there and back with the same
 // processes).
 scenario::Mission return_leg(const scenario::Mission& m);
+
+// The MissionGoal that starts flying `m` (goal, tolerance, speed, d_c, current), header
+// unset: the same sample for `taut run`, which publishes it, and `taut sim`, which hands it on.
+msg::MissionGoal mission_goal(const scenario::Mission& m);
 
 // How a leg ended, as the vehicle judged it from the truth (VehicleState.goal_reached_s and
 // collided_s for the MissionGoal stamped `goal_stamp_s`): the same for `taut run`, whose

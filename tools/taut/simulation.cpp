@@ -76,16 +76,7 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
   planner.start(ps);
   autopilot.start(as);
 
-  msg::MissionGoal goal;
-  goal.mission_id(mission.params.name);
-  goal.goal_m().x(sc.goal.x());
-  goal.goal_m().y(sc.goal.y());
-  goal.goal_tolerance_m(mission.params.goal_tolerance_m);
-  goal.desired_speed_mps(mission.params.speed_mps);
-  goal.clearance_m(mission.params.clearance_m);
-  goal.current_speed_mps(mission.params.current.speed_mps);
-  goal.current_direction_rad(mission.params.current.direction_deg * std::numbers::pi / 180.0);
-  goal.use_current_estimate(mission.params.current.use_estimate);
+  msg::MissionGoal goal = mission_goal(mission);
 
   SimResult r;
   auto& d = r.data;
