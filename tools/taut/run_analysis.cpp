@@ -307,13 +307,23 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
     s.cpu_percent["taut " + s.runner] = 100 * harness_s / s.mission_wall_s;
   }
   for (const auto& [name, pct] : s.cpu_percent) s.cpu_percent_total += pct;
-  // The recording: reception gaps longer than the deadline within the mission window.
+  // The recording: reception gaps longer than the deadline within the mission window. The
+  // deadline is the one the endpoints ran with (Health's deadline_s, warp applied, the
+  // longest any endpoint of the topic reported), not recomputed from the topic's rate.
+  std::map<std::string, double> deadline_s;
+  for (const auto& h : d.health) {
+    for (const auto& t : h.topics()) {
+      deadline_s[t.topic()] = std::max(deadline_s[t.topic()], static_cast<double>(t.deadline_s()));
+    }
+  }
   for (const auto& [topic, writers] : d.streams) {
     auto& tm = s.topics[topic];
     tm.samples = d.samples_per_topic.at(topic);
     const auto* spec = dds::find_topic(topic);
     if (!spec || spec->nominal_rate_hz <= 0) continue;
-    const double deadline_wall = 1.5 / spec->nominal_rate_hz / s.warp;
+    const auto known = deadline_s.find(topic);
+    if (known == deadline_s.end() || known->second <= 0) continue;  // no endpoint had one
+    const double deadline_wall = known->second;
     for (const auto& [writer, st] : writers) {
       for (std::size_t i = 1; i < st.reception_s.size(); ++i) {
         if (st.seq[i] > st.seq[i - 1] + 1) tm.seq_gaps += st.seq[i] - st.seq[i - 1] - 1;
