@@ -1,8 +1,8 @@
 #pragma once
-// A host stall monitor, like cyclictest --smp: one thread per CPU, pinned to it, sleeps 5 ms at a
-// time and notes how late each wake-up was (each wake-up costs the host about 0.1 ms of CPU
-// here: 2 ms cost 2 % of a core, 5 ms costs 0.8 %; a stall longer than the period is always
-// seen). A CPU held by the kernel or the hypervisor
+// A host stall monitor, like cyclictest --smp: one thread per CPU, pinned to it, sleeps 5 ms at
+// a time and notes how late each wake-up was. Each wake-up costs this VM about 0.1 ms of CPU:
+// 2 ms sleeps cost the two threads 2 % of a core, 5 ms about 1 %. A stall longer than the
+// period is always seen, up to one period short. A CPU held by the kernel or the hypervisor
 // (interrupts, softirqs, a descheduled vCPU) holds whatever runs there; a single unpinned
 // thread on the other CPU would not see it. What it reports is a diagnostic beside the raw
 // deadline misses, never subtracted from them: per CPU a histogram of late wake-ups (as
