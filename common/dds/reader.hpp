@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/dds/cdr.hpp"
 #include "common/dds/cdr_header.hpp"
 #include "common/dds/checked_type.hpp"
 #include "common/dds/msg_codec.hpp"
@@ -57,8 +58,9 @@ class ReaderEndpoint {
 
   // Takes every available sample into `sample` (of the type support's data type, reused: a
   // buffer keeps its capacity from one sample to the next). refuse(sample) returns why it is
-  // refused (counted, dropped) or "" to keep it; kept samples go to keep(sample, meta), which
-  // may move from it. Returns how many were kept. `now_s`: sim time of the last sample.
+  // refused (counted, dropped) or "" to keep it, and may complete what it checked (the raw
+  // reader's parsed header); kept samples go to keep(sample, meta), which may move from it. Returns
+  // how many were kept. `now_s`: sim time of the last sample.
   template <class S, class Refuse, class Keep>
   std::size_t take(double now_s, S& sample, Refuse&& refuse, Keep&& keep) {
     std::size_t n = 0;
@@ -188,8 +190,8 @@ class RawReader {
 
   template <Message T>
   static std::unique_ptr<RawReader> of(Participant& p, const TopicSpec& spec, Options o = {}) {
-    const typename MsgTraits<T>::PubSub typed;
-    return std::make_unique<RawReader>(p, spec, MsgTraits<T>::name, typed.m_typeSize, std::move(o));
+    return std::make_unique<RawReader>(p, spec, MsgTraits<T>::name, type_support<T>().m_typeSize,
+                                       std::move(o));
   }
   RawReader(Participant& p, const TopicSpec& spec, std::string_view type_name,
             std::uint32_t max_size, Options o);
@@ -199,11 +201,14 @@ class RawReader {
   template <class F>
   std::size_t take(double now_s, F&& f) {
     return endpoint_.take(
-        now_s, scratch_, [](const RawSample& s) { return cdr_header_problem(s.cdr); },
-        [&](RawSample& s, const SampleMeta& m) {
-          s.header = *cdr_header(s.cdr);
-          f(s, m);
-        });
+        now_s, scratch_,
+        [](RawSample& s) {
+          const auto h = cdr_header(s.cdr);
+          if (!h) return cdr_header_problem(s.cdr);
+          s.header = *h;
+          return std::string();
+        },
+        f);
   }
   // The same, appended to `out` and `meta` (tests, tools).
   std::size_t take(std::vector<RawSample>& out, double now_s, std::vector<SampleMeta>& meta) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace taut::util {
@@ -27,10 +28,31 @@ class JsonWriter {
   void value(bool v);
   void value(std::string_view v);
   void null();
+  // `key`: an object of the map's entries, each name to its number.
+  template <class Map>
+  void object(std::string_view name, const Map& entries) {
+    key(name);
+    begin_object();
+    for (const auto& [k, v] : entries) {
+      key(k);
+      number(v);
+    }
+    end_object();
+  }
   const std::string& str() const { return out_; }
 
  private:
   void separate();
+  template <class N>
+  void number(N v) {
+    if constexpr (std::is_floating_point_v<N>) {
+      value(static_cast<double>(v));
+    } else if constexpr (std::is_signed_v<N>) {
+      value(static_cast<std::int64_t>(v));
+    } else {
+      value(static_cast<std::uint64_t>(v));
+    }
+  }
   std::string out_;
   std::vector<bool> first_;  // per open container: no element written yet
   bool after_key_ = false;

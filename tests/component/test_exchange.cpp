@@ -1,6 +1,9 @@
 // Two real processes on a private domain exchange every IDL type intact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
+
 #include "common/dds/cdr.hpp"
 #include "common/dds/reader.hpp"
 #include "dds_fixture.hpp"
@@ -8,6 +11,13 @@
 namespace taut {
 namespace {
 using test::Process;
+
+// Polls every check each time, so none is starved by an earlier one; true once each has a sample.
+template <class... C>
+bool every_polled(C&... checks) {
+  const bool got[] = {checks.poll()...};
+  return std::all_of(std::begin(got), std::end(got), [](bool b) { return b; });
+}
 
 template <class T>
 struct Check {
@@ -32,17 +42,7 @@ TEST(Exchange, EveryTypeArrivesIntactFromAnotherProcess) {
   Check<msg::Health> c7(*p);
   Process peer({test::bin("taut-test-peer"), "publish-all", "--domain", std::to_string(domain),
                 "--seed", "42", "--rate", "20"});
-  const bool all = test::wait_until(
-      [&] {
-        // Poll every reader each time, so none is starved by an earlier one.
-        const bool r[] = {c1.poll(), c2.poll(), c3.poll(), c4.poll(),
-                          c5.poll(), c6.poll(), c7.poll()};
-        for (bool b : r) {
-          if (!b) return false;
-        }
-        return true;
-      },
-      20.0);
+  const bool all = test::wait_until([&] { return every_polled(c1, c2, c3, c4, c5, c6, c7); }, 20.0);
   ASSERT_TRUE(all) << "not every topic delivered a sample; peer stderr:\n" << peer.err();
   auto expect_intact = [](const auto& check, auto expected, const char* name) {
     for (const auto& s : check.got) {
@@ -104,16 +104,7 @@ TEST(Exchange, PassThroughReadersGetTheWritersBytes) {
   RawCheck<msg::Health> c7(*p);
   Process peer({test::bin("taut-test-peer"), "publish-all", "--domain", std::to_string(domain),
                 "--seed", "42", "--rate", "20"});
-  const bool all = test::wait_until(
-      [&] {
-        const bool r[] = {c1.poll(), c2.poll(), c3.poll(), c4.poll(),
-                          c5.poll(), c6.poll(), c7.poll()};
-        for (bool b : r) {
-          if (!b) return false;
-        }
-        return true;
-      },
-      20.0);
+  const bool all = test::wait_until([&] { return every_polled(c1, c2, c3, c4, c5, c6, c7); }, 20.0);
   ASSERT_TRUE(all) << "not every topic delivered a sample; peer stderr:\n" << peer.err();
   c1.expect_intact("VehicleState");
   c2.expect_intact("SonarImage");

@@ -241,30 +241,29 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   // (component, pid), its last sample less its last sample from before the goal (none when it
   // started during the mission): a process that flew earlier legs of a soak is not counted twice.
   struct Ends {
-    const msg::Health* base = nullptr;
+    const msg::Health* from = nullptr;  // the last before the goal, else the first
     const msg::Health* last = nullptr;
-    double base_rx = 0, last_rx = 0;
+    double from_rx = 0, last_rx = 0;
+    bool from_before_goal = false;
   };
   std::map<std::pair<std::string, std::uint32_t>, Ends> span;
   for (std::size_t i = 0; i < d.health.size(); ++i) {
     auto& e = span[{d.health[i].component_name(), d.health[i].pid()}];
-    if (d.health_rx[i] <= goal_wall || !e.base) {
-      e.base = &d.health[i];
-      e.base_rx = d.health_rx[i];
-    }
+    const bool before_goal = d.health_rx[i] <= goal_wall;
+    if (before_goal || !e.from) e = {&d.health[i], nullptr, d.health_rx[i], 0, before_goal};
     e.last = &d.health[i];
     e.last_rx = d.health_rx[i];
   }
   std::map<std::string, std::pair<double, double>> cpu;  // per component: CPU s, wall s
   for (const auto& [key, e] : span) {
-    const msg::Health* base = e.base && e.base_rx <= goal_wall ? e.base : nullptr;
+    const msg::Health* base = e.from_before_goal ? e.from : nullptr;
     const msg::Health* h = e.last;
-    if (e.last_rx > e.base_rx &&
-        counter(*e.last, "cpu_time_ms") >= counter(*e.base, "cpu_time_ms")) {
+    const std::uint64_t cpu_from = counter(*e.from, "cpu_time_ms"),
+                        cpu_last = counter(*h, "cpu_time_ms");
+    if (e.last_rx > e.from_rx && cpu_last >= cpu_from) {
       auto& [cpu_s, wall_s] = cpu[key.first];
-      cpu_s += 1e-3 * static_cast<double>(counter(*e.last, "cpu_time_ms") -
-                                          counter(*e.base, "cpu_time_ms"));
-      wall_s += e.last_rx - e.base_rx;
+      cpu_s += 1e-3 * static_cast<double>(cpu_last - cpu_from);
+      wall_s += e.last_rx - e.from_rx;
     }
     auto grown = [&](const std::string& name) {
       const std::uint64_t now = counter(*h, name), before = base ? counter(*base, name) : 0;
@@ -452,20 +451,8 @@ std::string summary_json(const RunSummary& s) {
   w.end_array();
   w.key("stall_monitor");
   w.value(s.stall_monitor);
-  w.key("undecodable_samples");
-  w.begin_object();
-  for (const auto& [topic, n] : s.undecodable) {
-    w.key(topic);
-    w.value(n);
-  }
-  w.end_object();
-  w.key("invalid_samples");
-  w.begin_object();
-  for (const auto& [topic, n] : s.invalid) {
-    w.key(topic);
-    w.value(n);
-  }
-  w.end_object();
+  w.object("undecodable_samples", s.undecodable);
+  w.object("invalid_samples", s.invalid);
   w.key("topics");
   topics_json(w, s.topics);
   auto summary = [&](const char* name, const util::Summary& u) {
@@ -504,29 +491,11 @@ std::string summary_json(const RunSummary& s) {
   w.key("resumes");
   w.value(s.resumes);
   w.end_object();
-  w.key("cpu_percent");
-  w.begin_object();
-  for (const auto& [k, v] : s.cpu_percent) {
-    w.key(k);
-    w.value(v);
-  }
-  w.end_object();
+  w.object("cpu_percent", s.cpu_percent);
   w.key("cpu_percent_total");
   w.value(s.cpu_percent_total);
-  w.key("major_page_faults");
-  w.begin_object();
-  for (const auto& [k, v] : s.major_page_faults) {
-    w.key(k);
-    w.value(v);
-  }
-  w.end_object();
-  w.key("restarts");
-  w.begin_object();
-  for (const auto& [k, v] : s.restarts) {
-    w.key(k);
-    w.value(v);
-  }
-  w.end_object();
+  w.object("major_page_faults", s.major_page_faults);
+  w.object("restarts", s.restarts);
   w.end_object();
   return w.str() + "\n";
 }

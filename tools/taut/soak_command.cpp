@@ -286,13 +286,7 @@ int soak(const std::vector<std::string>& args) {
   w.value(static_cast<std::int64_t>(totals.failed));
   w.key("restarts");
   w.value(static_cast<std::int64_t>(total_restarts));
-  w.key("outcomes");
-  w.begin_object();
-  for (const auto& [o, n] : totals.outcomes) {
-    w.key(o);
-    w.value(static_cast<std::int64_t>(n));
-  }
-  w.end_object();
+  w.object("outcomes", totals.outcomes);
   w.key("sim_s");
   w.value(totals.sim_s);
   w.key("deadline_misses_total");
