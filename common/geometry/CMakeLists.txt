@@ -11,3 +11,8 @@ target_compile_options(taut_geometry PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-
 # Boost 1.74's own geometry headers include a header it deprecated, which prints a note per
 # translation unit; the fix is Boost's, the noise is ours to silence.
 target_compile_definitions(taut_geometry PUBLIC BOOST_ALLOW_DEPRECATED_HEADERS)
+# Boost 1.74 snaps overlay input to an integer grid ("rescaling") unless this is defined: a
+# union then moves vertices by about 1e-7 of the extent, and a C-obstacle's flat side would no
+# longer lie at d_c. Later Boost releases turned rescaling off by default. Public: every
+# translation unit that instantiates Boost.Geometry must agree.
+target_compile_definitions(taut_geometry PUBLIC BOOST_GEOMETRY_NO_ROBUSTNESS)

@@ -72,28 +72,200 @@ std::string validity_problem(const MultiPolygon& mp) {
   return why;
 }
 
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+double wrap_2pi(double a) {
+  a = std::fmod(a, kTwoPi);
+  return a < 0.0 ? a + kTwoPi : a;
+}
+
+// The outward normal's direction of edge a -> b of a counter-clockwise ring (its right side).
+double normal_angle(const Point& a, const Point& b) {
+  return std::atan2(-(b.x() - a.x()), b.y() - a.y());
+}
+
+// The circumscribed polygon of the circle (c, d) between tangent directions `from` and
+// `from + sweep`: pieces of at most `step`, each vertex where two neighbouring tangents meet,
+// at d / cos(piece / 2). The first and last pieces lie on the tangents at `from` and
+// `from + sweep`, so a flat side that ends there continues straight onto the polygon.
+void circumscribed_arc(const Point& c, double d, double from, double sweep, double step,
+                       std::vector<Point>& out) {
+  const int k = std::max(1, static_cast<int>(std::ceil(sweep / step - 1e-9)));
+  const double s = sweep / k, r = d / std::cos(s / 2.0);
+  for (int j = 0; j < k; ++j) {
+    const double a = from + (j + 0.5) * s;
+    out.emplace_back(c.x() + r * std::cos(a), c.y() + r * std::sin(a));
+  }
+}
+
+// The whole circumscribed polygon about (c, d) with a tangent at each of `must` (so it meets
+// the flat sides of the edges at c exactly), the rest at most `step` apart.
+std::vector<Point> circumscribed_disc(const Point& c, double d, std::vector<double> must,
+                                      double step) {
+  for (auto& a : must) a = wrap_2pi(a);
+  std::sort(must.begin(), must.end());
+  std::vector<double> at;
+  for (double a : must)
+    if (at.empty() || a - at.back() > 1e-12) at.push_back(a);
+  if (at.size() > 1 && at.front() + kTwoPi - at.back() <= 1e-12) at.pop_back();
+  std::vector<Point> out;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const double next = i + 1 < at.size() ? at[i + 1] : at.front() + kTwoPi;
+    circumscribed_arc(c, d, at[i], next - at[i], step, out);
+  }
+  return out;
+}
+
+// Distinct consecutive points of a closed ring, without the closing repeat.
+std::vector<Point> open_ring(const Ring& r) {
+  std::vector<Point> out;
+  for (std::size_t i = 0; i + 1 < r.size(); ++i) {
+    if (out.empty() || bg::comparable_distance(out.back(), r[i]) > 1e-24) out.push_back(r[i]);
+  }
+  while (out.size() > 1 && bg::comparable_distance(out.back(), out.front()) <= 1e-24)
+    out.pop_back();
+  return out;
+}
+
+double cross(const Point& o, const Point& a, const Point& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+bool convex_ccw(const std::vector<Point>& r) {
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cross(r[(i + n - 1) % n], r[i], r[(i + 1) % n]) < 0.0) return false;
+  }
+  return true;
+}
+
+Polygon closed_polygon(std::vector<Point> pts) {
+  Polygon p;
+  p.outer().assign(pts.begin(), pts.end());
+  bg::correct(p);
+  return p;
+}
+
+// A convex polygon grown directly: each edge moved out by d, each corner a circumscribed arc
+// between the two edges' normals. Exact on the flat sides, and convex.
+Polygon grow_convex(const std::vector<Point>& r, double d, double step) {
+  const std::size_t n = r.size();
+  std::vector<Point> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& prev = r[(i + n - 1) % n];
+    const Point& p = r[i];
+    const Point& next = r[(i + 1) % n];
+    const double from = normal_angle(prev, p);
+    const double sweep = wrap_2pi(normal_angle(p, next) - from);
+    circumscribed_arc(p, d, from, sweep > kTwoPi - 1e-12 ? 0.0 : sweep, step, out);
+  }
+  return closed_polygon(std::move(out));
+}
+
+// Union of many shapes as a balanced tree of pairwise unions (each union's cost grows with
+// both operands, so pairing equals keeps the total near n log n).
+MultiPolygon unite_all(std::vector<MultiPolygon> parts) {
+  if (parts.empty()) return {};
+  while (parts.size() > 1) {
+    std::vector<MultiPolygon> next;
+    for (std::size_t i = 0; i + 1 < parts.size(); i += 2) {
+      MultiPolygon u;
+      bg::union_(parts[i], parts[i + 1], u);
+      next.push_back(std::move(u));
+    }
+    if (parts.size() % 2 == 1) next.push_back(std::move(parts.back()));
+    parts = std::move(next);
+  }
+  return std::move(parts.front());
+}
+
+// Any polygon: itself, united with one convex piece per edge of every ring, the hull of the
+// circumscribed discs at its two ends. Each disc has tangents along both its edges, both
+// ways, so a piece's two long sides lie exactly d from its edge; every point within d of the
+// polygon lies in some piece, and no piece reaches beyond d / cos(step / 2).
+MultiPolygon grow_general(const Polygon& poly, double d, double step) {
+  std::vector<MultiPolygon> parts;
+  parts.push_back(MultiPolygon{poly});
+  auto add_ring = [&](const Ring& closed) {
+    const std::vector<Point> r = open_ring(closed);
+    const std::size_t n = r.size();
+    if (n < 2) return;
+    std::vector<std::vector<Point>> discs(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = normal_angle(r[(i + n - 1) % n], r[i]);
+      const double b = normal_angle(r[i], r[(i + 1) % n]);
+      discs[i] =
+          circumscribed_disc(r[i], d, {a, a + std::numbers::pi, b, b + std::numbers::pi}, step);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      bg::model::multi_point<Point> both;
+      both.insert(both.end(), discs[i].begin(), discs[i].end());
+      const auto& other = discs[(i + 1) % n];
+      both.insert(both.end(), other.begin(), other.end());
+      Polygon hull;
+      bg::convex_hull(both, hull);
+      bg::correct(hull);
+      parts.push_back(MultiPolygon{std::move(hull)});
+    }
+  };
+  add_ring(poly.outer());
+  for (const auto& h : poly.inners()) add_ring(h);
+  return unite_all(std::move(parts));
+}
+
+// Drops repeated and collinear vertices: the joints where union output meets two pieces
+// along one line, and zero-width spikes (a vertex where the ring runs back along itself).
+void tidy(Ring& ring) {
+  std::vector<Point> r = open_ring(ring);
+  bool changed = true;
+  while (changed && r.size() > 3) {
+    changed = false;
+    for (std::size_t i = 0; i < r.size() && r.size() > 3; ++i) {
+      const std::size_t n = r.size();
+      const Point& a = r[(i + n - 1) % n];
+      const Point& b = r[(i + 1) % n];
+      const double la = bg::distance(a, r[i]), lb = bg::distance(r[i], b);
+      const double c = std::abs(cross(a, r[i], b));
+      const bool back =
+          (r[i].x() - a.x()) * (b.x() - r[i].x()) + (r[i].y() - a.y()) * (b.y() - r[i].y()) < 0.0;
+      // Straight on within 1 nm of the chord a-b, or straight back (sine of the turn < 1e-8).
+      if (back ? c <= 1e-8 * la * lb : c <= 1e-9 * bg::distance(a, b)) {
+        r.erase(r.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+      }
+    }
+  }
+  ring.assign(r.begin(), r.end());
+  if (!ring.empty()) ring.push_back(ring.front());
+}
+
+}  // namespace
+
+double corner_tolerance(double d, int points_per_circle) {
+  return d * (1.0 / std::cos(std::numbers::pi / std::max(8, points_per_circle)) - 1.0);
+}
+
 MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o) {
   if (shapes.empty()) return {};
-  const int n = std::max(8, o.points_per_circle);
-  // The buffer's arcs are chords of a circle of the given radius; lifting the radius by
-  // 1/cos(pi/n) puts every chord outside the circle of radius d.
-  const double r = d / std::cos(std::numbers::pi / n);
-  namespace bs = bg::strategy::buffer;
-  MultiPolygon out;
-  bg::buffer(shapes, out, bs::distance_symmetric<double>(r), bs::side_straight(),
-             bs::join_round(static_cast<std::size_t>(n)),
-             bs::end_round(static_cast<std::size_t>(n)),
-             bs::point_circle(static_cast<std::size_t>(n)));
-  if (o.simplify_m > 0.0) {
-    // Douglas-Peucker moves the boundary inward by at most the tolerance: grow by that much
-    // more, then simplify, and the result still holds every point within d.
-    MultiPolygon wider;
-    bg::buffer(shapes, wider, bs::distance_symmetric<double>(r + o.simplify_m), bs::side_straight(),
-               bs::join_round(static_cast<std::size_t>(n)),
-               bs::end_round(static_cast<std::size_t>(n)),
-               bs::point_circle(static_cast<std::size_t>(n)));
-    MultiPolygon simple = simplify(wider, o.simplify_m);
-    if (validity_problem(simple).empty()) out = std::move(simple);
+  if (!(d > 0.0)) return shapes;
+  const double step = kTwoPi / std::max(8, o.points_per_circle);
+  std::vector<MultiPolygon> grown;
+  for (Polygon p : shapes) {
+    bg::correct(p);
+    const std::vector<Point> outer = open_ring(p.outer());
+    if (outer.size() < 3) continue;
+    if (p.inners().empty() && convex_ccw(outer)) {
+      grown.push_back(MultiPolygon{grow_convex(outer, d, step)});
+    } else {
+      grown.push_back(grow_general(p, d, step));
+    }
+  }
+  MultiPolygon out = unite_all(std::move(grown));
+  for (auto& p : out) {
+    tidy(p.outer());
+    for (auto& h : p.inners()) tidy(h);
   }
   bg::correct(out);
   return out;

@@ -54,15 +54,21 @@ std::string validity_problem(const Polygon& p);
 std::string validity_problem(const MultiPolygon& mp);
 
 struct GrowOptions {
-  int points_per_circle = 16;  // round joins: vertices per full circle
-  double simplify_m = 0.0;     // simplify the result by this tolerance, outward-safe
+  int points_per_circle = 16;  // corner arcs: at most 2 pi / this per vertex
 };
 
-// Grows by d (Minkowski sum with a disc, as isotropic growth by d_c): round joins whose
-// polygonal arcs lie outside the true offset curve (radius d / cos(pi/n)), so the result
-// contains every point within d. Overlapping results are united (Fig. 2). Valid output.
+// Grows by d (the Minkowski sum with a disc of radius d: isotropic growth by d_c), united
+// where grown shapes overlap (Fig. 2). Flat sides lie exactly d from their edge; each corner
+// is a circumscribed polygonal arc, its vertices at most corner_tolerance() beyond d and its
+// sides tangent to the true arc, so every point of the boundary is within [d, d + tolerance]
+// of the shape and every point within d is covered. A door of width w between two faces
+// stays open exactly when w > 2 d. Convex shapes are built directly; others as the union of
+// the shape with one convex piece per edge. Valid output, outer rings counter-clockwise.
 MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o = {});
 MultiPolygon grow(const Polygon& shape, double d, const GrowOptions& o = {});
+// How far beyond d a corner vertex of grow() may lie: d (1 / cos(pi / points_per_circle) - 1),
+// 1.96 % of d at 16.
+double corner_tolerance(double d, int points_per_circle = GrowOptions{}.points_per_circle);
 
 // Union of polygons (any overlap merges; result valid, outer rings counter-clockwise).
 MultiPolygon unite(const std::vector<Polygon>& shapes);

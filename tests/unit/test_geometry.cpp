@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iomanip>
 #include <numbers>
 
 #include "common/config/config.hpp"
@@ -65,17 +66,58 @@ TEST(Geometry, SeparatedObstaclesBecomeOneCObstacleWhenTheirGrowthsOverlap) {
   EXPECT_TRUE(bg::covered_by(Point(13, 5), one));  // the gap between them is closed
 }
 
-TEST(Geometry, SimplifiedGrowthKeepsTheClearanceAndFewerVertices) {
-  const Polygon circle = geometry::sector({0, 0}, 0.0, std::numbers::pi, 0.0, 20.0, 200);
-  geometry::GrowOptions fine, coarse;
-  fine.points_per_circle = 64;
-  coarse.points_per_circle = 64;
-  coarse.simplify_m = 0.5;
-  const auto a = geometry::grow(circle, 3.0, fine);
-  const auto b = geometry::grow(circle, 3.0, coarse);
-  EXPECT_LT(geometry::vertex_count(b), geometry::vertex_count(a) / 2);
-  for (const auto& q : geometry::sample_boundary(a.front(), 0.5)) {
-    EXPECT_TRUE(bg::covered_by(q, b));
+// Every boundary point of the growth within [d, d + corner tolerance] of the shape, sampled
+// every 1 cm: convex, concave, holed, thin and nearly degenerate shapes.
+void expect_exact_growth(const geometry::Polygon& shape, double d, int n, const std::string& what) {
+  geometry::GrowOptions o;
+  o.points_per_circle = n;
+  const MultiPolygon g = geometry::grow(shape, d, o);
+  ASSERT_EQ(geometry::validity_problem(g), "") << what;
+  ASSERT_FALSE(g.empty()) << what;
+  const double tol = geometry::corner_tolerance(d, n);
+  double lo = 1e300, hi = 0;
+  for (const auto& poly : g) {
+    for (const auto& q : geometry::sample_boundary(poly, 0.01)) {
+      const double dist = bg::distance(q, shape);
+      lo = std::min(lo, dist);
+      hi = std::max(hi, dist);
+    }
+  }
+  EXPECT_GE(lo, d - 1e-9) << what << " " << std::setprecision(17) << lo;
+  EXPECT_LE(hi, d + tol + 1e-9) << what;
+}
+
+TEST(Geometry, GrownBoundaryLiesBetweenDcAndTheCornerTolerance) {
+  EXPECT_NEAR(geometry::corner_tolerance(9.0, 16), 9.0 * (1 / std::cos(std::numbers::pi / 16) - 1),
+              1e-15);
+  expect_exact_growth(square(0, 0, 10), 3.0, 16, "square");
+  expect_exact_growth(geometry::make_polygon({{0, 0}, {30, 0}, {30, 4}, {4, 4}, {4, 20}, {0, 20}}),
+                      5.0, 16, "L");
+  expect_exact_growth(geometry::make_polygon({{0, 0}, {0.4, 0}, {0.4, 60}, {0, 60}}), 9.0, 16,
+                      "thin wall");
+  expect_exact_growth(geometry::make_polygon({{0, 0}, {40, 0}, {40, 40}, {0, 40}},
+                                             {{{10, 10}, {30, 10}, {30, 30}, {10, 30}}}),
+                      4.0, 32, "ring with a hole");
+  expect_exact_growth(geometry::make_polygon(
+                          {{0, 0}, {20, 0}, {20, 20}, {11, 20}, {11, 2}, {9, 2}, {9, 20}, {0, 20}}),
+                      3.0, 16, "a slot narrower than 2 d");
+  expect_exact_growth(geometry::make_polygon({{0, 0}, {10, 0}, {20, 1e-7}, {30, 0}, {30, 5}}), 2.0,
+                      16, "nearly collinear");
+}
+
+TEST(Geometry, FlatSidesAreExactSoADoorWiderThanTwoDcStaysOpen) {
+  // Two walls end to end with a door between their end faces.
+  const double d = 9.0;
+  for (double f : {1.001, 0.999}) {
+    const double w = f * 2 * d;
+    const MultiPolygon walls =
+        geometry::unite({geometry::make_polygon({{0, -100}, {1, -100}, {1, -w / 2}, {0, -w / 2}}),
+                         geometry::make_polygon({{0, w / 2}, {1, w / 2}, {1, 100}, {0, 100}})});
+    const MultiPolygon g = geometry::grow(walls, d);
+    EXPECT_EQ(g.size(), f > 1 ? 2u : 1u) << f;
+    // The door's middle, on the line through it: free by (w - 2 d) / 2 when open.
+    EXPECT_EQ(bg::covered_by(Point(0.5, 0), g), f < 1) << f;
+    EXPECT_EQ(bg::covered_by(Point(0.5, w / 2 - d - 1e-9), g), f < 1) << f;
   }
 }
 

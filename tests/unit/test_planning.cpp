@@ -295,9 +295,10 @@ TEST(Planner, AHairInsideTheBoundaryIsOnItNotAnEscape) {
   EXPECT_LT(std::abs(std::remainder(hair.first_heading_rad - along.first_heading_rad, 2 * kPi)),
             0.05);
   expect_clear(hair, pr.cb, "a hair inside");
-  // 0.3 m inside, beyond the 0.25 m tolerance: the escape stays.
+  // 0.4 m along the way in (0.32 m from the flat side), beyond the 0.25 m tolerance: the
+  // escape stays.
   Problem deep = pr;
-  deep.start = Point(vertex.x() + 0.3 * ux / ul, vertex.y() + 0.3 * uy / ul);
+  deep.start = Point(vertex.x() + 0.4 * ux / ul, vertex.y() + 0.4 * uy / ul);
   EXPECT_EQ(Planner().plan(deep).status, Status::kEscaping);
   // psi_d is aimed from the vehicle, not from the boundary point: 0.2 m inside the middle of
   // an edge, the course points back out toward the path.
@@ -369,8 +370,8 @@ TEST(Planner, EdgeCasesHaveAStatusNotACrash) {
   pr.start = {36, 0};  // drifted into the clearance
   p = planner.plan(pr);
   ASSERT_EQ(p.status, Status::kEscaping);
-  // 1.1 m to the boundary (growth radius 5 / cos(pi/16) = 5.1 m), plus the 0.5 m margin.
-  EXPECT_NEAR(p.segments.front().length_m, 1.598, 0.01);
+  // 1 m to the flat side (grown by exactly 5 m), plus the 0.5 m margin.
+  EXPECT_NEAR(p.segments.front().length_m, 1.5, 1e-9);
   EXPECT_NEAR(p.first_heading_rad, kPi, 1e-9);  // straight back out, south
   pr.start = {97, 0};
   EXPECT_EQ(planner.plan(pr).status, Status::kGoalReached);
@@ -423,6 +424,66 @@ TEST(Planner, EdgeCasesHaveAStatusNotACrash) {
   expect_clear(p, touch.cb, "touching");
 }
 
+// The least distance from the path to the true obstacles, sampled every 1 cm.
+double path_clearance(const Plan& p, const MultiPolygon& truth) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& s : p.segments) {
+    const int n = std::max(2, static_cast<int>(s.length_m / 0.01));
+    for (int k = 0; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      least = std::min(least, static_cast<double>(
+                                  bg::distance(Point(s.start.x() + t * (s.end.x() - s.start.x()),
+                                                     s.start.y() + t * (s.end.y() - s.start.y())),
+                                               truth)));
+    }
+  }
+  return least;
+}
+
+TEST(Planner, ADoorWiderThanTwoDcIsPassedWithTheClearanceAndANarrowerOneIsNot) {
+  // Two 100 m walls end to end across the way, a door between their end faces.
+  const double d = 9.0;
+  for (double f : {1.001, 0.999}) {
+    const double w = f * 2 * d;
+    const MultiPolygon walls =
+        geometry::unite({geometry::make_polygon({{0, -100}, {1, -100}, {1, -w / 2}, {0, -w / 2}}),
+                         geometry::make_polygon({{0, w / 2}, {1, w / 2}, {1, 100}, {0, 100}})});
+    Problem pr;
+    pr.cb = geometry::grow(walls, d);
+    pr.start = {-50, 3};
+    pr.goal = {50, -2};
+    const Plan p = Planner().plan(pr);
+    ASSERT_EQ(p.status, Status::kOk) << f << ": " << p.reason;
+    EXPECT_GE(path_clearance(p, walls), d - 1e-6) << f;
+    // Through the door: the path crosses the walls' line within it.
+    bool through_door = false;
+    for (const auto& s : p.segments) {
+      if ((s.start.x() - 0.5) * (s.end.x() - 0.5) > 0) continue;
+      const double t = (0.5 - s.start.x()) / (s.end.x() - s.start.x());
+      through_door = std::abs(s.start.y() + t * (s.end.y() - s.start.y())) < w / 2;
+    }
+    EXPECT_EQ(through_door, f > 1) << f;
+    if (f > 1) {
+      EXPECT_LT(p.cost_s, 1.001 * bg::distance(pr.start, pr.goal) / pr.c_u_mps) << "the door";
+    }
+  }
+}
+
+TEST(Planner, AGoalExactlyDcFromAFaceIsReachable) {
+  const double d = 9.0;
+  const auto box = geometry::make_polygon({{40, -10}, {60, -10}, {60, 10}, {40, 10}});
+  Problem pr;
+  pr.cb = geometry::grow(box, d);
+  pr.start = {0, 30};
+  for (const Point goal : {Point(50, 10 + d), Point(40 - d, 0), Point(60 + d, -3)}) {
+    pr.goal = goal;
+    const Plan p = Planner().plan(pr);
+    ASSERT_EQ(p.status, Status::kOk) << goal.x() << "," << goal.y() << ": " << p.reason;
+    EXPECT_LT(bg::distance(p.segments.back().end, goal), 1e-9);
+    EXPECT_GE(path_clearance(p, MultiPolygon{box}), d - 1e-6);
+  }
+}
+
 // A random simple polygon: a star around (cx, cy) with n vertices (concave for n > 3).
 geometry::Polygon star(std::mt19937_64& rng, double cx, double cy, double r) {
   std::uniform_real_distribution<double> u(0.3, 1.0);
@@ -442,8 +503,28 @@ Problem random_problem(std::mt19937_64& rng, int obstacles, bool grow) {
       ud(-kPi, kPi);
   std::vector<geometry::Polygon> shapes;
   for (int i = 0; i < obstacles; ++i) shapes.push_back(star(rng, ux(rng), uy(rng), ur(rng)));
+  // Two rectangles whose gap is within 1 % of 2 d_c (open or closed by a hair once grown), and
+  // two squares that touch along part of an edge.
+  const double d_c = 3.0;
+  std::uniform_real_distribution<double> hair(-0.01, 0.01), ua(0, kPi);
+  auto rect = [](Point c, double a, double l, double w) {
+    const double ca = std::cos(a), sa = std::sin(a);
+    std::vector<std::array<double, 2>> pts;
+    for (const auto& [u, v] : {std::pair{-l, -w}, {l, -w}, {l, w}, {-l, w}})
+      pts.push_back({c.x() + u * ca - v * sa, c.y() + u * sa + v * ca});
+    return geometry::make_polygon(pts);
+  };
+  const Point g(ux(rng), uy(rng));
+  const double ga = ua(rng), gap = 2 * d_c * (1 + hair(rng)), half = 10 + gap / 2;
+  shapes.push_back(
+      rect(Point(g.x() - half * std::sin(ga), g.y() + half * std::cos(ga)), ga, 15, 10));
+  shapes.push_back(
+      rect(Point(g.x() + half * std::sin(ga), g.y() - half * std::cos(ga)), ga, 15, 10));
+  const Point t(ux(rng), uy(rng));
+  shapes.push_back(rect(t, 0, 5, 5));
+  shapes.push_back(rect(Point(t.x() + 10, t.y() + 4), 0, 5, 5));
   Problem pr;
-  pr.cb = grow ? geometry::grow(geometry::unite(shapes), 3.0) : geometry::unite(shapes);
+  pr.cb = grow ? geometry::grow(geometry::unite(shapes), d_c) : geometry::unite(shapes);
   pr.start = {0, uy(rng) / 2};
   pr.goal = {300, uy(rng) / 2};
   pr.c_v_mps = uc(rng);
