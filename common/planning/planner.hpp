@@ -16,8 +16,12 @@
 // Cost: the travelling time of eq. (6) per link; a direction the current makes impossible
 // costs +inf, never NaN. A* with the straight-line travel time as heuristic: in a uniform
 // current the set of ground velocities is a disc, so the straight line is the fastest way
-// in free space, and the heuristic is admissible and consistent. Links are evaluated lazily,
-// only out of expanded nodes.
+// in free space, and the heuristic is admissible and consistent. A link is tested for free
+// space only when its entry reaches the front of the queue (search.hpp), and the links among
+// corners are kept from one cycle to the next while the map changes little (corner_graph.hpp).
+//
+// The parts: free_space (CB's queries), corner_graph, search, shaping (the Plan), escape
+// (q(t) inside CB), wall_following (Fig. 5), and this file, which ties them into a cycle.
 //
 // Ties (section III-D-1): among the best path on each side of the line q_init-q_goal and
 // the overall best, those within `tie_tolerance` of the best cost are ranked by less length
@@ -26,121 +30,46 @@
 
 #include <cstdint>
 #include <limits>
-#include <string>
+#include <optional>
 #include <utility>
 #include <vector>
 
-#include "common/geometry/geometry.hpp"
+#include "common/planning/corner_graph.hpp"
+#include "common/planning/problem.hpp"
+#include "common/planning/wall_following.hpp"
 
 namespace taut::planning {
 
-struct Problem {
-  geometry::Point start, goal;
-  geometry::MultiPolygon cb;          // C-obstacles
-  geometry::MultiPolygon known_area;  // empty: everything counts as unknown
-  double c_u_mps = 1.5;               // vehicle speed through water
-  double c_v_mps = 0.0;               // current speed
-  double psi_c_rad = 0.0;             // direction the current flows toward, NED
-};
-
-struct PlannerParams {
-  double goal_tolerance_m = 5.0;
-  double tie_tolerance = 1e-3;   // relative cost difference counted as a tie
-  double hysteresis = 0.05;      // keep last cycle's side while within this of the best
-  double escape_margin_m = 0.5;  // how far outside CB an escape leg ends
-  // A vehicle following a path along CB's boundary is as often a hair inside it as outside.
-  // q_init inside CB by at most this is on the boundary: planned from its nearest boundary
-  // point, with no escape (an escape leg there points across the path, not along it).
-  double boundary_tolerance_m = 0.25;
-  // psi_d aims at the first node of the path at least this far from q(t): a nearer node
-  // counts as reached (a waypoint's capture radius), so the course does not swing as the
-  // vehicle passes over a node. One cycle's travel (0.1 m at 1.5 m/s and 15 Hz): passing a
-  // node early cuts its corner by at most this x sin(turn).
-  double capture_radius_m = 0.1;
-  // Wall following (Fig. 5; the paper admits the plain method may follow a wall forever):
-  // after travelling `wall_trigger_m` without getting `wall_progress_m` closer to the goal,
-  // the planner searches the two sides in turn with doubling leashes measured across the
-  // line from where progress stopped to the goal: side A out to D, side B out to 2D, side
-  // A out to 4D... (the doubling strategy of the linear search problem, 9-competitive in
-  // distance). It ends once the vehicle is `wall_progress_m` closer than where it began.
-  // 0 disables it.
-  double wall_trigger_m = 150.0;
-  double wall_progress_m = 10.0;
-};
-
-enum class Status { kOk, kNoPath, kGoalReached, kEscaping, kWallFollowing };
-const char* status_name(Status s);
-
-enum class Side { kStraight, kRight, kLeft };
-
-struct Segment {
-  geometry::Point start, end;
-  double length_m = 0, travel_time_s = 0;
-  bool along_obstacle = false;
-  bool in_unknown = false;  // some of it lies outside the known area
-  double unknown_length_m = 0;
-};
-
-struct Plan {
-  Status status = Status::kNoPath;
-  std::string reason;
-  std::vector<Segment> segments;
-  double cost_s = 0, length_m = 0;
-  double along_obstacle_m = 0, unknown_m = 0;
-  Side side = Side::kStraight;
-  std::size_t graph_nodes = 0, graph_edges = 0;  // nodes, links evaluated
-  std::size_t expansions = 0;
-  double first_heading_rad = 0;  // psi_d: from q(t) toward the first node past the capture radius
-  // Flyability: the largest circular arc tangent to both segments at a corner, within half
-  // of the shorter one (so neighbouring corners' arcs never overlap), has radius
-  // min(L_a, L_b) / (2 tan(turn / 2)); this is the least over
-  // the path's corners (+inf for a straight path). Along a C-obstacle grown with round
-  // joins it is d_c, so Remark 1's d_c > 2 R_min makes such paths flyable.
-  double min_fillet_radius_m = std::numeric_limits<double>::infinity();
-};
+class CycleSearch;
+struct Exit;
 
 class Planner {
  public:
-  explicit Planner(PlannerParams p = {}) : p_(p) {}
+  explicit Planner(PlannerParams p = {}) : p_(p), wall_(p.wall_trigger_m, p.wall_progress_m) {}
   // Plans one cycle; remembers the chosen side (hysteresis) and the progress made toward
   // the goal (wall following) from one cycle to the next.
   Plan plan(const Problem& problem);
   void reset();
   const PlannerParams& params() const { return p_; }
-  bool wall_following() const { return wf_active_; }
+  bool wall_following() const { return wall_.active(); }
+  const CornerGraph& graph() const { return graph_; }
 
  private:
-  void track_progress(const Problem& pr);
-  Side search_side(const Problem& pr);
+  std::optional<Plan> plan_wall_following(const Problem& pr, CycleSearch& search, const Exit& exit,
+                                          const geometry::Point& vehicle);
+  Plan plan_best(const Problem& pr, CycleSearch& search, const geometry::Point& vehicle);
 
   PlannerParams p_;
   Side last_side_ = Side::kStraight;
-  // Progress toward the goal.
-  bool have_last_ = false;
-  geometry::Point last_pos_, goal_, best_pos_;
-  double best_dist_ = 0, stalled_m_ = 0;
-  // The doubling search.
-  bool wf_active_ = false;
-  geometry::Point wf_origin_;
-  double wf_origin_dist_ = 0, wf_leash_m_ = 0;
-  Side wf_side_ = Side::kRight;
+  WallFollower wall_;
+  // The corner graph, reused while the map changes little from one cycle to the next.
+  CornerGraph graph_;
 };
 
-// The search alone, for tests and baselines: A* over the lazily built graph, optionally
-// restricted to one side of the line start-goal (kStraight: no restriction). Returns the
-// vertex sequence (start ... goal) and its cost; empty with +inf when there is none.
-struct Search {
-  std::vector<geometry::Point> points;
-  double cost_s = std::numeric_limits<double>::infinity();
-  std::size_t nodes = 0, edges = 0, expansions = 0;
-};
-// `f_limit`: give up (no path) once every open path's f = g + h exceeds it.
+// The search alone, for tests and baselines: A* over the graph built afresh, optionally
+// restricted to one side of the line start-goal (kStraight: no restriction).
 Search astar(const Problem& problem, Side restrict_to = Side::kStraight,
              double f_limit = std::numeric_limits<double>::infinity());
-// Textbook baseline: the full visibility graph (every pair of obstacle vertices, start and
-// goal, tested against every edge), then Dijkstra.
-Search naive_dijkstra(const Problem& problem);
-
 // The virtual RB visibility graph of section III-B, built in full (A* evaluates the same links
 // lazily), for inspection and tests. Nodes: q_init (0), q_goal (1), then the CB corners a band
 // can wrap (convex corners; a concave one, where C-obstacles join, is never touched by a taut

@@ -12,6 +12,7 @@
 #include "common/geometry/geometry.hpp"
 #include "common/planning/planner.hpp"
 #include "tests/support/bench_counters.hpp"
+#include "tests/support/naive_dijkstra.hpp"
 #include "tests/support/planning_maps.hpp"
 
 namespace {
@@ -58,7 +59,7 @@ BENCHMARK(BM_TautPlan)
     ->Iterations(50);
 
 void BM_NaiveVisibilityGraphDijkstra(benchmark::State& state) {
-  bench(state, [](const planning::Problem& pr) { return planning::naive_dijkstra(pr).cost_s; });
+  bench(state, [](const planning::Problem& pr) { return test::naive_dijkstra(pr).cost_s; });
 }
 // O(n^3): 10,000 vertices would take hours, so the baseline stops at 1,000.
 BENCHMARK(BM_NaiveVisibilityGraphDijkstra)
@@ -84,7 +85,7 @@ void BM_CostRatioAgainstFullGraph(benchmark::State& state) {
     pr.c_v_mps = 0.5144;
     pr.psi_c_rad = 3.14159265358979;
     planner.reset();
-    const double r = planner.plan(pr).cost_s / planning::naive_dijkstra(pr).cost_s;
+    const double r = planner.plan(pr).cost_s / test::naive_dijkstra(pr).cost_s;
     worst = std::max(worst, r);
     sum += r;
     ++n;

@@ -12,6 +12,7 @@
 #include "common/planning/planner.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/vehicle/velocity_triangle.hpp"
+#include "tests/support/naive_dijkstra.hpp"
 
 namespace taut::planning {
 namespace {
@@ -543,7 +544,7 @@ TEST(Planner, AStarMatchesBruteForceDijkstraOnRandomMaps) {
       goal_free = goal_free && !bg::within(pr.goal, poly);
     }
     if (!start_free || !goal_free) continue;
-    const Search a = astar(pr), d = naive_dijkstra(pr);
+    const Search a = astar(pr), d = test::naive_dijkstra(pr);
     if (!std::isfinite(d.cost_s)) {
       EXPECT_FALSE(std::isfinite(a.cost_s)) << "map " << i;
       ++unreachable;
@@ -557,6 +558,86 @@ TEST(Planner, AStarMatchesBruteForceDijkstraOnRandomMaps) {
   std::printf("[ measure ] A* = Dijkstra on %d random maps (%d unreachable)\n", compared,
               unreachable);
   EXPECT_GT(compared, 200);
+}
+
+TEST(Planner, TheGraphKeptAcrossCyclesGivesTheCostsOfAFreshSearch) {
+  // A map that changes by a few obstacles per version (added, removed, moved, grown), with
+  // the vehicle moving between versions: the planner that keeps its corner graph must find
+  // the cost the full visibility graph gives, every cycle.
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> ux(30, 270), uy(-90, 90), ur(5, 20), u01(0, 1);
+  int compared = 0, kept = 0;
+  for (int mission = 0; mission < 12; ++mission) {
+    std::vector<geometry::Polygon> shapes;
+    for (int i = 0; i < 8; ++i) shapes.push_back(star(rng, ux(rng), uy(rng), ur(rng)));
+    PlannerParams pp;  // the best path, not a tie ranked first
+    pp.tie_tolerance = 0;
+    pp.hysteresis = 0;
+    Planner planner(pp);
+    Plan last;
+    Point q(0, uy(rng) / 2);
+    const Point goal(300, uy(rng) / 2);
+    for (int cycle = 0; cycle < 25; ++cycle) {
+      if (cycle > 0 && cycle % 3 == 0) {
+        // Changes aimed at what the kept graph knows: an obstacle on a link the last plan
+        // found free, the removal of one the path wraps (links it blocked are free now), a
+        // random one moved.
+        const double r = u01(rng);
+        const std::size_t k = static_cast<std::size_t>(u01(rng) * shapes.size()) % shapes.size();
+        if (r < 0.4 && !last.segments.empty()) {
+          const auto& seg = last.segments[last.segments.size() / 2];
+          shapes.push_back(
+              star(rng, (seg.start.x() + seg.end.x()) / 2, (seg.start.y() + seg.end.y()) / 2, 6));
+        } else if (r < 0.7 && shapes.size() > 2 && last.segments.size() > 1) {
+          const Point wrapped = last.segments.front().end;
+          std::size_t nearest = 0;
+          for (std::size_t i = 1; i < shapes.size(); ++i) {
+            if (bg::distance(wrapped, shapes[i]) < bg::distance(wrapped, shapes[nearest]))
+              nearest = i;
+          }
+          shapes.erase(shapes.begin() + static_cast<std::ptrdiff_t>(nearest));
+        } else {
+          geometry::Polygon moved;
+          bg::transform(shapes[k], moved,
+                        bg::strategy::transform::translate_transformer<double, 2, 2>(
+                            10 * (u01(rng) - 0.5), 10 * (u01(rng) - 0.5)));
+          shapes[k] = moved;
+        }
+      }
+      Problem pr;
+      pr.cb = geometry::grow(geometry::unite(shapes), 3.0);
+      pr.start = q;
+      pr.goal = goal;
+      pr.c_v_mps = 0.6;
+      pr.psi_c_rad = kPi;
+      const Plan p = planner.plan(pr);
+      // Inside CB after a change (or on its boundary), or no path: the next mission.
+      if (p.status != Status::kOk || !p.reason.empty()) break;
+      const Search d = test::naive_dijkstra(pr);
+      ASSERT_TRUE(std::isfinite(d.cost_s)) << mission << "/" << cycle;
+      EXPECT_NEAR(p.cost_s, d.cost_s, 1e-9 * d.cost_s) << mission << "/" << cycle;
+      ++compared;
+      last = p;
+      // Fly 12 m along the plan.
+      double step = 12;
+      for (const auto& s : p.segments) {
+        const double l = bg::distance(q, s.end);
+        if (l >= step) {
+          q = Point(q.x() + step * (s.end.x() - q.x()) / l, q.y() + step * (s.end.y() - q.y()) / l);
+          break;
+        }
+        q = s.end;
+        step -= l;
+      }
+    }
+    kept += static_cast<int>(planner.graph().stats().links_kept);
+  }
+  std::printf(
+      "[ measure ] kept graph = full graph on %d cycles; %d link verdicts kept over map "
+      "changes\n",
+      compared, kept);
+  EXPECT_GT(compared, 150);
+  EXPECT_GT(kept, 0);
 }
 
 TEST(Planner, RandomPolygonFuzzingNeverCrashesNorEntersCb) {

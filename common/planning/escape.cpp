@@ -1,0 +1,55 @@
+#include "common/planning/escape.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/planning/search.hpp"
+
+namespace taut::planning {
+namespace bg = boost::geometry;
+using geometry::Point;
+
+Exit find_exit(const FreeSpace& space, const Problem& pr, const PlannerParams& p) {
+  Exit out;
+  out.from = pr.start;
+  if (!space.strictly_inside(pr.start)) return out;
+  struct Candidate {
+    double d;
+    Point on, at;  // the boundary point, and the escape leg's end beyond it
+  };
+  std::vector<Candidate> exits;
+  for (const auto& e : space.edges()) {
+    const double ex = e.b.x() - e.a.x(), ey = e.b.y() - e.a.y();
+    const double l2 = ex * ex + ey * ey;
+    if (l2 <= 0.0) continue;
+    const double t =
+        std::clamp(((pr.start.x() - e.a.x()) * ex + (pr.start.y() - e.a.y()) * ey) / l2, 0.0, 1.0);
+    const Point q(e.a.x() + t * ex, e.a.y() + t * ey);
+    const double l = std::sqrt(l2);
+    const Point beyond(q.x() + p.escape_margin_m * ey / l, q.y() - p.escape_margin_m * ex / l);
+    exits.push_back({bg::distance(q, pr.start), q, beyond});
+  }
+  std::sort(exits.begin(), exits.end(),
+            [](const Candidate& a, const Candidate& b) { return a.d < b.d; });
+  if (!exits.empty() && exits.front().d <= p.boundary_tolerance_m &&
+      !space.strictly_inside(exits.front().on)) {
+    out.kind = Exit::Kind::kOnBoundary;
+    out.from = exits.front().on;
+    out.depth_m = exits.front().d;
+    return out;
+  }
+  for (std::size_t i = 0; i < exits.size() && i < 16; ++i) {
+    if (space.strictly_inside(exits[i].at)) continue;
+    out.kind = Exit::Kind::kLeg;
+    out.leg.start = pr.start;
+    out.leg.end = exits[i].at;
+    out.leg.length_m = bg::distance(out.leg.start, out.leg.end);
+    out.leg.travel_time_s = edge_time(pr, out.leg.start, out.leg.end);
+    out.from = exits[i].at;
+    return out;
+  }
+  out.kind = Exit::Kind::kTrapped;
+  return out;
+}
+
+}  // namespace taut::planning

@@ -1,0 +1,85 @@
+#pragma once
+// The planning problem and its answer (OMPL's habit: the problem apart from the algorithm).
+// q_init, q_goal, the C-obstacles CB (polygons, grown by d_c), the known area, the current
+// (c_v toward psi_c) and the vehicle's speed through water c_u; the planner's parameters; the
+// plan it returns.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/geometry/geometry.hpp"
+
+namespace taut::planning {
+
+struct Problem {
+  geometry::Point start, goal;
+  geometry::MultiPolygon cb;          // C-obstacles
+  geometry::MultiPolygon known_area;  // empty: everything counts as unknown
+  double c_u_mps = 1.5;               // vehicle speed through water
+  double c_v_mps = 0.0;               // current speed
+  double psi_c_rad = 0.0;             // direction the current flows toward, NED
+};
+
+struct PlannerParams {
+  double goal_tolerance_m = 5.0;
+  double tie_tolerance = 1e-3;   // relative cost difference counted as a tie
+  double hysteresis = 0.05;      // keep last cycle's side while within this of the best
+  double escape_margin_m = 0.5;  // how far outside CB an escape leg ends
+  // A vehicle following a path along CB's boundary is as often a hair inside it as outside.
+  // q_init inside CB by at most this is on the boundary: planned from its nearest boundary
+  // point, with no escape (an escape leg there points across the path, not along it).
+  double boundary_tolerance_m = 0.25;
+  // psi_d aims at the first node of the path at least this far from q(t): a nearer node
+  // counts as reached (a waypoint's capture radius), so the course does not swing as the
+  // vehicle passes over a node. One cycle's travel (0.1 m at 1.5 m/s and 15 Hz): passing a
+  // node early cuts its corner by at most this x sin(turn).
+  double capture_radius_m = 0.1;
+  // Wall following (wall_following.hpp): after `wall_trigger_m` travelled without getting
+  // `wall_progress_m` closer to the goal, the two sides are searched with doubling leashes.
+  // 0 disables it.
+  double wall_trigger_m = 150.0;
+  double wall_progress_m = 10.0;
+};
+
+enum class Status { kOk, kNoPath, kGoalReached, kEscaping, kWallFollowing };
+const char* status_name(Status s);
+
+enum class Side { kStraight, kRight, kLeft };
+
+struct Segment {
+  geometry::Point start, end;
+  double length_m = 0, travel_time_s = 0;
+  bool along_obstacle = false;
+  bool in_unknown = false;  // some of it lies outside the known area
+  double unknown_length_m = 0;
+};
+
+struct Plan {
+  Status status = Status::kNoPath;
+  std::string reason;
+  std::vector<Segment> segments;
+  double cost_s = 0, length_m = 0;
+  double along_obstacle_m = 0, unknown_m = 0;
+  Side side = Side::kStraight;
+  std::size_t graph_nodes = 0, graph_edges = 0;  // nodes, links evaluated
+  std::size_t expansions = 0;
+  double first_heading_rad = 0;  // psi_d: from q(t) toward the first node past the capture radius
+  // Flyability: the largest circular arc tangent to both segments at a corner, within half
+  // of the shorter one (so neighbouring corners' arcs never overlap), has radius
+  // min(L_a, L_b) / (2 tan(turn / 2)); this is the least over
+  // the path's corners (+inf for a straight path). Along a C-obstacle grown with round
+  // joins it is d_c, so Remark 1's d_c > 2 R_min makes such paths flyable.
+  double min_fillet_radius_m = std::numeric_limits<double>::infinity();
+};
+
+// A search's answer: the vertex sequence (start ... goal) and its cost; empty with +inf when
+// there is none.
+struct Search {
+  std::vector<geometry::Point> points;
+  double cost_s = std::numeric_limits<double>::infinity();
+  std::size_t nodes = 0, edges = 0, expansions = 0;  // edges: links tested for free space
+};
+
+}  // namespace taut::planning
