@@ -89,6 +89,12 @@ target_link_libraries(taut_bench_planning PRIVATE taut::planning taut::util benc
 add_test(NAME bench_planning COMMAND taut_bench_planning)
 set_tests_properties(bench_planning PROPERTIES LABELS perf)
 
+add_executable(taut_bench_replanning perf/bench_replanning.cpp)
+target_link_libraries(taut_bench_replanning PRIVATE taut::planning taut::util
+  benchmark::benchmark taut::warnings)
+add_test(NAME bench_replanning COMMAND taut_bench_replanning)
+set_tests_properties(bench_replanning PROPERTIES LABELS perf)
+
 # OMPL (benchmark-only dependency) for the comparison with sampling-based planners.
 find_package(ompl QUIET)
 if(ompl_FOUND OR OMPL_FOUND)

@@ -16,6 +16,9 @@
 
 namespace taut::scenario {
 
+// Every coordinate of a scenario lies within +-this [m].
+inline constexpr double kBound_m = 1e6;
+
 struct ObstacleParams {
   std::string name = "OB1";
   std::vector<std::array<double, 2>> points_m{{40, -10}, {40, 10}, {60, 10}, {60, -10}};
@@ -23,7 +26,7 @@ struct ObstacleParams {
   template <class V>
   void describe(V& v) {
     v.text("name", name, "obstacle name, unique in the scenario");
-    v.points("points_m", points_m, 3, 10000, -1e6, 1e6,
+    v.points("points_m", points_m, 3, 10000, -kBound_m, kBound_m,
              "vertices [north, east] in metres, in order around the outline (either direction)");
     v.flag("known", known, "known a priori (on the prior map, e.g. a basin wall)");
   }
@@ -40,10 +43,11 @@ struct ScenarioParams {
   void describe(V& v) {
     v.text("name", name, "scenario name");
     v.text("description", description, "what the scenario shows");
-    v.numbers("start_m", start_m, 2, 2, -1e6, 1e6, "start position [north, east] in metres");
+    v.numbers("start_m", start_m, 2, 2, -kBound_m, kBound_m,
+              "start position [north, east] in metres");
     v.number("start_heading_deg", start_heading_deg, -360.0, 360.0,
              "start heading, clockwise from north [deg]");
-    v.numbers("goal_m", goal_m, 2, 2, -1e6, 1e6, "goal position [north, east] in metres");
+    v.numbers("goal_m", goal_m, 2, 2, -kBound_m, kBound_m, "goal position [north, east] in metres");
     v.list("obstacles", obstacles, 0, "true obstacles");
   }
 };

@@ -89,6 +89,23 @@ TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
   for (const auto& f : {bad, unknown, missing}) std::filesystem::remove(f);
 }
 
+TEST(Binaries, PlanRefusesAStartOrGoalInsideAnObstacleOrOutOfBounds) {
+  const std::string fig6a = std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/fig6a.yaml";
+  const auto inside = test::run({test::bin("taut"), "plan", "--scenario", fig6a, "--to", "90,-15"});
+  EXPECT_EQ(inside.code, 2);
+  EXPECT_EQ(inside.err,
+            "taut plan: --to: the goal (90, -15) lies inside obstacle 'OB1' of fig6a\n");
+  const auto far = test::run({test::bin("taut"), "plan", "--scenario", fig6a, "--from", "2e6,0"});
+  EXPECT_EQ(far.code, 2);
+  EXPECT_EQ(far.err,
+            "taut plan: --from: the start (2e+06, 0) is out of bounds (each coordinate within "
+            "+-1e+06 m, as in scenario files)\n");
+  // Within d_c of an obstacle but outside it: planned, with the way out first.
+  const auto near = test::run({test::bin("taut"), "plan", "--scenario", fig6a, "--from", "67,-15"});
+  EXPECT_EQ(near.code, 0) << near.err;
+  EXPECT_NE(near.out.find("ESCAPING"), std::string::npos) << near.out;
+}
+
 TEST(Binaries, EachRunsAloneOnItsExampleConfigAndStopsCleanly) {
   const auto shm_before = test::shm_files();
   for (const auto& c : kComponents) {

@@ -70,6 +70,23 @@ int plan(const std::vector<std::string>& args) {
     }
     pr.goal = {x, y};
   }
+  // The bounds and the obstacles a scenario file's start and goal are checked against.
+  for (const auto& [option, q] : {std::pair{"from", pr.start}, std::pair{"to", pr.goal}}) {
+    const char* what = std::string_view(option) == "from" ? "start" : "goal";
+    if (!(std::abs(q.x()) <= scenario::kBound_m && std::abs(q.y()) <= scenario::kBound_m)) {
+      std::fprintf(stderr,
+                   "taut plan: --%s: the %s (%g, %g) is out of bounds (each coordinate within "
+                   "+-%g m, as in scenario files)\n",
+                   option, what, q.x(), q.y(), scenario::kBound_m);
+      return 2;
+    }
+    for (const auto& o : sc.obstacles) {
+      if (boost::geometry::disjoint(q, o.shape)) continue;
+      std::fprintf(stderr, "taut plan: --%s: the %s (%g, %g) lies inside obstacle '%s' of %s\n",
+                   option, what, q.x(), q.y(), o.name.c_str(), sc.name.c_str());
+      return 2;
+    }
+  }
   if (!parse_pair(a.get("current"), cv, dir) || cv < 0) {
     std::fprintf(stderr, "taut plan: --current: expected SPEED,DIR_DEG with SPEED >= 0, got '%s'\n",
                  a.get("current").c_str());
