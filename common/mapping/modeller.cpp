@@ -7,8 +7,11 @@
 #include <numbers>
 #include <unordered_set>
 
+#include <boost/geometry/index/rtree.hpp>
+
 namespace taut::mapping {
 namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
 using geometry::MultiPolygon;
 using geometry::Point;
 using geometry::Polygon;
@@ -118,11 +121,47 @@ struct Modeller::Grid {
     bool confirmed = false;
     std::uint64_t hit_frame = 0;
     double last_hit_s = 0;
-    std::uint32_t id = 0;
+    std::uint32_t id = 0;  // the cluster it was labelled into (confirmed cells)
     std::uint64_t confirmed_frame = 0;
   };
+  // Cells are also filed by tile of 2^kTileBits cells a side, so a frame visits only the tiles
+  // under its footprint, never the whole map.
+  static constexpr int kTileBits = 4;
+  static std::int64_t tile_of(std::int64_t k) {
+    return key_of(kx(k) >> kTileBits, ky(k) >> kTileBits);
+  }
+
+  Cell& at(std::int64_t k) {
+    auto [it, fresh] = cells.try_emplace(k);
+    if (fresh) {
+      tiles[tile_of(k)].push_back(k);
+      unconfirmed.insert(k);
+    }
+    return it->second;
+  }
+  void erase(std::int64_t k) {
+    auto t = tiles.find(tile_of(k));
+    if (t != tiles.end()) {
+      std::erase(t->second, k);
+      if (t->second.empty()) tiles.erase(t);
+    }
+    unconfirmed.erase(k);
+    cells.erase(k);
+  }
+  Cell* find(std::int64_t k) {
+    auto it = cells.find(k);
+    return it == cells.end() ? nullptr : &it->second;
+  }
+
   std::unordered_map<std::int64_t, Cell> cells;
+  std::unordered_map<std::int64_t, std::vector<std::int64_t>> tiles;
+  std::unordered_set<std::int64_t> unconfirmed;  // only these age out
   std::uint64_t frame = 0;
+  // Since the last labelling: cells confirmed, and clusters that lost a confirmed cell.
+  std::vector<std::int64_t> dirty;
+  std::unordered_set<std::uint32_t> dirty_ids;
+  // Per cluster id, its cells at the last labelling.
+  std::unordered_map<std::uint32_t, std::vector<std::int64_t>> members;
 };
 
 Modeller::Modeller(ModellerParams p, std::vector<Polygon> known)
@@ -239,48 +278,81 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
   bool changed = false;
 
   // Hits: one per cell per frame. Echoes from an obstacle on the prior map belong to it.
+  std::vector<std::int64_t> hit;
   for (const auto& d : detections_) {
     if (near_known(d)) continue;
     const auto ix = static_cast<std::int32_t>(std::floor(d.x() / c));
     const auto iy = static_cast<std::int32_t>(std::floor(d.y() / c));
-    auto& cell = g.cells[key_of(ix, iy)];
+    const std::int64_t k = key_of(ix, iy);
+    auto& cell = g.at(k);
     if (cell.hit_frame == g.frame) continue;
     cell.hit_frame = g.frame;
+    hit.push_back(k);
     if (cell.hits < 60000) ++cell.hits;
     cell.last_hit_s = t;
     if (!cell.confirmed && cell.hits >= p_.confirm_hits) {
       cell.confirmed = true;
       cell.confirmed_frame = g.frame;
+      g.unconfirmed.erase(k);
+      g.dirty.push_back(k);
       changed = true;
     }
   }
 
-  // Misses: cells this frame's beams (and their neighbours) saw through; then clean up.
-  for (auto it = g.cells.begin(); it != g.cells.end();) {
-    auto& cell = it->second;
-    const Point centre((kx(it->first) + 0.5) * c, (ky(it->first) + 0.5) * c);
-    if (cell.hit_frame != g.frame && seen_through(scan, pose, centre, scan.range_max_m - c) &&
-        cell.misses < 60000) {
-      ++cell.misses;
+  // Misses: cells under the footprint that this frame's beams (and their neighbours) saw
+  // through, found by tile; cells seen through more often than hit go.
+  std::vector<std::int64_t> gone;
+  const double r = scan.range_max_m + c;
+  double x0 = pose.x_m, x1 = pose.x_m, y0 = pose.y_m, y1 = pose.y_m;
+  for (int i = 0; i <= 16; ++i) {
+    const double a = pose.psi_rad - scan.fov_rad / 2 + scan.fov_rad * i / 16.0;
+    // The arc between two samples bulges out by at most r (1 - cos(fov / 32)) < r / 100.
+    const double px = pose.x_m + 1.01 * r * std::cos(a), py = pose.y_m + 1.01 * r * std::sin(a);
+    x0 = std::min(x0, px);
+    x1 = std::max(x1, px);
+    y0 = std::min(y0, py);
+    y1 = std::max(y1, py);
+  }
+  const auto tile_index = [&](double v) {
+    return static_cast<std::int32_t>(std::floor(v / c)) >> Grid::kTileBits;
+  };
+  for (std::int32_t tx = tile_index(x0); tx <= tile_index(x1); ++tx) {
+    for (std::int32_t ty = tile_index(y0); ty <= tile_index(y1); ++ty) {
+      auto tile = g.tiles.find(key_of(tx, ty));
+      if (tile == g.tiles.end()) continue;
+      for (std::int64_t k : tile->second) {
+        auto& cell = g.cells.at(k);
+        const Point centre((kx(k) + 0.5) * c, (ky(k) + 0.5) * c);
+        if (cell.hit_frame != g.frame && cell.misses < 60000 &&
+            seen_through(scan, pose, centre, scan.range_max_m - c)) {
+          ++cell.misses;
+        }
+        if (cell.misses >= p_.clear_misses && cell.misses > cell.hits) gone.push_back(k);
+      }
     }
-    const bool cleared = cell.misses >= p_.clear_misses && cell.misses > cell.hits;
-    const bool aged = !cell.confirmed && t - cell.last_hit_s > p_.age_out_s;
-    if (cleared || aged) {
-      changed = changed || cell.confirmed;
-      it = g.cells.erase(it);
-    } else {
-      ++it;
+  }
+  // Unconfirmed cells not hit for a while age out.
+  for (std::int64_t k : g.unconfirmed) {
+    if (t - g.cells.at(k).last_hit_s > p_.age_out_s) gone.push_back(k);
+  }
+  for (std::int64_t k : gone) {
+    const Grid::Cell* cell = g.find(k);
+    if (!cell) continue;  // listed twice
+    if (cell->confirmed) {
+      changed = true;
+      if (cell->id != 0) g.dirty_ids.insert(cell->id);
     }
+    g.erase(k);
   }
   st.cells = g.cells.size();
 
   // Per-obstacle detection counts use the cells' ids from the last labelling.
   std::unordered_set<std::uint32_t> seen_ids;
-  for (const auto& [k, cell] : g.cells) {
-    if (cell.hit_frame == g.frame && cell.id != 0) seen_ids.insert(cell.id);
+  for (std::int64_t k : hit) {
+    if (const Grid::Cell* cell = g.find(k); cell && cell->id != 0) seen_ids.insert(cell->id);
   }
   for (auto& o : map_.obstacles) {
-    if (seen_ids.count(o.id)) {
+    if (seen_ids.count(owner(o.id))) {
       ++o.hits;
       o.last_seen_s = t;
     }
@@ -293,48 +365,215 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
   return st;
 }
 
-void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double t) {
+std::vector<std::vector<std::int64_t>> Modeller::clusters_from(
+    const std::vector<std::int64_t>& seeds) const {
   Grid& g = *grid_;
-  const double c = p_.cell_m;
   const int L = p_.link_cells;
-  std::unordered_map<std::uint32_t, ModelledObstacle> previous;
-  for (auto& o : map_.obstacles) {
-    if (!o.known_a_priori) previous.emplace(o.id, o);
-  }
-  std::vector<ModelledObstacle> result = known_;
+  std::vector<std::vector<std::int64_t>> out;
   std::unordered_set<std::int64_t> done;
-  std::unordered_set<std::uint32_t> taken;
-
-  for (auto& [start_key, start_cell] : g.cells) {
-    if (!start_cell.confirmed || done.count(start_key)) continue;
-    // Cluster: confirmed cells within L of each other.
-    std::vector<std::int64_t> cluster{start_key};
-    done.insert(start_key);
+  for (std::int64_t seed : seeds) {
+    const Grid::Cell* s = g.find(seed);
+    if (!s || !s->confirmed || !done.insert(seed).second) continue;
+    std::vector<std::int64_t> cluster{seed};
     for (std::size_t i = 0; i < cluster.size(); ++i) {
       const std::int32_t x = kx(cluster[i]), y = ky(cluster[i]);
       for (int ddx = -L; ddx <= L; ++ddx) {
         for (int ddy = -L; ddy <= L; ++ddy) {
           const std::int64_t k = key_of(x + ddx, y + ddy);
-          if (done.count(k)) continue;
-          auto it = g.cells.find(k);
-          if (it == g.cells.end() || !it->second.confirmed) continue;
-          done.insert(k);
+          const Grid::Cell* cell = g.find(k);
+          if (!cell || !cell->confirmed || !done.insert(k).second) continue;
           cluster.push_back(k);
         }
       }
     }
-    // Its id: the most common previous id among its cells that no cluster labelled before it
-    // (in the grid's order) took.
-    std::unordered_map<std::uint32_t, int> votes;
-    std::int32_t x0 = std::numeric_limits<std::int32_t>::max(), y0 = x0,
-                 x1 = std::numeric_limits<std::int32_t>::min(), y1 = x1;
+    out.push_back(std::move(cluster));
+  }
+  return out;
+}
+
+std::vector<Polygon> Modeller::outlines(const std::vector<std::int64_t>& cluster) const {
+  const double c = p_.cell_m;
+  const int L = p_.link_cells;
+  std::int32_t x0 = std::numeric_limits<std::int32_t>::max(), y0 = x0,
+               x1 = std::numeric_limits<std::int32_t>::min(), y1 = x1;
+  for (auto k : cluster) {
+    x0 = std::min(x0, kx(k));
+    x1 = std::max(x1, kx(k));
+    y0 = std::min(y0, ky(k));
+    y1 = std::max(y1, ky(k));
+  }
+  // Bitmap with a margin, closed (dilate, then erode) to bridge gaps within L; then every
+  // 2 x 2 block whose cells touch only diagonally is filled, so diagonal steps of a
+  // slanted wall stay one outline under the 4-connected tracing.
+  const int rad = L / 2;
+  const int pad = L + 1;
+  const int w = x1 - x0 + 1 + 2 * pad, h = y1 - y0 + 1 + 2 * pad;
+  std::vector<std::uint8_t> bm(static_cast<std::size_t>(w * h), 0);
+  auto at = [&](int x, int y) -> std::uint8_t& { return bm[static_cast<std::size_t>(y * w + x)]; };
+  for (auto k : cluster) at(kx(k) - x0 + pad, ky(k) - y0 + pad) = 1;
+  if (rad > 0) {
+    auto morph = [&](const std::vector<std::uint8_t>& in, bool dilate) {
+      std::vector<std::uint8_t> out(in.size(), 0);
+      for (int y = rad; y < h - rad; ++y) {
+        for (int x = rad; x < w - rad; ++x) {
+          bool any = false, all = true;
+          for (int dy = -rad; dy <= rad; ++dy) {
+            for (int dx = -rad; dx <= rad; ++dx) {
+              const bool v = in[static_cast<std::size_t>((y + dy) * w + x + dx)] != 0;
+              any = any || v;
+              all = all && v;
+            }
+          }
+          out[static_cast<std::size_t>(y * w + x)] = (dilate ? any : all) ? 1 : 0;
+        }
+      }
+      return out;
+    };
+    const auto closed = morph(morph(bm, true), false);
+    for (std::size_t i = 0; i < bm.size(); ++i)
+      bm[i] = static_cast<std::uint8_t>(bm[i] | closed[i]);
+  }
+  for (int y = 0; y + 1 < h; ++y) {
+    for (int x = 0; x + 1 < w; ++x) {
+      const bool a = at(x, y), b = at(x + 1, y), cc = at(x, y + 1), d = at(x + 1, y + 1);
+      if ((a && d && !b && !cc) || (b && cc && !a && !d)) at(x + 1, y) = 1;
+    }
+  }
+  // Outlines: every outer ring with the holes inside it. After the dilation a cluster is
+  // normally one outline; should it not be, each piece becomes an obstacle of its own.
+  const auto rings = trace(bm, w, h);
+  auto to_world = [&](const std::vector<std::array<int, 2>>& r) {
+    std::vector<std::array<double, 2>> pts;
+    for (const auto& v : r) pts.push_back({(v[0] + x0 - pad) * c, (v[1] + y0 - pad) * c});
+    return pts;
+  };
+  std::vector<Polygon> pieces;
+  std::vector<Polygon> holes;
+  for (const auto& r : rings) {
+    auto pts = to_world(r);
+    if (geometry::signed_area(pts) > 0) {
+      pieces.push_back(geometry::make_polygon(pts));
+    } else {
+      holes.push_back(geometry::make_polygon(pts));
+    }
+  }
+  std::sort(pieces.begin(), pieces.end(),
+            [](const Polygon& a, const Polygon& b) { return bg::area(a) > bg::area(b); });
+  for (auto& hp : holes) {
+    for (auto& piece : pieces) {
+      if (bg::within(hp.outer().front(), piece)) {
+        piece.inners().emplace_back(hp.outer().rbegin(), hp.outer().rend());
+        break;
+      }
+    }
+  }
+  return pieces;
+}
+
+ModelledObstacle Modeller::model_piece(Polygon poly, std::uint32_t piece_id, const SonarScan& scan,
+                                       const Pose& pose, double t,
+                                       const ModelledObstacle* previous) {
+  const double c = p_.cell_m;
+  bg::correct(poly);
+  if (!geometry::validity_problem(poly).empty()) poly.inners().clear();
+  // Bounded vertex count.
+  double tol = p_.simplify_m;
+  Polygon simple = geometry::simplify(poly, tol);
+  while (geometry::vertex_count(simple) > static_cast<std::size_t>(p_.max_vertices) && tol < 50.0) {
+    tol = std::max(tol * 1.5, c);
+    simple = geometry::simplify(poly, tol);
+  }
+  // Convex as in the paper, unless the hull covers water seen free (sticky per obstacle).
+  // The hull of the unsimplified outline holds every cell.
+  Polygon hull;
+  bg::convex_hull(poly, hull);
+  bool& concave = concave_[piece_id];
+  const double extra = bg::area(hull) - bg::area(simple);
+  if (!concave && extra > 2.0 * c * c) {
+    geometry::Box box;
+    bg::envelope(hull, box);
+    const double bw = box.max_corner().x() - box.min_corner().x();
+    const double bh = box.max_corner().y() - box.min_corner().y();
+    const double step = std::max(c, std::sqrt(bw * bh / 2000.0));
+    int free_samples = 0;
+    for (double x = box.min_corner().x() + step / 2; x < box.max_corner().x() && free_samples < 2;
+         x += step) {
+      for (double y = box.min_corner().y() + step / 2; y < box.max_corner().y(); y += step) {
+        const Point q(x, y);
+        if (!bg::within(q, hull) || bg::distance(q, simple) < c) continue;
+        if (seen_through(scan, pose, q, scan.range_max_m)) ++free_samples;
+      }
+    }
+    if (free_samples >= 2) concave = true;
+  }
+  const bool use_hull = !concave && geometry::vertex_count(hull) >= 3 &&
+                        geometry::vertex_count(hull) <= static_cast<std::size_t>(p_.max_vertices);
+  ModelledObstacle o;
+  if (previous) o = *previous;
+  o.id = piece_id;
+  o.shape = use_hull ? hull : simple;
+  o.convex = use_hull;
+  o.outline_tolerance_m =
+      use_hull ? 0.0 : (geometry::vertex_count(simple) < geometry::vertex_count(poly) ? tol : 0.0);
+  o.confirmed = true;
+  if (o.first_seen_s == 0.0) o.first_seen_s = t;
+  if (o.hits == 0) o.hits = 1;
+  if (o.last_seen_s == 0.0) o.last_seen_s = t;
+  return o;
+}
+
+std::uint32_t Modeller::owner(std::uint32_t obstacle_id) const {
+  const auto it = owner_.find(obstacle_id);
+  return it == owner_.end() ? obstacle_id : it->second;
+}
+
+void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double t) {
+  Grid& g = *grid_;
+  const int L = p_.link_cells;
+  // The clusters that may have changed: those that lost a confirmed cell, and those within
+  // L of a newly confirmed one. Only they are labelled again; every other obstacle stays.
+  std::unordered_set<std::uint32_t> touched = g.dirty_ids;
+  std::vector<std::int64_t> seeds;
+  for (std::int64_t k : g.dirty) {
+    if (const Grid::Cell* cell = g.find(k); cell && cell->confirmed) seeds.push_back(k);
+    for (int ddx = -L; ddx <= L; ++ddx) {
+      for (int ddy = -L; ddy <= L; ++ddy) {
+        const Grid::Cell* n = g.find(key_of(kx(k) + ddx, ky(k) + ddy));
+        if (n && n->confirmed && n->id != 0) touched.insert(n->id);
+      }
+    }
+  }
+  for (std::uint32_t id : touched) {
+    if (auto it = g.members.find(id); it != g.members.end())
+      seeds.insert(seeds.end(), it->second.begin(), it->second.end());
+  }
+  const auto clusters = clusters_from(seeds);
+  for (const auto& cluster : clusters) {
     for (auto k : cluster) {
-      const auto id = g.cells[k].id;
-      if (id != 0) ++votes[id];
-      x0 = std::min(x0, kx(k));
-      x1 = std::max(x1, kx(k));
-      y0 = std::min(y0, ky(k));
-      y1 = std::max(y1, ky(k));
+      if (const auto id = g.cells.at(k).id; id != 0) touched.insert(id);
+    }
+  }
+  g.dirty.clear();
+  g.dirty_ids.clear();
+
+  std::unordered_map<std::uint32_t, ModelledObstacle> previous;
+  std::vector<ModelledObstacle> result = known_;
+  std::unordered_set<std::uint32_t> taken;
+  for (auto& o : map_.obstacles) {
+    if (o.known_a_priori) continue;
+    if (touched.count(owner(o.id))) {
+      previous.emplace(o.id, std::move(o));
+    } else {
+      taken.insert(owner(o.id));
+      result.push_back(std::move(o));
+    }
+  }
+  for (const auto& cluster : clusters) {
+    // Its id: the most common previous id among its cells that no cluster labelled before it
+    // took.
+    std::unordered_map<std::uint32_t, int> votes;
+    for (auto k : cluster) {
+      if (const auto id = g.cells.at(k).id; id != 0) ++votes[id];
     }
     std::uint32_t id = 0;
     int best = 0;
@@ -348,147 +587,42 @@ void Modeller::rebuild_obstacles(const SonarScan& scan, const Pose& pose, double
     taken.insert(id);
     bool unchanged = votes.size() == 1 && votes.count(id) && cluster_cells_[id] == cluster.size();
     for (auto k : cluster) {
-      auto& cell = g.cells[k];
+      auto& cell = g.cells.at(k);
       unchanged = unchanged && cell.confirmed_frame != g.frame;
       cell.id = id;
     }
     cluster_cells_[id] = cluster.size();
+    g.members[id] = cluster;
     if (unchanged) {
       if (auto it = previous.find(id); it != previous.end()) {
         result.push_back(it->second);  // same cells as last time: same outline
         continue;
       }
     }
-
-    // Bitmap with a margin, closed (dilate, then erode) to bridge gaps within L; then every
-    // 2 x 2 block whose cells touch only diagonally is filled, so diagonal steps of a
-    // slanted wall stay one outline under the 4-connected tracing.
-    const int rad = L / 2;
-    const int pad = L + 1;
-    const int w = x1 - x0 + 1 + 2 * pad, h = y1 - y0 + 1 + 2 * pad;
-    std::vector<std::uint8_t> bm(static_cast<std::size_t>(w * h), 0);
-    auto at = [&](int x, int y) -> std::uint8_t& {
-      return bm[static_cast<std::size_t>(y * w + x)];
-    };
-    for (auto k : cluster) at(kx(k) - x0 + pad, ky(k) - y0 + pad) = 1;
-    if (rad > 0) {
-      auto morph = [&](const std::vector<std::uint8_t>& in, bool dilate) {
-        std::vector<std::uint8_t> out(in.size(), 0);
-        for (int y = rad; y < h - rad; ++y) {
-          for (int x = rad; x < w - rad; ++x) {
-            bool any = false, all = true;
-            for (int dy = -rad; dy <= rad; ++dy) {
-              for (int dx = -rad; dx <= rad; ++dx) {
-                const bool v = in[static_cast<std::size_t>((y + dy) * w + x + dx)] != 0;
-                any = any || v;
-                all = all && v;
-              }
-            }
-            out[static_cast<std::size_t>(y * w + x)] = (dilate ? any : all) ? 1 : 0;
-          }
-        }
-        return out;
-      };
-      const auto closed = morph(morph(bm, true), false);
-      for (std::size_t i = 0; i < bm.size(); ++i)
-        bm[i] = static_cast<std::uint8_t>(bm[i] | closed[i]);
-    }
-    for (int y = 0; y + 1 < h; ++y) {
-      for (int x = 0; x + 1 < w; ++x) {
-        const bool a = at(x, y), b = at(x + 1, y), cc = at(x, y + 1), d = at(x + 1, y + 1);
-        if ((a && d && !b && !cc) || (b && cc && !a && !d)) at(x + 1, y) = 1;
-      }
-    }
-    // Outlines: every outer ring with the holes inside it. After the dilation a cluster is
-    // normally one outline; should it not be, each piece becomes an obstacle of its own.
-    const auto rings = trace(bm, w, h);
-    auto to_world = [&](const std::vector<std::array<int, 2>>& r) {
-      std::vector<std::array<double, 2>> pts;
-      for (const auto& v : r) pts.push_back({(v[0] + x0 - pad) * c, (v[1] + y0 - pad) * c});
-      return pts;
-    };
-    std::vector<Polygon> pieces;
-    std::vector<Polygon> holes;
-    for (const auto& r : rings) {
-      auto pts = to_world(r);
-      if (geometry::signed_area(pts) > 0) {
-        pieces.push_back(geometry::make_polygon(pts));
-      } else {
-        holes.push_back(geometry::make_polygon(pts));
-      }
-    }
-    std::sort(pieces.begin(), pieces.end(),
-              [](const Polygon& a, const Polygon& b) { return bg::area(a) > bg::area(b); });
+    auto pieces = outlines(cluster);
     // A cluster of several pieces is rebuilt every time (reuse keeps one obstacle per id).
     if (pieces.size() > 1) cluster_cells_[id] = std::numeric_limits<std::size_t>::max();
-    for (auto& hp : holes) {
-      for (auto& piece : pieces) {
-        if (bg::within(hp.outer().front(), piece)) {
-          piece.inners().emplace_back(hp.outer().rbegin(), hp.outer().rend());
-          break;
-        }
-      }
-    }
     for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
-      Polygon poly = std::move(pieces[pi]);
       const std::uint32_t piece_id = pi == 0 ? id : next_id_++;
-      bg::correct(poly);
-      if (!geometry::validity_problem(poly).empty()) poly.inners().clear();
-      // Bounded vertex count.
-      double tol = p_.simplify_m;
-      Polygon simple = geometry::simplify(poly, tol);
-      while (geometry::vertex_count(simple) > static_cast<std::size_t>(p_.max_vertices) &&
-             tol < 50.0) {
-        tol = std::max(tol * 1.5, c);
-        simple = geometry::simplify(poly, tol);
-      }
-      // Convex as in the paper, unless the hull covers water seen free (sticky per obstacle).
-      // The hull of the unsimplified outline holds every cell.
-      Polygon hull;
-      bg::convex_hull(poly, hull);
-      bool& concave = concave_[piece_id];
-      const double extra = bg::area(hull) - bg::area(simple);
-      if (!concave && extra > 2.0 * c * c) {
-        geometry::Box box;
-        bg::envelope(hull, box);
-        const double bw = box.max_corner().x() - box.min_corner().x();
-        const double bh = box.max_corner().y() - box.min_corner().y();
-        const double step = std::max(c, std::sqrt(bw * bh / 2000.0));
-        int free_samples = 0;
-        for (double x = box.min_corner().x() + step / 2;
-             x < box.max_corner().x() && free_samples < 2; x += step) {
-          for (double y = box.min_corner().y() + step / 2; y < box.max_corner().y(); y += step) {
-            const Point q(x, y);
-            if (!bg::within(q, hull) || bg::distance(q, simple) < c) continue;
-            if (seen_through(scan, pose, q, scan.range_max_m)) ++free_samples;
-          }
-        }
-        if (free_samples >= 2) concave = true;
-      }
-      const bool use_hull =
-          !concave && geometry::vertex_count(hull) >= 3 &&
-          geometry::vertex_count(hull) <= static_cast<std::size_t>(p_.max_vertices);
-      ModelledObstacle o;
-      if (auto it = previous.find(piece_id); it != previous.end()) o = it->second;
-      o.id = piece_id;
-      o.shape = use_hull ? hull : simple;
-      o.convex = use_hull;
-      o.outline_tolerance_m =
-          use_hull ? 0.0
-                   : (geometry::vertex_count(simple) < geometry::vertex_count(poly) ? tol : 0.0);
-      o.confirmed = true;
-      if (o.first_seen_s == 0.0) o.first_seen_s = t;
-      if (o.hits == 0) o.hits = 1;
-      if (o.last_seen_s == 0.0) o.last_seen_s = t;
-      result.push_back(std::move(o));
+      owner_[piece_id] = id;
+      const auto it = previous.find(piece_id);
+      result.push_back(model_piece(std::move(pieces[pi]), piece_id, scan, pose, t,
+                                   it == previous.end() ? nullptr : &it->second));
     }
   }
+  for (std::uint32_t id : touched) {
+    if (!taken.count(id)) g.members.erase(id);
+  }
+  std::stable_sort(result.begin(), result.end(), [](const auto& a, const auto& b) {
+    return a.known_a_priori != b.known_a_priori ? a.known_a_priori : a.id < b.id;
+  });
   map_.obstacles = std::move(result);
   // Per-id state of obstacles that are gone.
   std::unordered_set<std::uint32_t> alive;
   for (const auto& o : map_.obstacles) alive.insert(o.id);
   std::erase_if(concave_, [&](const auto& kv) { return !alive.count(kv.first); });
   std::erase_if(cluster_cells_, [&](const auto& kv) { return !alive.count(kv.first); });
+  std::erase_if(owner_, [&](const auto& kv) { return !alive.count(kv.first); });
   rebuild_c_obstacles();
   ++map_.version;
 }
@@ -541,7 +675,8 @@ void Modeller::rebuild_c_obstacles() {
     cached_tolerance_[o.id] = o.outline_tolerance_m;
   }
 
-  // Unite overlapping grown shapes: groups by bounding-box overlap, union within a group.
+  // Unite overlapping grown shapes: pairs found through an R-tree of their boxes, union
+  // within a group. Whether two shapes meet is kept while neither is regrown.
   const std::size_t n = grown.size();
   std::vector<std::size_t> parent(n);
   for (std::size_t i = 0; i < n; ++i) parent[i] = i;
@@ -549,14 +684,31 @@ void Modeller::rebuild_c_obstacles() {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
+  using Entry = std::pair<geometry::Box, std::size_t>;
+  std::vector<Entry> boxes;
+  for (std::size_t i = 0; i < n; ++i) boxes.push_back({grown[i].box, i});
+  const bgi::rtree<Entry, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
+  std::unordered_map<std::uint64_t, bool> meets;
+  std::vector<Entry> near;
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (!bg::disjoint(grown[i].box, grown[j].box) &&
-          bg::intersects(grown[i].shape, grown[j].shape)) {
-        parent[find(i)] = find(j);
+    near.clear();
+    tree.query(bgi::intersects(grown[i].box), std::back_inserter(near));
+    for (const auto& [box, j] : near) {
+      if (j <= i) continue;
+      const std::uint64_t key =
+          (static_cast<std::uint64_t>(std::min(grown[i].id, grown[j].id)) << 32) |
+          std::max(grown[i].id, grown[j].id);
+      bool m;
+      if (auto it = meets_.find(key); it != meets_.end() && grown[i].cached && grown[j].cached) {
+        m = it->second;
+      } else {
+        m = bg::intersects(grown[i].shape, grown[j].shape);
       }
+      meets[key] = m;
+      if (m) parent[find(i)] = find(j);
     }
   }
+  meets_ = std::move(meets);
   std::unordered_map<std::size_t, std::vector<std::size_t>> groups;
   for (std::size_t i = 0; i < n; ++i) groups[find(i)].push_back(i);
   map_.c_obstacles.clear();

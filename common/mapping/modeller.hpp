@@ -144,6 +144,16 @@ class Modeller {
   bool seen_through(const SonarScan& scan, const Pose& pose, const geometry::Point& q,
                     double far_limit_m) const;
   void rebuild_obstacles(const SonarScan& scan, const Pose& pose, double t);
+  // Connected confirmed cells (within link_cells of each other) reachable from the seeds.
+  std::vector<std::vector<std::int64_t>> clusters_from(
+      const std::vector<std::int64_t>& seeds) const;
+  // A cluster's outline pieces, closed and traced, largest first, holes in their piece.
+  std::vector<geometry::Polygon> outlines(const std::vector<std::int64_t>& cluster) const;
+  // One piece as an obstacle: simplified to the vertex bound, its hull unless concave.
+  ModelledObstacle model_piece(geometry::Polygon piece, std::uint32_t id, const SonarScan& scan,
+                               const Pose& pose, double t, const ModelledObstacle* previous);
+  // The cluster an obstacle was traced from (its own id for a cluster's first piece).
+  std::uint32_t owner(std::uint32_t obstacle_id) const;
   void rebuild_c_obstacles();
   void add_footprint(const SonarScan& scan, const Pose& pose);
 
@@ -162,7 +172,9 @@ class Modeller {
   std::unordered_map<std::uint32_t, geometry::Polygon> cached_shapes_;   // ...of this outline
   std::unordered_map<std::uint32_t, double> cached_tolerance_;           // ...and tolerance
   std::unordered_map<std::uint32_t, std::size_t> cluster_cells_;         // cells per id, last build
+  std::unordered_map<std::uint32_t, std::uint32_t> owner_;               // piece id -> cluster id
   std::map<std::vector<std::uint32_t>, geometry::MultiPolygon> unions_;  // by member ids
+  std::unordered_map<std::uint64_t, bool> meets_;  // grown shapes (id pair) that overlap
 };
 
 // Pose at time t from a short history of navigation fixes (linear in position, shortest

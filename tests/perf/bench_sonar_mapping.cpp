@@ -1,5 +1,5 @@
 // Perf tier: the sonar emulator per 256 x 500 frame (budget 2 ms) and the modeller per frame
-// on a map of at least 50 obstacles (budget p99 5 ms). Each iteration is one frame; the
+// on maps of 50, 200 and 500 obstacles (budget p99 3 ms). Each iteration is one frame; the
 // p50/p99/max of the per-frame times are reported as counters. Reports only.
 #include <benchmark/benchmark.h>
 
@@ -50,46 +50,71 @@ void BM_SonarPing256x500(benchmark::State& state) {
 }
 BENCHMARK(BM_SonarPing256x500)->Unit(benchmark::kMillisecond);
 
-void BM_ModellerFrameWith50Obstacles(benchmark::State& state) {
-  const auto shapes = field();
+// The modeller's frame time against the size of the map it holds (issue 16's budget: p99
+// <= 3 ms at 50, 200 and 500 obstacles). The field of `field_of(n)`, lawnmower lanes at
+// y = -70, 0, 70 flown 2 m per frame (untimed) until the map holds n obstacles, then 600
+// frames at the survey's 0.1 m per frame, timed.
+std::vector<geometry::Polygon> field_of(int count) {
+  std::mt19937_64 rng(static_cast<unsigned>(5 + count));
+  const double length = 12.0 * count;  // the density of field(): 60 in 600 x 300 m, plus a half
+  std::uniform_real_distribution<double> ux(20, 20 + length), uy(-150, 150), us(3, 8), ua(0, 3.14);
+  std::vector<geometry::Polygon> out;
+  while (out.size() < static_cast<std::size_t>(count * 3 / 2)) {
+    const double cx = ux(rng), cy = uy(rng), r = us(rng), a0 = ua(rng);
+    if (std::abs(cy) < 12) continue;  // keep the survey lanes free
+    if (std::abs(cy - 70) < 12 || std::abs(cy + 70) < 12) continue;
+    std::vector<std::array<double, 2>> pts;
+    const int n = out.size() % 2 ? 6 : 4;
+    for (int k = 0; k < n; ++k) {
+      const double a = a0 + 2 * 3.14159265 * k / n;
+      pts.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
+    }
+    out.push_back(geometry::make_polygon(pts));
+  }
+  return out;
+}
+
+void BM_ModellerFrame(benchmark::State& state) {
+  const int count = static_cast<int>(state.range(0));
+  const auto shapes = field_of(count);
+  const double length = 12.0 * count + 40;
   const sonar::World world(shapes);
   sonar::SonarParams sp;
   sonar::Emulator emu(sp);
   mapping::Modeller modeller(mapping::ModellerParams{});
-  // Lawnmower lanes at y = -70, 0, 70; untimed until the map holds 50 obstacles.
-  std::vector<std::pair<sonar::Pose, double>> poses;
-  for (double y : {-70.0, 0.0, 70.0}) {
-    const bool north = y != 0.0;
-    for (double s = 0; s < 640; s += 0.1)
-      poses.push_back({{north ? s : 640 - s, y, north ? 0.0 : 3.14159265}, 0});
-  }
-  std::size_t i = 0;
-  double t = 0;
-  auto step = [&] {
-    const auto& p = poses[i++ % poses.size()].first;
-    const auto f = emu.ping(p, t, world);
-    modeller.update(test::scan_of(f, sp), {p.x_m, p.y_m, p.psi_rad}, t);
-    t += 1.0 / 15.0;
-    return f;
+  // Position s along the lawnmower (three lanes, alternating direction).
+  auto pose_at = [&](double s) {
+    const int lane = static_cast<int>(s / length) % 3;
+    const double along = std::fmod(s, length);
+    const bool north = lane != 1;
+    return sonar::Pose{north ? along : length - along, -70.0 + 70.0 * lane,
+                       north ? 0.0 : 3.14159265};
   };
-  while (modeller.map().obstacles.size() < 50 && i < poses.size()) step();
-  std::vector<double> times;
-  for (auto _ : state) {
-    const auto& p = poses[i++ % poses.size()].first;
-    state.PauseTiming();
+  double s = 0, t = 0;
+  auto frame = [&](double step, std::vector<double>* times) {
+    const auto p = pose_at(s);
     const auto f = emu.ping(p, t, world);
     const auto scan = test::scan_of(f, sp);
-    state.ResumeTiming();
     const auto t0 = Clock::now();
     modeller.update(scan, {p.x_m, p.y_m, p.psi_rad}, t);
-    times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    if (times) times->push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    s += step;
     t += 1.0 / 15.0;
-  }
+  };
+  while (modeller.map().obstacles.size() < static_cast<std::size_t>(count) && s < 3 * length)
+    frame(2.0, nullptr);
+  std::vector<double> times;
+  for (auto _ : state) frame(0.1, &times);
   test::add_percentiles(state, times);
   state.counters["obstacles"] = static_cast<double>(modeller.map().obstacles.size());
   state.counters["c_obstacles"] = static_cast<double>(modeller.map().c_obstacles.size());
 }
-BENCHMARK(BM_ModellerFrameWith50Obstacles)->Unit(benchmark::kMillisecond)->Iterations(600);
+BENCHMARK(BM_ModellerFrame)
+    ->Arg(50)
+    ->Arg(200)
+    ->Arg(500)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(600);
 
 }  // namespace
 
