@@ -70,14 +70,18 @@ EvalResult evaluate(const Map& map, const std::vector<TruthObstacle>& truth,
   r.known_area_m2 = bg::area(map.known_area);
   if (!united_model.empty()) {
     const MultiPolygon near_truth = geometry::grow(true_union, tol);
-    MultiPolygon outside, false_part;
+    MultiPolygon outside;
     if (near_truth.empty()) {
       outside = united_model;
     } else {
       bg::difference(united_model, near_truth, outside);
     }
-    if (!map.known_area.empty()) bg::intersection(outside, map.known_area, false_part);
-    r.false_area_m2 = bg::area(false_part);
+    // Piece by piece: the known area's tiles share borders.
+    for (const auto& piece : map.known_area) {
+      MultiPolygon in;
+      bg::intersection(outside, piece, in);
+      r.false_area_m2 += bg::area(in);
+    }
   }
   r.false_fraction = r.known_area_m2 > 0 ? r.false_area_m2 / r.known_area_m2 : 0.0;
   return r;

@@ -747,10 +747,37 @@ void Modeller::add_footprint(const SonarScan& s, const Pose& pose) {
   footprint_pose_ = pose;
   const Polygon fp = geometry::sector({pose.x_m, pose.y_m}, pose.psi_rad, s.fov_rad / 2.0,
                                       s.range_min_m, s.range_max_m, 13);
-  MultiPolygon one;
-  one.push_back(fp);
-  map_.known_area = map_.known_area.empty() ? one : geometry::unite(map_.known_area, one);
-  map_.known_area = geometry::simplify(map_.known_area, p_.known_area_simplify_m);
+  // Only the tiles under the footprint change. Each keeps its part of the known area over the
+  // tile widened by a margin (simplification moves edges inward by at most its tolerance, so
+  // the widened part still covers the tile), and publishes that part cut to the tile exactly.
+  const double tol = p_.known_area_simplify_m;
+  const double margin = 2.0 * tol + 1.0;
+  geometry::Box fb;
+  bg::envelope(fp, fb);
+  const auto tile_index = [](double v) {
+    return static_cast<std::int32_t>(std::floor(v / kKnownTile_m));
+  };
+  for (std::int32_t tx = tile_index(fb.min_corner().x()); tx <= tile_index(fb.max_corner().x());
+       ++tx) {
+    for (std::int32_t ty = tile_index(fb.min_corner().y()); ty <= tile_index(fb.max_corner().y());
+         ++ty) {
+      const geometry::Box box(Point(tx * kKnownTile_m, ty * kKnownTile_m),
+                              Point((tx + 1) * kKnownTile_m, (ty + 1) * kKnownTile_m));
+      const geometry::Box wide(Point(box.min_corner().x() - margin, box.min_corner().y() - margin),
+                               Point(box.max_corner().x() + margin, box.max_corner().y() + margin));
+      MultiPolygon part;
+      bg::intersection(fp, wide, part);
+      if (part.empty()) continue;
+      KnownTile& tile = known_tiles_[key_of(tx, ty)];
+      tile.wide = tile.wide.empty() ? part : geometry::unite(tile.wide, part);
+      tile.wide = geometry::simplify(tile.wide, tol);
+      tile.piece.clear();
+      bg::intersection(tile.wide, box, tile.piece);
+    }
+  }
+  map_.known_area.clear();
+  for (const auto& [key, tile] : known_tiles_)
+    map_.known_area.insert(map_.known_area.end(), tile.piece.begin(), tile.piece.end());
   ++map_.version;
 }
 

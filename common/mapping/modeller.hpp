@@ -13,7 +13,8 @@
 //               sonar has seen to be free
 //   C-obstacles each polygon grown by d_c (round joins outside the true offset), then the
 //               union of overlapping ones (Fig. 2); vertex counts bounded
-//   known area  the union of the sonar footprints seen so far, simplified
+//   known area  the union of the sonar footprints seen so far, simplified, kept by tile so
+//               that a frame's cost does not grow with the mission
 //
 // Known-a-priori obstacles are given at construction and kept forever.
 
@@ -109,6 +110,9 @@ struct Map {
   double clearance_m = 0;
   std::vector<ModelledObstacle> obstacles;
   std::vector<CObstacle> c_obstacles;
+  // The union of the sonar footprints seen so far, as pieces cut to 128 m tiles: pieces of
+  // neighbouring tiles share their border (lengths and areas add up; the pieces are not one
+  // valid multipolygon, so take them one at a time).
   geometry::MultiPolygon known_area;
 };
 
@@ -175,6 +179,12 @@ class Modeller {
   std::unordered_map<std::uint32_t, std::uint32_t> owner_;               // piece id -> cluster id
   std::map<std::vector<std::uint32_t>, geometry::MultiPolygon> unions_;  // by member ids
   std::unordered_map<std::uint64_t, bool> meets_;  // grown shapes (id pair) that overlap
+  // The known area by tile (see Map::known_area), ordered for a stable output.
+  static constexpr double kKnownTile_m = 128.0;
+  struct KnownTile {
+    geometry::MultiPolygon wide, piece;
+  };
+  std::map<std::int64_t, KnownTile> known_tiles_;
 };
 
 // Pose at time t from a short history of navigation fixes (linear in position, shortest

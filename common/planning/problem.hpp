@@ -16,7 +16,7 @@ namespace taut::planning {
 struct Problem {
   geometry::Point start, goal;
   geometry::MultiPolygon cb;          // C-obstacles
-  geometry::MultiPolygon known_area;  // empty: everything counts as unknown
+  geometry::MultiPolygon known_area;  // pieces (may share borders); empty: all unknown
   double c_u_mps = 1.5;               // vehicle speed through water
   double c_v_mps = 0.0;               // current speed
   double psi_c_rad = 0.0;             // direction the current flows toward, NED

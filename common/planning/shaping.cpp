@@ -30,11 +30,12 @@ Plan to_plan(const Problem& pr, const Search& s, const FreeSpace& space, double 
     seg.along_obstacle = space.on_boundary(mid, 1e-6) && space.on_boundary(seg.start, 1e-6) &&
                          space.on_boundary(seg.end, 1e-6);
     geometry::Linestring ls{seg.start, seg.end};
+    // Piece by piece: the modeller's known area comes as tiles that share borders.
     double inside = 0;
-    if (!pr.known_area.empty()) {
+    for (const auto& piece : pr.known_area) {
       bg::model::multi_linestring<geometry::Linestring> in;
-      bg::intersection(ls, pr.known_area, in);
-      inside = static_cast<double>(bg::length(in));
+      bg::intersection(ls, piece, in);
+      inside += static_cast<double>(bg::length(in));
     }
     seg.unknown_length_m = std::max(0.0, seg.length_m - inside);
     seg.in_unknown = seg.unknown_length_m > 1e-6;
