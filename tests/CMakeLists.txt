@@ -83,6 +83,12 @@ add_test(NAME bench_sonar_mapping COMMAND taut_bench_sonar_mapping --benchmark_r
   --benchmark_report_aggregates_only=true)
 set_tests_properties(bench_sonar_mapping PROPERTIES LABELS perf)
 
+add_executable(taut_bench_growth perf/bench_growth.cpp)
+target_link_libraries(taut_bench_growth PRIVATE taut::mapping taut::util benchmark::benchmark
+  taut::warnings)
+add_test(NAME bench_growth COMMAND taut_bench_growth)
+set_tests_properties(bench_growth PROPERTIES LABELS perf)
+
 add_executable(taut_bench_planning perf/bench_planning.cpp)
 target_link_libraries(taut_bench_planning PRIVATE taut::planning taut::util benchmark::benchmark
   taut::warnings)

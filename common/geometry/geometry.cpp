@@ -5,7 +5,10 @@
 #include <limits>
 #include <numbers>
 
+#include <boost/geometry/index/rtree.hpp>
+
 namespace taut::geometry {
+namespace bgi = boost::geometry::index;
 namespace {
 
 Ring ring_from(const std::vector<std::array<double, 2>>& pts) {
@@ -181,6 +184,41 @@ MultiPolygon unite_all(std::vector<MultiPolygon> parts) {
   return std::move(parts.front());
 }
 
+// Union of shapes of which most are apart: groups of overlapping boxes (an R-tree and
+// union-find) united one group at a time, the rest passed through.
+MultiPolygon unite_overlapping(std::vector<MultiPolygon> parts) {
+  const std::size_t n = parts.size();
+  using Entry = std::pair<Box, std::size_t>;
+  std::vector<Entry> boxes;
+  for (std::size_t i = 0; i < n; ++i) {
+    Box b;
+    bg::envelope(parts[i], b);
+    boxes.push_back({b, i});
+  }
+  const bgi::rtree<Entry, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<Entry> near;
+  for (std::size_t i = 0; i < n; ++i) {
+    near.clear();
+    tree.query(bgi::intersects(boxes[i].first), std::back_inserter(near));
+    for (const auto& [b, j] : near) parent[find(i)] = find(j);
+  }
+  std::vector<std::vector<MultiPolygon>> groups(n);
+  for (std::size_t i = 0; i < n; ++i) groups[find(i)].push_back(std::move(parts[i]));
+  MultiPolygon out;
+  for (auto& g : groups) {
+    if (g.empty()) continue;
+    MultiPolygon u = g.size() == 1 ? std::move(g.front()) : unite_all(std::move(g));
+    out.insert(out.end(), std::make_move_iterator(u.begin()), std::make_move_iterator(u.end()));
+  }
+  return out;
+}
+
 // Any polygon: itself, united with one convex piece per edge of every ring, the hull of the
 // circumscribed discs at its two ends. Each disc has tangents along both its edges, both
 // ways, so a piece's two long sides lie exactly d from its edge; every point within d of the
@@ -262,7 +300,7 @@ MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o) {
       grown.push_back(grow_general(p, d, step));
     }
   }
-  MultiPolygon out = unite_all(std::move(grown));
+  MultiPolygon out = unite_overlapping(std::move(grown));
   for (auto& p : out) {
     tidy(p.outer());
     for (auto& h : p.inners()) tidy(h);

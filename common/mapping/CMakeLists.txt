@@ -1,6 +1,6 @@
 # Obstacle modelling from sonar images, C-obstacles, known area, and evaluation against the
 # truth (pure: std + geometry).
-add_library(taut_mapping STATIC modeller.cpp map_eval.cpp)
+add_library(taut_mapping STATIC modeller.cpp c_obstacles.cpp map_eval.cpp)
 add_library(taut::mapping ALIAS taut_mapping)
 target_include_directories(taut_mapping PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_mapping PUBLIC taut::geometry PRIVATE taut::warnings)

@@ -7,11 +7,8 @@
 #include <numbers>
 #include <unordered_set>
 
-#include <boost/geometry/index/rtree.hpp>
-
 namespace taut::mapping {
 namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
 using geometry::MultiPolygon;
 using geometry::Point;
 using geometry::Polygon;
@@ -97,22 +94,6 @@ std::vector<std::vector<std::array<int, 2>>> trace(const std::vector<std::uint8_
   return rings;
 }
 
-bool same_ring(const geometry::Ring& a, const geometry::Ring& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].x() != b[i].x() || a[i].y() != b[i].y()) return false;
-  }
-  return true;
-}
-
-bool same_shape(const Polygon& a, const Polygon& b) {
-  if (!same_ring(a.outer(), b.outer()) || a.inners().size() != b.inners().size()) return false;
-  for (std::size_t i = 0; i < a.inners().size(); ++i) {
-    if (!same_ring(a.inners()[i], b.inners()[i])) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 struct Modeller::Grid {
@@ -165,7 +146,9 @@ struct Modeller::Grid {
 };
 
 Modeller::Modeller(ModellerParams p, std::vector<Polygon> known)
-    : p_(std::move(p)), grid_(std::make_unique<Grid>()) {
+    : p_(std::move(p)),
+      grid_(std::make_unique<Grid>()),
+      c_obstacles_(p_.clearance_m, p_.points_per_circle) {
   map_.clearance_m = p_.clearance_m;
   for (auto& k : known) {
     ModelledObstacle o;
@@ -631,109 +614,15 @@ void Modeller::set_clearance(double d) {
   if (d == p_.clearance_m) return;
   p_.clearance_m = d;
   map_.clearance_m = d;
-  grown_.clear();
-  cached_shapes_.clear();
-  unions_.clear();
+  c_obstacles_.set_clearance(d);
   rebuild_c_obstacles();
   ++map_.version;
 }
 
 void Modeller::rebuild_c_obstacles() {
-  geometry::GrowOptions go;
-  go.points_per_circle = p_.points_per_circle;
-  // Grow each obstacle (cached while its outline is unchanged).
-  struct Grown {
-    MultiPolygon shape;
-    geometry::Box box;
-    std::uint32_t id;
-    bool cached;
-  };
-  std::vector<Grown> grown;
-  std::unordered_map<std::uint32_t, MultiPolygon> cache;
-  for (const auto& o : map_.obstacles) {
-    MultiPolygon g;
-    bool cached = false;
-    auto it = grown_.find(o.id);
-    auto shape_it = cached_shapes_.find(o.id);
-    if (it != grown_.end() && shape_it != cached_shapes_.end() &&
-        same_shape(shape_it->second, o.shape) && cached_tolerance_[o.id] == o.outline_tolerance_m) {
-      g = it->second;
-      cached = true;
-    } else {
-      g = geometry::grow(o.shape, p_.clearance_m + o.outline_tolerance_m, go);
-    }
-    cache[o.id] = g;
-    geometry::Box box;
-    bg::envelope(g, box);
-    grown.push_back({std::move(g), box, o.id, cached});
-  }
-  grown_ = std::move(cache);
-  cached_shapes_.clear();
-  cached_tolerance_.clear();
-  for (const auto& o : map_.obstacles) {
-    cached_shapes_[o.id] = o.shape;
-    cached_tolerance_[o.id] = o.outline_tolerance_m;
-  }
-
-  // Unite overlapping grown shapes: pairs found through an R-tree of their boxes, union
-  // within a group. Whether two shapes meet is kept while neither is regrown.
-  const std::size_t n = grown.size();
-  std::vector<std::size_t> parent(n);
-  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
-  auto find = [&](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  using Entry = std::pair<geometry::Box, std::size_t>;
-  std::vector<Entry> boxes;
-  for (std::size_t i = 0; i < n; ++i) boxes.push_back({grown[i].box, i});
-  const bgi::rtree<Entry, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
-  std::unordered_map<std::uint64_t, bool> meets;
-  std::vector<Entry> near;
-  for (std::size_t i = 0; i < n; ++i) {
-    near.clear();
-    tree.query(bgi::intersects(grown[i].box), std::back_inserter(near));
-    for (const auto& [box, j] : near) {
-      if (j <= i) continue;
-      const std::uint64_t key =
-          (static_cast<std::uint64_t>(std::min(grown[i].id, grown[j].id)) << 32) |
-          std::max(grown[i].id, grown[j].id);
-      bool m;
-      if (auto it = meets_.find(key); it != meets_.end() && grown[i].cached && grown[j].cached) {
-        m = it->second;
-      } else {
-        m = bg::intersects(grown[i].shape, grown[j].shape);
-      }
-      meets[key] = m;
-      if (m) parent[find(i)] = find(j);
-    }
-  }
-  meets_ = std::move(meets);
-  std::unordered_map<std::size_t, std::vector<std::size_t>> groups;
-  for (std::size_t i = 0; i < n; ++i) groups[find(i)].push_back(i);
-  map_.c_obstacles.clear();
-  std::map<std::vector<std::uint32_t>, MultiPolygon> unions;
-  for (auto& [root, members] : groups) {
-    std::vector<std::uint32_t> ids;
-    bool all_cached = true;
-    for (auto i : members) {
-      ids.push_back(grown[i].id);
-      all_cached = all_cached && grown[i].cached;
-    }
-    std::sort(ids.begin(), ids.end());
-    MultiPolygon acc;
-    if (auto it = unions_.find(ids); all_cached && it != unions_.end()) {
-      acc = it->second;  // same members, none regrown: same union
-    } else {
-      for (auto i : members)
-        acc = acc.empty() ? grown[i].shape : geometry::unite(acc, grown[i].shape);
-    }
-    unions[ids] = acc;
-    for (auto& poly : acc) map_.c_obstacles.push_back({std::move(poly), ids});
-  }
-  unions_ = std::move(unions);
-  std::sort(map_.c_obstacles.begin(), map_.c_obstacles.end(),
-            [](const CObstacle& a, const CObstacle& b) { return a.obstacle_ids < b.obstacle_ids; });
+  std::vector<CObstacleBuilder::Input> in;
+  for (const auto& o : map_.obstacles) in.push_back({o.id, &o.shape, o.outline_tolerance_m});
+  map_.c_obstacles = c_obstacles_.build(in);
 }
 
 void Modeller::add_footprint(const SonarScan& s, const Pose& pose) {

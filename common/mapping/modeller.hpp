@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "common/geometry/geometry.hpp"
+#include "common/mapping/c_obstacles.hpp"
 
 namespace taut::mapping {
 
@@ -100,11 +101,6 @@ struct ModelledObstacle {
                                    // simplification); C-obstacles grow by d_c plus this
 };
 
-struct CObstacle {
-  geometry::Polygon shape;
-  std::vector<std::uint32_t> obstacle_ids;
-};
-
 struct Map {
   std::uint64_t version = 0;
   double clearance_m = 0;
@@ -172,13 +168,9 @@ class Modeller {
   bool have_footprint_pose_ = false;
   Pose footprint_pose_;
   std::unordered_map<std::uint32_t, bool> concave_;  // sticky: hull would swallow free water
-  std::unordered_map<std::uint32_t, geometry::MultiPolygon> grown_;      // growth cache by id...
-  std::unordered_map<std::uint32_t, geometry::Polygon> cached_shapes_;   // ...of this outline
-  std::unordered_map<std::uint32_t, double> cached_tolerance_;           // ...and tolerance
-  std::unordered_map<std::uint32_t, std::size_t> cluster_cells_;         // cells per id, last build
-  std::unordered_map<std::uint32_t, std::uint32_t> owner_;               // piece id -> cluster id
-  std::map<std::vector<std::uint32_t>, geometry::MultiPolygon> unions_;  // by member ids
-  std::unordered_map<std::uint64_t, bool> meets_;  // grown shapes (id pair) that overlap
+  std::unordered_map<std::uint32_t, std::size_t> cluster_cells_;  // cells per id, last build
+  std::unordered_map<std::uint32_t, std::uint32_t> owner_;        // piece id -> cluster id
+  CObstacleBuilder c_obstacles_;
   // The known area by tile (see Map::known_area), ordered for a stable output.
   static constexpr double kKnownTile_m = 128.0;
   struct KnownTile {

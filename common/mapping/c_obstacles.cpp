@@ -1,0 +1,135 @@
+#include "common/mapping/c_obstacles.hpp"
+
+#include <algorithm>
+
+#include <boost/geometry/index/rtree.hpp>
+
+namespace taut::mapping {
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+
+namespace {
+
+bool same_ring(const geometry::Ring& a, const geometry::Ring& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].x() != b[i].x() || a[i].y() != b[i].y()) return false;
+  }
+  return true;
+}
+
+bool same_shape(const geometry::Polygon& a, const geometry::Polygon& b) {
+  if (!same_ring(a.outer(), b.outer()) || a.inners().size() != b.inners().size()) return false;
+  for (std::size_t i = 0; i < a.inners().size(); ++i) {
+    if (!same_ring(a.inners()[i], b.inners()[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void CObstacleBuilder::set_clearance(double clearance_m) {
+  if (clearance_m == clearance_m_) return;
+  clearance_m_ = clearance_m;
+  grown_.clear();
+  meets_.clear();
+  unions_.clear();
+}
+
+std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacles) {
+  stats_ = {};
+  geometry::GrowOptions go;
+  go.points_per_circle = points_per_circle_;
+  // Grow what changed; forget what is gone.
+  std::unordered_map<std::uint32_t, Grown> grown;
+  std::vector<std::pair<std::uint32_t, Grown*>> order;
+  for (const auto& o : obstacles) {
+    Grown g;
+    if (auto it = grown_.find(o.id); it != grown_.end() && it->second.slack_m == o.slack_m &&
+                                     same_shape(it->second.shape, *o.shape)) {
+      g = std::move(it->second);
+      g.fresh = false;
+    } else {
+      g.shape = *o.shape;
+      g.slack_m = o.slack_m;
+      g.grown = geometry::grow(*o.shape, clearance_m_ + o.slack_m, go);
+      bg::envelope(g.grown, g.box);
+      g.fresh = true;
+      ++stats_.regrown;
+    }
+    auto [it, inserted] = grown.insert_or_assign(o.id, std::move(g));
+    order.push_back({o.id, &it->second});
+  }
+  grown_ = std::move(grown);
+  // insert_or_assign may have rehashed: take the addresses again.
+  for (auto& [id, g] : order) g = &grown_.at(id);
+
+  // Overlapping pairs through an R-tree of the grown boxes; groups by union-find.
+  const std::size_t n = order.size();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  using Entry = std::pair<geometry::Box, std::size_t>;
+  std::vector<Entry> boxes;
+  for (std::size_t i = 0; i < n; ++i) boxes.push_back({order[i].second->box, i});
+  const bgi::rtree<Entry, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
+  std::unordered_map<std::uint64_t, bool> meets;
+  std::vector<Entry> near;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Grown& a = *order[i].second;
+    near.clear();
+    tree.query(bgi::intersects(a.box), std::back_inserter(near));
+    for (const auto& [box, j] : near) {
+      if (j <= i) continue;
+      const Grown& b = *order[j].second;
+      const std::uint32_t ia = order[i].first, ib = order[j].first;
+      const std::uint64_t key =
+          (static_cast<std::uint64_t>(std::min(ia, ib)) << 32) | std::max(ia, ib);
+      bool m;
+      if (auto it = meets_.find(key); it != meets_.end() && !a.fresh && !b.fresh) {
+        m = it->second;
+      } else {
+        m = bg::intersects(a.grown, b.grown);
+      }
+      meets[key] = m;
+      if (m) parent[find(i)] = find(j);
+    }
+  }
+  meets_ = std::move(meets);
+
+  // Each group's union, kept while its members and their growths are the same.
+  std::unordered_map<std::size_t, std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < n; ++i) groups[find(i)].push_back(i);
+  std::map<std::vector<std::uint32_t>, geometry::MultiPolygon> unions;
+  for (auto& [root, members] : groups) {
+    std::vector<std::uint32_t> ids;
+    bool any_fresh = false;
+    for (auto i : members) {
+      ids.push_back(order[i].first);
+      any_fresh = any_fresh || order[i].second->fresh;
+    }
+    std::sort(ids.begin(), ids.end());
+    auto it = unions_.find(ids);
+    if (!any_fresh && it != unions_.end()) {
+      unions.emplace(std::move(ids), std::move(it->second));
+      continue;
+    }
+    geometry::MultiPolygon acc;
+    for (auto i : members) {
+      acc = acc.empty() ? order[i].second->grown : geometry::unite(acc, order[i].second->grown);
+    }
+    ++stats_.united;
+    unions.emplace(std::move(ids), std::move(acc));
+  }
+  unions_ = std::move(unions);
+  std::vector<CObstacle> out;
+  for (const auto& [ids, mp] : unions_) {
+    for (const auto& poly : mp) out.push_back({poly, ids});
+  }
+  return out;
+}
+
+}  // namespace taut::mapping
