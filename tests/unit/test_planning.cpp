@@ -533,6 +533,30 @@ Problem random_problem(std::mt19937_64& rng, int obstacles, bool grow) {
   return pr;
 }
 
+TEST(Planner, CircumscribedCornersCostLittleMoreThanTrueArcs) {
+  // The price of polygonal corners: on the shipped scenarios at d_c 10 m, the default 16
+  // points per circle against 256 (within 0.0025 % of the true arc), under a cross current.
+  for (const char* name : {"fig6a", "fig6b", "fig4_tie", "concave", "basin"}) {
+    const auto sc = load(name);
+    double cost[2];
+    for (int k = 0; k < 2; ++k) {
+      geometry::GrowOptions o;
+      o.points_per_circle = k == 0 ? 16 : 256;
+      Problem pr;
+      pr.cb = geometry::grow(sc.obstacle_union(), 10.0, o);
+      pr.start = sc.start;
+      pr.goal = sc.goal;
+      pr.c_v_mps = 0.5;
+      pr.psi_c_rad = kPi / 2;
+      cost[k] = Planner().plan(pr).cost_s;
+    }
+    std::printf("[ measure ] %-9s 16 points per circle %.3f s, 256: %.3f s (+%.3f %%)\n", name,
+                cost[0], cost[1], 100 * (cost[0] / cost[1] - 1));
+    EXPECT_GE(cost[0], cost[1] - 1e-9) << name;        // the polygon lies outside the arc
+    EXPECT_LT(cost[0], cost[1] * (1 + 1e-3)) << name;  // within the tie tolerance
+  }
+}
+
 TEST(Planner, AStarMatchesBruteForceDijkstraOnRandomMaps) {
   std::mt19937_64 rng(2013);
   int compared = 0, unreachable = 0;
