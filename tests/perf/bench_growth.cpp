@@ -84,8 +84,10 @@ void BM_RegrowOneObstacle(benchmark::State& state) {
   }
   test::add_percentiles(state, times);
   state.counters["c_obstacles"] = static_cast<double>(c_obstacles);
-  state.counters["regrown_per_build"] = static_cast<double>(regrown) / times.size();
-  state.counters["united_per_build"] = static_cast<double>(united) / times.size();
+  state.counters["regrown_per_build"] =
+      static_cast<double>(regrown) / static_cast<double>(times.size());
+  state.counters["united_per_build"] =
+      static_cast<double>(united) / static_cast<double>(times.size());
 }
 BENCHMARK(BM_RegrowOneObstacle)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(200);
 #endif

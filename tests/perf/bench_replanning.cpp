@@ -64,7 +64,8 @@ void BM_Replan(benchmark::State& state) {
       const geometry::Point goal(1200, y(rng));
       for (int cycle = 0; cycle < 120; ++cycle) {
         if (cycle > 0 && cycle % 5 == 0) {
-          auto& poly = cb[static_cast<std::size_t>(u01(rng) * cb.size()) % cb.size()];
+          auto& poly =
+              cb[static_cast<std::size_t>(u01(rng) * static_cast<double>(cb.size())) % cb.size()];
           geometry::Polygon moved;
           bg::transform(poly, moved,
                         bg::strategy::transform::translate_transformer<double, 2, 2>(0.5, 0.0));

@@ -607,7 +607,8 @@ TEST(Planner, TheGraphKeptAcrossCyclesGivesTheCostsOfAFreshSearch) {
         // found free, the removal of one the path wraps (links it blocked are free now), a
         // random one moved.
         const double r = u01(rng);
-        const std::size_t k = static_cast<std::size_t>(u01(rng) * shapes.size()) % shapes.size();
+        const std::size_t k =
+            static_cast<std::size_t>(u01(rng) * static_cast<double>(shapes.size())) % shapes.size();
         if (r < 0.4 && !last.segments.empty()) {
           const auto& seg = last.segments[last.segments.size() / 2];
           shapes.push_back(
