@@ -287,7 +287,22 @@ void ExamplePrinter::flag(std::string_view key, bool& v, std::string_view doc) {
 }
 
 void ExamplePrinter::text(std::string_view key, std::string& v, std::string_view doc) {
-  line(key, "\"" + v + "\"", doc, "a string");
+  // YAML's double-quoted style: a backslash, a quote and control characters escaped, so any
+  // value reads back as written.
+  std::string q = "\"";
+  for (const char ch : v) {
+    if (ch == '"' || ch == '\\') {
+      q += '\\';
+      q += ch;
+    } else if (static_cast<unsigned char>(ch) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", static_cast<unsigned char>(ch));
+      q += b;
+    } else {
+      q += ch;
+    }
+  }
+  line(key, q + "\"", doc, "a string");
 }
 
 void ExamplePrinter::choice(std::string_view key, std::string& v,

@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "common/config/config.hpp"
+#include "common/launch/system.hpp"
 
 namespace {
 using taut::config::ConfigError;
@@ -180,6 +181,58 @@ TEST(Config, MissingFileNamesIt) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/taut.yaml: cannot open the file for reading");
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// A system file written through its own Params (`config::example_yaml`, as `taut run` writes
+// system.yaml) loads back to the same Params, awkward strings included.
+TEST(Config, ASystemFileWrittenFromItsParamsLoadsBackTheSame) {
+  taut::launch::SystemParams sp;
+  sp.name = "taut-run-fig6a";
+  sp.domain = 42;
+  sp.qos_file = "/opt/my \"qos\" dir/back\\slash: #1.xml";
+  sp.warp = 2.5;
+  sp.participant_profile = "taut.participant.lan";
+  sp.restart.backoff_max_s = 4;
+  sp.machines[0].name = "vehicle-pc";
+  sp.machines[0].components.clear();
+  for (const char* c : {"vehicle", "planner"}) {
+    taut::launch::ComponentEntry e;
+    e.name = c;
+    e.program = std::string("taut-") + c;
+    e.config = std::string("config/") + c + ".yaml";
+    e.args = "--log-level debug";
+    e.nice = -5;
+    e.rt_priority = 40;
+    sp.machines[0].components.push_back(e);
+  }
+  const std::string text = taut::config::example_yaml(sp);
+  const auto back = taut::config::load_string<taut::launch::SystemParams>(text, "system.yaml");
+  EXPECT_EQ(back.name, sp.name);
+  EXPECT_EQ(back.domain, 42);
+  EXPECT_EQ(back.qos_file, sp.qos_file);
+  EXPECT_EQ(back.warp, 2.5);
+  EXPECT_EQ(back.participant_profile, sp.participant_profile);
+  EXPECT_EQ(back.restart.backoff_max_s, 4);
+  EXPECT_EQ(back.restart.max_restarts, sp.restart.max_restarts);
+  EXPECT_EQ(back.discovery.mode, "simple");
+  ASSERT_EQ(back.machines.size(), 1u);
+  EXPECT_EQ(back.machines[0].name, "vehicle-pc");
+  ASSERT_EQ(back.machines[0].components.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& a = sp.machines[0].components[i];
+    const auto& b = back.machines[0].components[i];
+    EXPECT_EQ(b.name, a.name);
+    EXPECT_EQ(b.program, a.program);
+    EXPECT_EQ(b.config, a.config);
+    EXPECT_EQ(b.args, a.args);
+    EXPECT_EQ(b.restart, a.restart);
+    EXPECT_EQ(b.nice, -5);
+    EXPECT_EQ(b.rt_priority, 40);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "common/launch/capture.hpp"
 #include "common/launch/supervisor.hpp"
 
 namespace taut::launch {
@@ -59,6 +60,26 @@ TEST(Supervisor, StartsAChildSchedFifoAtItsPriority) {
   EXPECT_EQ(rt_of(sup.status("normal").pid), (std::pair<int, int>{0, SCHED_OTHER}));
   sup.stop();
   EXPECT_FALSE(sup.status("rt").running);
+}
+
+}  // namespace
+}  // namespace taut::launch
+
+namespace taut::launch {
+namespace {
+
+TEST(RunCaptured, ArgumentsReachTheProgramAsTheyAreWithNoShell) {
+  const std::string marker = "/tmp/taut-run-captured-" + std::to_string(::getpid());
+  // Shell syntax in an argument is only text: nothing runs, nothing is created.
+  const auto r = run_captured("/bin/echo", {"it's; touch " + marker + " && $(id)"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out, "it's; touch " + marker + " && $(id)\n");
+  EXPECT_NE(::access(marker.c_str(), F_OK), 0);
+  // Standard error joins the output only when asked; the exit status comes back.
+  const auto e = run_captured("/bin/ls", {"/nonexistent-taut-path"}, true);
+  EXPECT_NE(e.status, 0);
+  EXPECT_NE(e.out.find("nonexistent-taut-path"), std::string::npos);
+  EXPECT_EQ(run_captured("/nonexistent-program", {}).status, 127);
 }
 
 }  // namespace

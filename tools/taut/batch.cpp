@@ -190,11 +190,11 @@ int run_batch(const BatchOptions& o) {
         std::ofstream(dir + "/scenario.yaml") << scenario::scenario_yaml(m.scenario);
         write_run_outputs(sr.data, m, dir, true);
       }
-      r.outcome = sr.outcome;
+      r.outcome = std::string(to_string(sr.outcome));
       r.travel_s = s.travel_time_s;
       r.optimal_s = optimal_time(m);
-      r.ratio = sr.outcome == "goal_reached" ? r.travel_s / r.optimal_s
-                                             : std::numeric_limits<double>::infinity();
+      r.ratio = sr.outcome == Outcome::kGoalReached ? r.travel_s / r.optimal_s
+                                                    : std::numeric_limits<double>::infinity();
       r.clearance_m = s.min_clearance_m;
       r.clearance_ok = s.clearance_ok;
       r.length_m = s.path_length_m;

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "common/dds/participant.hpp"
+#include "common/launch/capture.hpp"
 #include "common/launch/shm.hpp"
 #include "common/launch/supervisor.hpp"
 #include "common/launch/system.hpp"
@@ -27,10 +28,10 @@ bool validate_configs(const std::vector<launch::ChildSpec>& children) {
     if (it == c.argv.end() || it + 1 == c.argv.end()) continue;
     const std::string program = launch::find_program(c.argv[0], {launch::self_dir()});
     if (program.empty()) continue;  // Supervisor::add reports it
-    std::string out;
-    if (run_capture("'" + program + "' --validate-config '" + *(it + 1) + "' 2>&1", out) != 0) {
+    const auto r = launch::run_captured(program, {"--validate-config", *(it + 1)}, true);
+    if (r.status != 0) {
       std::fprintf(stderr, "taut launch: %s: config %s refused:\n%s", c.name.c_str(),
-                   (it + 1)->c_str(), out.c_str());
+                   (it + 1)->c_str(), r.out.c_str());
       ok = false;
     }
   }

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "common/dds/writer.hpp"
+#include "common/launch/capture.hpp"
 #include "common/launch/system.hpp"
 #include "common/runtime/memory.hpp"
 #include "mission_setup.hpp"
@@ -32,10 +33,10 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string absolute(const std::string& p) { return std::filesystem::weakly_canonical(p).string(); }
 
-std::string capture(const std::string& cmd) {
-  std::string out;
-  if (run_capture(cmd, out) != 0) throw std::runtime_error("'" + cmd + "' failed");
-  return out;
+std::string example_config(const std::string& program) {
+  auto r = launch::run_captured(program, {"--print-example-config"});
+  if (r.status != 0) throw std::runtime_error(program + " --print-example-config failed");
+  return std::move(r.out);
 }
 
 void write_file(const std::string& path, const std::string& text) {
@@ -53,7 +54,7 @@ void write_configs(const std::string& dir, const scenario::Mission& m, std::uint
         launch::find_program(std::string("taut-") + c, {launch::self_dir()});
     if (program.empty()) throw std::runtime_error(std::string("taut-") + c + " not found");
     YAML::Emitter e;
-    e << mission_config(c, capture("'" + program + "' --print-example-config"), m, seed);
+    e << mission_config(c, example_config(program), m, seed);
     write_file(dir + "/config/" + c + ".yaml",
                "# taut-" + std::string(c) + " config written by `taut " + runner +
                    "` for mission " + m.params.name + "\n" + e.c_str() + "\n");
@@ -71,24 +72,29 @@ int component_rt_priority(const std::string& component, int base) {
   return std::min(98, base + offset);
 }
 
-std::string system_yaml(const std::string& name, const std::string& runner, int domain, double warp,
-                        const std::string& qos, const std::string& profile, int nice,
-                        int rt_priority) {
-  std::ostringstream o;
-  o << "# The system `taut " << runner
-    << "` launched (relaunch it with `taut launch system.yaml`).\n"
-    << "name: " << name << "\ndomain: " << domain << "\nqos_file: \"" << qos
-    << "\"\nwarp: " << config::format_number(warp) << "\nparticipant_profile: " << profile << "\n"
-    << "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: "
-       "11811}\n"
-    << "restart: {backoff_initial_s: 0.5, backoff_max_s: 4, stable_after_s: 30, max_restarts: 5}\n"
-    << "machines:\n  - name: local\n    components:\n";
+// The system this harness launches, as a system file's Params: one machine running the five
+// components with their mission configs, the restart policy of any system file.
+launch::SystemParams harness_system(const std::string& name, int domain, double warp,
+                                    const std::string& qos, const std::string& profile, int nice,
+                                    int rt_priority) {
+  launch::SystemParams sp;
+  sp.name = name;
+  sp.domain = domain;
+  sp.qos_file = qos;
+  sp.warp = warp;
+  sp.participant_profile = profile;
+  sp.machines.assign(1, launch::MachineEntry{});
+  sp.machines[0].components.clear();
   for (const char* c : kComponentNames) {
-    o << "      - {name: " << c << ", program: taut-" << c << ", config: config/" << c
-      << ".yaml, args: \"\", restart: on-failure, nice: " << nice
-      << ", rt_priority: " << component_rt_priority(c, rt_priority) << "}\n";
+    launch::ComponentEntry e;
+    e.name = c;
+    e.program = std::string("taut-") + c;
+    e.config = std::string("config/") + c + ".yaml";
+    e.nice = nice;
+    e.rt_priority = component_rt_priority(c, rt_priority);
+    sp.machines[0].components.push_back(std::move(e));
   }
-  return o.str();
+  return sp;
 }
 
 double wall_now() {
@@ -242,7 +248,7 @@ struct LiveSystem::Impl {
     db->set_meta("end_sim_s", config::format_number(r.end_sim_s));
     db->set_meta("end_wall_s", std::to_string(wall_now()));
     db->set_meta("harness_cpu_end_s", std::to_string(runtime::process_usage().cpu_s));
-    db->set_meta("outcome", r.outcome);
+    db->set_meta("outcome", std::string(to_string(r.outcome)));
     db->set_meta("reason", r.reason);
     db->commit();
   }
@@ -278,8 +284,11 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   const std::string qos = opts.participant.qos_file.empty() ? dds::default_qos_file()
                                                             : absolute(opts.participant.qos_file);
   write_file(o.dir + "/system.yaml",
-             system_yaml("taut-" + o.runner + "-" + mission.params.name, o.runner, m.domain, m.warp,
-                         qos, opts.participant.profile, o.nice, o.rt_priority));
+             "# The system `taut " + o.runner +
+                 "` launched (relaunch it with `taut launch system.yaml`).\n" +
+                 config::example_yaml(
+                     harness_system("taut-" + o.runner + "-" + mission.params.name, m.domain,
+                                    m.warp, qos, opts.participant.profile, o.nice, o.rt_priority)));
   const auto system = launch::load_system(o.dir + "/system.yaml");
   launch::LaunchOptions lo;
   lo.epoch_unix_s = m.epoch_unix_s;
@@ -373,7 +382,7 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   const bool tty = ::isatty(1);
   auto last_print = std::chrono::steady_clock::now() - std::chrono::hours(1);
   auto last_commit = std::chrono::steady_clock::now();
-  while (r.outcome.empty()) {
+  for (bool over = false; !over;) {
     const double t = m.clock.now() - r.goal_sim_s;
     const bool paused =
         t >= m.o.pause_recorder_at_s && t < m.o.pause_recorder_at_s + m.o.pause_recorder_for_s;
@@ -390,22 +399,26 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
       m.db->commit();
       last_commit = now;
     }
+    over = true;
     if (m.watch.ended) {
       r.outcome = m.watch.ended->outcome;
       r.reason = m.watch.ended->reason;
     } else if (t > timeout_sim_s) {
-      r.outcome = "timeout";
-      r.reason = "goal not reached after " + config::format_number(timeout_sim_s) + " s (sim)";
+      const Judged j = timed_out(timeout_sim_s, 0);
+      r.outcome = j.outcome;
+      r.reason = j.reason;
     } else if (runtime::StopSignal::requested()) {
-      r.outcome = "interrupted";
+      r.outcome = Outcome::kInterrupted;
       r.reason = "stopped by signal";
     } else if (const auto gone = m.gave_up(); !gone.empty()) {
-      r.outcome = "failed";
+      r.outcome = Outcome::kFailed;
       r.reason = gone + " exited and was not restarted";
+    } else {
+      over = false;
     }
     const auto now = std::chrono::steady_clock::now();
     if (m.watch.have_state &&
-        (now - last_print > std::chrono::milliseconds(tty ? 250 : 5000) || !r.outcome.empty())) {
+        (now - last_print > std::chrono::milliseconds(tty ? 250 : 5000) || over)) {
       last_print = now;
       const auto& s = m.watch.state;
       const double dist = std::hypot(s.truth().x_m() - leg.scenario.goal.x(),
@@ -426,7 +439,7 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   return r;
 }
 
-void LiveSystem::abandon(const std::string& outcome, const std::string& reason) {
+void LiveSystem::abandon(Outcome outcome, const std::string& reason) {
   LegResult r;
   r.outcome = outcome;
   r.reason = reason;

@@ -12,12 +12,13 @@
 #include "common/runtime/clock.hpp"
 #include "common/scenario/mission.hpp"
 #include "common/util/args.hpp"
+#include "mission_setup.hpp"
 #include "taut/msg/health.h"
 
 namespace taut::cli {
 
 struct LegResult {
-  std::string outcome;  // goal_reached, collision, timeout, interrupted, failed
+  Outcome outcome = Outcome::kFailed;
   std::string reason;
   double goal_sim_s = 0, end_sim_s = 0;
 };
@@ -60,7 +61,7 @@ class LiveSystem {
   // a stop signal or a component that exited for good. Writes the leg's meta into the recording.
   LegResult fly(const scenario::Mission& leg, double timeout_sim_s);
   // Ends the recording's leg without flying it (e.g. the system never came up).
-  void abandon(const std::string& outcome, const std::string& reason);
+  void abandon(Outcome outcome, const std::string& reason);
   // Finishes the current recording (host stalls, restarts, losses since it opened) and records
   // into a new file from now on; the latest Health of every process is carried into it.
   void record_to(const std::string& path);

@@ -60,18 +60,62 @@ msg::MissionGoal mission_goal(const scenario::Mission& m) {
   return g;
 }
 
+namespace {
+constexpr std::pair<Outcome, std::string_view> kOutcomeNames[] = {
+    {Outcome::kGoalReached, "goal_reached"},
+    {Outcome::kCollision, "collision"},
+    {Outcome::kTimeout, "timeout"},
+    {Outcome::kInterrupted, "interrupted"},
+    {Outcome::kFailed, "failed"},
+    {Outcome::kFailedToStart, "failed_to_start"}};
+}  // namespace
+
+std::string_view to_string(Outcome o) {
+  for (const auto& [v, name] : kOutcomeNames)
+    if (v == o) return name;
+  return "?";
+}
+
+std::optional<Outcome> parse_outcome(std::string_view name) {
+  for (const auto& [v, n] : kOutcomeNames)
+    if (n == name) return v;
+  return std::nullopt;
+}
+
+int exit_status(Outcome o) {
+  switch (o) {
+    case Outcome::kGoalReached:
+      return 0;
+    case Outcome::kCollision:
+      return 3;
+    case Outcome::kTimeout:
+      return 4;
+    case Outcome::kInterrupted:
+      return 130;
+    case Outcome::kFailed:
+    case Outcome::kFailedToStart:
+      return 5;
+  }
+  return 5;
+}
+
+Judged timed_out(double timeout_s, double at_s) {
+  return Judged{Outcome::kTimeout,
+                "goal not reached after " + config::format_number(timeout_s) + " s (sim)", at_s};
+}
+
 std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s,
                              const scenario::MissionParams& p) {
   if (s.goal_stamp_s() != goal_stamp_s) return std::nullopt;  // judged against another goal
   const double hit = s.collided_s(), reached = s.goal_reached_s();
   if (hit >= 0 && (reached < 0 || hit <= reached)) {
-    return Judged{"collision",
+    return Judged{Outcome::kCollision,
                   "the true position came within " + config::format_number(p.collision_distance_m) +
                       " m of a true obstacle",
                   hit};
   }
   if (reached >= 0) {
-    return Judged{"goal_reached",
+    return Judged{Outcome::kGoalReached,
                   "within " + config::format_number(p.goal_tolerance_m) + " m of the goal",
                   reached};
   }

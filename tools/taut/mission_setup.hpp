@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <yaml-cpp/yaml.h>
 
@@ -37,15 +38,26 @@ scenario::Mission return_leg(const scenario::Mission& m);
 // unset: the same sample for `taut run`, which publishes it, and `taut sim`, which hands it on.
 msg::MissionGoal mission_goal(const scenario::Mission& m);
 
+// How a mission (or a soak's leg) ended. The names are what recordings, summaries and
+// batch.csv carry.
+enum class Outcome { kGoalReached, kCollision, kTimeout, kInterrupted, kFailed, kFailedToStart };
+std::string_view to_string(Outcome o);
+std::optional<Outcome> parse_outcome(std::string_view name);
+// The exit status of `taut run` and `taut sim` for an outcome: 0 goal reached, 3 collision,
+// 4 timeout, 130 interrupted, 5 otherwise.
+int exit_status(Outcome o);
+
 // How a leg ended, as the vehicle judged it from the truth (VehicleState.goal_reached_s and
 // collided_s for the MissionGoal stamped `goal_stamp_s`): the same for `taut run`, whose
 // recorder may lose samples, and `taut sim`. None while it flies on.
 struct Judged {
-  std::string outcome;  // goal_reached or collision
+  Outcome outcome = Outcome::kFailed;  // kGoalReached or kCollision
   std::string reason;
   double at_s = 0;  // [s, sim time] when
 };
 std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s,
                              const scenario::MissionParams& p);
+// A leg that ran out of time (`timeout_s` of sim time after its goal).
+Judged timed_out(double timeout_s, double at_s);
 
 }  // namespace taut::cli

@@ -83,7 +83,7 @@ int run_mission(const std::vector<std::string>& args) {
 
   const auto shm_before = launch::fastdds_shm_files();
   int exit_code = 0;
-  std::string outcome;
+  Outcome outcome = Outcome::kFailed;
   try {
     LiveSystem::Options lo;
     lo.dir = dir;
@@ -97,7 +97,7 @@ int run_mission(const std::vector<std::string>& args) {
     LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
     std::string reason = sys.wait_ready(a.get_double("start-timeout"));
     if (!reason.empty()) {
-      outcome = runtime::StopSignal::requested() ? "interrupted" : "failed_to_start";
+      outcome = runtime::StopSignal::requested() ? Outcome::kInterrupted : Outcome::kFailedToStart;
       sys.abandon(outcome, reason);
     } else {
       const LegResult r = sys.fly(mission, timeout_s);
@@ -105,8 +105,9 @@ int run_mission(const std::vector<std::string>& args) {
       reason = r.reason;
     }
     const double stop_ms = sys.stop();
-    std::printf("  %s: %s; %llu samples recorded; all stopped in %.0f ms\n", outcome.c_str(),
-                reason.c_str(), static_cast<unsigned long long>(sys.recorded()), stop_ms);
+    std::printf("  %s: %s; %llu samples recorded; all stopped in %.0f ms\n",
+                std::string(to_string(outcome)).c_str(), reason.c_str(),
+                static_cast<unsigned long long>(sys.recorded()), stop_ms);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "taut run: %s\n", e.what());
     return 2;
@@ -129,11 +130,7 @@ int run_mission(const std::vector<std::string>& args) {
     std::fprintf(stderr, "taut run: summary: %s\n", e.what());
     exit_code = 5;
   }
-  if (outcome == "goal_reached") return exit_code;
-  if (outcome == "collision") return 3;
-  if (outcome == "timeout") return 4;
-  if (outcome == "interrupted") return 130;
-  return 5;
+  return outcome == Outcome::kGoalReached ? exit_code : exit_status(outcome);
 }
 
 int plot_run(const std::vector<std::string>& args) {

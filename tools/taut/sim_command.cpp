@@ -84,12 +84,11 @@ int sim_mission(const std::vector<std::string>& args) {
     const auto out = write_run_outputs(r.data, mission, dir, !a.has("no-plots"));
     std::printf(
         "taut sim: %s: %s in %.1f s of sim time, %.2f s of wall time (%.0fx real time)\n\n%s",
-        mission.params.name.c_str(), r.outcome.c_str(), r.sim_s, r.wall_s,
+        mission.params.name.c_str(), std::string(to_string(r.outcome)).c_str(), r.sim_s, r.wall_s,
         r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, out.text.c_str());
     for (const auto& f : out.plots) std::printf("  plot %s\n", f.c_str());
     std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
-    if (r.outcome == "goal_reached") return 0;
-    return r.outcome == "collision" ? 3 : 4;
+    return exit_status(r.outcome);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "taut sim: %s\n", e.what());
     return 2;

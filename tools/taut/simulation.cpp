@@ -171,13 +171,14 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
     r.reason = ended->reason;
     now = ended->at_s;  // the step it happened at, not the state that carried it
   } else {
-    r.outcome = "timeout";
-    r.reason = "goal not reached after " + config::format_number(timeout) + " s (sim)";
+    const Judged j = timed_out(timeout, now);
+    r.outcome = j.outcome;
+    r.reason = j.reason;
   }
   r.sim_s = now - goal_s;
   d.meta["runner"] = "sim";
   d.meta["seed"] = std::to_string(o.seed);
-  d.meta["outcome"] = r.outcome;
+  d.meta["outcome"] = std::string(to_string(r.outcome));
   d.meta["reason"] = r.reason;
   d.meta["goal_sim_s"] = config::format_number(goal_s);
   d.meta["end_sim_s"] = config::format_number(now);

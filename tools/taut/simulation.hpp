@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/scenario/mission.hpp"
+#include "mission_setup.hpp"
 #include "run_analysis.hpp"
 
 namespace taut::cli {
@@ -20,8 +21,8 @@ struct SimOptions {
 };
 
 struct SimResult {
-  RunData data;         // what a run's recording would hold (no SonarImage payloads)
-  std::string outcome;  // goal_reached, collision, timeout
+  RunData data;  // what a run's recording would hold (no SonarImage payloads)
+  Outcome outcome = Outcome::kTimeout;  // kGoalReached, kCollision or kTimeout
   std::string reason;
   double wall_s = 0;  // how long the simulation took
   double sim_s = 0;   // sim time flown after the goal

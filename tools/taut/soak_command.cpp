@@ -44,8 +44,8 @@ struct Totals {
   // Summarizes a finished leg from its recording into leg.dir (then deletes the recording
   // unless `keep`) and adds it up. `cut`: the soak's end stopped it, which is no failure.
   void add(const Leg& leg, bool cut, const scenario::Mission& mission, bool plots, bool keep) {
-    if (leg.result.outcome != "goal_reached" && !cut) ++failed;
-    ++outcomes[cut ? "cut_at_end" : leg.result.outcome];
+    if (leg.result.outcome != Outcome::kGoalReached && !cut) ++failed;
+    ++outcomes[cut ? "cut_at_end" : std::string(to_string(leg.result.outcome))];
     try {
       const RunData data = load_run(leg.dir + "/recording.sqlite");
       const auto out =
@@ -72,7 +72,7 @@ struct Totals {
       std::printf(
           "  leg %d: %s, %.1f s sim, deadline misses %llu (%.1f per 10,000 samples), %llu samples "
           "missing\n",
-          leg.number, leg.result.outcome.c_str(), s.travel_time_s,
+          leg.number, std::string(to_string(leg.result.outcome)).c_str(), s.travel_time_s,
           static_cast<unsigned long long>(s.deadline_misses_total), s.misses_per_10k,
           static_cast<unsigned long long>(s.samples_lost));
       std::fflush(stdout);
@@ -209,7 +209,7 @@ int soak(const std::vector<std::string>& args) {
       leg.end_t_s = (leg.result.end_sim_s - sim0) / warp;
       legs.push_back(leg);
       const auto& o = leg.result.outcome;
-      if (o == "collision" || o == "failed" || o == "interrupted") break;
+      if (o == Outcome::kCollision || o == Outcome::kFailed || o == Outcome::kInterrupted) break;
     }
     stop_ms = sys.stop();
     for (const auto& p : sys.processes()) restarts[p.name] = p.restarts;
@@ -228,8 +228,8 @@ int soak(const std::vector<std::string>& args) {
   for (const auto& [name, n] : restarts) total_restarts += n;
   if (!legs.empty()) {
     const Leg& leg = legs.back();
-    totals.add(leg, leg.result.outcome == "timeout" && leg.end_wall_s >= minutes * 60 - 1, mission,
-               plots, keep);
+    totals.add(leg, leg.result.outcome == Outcome::kTimeout && leg.end_wall_s >= minutes * 60 - 1,
+               mission, plots, keep);
   }
   const auto age = util::summarize(totals.ages);
   const auto pt = util::summarize(totals.plan);

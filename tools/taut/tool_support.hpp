@@ -82,17 +82,6 @@ inline std::string local_timestamp() {
   return b;
 }
 
-// Runs a shell command; its stdout (and stderr if the command redirects it) into `out`.
-// Returns its exit status (-1 if it could not be started or was killed).
-inline int run_capture(const std::string& cmd, std::string& out) {
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return -1;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = ::pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
 inline std::unique_ptr<dds::Participant> tool_participant(
     const util::Args& a, const std::string& name,
     dds::fdds::DomainParticipantListener* listener = nullptr) {
