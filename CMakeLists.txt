@@ -36,6 +36,7 @@ add_library(taut::warnings ALIAS taut_warnings)
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(components)
+add_subdirectory(tools/harness)
 add_subdirectory(tools/taut)
 
 # The pure libraries: the build refuses any of them a path to DDS (cmake/TautPure.cmake).

@@ -26,8 +26,9 @@ add_executable(taut_unit_tests
   unit/test_geometry.cpp
   unit/test_sonar_mapping.cpp
   unit/test_planning.cpp
-  unit/test_nodes.cpp)
-target_link_libraries(taut_unit_tests PRIVATE taut::config taut::util taut::clock taut::dds
+  unit/test_nodes.cpp
+  unit/test_harness.cpp)
+target_link_libraries(taut_unit_tests PRIVATE taut::harness taut::summaries taut::config taut::util taut::clock taut::dds
   taut::vehicle taut::control taut::geometry taut::scenario taut::sonar taut::mapping
   taut::planning taut::nodes taut::launch taut::status taut::recording taut::analysis
   taut_test_support GTest::gtest_main taut::warnings)

@@ -3,9 +3,9 @@
 #include <sched.h>
 #include <unistd.h>
 
-#include "tools/taut/stall_monitor.hpp"
+#include "common/analysis/stall_monitor.hpp"
 
-namespace taut::cli {
+namespace taut::analysis {
 namespace {
 
 // A stall of the whole host is seen by every CPU's thread: one stall, spanning them all.
@@ -82,4 +82,4 @@ TEST(StallMonitor, HistogramPerCpuAndStallsOverTheThreshold) {
 }
 
 }  // namespace
-}  // namespace taut::cli
+}  // namespace taut::analysis

@@ -3,12 +3,12 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "common/analysis/run_analysis.hpp"
+#include "common/analysis/run_plots.hpp"
 #include "common/launch/shm.hpp"
-#include "live_system.hpp"
-#include "mission_setup.hpp"
-#include "run_analysis.hpp"
-#include "run_plots.hpp"
 #include "tool_support.hpp"
+#include "tools/harness/live_system.hpp"
+#include "tools/harness/mission_setup.hpp"
 
 namespace taut::cli {
 

@@ -4,14 +4,14 @@
 #include <ctime>
 #include <filesystem>
 
-#include "batch.hpp"
 #include "commands.hpp"
+#include "common/analysis/run_analysis.hpp"
+#include "common/analysis/run_plots.hpp"
 #include "common/runtime/data_path.hpp"
-#include "mission_setup.hpp"
-#include "run_analysis.hpp"
-#include "run_plots.hpp"
-#include "simulation.hpp"
 #include "tool_support.hpp"
+#include "tools/harness/batch.hpp"
+#include "tools/harness/mission_setup.hpp"
+#include "tools/harness/simulation.hpp"
 
 namespace taut::cli {
 

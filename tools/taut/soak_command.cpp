@@ -9,15 +9,15 @@
 #include <map>
 
 #include "commands.hpp"
+#include "common/analysis/run_analysis.hpp"
+#include "common/analysis/run_plots.hpp"
 #include "common/launch/shm.hpp"
 #include "common/util/json.hpp"
 #include "common/util/stats.hpp"
-#include "live_system.hpp"
-#include "mission_setup.hpp"
-#include "process_usage.hpp"
-#include "run_analysis.hpp"
-#include "run_plots.hpp"
 #include "tool_support.hpp"
+#include "tools/harness/live_system.hpp"
+#include "tools/harness/mission_setup.hpp"
+#include "tools/harness/process_usage.hpp"
 
 namespace taut::cli {
 

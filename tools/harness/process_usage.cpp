@@ -1,4 +1,4 @@
-#include "process_usage.hpp"
+#include "tools/harness/process_usage.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "common/plot/figure.hpp"
 #include "common/util/stats.hpp"
 
-namespace taut::cli {
+namespace taut::harness {
 
 bool usage_of(const msg::Health& h, double t_s, UsageSample& out) {
   int found = 0;
@@ -162,4 +162,4 @@ std::vector<std::string> draw_usage_plots(const std::vector<UsageSample>& sample
   return files;
 }
 
-}  // namespace taut::cli
+}  // namespace taut::harness

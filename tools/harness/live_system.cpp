@@ -1,4 +1,4 @@
-#include "live_system.hpp"
+#include "tools/harness/live_system.hpp"
 
 #include <pthread.h>
 #include <sched.h>
@@ -17,16 +17,19 @@
 #include <sstream>
 #include <thread>
 
+#include "common/analysis/stall_monitor.hpp"
 #include "common/dds/writer.hpp"
 #include "common/launch/capture.hpp"
 #include "common/launch/system.hpp"
+#include "common/recording/recorder.hpp"
+#include "common/runtime/main.hpp"
 #include "common/runtime/memory.hpp"
-#include "mission_setup.hpp"
-#include "recorder.hpp"
-#include "stall_monitor.hpp"
-#include "tool_support.hpp"
+#include "common/runtime/signals.hpp"
+#include "tools/harness/mission_setup.hpp"
 
-namespace taut::cli {
+namespace taut::harness {
+using analysis::StallMonitor;
+using recording::Recorder;
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -481,4 +484,4 @@ const runtime::Clock& LiveSystem::clock() const { return impl_->clock; }
 std::vector<launch::ChildStatus> LiveSystem::processes() const { return impl_->sup->status(); }
 std::uint64_t LiveSystem::recorded() const { return impl_->recorder->recorded(); }
 
-}  // namespace taut::cli
+}  // namespace taut::harness

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "run_analysis.hpp"
+#include "common/analysis/run_analysis.hpp"
 
-namespace taut::cli {
+namespace taut::analysis {
 
 // Writes map.png, map.svg, heading.png and heading.svg into `dir`; returns their paths.
 std::vector<std::string> draw_run_plots(const RunData& data, const scenario::Mission& mission,
@@ -24,4 +24,4 @@ struct RunOutputs {
 RunOutputs write_run_outputs(const RunData& data, const scenario::Mission& mission,
                              const std::string& dir, bool plots);
 
-}  // namespace taut::cli
+}  // namespace taut::analysis

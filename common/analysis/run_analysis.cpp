@@ -1,4 +1,4 @@
-#include "run_analysis.hpp"
+#include "common/analysis/run_analysis.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,7 @@
 #include "common/util/json.hpp"
 #include "common/util/text.hpp"
 
-namespace taut::cli {
+namespace taut::analysis {
 
 namespace {
 // Appends the decoded sample if it is valid (the recording keeps what the wire carried, so a
@@ -680,4 +680,4 @@ std::string topic_table(const std::map<std::string, TopicMisses>& topics) {
   return out;
 }
 
-}  // namespace taut::cli
+}  // namespace taut::analysis

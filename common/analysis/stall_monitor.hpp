@@ -25,7 +25,7 @@
 
 #include "common/util/text.hpp"
 
-namespace taut::cli {
+namespace taut::analysis {
 
 inline constexpr double kStallMonitorPeriodS = 0.005;  // [s] each monitor thread's sleep
 
@@ -257,4 +257,4 @@ class StallMonitor {
   std::map<int, WakeupHistogram> histograms_;
 };
 
-}  // namespace taut::cli
+}  // namespace taut::analysis

@@ -1,4 +1,4 @@
-#include "run_plots.hpp"
+#include "common/analysis/run_plots.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "common/geometry/geometry.hpp"
 #include "common/plot/figure.hpp"
 
-namespace taut::cli {
+namespace taut::analysis {
 
 namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -225,4 +225,4 @@ RunOutputs write_run_outputs(const RunData& data, const scenario::Mission& missi
   return out;
 }
 
-}  // namespace taut::cli
+}  // namespace taut::analysis

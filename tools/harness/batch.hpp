@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-namespace taut::cli {
+namespace taut::harness {
 
 enum class BatchFamily { kRandom, kWall };
 
@@ -24,4 +24,4 @@ struct BatchOptions {
 // Returns the exit code: 0 without collisions, 1 with any.
 int run_batch(const BatchOptions& o);
 
-}  // namespace taut::cli
+}  // namespace taut::harness

@@ -15,7 +15,7 @@
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/vehicle_state.h"
 
-namespace taut::cli {
+namespace taut::harness {
 
 // The five components, in launch order.
 inline constexpr const char* kComponentNames[] = {"vehicle", "sonar", "modeller", "planner",
@@ -60,4 +60,4 @@ std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s,
 // A leg that ran out of time (`timeout_s` of sim time after its goal).
 Judged timed_out(double timeout_s, double at_s);
 
-}  // namespace taut::cli
+}  // namespace taut::harness

@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <string>
 
+#include "common/analysis/run_analysis.hpp"
 #include "common/scenario/mission.hpp"
-#include "mission_setup.hpp"
-#include "run_analysis.hpp"
+#include "tools/harness/mission_setup.hpp"
 
-namespace taut::cli {
+namespace taut::harness {
 
 struct SimOptions {
   std::uint32_t seed = 0;  // 0: the configs' own seeds
@@ -21,7 +21,7 @@ struct SimOptions {
 };
 
 struct SimResult {
-  RunData data;  // what a run's recording would hold (no SonarImage payloads)
+  analysis::RunData data;  // what a run's recording would hold (no SonarImage payloads)
   Outcome outcome = Outcome::kTimeout;  // kGoalReached, kCollision or kTimeout
   std::string reason;
   double wall_s = 0;  // how long the simulation took
@@ -31,4 +31,4 @@ struct SimResult {
 // Throws config::ConfigError if a config built from the mission does not load.
 SimResult simulate(const scenario::Mission& mission, const SimOptions& options);
 
-}  // namespace taut::cli
+}  // namespace taut::harness

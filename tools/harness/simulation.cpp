@@ -1,4 +1,4 @@
-#include "simulation.hpp"
+#include "tools/harness/simulation.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,9 +12,9 @@
 #include "components/planner/planner_node.hpp"
 #include "components/sonar/sonar_node.hpp"
 #include "components/vehicle/vehicle_node.hpp"
-#include "mission_setup.hpp"
+#include "tools/harness/mission_setup.hpp"
 
-namespace taut::cli {
+namespace taut::harness {
 
 namespace {
 
@@ -196,4 +196,4 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
   return r;
 }
 
-}  // namespace taut::cli
+}  // namespace taut::harness

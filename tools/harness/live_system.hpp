@@ -12,10 +12,10 @@
 #include "common/runtime/clock.hpp"
 #include "common/scenario/mission.hpp"
 #include "common/util/args.hpp"
-#include "mission_setup.hpp"
 #include "taut/msg/health.h"
+#include "tools/harness/mission_setup.hpp"
 
-namespace taut::cli {
+namespace taut::harness {
 
 struct LegResult {
   Outcome outcome = Outcome::kFailed;
@@ -82,4 +82,4 @@ class LiveSystem {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace taut::cli
+}  // namespace taut::harness

@@ -1,4 +1,4 @@
-#include "batch.hpp"
+#include "tools/harness/batch.hpp"
 
 #include <unistd.h>
 
@@ -14,16 +14,18 @@
 #include <set>
 #include <thread>
 
+#include "common/analysis/run_plots.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/planning/planner.hpp"
 #include "common/plot/figure.hpp"
 #include "common/runtime/status.hpp"
 #include "common/scenario/random_field.hpp"
 #include "common/util/stats.hpp"
-#include "run_plots.hpp"
-#include "simulation.hpp"
+#include "tools/harness/simulation.hpp"
 
-namespace taut::cli {
+namespace taut::harness {
+using analysis::RunSummary;
+using analysis::write_run_outputs;
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -272,4 +274,4 @@ int run_batch(const BatchOptions& o) {
   return collisions == 0 && too_close == 0 ? 0 : 1;
 }
 
-}  // namespace taut::cli
+}  // namespace taut::harness

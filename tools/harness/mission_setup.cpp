@@ -1,4 +1,4 @@
-#include "mission_setup.hpp"
+#include "tools/harness/mission_setup.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "common/config/config.hpp"
 #include "common/runtime/data_path.hpp"
 
-namespace taut::cli {
+namespace taut::harness {
 
 YAML::Node mission_config(const std::string& name, const std::string& example_yaml,
                           const scenario::Mission& m, std::uint32_t seed) {
@@ -142,4 +142,4 @@ bool load_mission_or_report(const char* tool, const std::string& path, scenario:
   return false;
 }
 
-}  // namespace taut::cli
+}  // namespace taut::harness

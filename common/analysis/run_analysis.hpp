@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "common/analysis/chain_latency.hpp"
+#include "common/analysis/stall_monitor.hpp"
 #include "common/dds/types.hpp"
 #include "common/recording/run_db.hpp"
 #include "common/scenario/mission.hpp"
 #include "common/util/json.hpp"
 #include "common/util/stats.hpp"
-#include "tools/taut/stall_monitor.hpp"
 
-namespace taut::cli {
+namespace taut::analysis {
 
 struct PingMark {
   double stamp_s = 0;  // sim time of the ping
@@ -149,4 +149,4 @@ void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& 
 std::string summary_json(const RunSummary& s);
 std::string summary_text(const RunSummary& s);
 
-}  // namespace taut::cli
+}  // namespace taut::analysis
