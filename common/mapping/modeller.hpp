@@ -65,7 +65,8 @@ struct ModellerParams {
     v.integer("link_cells", link_cells, 1, 10, "cells this close belong to one obstacle");
     v.number("simplify_m", simplify_m, 0.0, 5.0, "outline simplification tolerance [m]");
     v.integer("max_vertices", max_vertices, 4, 1000, "vertex bound per obstacle outline");
-    v.number("clearance_m", clearance_m, 0.0, 500.0, "d_c, growth into C-obstacles [m]");
+    v.number("clearance_m", clearance_m, 0.0, 500.0,
+             "d_c, growth into C-obstacles, until a MissionGoal brings the mission's [m]");
     v.integer("points_per_circle", points_per_circle, 8, 128, "vertices per circle of the growth");
     v.number("known_area_simplify_m", known_area_simplify_m, 0.0, 20.0,
              "known-area simplification tolerance [m]");

@@ -15,7 +15,9 @@ void ModellerNode::start(runtime::Status& st) {
 }
 
 void ModellerNode::on_goal(const msg::MissionGoal& g) {
-  if (g.clearance_m() > 0.0) modeller_.set_clearance(g.clearance_m());
+  // d_c is the mission's, and the MissionGoal is its one route: its value replaces the
+  // config's (which holds only until a goal comes), 0 included (no growth).
+  if (g.clearance_m() >= 0.0) modeller_.set_clearance(g.clearance_m());
 }
 
 void ModellerNode::on_state(const msg::VehicleState& s) {

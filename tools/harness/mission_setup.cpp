@@ -39,8 +39,8 @@ YAML::Node mission_config(const std::string& name, const std::string& example_ya
     y["scenario"] = scenario_file;
     if (seed != 0) y["sonar"]["seed"] = seed;
   } else if (name == "modeller") {
+    // d_c is not written here: it comes with the MissionGoal, its one route.
     y["known_obstacles_scenario"] = any_known ? scenario_file : std::string();
-    y["modeller"]["clearance_m"] = p.clearance_m;
   }
   return y;
 }
