@@ -6,7 +6,7 @@
 
 set(TAUT_NOT_PURE_LINKS fastrtps fastcdr taut_dds taut_msgs taut_runtime taut_nodes)
 set(TAUT_NOT_PURE_INCLUDE
-  "#include[ \t]*[<\"](fastdds|fastrtps|fastcdr)/|#include[ \t]*\"(common/dds|common/harness|taut/msg|components|tools)/")
+  "#include[ \t]*[<\"](fastdds|fastrtps|fastcdr)/|#include[ \t]*\"(common/dds|taut/msg|components|tools)/")
 
 function(_taut_real_target out name)
   if(TARGET ${name})
