@@ -348,6 +348,32 @@ MultiPolygon simplify(const MultiPolygon& mp, double tol) {
   return out;
 }
 
+namespace {
+bool identical_ring(const Ring& a, const Ring& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].x() != b[i].x() || a[i].y() != b[i].y()) return false;
+  }
+  return true;
+}
+}  // namespace
+
+bool identical(const Polygon& a, const Polygon& b) {
+  if (!identical_ring(a.outer(), b.outer()) || a.inners().size() != b.inners().size()) return false;
+  for (std::size_t i = 0; i < a.inners().size(); ++i) {
+    if (!identical_ring(a.inners()[i], b.inners()[i])) return false;
+  }
+  return true;
+}
+
+bool identical(const MultiPolygon& a, const MultiPolygon& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!identical(a[i], b[i])) return false;
+  }
+  return true;
+}
+
 std::size_t vertex_count(const Polygon& p) {
   std::size_t n = p.outer().empty() ? 0 : p.outer().size() - 1;
   for (const auto& h : p.inners()) n += h.empty() ? 0 : h.size() - 1;

@@ -78,6 +78,10 @@ MultiPolygon unite(const MultiPolygon& a, const MultiPolygon& b);
 Polygon simplify(const Polygon& p, double tolerance_m);
 MultiPolygon simplify(const MultiPolygon& mp, double tolerance_m);
 
+// The same vertices in the same order, compared exactly (a cache's "has this shape changed").
+bool identical(const Polygon& a, const Polygon& b);
+bool identical(const MultiPolygon& a, const MultiPolygon& b);
+
 // Vertices of the outer ring and holes, without the closing repeats.
 std::size_t vertex_count(const Polygon& p);
 std::size_t vertex_count(const MultiPolygon& mp);

@@ -8,26 +8,6 @@ namespace taut::mapping {
 namespace bg = boost::geometry;
 namespace bgi = boost::geometry::index;
 
-namespace {
-
-bool same_ring(const geometry::Ring& a, const geometry::Ring& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].x() != b[i].x() || a[i].y() != b[i].y()) return false;
-  }
-  return true;
-}
-
-bool same_shape(const geometry::Polygon& a, const geometry::Polygon& b) {
-  if (!same_ring(a.outer(), b.outer()) || a.inners().size() != b.inners().size()) return false;
-  for (std::size_t i = 0; i < a.inners().size(); ++i) {
-    if (!same_ring(a.inners()[i], b.inners()[i])) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 void CObstacleBuilder::set_clearance(double clearance_m) {
   if (clearance_m == clearance_m_) return;
   clearance_m_ = clearance_m;
@@ -46,7 +26,7 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
   for (const auto& o : obstacles) {
     Grown g;
     if (auto it = grown_.find(o.id); it != grown_.end() && it->second.slack_m == o.slack_m &&
-                                     same_shape(it->second.shape, *o.shape)) {
+                                     geometry::identical(it->second.shape, *o.shape)) {
       g = std::move(it->second);
       g.fresh = false;
     } else {
@@ -60,9 +40,7 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
     auto [it, inserted] = grown.insert_or_assign(o.id, std::move(g));
     order.push_back({o.id, &it->second});
   }
-  grown_ = std::move(grown);
-  // insert_or_assign may have rehashed: take the addresses again.
-  for (auto& [id, g] : order) g = &grown_.at(id);
+  grown_ = std::move(grown);  // the elements stay where they are: `order` still points at them
 
   // Overlapping pairs through an R-tree of the grown boxes; groups by union-find.
   const std::size_t n = order.size();

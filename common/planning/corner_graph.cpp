@@ -35,26 +35,6 @@ std::uint64_t hash_corner(const FreeSpace::Corner& c) {
   return h;
 }
 
-bool same_ring(const geometry::Ring& a, const geometry::Ring& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].x() != b[i].x() || a[i].y() != b[i].y()) return false;
-  }
-  return true;
-}
-
-bool same(const geometry::MultiPolygon& a, const geometry::MultiPolygon& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!same_ring(a[i].outer(), b[i].outer()) || a[i].inners().size() != b[i].inners().size())
-      return false;
-    for (std::size_t k = 0; k < a[i].inners().size(); ++k) {
-      if (!same_ring(a[i].inners()[k], b[i].inners()[k])) return false;
-    }
-  }
-  return true;
-}
-
 bool both_tangent(const FreeSpace::Corner& a, const FreeSpace::Corner& b) {
   return tangent(a, b.p) && tangent(b, a.p);
 }
@@ -77,7 +57,7 @@ void CornerGraph::reset() {
 }
 
 void CornerGraph::update(const geometry::MultiPolygon& cb) {
-  if (space_ && same(cb, cb_)) return;
+  if (space_ && geometry::identical(cb, space_->cb())) return;
   ++version_;
   ++stats_.versions;
   // The obstacles that appeared or went away: links across their boxes are judged again.
@@ -98,8 +78,7 @@ void CornerGraph::update(const geometry::MultiPolygon& cb) {
     if (!new_set.count(poly_hashes_[i])) changed.push_back(poly_boxes_[i]);
   poly_hashes_ = std::move(hashes);
   poly_boxes_ = std::move(boxes);
-  cb_ = cb;
-  space_ = std::make_unique<FreeSpace>(cb_);
+  space_ = std::make_unique<FreeSpace>(cb);
 
   // Mostly retired ids: start afresh rather than carry them.
   if (corners_.size() > 2 * alive_ids_.size() + 1024) reset();

@@ -42,7 +42,6 @@ class CornerGraph {
   void reset();
 
   std::unique_ptr<FreeSpace> space_;
-  geometry::MultiPolygon cb_;
   std::vector<std::uint64_t> poly_hashes_;
   std::vector<geometry::Box> poly_boxes_;
   std::uint64_t version_ = 0;

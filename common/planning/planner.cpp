@@ -29,6 +29,16 @@ const char* status_name(Status s) {
   return "?";
 }
 
+namespace {
+// The reason a plan from a hair inside CB carries.
+std::string boundary_note(const Exit& exit) {
+  char b[96];
+  std::snprintf(b, sizeof b, "on the C-obstacle boundary (%.3f m inside): planned from it",
+                exit.depth_m);
+  return b;
+}
+}  // namespace
+
 bool enters(const geometry::MultiPolygon& cb, const Point& a, const Point& b) {
   return FreeSpace(cb).enters(a, b);
 }
@@ -106,12 +116,7 @@ Plan Planner::plan(const Problem& in) {
   } else {
     chosen = plan_best(pr, search, in.start);
     if (chosen.status == Status::kNoPath) return chosen;
-    if (exit.kind == Exit::Kind::kOnBoundary) {
-      char b[96];
-      std::snprintf(b, sizeof b, "on the C-obstacle boundary (%.3f m inside): planned from it",
-                    exit.depth_m);
-      chosen.reason = b;
-    }
+    if (exit.kind == Exit::Kind::kOnBoundary) chosen.reason = boundary_note(exit);
     if (exit.kind == Exit::Kind::kLeg) {
       chosen.status = Status::kEscaping;
       chosen.reason = "inside a C-obstacle: leaving it by the shortest way first";
@@ -137,12 +142,7 @@ std::optional<Plan> Planner::plan_wall_following(const Problem& pr, CycleSearch&
   chosen.reason = std::string("searching the ") + (side == Side::kRight ? "right" : "left") +
                   " side out to " + std::to_string(static_cast<int>(wall_.leash_m())) +
                   " m (doubling)";
-  if (exit.kind == Exit::Kind::kOnBoundary) {
-    char b[96];
-    std::snprintf(b, sizeof b, "; on the C-obstacle boundary (%.3f m inside): planned from it",
-                  exit.depth_m);
-    chosen.reason += b;
-  }
+  if (exit.kind == Exit::Kind::kOnBoundary) chosen.reason += "; " + boundary_note(exit);
   last_side_ = chosen.side;
   return chosen;
 }

@@ -11,6 +11,7 @@
 
 #include "common/geometry/geometry.hpp"
 #include "tests/support/bench_counters.hpp"
+#include "tests/support/obstacle_field.hpp"
 #if __has_include("common/mapping/c_obstacles.hpp")
 #include "common/mapping/c_obstacles.hpp"
 #define TAUT_HAVE_C_OBSTACLE_BUILDER 1
@@ -21,20 +22,8 @@ using namespace taut;
 using Clock = std::chrono::steady_clock;
 
 std::vector<geometry::Polygon> field(int count) {
-  std::mt19937_64 rng(static_cast<unsigned>(9 + count));
-  std::uniform_real_distribution<double> ux(0, 12.0 * count), uy(-150, 150), us(3, 8), ua(0, 3.14);
-  std::vector<geometry::Polygon> out;
-  while (out.size() < static_cast<std::size_t>(count)) {
-    const double cx = ux(rng), cy = uy(rng), r = us(rng), a0 = ua(rng);
-    std::vector<std::array<double, 2>> pts;
-    const int n = out.size() % 2 ? 6 : 4;
-    for (int k = 0; k < n; ++k) {
-      const double a = a0 + 2 * 3.14159265 * k / n;
-      pts.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
-    }
-    out.push_back(geometry::make_polygon(pts));
-  }
-  return out;
+  return test::obstacle_field(static_cast<std::size_t>(count), 0, 12.0 * count,
+                              static_cast<unsigned>(9 + count), false);
 }
 
 void BM_GrowWholeMap(benchmark::State& state) {

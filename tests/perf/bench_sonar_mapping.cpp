@@ -8,6 +8,7 @@
 #include <random>
 
 #include "tests/support/bench_counters.hpp"
+#include "tests/support/obstacle_field.hpp"
 #include "tests/support/sonar_sim.hpp"
 
 namespace {
@@ -15,24 +16,7 @@ using namespace taut;
 using Clock = std::chrono::steady_clock;
 
 // 60 obstacles (squares and hexagons, 6-16 m) scattered over 600 x 300 m, seeded.
-std::vector<geometry::Polygon> field() {
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> ux(20, 620), uy(-150, 150), us(3, 8), ua(0, 3.14);
-  std::vector<geometry::Polygon> out;
-  while (out.size() < 60) {
-    const double cx = ux(rng), cy = uy(rng), r = us(rng), a0 = ua(rng);
-    if (std::abs(cy) < 12) continue;  // keep the survey lanes free
-    if (std::abs(cy - 70) < 12 || std::abs(cy + 70) < 12) continue;
-    std::vector<std::array<double, 2>> pts;
-    const int n = out.size() % 2 ? 6 : 4;
-    for (int k = 0; k < n; ++k) {
-      const double a = a0 + 2 * 3.14159265 * k / n;
-      pts.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
-    }
-    out.push_back(geometry::make_polygon(pts));
-  }
-  return out;
-}
+std::vector<geometry::Polygon> field() { return test::obstacle_field(60, 20, 620, 5, true); }
 
 void BM_SonarPing256x500(benchmark::State& state) {
   const sonar::World world(field());
@@ -54,24 +38,10 @@ BENCHMARK(BM_SonarPing256x500)->Unit(benchmark::kMillisecond);
 // <= 3 ms at 50, 200 and 500 obstacles). The field of `field_of(n)`, lawnmower lanes at
 // y = -70, 0, 70 flown 2 m per frame (untimed) until the map holds n obstacles, then 600
 // frames at the survey's 0.1 m per frame, timed.
+// The density of field() (60 in 600 x 300 m), plus a half.
 std::vector<geometry::Polygon> field_of(int count) {
-  std::mt19937_64 rng(static_cast<unsigned>(5 + count));
-  const double length = 12.0 * count;  // the density of field(): 60 in 600 x 300 m, plus a half
-  std::uniform_real_distribution<double> ux(20, 20 + length), uy(-150, 150), us(3, 8), ua(0, 3.14);
-  std::vector<geometry::Polygon> out;
-  while (out.size() < static_cast<std::size_t>(count * 3 / 2)) {
-    const double cx = ux(rng), cy = uy(rng), r = us(rng), a0 = ua(rng);
-    if (std::abs(cy) < 12) continue;  // keep the survey lanes free
-    if (std::abs(cy - 70) < 12 || std::abs(cy + 70) < 12) continue;
-    std::vector<std::array<double, 2>> pts;
-    const int n = out.size() % 2 ? 6 : 4;
-    for (int k = 0; k < n; ++k) {
-      const double a = a0 + 2 * 3.14159265 * k / n;
-      pts.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
-    }
-    out.push_back(geometry::make_polygon(pts));
-  }
-  return out;
+  return test::obstacle_field(static_cast<std::size_t>(count * 3 / 2), 20, 20 + 12.0 * count,
+                              static_cast<unsigned>(5 + count), true);
 }
 
 void BM_ModellerFrame(benchmark::State& state) {
