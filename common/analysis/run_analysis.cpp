@@ -14,6 +14,7 @@
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/topics.hpp"
 #include "common/geometry/geometry.hpp"
+#include "common/runtime/counters.hpp"
 #include "common/util/json.hpp"
 #include "common/util/text.hpp"
 
@@ -37,11 +38,9 @@ bool decode_into(const recording::Record& r, std::vector<T>& out, RunData& d) {
   return true;
 }
 
-std::uint64_t counter(const msg::Health& h, const std::string& name) {
-  for (const auto& c : h.counters()) {
-    if (c.name() == name) return c.value();
-  }
-  return 0;
+using runtime::Counter;
+std::uint64_t counter(const msg::Health& h, Counter k) {
+  return runtime::find_counter(h, k).value_or(0);
 }
 }  // namespace
 
@@ -258,14 +257,14 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   for (const auto& [key, e] : span) {
     const msg::Health* base = e.from_before_goal ? e.from : nullptr;
     const msg::Health* h = e.last;
-    const std::uint64_t cpu_from = counter(*e.from, "cpu_time_ms"),
-                        cpu_last = counter(*h, "cpu_time_ms");
+    const std::uint64_t cpu_from = counter(*e.from, Counter::kCpuTimeMs),
+                        cpu_last = counter(*h, Counter::kCpuTimeMs);
     if (e.last_rx > e.from_rx && cpu_last >= cpu_from) {
       auto& [cpu_s, wall_s] = cpu[key.first];
       cpu_s += 1e-3 * static_cast<double>(cpu_last - cpu_from);
       wall_s += e.last_rx - e.from_rx;
     }
-    auto grown = [&](const std::string& name) {
+    auto grown = [&](Counter name) {
       const std::uint64_t now = counter(*h, name), before = base ? counter(*base, name) : 0;
       return now > before ? now - before : 0;
     };
@@ -288,13 +287,11 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
       }
       if (!t.is_writer()) tm.reader_lost += t.lost() - std::min(lost_before, t.lost());
     }
-    if (key.first == "taut-autopilot") {
-      s.safe_hold_entries += grown("safe_hold_entries");
-      s.safe_stop_entries += grown("safe_stop_entries");
-      s.resumes += grown("resumes");
-    }
-    if (key.first == "taut-planner") s.planner_cycles_over_budget += grown("cycles_over_budget");
-    s.major_page_faults[key.first] += grown("major_page_faults");
+    s.safe_hold_entries += grown(Counter::kSafeHoldEntries);  // the autopilot's
+    s.safe_stop_entries += grown(Counter::kSafeStopEntries);
+    s.resumes += grown(Counter::kResumes);
+    s.planner_cycles_over_budget += grown(Counter::kCyclesOverBudget);  // the planner's
+    s.major_page_faults[key.first] += grown(Counter::kMajorPageFaults);
   }
   // taut sim runs every node in one process: its Health counters are that process's.
   if (s.runner == "sim") cpu.clear();

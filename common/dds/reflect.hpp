@@ -201,6 +201,7 @@ void visit(V& v, Health& m) {
   v.field("last_error", m.last_error());
   v.field("counters", m.counters());
   v.field("latencies", m.latencies());
+  v.field("notes", m.notes());
 }
 
 // Names of enumerators, in IDL order.

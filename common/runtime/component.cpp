@@ -64,12 +64,11 @@ void HealthReporter::publish(const Context& ctx, msg::ComponentState state,
   // Every component: its process's usage, for soaks and monitors on any machine.
   const ProcessUsage use = process_usage();
   for (const auto& [name, value] :
-       {std::pair<const char*, std::uint64_t>{"cpu_time_ms",
-                                              static_cast<std::uint64_t>(use.cpu_s * 1e3)},
-        {"rss_kib", use.rss_bytes / 1024},
-        {"major_page_faults", use.major_faults}}) {  // pages read back from disk (stalls)
+       {std::pair{Counter::kCpuTimeMs, static_cast<std::uint64_t>(use.cpu_s * 1e3)},
+        {Counter::kRssKib, use.rss_bytes / 1024},
+        {Counter::kMajorPageFaults, use.major_faults}}) {
     msg::Counter c;
-    c.name(name);
+    c.name(std::string(to_string(name)));
     c.value(value);
     h.counters().push_back(std::move(c));
   }
@@ -80,6 +79,7 @@ void fill_status(msg::Health& h, const Status& st, double warp) {
   h.mode(st.mode());
   h.errors(st.errors());
   h.last_error(st.last_error());
+  h.notes(st.notes());
   for (const auto& [name, value] : st.counters()) {
     msg::Counter c;
     c.name(name);

@@ -1,5 +1,6 @@
 #include "common/runtime/status.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace taut::runtime {
@@ -34,7 +35,28 @@ void Status::report_error(std::string message) {
   last_error_ = std::move(message);
 }
 
-void Status::set_counter(const std::string& name, std::uint64_t value) {
+void Status::set_note(const std::string& key, std::string text) {
+  std::lock_guard lock(mutex_);
+  auto it =
+      std::find_if(notes_.begin(), notes_.end(), [&](const auto& n) { return n.first == key; });
+  if (text.empty()) {
+    if (it != notes_.end()) notes_.erase(it);
+  } else if (it != notes_.end()) {
+    it->second = std::move(text);
+  } else {
+    notes_.emplace_back(key, std::move(text));
+  }
+}
+
+std::vector<std::string> Status::notes() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> out;
+  for (const auto& n : notes_) out.push_back(n.second);
+  return out;
+}
+
+void Status::set_counter(Counter counter, std::uint64_t value) {
+  const std::string_view name = to_string(counter);
   std::lock_guard lock(mutex_);
   for (auto& [n, v] : counters_) {
     if (n == name) {
@@ -42,7 +64,7 @@ void Status::set_counter(const std::string& name, std::uint64_t value) {
       return;
     }
   }
-  counters_.emplace_back(name, value);
+  counters_.emplace_back(std::string(name), value);
 }
 
 std::vector<std::pair<std::string, std::uint64_t>> Status::counters() const {
@@ -50,7 +72,8 @@ std::vector<std::pair<std::string, std::uint64_t>> Status::counters() const {
   return counters_;
 }
 
-std::uint64_t Status::counter(const std::string& name) const {
+std::uint64_t Status::counter(Counter counter) const {
+  const std::string_view name = to_string(counter);
   std::lock_guard lock(mutex_);
   for (const auto& [n, v] : counters_) {
     if (n == name) return v;

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/runtime/counters.hpp"
 #include "common/util/stats.hpp"
 
 namespace taut::runtime {
@@ -25,15 +26,19 @@ class Status {
   void set_mode(std::string mode);
   void set_degraded(bool degraded) { degraded_ = degraded; }
   void report_error(std::string message);
-  // A component-specific event count (created on first use, kept in order).
-  void set_counter(const std::string& name, std::uint64_t value);
+  // A setting the component runs with by design that a reader could take for a fault (Health
+  // notes, not the mode): set under a key, replaced by the next text, removed by an empty one.
+  void set_note(const std::string& key, std::string text);
+  std::vector<std::string> notes() const;  // in the order the keys were first set
+  // An event count (created on first use, kept in order).
+  void set_counter(Counter counter, std::uint64_t value);
 
   std::string mode() const;
   bool degraded() const { return degraded_; }
   std::uint64_t errors() const { return errors_; }
   std::string last_error() const;
   std::vector<std::pair<std::string, std::uint64_t>> counters() const;
-  std::uint64_t counter(const std::string& name) const;  // 0 if never set
+  std::uint64_t counter(Counter counter) const;  // 0 if never set
 
   // A latency of what the component publishes, e.g. "reaction" or "hop": compute and
   // transport, which Health reports in wall time. Given in sim time, as every time here.
@@ -57,6 +62,7 @@ class Status {
   std::string mode_;
   std::string last_error_;
   std::vector<std::pair<std::string, std::uint64_t>> counters_;
+  std::vector<std::pair<std::string, std::string>> notes_;  // key, text
   void add(const std::string& name, double sim_s, bool age);
   struct Series {
     std::string name;

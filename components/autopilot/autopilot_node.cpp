@@ -33,9 +33,9 @@ AutopilotNode::AutopilotNode(const AutopilotComponentParams& p)
 
 void AutopilotNode::start(runtime::Status& st) {
   st.set_mode(control::mode_name(autopilot_.mode()));
-  for (const char* name :
-       {"safe_hold_entries", "safe_stop_entries", "resumes", "infeasible_cycles"}) {
-    st.set_counter(name, 0);
+  for (const auto c : {runtime::Counter::kSafeHoldEntries, runtime::Counter::kSafeStopEntries,
+                       runtime::Counter::kResumes, runtime::Counter::kInfeasibleCycles}) {
+    st.set_counter(c, 0);
   }
 }
 
@@ -84,10 +84,10 @@ msg::ActuatorCommand AutopilotNode::step(runtime::Status& ctx, double now, Prove
   ctx.set_degraded(out.mode == control::Mode::kSafeHold || out.mode == control::Mode::kSafeStop ||
                    !out.course_feasible);
   const auto& c = autopilot_.counters();
-  ctx.set_counter("safe_hold_entries", c.safe_hold_entries);
-  ctx.set_counter("safe_stop_entries", c.safe_stop_entries);
-  ctx.set_counter("resumes", c.resumes);
-  ctx.set_counter("infeasible_cycles", c.infeasible_updates);
+  ctx.set_counter(runtime::Counter::kSafeHoldEntries, c.safe_hold_entries);
+  ctx.set_counter(runtime::Counter::kSafeStopEntries, c.safe_stop_entries);
+  ctx.set_counter(runtime::Counter::kResumes, c.resumes);
+  ctx.set_counter(runtime::Counter::kInfeasibleCycles, c.infeasible_updates);
   return cmd;
 }
 

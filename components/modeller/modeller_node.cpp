@@ -9,9 +9,9 @@ ModellerNode::ModellerNode(const ModellerComponentParams& p, std::vector<geometr
 
 void ModellerNode::start(runtime::Status& st) {
   st.set_mode("WAITING_FOR_SONAR");
-  st.set_counter("frames", 0);
-  st.set_counter("no_pose_for_ping", 0);
-  st.set_counter("frames_overwritten", 0);
+  st.set_counter(runtime::Counter::kFrames, 0);
+  st.set_counter(runtime::Counter::kNoPoseForPing, 0);
+  st.set_counter(runtime::Counter::kFramesOverwritten, 0);
 }
 
 void ModellerNode::on_goal(const msg::MissionGoal& g) {
@@ -31,18 +31,18 @@ bool ModellerNode::on_image(runtime::Status& ctx, const msg::SonarImage& img,
   const auto seq = img.header().seq();
   if (last_seq_ != 0 && seq > last_seq_ + 1) {
     overwritten_ += seq - last_seq_ - 1;
-    ctx.set_counter("frames_overwritten", overwritten_);
+    ctx.set_counter(runtime::Counter::kFramesOverwritten, overwritten_);
   }
   last_seq_ = seq;
   mapping::Pose pose;
   if (!poses_.at(img.ping_stamp_s(), pose, params_.max_pose_gap_s)) {
-    ctx.set_counter("no_pose_for_ping", ++no_pose_);
+    ctx.set_counter(runtime::Counter::kNoPoseForPing, ++no_pose_);
     ctx.set_mode("NO_POSE");
     return false;
   }
   modeller_.update(scan_of(img), pose, img.ping_stamp_s());
   out = to_msg(modeller_.map());
-  ctx.set_counter("frames", ++frames_);
+  ctx.set_counter(runtime::Counter::kFrames, ++frames_);
   ctx.set_mode("MODELLING");
   return true;
 }

@@ -24,9 +24,9 @@ PlannerNode::PlannerNode(const PlannerComponentParams& p)
 
 void PlannerNode::start(runtime::Status& st) {
   st.set_mode("NO_GOAL");
-  st.set_counter("cycles_over_budget", 0);
-  st.set_counter("no_path_cycles", 0);
-  st.set_counter("map_late_cycles", 0);
+  st.set_counter(runtime::Counter::kCyclesOverBudget, 0);
+  st.set_counter(runtime::Counter::kNoPathCycles, 0);
+  st.set_counter(runtime::Counter::kMapLateCycles, 0);
 }
 
 std::string PlannerNode::config_rate() const {
@@ -44,9 +44,12 @@ void PlannerNode::on_goal(const msg::MissionGoal& g) {
   const double r_min =
       vehicle::min_turning_radius(model, std::max(g.desired_speed_mps(), 0.3),
                                   params_.turn_rate_max_deg_s * std::numbers::pi / 180.0);
-  remark1_ok_ = g.clearance_m() > 2.0 * r_min;
-  if (!remark1_ok_) {
+  remark1_note_.clear();
+  if (g.clearance_m() <= 2.0 * r_min) {
     char b[320];
+    std::snprintf(b, sizeof b, "d_c %.1f m is not above 2 R_min %.1f m (Remark 1)", g.clearance_m(),
+                  2.0 * r_min);
+    remark1_note_ = b;
     std::snprintf(b, sizeof b,
                   "taut-planner: warning: d_c = %.1f m is not above 2 R_min = %.1f m (Remark 1; "
                   "R_min = u / r_max at %.2f m/s and %.1f deg/s): turns may cut the clearance",
@@ -126,16 +129,17 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
                         plan.status == planning::Status::kWallFollowing;
     out.desired_speed_mps(moving ? goal_->desired_speed_mps() : 0.0);
     if (map_) out.map_version(map_->map_version());
-    if (plan.status == planning::Status::kNoPath) ctx.set_counter("no_path_cycles", ++no_path_);
-    if (map_late) ctx.set_counter("map_late_cycles", ++map_late_);
+    if (plan.status == planning::Status::kNoPath)
+      ctx.set_counter(runtime::Counter::kNoPathCycles, ++no_path_);
+    if (map_late) ctx.set_counter(runtime::Counter::kMapLateCycles, ++map_late_);
     if (!map_note.empty() && out.reason().empty()) out.reason(map_note);
-    ctx.set_mode(std::string(planning::status_name(plan.status)) +
-                 (remark1_ok_ ? "" : " REMARK1_VIOLATED") + (map_late ? " MAP_LATE" : ""));
+    ctx.set_mode(std::string(planning::status_name(plan.status)) + (map_late ? " MAP_LATE" : ""));
+    ctx.set_note("remark1", remark1_note_);
   }
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.planning_time_s(took);
   if (took > params_.budget_s) {
-    ctx.set_counter("cycles_over_budget", ++over_budget_);
+    ctx.set_counter(runtime::Counter::kCyclesOverBudget, ++over_budget_);
     ctx.report_error("cycle took " + std::to_string(took) + " s, over the " +
                      std::to_string(params_.budget_s) + " s budget");
   }

@@ -82,7 +82,7 @@ class PlannerNode {
   geometry::MultiPolygon cb_, known_;
   std::string config_rate() const;
   std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0;
-  bool remark1_ok_ = true;
+  std::string remark1_note_;   // empty while d_c > 2 R_min (Remark 1) holds
   bool goal_reached_ = false;  // latched until the next MissionGoal: the mission is complete
 };
 

@@ -30,21 +30,26 @@ SonarNode::SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygo
 
 void SonarNode::start(runtime::Status& st) {
   st.set_mode("WAITING_FOR_STATE");
-  st.set_counter("stale_pose_skips", 0);
+  st.set_counter(runtime::Counter::kStalePoseSkips, 0);
+  if (const double limit = emulator_.max_ping_rate_hz(); ping_rate_hz_ > limit) {
+    char b[160];
+    std::snprintf(b, sizeof b, "pinging at %g Hz, above the single-ping limit %.2f Hz",
+                  ping_rate_hz_, limit);
+    st.set_note("ping_rate", b);
+  }
 }
 
 bool SonarNode::step(runtime::Status& ctx, double now, msg::SonarImage& out) {
   if (!have_state_) return false;
   const double age = now - state_.header().stamp_s();
   if (age > params_.max_state_age_s) {
-    ctx.set_counter("stale_pose_skips", ++stale_pose_skips_);
+    ctx.set_counter(runtime::Counter::kStalePoseSkips, ++stale_pose_skips_);
     ctx.set_mode("STALE_STATE");
     ctx.set_degraded(true);
     return false;
   }
   ctx.set_degraded(false);
-  ctx.set_mode(ping_rate_hz_ > emulator_.max_ping_rate_hz() ? "PINGING_ABOVE_PING_LIMIT"
-                                                            : "PINGING");
+  ctx.set_mode("PINGING");
   // The true pose at the ping: the newest state dead-reckoned over its age.
   const double dt = std::max(0.0, age);
   const sonar::Pose pose{state_.truth().x_m() + (state_.ground_velocity_mps().x()) * dt,

@@ -44,8 +44,8 @@ VehicleNode::VehicleNode(const VehicleParams& p, geometry::MultiPolygon true_obs
 void VehicleNode::start(runtime::Status& st, double now) {
   sim_s_ = now;
   st.set_mode("UNCOMMANDED");
-  st.set_counter("stale_commands", 0);
-  st.set_counter("catch_up_clamps", 0);
+  st.set_counter(runtime::Counter::kStaleCommands, 0);
+  st.set_counter(runtime::Counter::kCatchUpClamps, 0);
 }
 
 void VehicleNode::on_command(const msg::ActuatorCommand& c, runtime::Status& ctx, double now) {
@@ -86,7 +86,7 @@ void VehicleNode::advance(runtime::Status& ctx, double now) {
   if (command_ && !stale_ && now - command_received_s_ > params_.command_timeout_s) {
     stale_ = true;
     ++stale_events_;
-    ctx.set_counter("stale_commands", stale_events_);
+    ctx.set_counter(runtime::Counter::kStaleCommands, stale_events_);
     ctx.set_degraded(true);
     ctx.set_mode("STALE_COMMAND");
   }
@@ -98,7 +98,7 @@ void VehicleNode::advance(runtime::Status& ctx, double now) {
   double gap = now - sim_s_;
   if (gap > kMaxCatchUpS) {
     ++catch_up_clamps_;
-    ctx.set_counter("catch_up_clamps", catch_up_clamps_);
+    ctx.set_counter(runtime::Counter::kCatchUpClamps, catch_up_clamps_);
     gap = kMaxCatchUpS;
   }
   sim_s_ = now;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/dds/participant.hpp"
+#include "common/runtime/counters.hpp"
 #include "taut/msg/health.h"
 #include "tests/support/process.hpp"
 
@@ -37,12 +38,10 @@ inline double epoch_now() {
 
 // A component's counter in the newest of `samples` from it that carries the counter; -1 if none.
 inline long health_counter(const std::vector<msg::Health>& samples, const std::string& component,
-                           const std::string& name) {
+                           runtime::Counter counter) {
   for (auto it = samples.rbegin(); it != samples.rend(); ++it) {
     if (it->component_name() != component) continue;
-    for (const auto& c : it->counters()) {
-      if (c.name() == name) return static_cast<long>(c.value());
-    }
+    if (const auto v = runtime::find_counter(*it, counter)) return static_cast<long>(*v);
   }
   return -1;
 }

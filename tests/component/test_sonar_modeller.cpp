@@ -109,21 +109,23 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
   test::wait_until(
       [&] {
         health.take(hs, clock.now());
-        return test::health_counter(hs, "taut-modeller", "frames") >=
+        return test::health_counter(hs, "taut-modeller", runtime::Counter::kFrames) >=
                    static_cast<long>(got.size()) &&
-               got.size() + static_cast<std::size_t>(
-                                std::max(0L, test::health_counter(hs, "taut-modeller",
-                                                                  "frames_overwritten")) +
-                                std::max(0L, test::health_counter(hs, "taut-modeller",
-                                                                  "no_pose_for_ping"))) >=
+               got.size() +
+                       static_cast<std::size_t>(
+                           std::max(0L,
+                                    test::health_counter(hs, "taut-modeller",
+                                                         runtime::Counter::kFramesOverwritten)) +
+                           std::max(0L, test::health_counter(hs, "taut-modeller",
+                                                             runtime::Counter::kNoPoseForPing))) >=
                    static_cast<std::size_t>(frames_since);
       },
       5.0);
   // A frame is mapped, or overwritten in the reader, or skipped for want of a pose at its
   // ping (navigation more than max_pose_gap_s away under load): the last two are counted.
   const long overwritten =
-      test::health_counter(hs, "taut-modeller", "frames_overwritten") +
-      std::max(0L, test::health_counter(hs, "taut-modeller", "no_pose_for_ping"));
+      test::health_counter(hs, "taut-modeller", runtime::Counter::kFramesOverwritten) +
+      std::max(0L, test::health_counter(hs, "taut-modeller", runtime::Counter::kNoPoseForPing));
   ASSERT_GE(overwritten, 0) << "no Health from the modeller after the last map";
   std::printf(
       "[ measure ] %zu frames since the first map: %zu maps, %ld overwritten or without pose under "

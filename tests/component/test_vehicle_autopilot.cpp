@@ -179,9 +179,8 @@ TEST(VehicleAutopilot, KilledAutopilotLeavesTheVehicleNeutralWithinTheTimeout) {
     health.take(hs, rig.now());
     for (const auto& h : hs) {
       if (h.component_name() != "taut-vehicle" || h.mode() != "STALE_COMMAND") continue;
-      for (const auto& c : h.counters()) {
-        if (c.name() == "stale_commands" && c.value() == 1) return h.state() == msg::STATE_DEGRADED;
-      }
+      if (runtime::find_counter(h, runtime::Counter::kStaleCommands) == 1u)
+        return h.state() == msg::STATE_DEGRADED;
     }
     return false;
   })) << "the vehicle's Health does not report the stale command";
@@ -215,13 +214,13 @@ TEST(VehicleAutopilot, WithheldPathsDriveTheSafeModesAndBack) {
   EXPECT_NEAR(stop_after, hold_after + 3.0, 0.3);
   // The autopilot's Health says so.
   std::vector<msg::Health> hs;
-  auto counter = [&](const char* name) { return test::health_counter(hs, "taut-autopilot", name); };
+  auto counter = [&](runtime::Counter c) { return test::health_counter(hs, "taut-autopilot", c); };
   ASSERT_TRUE(rig.run(5.0, [&] {
     health.take(hs, rig.now());
-    return counter("resumes") == 1;
+    return counter(runtime::Counter::kResumes) == 1;
   }));
-  EXPECT_EQ(counter("safe_hold_entries"), 1);
-  EXPECT_EQ(counter("safe_stop_entries"), 1);
+  EXPECT_EQ(counter(runtime::Counter::kSafeHoldEntries), 1);
+  EXPECT_EQ(counter(runtime::Counter::kSafeStopEntries), 1);
   std::filesystem::remove(config);
 }
 

@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
+#include <string_view>
 
 #include "common/analysis/chain_latency.hpp"
 #include "common/launch/system.hpp"
 #include "common/runtime/schedule.hpp"
 #include "common/scenario/mission.hpp"
 #include "components/autopilot/autopilot_node.hpp"
+#include "components/common/polygon_msgs.hpp"
+#include "components/modeller/modeller_node.hpp"
 #include "components/planner/planner_node.hpp"
 
 namespace taut::components {
@@ -56,6 +60,115 @@ TEST(PlannerNode, GoalReachedIsLatchedUntilTheNextGoal) {
   EXPECT_EQ(node.step(st, 71, source).status(), msg::PATH_OK);
 }
 
+// The paper's own d_c (10 m, below 2 R_min at 1.5 m/s) is a deliberate setting: a Health note,
+// with the mode left to say what the planner is doing; a goal that meets Remark 1 drops it.
+TEST(PlannerNode, Remark1IsANoteNotAMode) {
+  PlannerNode node(PlannerComponentParams{});
+  runtime::Status st;
+  node.start(st);
+  std::vector<std::string> warnings;
+  runtime::set_warning_sink([&](const std::string& w) { warnings.push_back(w); });
+  msg::MissionGoal paper = goal_to(100, 0);
+  paper.clearance_m(10);
+  node.on_goal(paper);
+  runtime::set_warning_sink(nullptr);
+  node.on_state(state_at(0, 0, 0.1));
+  Provenance source;
+  EXPECT_EQ(node.step(st, 0.1, source).status(), msg::PATH_OK);
+  EXPECT_EQ(st.mode(), "OK");
+  ASSERT_EQ(st.notes().size(), 1u);
+  EXPECT_NE(st.notes()[0].find("Remark 1"), std::string::npos) << st.notes()[0];
+  EXPECT_EQ(warnings.size(), 1u) << "said once on stderr, when the goal arrives";
+  node.on_goal(goal_to(100, 0));  // d_c 40 m
+  node.step(st, 0.2, source);
+  EXPECT_TRUE(st.notes().empty()) << st.notes()[0];
+}
+
+TEST(Status, NotesAreKeyedReplacedAndRemoved) {
+  runtime::Status st;
+  st.set_note("a", "first");
+  st.set_note("b", "second");
+  st.set_note("a", "first, again");
+  EXPECT_EQ(st.notes(), (std::vector<std::string>{"first, again", "second"}));
+  st.set_note("a", "");
+  EXPECT_EQ(st.notes(), (std::vector<std::string>{"second"}));
+}
+
+// Counters are named on the wire: every enumerator has its own name.
+TEST(Status, EveryCounterHasItsOwnWireName) {
+  std::set<std::string_view> names;
+  const int n = static_cast<int>(runtime::Counter::kInfeasibleCycles) + 1;
+  for (int i = 0; i < n; ++i) {
+    const auto name = runtime::to_string(static_cast<runtime::Counter>(i));
+    EXPECT_NE(name, "unknown") << i;
+    EXPECT_TRUE(names.insert(name).second) << name;
+  }
+  runtime::Status st;
+  st.set_counter(runtime::Counter::kFrames, 7);
+  struct Wire {
+    std::string n;
+    std::uint64_t v;
+    const std::string& name() const { return n; }
+    std::uint64_t value() const { return v; }
+  };
+  struct Sample {
+    std::vector<Wire> c;
+    const std::vector<Wire>& counters() const { return c; }
+  } sample;
+  for (const auto& [name, value] : st.counters()) sample.c.push_back({name, value});
+  EXPECT_EQ(runtime::find_counter(sample, runtime::Counter::kFrames), 7u);
+  EXPECT_FALSE(runtime::find_counter(sample, runtime::Counter::kResumes));
+}
+
+msg::SonarImage quiet_ping(double t) {
+  msg::SonarImage img;
+  img.header().stamp_s(t);
+  img.ping_stamp_s(t);
+  img.beam_count(4);
+  img.bin_count(10);
+  img.beam_angles_rad({-0.6f, -0.2f, 0.2f, 0.6f});
+  img.fov_horizontal_rad(1.6);
+  img.range_min_m(1);
+  img.range_resolution_m(9.9);
+  img.range_max_m(100);
+  img.intensity(std::vector<std::uint8_t>(40, 0));
+  return img;
+}
+
+// d_c is the mission's: the MissionGoal's value replaces the config's, 0 included (no growth;
+// once a 0 was taken for "none given" and the config's d_c stayed).
+TEST(ModellerNode, GrowsByTheGoalsClearanceZeroIncluded) {
+  ModellerComponentParams p;
+  p.modeller.clearance_m = 5;
+  const geometry::Polygon square{{{200, 0}, {200, 10}, {210, 10}, {210, 0}, {200, 0}}};
+  ModellerNode node(p, {square});
+  runtime::Status st;
+  node.start(st);
+  node.on_state(state_at(0, 0, 0.0));
+  node.on_state(state_at(0, 0, 1.0));
+  auto grown_area = [&](double t) {
+    msg::ObstacleMap m;
+    EXPECT_TRUE(node.on_image(st, quiet_ping(t), m));
+    double area = 0;
+    for (const auto& c : m.c_obstacles()) area += geometry::bg::area(from_msg(c.shape()));
+    return std::pair{m.clearance_m(), area};
+  };
+  const auto [config_dc, config_area] = grown_area(0.2);
+  EXPECT_EQ(config_dc, 5);
+  EXPECT_GT(config_area, 100 + 4 * 10 * 5);
+  msg::MissionGoal g = goal_to(300, 0);
+  g.clearance_m(0);
+  node.on_goal(g);
+  const auto [zero_dc, zero_area] = grown_area(0.4);
+  EXPECT_EQ(zero_dc, 0);
+  EXPECT_NEAR(zero_area, 100, 1e-6) << "d_c 0: the C-obstacle is the obstacle";
+  g.clearance_m(12);
+  node.on_goal(g);
+  const auto [goal_dc, goal_area] = grown_area(0.6);
+  EXPECT_EQ(goal_dc, 12);
+  EXPECT_GT(goal_area, 100 + 4 * 10 * 12);
+}
+
 msg::ObstacleMap map_of_ping(double ping_s, double stamp_s) {
   msg::ObstacleMap m;
   m.header().stamp_s(stamp_s);
@@ -94,7 +207,7 @@ TEST(PlannerNode, PathCarriesTheMapsPingAndTheStatesStampApart) {
   EXPECT_EQ(from.nav_s, 10.5);
   EXPECT_NE(late.reason().find("no ObstacleMap for 0.49 s"), std::string::npos) << late.reason();
   EXPECT_NE(st.mode().find("MAP_LATE"), std::string::npos) << st.mode();
-  EXPECT_EQ(st.counter("map_late_cycles"), 1u);
+  EXPECT_EQ(st.counter(runtime::Counter::kMapLateCycles), 1u);
 }
 
 msg::VehicleState moving_state(double t) {

@@ -7,26 +7,21 @@
 #include <stdexcept>
 
 #include "common/plot/figure.hpp"
+#include "common/runtime/counters.hpp"
 #include "common/util/stats.hpp"
 
 namespace taut::harness {
 
 bool usage_of(const msg::Health& h, double t_s, UsageSample& out) {
-  int found = 0;
-  for (const auto& c : h.counters()) {
-    if (c.name() == "cpu_time_ms") {
-      out.cpu_s = 1e-3 * static_cast<double>(c.value());
-      ++found;
-    } else if (c.name() == "rss_kib") {
-      out.rss_kib = static_cast<double>(c.value());
-      ++found;
-    }
-  }
+  const auto cpu_ms = runtime::find_counter(h, runtime::Counter::kCpuTimeMs);
+  const auto rss_kib = runtime::find_counter(h, runtime::Counter::kRssKib);
+  out.cpu_s = 1e-3 * static_cast<double>(cpu_ms.value_or(0));
+  out.rss_kib = static_cast<double>(rss_kib.value_or(0));
   out.t_s = t_s;
   out.component = h.component_name();
   out.host = h.host();
   out.pid = h.pid();
-  return found == 2;
+  return cpu_ms && rss_kib;
 }
 
 namespace {

@@ -58,6 +58,7 @@ void print_table(const std::map<std::string, msg::Health>& latest, bool per_topi
       }
       std::printf("\n");
     }
+    for (const auto& n : h.notes()) std::printf("    note: %s\n", n.c_str());
     if (per_topic) {
       for (const auto& e : h.topics()) {
         std::printf(
