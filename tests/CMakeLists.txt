@@ -15,6 +15,7 @@ add_executable(taut_unit_tests
   unit/test_stats.cpp
   unit/test_clock.cpp
   unit/test_process_usage.cpp
+  unit/test_soak_report.cpp
   unit/test_stall_monitor.cpp
   unit/test_endpoint_counters.cpp
   unit/test_run_db.cpp

@@ -1,4 +1,4 @@
-#include "tools/harness/process_usage.hpp"
+#include "common/analysis/process_usage.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -10,7 +10,7 @@
 #include "common/runtime/counters.hpp"
 #include "common/util/stats.hpp"
 
-namespace taut::harness {
+namespace taut::analysis {
 
 bool usage_of(const msg::Health& h, double t_s, UsageSample& out) {
   const auto cpu_ms = runtime::find_counter(h, runtime::Counter::kCpuTimeMs);
@@ -157,4 +157,4 @@ std::vector<std::string> draw_usage_plots(const std::vector<UsageSample>& sample
   return files;
 }
 
-}  // namespace taut::harness
+}  // namespace taut::analysis

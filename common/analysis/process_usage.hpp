@@ -9,7 +9,7 @@
 
 #include "taut/msg/health.h"
 
-namespace taut::harness {
+namespace taut::analysis {
 
 struct UsageSample {
   double t_s = 0;  // [s, wall] since the start of the soak
@@ -46,4 +46,4 @@ void write_usage_csv(const std::vector<UsageSample>& samples, const std::string&
 std::vector<std::string> draw_usage_plots(const std::vector<UsageSample>& samples,
                                           const std::string& dir);
 
-}  // namespace taut::harness
+}  // namespace taut::analysis
