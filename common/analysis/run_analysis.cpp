@@ -177,23 +177,18 @@ Verdict judge(const RunSummary& s, const Budget& b) {
   return v;
 }
 
-RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, const Budget& budget) {
-  RunSummary s;
-  auto get = [&](const std::string& k) {
-    auto it = d.meta.find(k);
-    return it == d.meta.end() ? std::string() : it->second;
-  };
-  s.mission = mission.params.name;
-  s.outcome = get("outcome");
-  s.reason = get("reason");
-  s.runner = get("runner");
-  s.warp = meta_number(d, "warp", 1);
-  s.flown = d.meta.count("goal_sim_s") > 0;
-  const double goal_sim = meta_number(d, "goal_sim_s");
-  const double end_sim = meta_number(d, "end_sim_s");
-  const double goal_wall = meta_number(d, "goal_wall_s");
-  const double end_wall = meta_number(d, "end_wall_s");
-  s.travel_time_s = end_sim - goal_sim;
+namespace {
+// The mission leg's window, as the runner recorded it.
+struct Window {
+  double goal_sim = 0, end_sim = 0;    // [s, sim]
+  double goal_wall = 0, end_wall = 0;  // [s, wall]
+};
+
+// The track from the truth: length, distance to the goal, and the clearance the vehicle judged.
+void summarize_track(const RunData& d, const scenario::Mission& mission, const Window& w,
+                     RunSummary& s) {
+  const double goal_sim = w.goal_sim;
+  const double end_sim = w.end_sim;
   const auto& sc = mission.scenario;
   s.straight_line_m = geometry::bg::distance(sc.start, sc.goal);
   const auto obstacles = sc.obstacle_union();
@@ -226,16 +221,10 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   }
   s.required_clearance_m = mission.params.clearance_m - mission.params.navigation.tolerance_m;
   s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
+}
 
-  s.undecodable = d.undecodable;
-  s.invalid = d.invalid;
-  s.mission_wall_s = std::max(0.0, end_wall - goal_wall);
-  s.host_stalls = d.host_stalls.size();
-  s.stall_monitor = d.stall_monitor;
-  s.host_wakeups = d.host_wakeups;
-  for (const auto& st : d.host_stalls)
-    s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
-
+void summarize_health(const RunData& d, const Window& w, RunSummary& s) {
+  const double goal_wall = w.goal_wall;
   // Health counts from each process's start. What the mission saw is, per process incarnation
   // (component, pid), its last sample less its last sample from before the goal (none when it
   // started during the mission): a process that flew earlier legs of a soak is not counted twice.
@@ -303,6 +292,11 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
     s.cpu_percent["taut " + s.runner] = 100 * harness_s / s.mission_wall_s;
   }
   for (const auto& [name, pct] : s.cpu_percent) s.cpu_percent_total += pct;
+}
+
+void summarize_recording(const RunData& d, const Window& w, RunSummary& s) {
+  const double goal_wall = w.goal_wall;
+  const double end_wall = w.end_wall;
   // The recording: reception gaps longer than the deadline within the mission window. The
   // deadline is the one the endpoints ran with (Health's deadline_s, warp applied, the
   // longest any endpoint of the topic reported), not recomputed from the topic's rate.
@@ -341,7 +335,11 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   s.misses_per_10k = s.deadline_samples ? 1e4 * static_cast<double>(s.deadline_misses_total) /
                                               static_cast<double>(s.deadline_samples)
                                         : 0;
+}
 
+// Latencies of the chain (wall) and ages of the data behind the commands (sim).
+void summarize_latencies(const RunData& d, const Window& w, RunSummary& s) {
+  const double goal_sim = w.goal_sim;
   {
     const analysis::ChainLatency chain = chain_latency(d);
     auto wall = [&](std::vector<double> v) {
@@ -364,6 +362,38 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
     s.nav_age_s = util::summarize(nav);
   }
   s.planner_time_s = util::summarize(planner_times(d));
+}
+
+}  // namespace
+
+RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, const Budget& budget) {
+  RunSummary s;
+  auto get = [&](const std::string& k) {
+    auto it = d.meta.find(k);
+    return it == d.meta.end() ? std::string() : it->second;
+  };
+  s.mission = mission.params.name;
+  s.outcome = get("outcome");
+  s.reason = get("reason");
+  s.runner = get("runner");
+  s.warp = meta_number(d, "warp", 1);
+  s.flown = d.meta.count("goal_sim_s") > 0;
+  const Window w{meta_number(d, "goal_sim_s"), meta_number(d, "end_sim_s"),
+                 meta_number(d, "goal_wall_s"), meta_number(d, "end_wall_s")};
+  s.travel_time_s = w.end_sim - w.goal_sim;
+  summarize_track(d, mission, w, s);
+  s.undecodable = d.undecodable;
+  s.invalid = d.invalid;
+  s.mission_wall_s = std::max(0.0, w.end_wall - w.goal_wall);
+  s.host_stalls = d.host_stalls.size();
+  s.stall_monitor = d.stall_monitor;
+  s.host_wakeups = d.host_wakeups;
+  for (const auto& st : d.host_stalls)
+    s.host_stall_worst_s = std::max(s.host_stall_worst_s, st.duration_s);
+
+  summarize_health(d, w, s);
+  summarize_recording(d, w, s);
+  summarize_latencies(d, w, s);
   for (const auto& [k, v] : d.meta) {
     if (k.rfind("restarts.", 0) == 0) s.restarts[k.substr(9)] = std::stoull(v);
   }
