@@ -33,6 +33,11 @@ if(TAUT_WERROR)
 endif()
 add_library(taut::warnings ALIAS taut_warnings)
 
+# The binaries find their data in share/taut beside bin/ (common/util/data_path.hpp): in the
+# build tree that is a link to deploy/, as installed it is a copy (cmake/TautInstall.cmake).
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/deploy ${CMAKE_BINARY_DIR}/share/taut SYMBOLIC)
+
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(components)

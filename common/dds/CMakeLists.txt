@@ -3,5 +3,4 @@
 add_library(taut_dds STATIC participant.cpp endpoints.cpp)
 add_library(taut::dds ALIAS taut_dds)
 target_include_directories(taut_dds PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(taut_dds PRIVATE TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(taut_dds PUBLIC taut::msgs taut::util fastrtps PRIVATE taut::warnings)

@@ -13,6 +13,8 @@
 #include <limits>
 #include <set>
 
+#include "common/util/data_path.hpp"
+
 namespace taut::dds {
 
 namespace {
@@ -53,17 +55,14 @@ std::filesystem::path exe_dir() {
 
 std::string default_qos_file() {
   if (const char* env = std::getenv("TAUT_QOS_FILE"); env && *env) return env;
-  const auto dir = exe_dir();
-  // build/bin/<exe> -> <source>/deploy/qos; the build records its source dir.
-  const std::vector<std::filesystem::path> candidates = {
-      std::filesystem::path(TAUT_SOURCE_DIR) / "deploy/qos/taut_qos.xml",
-      dir / "../share/taut/qos/taut_qos.xml",
-  };
-  for (const auto& c : candidates) {
-    if (std::filesystem::exists(c)) return std::filesystem::weakly_canonical(c).string();
-  }
-  throw DdsError("no QoS profile file found: set TAUT_QOS_FILE or pass --qos FILE (looked in " +
-                 candidates[0].string() + " and " + candidates[1].string() + ")");
+  // PREFIX/share/taut/qos beside the binary's bin/ (in a build tree, the checkout's deploy/).
+  const std::string data = util::data_dir();
+  const std::filesystem::path file = std::filesystem::path(data) / "qos" / "taut_qos.xml";
+  if (!data.empty() && std::filesystem::exists(file)) return file.string();
+  const std::filesystem::path expected =
+      exe_dir().parent_path() / "share" / "taut" / "qos" / "taut_qos.xml";
+  throw DdsError("no QoS profile file found: set TAUT_QOS_FILE or pass --qos FILE (looked for " +
+                 expected.lexically_normal().string() + ")");
 }
 
 void load_qos_file(const std::string& path) {

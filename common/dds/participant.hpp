@@ -42,8 +42,8 @@ struct ParticipantOptions {
   fdds::DomainParticipantListener* listener = nullptr;  // discovery events (tools)
 };
 
-// TAUT_QOS_FILE if set, else deploy/qos/taut_qos.xml next to the build tree of this
-// executable, else the installed copy. Throws DdsError when none exists.
+// TAUT_QOS_FILE if set, else qos/taut_qos.xml in util::data_dir() (share/taut beside this
+// executable's bin/). Throws DdsError when none exists.
 std::string default_qos_file();
 
 // Loads an XML profile file once per process; throws DdsError naming the file on failure.

@@ -5,12 +5,11 @@ target_include_directories(taut_clock PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_clock PRIVATE taut::warnings)
 
 # The pure part (no DDS), for component nodes and `taut sim`: what a component's logic
-# reports (mode, counters, errors), data file lookup, memory locking.
-add_library(taut_status STATIC status.cpp data_path.cpp memory.cpp)
+# reports (mode, counters, errors, notes), memory locking.
+add_library(taut_status STATIC status.cpp memory.cpp)
 add_library(taut::status ALIAS taut_status)
 target_include_directories(taut_status PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_status PUBLIC taut::util Threads::Threads PRIVATE taut::warnings)
-target_compile_definitions(taut_status PRIVATE TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_library(taut_runtime STATIC signals.cpp component.cpp main.cpp)
 add_library(taut::runtime ALIAS taut_runtime)

@@ -60,7 +60,7 @@ struct MissionParams {
     v.text("description", description, "what the mission shows");
     v.text("scenario", scenario,
            "scenario file: true obstacles, start and goal (relative: to the working directory, "
-           "else to the source tree)");
+           "else beside the mission, else in share/taut, the installed deploy/)");
     v.number("speed_mps", speed_mps, 0.1, 2.5, "desired speed through water c_u [m/s]");
     v.number("clearance_m", clearance_m, 0, 500, "clearance d_c, growth into C-obstacles [m]");
     v.number("goal_tolerance_m", goal_tolerance_m, 0.1, 1000,

@@ -1,15 +1,15 @@
 #include "components/modeller/modeller_component.hpp"
 
 #include "common/dds/topics.hpp"
-#include "common/runtime/data_path.hpp"
 #include "common/scenario/scenario.hpp"
+#include "common/util/data_path.hpp"
 
 namespace taut::components {
 namespace {
 
 std::vector<geometry::Polygon> known_obstacles(const std::string& path) {
   if (path.empty()) return {};
-  const auto s = scenario::load_scenario(runtime::find_data_file(path));
+  const auto s = scenario::load_scenario(util::find_data_file(path));
   std::vector<geometry::Polygon> out;
   for (const auto& o : s.obstacles) {
     if (o.known) out.push_back(o.shape);

@@ -3,14 +3,14 @@
 #include <cstdio>
 
 #include "common/dds/topics.hpp"
-#include "common/runtime/data_path.hpp"
 #include "common/scenario/scenario.hpp"
+#include "common/util/data_path.hpp"
 
 namespace taut::components {
 namespace {
 
 std::vector<geometry::Polygon> true_obstacles(const std::string& path) {
-  const auto s = scenario::load_scenario(runtime::find_data_file(path));
+  const auto s = scenario::load_scenario(util::find_data_file(path));
   for (const auto& n : s.notes) std::fprintf(stderr, "%s\n", n.c_str());
   std::vector<geometry::Polygon> out;
   for (const auto& o : s.obstacles) out.push_back(o.shape);

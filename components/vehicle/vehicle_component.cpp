@@ -1,15 +1,15 @@
 #include "components/vehicle/vehicle_component.hpp"
 
 #include "common/dds/topics.hpp"
-#include "common/runtime/data_path.hpp"
 #include "common/scenario/scenario.hpp"
+#include "common/util/data_path.hpp"
 
 namespace taut::components {
 namespace {
 
 geometry::MultiPolygon true_obstacles(const std::string& path) {
   if (path.empty()) return {};
-  return scenario::load_scenario(runtime::find_data_file(path)).obstacle_union();
+  return scenario::load_scenario(util::find_data_file(path)).obstacle_union();
 }
 
 }  // namespace

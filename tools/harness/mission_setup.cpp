@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "common/config/config.hpp"
-#include "common/runtime/data_path.hpp"
+#include "common/util/data_path.hpp"
 
 namespace taut::harness {
 
@@ -132,7 +132,7 @@ scenario::Mission return_leg(const scenario::Mission& m) {
 
 bool load_mission_or_report(const char* tool, const std::string& path, scenario::Mission& out) {
   try {
-    out = scenario::load_mission(runtime::find_data_file(path));
+    out = scenario::load_mission(util::find_data_file(path));
     return true;
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());

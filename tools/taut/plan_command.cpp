@@ -8,8 +8,8 @@
 #include "commands.hpp"
 #include "common/config/config.hpp"
 #include "common/planning/planner.hpp"
-#include "common/runtime/data_path.hpp"
 #include "common/scenario/scenario.hpp"
+#include "common/util/data_path.hpp"
 #include "common/util/json.hpp"
 #include "common/util/text.hpp"
 #include "tool_support.hpp"
@@ -42,7 +42,7 @@ int plan(const std::vector<std::string>& args) {
   }
   scenario::Scenario sc;
   try {
-    sc = scenario::load_scenario(runtime::find_data_file(a.get("scenario")));
+    sc = scenario::load_scenario(util::find_data_file(a.get("scenario")));
   } catch (const config::ConfigError& e) {
     for (const auto& p : e.problems()) std::fprintf(stderr, "%s\n", p.c_str());
     return 2;

@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "common/analysis/run_analysis.hpp"
 #include "common/analysis/run_plots.hpp"
-#include "common/runtime/data_path.hpp"
+#include "common/util/data_path.hpp"
 #include "tool_support.hpp"
 #include "tools/harness/batch.hpp"
 #include "tools/harness/mission_setup.hpp"
