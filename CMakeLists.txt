@@ -50,6 +50,8 @@ taut_check_pure(taut::util taut::config taut::clock taut::status taut::vehicle t
   taut::geometry taut::scenario taut::sonar taut::mapping taut::planning taut::launch
   taut::recording taut::plot taut::analysis)
 
+include(cmake/TautInstall.cmake)
+
 if(TAUT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

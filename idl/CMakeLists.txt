@@ -39,5 +39,6 @@ add_library(taut::msgs ALIAS taut_msgs)
 set_target_properties(taut_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Generated code is not ours to lint.
 target_compile_options(taut_msgs PRIVATE -w)
-target_include_directories(taut_msgs SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(taut_msgs SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(taut_msgs PUBLIC fastcdr fastrtps)

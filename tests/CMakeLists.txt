@@ -16,6 +16,7 @@ add_executable(taut_unit_tests
   unit/test_clock.cpp
   unit/test_process_usage.cpp
   unit/test_soak_report.cpp
+  unit/test_data_path.cpp
   unit/test_stall_monitor.cpp
   unit/test_endpoint_counters.cpp
   unit/test_run_db.cpp
@@ -71,47 +72,53 @@ gtest_discover_tests(taut_system_tests PROPERTIES LABELS system RESOURCE_LOCK dd
 
 # perf: benchmarks (tools/bench). They report medians and spread; the only verdicts are budgets
 # stated beside them (bench_reaction), never a unit test asserting on wall time.
-find_package(benchmark REQUIRED)
-add_executable(taut_bench_codec perf/bench_codec.cpp)
-target_link_libraries(taut_bench_codec PRIVATE taut::dds benchmark::benchmark taut::warnings)
-add_test(NAME bench_codec COMMAND taut_bench_codec --benchmark_repetitions=5
-  --benchmark_report_aggregates_only=true --benchmark_min_time=0.2)
-set_tests_properties(bench_codec PROPERTIES LABELS perf)
+# Google Benchmark and OMPL are the perf tier's alone: tools/bench installs them
+# (tools/setup --perf); without them the other tiers build as before.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(taut_bench_codec perf/bench_codec.cpp)
+  target_link_libraries(taut_bench_codec PRIVATE taut::dds benchmark::benchmark taut::warnings)
+  add_test(NAME bench_codec COMMAND taut_bench_codec --benchmark_repetitions=5
+    --benchmark_report_aggregates_only=true --benchmark_min_time=0.2)
+  set_tests_properties(bench_codec PROPERTIES LABELS perf)
 
-add_executable(taut_bench_sonar_mapping perf/bench_sonar_mapping.cpp)
-target_link_libraries(taut_bench_sonar_mapping PRIVATE taut::sonar taut::mapping taut::scenario taut::util
-  benchmark::benchmark taut::warnings)
-add_test(NAME bench_sonar_mapping COMMAND taut_bench_sonar_mapping --benchmark_repetitions=3
-  --benchmark_report_aggregates_only=true)
-set_tests_properties(bench_sonar_mapping PROPERTIES LABELS perf)
-
-add_executable(taut_bench_growth perf/bench_growth.cpp)
-target_link_libraries(taut_bench_growth PRIVATE taut::mapping taut::util benchmark::benchmark
-  taut::warnings)
-add_test(NAME bench_growth COMMAND taut_bench_growth)
-set_tests_properties(bench_growth PROPERTIES LABELS perf)
-
-add_executable(taut_bench_planning perf/bench_planning.cpp)
-target_link_libraries(taut_bench_planning PRIVATE taut::planning taut::util benchmark::benchmark
-  taut::warnings)
-add_test(NAME bench_planning COMMAND taut_bench_planning)
-set_tests_properties(bench_planning PROPERTIES LABELS perf)
-
-add_executable(taut_bench_replanning perf/bench_replanning.cpp)
-target_link_libraries(taut_bench_replanning PRIVATE taut::planning taut::util
-  benchmark::benchmark taut::warnings)
-add_test(NAME bench_replanning COMMAND taut_bench_replanning)
-set_tests_properties(bench_replanning PROPERTIES LABELS perf)
-
-# OMPL (benchmark-only dependency) for the comparison with sampling-based planners.
-find_package(ompl QUIET)
-if(ompl_FOUND OR OMPL_FOUND)
-  add_executable(taut_bench_ompl perf/bench_ompl.cpp)
-  target_include_directories(taut_bench_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(taut_bench_ompl PRIVATE taut::planning taut::vehicle ${OMPL_LIBRARIES}
+  add_executable(taut_bench_sonar_mapping perf/bench_sonar_mapping.cpp)
+  target_link_libraries(taut_bench_sonar_mapping PRIVATE taut::sonar taut::mapping taut::scenario taut::util
     benchmark::benchmark taut::warnings)
-  add_test(NAME bench_ompl COMMAND taut_bench_ompl)
-  set_tests_properties(bench_ompl PROPERTIES LABELS perf)
+  add_test(NAME bench_sonar_mapping COMMAND taut_bench_sonar_mapping --benchmark_repetitions=3
+    --benchmark_report_aggregates_only=true)
+  set_tests_properties(bench_sonar_mapping PROPERTIES LABELS perf)
+
+  add_executable(taut_bench_growth perf/bench_growth.cpp)
+  target_link_libraries(taut_bench_growth PRIVATE taut::mapping taut::util benchmark::benchmark
+    taut::warnings)
+  add_test(NAME bench_growth COMMAND taut_bench_growth)
+  set_tests_properties(bench_growth PROPERTIES LABELS perf)
+
+  add_executable(taut_bench_planning perf/bench_planning.cpp)
+  target_link_libraries(taut_bench_planning PRIVATE taut::planning taut::util benchmark::benchmark
+    taut::warnings)
+  add_test(NAME bench_planning COMMAND taut_bench_planning)
+  set_tests_properties(bench_planning PROPERTIES LABELS perf)
+
+  add_executable(taut_bench_replanning perf/bench_replanning.cpp)
+  target_link_libraries(taut_bench_replanning PRIVATE taut::planning taut::util
+    benchmark::benchmark taut::warnings)
+  add_test(NAME bench_replanning COMMAND taut_bench_replanning)
+  set_tests_properties(bench_replanning PROPERTIES LABELS perf)
+
+  # OMPL (benchmark-only dependency) for the comparison with sampling-based planners.
+  find_package(ompl QUIET)
+  if(ompl_FOUND OR OMPL_FOUND)
+    add_executable(taut_bench_ompl perf/bench_ompl.cpp)
+    target_include_directories(taut_bench_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+    target_link_libraries(taut_bench_ompl PRIVATE taut::planning taut::vehicle ${OMPL_LIBRARIES}
+      benchmark::benchmark taut::warnings)
+    add_test(NAME bench_ompl COMMAND taut_bench_ompl)
+    set_tests_properties(bench_ompl PROPERTIES LABELS perf)
+  endif()
+else()
+  message(STATUS "perf tier: Google Benchmark not found, benchmarks not built (tools/bench)")
 endif()
 
 # component: the monitoring tools across two network namespaces (two "hosts").
@@ -137,3 +144,12 @@ add_test(NAME bench_warp
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perf/warp.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench_warp PROPERTIES LABELS perf RESOURCE_LOCK dds_host RUN_SERIAL TRUE
   TIMEOUT 900)
+
+# system: an installed tree used from elsewhere (taut run, a downstream find_package(taut)
+# project) and the Debian package (file list, Depends, binaries, systemd unit).
+add_test(NAME installed_tree
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(installed_tree PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
+  TIMEOUT 300)
+add_test(NAME debian_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/package.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(debian_package PROPERTIES LABELS system TIMEOUT 300)

@@ -2,7 +2,8 @@
 find_package(Boost 1.74 REQUIRED)
 add_library(taut_geometry STATIC geometry.cpp)
 add_library(taut::geometry ALIAS taut_geometry)
-target_include_directories(taut_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(taut_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/taut>)
 target_link_libraries(taut_geometry PUBLIC Boost::headers PRIVATE taut::warnings)
 # GCC 12 reports maybe-uninitialized inside Boost.Geometry's buffer join code once it is
 # inlined into our translation units (a false positive in /usr/include); every user of this

@@ -2,5 +2,6 @@
 # truth (pure: std + geometry).
 add_library(taut_mapping STATIC modeller.cpp c_obstacles.cpp map_eval.cpp)
 add_library(taut::mapping ALIAS taut_mapping)
-target_include_directories(taut_mapping PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(taut_mapping PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/taut>)
 target_link_libraries(taut_mapping PUBLIC taut::geometry PRIVATE taut::warnings)

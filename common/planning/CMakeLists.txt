@@ -3,5 +3,6 @@
 add_library(taut_planning STATIC free_space.cpp corner_graph.cpp search.cpp shaping.cpp
   escape.cpp wall_following.cpp planner.cpp)
 add_library(taut::planning ALIAS taut_planning)
-target_include_directories(taut_planning PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(taut_planning PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/taut>)
 target_link_libraries(taut_planning PUBLIC taut::geometry PRIVATE taut::vehicle taut::warnings)

@@ -2,5 +2,6 @@
 add_library(taut_vehicle STATIC remus_model.cpp current_model.cpp velocity_triangle.cpp
   navigation.cpp)
 add_library(taut::vehicle ALIAS taut_vehicle)
-target_include_directories(taut_vehicle PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(taut_vehicle PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/taut>)
 target_link_libraries(taut_vehicle PRIVATE taut::warnings)

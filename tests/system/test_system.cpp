@@ -2,8 +2,11 @@
 // DDS traffic, on a test-private domain, checked from their outputs, run folders and the
 // process table.
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
 
 #include <chrono>
 #include <cstdio>
@@ -151,6 +154,82 @@ TEST(Launch, RestartsAKilledProcessForwardsSigtermAndLeavesNothing) {
   // The SIGKILLed autopilot's shared-memory files were removed by the launcher.
   EXPECT_EQ(new_shm_files(shm_before), std::vector<std::string>{}) << launch.out();
   fs::remove_all(dir);
+}
+
+// A fake service manager: the datagram socket systemd names in $NOTIFY_SOCKET for a
+// Type=notify service (taut@.service), bound in `dir`.
+class NotifySocket {
+ public:
+  explicit NotifySocket(const std::string& dir) : path_(dir + "/notify") {
+    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_un a{};
+    a.sun_family = AF_UNIX;
+    std::snprintf(a.sun_path, sizeof a.sun_path, "%s", path_.c_str());
+    bound_ = fd_ >= 0 && ::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  }
+  ~NotifySocket() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  bool bound() const { return bound_; }
+  const std::string& path() const { return path_; }
+  // The next message within `timeout_s`, "" if none came.
+  std::string next(double timeout_s) {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, static_cast<int>(timeout_s * 1000)) != 1) return "";
+    char buf[512];
+    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+    return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "";
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  bool bound_ = false;
+};
+
+// Under systemd the launcher says READY=1 only once every component it started has published
+// Health from that very process, and STOPPING=1 when it stops. A component that never comes
+// up holds readiness back.
+TEST(Launch, TellsTheServiceManagerOnlyWhenEveryComponentIsUp) {
+  const std::string dir = temp_dir("notify");
+  fs::create_directories(dir);
+  write(dir + "/system.yaml", two_component_system(84));
+  NotifySocket manager(dir);
+  ASSERT_TRUE(manager.bound()) << manager.path();
+  ::setenv("NOTIFY_SOCKET", manager.path().c_str(), 1);
+  Process launch({bin("taut"), "launch", dir + "/system.yaml"});
+  ::unsetenv("NOTIFY_SOCKET");
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string ready = manager.next(30);
+  const double ready_s = since(t0);
+  EXPECT_EQ(ready.rfind("READY=1\nSTATUS=2 components reporting Health after ", 0), 0u)
+      << ready << "\n"
+      << launch.out() << launch.err();
+  std::printf("[ measure ] READY=1 %.2f s after taut launch started\n", ready_s);
+  // Both are up by then, as a monitor sees them.
+  const auto health = run({bin("taut"), "health", "--domain", "84", "--wait", "2", "--expect",
+                           "taut-vehicle,taut-autopilot"},
+                          10);
+  EXPECT_EQ(health.code, 0) << health.out << health.err;
+  launch.signal(SIGTERM);
+  EXPECT_EQ(manager.next(10), "STOPPING=1");
+  EXPECT_EQ(launch.wait(10), 0) << launch.out() << launch.err();
+
+  // The autopilot refuses its command line and never publishes Health: no READY.
+  std::string broken = two_component_system(85);
+  const std::string from = "program: taut-autopilot, config: \"\", args: \"\"";
+  broken.replace(broken.find(from), from.size(),
+                 "program: taut-autopilot, config: \"\", args: \"--no-such-option\"");
+  write(dir + "/broken.yaml", broken);
+  ::setenv("NOTIFY_SOCKET", manager.path().c_str(), 1);
+  Process held({bin("taut"), "launch", dir + "/broken.yaml"});
+  ::unsetenv("NOTIFY_SOCKET");
+  ASSERT_TRUE(wait_until([&] { return started_pid(held.out(), "vehicle", 0) > 0; }, 10))
+      << held.out();
+  EXPECT_EQ(manager.next(2 * ready_s + 3), "") << held.out();
+  held.signal(SIGTERM);
+  EXPECT_EQ(manager.next(10), "STOPPING=1");
+  held.wait(10);
 }
 
 TEST(Launch, BadSystemFileIsRefusedWithFileLineAndKey) {

@@ -3,12 +3,19 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
 #include <set>
 #include <string>
 
 #include "commands.hpp"
 #include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/topics.hpp"
 #include "common/launch/capture.hpp"
+#include "common/launch/notify.hpp"
 #include "common/launch/shm.hpp"
 #include "common/launch/supervisor.hpp"
 #include "common/launch/system.hpp"
@@ -37,6 +44,62 @@ bool validate_configs(const std::vector<launch::ChildSpec>& children) {
   }
   return ok;
 }
+
+// Readiness for a service manager: every component this launcher started has published a
+// Health from the process it started (its pid), past configuration. Reads Health on the
+// system's domain with the components' own participant settings.
+class Readiness {
+ public:
+  Readiness(const launch::System& system, const std::vector<launch::ChildSpec>& children) {
+    dds::ParticipantOptions o;
+    o.domain_id = system.params.domain;
+    o.profile = system.params.participant_profile;
+    o.warp = system.params.warp;
+    o.name = "taut-launch";
+    for (const auto& c : children) {
+      if (c.name == "discovery-server") continue;
+      expected_[c.name] = std::filesystem::path(c.argv[0]).filename().string();
+      for (const auto& e : c.env) {  // the components' discovery and QoS file are ours too
+        const auto eq = e.find('=');
+        if (e.compare(0, eq, "TAUT_QOS_FILE") == 0) o.qos_file = e.substr(eq + 1);
+        if (e.compare(0, eq, "ROS_DISCOVERY_SERVER") == 0)
+          ::setenv("ROS_DISCOVERY_SERVER", e.substr(eq + 1).c_str(), 1);
+      }
+    }
+    participant_ = std::make_unique<dds::Participant>(o);
+    // Durable, no deadline or lease: every Health writer matches whatever its warp.
+    const auto qos = participant_->reader_qos(dds::TopicSpec{
+        dds::topics::kHealth.name, dds::topics::kHealth.type_name, "taut.monitor.durable", 0.0});
+    dds::Reader<msg::Health>::Options ro;
+    ro.qos = &qos;
+    reader_ = std::make_unique<dds::Reader<msg::Health>>(*participant_, dds::topics::kHealth, ro);
+  }
+
+  // How many of the expected components are up now, given the supervisor's children.
+  std::size_t up(const std::vector<launch::ChildStatus>& children) {
+    std::vector<msg::Health> samples;
+    reader_->take(samples, 0.0);
+    for (const auto& h : samples) {
+      if (h.state() != msg::STATE_UNCONFIGURED && h.state() != msg::STATE_INACTIVE)
+        reported_.insert({h.component_name(), h.pid()});
+    }
+    std::size_t n = 0;
+    for (const auto& c : children) {
+      const auto it = expected_.find(c.name);
+      if (it != expected_.end() && c.pid > 0 &&
+          reported_.count({it->second, static_cast<std::uint32_t>(c.pid)}))
+        ++n;
+    }
+    return n;
+  }
+  std::size_t expected() const { return expected_.size(); }
+
+ private:
+  std::map<std::string, std::string> expected_;  // child name -> its Health component_name
+  std::set<std::pair<std::string, std::uint32_t>> reported_;
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::Reader<msg::Health>> reader_;
+};
 }  // namespace
 
 int launch_system(const std::vector<std::string>& args) {
@@ -104,17 +167,39 @@ int launch_system(const std::vector<std::string>& args) {
       a.get("machine").empty() ? system.params.machines[0].name.c_str() : a.get("machine").c_str(),
       children.size(), system.params.domain, config::format_number(system.params.warp).c_str());
   std::fflush(stdout);
+  // Under systemd (Type=notify, $NOTIFY_SOCKET set): READY=1 once every component is up.
+  const auto started = std::chrono::steady_clock::now();
   sup.start();
+  std::unique_ptr<Readiness> readiness;
+  if (launch::service_manager_listening()) {
+    try {
+      readiness = std::make_unique<Readiness>(system, children);
+    } catch (const std::exception& e) {  // the components run; only readiness is not told
+      std::fprintf(stderr, "taut launch: cannot watch Health for readiness: %s\n", e.what());
+    }
+  }
   const double run_for = a.get_double("for");
   const auto until = run_for > 0 ? std::chrono::system_clock::now() +
                                        std::chrono::milliseconds(static_cast<long>(run_for * 1000))
                                  : std::chrono::system_clock::time_point::max();
   while (!runtime::StopSignal::requested() && !sup.all_done() &&
          std::chrono::system_clock::now() < until) {
+    if (readiness && readiness->up(sup.status()) == readiness->expected()) {
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      char status[160];
+      std::snprintf(status, sizeof status, "%zu components reporting Health after %.1f s",
+                    readiness->expected(), s);
+      launch::notify_service_manager(std::string("READY=1\nSTATUS=") + status);
+      std::printf("taut launch: ready: %s\n", status);
+      std::fflush(stdout);
+      readiness.reset();
+    }
     runtime::StopSignal::wait_until(
         std::min(until, std::chrono::system_clock::now() + std::chrono::milliseconds(200)),
         [&] { return sup.all_done(); });
   }
+  if (launch::service_manager_listening()) launch::notify_service_manager("STOPPING=1");
   const auto t0 = std::chrono::steady_clock::now();
   sup.stop();
   const double stop_ms =
