@@ -35,22 +35,38 @@ enum class Counter : std::uint8_t {
 
 constexpr std::string_view to_string(Counter c) {
   switch (c) {
-    case Counter::kCpuTimeMs: return "cpu_time_ms";
-    case Counter::kRssKib: return "rss_kib";
-    case Counter::kMajorPageFaults: return "major_page_faults";
-    case Counter::kStaleCommands: return "stale_commands";
-    case Counter::kCatchUpClamps: return "catch_up_clamps";
-    case Counter::kStalePoseSkips: return "stale_pose_skips";
-    case Counter::kFrames: return "frames";
-    case Counter::kNoPoseForPing: return "no_pose_for_ping";
-    case Counter::kFramesOverwritten: return "frames_overwritten";
-    case Counter::kCyclesOverBudget: return "cycles_over_budget";
-    case Counter::kNoPathCycles: return "no_path_cycles";
-    case Counter::kMapLateCycles: return "map_late_cycles";
-    case Counter::kSafeHoldEntries: return "safe_hold_entries";
-    case Counter::kSafeStopEntries: return "safe_stop_entries";
-    case Counter::kResumes: return "resumes";
-    case Counter::kInfeasibleCycles: return "infeasible_cycles";
+    case Counter::kCpuTimeMs:
+      return "cpu_time_ms";
+    case Counter::kRssKib:
+      return "rss_kib";
+    case Counter::kMajorPageFaults:
+      return "major_page_faults";
+    case Counter::kStaleCommands:
+      return "stale_commands";
+    case Counter::kCatchUpClamps:
+      return "catch_up_clamps";
+    case Counter::kStalePoseSkips:
+      return "stale_pose_skips";
+    case Counter::kFrames:
+      return "frames";
+    case Counter::kNoPoseForPing:
+      return "no_pose_for_ping";
+    case Counter::kFramesOverwritten:
+      return "frames_overwritten";
+    case Counter::kCyclesOverBudget:
+      return "cycles_over_budget";
+    case Counter::kNoPathCycles:
+      return "no_path_cycles";
+    case Counter::kMapLateCycles:
+      return "map_late_cycles";
+    case Counter::kSafeHoldEntries:
+      return "safe_hold_entries";
+    case Counter::kSafeStopEntries:
+      return "safe_stop_entries";
+    case Counter::kResumes:
+      return "resumes";
+    case Counter::kInfeasibleCycles:
+      return "infeasible_cycles";
   }
   return "unknown";
 }
