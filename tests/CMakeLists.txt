@@ -17,6 +17,7 @@ add_executable(taut_unit_tests
   unit/test_process_usage.cpp
   unit/test_soak_report.cpp
   unit/test_data_path.cpp
+  unit/test_run_summary.cpp
   unit/test_stall_monitor.cpp
   unit/test_endpoint_counters.cpp
   unit/test_run_db.cpp
@@ -51,7 +52,8 @@ add_executable(taut_component_tests
   component/test_monitor_cli.cpp
   component/test_vehicle_autopilot.cpp
   component/test_sonar_modeller.cpp
-  component/test_planner.cpp)
+  component/test_planner.cpp
+  component/test_hostile_inputs.cpp)
 target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut::sonar taut::mapping
   taut::polygon_msgs
   taut::scenario taut_test_support

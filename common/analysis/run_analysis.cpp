@@ -170,6 +170,13 @@ Verdict judge(const RunSummary& s, const Budget& b) {
       fail(std::to_string(s.samples_lost) + " data samples missing from the recording");
   }
   if (s.safe_hold_entries > 0) fail(std::to_string(s.safe_hold_entries) + " SAFE_HOLD entries");
+  if (s.track_jumps > 0) {
+    std::snprintf(buf, sizeof buf,
+                  "the true position jumped %llu times (worst %.1f m between two states): a "
+                  "restarted vehicle simulator?",
+                  static_cast<unsigned long long>(s.track_jumps), s.worst_jump_m);
+    fail(buf);
+  }
   for (const auto& [name, n] : s.restarts) {
     if (n > 0) fail(name + " restarted " + std::to_string(n) + " times");
   }
@@ -195,6 +202,7 @@ void summarize_track(const RunData& d, const scenario::Mission& mission, const W
   s.min_clearance_m = std::numeric_limits<double>::infinity();
   bool have_prev = false;
   geometry::Point prev;
+  double prev_stamp_s = 0;
   // The leg ends when the vehicle judged it did (between two states): the first state at or
   // after that is the one that carried the judgment, and is the last of the track.
   bool past_end = false;
@@ -202,8 +210,17 @@ void summarize_track(const RunData& d, const scenario::Mission& mission, const W
     if (st.header().stamp_s() < goal_sim || past_end) continue;
     past_end = end_sim > 0 && st.header().stamp_s() >= end_sim;
     const geometry::Point p(st.truth().x_m(), st.truth().y_m());
-    if (have_prev) s.path_length_m += geometry::bg::distance(prev, p);
+    if (have_prev) {
+      const double step = geometry::bg::distance(prev, p);
+      if (step > 5.0 + 5.0 * std::abs(st.header().stamp_s() - prev_stamp_s)) {
+        ++s.track_jumps;
+        s.worst_jump_m = std::max(s.worst_jump_m, step);
+      } else {
+        s.path_length_m += step;
+      }
+    }
     prev = p;
+    prev_stamp_s = st.header().stamp_s();
     have_prev = true;
     if (!obstacles.empty())
       s.min_clearance_m = std::min(s.min_clearance_m, geometry::distance(p, obstacles));
@@ -380,7 +397,13 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   s.flown = d.meta.count("goal_sim_s") > 0;
   const Window w{meta_number(d, "goal_sim_s"), meta_number(d, "end_sim_s"),
                  meta_number(d, "goal_wall_s"), meta_number(d, "end_wall_s")};
-  s.travel_time_s = w.end_sim - w.goal_sim;
+  // A runner killed mid-flight leaves no end: nothing is computed from the missing end.
+  s.complete = !s.outcome.empty() && (!s.flown || d.meta.count("end_sim_s") > 0);
+  if (!s.complete) {
+    s.outcome = "incomplete";
+    s.reason = "the recording has no end: its runner stopped before the run ended";
+  }
+  s.travel_time_s = s.complete && s.flown ? w.end_sim - w.goal_sim : 0;
   summarize_track(d, mission, w, s);
   s.undecodable = d.undecodable;
   s.invalid = d.invalid;
@@ -416,9 +439,13 @@ std::string summary_json(const RunSummary& s) {
   w.value(s.warp);
   w.key("flown");
   w.value(s.flown);
+  w.key("complete");
+  w.value(s.complete);
   if (s.flown) {  // a run that never began has no travel time and no clearance
-    w.key("travel_time_s");
-    w.value(s.travel_time_s);
+    if (s.complete) {
+      w.key("travel_time_s");
+      w.value(s.travel_time_s);
+    }
     w.key("path_length_m");
     w.value(s.path_length_m);
     w.key("straight_line_m");
@@ -518,6 +545,10 @@ std::string summary_json(const RunSummary& s) {
   w.key("resumes");
   w.value(s.resumes);
   w.end_object();
+  w.key("track_jumps");
+  w.value(s.track_jumps);
+  w.key("worst_jump_m");
+  w.value(s.worst_jump_m);
   w.object("cpu_percent", s.cpu_percent);
   w.key("cpu_percent_total");
   w.value(s.cpu_percent_total);
@@ -546,11 +577,18 @@ std::string summary_text(const RunSummary& s) {
   }
   const std::string how =
       s.runner == "sim" ? std::string("taut sim") : "warp " + config::format_number(s.warp);
-  std::snprintf(b, sizeof b,
-                "  travel time %.1f s (sim time, %s), path %.1f m (straight line %.1f m), final "
-                "distance to goal %.1f m\n",
-                s.travel_time_s, how.c_str(), s.path_length_m, s.straight_line_m,
-                s.final_distance_m);
+  if (s.complete) {
+    std::snprintf(b, sizeof b,
+                  "  travel time %.1f s (sim time, %s), path %.1f m (straight line %.1f m), final "
+                  "distance to goal %.1f m\n",
+                  s.travel_time_s, how.c_str(), s.path_length_m, s.straight_line_m,
+                  s.final_distance_m);
+  } else {
+    std::snprintf(b, sizeof b,
+                  "  incomplete recording: no travel time; path so far %.1f m (straight line "
+                  "%.1f m), last distance to goal %.1f m\n",
+                  s.path_length_m, s.straight_line_m, s.final_distance_m);
+  }
   o << b;
   std::snprintf(b, sizeof b,
                 "  minimum clearance %.2f m to the true obstacles (required %.2f m: %s); "

@@ -81,11 +81,12 @@ struct Verdict {
 
 struct RunSummary {
   std::string mission, outcome, reason;
-  std::string runner;  // "sim" for taut sim, else taut run
-  bool flown = false;  // a MissionGoal went out: there is a flight to judge (not when the
-                       // components never started)
+  std::string runner;    // "sim" for taut sim, else taut run
+  bool flown = false;    // a MissionGoal went out: there is a flight to judge (not when the
+                         // components never started)
+  bool complete = true;  // the recording has the run's end (not when the runner was killed)
   double warp = 1;
-  double travel_time_s = 0;         // [s, sim] goal published to end
+  double travel_time_s = 0;         // [s, sim] goal published to end (0 when not complete)
   double path_length_m = 0;         // [m] true track length
   double straight_line_m = 0;       // [m] start to goal
   double min_clearance_m = 0;       // [m] closest approach of the true position to a true obstacle
@@ -114,6 +115,10 @@ struct RunSummary {
   util::Summary nav_age_s;   // [s, sim] ActuatorCommand stamp - its VehicleState's
   util::Summary planner_time_s;  // PlannedPath planning_time_s
   std::uint64_t safe_hold_entries = 0, safe_stop_entries = 0, resumes = 0;
+  // The true position moved further between two states than the vehicle can (5 m plus 5 m/s
+  // over their interval): a restarted simulator starts elsewhere. Each one fails the run.
+  std::uint64_t track_jumps = 0;
+  double worst_jump_m = 0;
   std::map<std::string, std::uint64_t> restarts;           // per process, from the launcher
   std::map<std::string, std::uint64_t> major_page_faults;  // per component (Health)
   std::uint64_t planner_cycles_over_budget = 0;

@@ -1,8 +1,12 @@
 #include "common/config/config.hpp"
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "common/util/text.hpp"
@@ -10,12 +14,13 @@
 namespace taut::config {
 
 namespace {
-std::string join_lines(const std::vector<std::string>& problems) {
+std::string join_lines(const std::vector<std::string>& problems, std::size_t more) {
   std::string out;
   for (std::size_t i = 0; i < problems.size(); ++i) {
     if (i) out += '\n';
     out += problems[i];
   }
+  if (more > 0) out += "\nand " + std::to_string(more) + " more problems";
   return out;
 }
 
@@ -27,8 +32,8 @@ std::string shown(const YAML::Node& n) {
 }
 }  // namespace
 
-ConfigError::ConfigError(std::vector<std::string> problems)
-    : std::runtime_error(join_lines(problems)), problems_(std::move(problems)) {}
+ConfigError::ConfigError(std::vector<std::string> problems, std::size_t more)
+    : std::runtime_error(join_lines(problems, more)), problems_(std::move(problems)), more_(more) {}
 
 int Source::line_of(std::string_view path) const {
   // Fall back to the closest enclosing section that has a line.
@@ -43,6 +48,10 @@ int Source::line_of(std::string_view path) const {
 }
 
 void LoadState::problem(int line, std::string_view path, std::string_view message) {
+  if (full()) {
+    ++more;
+    return;
+  }
   std::string s = source.file + ":" + std::to_string(line) + ": ";
   if (!path.empty()) {
     s += path;
@@ -258,6 +267,10 @@ void Loader::finish() {
     bool known = false;
     for (const auto& a : asked_) known = known || a == k;
     if (known) continue;
+    if (state_->full()) {  // counted only: no hint is computed for what is not shown
+      state_->problem(0, "", "");
+      continue;
+    }
     std::string msg = "unknown key";
     const std::string hint = util::closest(k, asked_);
     if (!hint.empty()) msg += " (did you mean '" + hint + "'?)";
@@ -357,14 +370,38 @@ std::string ExamplePrinter::dash_item(const std::string& body) const {
 
 YAML::Node parse_yaml(const std::string& text, const std::string& file_name) {
   try {
-    return YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      throw ConfigError({file_name + ":" + std::to_string(docs[1].Mark().line + 1) +
+                         ": a second YAML document: a file holds one"});
+    }
+    return docs.empty() ? YAML::Node() : docs[0];
   } catch (const YAML::ParserException& e) {
     throw ConfigError({file_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                        std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg});
   }
 }
 
+std::string check_regular_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::string("cannot read it: ") + std::strerror(errno);
+  if (S_ISDIR(st.st_mode)) return "is a directory, not a file";
+  if (S_ISFIFO(st.st_mode)) return "is a FIFO, not a regular file";
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "is a device, not a regular file";
+  if (S_ISSOCK(st.st_mode)) return "is a socket, not a regular file";
+  if (!S_ISREG(st.st_mode)) return "is not a regular file";
+  if (static_cast<std::size_t>(st.st_size) > kMaxFileBytes) {
+    return "is " + std::to_string(st.st_size) + " bytes, above the limit of " +
+           std::to_string(kMaxFileBytes) + " bytes (4 MiB)";
+  }
+  return "";
+}
+
 YAML::Node parse_yaml_file(const std::string& path) {
+  // Checked before opening: opening a FIFO would block, and /dev/zero never ends.
+  if (const std::string why = check_regular_file(path); !why.empty()) {
+    throw ConfigError({path + ": " + why});
+  }
   std::ifstream in(path);
   if (!in) throw ConfigError({path + ": cannot open the file for reading"});
   std::stringstream ss;

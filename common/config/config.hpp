@@ -29,15 +29,22 @@
 
 namespace taut::config {
 
-// All problems found in one file, each a full "file:line: key: message" line.
+// All problems found in one file, each a full "file:line: key: message" line: the first
+// kMaxProblems of them, and how many more there were.
 class ConfigError : public std::runtime_error {
  public:
-  explicit ConfigError(std::vector<std::string> problems);
+  static constexpr std::size_t kMaxProblems = 20;
+  explicit ConfigError(std::vector<std::string> problems, std::size_t more = 0);
   const std::vector<std::string>& problems() const { return problems_; }
+  std::size_t more() const { return more_; }
 
  private:
   std::vector<std::string> problems_;
+  std::size_t more_ = 0;
 };
+
+// The largest config, system, scenario or mission file read [bytes]; a larger one is refused.
+inline constexpr std::size_t kMaxFileBytes = 4u << 20;
 
 // Where a key was found, for messages that come after loading.
 struct Source {
@@ -49,8 +56,10 @@ struct Source {
 // Shared state of one load: the file name, the problems so far, the key lines.
 struct LoadState {
   Source source;
-  std::vector<std::string> problems;
+  std::vector<std::string> problems;  // the first ConfigError::kMaxProblems
+  std::size_t more = 0;               // and how many came after them
   void problem(int line, std::string_view path, std::string_view message);
+  bool full() const { return problems.size() >= ConfigError::kMaxProblems; }
 };
 
 std::string describe_number(double min, double max);
@@ -235,14 +244,18 @@ P load_node(const YAML::Node& root, const std::string& file_name, Source* source
       }
     }
   }
-  if (!state.problems.empty()) throw ConfigError(std::move(state.problems));
+  if (!state.problems.empty()) throw ConfigError(std::move(state.problems), state.more);
   if (source_out) *source_out = std::move(state.source);
   return p;
 }
 
 // Parses YAML text; a syntax error becomes a ConfigError naming file, line and column.
 YAML::Node parse_yaml(const std::string& text, const std::string& file_name);
+// Reads one YAML document from a regular file of at most kMaxFileBytes (a FIFO, device or
+// directory is refused before it is opened, saying which); throws ConfigError.
 YAML::Node parse_yaml_file(const std::string& path);
+// Why `path` is not a file we read ("is a FIFO, not a regular file", ...); "" if it is one.
+std::string check_regular_file(const std::string& path);
 
 template <class P>
 P load_string(const std::string& text, const std::string& file_name = "<string>") {

@@ -121,25 +121,49 @@ class TextVisitor {
   std::size_t max_array_;
 };
 
-// Finds the first non-finite floating-point field or out-of-range enumerator.
+// Finds the first non-finite floating-point field, the first beyond the bound of its unit, or
+// an out-of-range enumerator. The unit is in the field's name (IDL convention): a field without
+// one (a Vec2's x and y) takes its parent's, and polygon points, under no unit, the metres'.
 class ContentCheck {
  public:
   template <class X>
   void field(std::string_view name, X& x) {
     if (!problem.empty()) return;
     const std::size_t mark = path_.size();
+    const double outer = bound_;
+    if (const double b = unit_bound(name); b > 0) bound_ = b;
     if (!path_.empty()) path_ += '.';
     path_ += name;
     check(x);
     path_.resize(mark);
+    bound_ = outer;
   }
   std::string problem;
 
+  // The largest magnitude a value of the unit its name ends in may have; 0: no unit.
+  static constexpr double unit_bound(std::string_view name) {
+    auto ends = [&](std::string_view u) { return name.size() > u.size() && name.ends_with(u); };
+    if (ends("_m")) return kMaxMetres;  // the scenario bound (scenario::kBound_m)
+    if (ends("_mps")) return 1e4;       // speeds, sound speed included
+    if (ends("_radps")) return 100;     // turn rates
+    if (ends("_rad")) return 1e3;       // angles, unwrapped ones included
+    if (ends("_s")) return 1e12;        // stamps and durations
+    if (ends("_n")) return 1e6;         // forces
+    return 0;
+  }
+  static constexpr double kMaxMetres = 1e6;
+
  private:
+  double bound_ = kMaxMetres;
   template <class X>
   void check(X& x) {
     if constexpr (std::is_floating_point_v<X>) {
-      if (!std::isfinite(x)) problem = path_ + " is not finite";
+      if (!std::isfinite(x)) {
+        problem = path_ + " is not finite";
+      } else if (std::abs(static_cast<double>(x)) > bound_) {
+        problem = path_ + " is " + util::format_double(static_cast<double>(x)) + ", beyond " +
+                  util::format_double(bound_) + " in magnitude";
+      }
     } else if constexpr (std::is_enum_v<X>) {
       if (static_cast<std::size_t>(x) >= msg::enum_names(x).size()) {
         problem = path_ + " has no enumerator " + std::to_string(static_cast<std::uint64_t>(x));
@@ -151,8 +175,11 @@ class ContentCheck {
         // Nothing to check, and sonar intensities are 10^5 of them.
       } else if constexpr (std::is_floating_point_v<E>) {
         for (std::size_t i = 0; i < x.size(); ++i) {
-          if (!std::isfinite(x[i])) {
-            problem = path_ + "[" + std::to_string(i) + "] is not finite";
+          if (!std::isfinite(x[i]) || std::abs(static_cast<double>(x[i])) > bound_) {
+            problem =
+                path_ + "[" + std::to_string(i) + "] is " +
+                (std::isfinite(x[i]) ? "beyond " + util::format_double(bound_) + " in magnitude"
+                                     : std::string("not finite"));
             return;
           }
         }
@@ -248,6 +275,22 @@ inline std::string check_consistency(const msg::SonarImage& s) {
   }
   return {};
 }
+// What a mission may ask for: the ranges of a mission file (scenario::MissionParams).
+inline std::string check_consistency(const msg::MissionGoal& g) {
+  if (!(g.desired_speed_mps() >= 0.1 && g.desired_speed_mps() <= 2.5))
+    return "desired_speed_mps " + util::format_double(g.desired_speed_mps()) +
+           " is outside 0.1 to 2.5 m/s";
+  if (!(g.clearance_m() >= 0 && g.clearance_m() <= 500))
+    return "clearance_m " + util::format_double(g.clearance_m()) + " is outside 0 to 500 m";
+  if (!(g.goal_tolerance_m() >= 0.1 && g.goal_tolerance_m() <= 1000))
+    return "goal_tolerance_m " + util::format_double(g.goal_tolerance_m()) +
+           " is outside 0.1 to 1000 m";
+  if (!(g.current_speed_mps() >= 0 && g.current_speed_mps() <= 5))
+    return "current_speed_mps " + util::format_double(g.current_speed_mps()) +
+           " is outside 0 to 5 m/s";
+  return {};
+}
+
 template <class T>
 std::string check_consistency(const T&) {
   return {};
@@ -265,6 +308,12 @@ std::string validate_sample(const T& sample) {
 inline void make_consistent(msg::SonarImage& s) {
   s.beam_count(static_cast<std::uint32_t>(s.beam_angles_rad().size()));
   s.intensity().resize(static_cast<std::size_t>(s.beam_count()) * s.bin_count(), 7);
+}
+inline void make_consistent(msg::MissionGoal& g) {  // within check_consistency's ranges
+  g.desired_speed_mps(0.1 + std::fmod(std::abs(g.desired_speed_mps()), 2.4));
+  g.clearance_m(std::fmod(std::abs(g.clearance_m()), 500.0));
+  g.goal_tolerance_m(0.1 + std::fmod(std::abs(g.goal_tolerance_m()), 999.0));
+  g.current_speed_mps(std::fmod(std::abs(g.current_speed_mps()), 5.0));
 }
 template <class T>
 void make_consistent(T&) {}

@@ -38,10 +38,30 @@ void SystemParams::validate(config::Checker& c) const {
 
 System load_system(const std::string& path) {
   System s;
-  s.params = config::load_file<SystemParams>(path);
+  config::Source source;
+  s.params = config::load_file<SystemParams>(path, &source);
   s.file = path;
   const auto slash = path.rfind('/');
   s.dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  // Files the processes would fail on, one restart after another: refused here, at the line.
+  std::vector<std::string> problems;
+  auto check_file = [&](const std::string& key, const std::string& name) {
+    if (name.empty()) return;
+    const std::string full = name.front() == '/' ? name : s.dir + "/" + name;
+    if (const std::string why = config::check_regular_file(full); !why.empty()) {
+      problems.push_back(path + ":" + std::to_string(source.line_of(key)) + ": " + key + ": '" +
+                         name + "' " + why);
+    }
+  };
+  check_file("qos_file", s.params.qos_file);
+  for (std::size_t m = 0; m < s.params.machines.size(); ++m) {
+    const auto& comps = s.params.machines[m].components;
+    for (std::size_t i = 0; i < comps.size(); ++i) {
+      check_file("machines[" + std::to_string(m) + "].components[" + std::to_string(i) + "].config",
+                 comps[i].config);
+    }
+  }
+  if (!problems.empty()) throw config::ConfigError(std::move(problems));
   return s;
 }
 

@@ -128,6 +128,7 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
     const auto started = std::chrono::steady_clock::now();
     // With no rate, wake now and then anyway to publish Health and notice stop requests.
     const double idle_s = 0.1 * options.warp;
+    bool cycle_failed = false;  // the last cycle threw
 
     while (!StopSignal::requested()) {
       if (options.max_run_s > 0.0 &&
@@ -149,8 +150,11 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
         bool took_input = false;
         try {
           took_input = comp->cycle(ctx, now);
+          cycle_failed = false;
         } catch (const std::exception& e) {
+          // DEGRADED until a cycle succeeds: the error is in Health, the state says so too.
           ctx.report_error(std::string("cycle: ") + e.what());
+          cycle_failed = true;
         }
         // A wake that found nothing did no work: it is not a cycle of the statistics.
         if (took_input || why == Wake::kRate) {
@@ -160,7 +164,8 @@ int run_component(const ComponentInfo& info, std::unique_ptr<Component> componen
       }
       now = clock.now();
       if (now >= next_health) {
-        health.publish(ctx, ctx.degraded() ? msg::STATE_DEGRADED : msg::STATE_ACTIVE, cycles);
+        health.publish(
+            ctx, ctx.degraded() || cycle_failed ? msg::STATE_DEGRADED : msg::STATE_ACTIVE, cycles);
         next_health += options.health_period_s;
         if (next_health < now) next_health = now + options.health_period_s;
       }

@@ -25,17 +25,17 @@ void print_topic(std::ostream& out, const dds::TopicSpec& t) {
 }  // namespace
 
 void add_runtime_options(util::Args& args) {
-  args.option("domain", "N", "DDS domain id, 0..232 (env TAUT_DOMAIN)", env_or("TAUT_DOMAIN", "0"))
+  args.integer("domain", "N", "DDS domain id (env TAUT_DOMAIN)", env_or("TAUT_DOMAIN", "0"), 0, 232)
       .option("qos", "FILE", "Fast DDS XML profile file (env TAUT_QOS_FILE)",
               env_or("TAUT_QOS_FILE", ""))
       .option("participant-profile", "NAME",
               "participant profile in the XML file (env TAUT_PARTICIPANT_PROFILE)",
               env_or("TAUT_PARTICIPANT_PROFILE", "taut.participant"))
-      .option("warp", "W", "time warp: sim time runs W times wall time (env TAUT_WARP)",
-              env_or("TAUT_WARP", "1"))
-      .option("epoch", "S",
+      .number("warp", "W", "time warp: sim time runs W times wall time (env TAUT_WARP)",
+              env_or("TAUT_WARP", "1"), 0.01, 1000.0)
+      .number("epoch", "S",
               "shared epoch, Unix seconds; sim time = warp x (now - epoch) (env TAUT_EPOCH)",
-              env_or("TAUT_EPOCH", "0"));
+              env_or("TAUT_EPOCH", "0"), 0.0, 10000000000.0);
 }
 
 ExecutorOptions runtime_options(const util::Args& args) {
@@ -57,7 +57,8 @@ int component_main(int argc, char** argv, const ComponentInfo& info,
       .option("validate-config", "FILE", "check FILE and exit: 0 valid, 2 invalid")
       .flag("print-example-config", "print a complete, commented config and exit")
       .flag("print-interface", "print topics in and out, types and QoS profiles, and exit")
-      .option("run-for", "S", "stop by itself after S wall seconds (0: run until stopped)", "0")
+      .number("run-for", "S", "stop by itself after S wall seconds (0: run until stopped)", "0",
+              0.0, 1000000000.0)
       .flag("no-memory-lock", "do not lock pages in RAM (by default they are, as touched)")
       .flag("help", "show this help and exit");
   add_runtime_options(args);
@@ -92,6 +93,9 @@ int component_main(int argc, char** argv, const ComponentInfo& info,
       factory.make(path);
     } catch (const config::ConfigError& e) {
       std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    } catch (const std::exception& e) {  // e.g. a scenario the config names does not exist
+      std::fprintf(stderr, "%s: %s: %s\n", info.name.c_str(), path.c_str(), e.what());
       return 2;
     }
     std::printf("%s: valid %s config\n", path.c_str(), info.name.c_str());

@@ -4,6 +4,7 @@
 // current and navigation errors of the simulated vehicle, and when the run ends.
 
 #include <string>
+#include <string_view>
 
 #include "common/scenario/scenario.hpp"
 
@@ -43,6 +44,9 @@ struct MissionNavigationParams {
   }
 };
 
+// Letters, digits, '_', '.' and '-' only, not empty, not "." or "..": safe as a file name.
+bool is_plain_name(std::string_view name);
+
 struct MissionParams {
   std::string name = "example";
   std::string description = "one obstacle between start and goal";
@@ -71,6 +75,14 @@ struct MissionParams {
              "REMUS beam plus margin) [m]");
     v.section("current", current, "the sea current");
     v.section("navigation", navigation, "navigation errors of the simulated vehicle");
+  }
+  // The name becomes a folder name (runs/NAME-...): never a path.
+  template <class C>
+  void validate(C& c) const {
+    c.require(is_plain_name(name), "name",
+              "'" + name +
+                  "': use only letters, digits, '_', '.' and '-' (it names the run "
+                  "folder)");
   }
 };
 

@@ -87,9 +87,10 @@ Scenario load_scenario(const std::string& path) {
   } catch (const config::ConfigError& e) {
     // A mission file names its scenario (and has no obstacles of its own): say so first.
     bool mission = false;
-    try {
-      const YAML::Node n = YAML::LoadFile(path);
+    try {  // through the same checks: a FIFO or device is never opened
+      const YAML::Node n = config::parse_yaml_file(path);
       mission = n.IsMap() && n["scenario"] && n["scenario"].IsScalar() && !n["obstacles"];
+    } catch (const config::ConfigError&) {
     } catch (const YAML::Exception&) {
     }
     if (!mission) throw;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "common/util/text.hpp"
@@ -12,6 +13,26 @@ Args& Args::option(std::string name, std::string value_name, std::string help,
                    std::string default_value) {
   order_.push_back(name);
   opts_[name] = Opt{std::move(value_name), std::move(help), std::move(default_value)};
+  return *this;
+}
+
+Args& Args::number(std::string name, std::string value_name, std::string help,
+                   std::string default_value, double lo, double hi) {
+  option(name, std::move(value_name), std::move(help), std::move(default_value));
+  Opt& o = opts_[name];
+  o.kind = Kind::kNumber;
+  o.lo = lo;
+  o.hi = hi;
+  return *this;
+}
+
+Args& Args::integer(std::string name, std::string value_name, std::string help,
+                    std::string default_value, long lo, long hi) {
+  option(name, std::move(value_name), std::move(help), std::move(default_value));
+  Opt& o = opts_[name];
+  o.kind = Kind::kInteger;
+  o.lo = static_cast<double>(lo);
+  o.hi = static_cast<double>(hi);
   return *this;
 }
 
@@ -68,6 +89,33 @@ void Args::parse(const std::vector<std::string>& args) {
   if (positional_values_.size() > pos_.size()) {
     throw ArgError("unexpected argument '" + positional_values_[pos_.size()] + "'");
   }
+  for (const auto& name : order_) check(name, opts_.at(name));
+}
+
+void Args::check(const std::string& name, const Opt& o) const {
+  if (o.kind == Kind::kText) return;
+  const std::string s = get(name);
+  if (s.empty() && !has(name)) return;
+  char range[96];
+  if (o.kind == Kind::kInteger) {
+    std::snprintf(range, sizeof range, "an integer from %.0f to %.0f", o.lo, o.hi);
+  } else {
+    std::snprintf(range, sizeof range, "a number from %g to %g", o.lo, o.hi);
+  }
+  double v = 0;
+  bool ok = false;
+  if (o.kind == Kind::kInteger) {
+    long i = 0;
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), i);
+    ok = ec == std::errc() && p == s.data() + s.size();
+    v = static_cast<double>(i);
+  } else {
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    ok = ec == std::errc() && p == s.data() + s.size() && std::isfinite(v);
+  }
+  if (!ok || v < o.lo || v > o.hi) {
+    throw ArgError("option --" + name + ": expected " + range + ", got '" + s + "'");
+  }
 }
 
 bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
@@ -115,6 +163,12 @@ std::string Args::help() const {
     left.resize(std::max<std::size_t>(left.size() + 2, 30), ' ');
     out << left << o.help;
     if (!o.default_value.empty()) out << " (default " << o.default_value << ")";
+    if (o.kind != Kind::kText) {
+      char range[96];
+      std::snprintf(range, sizeof range, o.kind == Kind::kInteger ? " [%.0f..%.0f]" : " [%g..%g]",
+                    o.lo, o.hi);
+      out << range;
+    }
     out << "\n";
   }
   return out.str();

@@ -1,6 +1,8 @@
 #pragma once
 // A small command-line parser: --name VALUE, --name=VALUE, boolean --flag, positionals.
-// Unknown options are errors with a "did you mean" hint; --help text is generated.
+// Unknown options are errors with a "did you mean" hint; --help text is generated. Numeric
+// options carry their range, checked by parse(): a bad value is an ArgError naming the option,
+// never an exception from a later get_double().
 
 #include <map>
 #include <optional>
@@ -23,9 +25,16 @@ class Args {
   Args& flag(std::string name, std::string help) {
     return option(std::move(name), "", std::move(help));
   }
+  // A finite number in [lo, hi], or an integer in [lo, hi]. An empty default means "not
+  // given" (the command's own default applies) and is not checked.
+  Args& number(std::string name, std::string value_name, std::string help,
+               std::string default_value, double lo, double hi);
+  Args& integer(std::string name, std::string value_name, std::string help,
+                std::string default_value, long lo, long hi);
   Args& positional(std::string name, std::string help, bool required = true);
 
-  // Parses argv[first..argc); throws ArgError.
+  // Parses argv[first..argc) and checks every numeric option's value (given or default);
+  // throws ArgError.
   void parse(int argc, char** argv, int first = 1);
   void parse(const std::vector<std::string>& args);
 
@@ -38,9 +47,13 @@ class Args {
   std::string help() const;  // the options table
 
  private:
+  enum class Kind { kText, kNumber, kInteger };
   struct Opt {
     std::string value_name, help, default_value;
+    Kind kind = Kind::kText;
+    double lo = 0, hi = 0;
   };
+  void check(const std::string& name, const Opt& o) const;
   std::vector<std::string> order_;
   std::map<std::string, Opt> opts_;
   std::map<std::string, std::string> values_;

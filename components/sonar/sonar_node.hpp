@@ -35,6 +35,11 @@ struct SonarComponentParams {
              "no ping when the newest VehicleState is older than this [s]");
     v.section("sonar", sonar, "sonar geometry, physics and noise");
   }
+  template <class C>
+  void validate(C& c) const {
+    c.require(sonar.range_min_m < sonar.range_max_m, "sonar.range_min_m",
+              "must be below sonar.range_max_m (" + std::to_string(sonar.range_max_m) + ")");
+  }
 };
 
 class SonarNode {

@@ -180,7 +180,8 @@ TEST(Config, MissingFileNamesIt) {
     taut::config::load_file<Params>("/nonexistent/taut.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/taut.yaml: cannot open the file for reading");
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/taut.yaml: cannot read it: No such file or directory");
   }
 }
 

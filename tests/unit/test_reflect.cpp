@@ -196,6 +196,43 @@ TEST(Validate, NamesTheNonFiniteField) {
   EXPECT_EQ(dds::validate_sample(m), "c_obstacles[0].shape.outer.points[0].y is not finite");
 }
 
+// Finite but absurd: each number is held to the bound of the unit in its name (a Vec2 to its
+// parent's, polygon points to the metres'), and a MissionGoal to a mission file's ranges.
+TEST(Validate, HoldsEveryNumberToItsUnitsBound) {
+  for (std::uint64_t seed = 1; seed < 40; ++seed) {
+    EXPECT_EQ(dds::validate_sample(dds::filled_sample<msg::VehicleState>(seed)), "");
+    EXPECT_EQ(dds::validate_sample(dds::filled_sample<msg::MissionGoal>(seed)), "");
+    EXPECT_EQ(dds::validate_sample(dds::filled_sample<msg::ObstacleMap>(seed)), "");
+    EXPECT_EQ(dds::validate_sample(dds::filled_sample<msg::Health>(seed)), "");
+  }
+  auto s = dds::filled_sample<msg::VehicleState>(1);
+  s.truth().x_m(1e308);
+  EXPECT_EQ(dds::validate_sample(s), "truth.x_m is 1e+308, beyond 1e+06 in magnitude");
+  s = dds::filled_sample<msg::VehicleState>(1);
+  s.ground_velocity_mps().x(2e4);  // a Vec2 under _mps: speeds'
+  EXPECT_EQ(dds::validate_sample(s), "ground_velocity_mps.x is 20000, beyond 10000 in magnitude");
+  s.ground_velocity_mps().x(1500);  // the speed of sound is a speed
+  EXPECT_EQ(dds::validate_sample(s), "");
+  auto img = dds::filled_sample<msg::SonarImage>(1);
+  img.fov_horizontal_rad(1e300);
+  EXPECT_EQ(dds::validate_sample(img), "fov_horizontal_rad is 1e+300, beyond 1000 in magnitude");
+  auto path = dds::filled_sample<msg::PlannedPath>(1);
+  path.desired_heading_rad(1e308);
+  EXPECT_NE(dds::validate_sample(path).find("desired_heading_rad is 1e+308"), std::string::npos);
+  auto m = dds::filled_sample<msg::ObstacleMap>(1);
+  m.obstacles().at(0).shape().outer().points().at(0).x(2e6);
+  EXPECT_EQ(dds::validate_sample(m),
+            "obstacles[0].shape.outer.points[0].x is 2e+06, beyond 1e+06 in magnitude");
+  auto g = dds::filled_sample<msg::MissionGoal>(1);
+  g.desired_speed_mps(-5);
+  EXPECT_EQ(dds::validate_sample(g), "desired_speed_mps -5 is outside 0.1 to 2.5 m/s");
+  g = dds::filled_sample<msg::MissionGoal>(1);
+  g.clearance_m(1e20);  // the d_c that made the modeller's cycles throw
+  EXPECT_EQ(dds::validate_sample(g), "clearance_m is 1e+20, beyond 1e+06 in magnitude");
+  g.clearance_m(600);
+  EXPECT_EQ(dds::validate_sample(g), "clearance_m 600 is outside 0 to 500 m");
+}
+
 TEST(Validate, RefusesUnknownEnumerators) {
   auto p = dds::filled_sample<msg::PlannedPath>(1);
   p.status(static_cast<msg::PathStatus>(99));

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -25,6 +26,7 @@
 #include "common/runtime/main.hpp"
 #include "common/runtime/memory.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/util/text.hpp"
 #include "tools/harness/mission_setup.hpp"
 
 namespace taut::harness {
@@ -152,6 +154,50 @@ struct Watch {
 };
 }  // namespace
 
+namespace {
+class FlyingListener : public dds::fdds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(
+      dds::fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status != Info::DISCOVERED_PARTICIPANT) return;
+    const std::string name = info.info.m_participantName.to_string();
+    for (const char* prefix :
+         {"taut-vehicle", "taut-sonar", "taut-modeller", "taut-planner", "taut-autopilot",
+          "taut-run", "taut-soak", "taut-goal", "taut-replay"}) {
+      if (name.rfind(prefix, 0) == 0) {
+        std::lock_guard lock(mutex_);
+        found_.push_back(name);
+        return;
+      }
+    }
+  }
+  std::vector<std::string> found() const {
+    std::lock_guard lock(mutex_);
+    return found_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::string> found_;
+};
+}  // namespace
+
+std::vector<std::string> flying_participants(const dds::ParticipantOptions& o, double wait_s) {
+  FlyingListener listener;
+  dds::ParticipantOptions probe = o;
+  probe.name = "taut-domain-probe";
+  probe.listener = &listener;
+  {
+    dds::Participant p(probe);
+    // A discovery window, not a wait for a result: participants answer a new one's
+    // announcement at once, and nothing tells us that nobody will.
+    std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+  }
+  return listener.found();
+}
+
 std::string recorder_profile(const util::Args& a) {
   if (!a.get("recorder-profile").empty()) return a.get("recorder-profile");
   const auto o = runtime::runtime_options(a).participant;
@@ -278,6 +324,15 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
                  o.runner.c_str(), why.c_str());
   }
   const auto opts = runtime::runtime_options(a);
+  if (!o.shared_domain) {
+    // Two missions on one domain cross-talk: each vehicle follows both planners.
+    const auto others = flying_participants(opts.participant, 1.0);
+    if (!others.empty()) {
+      throw config::ConfigError({"DDS domain " + std::to_string(opts.participant.domain_id) +
+                                 " is in use by another Taut system (" + util::join(others, ", ") +
+                                 "): choose another --domain (or --shared-domain)"});
+    }
+  }
   impl_ = std::make_unique<Impl>(o, mission, opts.warp, std::floor(wall_now()));
   auto& m = *impl_;
   m.domain = opts.participant.domain_id;

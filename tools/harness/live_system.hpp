@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "common/dds/participant.hpp"
 #include "common/launch/supervisor.hpp"
 #include "common/recording/run_db.hpp"
 #include "common/runtime/clock.hpp"
@@ -30,6 +31,10 @@ struct LegResult {
 // inversion). Over UDP a writer never waits on the recorder.
 std::string recorder_profile(const util::Args& a);
 
+// The participants of a flying Taut system already on the domain (components, runners, goal
+// and replay writers; not monitors, which only read), found by listening for `wait_s`.
+std::vector<std::string> flying_participants(const dds::ParticipantOptions& o, double wait_s);
+
 class LiveSystem {
  public:
   struct Options {
@@ -41,6 +46,7 @@ class LiveSystem {
     std::string runner = "run";    // recorded as the recordings' "runner"
     std::string label;             // progress line prefix, e.g. "leg 3"
     std::string recorder_profile;  // participant profile of the recorder (empty: the system's)
+    bool shared_domain = false;    // skip the check that no other Taut system flies there
     // Fault injection: the recorder takes nothing for this long [s, sim] from this long after
     // the goal (0: never).
     double pause_recorder_at_s = 0, pause_recorder_for_s = 0;

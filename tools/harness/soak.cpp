@@ -94,6 +94,7 @@ SoakReport soak(const util::Args& a, const scenario::Mission& mission, const Soa
     lo.rt_priority = o.rt_priority;
     lo.runner = "soak";
     lo.recorder_profile = o.recorder_profile;
+    lo.shared_domain = o.shared_domain;
     LiveSystem sys(a, mission, lo, leg_dir(1) + "/recording.sqlite");
     const double sim0 = sys.clock().now(), warp = r.warp;
     sys.on_health([&usage, sim0, warp](const msg::Health& h) {

@@ -19,6 +19,7 @@ struct SoakOptions {
   int nice = -5, rt_priority = 20;
   double start_timeout_s = 30;  // [s, wall] for every component's first Health
   std::string recorder_profile;
+  bool shared_domain = false;    // skip the check that no other Taut system is on the domain
   bool plots = false;            // each leg's map and heading plots
   bool keep_recordings = false;  // else each leg's recording is removed once summarized
 };

@@ -9,6 +9,7 @@
 #include "common/dds/writer.hpp"
 #include "common/runtime/clock.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/scenario/scenario.hpp"
 #include "common/util/text.hpp"
 #include "tool_support.hpp"
 
@@ -18,15 +19,16 @@ int goal(const std::vector<std::string>& args) {
   util::Args a;
   a.option("to", "X,Y", "goal [north, east] in metres (required)")
       .option("mission", "NAME", "mission id", "manual")
-      .option("speed", "MPS", "desired speed through water c_u [m/s]", "1.5")
-      .option("tolerance", "M", "goal tolerance [m]", "5")
-      .option("clearance", "M", "d_c: growth of obstacles into C-obstacles [m]", "5")
+      .number("speed", "MPS", "desired speed through water c_u [m/s]", "1.5", 0.1, 2.5)
+      .number("tolerance", "M", "goal tolerance [m]", "5", 0.1, 1000.0)
+      .number("clearance", "M", "d_c: growth of obstacles into C-obstacles [m]", "5", 0.0, 500.0)
       .option("current", "SPEED,DIR_DEG",
               "assumed current: speed [m/s] and the direction it flows "
               "toward [deg, clockwise from north]",
               "0,0")
       .flag("estimate-current", "use the navigation's current estimate instead of the assumption")
-      .option("for", "S", "stop after S wall seconds (default: until SIGINT)", "0");
+      .number("for", "S", "stop after S wall seconds (default: until SIGINT)", "0", 0.0,
+              1000000000.0);
   if (int rc = parse_or_exit(a, args, "taut goal --to X,Y [options]",
                              "Publishes a MissionGoal on the domain and keeps it available to late "
                              "joiners until stopped.");
@@ -39,26 +41,21 @@ int goal(const std::vector<std::string>& args) {
                  a.get("to").c_str());
     return 2;
   }
-  if (!parse_pair(a.get("current"), cv, cdir) || cv < 0) {
-    std::fprintf(stderr, "taut goal: --current: expected SPEED,DIR_DEG with SPEED >= 0, got '%s'\n",
+  if (!(std::abs(gx) <= scenario::kBound_m && std::abs(gy) <= scenario::kBound_m)) {
+    std::fprintf(stderr, "taut goal: --to %s is beyond the scenario bound of %g m\n",
+                 a.get("to").c_str(), scenario::kBound_m);
+    return 2;
+  }
+  if (!parse_pair(a.get("current"), cv, cdir) || cv < 0 || cv > 5 || std::abs(cdir) > 3600) {
+    std::fprintf(stderr,
+                 "taut goal: --current: expected SPEED,DIR_DEG with SPEED from 0 to 5 m/s and "
+                 "|DIR_DEG| up to 3600, got '%s'\n",
                  a.get("current").c_str());
     return 2;
   }
-  double speed = 0, tolerance = 0, clearance = 0, seconds = 0;
-  try {
-    speed = a.get_double("speed");
-    tolerance = a.get_double("tolerance");
-    clearance = a.get_double("clearance");
-    seconds = a.get_double("for");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "taut goal: %s\n", e.what());
-    return 2;
-  }
-  if (!(speed > 0) || !(tolerance > 0) || !(clearance >= 0) || !(seconds >= 0)) {
-    std::fprintf(stderr,
-                 "taut goal: --speed and --tolerance must be > 0, --clearance and --for >= 0\n");
-    return 2;
-  }
+  // Checked in range by the parser.
+  const double speed = a.get_double("speed"), tolerance = a.get_double("tolerance"),
+               clearance = a.get_double("clearance"), seconds = a.get_double("for");
   try {
     const auto opts = runtime::runtime_options(a);
     const runtime::Clock clock(opts.warp, opts.epoch_unix_s);

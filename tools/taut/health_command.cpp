@@ -79,7 +79,7 @@ void print_table(const std::map<std::string, msg::Health>& latest, bool per_topi
 
 int health(const std::vector<std::string>& args) {
   util::Args a;
-  a.option("wait", "S", "collect Health samples this long, seconds", "2.5")
+  a.number("wait", "S", "collect Health samples this long, seconds", "2.5", 0.0, 3600.0)
       .option("expect", "NAME[,NAME]",
               "return as soon as these components report past configuration")
       .flag("topics", "also show each component's per-topic counters")

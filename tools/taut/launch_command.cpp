@@ -107,11 +107,12 @@ int launch_system(const std::vector<std::string>& args) {
   a.positional("FILE", "system description (YAML), e.g. deploy/systems/local.yaml")
       .option("machine", "NAME", "which machine of the file this is (needed if it has several)")
       .option("log-dir", "DIR", "also write each process's output to DIR/NAME.log")
-      .option("epoch", "S",
+      .number("epoch", "S",
               "shared epoch of sim time, Unix seconds (0: now); give every "
               "machine of one system the same value",
-              "0")
-      .option("for", "S", "stop everything after S wall seconds (0: run until SIGINT/SIGTERM)", "0")
+              "0", 0.0, 10000000000.0)
+      .number("for", "S", "stop everything after S wall seconds (0: run until SIGINT/SIGTERM)", "0",
+              0.0, 1000000000.0)
       .flag("quiet", "do not copy the processes' output to stdout")
       .flag("print-example", "print an example system description and exit");
   if (int rc = parse_or_exit(a, args, "taut launch FILE [options]",

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "common/config/config.hpp"
+#include "common/util/args.hpp"
 #include "common/runtime/signals.hpp"
 
 namespace {
@@ -44,11 +46,8 @@ Each takes --domain N and --help.
 )";
 
 bool is_help(const std::string& a) { return a == "--help" || a == "-h" || a == "help"; }
-}  // namespace
 
-int main(int argc, char** argv) {
-  taut::runtime::StopSignal::install();
-  std::vector<std::string> args(argv + 1, argv + argc);
+int dispatch(const std::vector<std::string>& args) {
   if (args.empty() || is_help(args[0])) {
     std::cout << kUsage;
     return args.empty() ? 2 : 0;
@@ -93,4 +92,25 @@ int main(int argc, char** argv) {
   if (cmd == "replay") return taut::cli::replay_run({args.begin() + 1, args.end()});
   std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return 2;
+}
+}  // namespace
+
+// Bad input is exit 2 with what was wrong, never an abort: commands check their options and
+// files, and whatever still escapes one is reported here.
+int main(int argc, char** argv) {
+  taut::runtime::StopSignal::install();
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const std::string cmd = args.empty() ? "" : args[0];
+  try {
+    return dispatch(args);
+  } catch (const taut::util::ArgError& e) {
+    std::fprintf(stderr, "taut %s: %s\n", cmd.c_str(), e.what());
+    return 2;
+  } catch (const taut::config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut %s: error: %s\n", cmd.c_str(), e.what());
+    return 1;
+  }
 }

@@ -25,8 +25,9 @@ int plan(const std::vector<std::string>& args) {
               "current speed [m/s] and the direction it flows toward "
               "[deg, clockwise from north]",
               "0,0")
-      .option("speed", "MPS", "vehicle speed through water c_u [m/s]", "1.5")
-      .option("clearance", "M", "d_c: growth of the obstacles into C-obstacles [m]", "5")
+      .number("speed", "MPS", "vehicle speed through water c_u [m/s]", "1.5", 0.1, 2.5)
+      .number("clearance", "M", "d_c: growth of the obstacles into C-obstacles [m]", "5", 0.0,
+              500.0)
       .flag("json", "print the plan as one JSON object");
   if (int rc =
           parse_or_exit(a, args, "taut plan --scenario FILE [options]",

@@ -175,12 +175,12 @@ int export_run(const std::vector<std::string>& args) {
 int replay_run(const std::vector<std::string>& args) {
   util::Args a;
   a.positional("RUN", "run folder (or its recording.sqlite)")
-      .option("speed", "X", "replay X times as fast as recorded (wall time)", "1")
+      .number("speed", "X", "replay X times as fast as recorded (wall time)", "1", 0.01, 1000.0)
       .option("topics", "T[,T]", "replay only these topics (default: all but taut/health)")
-      .option("delay", "S",
+      .number("delay", "S",
               "wall seconds between creating the writers and the first sample, "
               "so readers can match",
-              "1");
+              "1", 0.0, 60.0);
   if (int rc = parse_or_exit(a, args, "taut replay RUN [options]",
                              "Republishes a run's recording on a DDS domain with its recorded "
                              "timing, headers and stamps as they were, for monitors and "

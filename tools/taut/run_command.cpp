@@ -16,23 +16,27 @@ int run_mission(const std::vector<std::string>& args) {
   util::Args a;
   a.positional("MISSION", "mission file, e.g. deploy/missions/fig6a.yaml")
       .option("out", "DIR", "run folder (default: runs/MISSION-YYYYmmdd-HHMMSS)")
-      .option("timeout", "S", "end the run after S seconds of sim time (default: the mission's)",
-              "0")
-      .option("start-timeout", "S", "wall seconds to wait for every component's first Health", "30")
-      .option("seed", "S",
-              "random seed of the sonar noise, the current and the navigation "
-              "errors (0: the configs' own)",
-              "0")
-      .option("nice", "N",
-              "niceness of the component processes: below the recorder's 0 they "
-              "win the CPU from it (needs root or CAP_SYS_NICE)",
-              "-5")
-      .option("rt-priority", "P",
-              "1-88: run the component processes SCHED_FIFO, ahead of every "
-              "normal process: sonar and modeller at P, planner P+5, vehicle "
-              "and autopilot P+10 (needs root or CAP_SYS_NICE); 0: normal "
-              "scheduling",
-              "20")
+      .number("timeout", "S", "end the run after S seconds of sim time (default: the mission's)",
+              "0", 0.0, 1000000.0)
+      .number("start-timeout", "S", "wall seconds to wait for every component's first Health", "30",
+              0.01, 3600.0)
+      .integer("seed", "S",
+               "random seed of the sonar noise, the current and the navigation "
+               "errors (0: the configs' own)",
+               "0", 0, 4294967295L)
+      .integer("nice", "N",
+               "niceness of the component processes: below the recorder's 0 they "
+               "win the CPU from it (needs root or CAP_SYS_NICE)",
+               "-5", -20, 19)
+      .integer("rt-priority", "P",
+               "1-88: run the component processes SCHED_FIFO, ahead of every "
+               "normal process: sonar and modeller at P, planner P+5, vehicle "
+               "and autopilot P+10 (needs root or CAP_SYS_NICE); 0: normal "
+               "scheduling",
+               "20", 0, 88)
+      .flag("shared-domain",
+            "skip the check that no other Taut system (components, taut run, taut goal) is on "
+            "the domain")
       .option("recorder-profile", "NAME",
               "participant profile of the recorder and the goal "
               "writer (default: taut.participant.udp with the default "
@@ -92,6 +96,7 @@ int run_mission(const std::vector<std::string>& args) {
     lo.rt_priority = static_cast<int>(a.get_int("rt-priority"));
     lo.show_logs = a.has("show-logs");
     lo.recorder_profile = recorder_profile(a);
+    lo.shared_domain = a.has("shared-domain");
     lo.pause_recorder_at_s = pause_at;
     lo.pause_recorder_for_s = pause_for;
     LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");

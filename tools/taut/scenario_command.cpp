@@ -11,17 +11,18 @@ namespace taut::cli {
 int scenario_random(const std::vector<std::string>& args) {
   const scenario::RandomFieldParams d;
   util::Args a;
-  a.option("seed", "S", "random seed", std::to_string(d.seed))
-      .option("obstacles", "N", "number of obstacles", std::to_string(d.obstacles))
-      .option("length", "M", "start (0, 0) to goal (M, 0), northward [m]",
-              config::format_number(d.length_m))
-      .option("width", "M", "the field spans east -M/2 .. M/2 [m]",
-              config::format_number(d.width_m))
+  a.integer("seed", "S", "random seed", std::to_string(d.seed), 0, 4294967295L)
+      .integer("obstacles", "N", "number of obstacles", std::to_string(d.obstacles), 0, 10000)
+      .number("length", "M", "start (0, 0) to goal (M, 0), northward [m]",
+              config::format_number(d.length_m), 1.0, 100000.0)
+      .number("width", "M", "the field spans east -M/2 .. M/2 [m]",
+              config::format_number(d.width_m), 1.0, 100000.0)
       .option("size", "MIN,MAX", "obstacle diameter range [m]",
               config::format_number(d.size_min_m) + "," + config::format_number(d.size_max_m))
-      .option("keep-clear", "M", "no obstacle within M of the start or goal [m]",
-              config::format_number(d.keep_clear_m))
-      .option("gap", "M", "least gap between obstacles [m]", config::format_number(d.min_gap_m))
+      .number("keep-clear", "M", "no obstacle within M of the start or goal [m]",
+              config::format_number(d.keep_clear_m), 0.0, 10000.0)
+      .number("gap", "M", "least gap between obstacles [m]", config::format_number(d.min_gap_m),
+              0.0, 10000.0)
       .option("out", "FILE", "write here instead of stdout");
   if (int rc = parse_or_exit(a, args, "taut scenario random [options]",
                              "Writes a random field of convex obstacles between a start and a goal "

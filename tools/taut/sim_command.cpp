@@ -18,22 +18,24 @@ namespace taut::cli {
 int sim_mission(const std::vector<std::string>& args) {
   util::Args a;
   a.positional("MISSION", "mission file, e.g. deploy/missions/fig6a.yaml (not with --batch)", false)
-      .option("batch", "N", "fly N missions drawn at random instead (see --family); 0: one mission",
-              "0")
+      .integer("batch", "N",
+               "fly N missions drawn at random instead (see --family); 0: one mission", "0", 0,
+               100000)
       .option("family", "F", "--batch: random (obstacle fields) or wall (Fig. 5's long wall)",
               "random")
-      .option("jobs", "J", "--batch: missions in parallel", "1")
+      .integer("jobs", "J", "--batch: missions in parallel", "1", 1, 64)
       .flag("plots", "--batch: also each mission's summary, scenario and plots in DIR/SEED/")
-      .option("clearance", "M",
+      .number("clearance", "M",
               "--batch: d_c [m] (0: 10 for random fields, 40 for walls, where "
               "Remark 1's d_c > 2 R_min = 34.4 m matters)",
-              "0")
-      .option("seed", "S",
-              "random seed of the sonar noise, the current and the navigation "
-              "errors (0: the configs' own)",
-              "0")
+              "0", 0.0, 500.0)
+      .integer("seed", "S",
+               "random seed of the sonar noise, the current and the navigation "
+               "errors (0: the configs' own)",
+               "0", 0, 4294967295L)
       .option("out", "DIR", "run folder (default: runs/MISSION-sim-YYYYmmdd-HHMMSS)")
-      .option("timeout", "S", "end after S seconds of sim time (default: the mission's)", "0")
+      .number("timeout", "S", "end after S seconds of sim time (default: the mission's)", "0", 0.0,
+              1000000.0)
       .flag("no-plots", "do not draw the plots");
   if (int rc =
           parse_or_exit(a, args, "taut sim MISSION.yaml [options] | taut sim --batch N [options]",

@@ -13,23 +13,26 @@ namespace taut::cli {
 
 int soak(const std::vector<std::string>& args) {
   util::Args a;
-  a.option("minutes", "N", "wall minutes to keep flying (the last leg is cut at the end)", "1")
+  a.number("minutes", "N", "wall minutes to keep flying (the last leg is cut at the end)", "1",
+           0.01, 100000.0)
       .option("mission", "FILE", "mission to fly there and back", "deploy/missions/fig6a.yaml")
       .option("out", "DIR",
               "soak folder: config/, logs/, leg-N/ (summary of each leg), "
               "soak.txt, soak.json, processes.csv, rss and cpu plots",
               "runs/soak")
-      .option("seed", "S",
-              "random seed of the sonar noise, the current and the navigation "
-              "errors (0: the configs' own)",
-              "0")
-      .option("nice", "N", "niceness of the component processes", "-5")
-      .option("rt-priority", "P",
-              "1-88: SCHED_FIFO for the component processes as `taut run` "
-              "sets it (sonar, modeller P; planner P+5; vehicle, autopilot "
-              "P+10); 0: normal scheduling",
-              "20")
-      .option("start-timeout", "S", "wall seconds to wait for every component's first Health", "30")
+      .integer("seed", "S",
+               "random seed of the sonar noise, the current and the navigation "
+               "errors (0: the configs' own)",
+               "0", 0, 4294967295L)
+      .integer("nice", "N", "niceness of the component processes", "-5", -20, 19)
+      .integer("rt-priority", "P",
+               "1-88: SCHED_FIFO for the component processes as `taut run` "
+               "sets it (sonar, modeller P; planner P+5; vehicle, autopilot "
+               "P+10); 0: normal scheduling",
+               "20", 0, 88)
+      .number("start-timeout", "S", "wall seconds to wait for every component's first Health", "30",
+              0.01, 3600.0)
+      .flag("shared-domain", "skip the check that no other Taut system is on the domain")
       .option("recorder-profile", "NAME",
               "participant profile of the recorder and the goal "
               "writer (default: "
@@ -68,6 +71,7 @@ int soak(const std::vector<std::string>& args) {
   o.rt_priority = static_cast<int>(a.get_int("rt-priority"));
   o.start_timeout_s = a.get_double("start-timeout");
   o.recorder_profile = recorder_profile(a);
+  o.shared_domain = a.has("shared-domain");
   o.plots = a.has("plots");
   o.keep_recordings = a.has("keep-recordings");
   SoakReport r;

@@ -129,7 +129,7 @@ dds::TopicSpec monitor_spec(const std::string& topic, const std::string& type) {
 
 int topic_list(const std::vector<std::string>& args) {
   util::Args a;
-  a.option("wait", "S", "listen for discovery this long, seconds", "1.5")
+  a.number("wait", "S", "listen for discovery this long, seconds", "1.5", 0.0, 3600.0)
       .option("expect", "TOPIC[,TOPIC]", "return as soon as these topics have been discovered")
       .flag("all", "also list Fast DDS internal topics");
   if (int rc = parse_or_exit(a, args, "taut topic list [options]",
@@ -176,10 +176,10 @@ int topic_echo(const std::vector<std::string>& args) {
   util::Args a;
   a.positional("TOPIC", "topic name, e.g. taut/vehicle_state")
       .flag("json", "one JSON object per line instead of readable text")
-      .option("count", "N", "exit after N samples (0: run until stopped)", "0")
-      .option("timeout", "S", "give up (exit 1) if no sample arrives within S seconds (0: wait)",
-              "0")
-      .option("max-array", "N", "readable text: show at most N array elements", "16")
+      .integer("count", "N", "exit after N samples (0: run until stopped)", "0", 0, 1000000000)
+      .number("timeout", "S", "give up (exit 1) if no sample arrives within S seconds (0: wait)",
+              "0", 0.0, 1000000.0)
+      .integer("max-array", "N", "readable text: show at most N array elements", "16", 0, 1000000)
       .option("qos-profile", "NAME", "data_reader profile for the subscription", "taut.monitor");
   if (int rc = parse_or_exit(a, args, "taut topic echo TOPIC [options]",
                              "Prints the samples of a topic as they arrive.");
@@ -256,9 +256,10 @@ int topic_echo(const std::vector<std::string>& args) {
 int topic_hz(const std::vector<std::string>& args) {
   util::Args a;
   a.positional("TOPIC", "topic name, e.g. taut/sonar_image")
-      .option("window", "N", "periods in the statistics window", "100")
-      .option("count", "N", "exit after N reports (0: run until stopped)", "0")
-      .option("timeout", "S", "give up (exit 1) if no sample arrives within S seconds", "10")
+      .integer("window", "N", "periods in the statistics window", "100", 2, 100000)
+      .integer("count", "N", "exit after N reports (0: run until stopped)", "0", 0, 1000000000)
+      .number("timeout", "S", "give up (exit 1) if no sample arrives within S seconds", "10", 0.0,
+              1000000.0)
       .flag("sim-time", "measure periods between header stamps (sim time) instead of arrivals");
   if (int rc = parse_or_exit(
           a, args, "taut topic hz TOPIC [options]",

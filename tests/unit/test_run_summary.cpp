@@ -1,0 +1,80 @@
+// A run's summary from its recorded samples: faults that the samples show are reported, and
+// nothing is computed from what a recording lacks.
+#include <gtest/gtest.h>
+
+#include "common/analysis/run_analysis.hpp"
+
+namespace taut::analysis {
+namespace {
+
+scenario::Mission straight_mission() {
+  scenario::Mission m;
+  m.params.name = "straight";
+  m.params.clearance_m = 10;
+  m.scenario.start = geometry::Point(0, 0);
+  m.scenario.goal = geometry::Point(100, 0);
+  return m;
+}
+
+// States every 0.1 s at 1.5 m/s along x from the goal's publication at t = 10 s.
+RunData flown(int states) {
+  RunData d;
+  d.meta = {{"outcome", "goal_reached"}, {"runner", "run"},      {"goal_sim_s", "10"},
+            {"end_sim_s", "80"},         {"goal_wall_s", "100"}, {"end_wall_s", "170"}};
+  for (int i = 0; i < states; ++i) {
+    msg::VehicleState s;
+    s.header().stamp_s(10 + 0.1 * i);
+    s.truth().x_m(0.15 * i);
+    s.nav().x_m(0.15 * i);
+    d.states.push_back(s);
+  }
+  return d;
+}
+
+TEST(RunSummary, AFlightWithoutJumpsPasses) {
+  const RunSummary s = summarize_run(flown(500), straight_mission(), Budget{});
+  EXPECT_EQ(s.outcome, "goal_reached");
+  EXPECT_TRUE(s.complete);
+  EXPECT_EQ(s.track_jumps, 0u);
+  EXPECT_NEAR(s.path_length_m, 0.15 * 499, 1e-9);
+  EXPECT_DOUBLE_EQ(s.travel_time_s, 70);
+  EXPECT_TRUE(s.verdict.pass) << (s.verdict.failures.empty() ? "" : s.verdict.failures[0]);
+}
+
+// A restarted vehicle simulator starts again at the scenario's start: the track jumps, the
+// run fails and says so, and the jump is not counted as path.
+TEST(RunSummary, ATrueTrackThatJumpsFailsTheRun) {
+  RunData d = flown(500);
+  for (std::size_t i = 300; i < d.states.size(); ++i) {
+    d.states[i].truth().x_m(d.states[i].truth().x_m() - 45.0);
+  }
+  const RunSummary s = summarize_run(d, straight_mission(), Budget{});
+  EXPECT_EQ(s.track_jumps, 1u);
+  EXPECT_NEAR(s.worst_jump_m, 45.0 - 0.15, 1e-9);
+  EXPECT_NEAR(s.path_length_m, 0.15 * 498, 1e-9);
+  EXPECT_FALSE(s.verdict.pass);
+  ASSERT_FALSE(s.verdict.failures.empty());
+  EXPECT_NE(s.verdict.failures.back().find("the true position jumped 1 times (worst 44.9 m"),
+            std::string::npos)
+      << s.verdict.failures.back();
+}
+
+// A runner killed mid-flight leaves no end: the summary says incomplete and computes no
+// travel time (once it printed "travel time -4.8 s").
+TEST(RunSummary, ARecordingWithoutItsEndIsIncomplete) {
+  RunData d = flown(200);
+  d.meta.erase("end_sim_s");
+  d.meta.erase("end_wall_s");
+  d.meta.erase("outcome");
+  const RunSummary s = summarize_run(d, straight_mission(), Budget{});
+  EXPECT_FALSE(s.complete);
+  EXPECT_EQ(s.outcome, "incomplete");
+  EXPECT_EQ(s.travel_time_s, 0);
+  EXPECT_FALSE(s.verdict.pass);
+  EXPECT_EQ(summary_json(s).find("travel_time_s"), std::string::npos) << summary_json(s);
+  EXPECT_NE(summary_text(s).find("incomplete recording: no travel time"), std::string::npos)
+      << summary_text(s);
+}
+
+}  // namespace
+}  // namespace taut::analysis
