@@ -7,8 +7,8 @@
 
 #include "commands.hpp"
 #include "common/config/config.hpp"
-#include "common/util/args.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/util/args.hpp"
 
 namespace {
 constexpr const char* kUsage = R"(usage: taut COMMAND [options]
