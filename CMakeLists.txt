@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TAUT_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(TAUT_BUILD_TESTS "Build the test tiers" ON)
+option(TAUT_FUZZ "Build the fuzz targets for libFuzzer (clang; tools/fuzz)" OFF)
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
@@ -27,9 +28,14 @@ target_compile_options(taut_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wconversion -Wno-sign-conversion -Wnull-dereference -Wdouble-promotion -Wformat=2
   -Wimplicit-fallthrough
   # GCC 12 reports false -Wrestrict on std::string concatenation at -O2 (GCC bug 105329).
-  -Wno-restrict)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(TAUT_WERROR)
   target_compile_options(taut_warnings INTERFACE -Werror)
+endif()
+if(TAUT_FUZZ)
+  # Everything the fuzz targets reach is instrumented for coverage and checked by ASan/UBSan.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 add_library(taut::warnings ALIAS taut_warnings)
 

@@ -147,6 +147,8 @@ add_test(NAME bench_warp
 set_tests_properties(bench_warp PROPERTIES LABELS perf RESOURCE_LOCK dds_host RUN_SERIAL TRUE
   TIMEOUT 900)
 
+add_subdirectory(fuzz)
+
 # system: an installed tree used from elsewhere (taut run, a downstream find_package(taut)
 # project) and the Debian package (file list, Depends, binaries, systemd unit).
 add_test(NAME installed_tree

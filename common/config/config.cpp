@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -368,14 +369,37 @@ std::string ExamplePrinter::dash_item(const std::string& body) const {
   return out;
 }
 
+namespace {
+// The 1-based line of a "---" document marker that follows content, or 0.
+int second_document_line(const std::string& text) {
+  bool content = false;
+  int line = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view l(text.data() + at, end - at);
+    ++line;
+    const bool marker =
+        l.rfind("---", 0) == 0 && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    if (marker && content) return line;
+    const auto first = l.find_first_not_of(" \t\r");
+    if (!marker && first != std::string_view::npos && l[first] != '#' && l[first] != '%')
+      content = true;
+    at = end + 1;
+  }
+  return 0;
+}
+}  // namespace
+
 YAML::Node parse_yaml(const std::string& text, const std::string& file_name) {
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
-      throw ConfigError({file_name + ":" + std::to_string(docs[1].Mark().line + 1) +
-                         ": a second YAML document: a file holds one"});
+    // Not YAML::LoadAll: yaml-cpp 0.7's loops forever on some malformed text (found by
+    // tests/fuzz; the input is in its corpus). A "---" after content starts a second
+    // document.
+    if (const int line = second_document_line(text); line > 0) {
+      throw ConfigError(
+          {file_name + ":" + std::to_string(line) + ": a second YAML document: a file holds one"});
     }
-    return docs.empty() ? YAML::Node() : docs[0];
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError({file_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                        std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg});

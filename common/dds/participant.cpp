@@ -3,9 +3,11 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <unistd.h>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -114,6 +116,29 @@ WarpLimit warp_limit(const std::string& qos_file) {
   return out;
 }
 
+namespace {
+// Fault injection for the loss tests: TAUT_LOSS_PERCENT=N (1 to 99) replaces the profile's
+// transports with Fast DDS's test UDPv4 transport, which drops N % of every RTPS message it
+// sends (data, heartbeats, acknacks, gaps, discovery). Unset or 0: the profile as it is.
+void apply_loss_injection(fdds::DomainParticipantQos& pqos) {
+  const char* env = std::getenv("TAUT_LOSS_PERCENT");
+  if (!env || !*env) return;
+  int percent = -1;
+  const std::string text(env);
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), percent);
+  if (ec != std::errc() || end != text.data() + text.size() || percent < 0 || percent > 99) {
+    throw DdsError("TAUT_LOSS_PERCENT: expected a whole percentage from 0 to 99, got '" + text +
+                   "'");
+  }
+  if (percent == 0) return;
+  auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+  lossy->percentageOfMessagesToDrop = static_cast<std::uint8_t>(percent);
+  pqos.transport().user_transports.clear();
+  pqos.transport().user_transports.push_back(lossy);
+  pqos.transport().use_builtin_transports = false;
+}
+}  // namespace
+
 Participant::Participant(ParticipantOptions options) : options_(std::move(options)) {
   if (options_.domain_id < 0 || options_.domain_id > 232) {
     throw DdsError("domain id must be in [0, 232], got " + std::to_string(options_.domain_id));
@@ -126,6 +151,7 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
     throw DdsError(options_.qos_file + ": no participant profile '" + options_.profile + "'");
   }
   pqos.name(options_.name);
+  apply_loss_injection(pqos);
   participant_ = factory->create_participant(
       static_cast<fdds::DomainId_t>(options_.domain_id), pqos, options_.listener,
       options_.listener ? fdds::StatusMask::none() : fdds::StatusMask::all());

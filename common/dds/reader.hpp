@@ -189,9 +189,15 @@ class RawReader {
   };
 
   template <Message T>
-  static std::unique_ptr<RawReader> of(Participant& p, const TopicSpec& spec, Options o = {}) {
+  static std::unique_ptr<RawReader> of(Participant& p, const TopicSpec& spec, Options o) {
     return std::make_unique<RawReader>(p, spec, MsgTraits<T>::name, type_support<T>().m_typeSize,
                                        std::move(o));
+  }
+  // (An overload, not a default argument: the nested struct's initializers are not usable
+  // in a default argument inside its own class, and clang says so.)
+  template <Message T>
+  static std::unique_ptr<RawReader> of(Participant& p, const TopicSpec& spec) {
+    return of<T>(p, spec, Options{});
   }
   RawReader(Participant& p, const TopicSpec& spec, std::string_view type_name,
             std::uint32_t max_size, Options o);

@@ -193,7 +193,8 @@ class NotifySocket {
 TEST(Launch, TellsTheServiceManagerOnlyWhenEveryComponentIsUp) {
   const std::string dir = temp_dir("notify");
   fs::create_directories(dir);
-  write(dir + "/system.yaml", two_component_system(84));
+  const int domain = private_domain(8);
+  write(dir + "/system.yaml", two_component_system(domain));
   NotifySocket manager(dir);
   ASSERT_TRUE(manager.bound()) << manager.path();
   ::setenv("NOTIFY_SOCKET", manager.path().c_str(), 1);
@@ -207,8 +208,8 @@ TEST(Launch, TellsTheServiceManagerOnlyWhenEveryComponentIsUp) {
       << launch.out() << launch.err();
   std::printf("[ measure ] READY=1 %.2f s after taut launch started\n", ready_s);
   // Both are up by then, as a monitor sees them.
-  const auto health = run({bin("taut"), "health", "--domain", "84", "--wait", "2", "--expect",
-                           "taut-vehicle,taut-autopilot"},
+  const auto health = run({bin("taut"), "health", "--domain", std::to_string(domain), "--wait", "2",
+                           "--expect", "taut-vehicle,taut-autopilot"},
                           10);
   EXPECT_EQ(health.code, 0) << health.out << health.err;
   launch.signal(SIGTERM);
@@ -216,7 +217,7 @@ TEST(Launch, TellsTheServiceManagerOnlyWhenEveryComponentIsUp) {
   EXPECT_EQ(launch.wait(10), 0) << launch.out() << launch.err();
 
   // The autopilot refuses its command line and never publishes Health: no READY.
-  std::string broken = two_component_system(85);
+  std::string broken = two_component_system(private_domain(9));
   const std::string from = "program: taut-autopilot, config: \"\", args: \"\"";
   broken.replace(broken.find(from), from.size(),
                  "program: taut-autopilot, config: \"\", args: \"--no-such-option\"");
