@@ -27,6 +27,7 @@ Captured run_captured(const std::string& program, const std::vector<std::string>
   if (pid == 0) {
     ::dup2(fd[1], STDOUT_FILENO);
     if (merge_stderr) ::dup2(fd[1], STDERR_FILENO);
+    ::close_range(3, ~0U, 0);  // nothing of ours crosses exec
     ::execv(program.c_str(), argv.data());
     ::_exit(127);
   }

@@ -195,6 +195,9 @@ void Supervisor::spawn(Child& c) {
     if (devnull >= 0) ::dup2(devnull, 0);
     ::dup2(fds[1], 1);
     ::dup2(fds[1], 2);
+    // Nothing else of ours crosses exec: not the launcher's DDS sockets (taut run's
+    // recorder), which the child would otherwise hold open for its whole life.
+    ::close_range(3, ~0U, 0);
     if (nice != 0 && ::setpriority(PRIO_PROCESS, 0, nice) != 0) {
       const char* msg =
           "-- could not set the configured niceness (needs root or CAP_SYS_NICE); running at the "

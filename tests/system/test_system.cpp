@@ -527,6 +527,19 @@ TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
       << runp.out() << runp.err();
   const auto planners = pids_with(dir + "/config/planner.yaml");
   ASSERT_EQ(planners.size(), 1u);
+  // The components hold no socket of the runner's (they once inherited its DDS sockets).
+  auto sockets = [](int pid) {
+    std::set<std::string> out;
+    for (const auto& e : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd")) {
+      std::error_code ec;
+      const std::string target = fs::read_symlink(e.path(), ec).string();
+      if (!ec && target.rfind("socket:", 0) == 0) out.insert(target);
+    }
+    return out;
+  };
+  const auto runner_sockets = sockets(runp.pid());
+  EXPECT_FALSE(runner_sockets.empty());
+  for (const auto& s : sockets(planners[0])) EXPECT_EQ(runner_sockets.count(s), 0u) << s;
   ::kill(planners[0], SIGKILL);
   const int rc = runp.wait(280);
   std::printf("%s", runp.out().c_str());
