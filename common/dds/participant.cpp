@@ -46,23 +46,14 @@ double seconds_or_zero(const Duration_t& d) {
   return static_cast<double>(d.seconds) + static_cast<double>(d.nanosec) * 1e-9;
 }
 
-namespace {
-
-std::filesystem::path exe_dir() {
-  std::error_code ec;
-  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path() : p.parent_path();
-}
-}  // namespace
-
 std::string default_qos_file() {
   if (const char* env = std::getenv("TAUT_QOS_FILE"); env && *env) return env;
   // PREFIX/share/taut/qos beside the binary's bin/ (in a build tree, the checkout's deploy/).
   const std::string data = util::data_dir();
   const std::filesystem::path file = std::filesystem::path(data) / "qos" / "taut_qos.xml";
   if (!data.empty() && std::filesystem::exists(file)) return file.string();
-  const std::filesystem::path expected =
-      exe_dir().parent_path() / "share" / "taut" / "qos" / "taut_qos.xml";
+  const std::filesystem::path expected = std::filesystem::path(util::exe_dir()).parent_path() /
+                                         "share" / "taut" / "qos" / "taut_qos.xml";
   throw DdsError("no QoS profile file found: set TAUT_QOS_FILE or pass --qos FILE (looked for " +
                  expected.lexically_normal().string() + ")");
 }

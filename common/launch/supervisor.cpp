@@ -18,6 +18,8 @@
 
 extern char** environ;
 
+#include "common/util/data_path.hpp"
+
 namespace taut::launch {
 
 using Clock = std::chrono::steady_clock;
@@ -40,15 +42,6 @@ const char* to_string(RestartPolicy p) {
       return "always";
   }
   return "?";
-}
-
-std::string self_dir() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return ".";
-  std::string path(buf, static_cast<std::size_t>(n));
-  const auto slash = path.rfind('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
 }
 
 namespace {
@@ -111,7 +104,7 @@ Supervisor::~Supervisor() {
 void Supervisor::add(ChildSpec spec) {
   if (spec.argv.empty()) throw std::runtime_error("child '" + spec.name + "': empty command");
   auto c = std::make_unique<Child>();
-  c->program = find_program(spec.argv[0], {self_dir()});
+  c->program = find_program(spec.argv[0], {util::exe_dir()});
   if (c->program.empty()) {
     throw std::runtime_error("child '" + spec.name + "': program '" + spec.argv[0] +
                              "' not found (looked next to this program and on PATH)");

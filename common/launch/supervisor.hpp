@@ -104,7 +104,4 @@ class Supervisor {
 // argv[0] as given if it has a '/', else the first match in `dirs`, then on PATH; empty if none.
 std::string find_program(const std::string& name, const std::vector<std::string>& dirs);
 
-// The directory of this executable (/proc/self/exe).
-std::string self_dir();
-
 }  // namespace taut::launch

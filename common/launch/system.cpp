@@ -36,6 +36,13 @@ void SystemParams::validate(config::Checker& c) const {
   }
 }
 
+namespace {
+std::string resolve(const System& s, const std::string& p) {
+  if (p.empty() || p.front() == '/') return p;
+  return s.dir + "/" + p;
+}
+}  // namespace
+
 System load_system(const std::string& path) {
   System s;
   config::Source source;
@@ -47,8 +54,7 @@ System load_system(const std::string& path) {
   std::vector<std::string> problems;
   auto check_file = [&](const std::string& key, const std::string& name) {
     if (name.empty()) return;
-    const std::string full = name.front() == '/' ? name : s.dir + "/" + name;
-    if (const std::string why = config::check_regular_file(full); !why.empty()) {
+    if (const std::string why = config::check_regular_file(resolve(s, name)); !why.empty()) {
       problems.push_back(path + ":" + std::to_string(source.line_of(key)) + ": " + key + ": '" +
                          name + "' " + why);
     }
@@ -64,13 +70,6 @@ System load_system(const std::string& path) {
   if (!problems.empty()) throw config::ConfigError(std::move(problems));
   return s;
 }
-
-namespace {
-std::string resolve(const System& s, const std::string& p) {
-  if (p.empty() || p.front() == '/') return p;
-  return s.dir + "/" + p;
-}
-}  // namespace
 
 Backoff backoff_of(const SystemParams& p) {
   Backoff b;

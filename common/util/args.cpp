@@ -16,24 +16,35 @@ Args& Args::option(std::string name, std::string value_name, std::string help,
   return *this;
 }
 
-Args& Args::number(std::string name, std::string value_name, std::string help,
-                   std::string default_value, double lo, double hi) {
+Args& Args::typed(std::string name, std::string value_name, std::string help,
+                  std::string default_value, Kind kind, double lo, double hi) {
   option(name, std::move(value_name), std::move(help), std::move(default_value));
   Opt& o = opts_[name];
-  o.kind = Kind::kNumber;
+  o.kind = kind;
   o.lo = lo;
   o.hi = hi;
   return *this;
 }
 
+Args& Args::number(std::string name, std::string value_name, std::string help,
+                   std::string default_value, double lo, double hi) {
+  return typed(std::move(name), std::move(value_name), std::move(help), std::move(default_value),
+               Kind::kNumber, lo, hi);
+}
+
 Args& Args::integer(std::string name, std::string value_name, std::string help,
                     std::string default_value, long lo, long hi) {
-  option(name, std::move(value_name), std::move(help), std::move(default_value));
-  Opt& o = opts_[name];
-  o.kind = Kind::kInteger;
-  o.lo = static_cast<double>(lo);
-  o.hi = static_cast<double>(hi);
-  return *this;
+  return typed(std::move(name), std::move(value_name), std::move(help), std::move(default_value),
+               Kind::kInteger, static_cast<double>(lo), static_cast<double>(hi));
+}
+
+std::string Args::range_text(const Opt& o) {
+  char range[96];
+  std::snprintf(
+      range, sizeof range,
+      o.kind == Kind::kInteger ? "an integer from %.0f to %.0f" : "a number from %g to %g", o.lo,
+      o.hi);
+  return range;
 }
 
 Args& Args::positional(std::string name, std::string help, bool required) {
@@ -96,12 +107,6 @@ void Args::check(const std::string& name, const Opt& o) const {
   if (o.kind == Kind::kText) return;
   const std::string s = get(name);
   if (s.empty() && !has(name)) return;
-  char range[96];
-  if (o.kind == Kind::kInteger) {
-    std::snprintf(range, sizeof range, "an integer from %.0f to %.0f", o.lo, o.hi);
-  } else {
-    std::snprintf(range, sizeof range, "a number from %g to %g", o.lo, o.hi);
-  }
   double v = 0;
   bool ok = false;
   if (o.kind == Kind::kInteger) {
@@ -114,7 +119,7 @@ void Args::check(const std::string& name, const Opt& o) const {
     ok = ec == std::errc() && p == s.data() + s.size() && std::isfinite(v);
   }
   if (!ok || v < o.lo || v > o.hi) {
-    throw ArgError("option --" + name + ": expected " + range + ", got '" + s + "'");
+    throw ArgError("option --" + name + ": expected " + range_text(o) + ", got '" + s + "'");
   }
 }
 

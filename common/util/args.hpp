@@ -53,6 +53,9 @@ class Args {
     Kind kind = Kind::kText;
     double lo = 0, hi = 0;
   };
+  Args& typed(std::string name, std::string value_name, std::string help, std::string default_value,
+              Kind kind, double lo, double hi);
+  static std::string range_text(const Opt& o);  // "an integer from 0 to 232", ...
   void check(const std::string& name, const Opt& o) const;
   std::vector<std::string> order_;
   std::map<std::string, Opt> opts_;

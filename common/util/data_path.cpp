@@ -8,11 +8,15 @@ namespace taut::util {
 
 namespace fs = std::filesystem;
 
-std::string data_dir() {
+std::string exe_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return "";
-  const fs::path dir = exe.parent_path().parent_path() / "share" / "taut";
+  return ec || !exe.has_parent_path() ? "." : exe.parent_path().string();
+}
+
+std::string data_dir() {
+  std::error_code ec;
+  const fs::path dir = fs::path(exe_dir()).parent_path() / "share" / "taut";
   return fs::is_directory(dir, ec) ? fs::weakly_canonical(dir, ec).string() : "";
 }
 

@@ -7,7 +7,9 @@
 
 namespace taut::util {
 
-// PREFIX/share/taut for the running binary (empty if it has none).
+// The directory of the running binary (from /proc/self/exe; "." if it cannot be read).
+std::string exe_dir();
+// PREFIX/share/taut for the running binary: exe_dir()/../share/taut (empty if it has none).
 std::string data_dir();
 
 // A data file named in a config or on the command line: an absolute path as given; a relative

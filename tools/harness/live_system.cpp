@@ -26,6 +26,7 @@
 #include "common/runtime/main.hpp"
 #include "common/runtime/memory.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/util/data_path.hpp"
 #include "common/util/text.hpp"
 #include "tools/harness/mission_setup.hpp"
 
@@ -44,19 +45,12 @@ std::string example_config(const std::string& program) {
   return std::move(r.out);
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write " + path);
-}
-
 // The components' configs for this mission: each binary's complete example, with the
 // mission's values put in.
 void write_configs(const std::string& dir, const scenario::Mission& m, std::uint32_t seed,
                    const std::string& runner) {
   for (const char* c : kComponentNames) {
-    const std::string program =
-        launch::find_program(std::string("taut-") + c, {launch::self_dir()});
+    const std::string program = launch::find_program(std::string("taut-") + c, {util::exe_dir()});
     if (program.empty()) throw std::runtime_error(std::string("taut-") + c + " not found");
     YAML::Emitter e;
     e << mission_config(c, example_config(program), m, seed);
@@ -196,6 +190,25 @@ std::vector<std::string> flying_participants(const dds::ParticipantOptions& o, d
     std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
   }
   return listener.found();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+LiveSystem::Options live_options(const util::Args& a, const std::string& dir,
+                                 const std::string& runner) {
+  LiveSystem::Options o;
+  o.dir = dir;
+  o.runner = runner;
+  o.seed = static_cast<std::uint32_t>(a.get_int("seed"));
+  o.nice = static_cast<int>(a.get_int("nice"));
+  o.rt_priority = static_cast<int>(a.get_int("rt-priority"));
+  o.recorder_profile = recorder_profile(a);
+  o.shared_domain = a.has("shared-domain");
+  return o;
 }
 
 std::string recorder_profile(const util::Args& a) {

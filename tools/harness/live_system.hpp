@@ -88,4 +88,12 @@ class LiveSystem {
   std::unique_ptr<Impl> impl_;
 };
 
+// The LiveSystem options `taut run` and `taut soak` share, from their command line: --seed,
+// --nice, --rt-priority, --recorder-profile and --shared-domain; dir and runner as given.
+LiveSystem::Options live_options(const util::Args& a, const std::string& dir,
+                                 const std::string& runner);
+
+// Writes `text` to `path`; throws std::runtime_error naming the file if it cannot.
+void write_file(const std::string& path, const std::string& text);
+
 }  // namespace taut::harness

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <vector>
 
@@ -87,15 +86,7 @@ SoakReport soak(const util::Args& a, const scenario::Mission& mission, const Soa
   std::vector<Leg> legs;
   std::vector<analysis::UsageSample> usage;
   {
-    LiveSystem::Options lo;
-    lo.dir = o.dir;
-    lo.seed = o.seed;
-    lo.nice = o.nice;
-    lo.rt_priority = o.rt_priority;
-    lo.runner = "soak";
-    lo.recorder_profile = o.recorder_profile;
-    lo.shared_domain = o.shared_domain;
-    LiveSystem sys(a, mission, lo, leg_dir(1) + "/recording.sqlite");
+    LiveSystem sys(a, mission, o.live, leg_dir(1) + "/recording.sqlite");
     const double sim0 = sys.clock().now(), warp = r.warp;
     sys.on_health([&usage, sim0, warp](const msg::Health& h) {
       analysis::UsageSample u;
@@ -150,13 +141,8 @@ SoakReport soak(const util::Args& a, const scenario::Mission& mission, const Soa
 
   analysis::write_usage_csv(usage, o.dir + "/processes.csv");
   if (!usage.empty()) analysis::draw_usage_plots(usage, o.dir);
-  const auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream f(o.dir + "/" + name);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + o.dir + "/" + name);
-  };
-  write("soak.json", analysis::soak_json(r) + "\n");
-  write("soak.txt", analysis::soak_text(r));
+  write_file(o.dir + "/soak.json", analysis::soak_json(r) + "\n");
+  write_file(o.dir + "/soak.txt", analysis::soak_text(r));
   return r;
 }
 

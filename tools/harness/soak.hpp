@@ -9,18 +9,16 @@
 #include "common/analysis/soak_report.hpp"
 #include "common/scenario/mission.hpp"
 #include "common/util/args.hpp"
+#include "tools/harness/live_system.hpp"
 
 namespace taut::harness {
 
 struct SoakOptions {
-  double minutes = 1;      // wall minutes to keep flying; the last leg is cut at the end
-  std::string dir;         // leg-N/, config/, logs/, soak.txt, soak.json, processes.csv, plots
-  std::uint32_t seed = 0;  // non-zero: replaces every random seed in the configs
-  int nice = -5, rt_priority = 20;
+  double minutes = 1;           // wall minutes to keep flying; the last leg is cut at the end
+  std::string dir;              // leg-N/, config/, logs/, soak.txt, soak.json, processes.csv, plots
+  LiveSystem::Options live;     // the processes and the recorder (its dir: leg-N's parent)
   double start_timeout_s = 30;  // [s, wall] for every component's first Health
-  std::string recorder_profile;
-  bool shared_domain = false;    // skip the check that no other Taut system is on the domain
-  bool plots = false;            // each leg's map and heading plots
+  bool plots = false;           // each leg's map and heading plots
   bool keep_recordings = false;  // else each leg's recording is removed once summarized
 };
 

@@ -20,6 +20,7 @@
 #include "common/launch/supervisor.hpp"
 #include "common/launch/system.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/util/data_path.hpp"
 #include "common/util/text.hpp"
 #include "tool_support.hpp"
 
@@ -33,7 +34,7 @@ bool validate_configs(const std::vector<launch::ChildSpec>& children) {
   for (const auto& c : children) {
     const auto it = std::find(c.argv.begin(), c.argv.end(), "--config");
     if (it == c.argv.end() || it + 1 == c.argv.end()) continue;
-    const std::string program = launch::find_program(c.argv[0], {launch::self_dir()});
+    const std::string program = launch::find_program(c.argv[0], {util::exe_dir()});
     if (program.empty()) continue;  // Supervisor::add reports it
     const auto r = launch::run_captured(program, {"--validate-config", *(it + 1)}, true);
     if (r.status != 0) {

@@ -93,18 +93,8 @@ int plan(const std::vector<std::string>& args) {
                  a.get("current").c_str());
     return 2;
   }
-  double speed = 0, clearance = 0;
-  try {
-    speed = a.get_double("speed");
-    clearance = a.get_double("clearance");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "taut plan: %s\n", e.what());
-    return 2;
-  }
-  if (!(speed > 0) || !(clearance >= 0)) {
-    std::fprintf(stderr, "taut plan: --speed must be > 0 and --clearance >= 0\n");
-    return 2;
-  }
+  // In range: the parser checked them.
+  const double speed = a.get_double("speed"), clearance = a.get_double("clearance");
   pr.c_u_mps = speed;
   pr.c_v_mps = cv;
   pr.psi_c_rad = dir * std::numbers::pi / 180.0;

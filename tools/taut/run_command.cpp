@@ -89,14 +89,8 @@ int run_mission(const std::vector<std::string>& args) {
   int exit_code = 0;
   Outcome outcome = Outcome::kFailed;
   try {
-    LiveSystem::Options lo;
-    lo.dir = dir;
-    lo.seed = static_cast<std::uint32_t>(a.get_int("seed"));
-    lo.nice = static_cast<int>(a.get_int("nice"));
-    lo.rt_priority = static_cast<int>(a.get_int("rt-priority"));
+    LiveSystem::Options lo = live_options(a, dir, "run");
     lo.show_logs = a.has("show-logs");
-    lo.recorder_profile = recorder_profile(a);
-    lo.shared_domain = a.has("shared-domain");
     lo.pause_recorder_at_s = pause_at;
     lo.pause_recorder_for_s = pause_for;
     LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");

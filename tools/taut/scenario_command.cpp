@@ -33,17 +33,13 @@ int scenario_random(const std::vector<std::string>& args) {
   }
   scenario::RandomFieldParams p;
   double smin = 0, smax = 0;
-  try {
-    p.seed = static_cast<std::uint32_t>(a.get_int("seed"));
-    p.obstacles = static_cast<int>(a.get_int("obstacles"));
-    p.length_m = a.get_double("length");
-    p.width_m = a.get_double("width");
-    p.keep_clear_m = a.get_double("keep-clear");
-    p.min_gap_m = a.get_double("gap");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "taut scenario random: %s\n", e.what());
-    return 2;
-  }
+  // In range: the parser checked them.
+  p.seed = static_cast<std::uint32_t>(a.get_int("seed"));
+  p.obstacles = static_cast<int>(a.get_int("obstacles"));
+  p.length_m = a.get_double("length");
+  p.width_m = a.get_double("width");
+  p.keep_clear_m = a.get_double("keep-clear");
+  p.min_gap_m = a.get_double("gap");
   if (!parse_pair(a.get("size"), smin, smax) || !(smin > 0) || smax < smin) {
     std::fprintf(stderr,
                  "taut scenario random: --size: expected MIN,MAX with 0 < MIN <= MAX, got '%s'\n",
@@ -52,10 +48,6 @@ int scenario_random(const std::vector<std::string>& args) {
   }
   p.size_min_m = smin;
   p.size_max_m = smax;
-  if (p.obstacles < 0 || !(p.length_m > 0) || !(p.width_m > 0)) {
-    std::fprintf(stderr, "taut scenario random: --obstacles >= 0, --length and --width > 0\n");
-    return 2;
-  }
   try {
     const std::string text = scenario::scenario_yaml(scenario::random_field(p));
     scenario::load_scenario_text(text, "<generated>");  // it must load back

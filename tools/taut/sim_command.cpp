@@ -52,7 +52,7 @@ int sim_mission(const std::vector<std::string>& args) {
     BatchOptions b;
     b.count = static_cast<int>(a.get_int("batch"));
     b.seed = a.get_int("seed") > 0 ? static_cast<std::uint32_t>(a.get_int("seed")) : 1u;
-    b.jobs = static_cast<int>(std::max(1L, a.get_int("jobs")));
+    b.jobs = static_cast<int>(a.get_int("jobs"));  // 1 to 64: the parser checked
     if (a.get("family") != "random" && a.get("family") != "wall") {
       std::fprintf(stderr, "taut sim: --family: expected random or wall, got '%s'\n",
                    a.get("family").c_str());
@@ -71,13 +71,8 @@ int sim_mission(const std::vector<std::string>& args) {
   scenario::Mission mission;
   SimOptions o;
   if (!load_mission_or_report("taut sim", a.positionals().at(0), mission)) return 2;
-  try {
-    o.seed = static_cast<std::uint32_t>(a.get_int("seed"));
-    o.timeout_s = a.get_double("timeout");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "taut sim: %s\n", e.what());
-    return 2;
-  }
+  o.seed = static_cast<std::uint32_t>(a.get_int("seed"));  // in range: the parser checked
+  o.timeout_s = a.get_double("timeout");
   std::string dir = a.get("out");
   if (dir.empty()) dir = "runs/" + mission.params.name + "-sim-" + local_timestamp();
   try {

@@ -57,21 +57,13 @@ int soak(const std::vector<std::string>& args) {
     return rc;
   }
   SoakOptions o;
-  o.minutes = a.get_double("minutes");
-  if (!(o.minutes > 0)) {
-    std::fprintf(stderr, "taut soak: --minutes must be > 0\n");
-    return 2;
-  }
+  o.minutes = a.get_double("minutes");  // > 0: the parser checked its range
   scenario::Mission mission;
   if (!load_mission_or_report("taut soak", a.get("mission"), mission)) return 2;
   if (!warp_supported("taut soak", runtime::runtime_options(a))) return 2;  // before any removal
   o.dir = a.get("out");
-  o.seed = static_cast<std::uint32_t>(a.get_int("seed"));
-  o.nice = static_cast<int>(a.get_int("nice"));
-  o.rt_priority = static_cast<int>(a.get_int("rt-priority"));
+  o.live = live_options(a, o.dir, "soak");
   o.start_timeout_s = a.get_double("start-timeout");
-  o.recorder_profile = recorder_profile(a);
-  o.shared_domain = a.has("shared-domain");
   o.plots = a.has("plots");
   o.keep_recordings = a.has("keep-recordings");
   SoakReport r;
