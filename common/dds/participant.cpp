@@ -3,6 +3,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
@@ -111,7 +112,7 @@ namespace {
 // Fault injection for the loss tests: TAUT_LOSS_PERCENT=N (1 to 99) replaces the profile's
 // transports with Fast DDS's test UDPv4 transport, which drops N % of every RTPS message it
 // sends (data, heartbeats, acknacks, gaps, discovery). Unset or 0: the profile as it is.
-void apply_loss_injection(fdds::DomainParticipantQos& pqos) {
+void apply_loss_injection(fdds::DomainParticipantQos& pqos, std::uint32_t domain_id) {
   const char* env = std::getenv("TAUT_LOSS_PERCENT");
   if (!env || !*env) return;
   int percent = -1;
@@ -123,6 +124,39 @@ void apply_loss_injection(fdds::DomainParticipantQos& pqos) {
   }
   if (percent == 0) return;
   auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+  std::uint32_t peers_range = lossy->maxInitialPeersRange;
+  for (const auto& t : pqos.transport().user_transports) {
+    if (const auto* udp =
+            dynamic_cast<const eprosima::fastdds::rtps::UDPv4TransportDescriptor*>(t.get())) {
+      lossy->sendBufferSize = udp->sendBufferSize;
+      lossy->receiveBufferSize = udp->receiveBufferSize;
+      lossy->interfaceWhiteList = udp->interfaceWhiteList;
+      peers_range = udp->maxInitialPeersRange;
+      break;
+    }
+  }
+  // The test transport ignores its descriptor's maxInitialPeersRange and announces to
+  // participant ids 0-3 only, so the fifth and later processes on a host never discovered
+  // each other (the planner's ObstacleMap reader stayed unmatched). Name the profile's range
+  // of peers with explicit metatraffic ports instead; those are used as given.
+  const auto& port = pqos.wire_protocol().port;
+  eprosima::fastrtps::rtps::LocatorList_t peers;
+  for (const auto& peer : pqos.wire_protocol().builtin.initialPeersList) {
+    if (peer.port != 0) {
+      peers.push_back(peer);
+      continue;
+    }
+    for (std::uint32_t id = 0; id < peers_range; ++id) {
+      // PortParameters::getUnicastPort, which exits the process above port 65535.
+      const std::uint32_t number = port.portBase + port.domainIDGain * domain_id + port.offsetd1 +
+                                   port.participantIDGain * id;
+      if (number > 65535) break;
+      auto explicit_peer = peer;
+      explicit_peer.port = number;
+      peers.push_back(explicit_peer);
+    }
+  }
+  pqos.wire_protocol().builtin.initialPeersList = peers;
   lossy->percentageOfMessagesToDrop = static_cast<std::uint8_t>(percent);
   pqos.transport().user_transports.clear();
   pqos.transport().user_transports.push_back(lossy);
@@ -142,7 +176,7 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
     throw DdsError(options_.qos_file + ": no participant profile '" + options_.profile + "'");
   }
   pqos.name(options_.name);
-  apply_loss_injection(pqos);
+  apply_loss_injection(pqos, static_cast<std::uint32_t>(options_.domain_id));
   participant_ = factory->create_participant(
       static_cast<fdds::DomainId_t>(options_.domain_id), pqos, options_.listener,
       options_.listener ? fdds::StatusMask::none() : fdds::StatusMask::all());
