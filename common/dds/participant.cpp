@@ -8,6 +8,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +39,14 @@ Duration_t scaled(const Duration_t& d, double warp, const std::string& what) {
                    " s, outside [0.005 s, 2e9 s]: use a smaller warp");
   }
   return Duration_t(out);
+}
+
+// A heartbeat period divided by the warp, but never below kMinScaledS: unlike a deadline, a
+// heartbeat that comes a little late only slows a repair, so a high warp is not refused for it.
+Duration_t scaled_heartbeat(const Duration_t& d, double warp) {
+  if (d == eprosima::fastrtps::c_TimeInfinite) return d;
+  const double s = (static_cast<double>(d.seconds) + static_cast<double>(d.nanosec) * 1e-9) / warp;
+  return Duration_t(std::max(s, kMinScaledS));
 }
 
 }  // namespace
@@ -176,6 +185,23 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
     throw DdsError(options_.qos_file + ": no participant profile '" + options_.profile + "'");
   }
   pqos.name(options_.name);
+  // The profile's own properties: the QoS from the factory starts from the default profile's,
+  // so a property of taut.participant would apply to every profile.
+  eprosima::fastrtps::ParticipantAttributes own;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::fillParticipantAttributes(options_.profile, own,
+                                                                              false);
+  for (const auto& property : own.rtps.properties.properties()) {
+    if (property.name() != "taut.heartbeat_period_s") continue;
+    double s = 0;
+    const std::string& v = property.value();
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), s);
+    if (v.empty() || ec != std::errc() || end != v.data() + v.size() || !(s > 0 && s <= 3600)) {
+      throw DdsError(options_.qos_file + ": participant profile '" + options_.profile +
+                     "': property taut.heartbeat_period_s: expected seconds in (0, 3600], got '" +
+                     v + "'");
+    }
+    heartbeat_period_s_ = s;
+  }
   apply_loss_injection(pqos, static_cast<std::uint32_t>(options_.domain_id));
   participant_ = factory->create_participant(
       static_cast<fdds::DomainId_t>(options_.domain_id), pqos, options_.listener,
@@ -238,6 +264,9 @@ fdds::DataWriterQos Participant::writer_qos(const TopicSpec& spec) const {
       scaled(q.liveliness().lease_duration, options_.warp, name + "liveliness lease");
   q.liveliness().announcement_period =
       scaled(q.liveliness().announcement_period, options_.warp, name + "liveliness announcement");
+  auto& times = q.reliable_writer_qos().times;
+  if (heartbeat_period_s_) times.heartbeatPeriod = Duration_t(*heartbeat_period_s_);
+  times.heartbeatPeriod = scaled_heartbeat(times.heartbeatPeriod, options_.warp);
   return q;
 }
 

@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <typeindex>
@@ -93,6 +94,9 @@ class Participant {
 
  private:
   ParticipantOptions options_;
+  // The participant profile's `taut.heartbeat_period_s` property: every writer's heartbeat
+  // period (sim seconds at warp 1) instead of its profile's (deploy/qos/taut_qos.xml says why).
+  std::optional<double> heartbeat_period_s_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

@@ -17,10 +17,12 @@ class VehicleComponent : public runtime::Component {
   explicit VehicleComponent(const VehicleParams& p);
   runtime::Schedule schedule() const override { return node_.schedule(); }
   void configure(runtime::Context& ctx) override;
-  void activate(runtime::Context& ctx) override { node_.start(ctx, ctx.now()); }
+  // Starts the plant, from the checkpoint when its predecessor left a fresh one.
+  void activate(runtime::Context& ctx) override;
   bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:
+  VehicleParams::Checkpoint checkpoint_;
   VehicleNode node_;
   std::unique_ptr<dds::Reader<msg::ActuatorCommand>> commands_;
   std::unique_ptr<dds::Reader<msg::MissionGoal>> goals_;

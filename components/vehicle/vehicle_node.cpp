@@ -67,6 +67,26 @@ void VehicleNode::on_goal(const msg::MissionGoal& g) {
   judge_.check(s.x_m, s.y_m, sim_s_);
 }
 
+VehicleCheckpoint VehicleNode::checkpoint() const {
+  VehicleCheckpoint c;
+  c.sim_s = sim_s_;
+  c.truth = model_.state();
+  c.drift_x_m = nav_.drift_x_m();
+  c.drift_y_m = nav_.drift_y_m();
+  c.goal_stamp_s = goal_stamp_s_;
+  c.judge = judge_.record();
+  return c;
+}
+
+void VehicleNode::resume(const VehicleCheckpoint& c) {
+  model_.set_state(c.truth);
+  nav_.set_drift(c.drift_x_m, c.drift_y_m);
+  goal_stamp_s_ = c.goal_stamp_s;
+  judge_.restore(c.judge);
+  sim_s_ = c.sim_s;
+  pending_s_ = integrated_s_ = 0.0;
+}
+
 msg::VehicleState VehicleNode::step(runtime::Status& ctx, double now) {
   advance(ctx, now);
   const vehicle::Current c = current_.value();

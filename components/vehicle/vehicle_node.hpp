@@ -68,6 +68,20 @@ struct VehicleParams {
     }
   } judge;
 
+  struct Checkpoint {
+    std::string file;
+    double max_age_s = 10.0;
+    template <class V>
+    void describe(V& v) {
+      v.text("file", file,
+             "the true state is saved here at every published step; a restarted simulator "
+             "continues the flight from it (empty: off; `taut run` sets it in the run folder)");
+      v.number("max_age_s", max_age_s, 0.0, 1e6,
+               "a checkpoint older than this (sim time), or from the future, is not resumed "
+               "from: the simulator starts at `start` [s]");
+    }
+  } checkpoint;
+
   template <class V>
   void describe(V& v) {
     v.number("rate_hz", rate_hz, 1.0, 200.0, "VehicleState publishing rate, sim time [Hz]");
@@ -80,7 +94,19 @@ struct VehicleParams {
     v.section("navigation", navigation, "navigation estimate errors");
     v.section("judge", judge,
               "the mission judged from the truth at every step, carried in VehicleState");
+    v.section("checkpoint", checkpoint, "continuing a flight after a restart");
   }
+};
+
+// What a restarted simulator needs to continue the flight where its predecessor left it: the
+// true state, the navigation drift and the judged mission. (A gauss_markov current starts
+// again from its mean.)
+struct VehicleCheckpoint {
+  double sim_s = 0;  // the model's time
+  vehicle::VehicleState truth;
+  double drift_x_m = 0, drift_y_m = 0;
+  double goal_stamp_s = -1;
+  scenario::MissionJudge::Record judge;
 };
 
 class VehicleNode {
@@ -95,6 +121,10 @@ class VehicleNode {
   void on_command(const msg::ActuatorCommand& c, runtime::Status& st, double now);
   // Integrates up to `now` and returns the state to publish.
   msg::VehicleState step(runtime::Status& st, double now);
+  VehicleCheckpoint checkpoint() const;
+  // Continues from `c` instead of the start: the time since it was saved is integrated at
+  // the next step with no command (the vehicle coasted while no simulator ran).
+  void resume(const VehicleCheckpoint& c);
   // The plant steps at rate_hz; each command acts as it arrives.
   runtime::Schedule schedule() const { return {params_.rate_hz, true, false}; }
 

@@ -24,6 +24,19 @@
   2-sample ObstacleMap history, one map in ~5,000 was lost to the recording at warp 4.
   Readers keep few samples: the components only want the newest.
 
+  Repair speed: reliable delivery is in order, so a reader holds every later sample back
+  until a lost one is repaired, and the repair starts at the writer's next heartbeat. Fast
+  DDS's default heartbeat of 3 s turned each lost packet into seconds of silence (at 10 %
+  loss the autopilot lived in SAFE_HOLD). Each stream's heartbeat is at most half the
+  deadline's margin over the period (12 ms at 20 Hz, 16 ms at 15 Hz, 100 ms for Health and
+  the goal), so one repair still fits in the deadline; it is divided by the warp like the
+  deadlines, but never below 5 ms. NACK and heartbeat responses wait 1 ms (default 5 ms),
+  wall time. Those heartbeats cost CPU: the whole system at warp 1 went from 12-15 % to
+  22-28 % of one core. So the one-host profile (taut.participant), whose components talk
+  over shared memory, which does not drop packets, sets the participant property
+  taut.heartbeat_period_s to 3 (Fast DDS's default) for all its writers; the UDP and
+  network profiles keep the fast heartbeats (docs/results-faults.md has the measurements).
+
   Data sharing is OFF on every endpoint. With it on (Fast DDS picks it for bounded types
   like VehicleState), a writer may not reuse a sample until every known reader released
   it, KEEP_LAST or not (Fast DDS issue 1782): a SIGKILLed reader froze taut-vehicle's
@@ -67,6 +80,11 @@
     <!-- Default: every process on one host. -->
     <participant profile_name="taut.participant" is_default_profile="true">
       <rtps>
+        <propertiesPolicy>
+          <properties>
+            <property><name>taut.heartbeat_period_s</name><value>3</value></property>
+          </properties>
+        </propertiesPolicy>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
           <transport_id>taut.shm</transport_id>
@@ -188,6 +206,10 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>12000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
     </data_writer>
     <data_reader profile_name="taut.vehicle_state">
       <qos>
@@ -202,6 +224,9 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
 
     <!-- SonarImage, 15 Hz: period 66.7 ms, deadline 100 ms. Large samples: the readers keep
@@ -220,6 +245,10 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>16000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
     </data_writer>
     <data_reader profile_name="taut.sonar_image">
       <qos>
@@ -234,6 +263,9 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
 
     <!-- ObstacleMap, 15 Hz: period 66.7 ms, deadline 100 ms. -->
@@ -250,6 +282,10 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>16000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
     </data_writer>
     <data_reader profile_name="taut.obstacle_map">
       <qos>
@@ -264,6 +300,9 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
 
     <!-- PlannedPath, 15 Hz: period 66.7 ms, deadline 100 ms. -->
@@ -280,6 +319,10 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>16000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
     </data_writer>
     <data_reader profile_name="taut.planned_path">
       <qos>
@@ -294,6 +337,9 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
 
     <!-- ActuatorCommand, 20 Hz: period 50 ms, deadline 75 ms. -->
@@ -310,6 +356,10 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>12000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
     </data_writer>
     <data_reader profile_name="taut.actuator_command">
       <qos>
@@ -324,6 +374,9 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
 
     <!-- MissionGoal: event-driven, no deadline; the last goal is kept for late joiners. -->
@@ -336,6 +389,10 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
     </data_writer>
     <data_reader profile_name="taut.mission_goal">
       <qos>
@@ -346,6 +403,9 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
 
     <!-- Health, 1 Hz: deadline 1.5 s, lease 3 s; the last sample of each component is
@@ -363,6 +423,10 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
     </data_writer>
     <data_reader profile_name="taut.health">
       <qos>
@@ -377,6 +441,9 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
 
     <!-- Monitoring tools (`taut topic echo|hz`, recorders): accept every writer whatever
@@ -401,6 +468,9 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
     <!-- `taut health`: like taut.monitor, but reliable and durable, so the last Health of
          every component arrives at once. -->
@@ -412,6 +482,9 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
   </profiles>
 </dds>

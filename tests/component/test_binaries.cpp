@@ -70,9 +70,11 @@ TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
   const std::string unknown = test::write_temp("unknown.yaml", example + "rate: 3\n");
   const auto u = test::run({test::bin("taut-vehicle"), "--validate-config", unknown});
   EXPECT_EQ(u.code, 2);
-  EXPECT_EQ(u.err, unknown + ":" + std::to_string(example_lines + 1) +
-                       ": rate: unknown key (did you mean 'rate_hz'?); known keys here: rate_hz, "
-                       "step_s, command_timeout_s, depth_m, start, current, navigation, judge\n");
+  EXPECT_EQ(
+      u.err,
+      unknown + ":" + std::to_string(example_lines + 1) +
+          ": rate: unknown key (did you mean 'rate_hz'?); known keys here: rate_hz, "
+          "step_s, command_timeout_s, depth_m, start, current, navigation, judge, checkpoint\n");
   const std::string missing = test::write_temp("missing.yaml", "{}\n");
   const auto m = test::run({test::bin("taut-sonar"), "--config", missing});
   EXPECT_EQ(m.code, 2);

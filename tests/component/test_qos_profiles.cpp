@@ -54,6 +54,55 @@ TEST(QosProfiles, EveryWriterHoldsHalfASecondForRepair) {
   }
 }
 
+std::unique_ptr<dds::Participant> participant(int domain, const std::string& profile,
+                                              double warp = 1.0) {
+  dds::ParticipantOptions o;
+  o.domain_id = test::private_domain(domain);
+  o.profile = profile;
+  o.warp = warp;
+  return std::make_unique<dds::Participant>(o);
+}
+
+// A lost sample holds back every later one until the writer's next heartbeat starts its
+// repair: over UDP the heartbeat must leave the repair inside the deadline's margin.
+TEST(QosProfiles, HeartbeatsRepairALossWithinTheDeadline) {
+  auto p = participant(6, "taut.participant.udp");
+  for (const auto& t : dds::topics::kAll) {
+    SCOPED_TRACE(std::string(t.name));
+    const double heartbeat = seconds(p->writer_qos(t).reliable_writer_qos().times.heartbeatPeriod);
+    if (t.nominal_rate_hz <= 0.0) {
+      EXPECT_LE(heartbeat, 0.1) << "an event's repair would wait for Fast DDS's 3 s default";
+      continue;
+    }
+    const double period = 1.0 / t.nominal_rate_hz;
+    const double margin = seconds(p->writer_qos(t).deadline().period) - period;
+    EXPECT_LE(heartbeat, margin / 2.0 + 1e-9) << "a repair would not fit in the deadline";
+    EXPECT_GE(heartbeat, dds::kMinScaledS);
+    EXPECT_LE(seconds(p->reader_qos(t).reliable_reader_qos().times.heartbeatResponseDelay), 0.001);
+  }
+}
+
+// Over shared memory nothing is lost, and fast heartbeats cost CPU: the one-host profile keeps
+// Fast DDS's 3 s for every writer.
+TEST(QosProfiles, TheOneHostProfileKeepsTheDefaultHeartbeat) {
+  auto p = participant(6, "taut.participant");
+  for (const auto& t : dds::topics::kAll) {
+    EXPECT_EQ(seconds(p->writer_qos(t).reliable_writer_qos().times.heartbeatPeriod), 3.0) << t.name;
+  }
+}
+
+TEST(QosProfiles, WarpDividesHeartbeatsDownToTheTimerFloor) {
+  auto p1 = participant(7, "taut.participant.udp", 1.0);
+  auto p2 = participant(8, "taut.participant.udp", 2.0);
+  auto p15 = participant(15, "taut.participant.udp", 15.0);
+  const auto& t = dds::topics::kSonarImage;
+  auto heartbeat = [&](dds::Participant& p) {
+    return seconds(p.writer_qos(t).reliable_writer_qos().times.heartbeatPeriod);
+  };
+  EXPECT_NEAR(heartbeat(*p2), heartbeat(*p1) / 2.0, 1e-9);
+  EXPECT_NEAR(heartbeat(*p15), dds::kMinScaledS, 1e-9);
+}
+
 TEST(QosProfiles, WarpDividesDeadlinesAndLeases) {
   auto p1 = test::test_participant(test::private_domain(7), 1.0);
   auto p4 = test::test_participant(test::private_domain(8), 4.0);

@@ -407,6 +407,46 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   fs::remove_all(dir);
 }
 
+// Fig. 6(a) with 10 % of every RTPS message (data, heartbeats, acknacks, discovery) dropped
+// by every process, the recorder's included: Fast DDS's test UDP transport, TAUT_LOSS_PERCENT,
+// with the UDP profile's loss-tuned heartbeats.
+// The goal is reached with the clearance, the reliable data topics lose no sample by sequence,
+// and the autopilot enters SAFE_HOLD at most 3 times (measured: 0). The deadline misses are
+// printed, raw, not judged: the 50 per 10,000 budget is for a clean network (at 10 % loss a
+// repair makes a sample late, 1,200-1,700 per 10,000 at warp 4; docs/results-faults.md).
+TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
+  const std::string dir = temp_dir("loss10");
+  const auto r = run({"/usr/bin/env", "TAUT_LOSS_PERCENT=10", bin("taut"), "run", mission("fig6a"),
+                      "--warp", "4", "--domain", std::to_string(private_domain(10)), "--out", dir,
+                      "--no-plots", "--participant-profile", "taut.participant.udp"},
+                     280);
+  std::printf("%s", r.out.c_str());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const std::string json = slurp(dir + "/summary.json");
+  EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
+  EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
+  double reader_lost = 0;
+  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
+                        "taut/planned_path", "taut/actuator_command"}) {
+    EXPECT_GT(json_number(json, "samples", t), 100) << t;
+    EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
+    reader_lost += json_number(json, "reader_lost", t);
+  }
+  // The components' own readers: a sample whose repair outlasted the writer's history (1 of
+  // 27,000 in one run of three; 610 with Fast DDS's 3 s heartbeat).
+  EXPECT_LE(reader_lost, 5);
+  EXPECT_LE(json_number(json, "safe_hold_entries"), 3) << json;
+  EXPECT_EQ(json_number(json, "safe_stop_entries"), 0) << json;
+  std::printf(
+      "[ measure ] at 10 %% loss: %g deadline misses per 10,000 samples; %g samples lost by "
+      "the components' readers; Health missing by seq %g of %g; reaction p99 %.2f ms\n",
+      json_number(json, "misses_per_10k"), reader_lost,
+      json_number(json, "samples_missing_by_seq", "taut/health"),
+      json_number(json, "samples", "taut/health"), 1e3 * json_number(json, "p99", "reaction_s"));
+  EXPECT_TRUE(pids_with(dir).empty());
+  fs::remove_all(dir);
+}
+
 // 60 s at 15 Hz (warp 1): every deadline miss counts, raw, against a budget stated here and in
 // docs/commands.md: at most 50 misses per 10,000 samples of the topics with a deadline (measured
 // here: 0-1 in most minutes; 20 in one where the host stalled a CPU for 109 ms, since one late
@@ -516,8 +556,9 @@ TEST(Soak, OneLaunchFliesThereAndBackAndChartsEveryProcess) {
 }
 
 // Kill the planner mid-mission: the launcher restarts it, the autopilot's safe mode covers the
-// gap, and the mission still reaches its goal.
-TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
+// gap, and the mission still reaches its goal. Then kill the vehicle simulator: the restarted
+// one continues from its checkpoint, so the true track does not jump back to the start.
+TEST(Run, KilledPlannerAndVehicleAreRestartedAndTheMissionCompletes) {
   const std::string dir = temp_dir("kill");
   Process runp({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--domain",
                 std::to_string(private_domain(5)), "--out", dir, "--no-plots"});
@@ -541,12 +582,22 @@ TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
   EXPECT_FALSE(runner_sockets.empty());
   for (const auto& s : sockets(planners[0])) EXPECT_EQ(runner_sockets.count(s), 0u) << s;
   ::kill(planners[0], SIGKILL);
+  ASSERT_TRUE(wait_until(
+      [&] { return std::regex_search(runp.out(), std::regex("t +1[0-9][0-9]\\.[0-9] s")); }, 120))
+      << runp.out() << runp.err();
+  const auto vehicles = pids_with(dir + "/config/vehicle.yaml");
+  ASSERT_EQ(vehicles.size(), 1u);
+  ::kill(vehicles[0], SIGKILL);
   const int rc = runp.wait(280);
   std::printf("%s", runp.out().c_str());
   ASSERT_EQ(rc, 0) << runp.out() << runp.err();
   const std::string json = slurp(dir + "/summary.json");
   EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
   EXPECT_EQ(json_number(json, "planner", "restarts"), 1) << json;
+  EXPECT_EQ(json_number(json, "vehicle", "restarts"), 1) << json;
+  EXPECT_EQ(json_number(json, "track_jumps"), 0) << json;
+  EXPECT_NE(slurp(dir + "/logs/vehicle.log").find("taut-vehicle: resumed from " + dir),
+            std::string::npos);
   EXPECT_GE(json_number(json, "safe_hold_entries"), 1) << json;
   EXPECT_GE(json_number(json, "resumes"), 1) << json;
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
@@ -556,6 +607,7 @@ TEST(Run, KilledPlannerIsRestartedAndTheMissionCompletes) {
       << json;  // a restart takes far over 125 ms, 5 deadlines of 25 ms at warp 4 (52 in one run)
   EXPECT_NE(json.find("\"pass\":false"), std::string::npos) << json;
   EXPECT_NE(json.find("planner restarted 1 times"), std::string::npos) << json;
+  EXPECT_NE(json.find("vehicle restarted 1 times"), std::string::npos) << json;
   EXPECT_TRUE(pids_with(dir).empty());
   fs::remove_all(dir);
 }

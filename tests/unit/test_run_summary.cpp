@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/analysis/run_analysis.hpp"
+#include "common/runtime/counters.hpp"
 
 namespace taut::analysis {
 namespace {
@@ -74,6 +75,34 @@ TEST(RunSummary, ARecordingWithoutItsEndIsIncomplete) {
   EXPECT_EQ(summary_json(s).find("travel_time_s"), std::string::npos) << summary_json(s);
   EXPECT_NE(summary_text(s).find("incomplete recording: no travel time"), std::string::npos)
       << summary_text(s);
+}
+
+msg::Health autopilot_health(std::uint32_t pid, std::uint64_t safe_holds) {
+  msg::Health h;
+  h.component_name("taut-autopilot");
+  h.pid(pid);
+  msg::Counter c;
+  c.name(std::string(runtime::to_string(runtime::Counter::kSafeHoldEntries)));
+  c.value(safe_holds);
+  h.counters().push_back(c);
+  return h;
+}
+
+// Each process counts from its own start. A restarted autopilot's counters begin again at 0,
+// so the summary adds them up per process (by pid): the first one's entries during the mission
+// (3, less the 1 from before the goal) and the second one's 2.
+TEST(RunSummary, CountersOfARestartedProcessAddUpOverItsLifetimes) {
+  RunData d = flown(500);
+  const std::pair<std::uint32_t, std::uint64_t> samples[] = {
+      {100, 1}, {100, 1}, {100, 3}, {200, 0}, {200, 2}};
+  const double rx[] = {99, 101, 120, 125, 160};
+  for (std::size_t i = 0; i < std::size(samples); ++i) {
+    d.health.push_back(autopilot_health(samples[i].first, samples[i].second));
+    d.health_rx.push_back(rx[i]);
+  }
+  const RunSummary s = summarize_run(d, straight_mission(), Budget{});
+  EXPECT_EQ(s.safe_hold_entries, 4u);
+  EXPECT_FALSE(s.verdict.pass);
 }
 
 }  // namespace
