@@ -7,7 +7,7 @@ target_include_directories(taut_polygon_msgs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_polygon_msgs PUBLIC taut::msgs taut::geometry PRIVATE taut::warnings)
 
 add_library(taut_nodes STATIC
-  vehicle/vehicle_node.cpp vehicle/conversions.cpp
+  vehicle/vehicle_node.cpp vehicle/conversions.cpp vehicle/checkpoint.cpp
   sonar/sonar_node.cpp sonar/conversions.cpp
   modeller/modeller_node.cpp modeller/conversions.cpp
   planner/planner_node.cpp planner/conversions.cpp

@@ -22,19 +22,27 @@ class MissionJudge {
   // The true position at sim time `t_s`.
   void check(double x_m, double y_m, double t_s);
 
-  bool has_goal() const { return has_goal_; }
-  std::optional<double> reached_s() const { return reached_s_; }    // first within the tolerance
-  std::optional<double> collided_s() const { return collided_s_; }  // first within the distance
+  bool has_goal() const { return r_.has_goal; }
+  std::optional<double> reached_s() const { return r_.reached_s; }    // first within the tolerance
+  std::optional<double> collided_s() const { return r_.collided_s; }  // first within the distance
   // Closest approach to a true obstacle since the goal; none without obstacles or checks.
-  std::optional<double> min_clearance_m() const { return min_clearance_m_; }
+  std::optional<double> min_clearance_m() const { return r_.min_clearance_m; }
+
+  // The mission and what has been judged of it: a restarted simulator saves it and gives it
+  // back, so a collision before the restart is not forgotten.
+  struct Record {
+    bool has_goal = false;
+    geometry::Point goal{0, 0};
+    double tolerance_m = 0;
+    std::optional<double> reached_s, collided_s, min_clearance_m;
+  };
+  const Record& record() const { return r_; }
+  void restore(const Record& r) { r_ = r; }
 
  private:
   geometry::MultiPolygon obstacles_;
   double collision_m_ = 0;
-  bool has_goal_ = false;
-  geometry::Point goal_{0, 0};
-  double tolerance_m_ = 0;
-  std::optional<double> reached_s_, collided_s_, min_clearance_m_;
+  Record r_;
 };
 
 }  // namespace taut::scenario

@@ -36,6 +36,10 @@ class NavigationModel {
   explicit NavigationModel(const NavigationParams& p) : p_(p), rng_(p.seed) {}
   // Advances the drift by dt and returns the estimate of a true position and ground velocity.
   NavFix fix(double dt_s, double true_x_m, double true_y_m, double true_vn_mps, double true_ve_mps);
+  // The accumulated drift (north, east) [m]: saved and given back by a restarted simulator.
+  double drift_x_m() const { return drift_x_; }
+  double drift_y_m() const { return drift_y_; }
+  void set_drift(double x_m, double y_m) { drift_x_ = x_m, drift_y_ = y_m; }
 
  private:
   NavigationParams p_;

@@ -28,3 +28,7 @@ navigation:
 judge:
   scenario: ""  # scenario file with the true obstacles to judge collisions and clearance against (empty: the goal only); a string
   collision_distance_m: 1  # the true position this close to a true obstacle is a collision [m]; a number in [0, 1000]
+# continuing a flight after a restart
+checkpoint:
+  file: ""  # the true state is saved here at every published step; a restarted simulator continues the flight from it (empty: off; `taut run` sets it in the run folder); a string
+  max_age_s: 10  # a checkpoint older than this (sim time), or from the future, is not resumed from: the simulator starts at `start` [s]; a number in [0, 1000000]

@@ -52,8 +52,13 @@ void write_configs(const std::string& dir, const scenario::Mission& m, std::uint
   for (const char* c : kComponentNames) {
     const std::string program = launch::find_program(std::string("taut-") + c, {util::exe_dir()});
     if (program.empty()) throw std::runtime_error(std::string("taut-") + c + " not found");
+    YAML::Node config = mission_config(c, example_config(program), m, seed);
+    // A restarted simulator continues the flight from its last state, not from the start.
+    if (std::string_view(c) == "vehicle") {
+      config["checkpoint"]["file"] = absolute(dir) + "/vehicle.checkpoint";
+    }
     YAML::Emitter e;
-    e << mission_config(c, example_config(program), m, seed);
+    e << config;
     write_file(dir + "/config/" + c + ".yaml",
                "# taut-" + std::string(c) + " config written by `taut " + runner +
                    "` for mission " + m.params.name + "\n" + e.c_str() + "\n");
