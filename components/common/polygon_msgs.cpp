@@ -28,6 +28,14 @@ geometry::Polygon from_msg(const msg::Polygon& p) {
   return geometry::make_polygon(points_of(p.outer()), holes);
 }
 
+std::string invalid_shape(const msg::Polygon& p) {
+  if (p.outer().points().size() < 3) return "the outline has fewer than 3 points";
+  for (const auto& h : p.holes()) {
+    if (h.points().size() < 3) return "a hole has fewer than 3 points";
+  }
+  return geometry::validity_problem(from_msg(p));
+}
+
 msg::Polygon to_msg(const geometry::Polygon& p) {
   msg::Polygon out;
   out.outer(ring_of(p.outer()));

@@ -14,6 +14,18 @@ void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb,
   for (const auto& k : m.known_area()) known.push_back(from_msg(k));
 }
 
+std::string invalid_shapes(const msg::ObstacleMap& m) {
+  for (std::size_t i = 0; i < m.c_obstacles().size(); ++i) {
+    const std::string why = invalid_shape(m.c_obstacles()[i].shape());
+    if (!why.empty()) return "c_obstacles[" + std::to_string(i) + "].shape: " + why;
+  }
+  for (std::size_t i = 0; i < m.known_area().size(); ++i) {
+    const std::string why = invalid_shape(m.known_area()[i]);
+    if (!why.empty()) return "known_area[" + std::to_string(i) + "]: " + why;
+  }
+  return {};
+}
+
 msg::PathStatus to_msg(planning::Status s) {
   switch (s) {
     case planning::Status::kOk:

@@ -1,6 +1,7 @@
 #include "components/planner/planner_component.hpp"
 
 #include "common/dds/topics.hpp"
+#include "components/planner/conversions.hpp"
 
 namespace taut::components {
 
@@ -8,6 +9,7 @@ void PlannerComponent::configure(runtime::Context& ctx) {
   auto& p = ctx.participant();
   typename dds::Reader<msg::ObstacleMap>::Options wake;
   wake.on_event = [&ctx] { ctx.trigger(); };
+  wake.validator = [](const msg::ObstacleMap& m) { return invalid_shapes(m); };
   maps_ = std::make_unique<dds::Reader<msg::ObstacleMap>>(p, dds::topics::kObstacleMap, wake);
   states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState);
   goals_ = std::make_unique<dds::Reader<msg::MissionGoal>>(p, dds::topics::kMissionGoal);

@@ -13,6 +13,7 @@
 #include "components/autopilot/autopilot_node.hpp"
 #include "components/common/polygon_msgs.hpp"
 #include "components/modeller/modeller_node.hpp"
+#include "components/planner/conversions.hpp"
 #include "components/planner/planner_node.hpp"
 
 namespace taut::components {
@@ -181,6 +182,37 @@ msg::ObstacleMap map_of_ping(double ping_s, double stamp_s) {
 
 // A path carries the ping of the map it was planned on, unchanged, and the stamp of the state
 // it started from: the two ages are traced apart (before, the older of the two stood for both).
+msg::Polygon polygon_of(std::initializer_list<std::array<double, 2>> points) {
+  msg::Polygon p;
+  for (const auto& [x, y] : points) {
+    msg::Vec2 v;
+    v.x(x);
+    v.y(y);
+    p.outer().points().push_back(v);
+  }
+  return p;
+}
+
+// A map from another publisher whose shapes the geometry cannot work on is refused by the
+// planner's reader (and counted there), the first bad shape named.
+TEST(PlannerMap, ShapesThatAreNotPolygonsAreRefusedByName) {
+  msg::ObstacleMap m;
+  msg::CObstacle square;
+  square.shape(polygon_of({{0, 0}, {10, 0}, {10, 10}, {0, 10}}));
+  m.c_obstacles().push_back(square);
+  m.known_area().push_back(polygon_of({{-50, -50}, {50, -50}, {50, 50}, {-50, 50}}));
+  EXPECT_EQ(invalid_shapes(m), "");
+  msg::CObstacle bow_tie;
+  bow_tie.shape(polygon_of({{0, 0}, {10, 10}, {10, 0}, {0, 4}}));  // two lobes, one crossing
+  m.c_obstacles().push_back(bow_tie);
+  EXPECT_NE(invalid_shapes(m).find("c_obstacles[1].shape: Geometry has invalid self-intersections"),
+            std::string::npos)
+      << invalid_shapes(m);
+  m.c_obstacles().pop_back();
+  m.known_area().push_back(polygon_of({{0, 0}, {1, 1}}));
+  EXPECT_EQ(invalid_shapes(m), "known_area[1]: the outline has fewer than 3 points");
+}
+
 TEST(PlannerNode, PathCarriesTheMapsPingAndTheStatesStampApart) {
   PlannerNode node(PlannerComponentParams{});
   runtime::Status st;
