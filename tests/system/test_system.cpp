@@ -556,9 +556,10 @@ TEST(Soak, OneLaunchFliesThereAndBackAndChartsEveryProcess) {
 }
 
 // Kill the planner mid-mission: the launcher restarts it, the autopilot's safe mode covers the
-// gap, and the mission still reaches its goal. Then kill the vehicle simulator: the restarted
-// one continues from its checkpoint, so the true track does not jump back to the start.
-TEST(Run, KilledPlannerAndVehicleAreRestartedAndTheMissionCompletes) {
+// gap, and the mission still reaches its goal. Then kill the autopilot, whose counters the
+// summary keeps over both lifetimes, and the vehicle simulator: the restarted one continues
+// from its checkpoint, so the true track does not jump back to the start.
+TEST(Run, KilledPlannerAutopilotAndVehicleAreRestartedAndTheMissionCompletes) {
   const std::string dir = temp_dir("kill");
   Process runp({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--domain",
                 std::to_string(private_domain(5)), "--out", dir, "--no-plots"});
@@ -582,8 +583,20 @@ TEST(Run, KilledPlannerAndVehicleAreRestartedAndTheMissionCompletes) {
   EXPECT_FALSE(runner_sockets.empty());
   for (const auto& s : sockets(planners[0])) EXPECT_EQ(runner_sockets.count(s), 0u) << s;
   ::kill(planners[0], SIGKILL);
+  // Then the autopilot, after its Health reported the SAFE_HOLD entry the planner's absence
+  // caused: its successor counts from 0, and the summary adds the two up by pid.
   ASSERT_TRUE(wait_until(
       [&] { return std::regex_search(runp.out(), std::regex("t +1[0-9][0-9]\\.[0-9] s")); }, 120))
+      << runp.out() << runp.err();
+  const auto autopilots = pids_with(dir + "/config/autopilot.yaml");
+  ASSERT_EQ(autopilots.size(), 1u);
+  ::kill(autopilots[0], SIGKILL);
+  // And the vehicle simulator: the second autopilot stops the vehicle while no state comes.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return std::regex_search(runp.out(), std::regex("t +(1[6-9]|2[0-9])[0-9]\\.[0-9] s"));
+      },
+      120))
       << runp.out() << runp.err();
   const auto vehicles = pids_with(dir + "/config/vehicle.yaml");
   ASSERT_EQ(vehicles.size(), 1u);
@@ -595,10 +608,12 @@ TEST(Run, KilledPlannerAndVehicleAreRestartedAndTheMissionCompletes) {
   EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
   EXPECT_EQ(json_number(json, "planner", "restarts"), 1) << json;
   EXPECT_EQ(json_number(json, "vehicle", "restarts"), 1) << json;
+  EXPECT_EQ(json_number(json, "autopilot", "restarts"), 1) << json;
+  EXPECT_GE(json_number(json, "safe_stop_entries"), 1) << json;  // the second autopilot's
   EXPECT_EQ(json_number(json, "track_jumps"), 0) << json;
   EXPECT_NE(slurp(dir + "/logs/vehicle.log").find("taut-vehicle: resumed from " + dir),
             std::string::npos);
-  EXPECT_GE(json_number(json, "safe_hold_entries"), 1) << json;
+  EXPECT_GE(json_number(json, "safe_hold_entries"), 1) << json;  // the first autopilot's
   EXPECT_GE(json_number(json, "resumes"), 1) << json;
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
   // The planner's absence is counted, and the verdict says the run broke its contract.
@@ -607,6 +622,7 @@ TEST(Run, KilledPlannerAndVehicleAreRestartedAndTheMissionCompletes) {
       << json;  // a restart takes far over 125 ms, 5 deadlines of 25 ms at warp 4 (52 in one run)
   EXPECT_NE(json.find("\"pass\":false"), std::string::npos) << json;
   EXPECT_NE(json.find("planner restarted 1 times"), std::string::npos) << json;
+  EXPECT_NE(json.find("autopilot restarted 1 times"), std::string::npos) << json;
   EXPECT_NE(json.find("vehicle restarted 1 times"), std::string::npos) << json;
   EXPECT_TRUE(pids_with(dir).empty());
   fs::remove_all(dir);
