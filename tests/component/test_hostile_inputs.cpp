@@ -200,6 +200,47 @@ namespace {
 
 // Two missions on one domain cross-talk (each vehicle follows both planners): a run refuses a
 // domain where a Taut system already flies, before it starts or writes anything.
+// `--config COMPONENT=FILE` (taut sim and taut run): a component that does not exist, a file
+// that is not there or not a file, and a file its component refuses, by line and key.
+TEST_F(HostileInputs, ConfigFilesAreCheckedBeforeAnythingFlies) {
+  const std::string mission = std::string(TAUT_SOURCE_DIR) + "/deploy/missions/fig6a.yaml";
+  const std::string bad =
+      file("bad-sonar.yaml", replaced(sonar_, "range_min_m: 1 ", "range_mn_m: 1 "));
+  const std::string out = path("out");
+  std::vector<Case> cases;
+  for (const char* tool : {"sim", "run"}) {
+    cases.push_back({{"taut", tool, mission, "--out", out, "--config", "radar=" + bad},
+                     "--config: no component 'radar' (expected vehicle, sonar, modeller"});
+    cases.push_back({{"taut", tool, mission, "--out", out, "--config", "sonar"},
+                     "--config: expected COMPONENT=FILE, got 'sonar'"});
+    cases.push_back(
+        {{"taut", tool, mission, "--out", out, "--config", "sonar=" + bad + ",sonar=" + bad},
+         "--config: sonar is given twice"});
+    cases.push_back(
+        {{"taut", tool, mission, "--out", out, "--config", "sonar=" + path("a-directory")},
+         "--config sonar=" + path("a-directory") + ": "});
+    cases.push_back({{"taut", tool, mission, "--out", out, "--config", "sonar=" + bad},
+                     bad + ":12: sonar.range_mn_m: unknown key (did you mean 'range_min_m'?)"});
+  }
+  expect_refused(cases);
+}
+
+// The file is what the component flies: a sonar of 12 m range, from a --config file, sees the
+// obstacles too late to keep the clearance it keeps with the shipped 100 m.
+TEST_F(HostileInputs, AConfigFileIsWhatTheComponentFlies) {
+  const std::string mission = std::string(TAUT_SOURCE_DIR) + "/deploy/missions/fig6a.yaml";
+  const std::string shortsighted =
+      file("short-sonar.yaml", replaced(sonar_, "range_max_m: 100 ", "range_max_m: 12 "));
+  const auto near = run({bin("taut"), "sim", mission, "--no-plots", "--out", path("near"),
+                         "--config", "sonar=" + shortsighted},
+                        60);
+  ASSERT_EQ(near.code, 0) << near.err;
+  const auto normal = run({bin("taut"), "sim", mission, "--no-plots", "--out", path("normal")}, 60);
+  ASSERT_EQ(normal.code, 0) << normal.err;
+  EXPECT_NE(near.out.find("(required 9.00 m: VIOLATED)"), std::string::npos) << near.out;
+  EXPECT_NE(normal.out.find("(required 9.00 m: ok)"), std::string::npos) << normal.out;
+}
+
 TEST(SameDomain, ARunRefusesADomainWhereAnotherSystemFlies) {
   Process planner({bin("taut-planner"), "--domain", "88"});
   const auto up = run(

@@ -184,6 +184,7 @@ int run_batch(const BatchOptions& o) {
       SimOptions so;
       so.seed = seed;
       so.record_pings = false;
+      so.config_files = o.config_files;
       const SimResult sr = simulate(m, so);
       const RunSummary s = summarize_run(sr.data, m);
       if (o.plots) {

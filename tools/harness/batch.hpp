@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include "tools/harness/mission_setup.hpp"
+
 namespace taut::harness {
 
 enum class BatchFamily { kRandom, kWall };
@@ -17,8 +19,9 @@ struct BatchOptions {
   int jobs = 1;            // missions in parallel
   BatchFamily family = BatchFamily::kRandom;
   std::string out_dir = "runs/batch";
-  bool plots = false;      // also each mission's summary and plots in DIR/SEED/
-  double clearance_m = 0;  // d_c; 0: 10 m for random fields, 40 m (> 2 R_min, Remark 1) for walls
+  bool plots = false;        // also each mission's summary and plots in DIR/SEED/
+  double clearance_m = 0;    // d_c; 0: 10 m for random fields, 40 m (> 2 R_min, Remark 1) for walls
+  ConfigFiles config_files;  // --config: files the components' configs start from
 };
 
 // Returns the exit code: 0 without collisions, 1 with any.

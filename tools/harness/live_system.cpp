@@ -48,11 +48,17 @@ std::string example_config(const std::string& program) {
 // The components' configs for this mission: each binary's complete example, with the
 // mission's values put in.
 void write_configs(const std::string& dir, const scenario::Mission& m, std::uint32_t seed,
-                   const std::string& runner) {
+                   const std::string& runner, const ConfigFiles& files) {
   for (const char* c : kComponentNames) {
     const std::string program = launch::find_program(std::string("taut-") + c, {util::exe_dir()});
     if (program.empty()) throw std::runtime_error(std::string("taut-") + c + " not found");
-    YAML::Node config = mission_config(c, example_config(program), m, seed);
+    // A --config file on its own first, so its errors name its lines.
+    if (const auto it = files.find(c); it != files.end()) {
+      auto r = launch::run_captured(program, {"--validate-config", it->second}, true);
+      while (!r.out.empty() && r.out.back() == '\n') r.out.pop_back();
+      if (r.status != 0) throw std::invalid_argument(r.out);
+    }
+    YAML::Node config = mission_config(c, config_base(files, c, example_config(program)), m, seed);
     // A restarted simulator continues the flight from its last state, not from the start.
     if (std::string_view(c) == "vehicle") {
       config["checkpoint"]["file"] = absolute(dir) + "/vehicle.checkpoint";
@@ -356,7 +362,7 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   m.domain = opts.participant.domain_id;
   std::filesystem::create_directories(o.dir + "/config");
   std::filesystem::create_directories(o.dir + "/logs");
-  write_configs(o.dir, mission, o.seed, o.runner);
+  write_configs(o.dir, mission, o.seed, o.runner, o.config_files);
   const std::string qos = opts.participant.qos_file.empty() ? dds::default_qos_file()
                                                             : absolute(opts.participant.qos_file);
   write_file(o.dir + "/system.yaml",

@@ -47,6 +47,7 @@ class LiveSystem {
     std::string label;             // progress line prefix, e.g. "leg 3"
     std::string recorder_profile;  // participant profile of the recorder (empty: the system's)
     bool shared_domain = false;    // skip the check that no other Taut system flies there
+    ConfigFiles config_files;      // --config: files the components' configs start from
     // Fault injection: the recorder takes nothing for this long [s, sim] from this long after
     // the goal (0: never).
     double pause_recorder_at_s = 0, pause_recorder_for_s = 0;

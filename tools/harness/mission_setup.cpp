@@ -3,11 +3,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "common/config/config.hpp"
 #include "common/util/data_path.hpp"
+#include "common/util/text.hpp"
 
 namespace taut::harness {
 
@@ -43,6 +47,42 @@ YAML::Node mission_config(const std::string& name, const std::string& example_ya
     y["known_obstacles_scenario"] = any_known ? scenario_file : std::string();
   }
   return y;
+}
+
+ConfigFiles parse_config_files(const std::string& option) {
+  ConfigFiles out;
+  for (const std::string& entry : util::split(option, ',')) {
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size()) {
+      throw std::invalid_argument("--config: expected COMPONENT=FILE, got '" + entry + "'");
+    }
+    const std::string component = entry.substr(0, eq), file = entry.substr(eq + 1);
+    bool known = false;
+    for (const char* c : kComponentNames) known = known || component == c;
+    if (!known) {
+      throw std::invalid_argument("--config: no component '" + component +
+                                  "' (expected vehicle, sonar, modeller, planner or autopilot)");
+    }
+    if (out.count(component)) {
+      throw std::invalid_argument("--config: " + component + " is given twice");
+    }
+    if (const std::string why = config::check_regular_file(file); !why.empty()) {
+      throw std::invalid_argument("--config " + component + "=" + file + ": " + why);
+    }
+    out[component] = file;
+  }
+  return out;
+}
+
+std::string config_base(const ConfigFiles& files, const std::string& component,
+                        const std::string& defaults) {
+  const auto it = files.find(component);
+  if (it == files.end()) return defaults;
+  std::ifstream in(it->second);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in && !in.eof()) throw std::runtime_error(it->second + ": cannot be read");
+  return text.str();
 }
 
 msg::MissionGoal mission_goal(const scenario::Mission& m) {

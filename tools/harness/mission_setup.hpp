@@ -4,6 +4,7 @@
 // loaded in-process), and how a mission ended, read from the vehicle's judgment of the truth.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,6 +21,18 @@ namespace taut::harness {
 // The five components, in launch order.
 inline constexpr const char* kComponentNames[] = {"vehicle", "sonar", "modeller", "planner",
                                                   "autopilot"};
+
+// Component config files given with `--config COMPONENT=FILE[,COMPONENT=FILE...]` (taut run,
+// taut sim, taut soak): each replaces the component's built-in defaults, and the mission's
+// values still go on top (the scenario, start, current, navigation errors, seeds).
+using ConfigFiles = std::map<std::string, std::string>;  // component -> file
+// Throws std::invalid_argument naming the entry and what was expected: a known component,
+// given once, and a regular file that exists.
+ConfigFiles parse_config_files(const std::string& option);
+// The YAML a component's config starts from: FILE's text for a component in `files`, else
+// `defaults`.
+std::string config_base(const ConfigFiles& files, const std::string& component,
+                        const std::string& defaults);
 
 // A component's complete config (its example YAML) with the mission's values in. `seed`, if
 // non-zero, replaces every random seed (sonar noise, current, navigation errors).

@@ -19,9 +19,10 @@ namespace taut::harness {
 namespace {
 
 template <class P>
-P mission_params(const char* name, const scenario::Mission& m, std::uint32_t seed) {
-  return config::load_node<P>(mission_config(name, config::example_yaml<P>(), m, seed),
-                              std::string("<taut sim: ") + name + " config>");
+P mission_params(const char* name, const scenario::Mission& m, const SimOptions& o) {
+  return config::load_node<P>(
+      mission_config(name, config_base(o.config_files, name, config::example_yaml<P>()), m, o.seed),
+      std::string("<taut sim: ") + name + " config>");
 }
 
 // Stamps a sample's header as a Writer would.
@@ -50,6 +51,17 @@ msg::Health health_of(const std::string& name, const runtime::Status& st, double
 
 }  // namespace
 
+void check_config_files(const ConfigFiles& files) {
+  using namespace components;
+  for (const auto& [component, file] : files) {
+    if (component == "vehicle") config::load_file<VehicleParams>(file);
+    if (component == "sonar") config::load_file<SonarComponentParams>(file);
+    if (component == "modeller") config::load_file<ModellerComponentParams>(file);
+    if (component == "planner") config::load_file<PlannerComponentParams>(file);
+    if (component == "autopilot") config::load_file<AutopilotComponentParams>(file);
+  }
+}
+
 SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
   using namespace components;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -59,11 +71,11 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
     world.push_back(ob.shape);
     if (ob.known) known.push_back(ob.shape);
   }
-  const auto vp = mission_params<VehicleParams>("vehicle", mission, o.seed);
-  const auto sp = mission_params<SonarComponentParams>("sonar", mission, o.seed);
-  const auto mp = mission_params<ModellerComponentParams>("modeller", mission, o.seed);
-  const auto pp = mission_params<PlannerComponentParams>("planner", mission, o.seed);
-  const auto ap = mission_params<AutopilotComponentParams>("autopilot", mission, o.seed);
+  const auto vp = mission_params<VehicleParams>("vehicle", mission, o);
+  const auto sp = mission_params<SonarComponentParams>("sonar", mission, o);
+  const auto mp = mission_params<ModellerComponentParams>("modeller", mission, o);
+  const auto pp = mission_params<PlannerComponentParams>("planner", mission, o);
+  const auto ap = mission_params<AutopilotComponentParams>("autopilot", mission, o);
   VehicleNode vehicle(vp, sc.obstacle_union());
   SonarNode sonar(sp, world);
   ModellerNode modeller(mp, known);

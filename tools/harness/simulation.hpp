@@ -13,10 +13,10 @@
 namespace taut::harness {
 
 struct SimOptions {
-  std::uint32_t seed = 0;  // 0: the configs' own seeds
-  double timeout_s = 0;    // sim seconds after the goal; 0: the mission's
-  double goal_at_s = 2.0;  // sim time the MissionGoal is sent (the nodes start at 0)
-  // Per-node overrides of the mission's configs, as taut run would write them; empty: none.
+  std::uint32_t seed = 0;    // 0: the configs' own seeds
+  double timeout_s = 0;      // sim seconds after the goal; 0: the mission's
+  double goal_at_s = 2.0;    // sim time the MissionGoal is sent (the nodes start at 0)
+  ConfigFiles config_files;  // --config: files the components' configs start from
   bool record_pings = true;  // keep ping stamps (sonar footprints in the map plot)
 };
 
@@ -27,6 +27,10 @@ struct SimResult {
   double wall_s = 0;  // how long the simulation took
   double sim_s = 0;   // sim time flown after the goal
 };
+
+// Loads each --config file as its component's config; throws config::ConfigError naming the
+// file, line and key of the first problems.
+void check_config_files(const ConfigFiles& files);
 
 // Throws config::ConfigError if a config built from the mission does not load.
 SimResult simulate(const scenario::Mission& mission, const SimOptions& options);

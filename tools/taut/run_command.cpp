@@ -48,6 +48,11 @@ int run_mission(const std::vector<std::string>& args) {
               "outcome must not depend on it, and the summary says "
               "what the recording lost",
               "")
+      .option("config", "COMPONENT=FILE[,...]",
+              "start a component's config from FILE instead of the built-in defaults (the "
+              "mission's values still go on top: scenario, start, current, navigation errors, "
+              "seeds), e.g. sonar=harsh-sonar.yaml",
+              "")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
       .flag("no-plots", "do not draw the plots");
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
@@ -77,6 +82,13 @@ int run_mission(const std::vector<std::string>& args) {
         a.get("pause-recorder").c_str());
     return 2;
   }
+  harness::ConfigFiles config_files;
+  try {
+    config_files = harness::parse_config_files(a.get("config"));
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "taut run: %s\n", e.what());
+    return 2;
+  }
   const double timeout_s = a.get_double("timeout") > 0 ? a.get_double("timeout") : mp.timeout_s;
   const std::string dir =
       a.get("out").empty() ? "runs/" + mp.name + "-" + local_timestamp() : a.get("out");
@@ -91,6 +103,7 @@ int run_mission(const std::vector<std::string>& args) {
   try {
     LiveSystem::Options lo = live_options(a, dir, "run");
     lo.show_logs = a.has("show-logs");
+    lo.config_files = config_files;
     lo.pause_recorder_at_s = pause_at;
     lo.pause_recorder_for_s = pause_for;
     LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
@@ -108,6 +121,9 @@ int run_mission(const std::vector<std::string>& args) {
                 std::string(to_string(outcome)).c_str(), reason.c_str(),
                 static_cast<unsigned long long>(sys.recorded()), stop_ms);
   } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "taut run: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // a --config file a component refused
     std::fprintf(stderr, "taut run: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -36,6 +36,11 @@ int sim_mission(const std::vector<std::string>& args) {
       .option("out", "DIR", "run folder (default: runs/MISSION-sim-YYYYmmdd-HHMMSS)")
       .number("timeout", "S", "end after S seconds of sim time (default: the mission's)", "0", 0.0,
               1000000.0)
+      .option("config", "COMPONENT=FILE[,...]",
+              "start a component's config from FILE instead of the built-in defaults (the "
+              "mission's values still go on top: scenario, start, current, navigation errors, "
+              "seeds), e.g. sonar=harsh-sonar.yaml; with --batch too",
+              "")
       .flag("no-plots", "do not draw the plots");
   if (int rc =
           parse_or_exit(a, args, "taut sim MISSION.yaml [options] | taut sim --batch N [options]",
@@ -47,6 +52,14 @@ int sim_mission(const std::vector<std::string>& args) {
                         false);
       rc >= 0) {
     return rc;
+  }
+  harness::ConfigFiles config_files;
+  try {
+    config_files = harness::parse_config_files(a.get("config"));
+    harness::check_config_files(config_files);
+  } catch (const std::exception& e) {  // std::invalid_argument, config::ConfigError
+    std::fprintf(stderr, "taut sim: %s\n", e.what());
+    return 2;
   }
   if (a.get_int("batch") > 0) {
     BatchOptions b;
@@ -61,6 +74,7 @@ int sim_mission(const std::vector<std::string>& args) {
     b.family = a.get("family") == "wall" ? BatchFamily::kWall : BatchFamily::kRandom;
     b.clearance_m = a.get_double("clearance");
     b.plots = a.has("plots");
+    b.config_files = config_files;
     b.out_dir = a.get("out").empty() ? "runs/batch-" + a.get("family") : a.get("out");
     return run_batch(b);
   }
@@ -73,6 +87,7 @@ int sim_mission(const std::vector<std::string>& args) {
   if (!load_mission_or_report("taut sim", a.positionals().at(0), mission)) return 2;
   o.seed = static_cast<std::uint32_t>(a.get_int("seed"));  // in range: the parser checked
   o.timeout_s = a.get_double("timeout");
+  o.config_files = config_files;
   std::string dir = a.get("out");
   if (dir.empty()) dir = "runs/" + mission.params.name + "-sim-" + local_timestamp();
   try {
