@@ -208,6 +208,8 @@ TEST_F(HostileInputs, ConfigFilesAreCheckedBeforeAnythingFlies) {
       file("bad-sonar.yaml", replaced(sonar_, "range_min_m: 1 ", "range_mn_m: 1 "));
   const std::string out = path("out");
   std::vector<Case> cases;
+  cases.push_back({{"taut", "soak", "--mission", mission, "--out", out, "--config", "sonar=" + bad},
+                   bad + ":12: sonar.range_mn_m: unknown key (did you mean 'range_min_m'?)"});
   for (const char* tool : {"sim", "run"}) {
     cases.push_back({{"taut", tool, mission, "--out", out, "--config", "radar=" + bad},
                      "--config: no component 'radar' (expected vehicle, sonar, modeller"});

@@ -39,6 +39,10 @@ int soak(const std::vector<std::string>& args) {
               "taut.participant.udp with the default "
               "--participant-profile, else that profile)",
               "")
+      .option("config", "COMPONENT=FILE[,...]",
+              "start a component's config from FILE instead of the built-in defaults (the "
+              "mission's values still go on top)",
+              "")
       .flag("plots", "draw each leg's map and heading plots")
       .flag("keep-recordings", "keep every leg's recording.sqlite (about 2 MB per sim second)");
   if (int rc =
@@ -63,6 +67,12 @@ int soak(const std::vector<std::string>& args) {
   if (!warp_supported("taut soak", runtime::runtime_options(a))) return 2;  // before any removal
   o.dir = a.get("out");
   o.live = live_options(a, o.dir, "soak");
+  try {
+    o.live.config_files = harness::parse_config_files(a.get("config"));
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "taut soak: %s\n", e.what());
+    return 2;
+  }
   o.start_timeout_s = a.get_double("start-timeout");
   o.plots = a.has("plots");
   o.keep_recordings = a.has("keep-recordings");
@@ -70,6 +80,9 @@ int soak(const std::vector<std::string>& args) {
   try {
     r = harness::soak(a, mission, o);
   } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "taut soak: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // a --config file a component refused
     std::fprintf(stderr, "taut soak: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
