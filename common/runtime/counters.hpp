@@ -26,6 +26,7 @@ enum class Counter : std::uint8_t {
   kCyclesOverBudget,  // cycles longer than the replanning budget
   kNoPathCycles,      // cycles without a path
   kMapLateCycles,     // cycles planned on a map older than its deadline
+  kInvalidMapShapes,  // maps with a C-obstacle the geometry calls invalid (a bow tie, ...)
   // autopilot
   kSafeHoldEntries,
   kSafeStopEntries,
@@ -59,6 +60,8 @@ constexpr std::string_view to_string(Counter c) {
       return "no_path_cycles";
     case Counter::kMapLateCycles:
       return "map_late_cycles";
+    case Counter::kInvalidMapShapes:
+      return "invalid_map_shapes";
     case Counter::kSafeHoldEntries:
       return "safe_hold_entries";
     case Counter::kSafeStopEntries:

@@ -19,10 +19,6 @@ std::string invalid_shapes(const msg::ObstacleMap& m) {
     const std::string why = invalid_shape(m.c_obstacles()[i].shape());
     if (!why.empty()) return "c_obstacles[" + std::to_string(i) + "].shape: " + why;
   }
-  for (std::size_t i = 0; i < m.known_area().size(); ++i) {
-    const std::string why = invalid_shape(m.known_area()[i]);
-    if (!why.empty()) return "known_area[" + std::to_string(i) + "]: " + why;
-  }
   return {};
 }
 

@@ -8,8 +8,9 @@
 namespace taut::components {
 // CB (the C-obstacles, already united by the modeller) and the known area of a map.
 void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb, geometry::MultiPolygon& known);
-// Why a map's C-obstacles or known area cannot be planned on (the first invalid shape named),
-// or empty: the planner's reader refuses and counts such a map.
+// The first of a map's C-obstacles that is not a valid polygon (fewer than 3 points, a ring
+// that crosses itself like a bow tie, ...), named, or empty. taut-planner counts and reports
+// such maps in Health.
 std::string invalid_shapes(const msg::ObstacleMap& m);
 msg::PathStatus to_msg(planning::Status s);
 // Fills status, reason, segments, cost, length, heading and graph size.

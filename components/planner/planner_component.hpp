@@ -29,6 +29,7 @@ class PlannerComponent : public runtime::Component {
   std::unique_ptr<dds::Reader<msg::VehicleState>> states_;
   std::unique_ptr<dds::Reader<msg::MissionGoal>> goals_;
   std::unique_ptr<dds::Writer<msg::PlannedPath>> paths_;
+  std::uint64_t invalid_map_shapes_ = 0;
 };
 
 }  // namespace taut::components

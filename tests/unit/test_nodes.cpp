@@ -193,9 +193,9 @@ msg::Polygon polygon_of(std::initializer_list<std::array<double, 2>> points) {
   return p;
 }
 
-// A map from another publisher whose shapes the geometry cannot work on is refused by the
-// planner's reader (and counted there), the first bad shape named.
-TEST(PlannerMap, ShapesThatAreNotPolygonsAreRefusedByName) {
+// A map whose C-obstacles are not polygons the geometry can trust (a bow tie from another
+// publisher, a ring of 2 points) is named, the first bad shape given; taut-planner counts it.
+TEST(PlannerMap, ShapesThatAreNotPolygonsAreNamed) {
   msg::ObstacleMap m;
   msg::CObstacle square;
   square.shape(polygon_of({{0, 0}, {10, 0}, {10, 10}, {0, 10}}));
@@ -209,8 +209,10 @@ TEST(PlannerMap, ShapesThatAreNotPolygonsAreRefusedByName) {
             std::string::npos)
       << invalid_shapes(m);
   m.c_obstacles().pop_back();
-  m.known_area().push_back(polygon_of({{0, 0}, {1, 1}}));
-  EXPECT_EQ(invalid_shapes(m), "known_area[1]: the outline has fewer than 3 points");
+  msg::CObstacle two_points;
+  two_points.shape(polygon_of({{0, 0}, {1, 1}}));
+  m.c_obstacles().push_back(two_points);
+  EXPECT_EQ(invalid_shapes(m), "c_obstacles[1].shape: the outline has fewer than 3 points");
 }
 
 TEST(PlannerNode, PathCarriesTheMapsPingAndTheStatesStampApart) {
