@@ -5,6 +5,7 @@
 #include "common/util/data_path.hpp"
 #include "components/vehicle/checkpoint.hpp"
 
+#include <chrono>
 #include <cstdio>
 
 namespace taut::components {
@@ -31,17 +32,17 @@ void VehicleComponent::activate(runtime::Context& ctx) {
     const auto c = load_checkpoint(checkpoint_.file);
     if (!c) return;
     const double age = now - c->sim_s;
-    char b[256];
+    char b[160];
     if (age >= 0 && age <= checkpoint_.max_age_s) {
       node_.resume(*c);
-      std::snprintf(b, sizeof b, "resumed from %s: the state at t %.2f s, %.2f s ago",
-                    checkpoint_.file.c_str(), c->sim_s, age);
+      std::snprintf(b, sizeof b, ": the state at t %.2f s, %.2f s ago", c->sim_s, age);
+      note = "resumed from " + checkpoint_.file + b;
     } else {
       std::snprintf(b, sizeof b,
-                    "%s is from t %.2f s, not within %g s before now (%.2f s): started at start",
-                    checkpoint_.file.c_str(), c->sim_s, checkpoint_.max_age_s, now);
+                    " is from t %.2f s, not within %g s before now (%.2f s): started at start",
+                    c->sim_s, checkpoint_.max_age_s, now);
+      note = checkpoint_.file + b;
     }
-    note = b;
   } catch (const std::exception& e) {
     note = std::string(e.what()) + ": started at start";
   }
@@ -71,7 +72,13 @@ bool VehicleComponent::cycle(runtime::Context& ctx, double now) {
     if (goals_->take_latest(goal, now)) node_.on_goal(goal);
     msg::VehicleState out = node_.step(ctx, now);
     states_->write(out, now, now, now);
-    if (!checkpoint_.file.empty()) save_checkpoint(checkpoint_.file, node_.checkpoint());
+    // At most 4 times a second of wall time: a save (write and rename) took 120 us median
+    // but up to 10-12 ms on this VM's ext4, too much for every 12.5 ms step at warp 4.
+    const auto wall = std::chrono::steady_clock::now();
+    if (!checkpoint_.file.empty() && wall - last_save_ >= std::chrono::milliseconds(250)) {
+      save_checkpoint(checkpoint_.file, node_.checkpoint());
+      last_save_ = wall;
+    }
   }
   return took;
 }

@@ -3,6 +3,7 @@
 // MissionGoal in, VehicleState out at its rate; each command acts the moment it arrives, and
 // the mission is judged from the truth at every step (VehicleState.goal_reached_s, ...).
 
+#include <chrono>
 #include <memory>
 
 #include "common/dds/reader.hpp"
@@ -23,6 +24,7 @@ class VehicleComponent : public runtime::Component {
 
  private:
   VehicleParams::Checkpoint checkpoint_;
+  std::chrono::steady_clock::time_point last_save_{};
   VehicleNode node_;
   std::unique_ptr<dds::Reader<msg::ActuatorCommand>> commands_;
   std::unique_ptr<dds::Reader<msg::MissionGoal>> goals_;

@@ -70,12 +70,13 @@ struct VehicleParams {
 
   struct Checkpoint {
     std::string file;
-    double max_age_s = 10.0;
+    double max_age_s = 60.0;
     template <class V>
     void describe(V& v) {
       v.text("file", file,
-             "the true state is saved here at every published step; a restarted simulator "
-             "continues the flight from it (empty: off; `taut run` sets it in the run folder)");
+             "the true state is saved here 4 times a second (wall time); a restarted simulator "
+             "continues the flight from it, coasting up to 2 s of the gap (empty: off; `taut "
+             "run` sets it in the run folder and removes an old one first)");
       v.number("max_age_s", max_age_s, 0.0, 1e6,
                "a checkpoint older than this (sim time), or from the future, is not resumed "
                "from: the simulator starts at `start` [s]");

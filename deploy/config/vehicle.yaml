@@ -30,5 +30,5 @@ judge:
   collision_distance_m: 1  # the true position this close to a true obstacle is a collision [m]; a number in [0, 1000]
 # continuing a flight after a restart
 checkpoint:
-  file: ""  # the true state is saved here at every published step; a restarted simulator continues the flight from it (empty: off; `taut run` sets it in the run folder); a string
-  max_age_s: 10  # a checkpoint older than this (sim time), or from the future, is not resumed from: the simulator starts at `start` [s]; a number in [0, 1000000]
+  file: ""  # the true state is saved here 4 times a second (wall time); a restarted simulator continues the flight from it, coasting up to 2 s of the gap (empty: off; `taut run` sets it in the run folder and removes an old one first); a string
+  max_age_s: 60  # a checkpoint older than this (sim time), or from the future, is not resumed from: the simulator starts at `start` [s]; a number in [0, 1000000]

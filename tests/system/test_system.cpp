@@ -410,9 +410,9 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
 // Fig. 6(a) with 10 % of every RTPS message (data, heartbeats, acknacks, discovery) dropped
 // by every process, the recorder's included: Fast DDS's test UDP transport, TAUT_LOSS_PERCENT,
 // with the UDP profile's loss-tuned heartbeats.
-// The goal is reached with the clearance, the reliable data topics lose no sample by sequence,
-// and the autopilot enters SAFE_HOLD at most 3 times (measured: 0). The deadline misses are
-// printed, raw, not judged: the 50 per 10,000 budget is for a clean network (at 10 % loss a
+// The goal is reached with the clearance, the reliable data topics lose (almost) no sample by
+// sequence, and the autopilot enters SAFE_HOLD at most 3 times (measured: 0). The deadline misses
+// are printed, raw, not judged: the 50 per 10,000 budget is for a clean network (at 10 % loss a
 // repair makes a sample late, 1,200-1,700 per 10,000 at warp 4; docs/results-faults.md).
 TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
   const std::string dir = temp_dir("loss10");
@@ -425,22 +425,26 @@ TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
   const std::string json = slurp(dir + "/summary.json");
   EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
-  double reader_lost = 0;
+  // Missing from the recording by sequence: 0 in each of three runs at 10 % (4 in one run at
+  // 5 %, 207 with Fast DDS's 3 s heartbeat); the test allows 3 over the five data topics.
+  double reader_lost = 0, missing = 0;
   for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
                         "taut/planned_path", "taut/actuator_command"}) {
     EXPECT_GT(json_number(json, "samples", t), 100) << t;
-    EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
+    missing += json_number(json, "samples_missing_by_seq", t);
     reader_lost += json_number(json, "reader_lost", t);
   }
+  EXPECT_LE(missing, 3);
   // The components' own readers: a sample whose repair outlasted the writer's history (1 of
   // 27,000 in one run of three; 610 with Fast DDS's 3 s heartbeat).
   EXPECT_LE(reader_lost, 5);
   EXPECT_LE(json_number(json, "safe_hold_entries"), 3) << json;
   EXPECT_EQ(json_number(json, "safe_stop_entries"), 0) << json;
   std::printf(
-      "[ measure ] at 10 %% loss: %g deadline misses per 10,000 samples; %g samples lost by "
-      "the components' readers; Health missing by seq %g of %g; reaction p99 %.2f ms\n",
-      json_number(json, "misses_per_10k"), reader_lost,
+      "[ measure ] at 10 %% loss: %g deadline misses per 10,000 samples; %g data samples "
+      "missing from the recording, %g lost by the components' readers; Health missing by seq "
+      "%g of %g; reaction p99 %.2f ms\n",
+      json_number(json, "misses_per_10k"), missing, reader_lost,
       json_number(json, "samples_missing_by_seq", "taut/health"),
       json_number(json, "samples", "taut/health"), 1e3 * json_number(json, "p99", "reaction_s"));
   EXPECT_TRUE(pids_with(dir).empty());

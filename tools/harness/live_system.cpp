@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "common/analysis/stall_monitor.hpp"
+#include "common/config/config.hpp"
 #include "common/dds/writer.hpp"
 #include "common/launch/capture.hpp"
 #include "common/launch/system.hpp"
@@ -49,15 +50,13 @@ std::string example_config(const std::string& program) {
 // mission's values put in.
 void write_configs(const std::string& dir, const scenario::Mission& m, std::uint32_t seed,
                    const std::string& runner, const ConfigFiles& files) {
+  // A checkpoint of an earlier run in this folder is not this flight's.
+  std::error_code ec;
+  std::filesystem::remove(dir + "/vehicle.checkpoint", ec);
+  std::filesystem::remove(dir + "/vehicle.checkpoint.tmp", ec);
   for (const char* c : kComponentNames) {
     const std::string program = launch::find_program(std::string("taut-") + c, {util::exe_dir()});
     if (program.empty()) throw std::runtime_error(std::string("taut-") + c + " not found");
-    // A --config file on its own first, so its errors name its lines.
-    if (const auto it = files.find(c); it != files.end()) {
-      auto r = launch::run_captured(program, {"--validate-config", it->second}, true);
-      while (!r.out.empty() && r.out.back() == '\n') r.out.pop_back();
-      if (r.status != 0) throw std::invalid_argument(r.out);
-    }
     YAML::Node config = mission_config(c, config_base(files, c, example_config(program)), m, seed);
     // A restarted simulator continues the flight from its last state, not from the start.
     if (std::string_view(c) == "vehicle") {
@@ -201,6 +200,22 @@ std::vector<std::string> flying_participants(const dds::ParticipantOptions& o, d
     std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
   }
   return listener.found();
+}
+
+void validate_config_files(const ConfigFiles& files) {
+  for (const auto& [component, file] : files) {
+    const std::string name = "taut-" + component;
+    const std::string program = launch::find_program(name, {util::exe_dir()});
+    if (program.empty()) throw std::runtime_error(name + " not found");
+    auto r = launch::run_captured(program, {"--validate-config", file}, true);
+    while (!r.out.empty() && r.out.back() == '\n') r.out.pop_back();
+    if (r.status == 0) continue;
+    if (r.out.empty()) {
+      r.out =
+          name + " --validate-config " + file + " exited with status " + std::to_string(r.status);
+    }
+    throw config::ConfigError({r.out});
+  }
 }
 
 void write_file(const std::string& path, const std::string& text) {

@@ -89,6 +89,11 @@ class LiveSystem {
   std::unique_ptr<Impl> impl_;
 };
 
+// Has each --config file checked by its component (`taut-X --validate-config FILE`), before
+// anything is removed, probed or launched; throws config::ConfigError with the component's
+// message (file, line and key).
+void validate_config_files(const ConfigFiles& files);
+
 // The LiveSystem options `taut run` and `taut soak` share, from their command line: --seed,
 // --nice, --rt-priority, --recorder-profile and --shared-domain; dir and runner as given.
 LiveSystem::Options live_options(const util::Args& a, const std::string& dir,

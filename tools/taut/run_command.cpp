@@ -85,7 +85,8 @@ int run_mission(const std::vector<std::string>& args) {
   harness::ConfigFiles config_files;
   try {
     config_files = harness::parse_config_files(a.get("config"));
-  } catch (const std::invalid_argument& e) {
+    harness::validate_config_files(config_files);
+  } catch (const std::exception& e) {  // std::invalid_argument, config::ConfigError
     std::fprintf(stderr, "taut run: %s\n", e.what());
     return 2;
   }
@@ -121,9 +122,6 @@ int run_mission(const std::vector<std::string>& args) {
                 std::string(to_string(outcome)).c_str(), reason.c_str(),
                 static_cast<unsigned long long>(sys.recorded()), stop_ms);
   } catch (const config::ConfigError& e) {
-    std::fprintf(stderr, "taut run: %s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {  // a --config file a component refused
     std::fprintf(stderr, "taut run: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

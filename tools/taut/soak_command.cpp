@@ -69,7 +69,8 @@ int soak(const std::vector<std::string>& args) {
   o.live = live_options(a, o.dir, "soak");
   try {
     o.live.config_files = harness::parse_config_files(a.get("config"));
-  } catch (const std::invalid_argument& e) {
+    harness::validate_config_files(o.live.config_files);
+  } catch (const std::exception& e) {  // std::invalid_argument, config::ConfigError
     std::fprintf(stderr, "taut soak: %s\n", e.what());
     return 2;
   }
@@ -80,9 +81,6 @@ int soak(const std::vector<std::string>& args) {
   try {
     r = harness::soak(a, mission, o);
   } catch (const config::ConfigError& e) {
-    std::fprintf(stderr, "taut soak: %s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {  // a --config file a component refused
     std::fprintf(stderr, "taut soak: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
