@@ -1,16 +1,15 @@
 #include "components/vehicle/checkpoint.hpp"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
-#include <vector>
 
 namespace taut::components {
 namespace {
@@ -18,63 +17,55 @@ namespace {
 constexpr std::string_view kHeader = "taut-vehicle checkpoint 1";
 constexpr std::uintmax_t kMaxBytes = 64 * 1024;
 
-// Every field, in file order: its key and where it lives. An optional is written "none".
-struct Field {
-  const char* key;
-  std::function<std::optional<double>(const VehicleCheckpoint&)> get;
-  std::function<void(VehicleCheckpoint&, std::optional<double>)> set;
-  bool optional = false;
-};
+// Every field, in file order. The last three may be "none" (the judge has not latched them).
+constexpr const char* kKeys[] = {
+    "sim_s",          "x_m",      "y_m",        "psi_rad",          "u_mps",     "v_mps",
+    "r_radps",        "thrust_n", "rudder_rad", "drift_x_m",        "drift_y_m", "goal_stamp_s",
+    "has_goal",       "goal_x_m", "goal_y_m",   "goal_tolerance_m", "reached_s", "collided_s",
+    "min_clearance_m"};
+constexpr std::size_t kFields = std::size(kKeys), kFirstOptional = kFields - 3;
+using Values = std::array<std::optional<double>, kFields>;
 
-template <class M>
-Field plain(const char* key, M member) {
-  return {key, [member](const VehicleCheckpoint& c) { return std::optional<double>(member(c)); },
-          [member](VehicleCheckpoint& c, std::optional<double> v) { member(c) = *v; }};
+Values values_of(const VehicleCheckpoint& c) {
+  const auto& t = c.truth;
+  const auto& j = c.judge;
+  return {c.sim_s,
+          t.x_m,
+          t.y_m,
+          t.psi_rad,
+          t.u_mps,
+          t.v_mps,
+          t.r_radps,
+          t.thrust_n,
+          t.rudder_rad,
+          c.drift_x_m,
+          c.drift_y_m,
+          c.goal_stamp_s,
+          j.has_goal ? 1.0 : 0.0,
+          j.goal.x(),
+          j.goal.y(),
+          j.tolerance_m,
+          j.reached_s,
+          j.collided_s,
+          j.min_clearance_m};
 }
 
-const std::vector<Field>& fields() {
-  using C = VehicleCheckpoint;
-  static const std::vector<Field> f = {
-      plain(
-          "sim_s", [](auto& c) -> auto& { return c.sim_s; }),
-      plain(
-          "x_m", [](auto& c) -> auto& { return c.truth.x_m; }),
-      plain(
-          "y_m", [](auto& c) -> auto& { return c.truth.y_m; }),
-      plain(
-          "psi_rad", [](auto& c) -> auto& { return c.truth.psi_rad; }),
-      plain(
-          "u_mps", [](auto& c) -> auto& { return c.truth.u_mps; }),
-      plain(
-          "v_mps", [](auto& c) -> auto& { return c.truth.v_mps; }),
-      plain(
-          "r_radps", [](auto& c) -> auto& { return c.truth.r_radps; }),
-      plain(
-          "thrust_n", [](auto& c) -> auto& { return c.truth.thrust_n; }),
-      plain(
-          "rudder_rad", [](auto& c) -> auto& { return c.truth.rudder_rad; }),
-      plain(
-          "drift_x_m", [](auto& c) -> auto& { return c.drift_x_m; }),
-      plain(
-          "drift_y_m", [](auto& c) -> auto& { return c.drift_y_m; }),
-      plain(
-          "goal_stamp_s", [](auto& c) -> auto& { return c.goal_stamp_s; }),
-      {"has_goal", [](const C& c) { return std::optional<double>(c.judge.has_goal ? 1 : 0); },
-       [](C& c, std::optional<double> v) { c.judge.has_goal = *v != 0; }},
-      {"goal_x_m", [](const C& c) { return std::optional<double>(c.judge.goal.x()); },
-       [](C& c, std::optional<double> v) { c.judge.goal.x(*v); }},
-      {"goal_y_m", [](const C& c) { return std::optional<double>(c.judge.goal.y()); },
-       [](C& c, std::optional<double> v) { c.judge.goal.y(*v); }},
-      plain(
-          "goal_tolerance_m", [](auto& c) -> auto& { return c.judge.tolerance_m; }),
-      {"reached_s", [](const C& c) { return c.judge.reached_s; },
-       [](C& c, std::optional<double> v) { c.judge.reached_s = v; }, true},
-      {"collided_s", [](const C& c) { return c.judge.collided_s; },
-       [](C& c, std::optional<double> v) { c.judge.collided_s = v; }, true},
-      {"min_clearance_m", [](const C& c) { return c.judge.min_clearance_m; },
-       [](C& c, std::optional<double> v) { c.judge.min_clearance_m = v; }, true},
-  };
-  return f;
+// Every non-optional value is present (the parser checked).
+VehicleCheckpoint checkpoint_of(const Values& v) {
+  VehicleCheckpoint c;
+  auto& t = c.truth;
+  auto& j = c.judge;
+  double* plain[] = {&c.sim_s,      &t.x_m,       &t.y_m,       &t.psi_rad,
+                     &t.u_mps,      &t.v_mps,     &t.r_radps,   &t.thrust_n,
+                     &t.rudder_rad, &c.drift_x_m, &c.drift_y_m, &c.goal_stamp_s};
+  for (std::size_t i = 0; i < std::size(plain); ++i) *plain[i] = *v[i];
+  j.has_goal = *v[12] != 0;
+  j.goal = geometry::Point(*v[13], *v[14]);
+  j.tolerance_m = *v[15];
+  j.reached_s = v[16];
+  j.collided_s = v[17];
+  j.min_clearance_m = v[18];
+  return c;
 }
 
 }  // namespace
@@ -82,15 +73,15 @@ const std::vector<Field>& fields() {
 std::string checkpoint_text(const VehicleCheckpoint& c) {
   std::string out(kHeader);
   out += '\n';
+  const Values v = values_of(c);
   char b[64];
-  for (const auto& f : fields()) {
-    const auto v = f.get(c);
-    if (v) {
-      std::snprintf(b, sizeof b, "%.17g", *v);
+  for (std::size_t i = 0; i < kFields; ++i) {
+    if (v[i]) {
+      std::snprintf(b, sizeof b, "%.17g", *v[i]);
     } else {
       std::snprintf(b, sizeof b, "none");
     }
-    out += std::string(f.key) + " " + b + "\n";
+    out += std::string(kKeys[i]) + " " + b + "\n";
   }
   return out;
 }
@@ -99,10 +90,8 @@ VehicleCheckpoint parse_checkpoint(std::string_view text, const std::string& pat
   auto fail = [&](int line, const std::string& what) {
     throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
   };
-  std::map<std::string, const Field*> by_key;
-  for (const auto& f : fields()) by_key[f.key] = &f;
-  std::map<std::string, int> seen;
-  VehicleCheckpoint c;
+  Values values;
+  std::array<int, kFields> seen_on{};  // the line of each key; 0: not yet
   std::istringstream in{std::string(text)};
   std::string line;
   int n = 0;
@@ -116,15 +105,15 @@ VehicleCheckpoint parse_checkpoint(std::string_view text, const std::string& pat
     if (line.empty()) continue;
     const auto space = line.find(' ');
     const std::string key = line.substr(0, space);
-    const auto it = by_key.find(key);
-    if (it == by_key.end()) fail(n, "unknown key '" + key + "'");
-    if (seen.count(key))
-      fail(n, key + ": given twice (first on line " + std::to_string(seen[key]) + ")");
-    seen[key] = n;
+    const auto at = std::find(std::begin(kKeys), std::end(kKeys), key);
+    if (at == std::end(kKeys)) fail(n, "unknown key '" + key + "'");
+    const auto i = static_cast<std::size_t>(at - std::begin(kKeys));
+    if (seen_on[i] != 0)
+      fail(n, key + ": given twice (first on line " + std::to_string(seen_on[i]) + ")");
+    seen_on[i] = n;
     const std::string value = space == std::string::npos ? "" : line.substr(space + 1);
     if (value == "none") {
-      if (!it->second->optional) fail(n, key + ": expected a finite number, got 'none'");
-      it->second->set(c, std::nullopt);
+      if (i < kFirstOptional) fail(n, key + ": expected a finite number, got 'none'");
       continue;
     }
     double v = 0;
@@ -133,13 +122,13 @@ VehicleCheckpoint parse_checkpoint(std::string_view text, const std::string& pat
         !std::isfinite(v)) {
       fail(n, key + ": expected a finite number, got '" + value + "'");
     }
-    it->second->set(c, v);
+    values[i] = v;
   }
   if (n == 0) fail(1, "empty file");
-  for (const auto& f : fields()) {
-    if (!seen.count(f.key)) fail(n, std::string("missing key '") + f.key + "'");
+  for (std::size_t i = 0; i < kFields; ++i) {
+    if (seen_on[i] == 0) fail(n, std::string("missing key '") + kKeys[i] + "'");
   }
-  return c;
+  return checkpoint_of(values);
 }
 
 void save_checkpoint(const std::string& path, const VehicleCheckpoint& c) {
