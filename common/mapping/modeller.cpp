@@ -98,11 +98,13 @@ std::vector<std::vector<std::array<int, 2>>> trace(const std::vector<std::uint8_
 
 struct Modeller::Grid {
   struct Cell {
-    std::uint16_t hits = 0, misses = 0;
+    double log_odds = 0;
     bool confirmed = false;
     std::uint64_t hit_frame = 0;
     double last_hit_s = 0;
-    std::uint32_t id = 0;  // the cluster it was labelled into (confirmed cells)
+    double updated_s = 0;           // log_odds decayed to this time
+    std::uint32_t faded_round = 0;  // the confirmed list's round that last visited it
+    std::uint32_t id = 0;           // the cluster it was labelled into (confirmed cells)
     std::uint64_t confirmed_frame = 0;
   };
   // Cells are also filed by tile of 2^kTileBits cells a side, so a frame visits only the tiles
@@ -137,6 +139,10 @@ struct Modeller::Grid {
   std::unordered_map<std::int64_t, Cell> cells;
   std::unordered_map<std::int64_t, std::vector<std::int64_t>> tiles;
   std::unordered_set<std::int64_t> unconfirmed;  // only these age out
+  // Confirmed cells, visited a slice per frame so that cells out of sight fade too.
+  std::vector<std::int64_t> confirmed_list;
+  std::size_t fade_cursor = 0;
+  std::uint32_t fade_round = 1;
   std::uint64_t frame = 0;
   // Since the last labelling: cells confirmed, and clusters that lost a confirmed cell.
   std::vector<std::int64_t> dirty;
@@ -184,9 +190,13 @@ bool Modeller::seen_through(const SonarScan& scan, const Pose& pose, const Point
   const auto rel = static_cast<float>(wrap(std::atan2(dy, dx) - pose.psi_rad));
   if (rel < angles[0] || rel > angles[nb - 1]) return false;
   const int b = static_cast<int>(std::lower_bound(angles, angles + nb, rel) - angles);
-  const double c = p_.cell_m;
-  for (int k : {b - 1, b, b + 1}) {
-    if (!(first_range_[static_cast<std::size_t>(std::clamp(k, 0, nb - 1))] > r + c)) return false;
+  const double sigma2 = 2.0 * p_.position_sigma_m;
+  const double spacing = scan.fov_rad / nb;
+  const int w =
+      1 + (sigma2 > 0.0 ? static_cast<int>(std::ceil(std::atan2(sigma2, r) / spacing)) : 0);
+  const double beyond = r + p_.cell_m + sigma2;
+  for (int k = std::max(0, b - w); k <= std::min(nb - 1, b + w); ++k) {
+    if (!(shadow_[static_cast<std::size_t>(k)] > beyond)) return false;
   }
   return true;
 }
@@ -205,9 +215,31 @@ bool Modeller::near_known(const Point& p) const {
 
 void Modeller::detect(const SonarScan& s, const Pose& pose) {
   detections_.clear();
-  first_range_.assign(static_cast<std::size_t>(s.beams), kInf);
+  detection_beams_.clear();
+  detection_ranges_.clear();
   const auto nr = static_cast<std::size_t>(s.bins);
   const bool cfar = p_.detector == "cfar";
+  // The detector's false-alarm rate per bin in Rayleigh noise. CA-CFAR on amplitude: the
+  // threshold is `scale` x the mean of 2 N training bins, about a power ratio T = scale^2
+  // pi / 4 over the noise power, and P_fa = (1 + T / 2N)^-2N whatever the noise level. The
+  // threshold: P_fa = exp(-threshold^2 / 2 sigma^2), sigma from the frame's median amplitude
+  // (most bins hold noise only; the Rayleigh median is sigma sqrt(2 ln 2)).
+  if (cfar) {
+    const double n = 2.0 * p_.cfar_training_bins;
+    const double ratio = p_.cfar_scale * p_.cfar_scale * std::numbers::pi / 4.0;
+    false_alarm_bin_ = std::pow(1.0 + ratio / n, -n);
+  } else {
+    std::array<std::size_t, 256> histogram{};
+    const std::size_t total = nr * static_cast<std::size_t>(s.beams);
+    for (std::size_t i = 0; i < total; ++i) ++histogram[s.intensity[i]];
+    std::size_t below = 0;
+    int median = 0;
+    while (median < 255 && (below += histogram[static_cast<std::size_t>(median)]) < total / 2)
+      ++median;
+    const double sigma = std::max(0.5, median + 0.5) / std::sqrt(2.0 * std::numbers::ln2);
+    false_alarm_bin_ = std::exp(-p_.threshold * p_.threshold / (2.0 * sigma * sigma));
+  }
+  false_alarm_bin_ = std::max(false_alarm_bin_, p_.false_alarm_floor);
   std::vector<double> prefix(nr + 1);
   for (int b = 0; b < s.beams; ++b) {
     const std::uint8_t* row = s.intensity + static_cast<std::size_t>(b) * nr;
@@ -242,13 +274,25 @@ void Modeller::detect(const SonarScan& s, const Pose& pose) {
       }
       if (hit && !in_echo) {
         const double r = s.range_min_m + (static_cast<double>(i) + 0.5) * s.range_resolution_m;
-        if (!std::isfinite(first_range_[static_cast<std::size_t>(b)]))
-          first_range_[static_cast<std::size_t>(b)] = r;
         detections_.emplace_back(pose.x_m + r * cb, pose.y_m + r * sb);
+        detection_beams_.push_back(b);
+        detection_ranges_.push_back(r);
       }
       in_echo = hit;
     }
   }
+}
+
+Modeller::Evidence Modeller::evidence_at(const SonarScan& scan, double r) const {
+  // The cell spans c / dr range bins and, at range r, c / (r dtheta) beams (at least one of
+  // each); a false alarm in any of them is a false hit of the cell.
+  const double c = p_.cell_m;
+  const double bins = std::max(1.0, c / scan.range_resolution_m);
+  const double beams = std::max(1.0, c / (std::max(r, c) * scan.fov_rad / scan.beams));
+  const double p_fa = -std::expm1(bins * beams * std::log1p(-false_alarm_bin_));
+  const double p_d = p_.detection_probability;
+  return {std::clamp(std::log(p_d / p_fa), 0.0, 1.0),
+          std::min(0.0, std::log((1.0 - p_d) / (1.0 - p_fa)))};
 }
 
 UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) {
@@ -260,31 +304,109 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
   const double c = p_.cell_m;
   bool changed = false;
 
-  // Hits: one per cell per frame. Echoes from an obstacle on the prior map belong to it.
-  std::vector<std::int64_t> hit;
-  for (const auto& d : detections_) {
+  // Evidence fades toward "unknown" with the half-life (applied when a cell is next touched).
+  const auto fade = [&](Grid::Cell& cell) {
+    if (t > cell.updated_s) {
+      cell.log_odds *= std::exp2(-(t - cell.updated_s) / p_.evidence_half_life_s);
+      cell.updated_s = t;
+    }
+  };
+  const auto cell_of = [&](const Point& q) {
+    return key_of(static_cast<std::int32_t>(std::floor(q.x() / c)),
+                  static_cast<std::int32_t>(std::floor(q.y() / c)));
+  };
+  const double top = 2.0 * p_.confirm_log_odds;  // saturation
+
+  // Shadows: a beam is blind beyond its first echo in a cell already believed occupied (half
+  // the evidence of a confirmation).
+  // Echoes in cells with no such belief (noise, a false return, an obstacle's first frame)
+  // do not stop the beam's pass-through evidence.
+  shadow_.assign(static_cast<std::size_t>(scan.beams), kInf);
+  const double credible = p_.confirm_log_odds / 2.0;
+  for (std::size_t i = 0; i < detections_.size(); ++i) {
+    auto& sh = shadow_[static_cast<std::size_t>(detection_beams_[i])];
+    if (detection_ranges_[i] >= sh) continue;
+    Grid::Cell* cell = g.find(cell_of(detections_[i]));
+    if (cell && (cell->confirmed || cell->log_odds >= credible)) sh = detection_ranges_[i];
+  }
+
+  // Hits: the strongest per cell per frame. With a stated position error a hit lands, with a
+  // Gaussian weight, in every cell within two sigma of where it was seen. Echoes from an
+  // obstacle on the prior map belong to it.
+  const double sigma = p_.position_sigma_m;
+  const int spread = sigma > 0.0 ? static_cast<int>(std::ceil(2.0 * sigma / c)) : 0;
+  // The nearest echoes of neighbouring beams closer than bridge_m are one surface: the cells
+  // between them are hit too (a wall at grazing incidence is hit a beam spacing apart, which
+  // at 60 m and 10 deg is 2 m).
+  std::vector<std::pair<Point, double>> points;  // world point, range
+  std::vector<std::size_t> nearest(static_cast<std::size_t>(scan.beams), detections_.size());
+  for (std::size_t i = 0; i < detections_.size(); ++i) {
+    points.emplace_back(detections_[i], detection_ranges_[i]);
+    auto& n = nearest[static_cast<std::size_t>(detection_beams_[i])];
+    if (n == detections_.size() || detection_ranges_[i] < detection_ranges_[n]) n = i;
+  }
+  for (std::size_t b = 0; p_.bridge_m > 0.0 && b + 1 < nearest.size(); ++b) {
+    const std::size_t i = nearest[b], j = nearest[b + 1];
+    if (i == detections_.size() || j == detections_.size()) continue;
+    const Point &a = detections_[i], &e = detections_[j];
+    const double gap = bg::distance(a, e);
+    if (gap > p_.bridge_m) continue;
+    const int steps = static_cast<int>(gap / (0.5 * c));
+    for (int k = 1; k < steps; ++k) {
+      const double f = static_cast<double>(k) / steps;
+      points.emplace_back(Point(a.x() + f * (e.x() - a.x()), a.y() + f * (e.y() - a.y())),
+                          detection_ranges_[i] + f * (detection_ranges_[j] - detection_ranges_[i]));
+    }
+  }
+  std::unordered_map<std::int64_t, double> frame_hits;
+  std::vector<std::int64_t> hit;  // the cells the echoes fell in
+  for (const auto& [d, range] : points) {
     if (near_known(d)) continue;
-    const auto ix = static_cast<std::int32_t>(std::floor(d.x() / c));
-    const auto iy = static_cast<std::int32_t>(std::floor(d.y() / c));
-    const std::int64_t k = key_of(ix, iy);
+    const double l = evidence_at(scan, range).hit;
+    const std::int64_t centre = cell_of(d);
+    hit.push_back(centre);
+    for (int ddx = -spread; ddx <= spread; ++ddx) {
+      for (int ddy = -spread; ddy <= spread; ++ddy) {
+        const std::int64_t k = key_of(kx(centre) + ddx, ky(centre) + ddy);
+        double wl = l;
+        if (spread > 0) {
+          const double ex = (kx(k) + 0.5) * c - d.x(), ey = (ky(k) + 0.5) * c - d.y();
+          const double d2 = ex * ex + ey * ey;
+          if (d2 > 4.0 * sigma * sigma + c * c) continue;
+          wl = l * std::exp(-d2 / (2.0 * sigma * sigma));
+        }
+        double& best = frame_hits[k];
+        best = std::max(best, wl);
+      }
+    }
+  }
+  for (const auto& [k, l] : frame_hits) {
+    if (l <= 0.0) continue;
     auto& cell = g.at(k);
-    if (cell.hit_frame == g.frame) continue;
+    fade(cell);
     cell.hit_frame = g.frame;
-    hit.push_back(k);
-    if (cell.hits < 60000) ++cell.hits;
+    cell.log_odds = std::min(cell.log_odds + l, top);
     cell.last_hit_s = t;
-    if (!cell.confirmed && cell.hits >= p_.confirm_hits) {
+    if (!cell.confirmed && cell.log_odds >= p_.confirm_log_odds) {
       cell.confirmed = true;
       cell.confirmed_frame = g.frame;
       g.unconfirmed.erase(k);
+      g.confirmed_list.push_back(k);
       g.dirty.push_back(k);
       changed = true;
     }
   }
+  std::sort(hit.begin(), hit.end());
+  hit.erase(std::unique(hit.begin(), hit.end()), hit.end());
 
-  // Misses: cells under the footprint that this frame's beams (and their neighbours) saw
-  // through, found by tile; cells seen through more often than hit go.
+  // Pass-through: cells under the footprint, not hit, that this frame's beams saw through,
+  // found by tile. Unconfirmed cells with no belief left go, confirmed ones below the
+  // release level.
   std::vector<std::int64_t> gone;
+  const auto going = [&](std::int64_t k, const Grid::Cell& cell) {
+    if (cell.confirmed ? cell.log_odds < p_.release_log_odds : cell.log_odds <= 0.0)
+      gone.push_back(k);
+  };
   const double r = scan.range_max_m + c;
   double x0 = pose.x_m, x1 = pose.x_m, y0 = pose.y_m, y1 = pose.y_m;
   for (int i = 0; i <= 16; ++i) {
@@ -305,18 +427,39 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
       if (tile == g.tiles.end()) continue;
       for (std::int64_t k : tile->second) {
         auto& cell = g.cells.at(k);
+        if (cell.hit_frame == g.frame) continue;
         const Point centre((kx(k) + 0.5) * c, (ky(k) + 0.5) * c);
-        if (cell.hit_frame != g.frame && cell.misses < 60000 &&
-            seen_through(scan, pose, centre, scan.range_max_m - c)) {
-          ++cell.misses;
-        }
-        if (cell.misses >= p_.clear_misses && cell.misses > cell.hits) gone.push_back(k);
+        if (!seen_through(scan, pose, centre, scan.range_max_m - c)) continue;
+        fade(cell);
+        const double range = std::hypot(centre.x() - pose.x_m, centre.y() - pose.y_m);
+        cell.log_odds = std::max(cell.log_odds + evidence_at(scan, range).miss, -top);
+        going(k, cell);
       }
     }
   }
-  // Unconfirmed cells not hit for a while age out.
+  // Unconfirmed cells not hit for a while age out; a slice of the confirmed ones fades, so
+  // that every confirmed cell is looked at about every 10 s whatever the map's size.
   for (std::int64_t k : g.unconfirmed) {
     if (t - g.cells.at(k).last_hit_s > p_.age_out_s) gone.push_back(k);
+  }
+  auto& list = g.confirmed_list;
+  const std::size_t slice = std::max<std::size_t>(64, list.size() / 150);
+  for (std::size_t n = 0; n < slice && !list.empty(); ++n) {
+    if (g.fade_cursor >= list.size()) {
+      g.fade_cursor = 0;
+      ++g.fade_round;
+    }
+    const std::int64_t k = list[g.fade_cursor];
+    Grid::Cell* cell = g.find(k);
+    if (!cell || !cell->confirmed || cell->faded_round == g.fade_round) {
+      list[g.fade_cursor] = list.back();  // erased since, or listed twice: drop the entry
+      list.pop_back();
+      continue;
+    }
+    cell->faded_round = g.fade_round;
+    fade(*cell);
+    going(k, *cell);
+    ++g.fade_cursor;
   }
   for (std::int64_t k : gone) {
     const Grid::Cell* cell = g.find(k);
@@ -354,6 +497,12 @@ std::vector<std::vector<std::int64_t>> Modeller::clusters_from(
   const int L = p_.link_cells;
   std::vector<std::vector<std::int64_t>> out;
   std::unordered_set<std::int64_t> done;
+  // Cells with half the evidence of a confirmation join the obstacles they touch: a wall
+  // seen at grazing incidence, confirmed in stretches, stays one outline.
+  const double support = p_.confirm_log_odds / 2.0;
+  const auto member = [&](const Grid::Cell* cell) {
+    return cell && (cell->confirmed || cell->log_odds >= support);
+  };
   for (std::int64_t seed : seeds) {
     const Grid::Cell* s = g.find(seed);
     if (!s || !s->confirmed || !done.insert(seed).second) continue;
@@ -364,7 +513,7 @@ std::vector<std::vector<std::int64_t>> Modeller::clusters_from(
         for (int ddy = -L; ddy <= L; ++ddy) {
           const std::int64_t k = key_of(x + ddx, y + ddy);
           const Grid::Cell* cell = g.find(k);
-          if (!cell || !cell->confirmed || !done.insert(k).second) continue;
+          if (!member(cell) || !done.insert(k).second) continue;
           cluster.push_back(k);
         }
       }

@@ -2,10 +2,16 @@
 // The obstacle modeller (paper, section II: "dot areas" modelled as polygons, grown by d_c
 // into C-obstacles, Figs. 1-2) as a pure library: update(scan, pose, t) -> map.
 //
-//   detection   threshold or CA-CFAR along each beam -> echoes (range, beam)
-//   evidence    a sparse world grid of cells: hits from echoes; misses for cells the beams
-//               (and both neighbours) saw through; confirmed after k hits; unconfirmed cells
-//               age out, cells seen through more often than hit are cleared
+//   detection   CA-CFAR (default) or a threshold along each beam -> echoes (range, beam)
+//   evidence    a sparse world grid of log-odds: a detection adds log(P_d / P_fa), from the
+//               detector's false-alarm rate (CFAR's from its window, the threshold's from the
+//               frame's noise level) over the bins and beams of the cell; a cell the beams
+//               saw through adds log((1 - P_d) / (1 - P_fa)). A beam is seen through up to
+//               its first echo in a cell already believed occupied: noise does not shadow.
+//               With a stated position error a hit is spread over the cells it could be in,
+//               and a cell counts as seen through only if every beam within that error did.
+//               Evidence fades with a half-life; a cell is an obstacle from confirm_log_odds
+//               until it falls below release_log_odds
 //   polygons    connected confirmed cells (gaps up to `link_cells` bridged by a closing,
 //               diagonal steps filled), traced into rectilinear outlines (concave shapes and
 //               one-sided walls stay thin; every piece kept) and simplified; a compact cluster
@@ -31,20 +37,28 @@
 namespace taut::mapping {
 
 struct ModellerParams {
-  std::string detector = "threshold";  // "threshold" | "cfar"
-  double threshold = 50.0;             // amplitude for "threshold"
-  double cfar_scale = 5.0;             // detection when amplitude > scale x training mean
-  int cfar_training_bins = 8;          // each side
-  int cfar_guard_bins = 2;             // each side
-  double cell_m = 0.5;                 // evidence grid resolution
-  int confirm_hits = 3;                // hits before a cell is trusted
-  int clear_misses = 3;                // cells seen through this often, and more than hit, go
-  double age_out_s = 4.0;              // unconfirmed cells not hit for this long go
-  int link_cells = 2;                  // cells this close (Chebyshev) belong to one obstacle
-  double simplify_m = 0.4;             // outline simplification tolerance
-  int max_vertices = 48;               // per obstacle outline
-  double clearance_m = 5.0;            // d_c
-  int points_per_circle = 16;          // round joins of the growth
+  std::string detector = "cfar";  // "cfar" | "threshold"
+  double threshold = 50.0;        // amplitude for "threshold"
+  double cfar_scale = 5.0;        // detection when amplitude > scale x training mean
+  int cfar_training_bins = 8;     // each side
+  int cfar_guard_bins = 2;        // each side
+  double cell_m = 0.5;            // evidence grid resolution
+  // The sensor model: a frame's detection in a cell adds log(P_d / P_fa) to its log-odds
+  // (at most 1), a beam that saw through it adds log((1 - P_d) / (1 - P_fa)); P_fa is the
+  // detector's false-alarm rate over the cell's range bins and beams.
+  double detection_probability = 0.5;   // P_d: an obstacle in a cell is detected in a frame
+  double false_alarm_floor = 1e-4;      // least P_fa per range bin (false returns, clutter)
+  double confirm_log_odds = 2.5;        // an obstacle from this log-odds up (3 clean hits)...
+  double release_log_odds = 0.5;        // ...until it falls below this
+  double evidence_half_life_s = 120.0;  // log-odds decay toward "unknown"
+  double age_out_s = 4.0;               // unconfirmed cells not hit for this long go
+  double position_sigma_m = 0.0;        // the navigation's stated 1-sigma position error
+  double bridge_m = 3.0;                // nearest echoes of neighbouring beams: one surface
+  int link_cells = 2;                   // cells this close (Chebyshev) belong to one obstacle
+  double simplify_m = 0.4;              // outline simplification tolerance
+  int max_vertices = 48;                // per obstacle outline
+  double clearance_m = 5.0;             // d_c
+  int points_per_circle = 16;           // round joins of the growth
   double known_area_simplify_m = 1.0;
   double known_area_min_move_m = 1.0;    // add a footprint after this much motion...
   double known_area_min_turn_deg = 3.0;  // ...or this much turn
@@ -58,10 +72,24 @@ struct ModellerParams {
     v.integer("cfar_training_bins", cfar_training_bins, 1, 64, "CFAR training bins each side");
     v.integer("cfar_guard_bins", cfar_guard_bins, 0, 16, "CFAR guard bins each side");
     v.number("cell_m", cell_m, 0.1, 5.0, "evidence grid cell size [m]");
-    v.integer("confirm_hits", confirm_hits, 1, 100, "hits before a cell is trusted");
-    v.integer("clear_misses", clear_misses, 1, 100,
-              "a cell seen through this often (and more often than hit) is cleared");
+    v.number("detection_probability", detection_probability, 0.01, 0.99,
+             "P_d: probability that an obstacle in a cell is detected in a frame");
+    v.number("false_alarm_floor", false_alarm_floor, 1e-9, 0.5,
+             "least false-alarm probability per range bin the sensor model assumes (false "
+             "returns, clutter)");
+    v.number("confirm_log_odds", confirm_log_odds, 0.1, 50.0,
+             "a cell is an obstacle from this log-odds up (a clean hit adds at most 1)");
+    v.number("release_log_odds", release_log_odds, 0.0, 50.0,
+             "an obstacle cell is cleared when its log-odds falls below this");
+    v.number("evidence_half_life_s", evidence_half_life_s, 1.0, 1e6,
+             "half-life of a cell's evidence: cells not seen again fade [s]");
     v.number("age_out_s", age_out_s, 0.1, 600.0, "unconfirmed cells not hit for this long go [s]");
+    v.number("position_sigma_m", position_sigma_m, 0.0, 10.0,
+             "the navigation's stated 1-sigma position error per axis: a hit is spread over "
+             "the cells it could be in, and a cell is seen through only clear of it [m]");
+    v.number("bridge_m", bridge_m, 0.0, 20.0,
+             "the nearest echoes of neighbouring beams this close are one surface: the cells "
+             "between them are hit too (0: off) [m]");
     v.integer("link_cells", link_cells, 1, 10, "cells this close belong to one obstacle");
     v.number("simplify_m", simplify_m, 0.0, 5.0, "outline simplification tolerance [m]");
     v.integer("max_vertices", max_vertices, 4, 1000, "vertex bound per obstacle outline");
@@ -140,8 +168,9 @@ class Modeller {
   struct Grid;
   void detect(const SonarScan& scan, const Pose& pose);
   bool near_known(const geometry::Point& p) const;
-  // This frame's beam through q and both neighbours saw past it (first echo beyond q by a
-  // cell), with q between the near edge and `far_limit_m`.
+  // This frame's beams through q (the beam, both neighbours, and every beam within the
+  // stated position error) saw past it: no credible echo before q plus a cell and that
+  // error; q between the near edge and `far_limit_m`.
   bool seen_through(const SonarScan& scan, const Pose& pose, const geometry::Point& q,
                     double far_limit_m) const;
   void rebuild_obstacles(const SonarScan& scan, const Pose& pose, double t);
@@ -164,7 +193,16 @@ class Modeller {
   std::vector<ModelledObstacle> known_;
   std::vector<geometry::Box> known_boxes_;  // grown by one cell
   std::vector<geometry::Point> detections_;
-  std::vector<double> first_range_;  // per beam, first detection range (+inf none)
+  // Log-odds of a hit and of a pass-through at range r, this frame's detector.
+  struct Evidence {
+    double hit, miss;
+  };
+  Evidence evidence_at(const SonarScan& scan, double r_m) const;
+
+  std::vector<int> detection_beams_;  // per detection, its beam
+  std::vector<double> detection_ranges_;
+  std::vector<double> shadow_;  // per beam, first credible echo range (+inf none)
+  double false_alarm_bin_ = 0;  // this frame's detector, per range bin
   std::uint32_t next_id_ = 1;
   bool have_footprint_pose_ = false;
   Pose footprint_pose_;

@@ -1,0 +1,94 @@
+// The modeller's evidence grid in harsher water (issue 22): sonar noise x2 and x4 in open
+// water, a thin wall's end under 1 m of navigation noise, and a wall seen edge-on.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "common/geometry/geometry.hpp"
+#include "tests/support/sonar_sim.hpp"
+
+namespace taut {
+namespace {
+namespace bg = boost::geometry;
+using geometry::Point;
+
+scenario::Scenario scene(const std::string& obstacles) {
+  return scenario::load_scenario_text(R"(name: test
+description: "a test scene"
+start_m: [0, 0]
+start_heading_deg: 0
+goal_m: [300, 0]
+obstacles:)" + obstacles + "\n");
+}
+
+double modelled_area(const mapping::Map& m) {
+  double a = 0;
+  for (const auto& o : m.obstacles) a += bg::area(o.shape);
+  return a;
+}
+
+// Rayleigh noise twice and four times the shipped sigma (8), 60 s of open water: what the
+// modeller calls an obstacle stays under 0.5 % of what it has seen.
+TEST(EvidenceGrid, SonarNoiseInOpenWaterDecaysInsteadOfAccumulating) {
+  for (const double factor : {2.0, 4.0}) {
+    test::Survey s;
+    s.sonar.noise_sigma = 8.0 * factor;
+    const auto r = test::fly_survey(scene(" []"), {{0, 0}, {90, 0}}, s);  // 60 s at 1.5 m/s
+    double seen = 0;
+    for (const auto& piece : r.map.known_area) seen += bg::area(piece);
+    const double false_area = modelled_area(r.map);
+    std::printf(
+        "[ measure ] noise x%.0f, %d frames: %zu obstacles, %.1f m2 of %.0f m2 seen "
+        "(%.3f %%)\n",
+        factor, r.frames, r.map.obstacles.size(), false_area, seen, 100.0 * false_area / seen);
+    ASSERT_GE(r.frames, 899);
+    ASSERT_GT(seen, 10000.0);
+    EXPECT_LT(false_area, 0.005 * seen) << "noise x" << factor;
+  }
+}
+
+// A 0.4 m wall lying on the track, seen end-on through 1 m of white navigation noise: the
+// hits of its end spread over several cells; the end must still be confirmed, well before
+// the vehicle is at the clearance.
+TEST(EvidenceGrid, AThinWallsEndIsConfirmedUnderOneMetreOfNavigationNoise) {
+  const auto sc = scene(R"(
+  - name: wall
+    points_m: [[60, -0.2], [160, -0.2], [160, 0.2], [60, 0.2]]
+    known: false)");
+  test::Survey s;
+  s.nav_noise_m = 1.0;
+  s.modeller.position_sigma_m = 1.0;                          // the navigation's stated 1-sigma
+  const auto r = test::fly_survey(sc, {{0, 0}, {30, 0}}, s);  // stops 30 m short of the end
+  double nearest = 1e9;
+  for (const auto& o : r.map.obstacles)
+    nearest = std::min(nearest, bg::distance(Point(60, 0), o.shape));
+  std::printf(
+      "[ measure ] wall end under 1 m nav noise, %d frames: %zu obstacles, nearest "
+      "%.2f m from the end\n",
+      r.frames, r.map.obstacles.size(), nearest);
+  EXPECT_LT(nearest, 1.5) << "the wall's end was not confirmed";
+  // And nothing confirmed in the water in front of it.
+  for (const auto& o : r.map.obstacles) {
+    EXPECT_FALSE(bg::covered_by(Point(55, 0), o.shape));
+  }
+}
+
+// A 60 m wall parallel to the track, 12 m to starboard, seen at grazing incidence for 30
+// frames (2 s): one outline, not fragments.
+TEST(EvidenceGrid, AWallSeenEdgeOnYieldsOneOutline) {
+  const auto sc = scene(R"(
+  - name: wall
+    points_m: [[10, 12], [70, 12], [70, 12.4], [10, 12.4]]
+    known: false)");
+  test::Survey s;
+  const auto r = test::fly_survey(sc, {{0, 0}, {3.0, 0}}, s);  // 30 frames at 1.5 m/s, 15 Hz
+  std::printf("[ measure ] edge-on wall, %d frames: %s; %zu obstacles\n", r.frames,
+              mapping::to_string(r.eval).c_str(), r.map.obstacles.size());
+  ASSERT_EQ(r.frames, 30);
+  EXPECT_EQ(r.map.obstacles.size(), 1u);
+  EXPECT_GE(r.eval.covered_fraction, 0.8);
+}
+
+}  // namespace
+}  // namespace taut
