@@ -29,6 +29,7 @@ add_executable(taut_unit_tests
   unit/test_geometry.cpp
   unit/test_sonar_mapping.cpp
   unit/test_evidence_grid.cpp
+  unit/test_turns.cpp
   unit/test_planning.cpp
   unit/test_nodes.cpp
   unit/test_vehicle_checkpoint.cpp

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "common/planning/turns.hpp"
 #include "common/vehicle/remus_model.hpp"
 #include "components/planner/conversions.hpp"
 
@@ -128,6 +129,26 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
                         plan.status == planning::Status::kEscaping ||
                         plan.status == planning::Status::kWallFollowing;
     out.desired_speed_mps(moving ? goal_->desired_speed_mps() : 0.0);
+    std::string turn_note;
+    if (moving && params_.fly_turns) {
+      const auto& nav = state_->nav();
+      const auto& gv = state_->ground_velocity_mps();
+      const double course =
+          std::hypot(gv.x(), gv.y()) > 0.2 ? std::atan2(gv.y(), gv.x()) : nav.psi_rad();
+      planning::TurnLimits lim;
+      lim.turn_rate_max_radps = params_.turn_rate_max_deg_s * std::numbers::pi / 180.0;
+      lim.min_speed_mps = std::max(params_.turn_min_speed_mps, 1.5 * pr.c_v_mps);
+      lim.lag_s = params_.turn_lag_s;
+      lim.margin_m = params_.turn_margin_m;
+      lim.coast_length_m = params_.coast_length_m;
+      const vehicle::RemusModel model;
+      const double r_max = lim.turn_rate_max_radps;
+      lim.radius = [&](double u) { return vehicle::min_turning_radius(model, u, r_max); };
+      const planning::TurnCommand tc = planning::fly_turns(plan, pr, course, state_->u_mps(), lim);
+      out.desired_speed_mps(tc.speed_mps);
+      out.desired_heading_rad(tc.course_rad);
+      turn_note = tc.note;
+    }
     if (map_) out.map_version(map_->map_version());
     if (plan.status == planning::Status::kNoPath)
       ctx.set_counter(runtime::Counter::kNoPathCycles, ++no_path_);
@@ -135,6 +156,7 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
     if (!map_note.empty() && out.reason().empty()) out.reason(map_note);
     ctx.set_mode(std::string(planning::status_name(plan.status)) + (map_late ? " MAP_LATE" : ""));
     ctx.set_note("remark1", remark1_note_);
+    ctx.set_note("turns", turn_note);
   }
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.planning_time_s(took);

@@ -28,6 +28,11 @@ struct PlannerComponentParams {
   double capture_radius_m = 0.1;
   double wall_trigger_m = 150.0;
   double wall_progress_m = 10.0;
+  bool fly_turns = true;
+  double turn_min_speed_mps = 0.6;
+  double turn_lag_s = 1.5;
+  double turn_margin_m = 0.5;
+  double coast_length_m = 19.4;
 
   template <class V>
   void describe(V& v) {
@@ -56,6 +61,20 @@ struct PlannerComponentParams {
              "leashes (0: never, the paper's plain method) [m]");
     v.number("wall_progress_m", wall_progress_m, 0.1, 1000.0,
              "getting this much closer to the goal counts as progress [m]");
+    v.flag("fly_turns", fly_turns,
+           "slow down for the turns ahead so that each fits within the clearance at R = u / "
+           "r_max, slow before a reversal, and turn the long way when only that fits "
+           "(false: always the mission's speed, the paper's method)");
+    v.number("turn_min_speed_mps", turn_min_speed_mps, 0.1, 2.5,
+             "the slowest speed asked for a turn (rudder authority; at least 1.5 x the current) "
+             "[m/s]");
+    v.number("turn_lag_s", turn_lag_s, 0.0, 10.0,
+             "from a new heading to the full turn rate (the heading loop's lag) [s]");
+    v.number("turn_margin_m", turn_margin_m, 0.0, 10.0,
+             "how far a turn may reach into a C-obstacle (a share of the clearance's tolerance) "
+             "[m]");
+    v.number("coast_length_m", coast_length_m, 1.0, 1000.0,
+             "coasting, the speed falls by a factor e over this distance (m / X_u|u|) [m]");
   }
 };
 

@@ -15,12 +15,15 @@
 #include <thread>
 
 #include "common/analysis/run_plots.hpp"
+#include "common/config/config.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/planning/planner.hpp"
 #include "common/plot/figure.hpp"
 #include "common/runtime/status.hpp"
 #include "common/scenario/random_field.hpp"
 #include "common/util/stats.hpp"
+#include "common/util/text.hpp"
+#include "components/sonar/sonar_node.hpp"
 #include "tools/harness/simulation.hpp"
 
 namespace taut::harness {
@@ -36,7 +39,10 @@ scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double cl
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   scenario::Mission m;
   auto& p = m.params;
-  p.name = (family == BatchFamily::kWall ? "wall-" : "random-") + std::to_string(seed);
+  p.name = std::string(family == BatchFamily::kWall    ? "wall-"
+                       : family == BatchFamily::kWalls ? "walls-"
+                                                       : "random-") +
+           std::to_string(seed);
   p.speed_mps = 1.5;
   p.clearance_m = clearance_m;
   p.goal_tolerance_m = 5;
@@ -62,6 +68,58 @@ scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double cl
         --f.obstacles;  // too crowded for these sizes: one fewer
       }
     }
+  } else if (family == BatchFamily::kWalls) {
+    // Thin walls (0.4 m) and a bay, by seed: a channel 3 d_c wide along the way, a wall across
+    // it with a second one running on from its short end, or a bay open toward the start
+    // with the goal behind it. Each drawn a few degrees and metres off the neat layout.
+    p.current.speed_mps = 0.5 * unit(rng);
+    p.current.direction_deg = 360 * unit(rng);
+    p.timeout_s = 1500;
+    m.scenario.name = p.name;
+    m.scenario.start = geometry::Point(0, 0);
+    const double tilt = (unit(rng) - 0.5) * 10 * kDeg;  // the whole layout, +-5 deg
+    const double c = std::cos(tilt), sn = std::sin(tilt);
+    auto wall = [&](const std::string& name, double x0, double y0, double x1, double y1) {
+      // A 0.4 m strip from (x0, y0) to (x1, y1), turned by the tilt about the start.
+      const double len = std::hypot(x1 - x0, y1 - y0);
+      const double nx = -(y1 - y0) / len * 0.4, ny = (x1 - x0) / len * 0.4;
+      auto turn = [&](double x, double y) {
+        return std::array<double, 2>{c * x - sn * y, sn * x + c * y};
+      };
+      scenario::Obstacle o;
+      o.name = name;
+      o.shape = geometry::make_polygon(
+          {turn(x0, y0), turn(x1, y1), turn(x1 + nx, y1 + ny), turn(x0 + nx, y0 + ny)});
+      m.scenario.obstacles.push_back(o);
+    };
+    const double dc = clearance_m;
+    switch (seed % 3) {
+      case 0: {  // a channel of 3 d_c, the walls slightly converging
+        const double half = 1.5 * dc, squeeze = 2.0 * unit(rng);
+        wall("west wall", 80, -half, 280, -half + squeeze);
+        wall("east wall", 80, half, 280, half - squeeze);
+        m.scenario.goal = geometry::Point(340, 0);
+        break;
+      }
+      case 1: {  // a wall across the way, a second one on from its short end, toward the goal
+        const double short_end = 20 + 40 * unit(rng), long_end = 150 + 100 * unit(rng);
+        const double side = unit(rng) < 0.5 ? -1.0 : 1.0;
+        wall("cross wall", 120, -side * long_end, 120, side * short_end);
+        wall("run-on wall", 120, side * short_end, 240, side * (short_end + 10 * unit(rng)));
+        m.scenario.goal = geometry::Point(300, side * 20);
+        break;
+      }
+      default: {  // a bay 50-70 m wide, 50-70 m deep, open toward the start; the goal behind
+        const double half = 25 + 10 * unit(rng), depth = 50 + 20 * unit(rng), mouth = 90;
+        wall("bay back", mouth + depth, -half, mouth + depth, half);
+        wall("bay west side", mouth, -half, mouth + depth, -half);
+        wall("bay east side", mouth, half, mouth + depth, half);
+        m.scenario.goal = geometry::Point(mouth + depth + 60, 0);
+        break;
+      }
+    }
+    const double gx = m.scenario.goal.x(), gy = m.scenario.goal.y();
+    m.scenario.goal = geometry::Point(c * gx - sn * gy, sn * gx + c * gy);
   } else {
     // Fig. 5's family: a wall across the way 100 m ahead, one end short, the other long.
     const double short_end = 40 + 260 * unit(rng);   // 40..300 m
@@ -134,11 +192,54 @@ void histogram(const std::vector<double>& ratios, const std::string& title,
 }
 }  // namespace
 
+std::vector<double> parse_levels(const std::string& option, const std::string& text, double lo,
+                                 double hi) {
+  std::vector<double> out;
+  for (const std::string& item : util::split(text, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (item.empty() || used != item.size() || !std::isfinite(v) || v < lo || v > hi) {
+      char b[200];
+      std::snprintf(b, sizeof b,
+                    "%s: expected a comma-separated list of numbers in [%g, %g], got '%s'",
+                    option.c_str(), lo, hi, item.c_str());
+      throw std::invalid_argument(b);
+    }
+    out.push_back(v);
+  }
+  if (out.empty()) throw std::invalid_argument(option + ": expected at least one number");
+  return out;
+}
+
 int run_batch(const BatchOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   const bool wall = o.family == BatchFamily::kWall;
   const double clearance = o.clearance_m > 0 ? o.clearance_m : (wall ? 40.0 : 10.0);
+  // One sonar config per noise level, kept in the batch folder: a row is flown again with
+  // `taut sim --config sonar=DIR/sonar-noise-xF.yaml`.
+  std::vector<ConfigFiles> level_configs;
+  for (double f : o.noise_factors) {
+    ConfigFiles files = o.config_files;
+    if (f != 1.0) {
+      YAML::Node y = YAML::Load(config_base(
+          o.config_files, "sonar", config::example_yaml<components::SonarComponentParams>()));
+      y["sonar"]["noise_sigma"] = y["sonar"]["noise_sigma"].as<double>() * f;
+      char name[64];
+      std::snprintf(name, sizeof name, "/sonar-noise-x%g.yaml", f);
+      std::ofstream(o.out_dir + name) << y;
+      files["sonar"] = o.out_dir + name;
+    }
+    level_configs.push_back(files);
+  }
+  const std::size_t levels = o.noise_factors.size() * o.nav_noise_m.size();
+  const int tasks = o.count * static_cast<int>(levels);
   struct Row {
+    double noise = 1, nav_noise_m = 0, required_m = 0;
     std::uint32_t seed = 0;
     std::size_t obstacles = 0;
     double current_mps = 0, current_deg = 0;
@@ -149,7 +250,7 @@ int run_batch(const BatchOptions& o) {
     std::vector<double> planner_times;
     double wall_s = 0;
   };
-  std::vector<Row> rows(static_cast<std::size_t>(o.count));
+  std::vector<Row> rows(static_cast<std::size_t>(tasks));
   std::set<std::string> warnings;
   std::mutex warn_mutex;
   runtime::set_warning_sink([&](const std::string& w) {
@@ -163,20 +264,30 @@ int run_batch(const BatchOptions& o) {
     std::lock_guard lock(print_mutex);
     const int d = done.load();
     const int width = 40;
-    const int filled = o.count ? d * width / o.count : width;
+    const int filled = tasks ? d * width / tasks : width;
     if (tty) {
       std::printf("\r  [%s%s] %d/%d", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                  std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), d, o.count);
-    } else if (o.count < 10 || d % std::max(1, o.count / 10) == 0 || d == o.count) {
-      std::printf("  %d/%d missions\n", d, o.count);
+                  std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), d, tasks);
+    } else if (tasks < 10 || d % std::max(1, tasks / 10) == 0 || d == tasks) {
+      std::printf("  %d/%d missions\n", d, tasks);
     }
     std::fflush(stdout);
   };
   auto worker = [&] {
-    for (int i; (i = next++) < o.count;) {
+    for (int task; (task = next++) < tasks;) {
+      // Level-major: the whole batch at the first level, then at the next.
+      const auto level = static_cast<std::size_t>(task / o.count);
+      const int i = task % o.count;
+      const std::size_t noise_i = level / o.nav_noise_m.size();
+      const double nav = o.nav_noise_m[level % o.nav_noise_m.size()];
       const std::uint32_t seed = o.seed + static_cast<std::uint32_t>(i);
-      const scenario::Mission m = draw_mission(o.family, seed, clearance);
-      Row& r = rows[static_cast<std::size_t>(i)];
+      scenario::Mission m = draw_mission(o.family, seed, clearance);
+      m.params.navigation.position_noise_m = nav;
+      m.params.navigation.tolerance_m += 2.0 * nav;
+      Row& r = rows[static_cast<std::size_t>(task)];
+      r.noise = o.noise_factors[noise_i];
+      r.nav_noise_m = nav;
+      r.required_m = clearance - m.params.navigation.tolerance_m;
       r.seed = seed;
       r.obstacles = m.scenario.obstacles.size();
       r.current_mps = m.params.current.speed_mps;
@@ -184,11 +295,14 @@ int run_batch(const BatchOptions& o) {
       SimOptions so;
       so.seed = seed;
       so.record_pings = false;
-      so.config_files = o.config_files;
+      so.config_files = level_configs[noise_i];
       const SimResult sr = simulate(m, so);
       const RunSummary s = summarize_run(sr.data, m);
       if (o.plots) {
-        const std::string dir = o.out_dir + "/" + std::to_string(seed);
+        char level_dir[64];
+        std::snprintf(level_dir, sizeof level_dir, "/noise-x%g-nav-%gm/", r.noise, r.nav_noise_m);
+        const std::string dir =
+            o.out_dir + (levels > 1 ? std::string(level_dir) : "/") + std::to_string(seed);
         std::filesystem::create_directories(dir);
         std::ofstream(dir + "/scenario.yaml") << scenario::scenario_yaml(m.scenario);
         write_run_outputs(sr.data, m, dir, true);
@@ -214,60 +328,102 @@ int run_batch(const BatchOptions& o) {
   runtime::set_warning_sink(nullptr);
   if (tty) std::printf("\n");
 
-  // CSV, one row per mission.
+  // CSV, one row per mission and level.
   std::ofstream csv(o.out_dir + "/batch.csv");
-  csv << "seed,obstacles,current_mps,current_dir_deg,outcome,travel_time_s,optimal_time_s,"
-         "competitive_ratio,min_clearance_m,clearance_ok,path_length_m,planner_p99_s,wall_s\n";
-  std::vector<double> ratios, clearances, planner;
-  int success = 0, collisions = 0, timeouts = 0, too_close = 0;
-  for (const auto& r : rows) {
-    char b[512];
-    std::snprintf(b, sizeof b, "%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%d,%.2f,%.6f,%.2f\n",
-                  r.seed, r.obstacles, r.current_mps, r.current_deg, r.outcome.c_str(), r.travel_s,
-                  r.optimal_s, r.ratio, r.clearance_m, r.clearance_ok ? 1 : 0, r.length_m,
-                  r.planner_p99_s, r.wall_s);
-    csv << b;
-    // A mission that reached the goal closer to an obstacle than the clearance allows failed.
-    if (r.outcome == "goal_reached" && !r.clearance_ok) ++too_close;
-    if (r.outcome == "goal_reached" && r.clearance_ok) {
-      ++success;
-      ratios.push_back(r.ratio);
+  csv << "noise_factor,nav_noise_m,seed,obstacles,current_mps,current_dir_deg,outcome,"
+         "travel_time_s,optimal_time_s,competitive_ratio,min_clearance_m,required_clearance_m,"
+         "clearance_ok,path_length_m,planner_p99_s,wall_s\n";
+  struct Tally {
+    int missions = 0, success = 0, collisions = 0, timeouts = 0, too_close = 0;
+    double min_clearance_m = std::numeric_limits<double>::infinity(), required_m = 0;
+    void add(const Row& r) {
+      ++missions;
+      // A mission that came closer to an obstacle than the clearance allows failed, whether
+      // or not it reached the goal.
+      if (r.outcome == "collision") {
+        ++collisions;
+      } else if (!r.clearance_ok) {
+        ++too_close;
+      } else if (r.outcome == "goal_reached") {
+        ++success;
+      }
+      if (r.outcome == "timeout") ++timeouts;
+      min_clearance_m = std::min(min_clearance_m, r.clearance_m);
+      required_m = r.required_m;
     }
-    if (r.outcome == "collision") ++collisions;
-    if (r.outcome == "timeout") ++timeouts;
-    clearances.push_back(r.clearance_m);
+  };
+  Tally all;
+  std::vector<Tally> by_level(levels);
+  std::vector<double> ratios, planner;
+  for (std::size_t t = 0; t < rows.size(); ++t) {
+    const Row& r = rows[t];
+    char b[600];
+    std::snprintf(b, sizeof b,
+                  "%g,%g,%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%.3f,%d,%.2f,%.6f,%.2f\n", r.noise,
+                  r.nav_noise_m, r.seed, r.obstacles, r.current_mps, r.current_deg,
+                  r.outcome.c_str(), r.travel_s, r.optimal_s, r.ratio, r.clearance_m, r.required_m,
+                  r.clearance_ok ? 1 : 0, r.length_m, r.planner_p99_s, r.wall_s);
+    csv << b;
+    all.add(r);
+    by_level[t / static_cast<std::size_t>(o.count)].add(r);
+    if (r.outcome == "goal_reached" && r.clearance_ok) ratios.push_back(r.ratio);
     planner.insert(planner.end(), r.planner_times.begin(), r.planner_times.end());
   }
+  const int success = all.success, collisions = all.collisions, timeouts = all.timeouts,
+            too_close = all.too_close;
+  const double min_clear = rows.empty() ? 0 : all.min_clearance_m;
   std::sort(ratios.begin(), ratios.end());
   const double p50 = util::percentile(ratios, 0.5), p90 = util::percentile(ratios, 0.9);
   const double worst = ratios.empty() ? 0 : ratios.back();
   const auto pt = util::summarize(planner);
-  const double min_clear =
-      clearances.empty() ? 0 : *std::min_element(clearances.begin(), clearances.end());
-  const std::string family = wall ? "long-wall family (Fig. 5)" : "random obstacle fields";
-  histogram(ratios, "Competitive ratio, " + family + ", " + std::to_string(o.count) + " missions",
+  const bool walls = o.family == BatchFamily::kWalls;
+  const std::string family = wall    ? "long-wall family (Fig. 5)"
+                             : walls ? "thin walls and bays"
+                                     : "random obstacle fields";
+  histogram(ratios, "Competitive ratio, " + family + ", " + std::to_string(tasks) + " flights",
             o.out_dir + "/ratio_histogram");
   char b[1024];
   std::snprintf(
       b, sizeof b,
-      "taut sim --batch: %d missions, %s, seeds %u..%u\n"
+      "taut sim --batch: %d missions, %s, seeds %u..%u, %zu level(s), %d flights\n"
       "  success %d (%.1f %%), collisions %d, timeouts %d, below the required clearance %d\n"
       "  minimum clearance over all missions %.2f m (d_c %g m)\n"
       "  competitive ratio (successful missions; travel time to the goal disc over the offline "
       "optimum to it): min %.3f, p50 %.3f, p90 %.3f, max %.3f\n"
       "  planner time over %zu cycles: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
-      o.count, family.c_str(), o.seed, o.seed + static_cast<std::uint32_t>(o.count) - 1, success,
-      o.count ? 100.0 * success / o.count : 0.0, collisions, timeouts, too_close, min_clear,
-      clearance, ratios.empty() ? 0.0 : ratios.front(), p50, p90, worst, pt.count, pt.p50 * 1e3,
-      pt.p99 * 1e3, pt.max * 1e3);
+      o.count, family.c_str(), o.seed, o.seed + static_cast<std::uint32_t>(o.count) - 1, levels,
+      tasks, success, tasks ? 100.0 * success / tasks : 0.0, collisions, timeouts, too_close,
+      min_clear, clearance, ratios.empty() ? 0.0 : ratios.front(), p50, p90, worst, pt.count,
+      pt.p50 * 1e3, pt.p99 * 1e3, pt.max * 1e3);
   std::string text = b;
-  text += wall ? "  distributions: wall 100 m ahead across the way, short end U(40, 300) m on a "
-                 "random side, "
-                 "long end U(400, 2000) m; c_u 1.5 m/s, current 0.5144 m/s toward 180 deg\n"
-               : "  distributions: U{4..14} convex obstacles of 10 m to U(20, 50) m across in a "
-                 "400 x 200 m "
-                 "field (start and goal 40 m clear); current U(0, 0.75) m/s toward U(0, 360) deg; "
-                 "c_u 1.5 m/s\n";
+  if (levels > 1 || o.noise_factors[0] != 1.0 || o.nav_noise_m[0] != 0.0) {
+    text +=
+        "  by level: sonar noise (x the config's Rayleigh sigma), navigation noise per axis "
+        "(the modeller's stated error; the clearance check allows the mission's tolerance plus "
+        "2 sigma)\n"
+        "    noise   nav m  missions  success  collisions  timeouts  below  min clearance m  "
+        "required m\n";
+    for (std::size_t l = 0; l < levels; ++l) {
+      const Tally& t = by_level[l];
+      std::snprintf(b, sizeof b, "    x%-5g %6.2f %9d %8d %11d %9d %6d %16.2f %11.2f\n",
+                    o.noise_factors[l / o.nav_noise_m.size()],
+                    o.nav_noise_m[l % o.nav_noise_m.size()], t.missions, t.success, t.collisions,
+                    t.timeouts, t.too_close, t.min_clearance_m, t.required_m);
+      text += b;
+    }
+  }
+  text += wall    ? "  distributions: wall 100 m ahead across the way, short end U(40, 300) m on a "
+                    "random side, "
+                    "long end U(400, 2000) m; c_u 1.5 m/s, current 0.5144 m/s toward 180 deg\n"
+          : walls ? "  distributions: by seed mod 3, 0.4 m walls turned U(-5, 5) deg: a channel "
+                    "3 d_c wide, 200 m long, converging by U(0, 2) m; a wall across the way with "
+                    "a short end U(20, 60) m and a second wall 120 m on from it; a bay U(50, 70) m "
+                    "wide and deep open toward the start, the goal 60 m behind it; current "
+                    "U(0, 0.5) m/s toward U(0, 360) deg; c_u 1.5 m/s\n"
+                  : "  distributions: U{4..14} convex obstacles of 10 m to U(20, 50) m across in a "
+                    "400 x 200 m "
+                    "field (start and goal 40 m clear); current U(0, 0.75) m/s toward U(0, 360) "
+                    "deg; c_u 1.5 m/s\n";
   for (const auto& w : warnings) text += "  (every mission) " + w + "\n";
   std::ofstream(o.out_dir + "/batch.txt") << text;
   std::printf("%s  written: %s/batch.csv, batch.txt, ratio_histogram.png/.svg\n", text.c_str(),

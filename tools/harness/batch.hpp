@@ -1,17 +1,20 @@
 #pragma once
-// `taut sim --batch N`: N missions drawn from stated distributions (random obstacle fields, or
-// Fig. 5's long-wall family), each flown by taut sim and compared with the optimal travel
-// time in the fully known map (the same planner given the true C-obstacles). Writes a CSV,
+// `taut sim --batch N`: N missions drawn from stated distributions (random obstacle fields,
+// Fig. 5's long-wall family, or thin walls and bays), each flown by taut sim and compared with
+// the optimal travel time in the fully known map (the same planner given the true
+// C-obstacles). `--noise` and `--nav-noise` sweep the sonar's noise and the navigation's:
+// every mission is flown at every level, and the summary has a row per level. Writes a CSV,
 // a summary and a histogram of the competitive ratio.
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tools/harness/mission_setup.hpp"
 
 namespace taut::harness {
 
-enum class BatchFamily { kRandom, kWall };
+enum class BatchFamily { kRandom, kWall, kWalls };
 
 struct BatchOptions {
   int count = 10;
@@ -22,7 +25,16 @@ struct BatchOptions {
   bool plots = false;        // also each mission's summary and plots in DIR/SEED/
   double clearance_m = 0;    // d_c; 0: 10 m for random fields, 40 m (> 2 R_min, Remark 1) for walls
   ConfigFiles config_files;  // --config: files the components' configs start from
+  // The sweep: multiples of the sonar config's Rayleigh noise sigma, and navigation position
+  // noise per axis [m] (also the modeller's stated position error, and 2 sigma of it added to
+  // the stated navigation tolerance of the clearance check).
+  std::vector<double> noise_factors{1.0};
+  std::vector<double> nav_noise_m{0.0};
 };
+
+// "1,2,4": a list of numbers in [lo, hi]; throws std::invalid_argument naming the option.
+std::vector<double> parse_levels(const std::string& option, const std::string& text, double lo,
+                                 double hi);
 
 // Returns the exit code: 0 without collisions, 1 with any.
 int run_batch(const BatchOptions& o);

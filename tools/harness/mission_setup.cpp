@@ -45,6 +45,10 @@ YAML::Node mission_config(const std::string& name, const std::string& example_ya
   } else if (name == "modeller") {
     // d_c is not written here: it comes with the MissionGoal, its one route.
     y["known_obstacles_scenario"] = any_known ? scenario_file : std::string();
+    // The navigation's stated error is the simulated vehicle's noise, unless the config
+    // states more.
+    if (p.navigation.position_noise_m > y["modeller"]["position_sigma_m"].as<double>(0.0))
+      y["modeller"]["position_sigma_m"] = p.navigation.position_noise_m;
   }
   return y;
 }

@@ -21,8 +21,18 @@ int sim_mission(const std::vector<std::string>& args) {
       .integer("batch", "N",
                "fly N missions drawn at random instead (see --family); 0: one mission", "0", 0,
                100000)
-      .option("family", "F", "--batch: random (obstacle fields) or wall (Fig. 5's long wall)",
+      .option("family", "F",
+              "--batch: random (obstacle fields), wall (Fig. 5's long wall) or walls (thin "
+              "walls and bays)",
               "random")
+      .option("noise", "F[,F...]",
+              "--batch: fly every mission at each sonar noise level, F x the sonar config's "
+              "Rayleigh sigma",
+              "1")
+      .option("nav-noise", "M[,M...]",
+              "--batch: ... and at each navigation noise level, M m per axis (the modeller's "
+              "stated position error; the clearance check allows 2 M more)",
+              "0")
       .integer("jobs", "J", "--batch: missions in parallel", "1", 1, 64)
       .flag("plots", "--batch: also each mission's summary, scenario and plots in DIR/SEED/")
       .number("clearance", "M",
@@ -66,12 +76,22 @@ int sim_mission(const std::vector<std::string>& args) {
     b.count = static_cast<int>(a.get_int("batch"));
     b.seed = a.get_int("seed") > 0 ? static_cast<std::uint32_t>(a.get_int("seed")) : 1u;
     b.jobs = static_cast<int>(a.get_int("jobs"));  // 1 to 64: the parser checked
-    if (a.get("family") != "random" && a.get("family") != "wall") {
-      std::fprintf(stderr, "taut sim: --family: expected random or wall, got '%s'\n",
-                   a.get("family").c_str());
+    const std::string family = a.get("family");
+    if (family != "random" && family != "wall" && family != "walls") {
+      std::fprintf(stderr, "taut sim: --family: expected random, wall or walls, got '%s'\n",
+                   family.c_str());
       return 2;
     }
-    b.family = a.get("family") == "wall" ? BatchFamily::kWall : BatchFamily::kRandom;
+    b.family = family == "wall"    ? BatchFamily::kWall
+               : family == "walls" ? BatchFamily::kWalls
+                                   : BatchFamily::kRandom;
+    try {
+      b.noise_factors = harness::parse_levels("--noise", a.get("noise"), 0.0, 12.0);
+      b.nav_noise_m = harness::parse_levels("--nav-noise", a.get("nav-noise"), 0.0, 20.0);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "taut sim: %s\n", e.what());
+      return 2;
+    }
     b.clearance_m = a.get_double("clearance");
     b.plots = a.has("plots");
     b.config_files = config_files;

@@ -1,0 +1,134 @@
+// Paths the vehicle can fly (common/planning/turns.hpp): the speed and course that make the
+// turns of a plan fit within the clearance at R = u / r_max.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/planning/turns.hpp"
+
+namespace taut {
+namespace {
+using geometry::Point;
+constexpr double kPi = std::numbers::pi;
+
+planning::Segment segment(Point a, Point b) {
+  planning::Segment s;
+  s.start = a;
+  s.end = b;
+  s.length_m = std::hypot(b.x() - a.x(), b.y() - a.y());
+  return s;
+}
+
+planning::Plan plan_through(const std::vector<Point>& pts) {
+  planning::Plan p;
+  p.status = planning::Status::kOk;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    p.segments.push_back(segment(pts[i], pts[i + 1]));
+  p.first_heading_rad = std::atan2(pts[1].y() - pts[0].y(), pts[1].x() - pts[0].x());
+  return p;
+}
+
+geometry::Polygon box(double x0, double y0, double x1, double y1) {
+  return geometry::make_polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+}
+
+// A bay 30 m wide in C-space (walls grown by d_c at y <= -15 and y >= 15) closed 40 m
+// ahead; the vehicle heads north at (0, 0) and the path turns back south.
+planning::Problem bay(double half_width) {
+  planning::Problem pr;
+  pr.start = Point(0, 0);
+  pr.goal = Point(-200, 0);
+  pr.cb.push_back(box(-100, -60, 40, -half_width));
+  pr.cb.push_back(box(-100, half_width, 40, 60));
+  pr.cb.push_back(box(40, -60, 80, 60));
+  pr.c_u_mps = 1.5;
+  return pr;
+}
+
+TEST(Turns, OpenWaterIsFlownAtTheMissionsSpeed) {
+  planning::Problem pr;
+  pr.start = Point(0, 0);
+  const auto plan = plan_through({{0, 0}, {-100, 0}});
+  const auto c = planning::fly_turns(plan, pr, 0.0, 1.5, planning::TurnLimits{});
+  EXPECT_DOUBLE_EQ(c.speed_mps, 1.5);
+  EXPECT_FALSE(c.holding);
+  EXPECT_FALSE(c.long_way);
+  EXPECT_TRUE(c.note.empty()) << c.note;
+  EXPECT_NEAR(c.course_rad, kPi, 1e-9);
+}
+
+TEST(Turns, AReversalInABaySlowsOnCourseFirstThenTurnsSlowly) {
+  const auto pr = bay(15.0);
+  const auto plan = plan_through({{0, 0}, {-100, 0}});
+  planning::TurnLimits lim;
+  // At 1.5 m/s the reversal needs 2 R = 34 m of the 30; at 0.6 m/s 14 m.
+  const auto fast = planning::fly_turns(plan, pr, 0.0, 1.5, lim);
+  EXPECT_TRUE(fast.holding) << fast.note;
+  EXPECT_NEAR(fast.course_rad, 0.0, 1e-9) << "the course is held while slowing";
+  EXPECT_LT(fast.speed_mps, 1.0);
+  EXPECT_GE(fast.speed_mps, lim.min_speed_mps);
+  EXPECT_NE(fast.note.find("slowing"), std::string::npos) << fast.note;
+  // Once slow, the turn is asked for, at a speed that fits from here.
+  const auto slow = planning::fly_turns(plan, pr, 0.0, fast.speed_mps, lim);
+  EXPECT_FALSE(slow.holding) << slow.note;
+  EXPECT_NEAR(std::abs(slow.course_rad), kPi, 1e-9);
+  EXPECT_GE(slow.speed_mps, fast.speed_mps - 1e-9);
+  EXPECT_LT(slow.speed_mps, 1.0);
+}
+
+TEST(Turns, NoRoomAheadToSlowMeansTurningNowAtTheSlowestSpeed) {
+  auto pr = bay(15.0);
+  pr.cb[2] = box(14, -60, 80, 60);  // the back wall's C-obstacle 14 m ahead
+  const auto plan = plan_through({{0, 0}, {-100, 0}});
+  const auto c = planning::fly_turns(plan, pr, 0.0, 1.5, planning::TurnLimits{});
+  EXPECT_FALSE(c.holding) << c.note;
+  EXPECT_NEAR(std::abs(c.course_rad), kPi, 1e-9);
+  EXPECT_LT(c.speed_mps, 1.0);
+}
+
+TEST(Turns, ATurnThatFitsOnlyTheLongWayIsAskedForAsAQuarterTurnThatWay) {
+  // The path back south-south-east: a 170 deg turn to starboard, where a C-obstacle lies
+  // 3 m off; to port there is room.
+  planning::Problem pr;
+  pr.start = Point(0, 0);
+  pr.c_u_mps = 1.5;
+  pr.cb.push_back(box(-100, 3, 100, 60));
+  const double back = kPi - 10.0 * kPi / 180.0;
+  const auto plan = plan_through({{0, 0}, {100 * std::cos(back), 100 * std::sin(back)}});
+  const auto c = planning::fly_turns(plan, pr, 0.0, 0.6, planning::TurnLimits{});
+  EXPECT_TRUE(c.long_way) << c.note;
+  EXPECT_NEAR(c.course_rad, -kPi / 2, 1e-9) << "a quarter turn to port";
+}
+
+TEST(Turns, ATightCornerAheadLowersTheSpeedNowByTheCoastingLaw) {
+  // North 3 m, then a right angle east, with a C-obstacle 15 m past the corner: the turn
+  // fits at about 1.2 m/s (lag run 1.5 u plus R = u / r_max), so the vehicle must be below
+  // 1.2 exp(3 / 19.4) = 1.4 m/s now.
+  planning::Problem pr;
+  pr.start = Point(0, 0);
+  pr.c_u_mps = 1.5;
+  pr.cb.push_back(box(18, -50, 60, 200));
+  const auto plan = plan_through({{0, 0}, {3, 0}, {3, 100}});
+  planning::TurnLimits lim;
+  const auto c = planning::fly_turns(plan, pr, 0.0, 1.5, lim);
+  EXPECT_LT(c.speed_mps, 1.45) << c.note;
+  EXPECT_GT(c.speed_mps, 1.2) << c.note;
+  EXPECT_FALSE(c.holding);
+  EXPECT_NEAR(c.course_rad, 0.0, 1e-9);
+  // The same corner beyond the coasting reach (19.4 ln(1.5 / 0.6) = 17.8 m) does not bind.
+  planning::Problem far = pr;
+  far.cb = {box(55, -50, 90, 200)};
+  EXPECT_DOUBLE_EQ(
+      planning::fly_turns(plan_through({{0, 0}, {40, 0}, {40, 100}}), far, 0.0, 1.5, lim).speed_mps,
+      1.5);
+}
+
+TEST(Turns, DepthInsideTheCObstaclesIsTheDistanceToTheirBoundary) {
+  geometry::MultiPolygon cb{box(0, 0, 10, 10)};
+  EXPECT_NEAR(planning::depth_in(cb, Point(5, 2)), 2.0, 1e-12);
+  EXPECT_NEAR(planning::depth_in(cb, Point(-1, 5)), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace taut
