@@ -30,8 +30,8 @@ struct PlannerComponentParams {
   double wall_progress_m = 10.0;
   bool fly_turns = true;
   double turn_min_speed_mps = 0.6;
-  double turn_lag_s = 1.5;
-  double turn_margin_m = 0.5;
+  double turn_lag_s = 4.0;
+  double turn_margin_m = 0.0;
   double coast_length_m = 19.4;
 
   template <class V>

@@ -11,6 +11,6 @@ wall_trigger_m: 150  # wall following: travelled this far without progress, sear
 wall_progress_m: 10  # getting this much closer to the goal counts as progress [m]; a number in [0.1, 1000]
 fly_turns: true  # slow down for the turns ahead so that each fits within the clearance at R = u / r_max, slow before a reversal, and turn the long way when only that fits (false: always the mission's speed, the paper's method); true or false
 turn_min_speed_mps: 0.6  # the slowest speed asked for a turn (rudder authority; at least 1.5 x the current) [m/s]; a number in [0.1, 2.5]
-turn_lag_s: 1.5  # from a new heading to the full turn rate (the heading loop's lag) [s]; a number in [0, 10]
-turn_margin_m: 0.5  # how far a turn may reach into a C-obstacle (a share of the clearance's tolerance) [m]; a number in [0, 10]
+turn_lag_s: 4  # from a new heading to the full turn rate (the heading loop's lag) [s]; a number in [0, 10]
+turn_margin_m: 0  # how far a turn may reach into a C-obstacle (a share of the clearance's tolerance) [m]; a number in [0, 10]
 coast_length_m: 19.4  # coasting, the speed falls by a factor e over this distance (m / X_u|u|) [m]; a number in [1, 1000]
