@@ -18,6 +18,8 @@ const char* mode_name(Mode m) {
       return "SAFE_HOLD";
     case Mode::kSafeStop:
       return "SAFE_STOP";
+    case Mode::kStationKeeping:
+      return "STATION_KEEPING";
   }
   return "?";
 }
@@ -76,12 +78,13 @@ void Autopilot::enter(Mode m, double now) {
   if (m == Mode::kTracking && (mode_ == Mode::kSafeHold || mode_ == Mode::kSafeStop)) {
     ++counters_.resumes;
   }
-  if (m == Mode::kTracking || m == Mode::kSafeHold) {
+  if (m == Mode::kTracking || m == Mode::kSafeHold || m == Mode::kStationKeeping) {
     // Entering a steering mode from a neutral one: start the reference where the vehicle is.
     if (mode_ == Mode::kIdle || mode_ == Mode::kSafeStop)
       heading_.reset(nav_.psi_rad, nav_.r_radps);
   }
   if (m == Mode::kSafeHold || m == Mode::kSafeStop) fresh_streak_ = 0;
+  if (m == Mode::kStationKeeping) station_heading_rad_ = nav_.psi_rad;
   mode_ = m;
   mode_since_s_ = now;
 }
@@ -97,9 +100,13 @@ AutopilotOutput Autopilot::update(double now) {
   if (!nav_fresh && mode_ != Mode::kIdle) enter(Mode::kSafeStop, now);
   switch (mode_) {
     case Mode::kIdle:
+      // A goal already reached (an autopilot restarted at the goal) is held too.
       if (nav_fresh && fresh && path_.kind == PathKind::kFollow) enter(Mode::kTracking, now);
+      if (nav_fresh && fresh && path_.kind == PathKind::kGoalReached)
+        enter(Mode::kStationKeeping, now);
       break;
     case Mode::kTracking:
+    case Mode::kStationKeeping:
       if (!fresh) {
         enter(Mode::kSafeHold, now);
       } else if (path_.kind == PathKind::kNoPath) {
@@ -108,7 +115,9 @@ AutopilotOutput Autopilot::update(double now) {
         // Under way, the planner lost the mission (it restarted): hold, as for stale paths.
         enter(Mode::kSafeHold, now);
       } else if (path_.kind == PathKind::kGoalReached) {
-        enter(Mode::kIdle, now);
+        enter(Mode::kStationKeeping, now);
+      } else if (path_.kind == PathKind::kFollow) {
+        enter(Mode::kTracking, now);  // a new goal
       }
       break;
     case Mode::kSafeHold:
@@ -119,7 +128,7 @@ AutopilotOutput Autopilot::update(double now) {
         if (path_.kind == PathKind::kFollow) {
           enter(Mode::kTracking, now);
         } else if (path_.kind == PathKind::kGoalReached) {
-          enter(Mode::kIdle, now);
+          enter(Mode::kStationKeeping, now);
         }
       } else if (mode_ == Mode::kSafeHold && now - mode_since_s_ >= p_.safe_hold_s) {
         enter(Mode::kSafeStop, now);
@@ -146,6 +155,11 @@ AutopilotOutput Autopilot::update(double now) {
     return out;  // propeller off, rudder neutral
   }
 
+  if (mode_ == Mode::kStationKeeping) {
+    station_keep(out, cn, ce, dt);
+    return out;
+  }
+
   double course, speed;
   if (mode_ == Mode::kTracking) {
     course = path_.course_rad;
@@ -168,6 +182,28 @@ AutopilotOutput Autopilot::update(double now) {
   out.rudder_rad = heading_.update(sol.heading_rad, nav_.psi_rad, nav_.r_radps, nav_.u_mps, dt);
   out.thrust_n = speed_.update(speed, nav_.u_mps, dt);
   return out;
+}
+
+void Autopilot::station_keep(AutopilotOutput& out, double cn, double ce, double dt) {
+  const StationKeepingParams& k = p_.station;
+  const double en = path_.goal_north_m - nav_.north_m, ee = path_.goal_east_m - nav_.east_m;
+  const double e = std::hypot(en, ee);
+  // v_d = k e, saturated to v_max; w = v_d - c, the velocity through the water that makes it.
+  const double scale = e > 0.0 ? std::min(k.gain_1ps, k.max_ground_speed_mps / e) : 0.0;
+  const double wn = scale * en - cn, we = scale * ee - ce;
+  const double w = std::hypot(wn, we);
+  if (w >= k.min_command_mps) station_heading_rad_ = std::atan2(we, wn);
+  const double speed = std::max(k.min_speed_mps, std::min(w, k.max_speed_mps));
+  out.course_feasible = w <= k.max_speed_mps;
+  if (!out.course_feasible) ++counters_.infeasible_updates;
+  // SAFE_HOLD from here holds this heading's course at the safe speed.
+  hold_course_rad_ = station_heading_rad_;
+  tracked_once_ = true;
+  out.heading_ref_rad = station_heading_rad_;
+  out.speed_ref_mps = speed;
+  out.rudder_rad =
+      heading_.update(station_heading_rad_, nav_.psi_rad, nav_.r_radps, nav_.u_mps, dt);
+  out.thrust_n = speed_.update(speed, nav_.u_mps, dt);
 }
 
 }  // namespace taut::control

@@ -15,6 +15,17 @@
 // (hold the last course at safe_speed_mps), then SAFE_STOP after safe_hold_s (propeller off,
 // rudder neutral). A fresh PATH_NO_PATH, or navigation older than max_nav_age_s, stops at
 // once. It returns to TRACKING after resume_after_paths fresh paths in a row.
+//
+// At the goal (beyond the paper): a torpedo vehicle cannot hover, and a stopped propeller in
+// a current drifts it back into the obstacles it avoided. On PATH_GOAL_REACHED the autopilot
+// keeps station on the goal the path names (STATION_KEEPING), from the navigation position:
+//   e = goal - p_nav,  v_d = k e saturated to v_max  (ground velocity to make good)
+//   w = v_d - c                                        (velocity through the water, c as eq. 7)
+//   psi_cmd = atan2(w_e, w_n),  u_cmd = clamp(|w|, u_min, u_max)
+// In a current the vehicle points into it and makes good v_d; in still water |w| < u_min and
+// the law is a pure pursuit of the goal, which settles into a circle of radius about
+// u_min / r_max around it (a loiter). Where |w| is below min_command_mps the last heading is
+// kept. Stale paths or navigation leave it for SAFE_HOLD / SAFE_STOP as from TRACKING.
 
 #include <cstdint>
 #include <string>
@@ -24,16 +35,17 @@
 
 namespace taut::control {
 
-enum class Mode { kIdle, kTracking, kSafeHold, kSafeStop };
+enum class Mode { kIdle, kTracking, kSafeHold, kSafeStop, kStationKeeping };
 const char* mode_name(Mode m);
 
 // What the planner said (from PlannedPath).
 enum class PathKind { kFollow, kGoalReached, kNoGoal, kNoPath };
 struct PathInput {
   PathKind kind = PathKind::kFollow;
-  double course_rad = 0.0;      // psi_d: course over ground to make good
-  double speed_mps = 0.0;       // u_d: speed through water
-  double source_stamp_s = 0.0;  // the sonar ping behind the path (sim time)
+  double course_rad = 0.0;                       // psi_d: course over ground to make good
+  double speed_mps = 0.0;                        // u_d: speed through water
+  double source_stamp_s = 0.0;                   // the sonar ping behind the path (sim time)
+  double goal_north_m = 0.0, goal_east_m = 0.0;  // q_goal, world NED (station keeping)
 };
 
 // What navigation said (from VehicleState).
@@ -41,11 +53,37 @@ struct NavInput {
   double psi_rad = 0.0, r_radps = 0.0;                   // heading, yaw rate
   double u_mps = 0.0, v_mps = 0.0;                       // velocity through water, body
   double ground_north_mps = 0.0, ground_east_mps = 0.0;  // velocity over ground, world
+  double north_m = 0.0, east_m = 0.0;                    // position, world NED
 };
 
 struct CurrentAssumption {
   double speed_mps = 0.0;
   double direction_rad = 0.0;  // toward which the water flows, world NED
+};
+
+// The station-keeping law at the goal (see the top of this file).
+struct StationKeepingParams {
+  double gain_1ps = 0.02;             // k [1/s]: ground velocity asked per metre of error
+  double max_ground_speed_mps = 0.2;  // v_max [m/s]: below current - u_min, so it never turns
+                                      // downstream to chase a small upstream error
+  double min_speed_mps = 0.3;         // u_min [m/s]: the rudder keeps authority
+  double max_speed_mps = 1.5;         // u_max [m/s]
+  double min_command_mps = 0.02;      // |w| below this keeps the last heading [m/s]
+
+  template <class V>
+  void describe(V& v) {
+    v.number("gain_1ps", gain_1ps, 0.0001, 1.0,
+             "ground velocity made good toward the goal per metre of position error [1/s]");
+    v.number("max_ground_speed_mps", max_ground_speed_mps, 0.0, 2.0,
+             "largest ground velocity asked toward the goal [m/s]");
+    v.number(
+        "min_speed_mps", min_speed_mps, 0.1, 2.5,
+        "least speed through water, so the rudder keeps authority; in still water the "
+        "vehicle circles the goal at this speed, radius about min_speed / turn_rate_max [m/s]");
+    v.number("max_speed_mps", max_speed_mps, 0.1, 2.5, "largest speed through water [m/s]");
+    v.number("min_command_mps", min_command_mps, 0.0, 1.0,
+             "a water velocity command below this keeps the last heading [m/s]");
+  }
 };
 
 struct AutopilotParams {
@@ -61,6 +99,7 @@ struct AutopilotParams {
   double safe_hold_s = 10.0;
   int resume_after_paths = 3;
   double max_nav_age_s = 0.5;  // older navigation: SAFE_STOP
+  StationKeepingParams station;
 };
 
 struct AutopilotOutput {
@@ -100,6 +139,8 @@ class Autopilot {
  private:
   bool path_fresh(double now) const;
   void enter(Mode m, double now);
+  // STATION_KEEPING's law, with the current (cn, ce) eq. 7 would use.
+  void station_keep(AutopilotOutput& out, double cn, double ce, double dt);
 
   AutopilotParams p_;
   HeadingController heading_;
@@ -119,6 +160,7 @@ class Autopilot {
   double mode_since_s_ = 0.0;
   double hold_course_rad_ = 0.0;
   bool tracked_once_ = false;
+  double station_heading_rad_ = 0.0;  // the last station-keeping heading command
 };
 
 }  // namespace taut::control

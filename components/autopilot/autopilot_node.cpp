@@ -23,6 +23,7 @@ control::AutopilotParams control_params(const AutopilotComponentParams& p) {
   c.safe_hold_s = p.fail_safe.safe_hold_s;
   c.resume_after_paths = p.fail_safe.resume_after_paths;
   c.max_nav_age_s = p.fail_safe.max_nav_age_s;
+  c.station = p.station;
   return c;
 }
 

@@ -63,6 +63,7 @@ struct AutopilotComponentParams {
           "VehicleState older than this: SAFE_STOP (steering blind is not safe) [s, sim time]");
     }
   } fail_safe;
+  control::StationKeepingParams station;
   control::HeadingControllerParams heading;
   control::SpeedControllerParams speed;
 
@@ -74,6 +75,8 @@ struct AutopilotComponentParams {
         "at this rate once neither came for 1.5 periods), sim time [Hz]");
     v.section("current", current, "the current eq. 7 compensates for");
     v.section("fail_safe", fail_safe, "stale-path handling");
+    v.section("station", station,
+              "at the goal: hold position against the current (a loiter circle in still water)");
     v.section("heading", heading, "heading controller");
     v.section("speed", speed, "speed controller");
   }

@@ -23,13 +23,22 @@ control::PathInput from_msg(const msg::PlannedPath& p) {
   in.course_rad = p.desired_heading_rad();
   in.speed_mps = p.desired_speed_mps();
   in.source_stamp_s = p.header().source_stamp_s();
+  in.goal_north_m = p.goal_m().x();
+  in.goal_east_m = p.goal_m().y();
   return in;
 }
 
 control::NavInput from_msg(const msg::VehicleState& s) {
-  return {
-      s.nav().psi_rad(),          s.r_radps(), s.u_mps(), s.v_mps(), s.ground_velocity_mps().x(),
-      s.ground_velocity_mps().y()};
+  control::NavInput n;
+  n.psi_rad = s.nav().psi_rad();
+  n.r_radps = s.r_radps();
+  n.u_mps = s.u_mps();
+  n.v_mps = s.v_mps();
+  n.ground_north_mps = s.ground_velocity_mps().x();
+  n.ground_east_mps = s.ground_velocity_mps().y();
+  n.north_m = s.nav().x_m();
+  n.east_m = s.nav().y_m();
+  return n;
 }
 
 msg::AutopilotMode to_msg(control::Mode m) {
@@ -42,6 +51,8 @@ msg::AutopilotMode to_msg(control::Mode m) {
       return msg::AUTOPILOT_SAFE_HOLD;
     case control::Mode::kSafeStop:
       return msg::AUTOPILOT_SAFE_STOP;
+    case control::Mode::kStationKeeping:
+      return msg::AUTOPILOT_STATION_KEEPING;
   }
   return msg::AUTOPILOT_IDLE;
 }

@@ -15,6 +15,13 @@ fail_safe:
   safe_hold_s: 10  # SAFE_HOLD lasts this long, then SAFE_STOP [s]; a number in [0, 600]
   resume_after_paths: 3  # fresh paths in a row needed to leave a safe mode; an integer in [1, 1000]
   max_nav_age_s: 0.5  # VehicleState older than this: SAFE_STOP (steering blind is not safe) [s, sim time]; a number in [0.05, 60]
+# at the goal: hold position against the current (a loiter circle in still water)
+station:
+  gain_1ps: 0.02  # ground velocity made good toward the goal per metre of position error [1/s]; a number in [0.0001, 1]
+  max_ground_speed_mps: 0.2  # largest ground velocity asked toward the goal [m/s]; a number in [0, 2]
+  min_speed_mps: 0.3  # least speed through water, so the rudder keeps authority; in still water the vehicle circles the goal at this speed, radius about min_speed / turn_rate_max [m/s]; a number in [0.1, 2.5]
+  max_speed_mps: 1.5  # largest speed through water [m/s]; a number in [0.1, 2.5]
+  min_command_mps: 0.02  # a water velocity command below this keeps the last heading [m/s]; a number in [0, 1]
 # heading controller
 heading:
   kp: 1.2  # proportional gain at nominal speed [rad rudder / rad]; a number in [0, 20]

@@ -41,7 +41,26 @@ struct Loop {
   NavInput nav() const {
     const auto& s = model.state();
     const Current g = model.ground_velocity(current);
-    return {s.psi_rad, s.r_radps, s.u_mps, s.v_mps, g.north_mps, g.east_mps};
+    return {s.psi_rad, s.r_radps, s.u_mps, s.v_mps, g.north_mps, g.east_mps, s.x_m, s.y_m};
+  }
+  // Runs for `seconds` with the planner saying the goal (gn, ge) is reached, at 15 Hz.
+  template <class OnStep>
+  void hold(double seconds, double gn, double ge, OnStep on_step, bool paths = true) {
+    const int n = static_cast<int>(std::lround(seconds / kPlantDt));
+    double next_path = t;
+    for (int i = 0; i < n; ++i) {
+      if (paths && t >= next_path - 1e-9) {
+        ap.on_path({PathKind::kGoalReached, 0.0, 0.0, t, gn, ge}, t);
+        next_path += 1.0 / 15.0;
+      }
+      if (i % kSub == 0) {
+        ap.on_nav(nav(), t);
+        last = ap.update(t);
+      }
+      model.step(kPlantDt, last.thrust_n, last.rudder_rad, current);
+      t += kPlantDt;
+      on_step(*this);
+    }
   }
   // Runs for `seconds` with a planner asking for course chi at speed u, paths at 15 Hz.
   template <class OnStep>
@@ -326,7 +345,7 @@ TEST(FailSafe, PlannerStatusesMapToModes) {
   ap.on_path({PathKind::kGoalReached, 0.0, 0.0, 0.4}, 0.4);
   ap.on_path({PathKind::kGoalReached, 0.0, 0.0, 0.45}, 0.45);
   ap.on_path({PathKind::kGoalReached, 0.0, 0.0, 0.5}, 0.5);
-  EXPECT_EQ(ap.update(0.5).mode, Mode::kIdle);
+  EXPECT_EQ(ap.update(0.5).mode, Mode::kStationKeeping);  // never a stopped propeller
 }
 
 // A planner that restarts mid-mission says NO_GOAL until the durable MissionGoal reaches it:
@@ -350,6 +369,107 @@ TEST(FailSafe, RestartedPlannerWithoutGoalHoldsAndResumesOnFreshPaths) {
   EXPECT_EQ(ap.update(t).mode, Mode::kTracking);
   EXPECT_EQ(ap.counters().safe_hold_entries, 1u);
   EXPECT_EQ(ap.counters().resumes, 1u);
+}
+
+// At the goal the autopilot keeps station (issue 22, item 5): REMUS under the law with
+// perfect navigation, flown 600 s of sim time from where the planner declares the goal
+// reached, on the tolerance circle (5 m, the shipped missions' goal_tolerance_m) at the
+// mission speed of 1.5 m/s on the arrival course north. What bounds the truth is the turn:
+// the heading reference turns at most 5 deg/s and full rudder gives a 4.2 m radius at any
+// speed, so a vehicle that must turn away from its arrival course is set by the current
+// while it turns (0.5 m/s for the 18 s of a 90 deg turn: about 9 m).
+struct HoldCase {
+  double current_north_mps, current_east_mps;
+};
+struct Held {
+  double max_m = 0;      // the largest true distance from the goal over the 600 s
+  double settled_m = 0;  // the same after the first 200 s
+};
+
+Held hold_at_goal(const HoldCase& c) {
+  AutopilotParams p;
+  const double cv = std::hypot(c.current_north_mps, c.current_east_mps);
+  p.current = {cv, std::atan2(c.current_east_mps, c.current_north_mps)};
+  Loop loop(p, {c.current_north_mps, c.current_east_mps});
+  vehicle::VehicleState s;
+  s.x_m = -5.0;  // the goal is at (0, 0), arrival course north
+  s.u_mps = 1.5;
+  s.thrust_n = 1.62 * 1.5 * 1.5;
+  loop.model.set_state(s);
+  Held h;
+  double slowest = 1e9;
+  loop.hold(600.0, 0.0, 0.0, [&](Loop& l) {
+    const double d = std::hypot(l.model.state().x_m, l.model.state().y_m);
+    h.max_m = std::max(h.max_m, d);
+    if (l.t > 200) h.settled_m = std::max(h.settled_m, d);
+    if (l.t > 60) slowest = std::min(slowest, l.model.state().u_mps);
+    EXPECT_EQ(l.last.mode, Mode::kStationKeeping);
+  });
+  // Never a stopped propeller: once slowed down, it keeps at least u_min through the water.
+  EXPECT_GT(slowest, 0.9 * p.station.min_speed_mps);
+  EXPECT_GT(loop.last.thrust_n, 0.0);
+  return h;
+}
+
+TEST(StationKeeping, AgainstTheCurrentStaysWithinTheGoalTolerance) {
+  const Held h = hold_at_goal({-0.5, 0.0});  // 0.5 m/s toward south, against the arrival
+  std::printf("[ measure ] 0.5 m/s current against the arrival: max %.2f m, after 200 s %.2f m\n",
+              h.max_m, h.settled_m);
+  EXPECT_LE(h.max_m, 5.0);
+  EXPECT_LT(h.settled_m, 1.0);
+}
+
+TEST(StationKeeping, CurrentAcrossTheArrivalSetsItWhileItTurnsThenItHolds) {
+  const Held h = hold_at_goal({0.0, 0.5});  // 0.5 m/s toward east, across the arrival
+  std::printf("[ measure ] 0.5 m/s current across the arrival: max %.2f m, after 200 s %.2f m\n",
+              h.max_m, h.settled_m);
+  EXPECT_LT(h.max_m, 10.0);  // the 90 deg turn into the current: not within 5 m
+  EXPECT_LT(h.settled_m, 1.0);
+}
+
+TEST(StationKeeping, CurrentAlongTheArrivalCarriesItThroughTheTurnThenItHolds) {
+  const Held h = hold_at_goal({0.5, 0.0});  // 0.5 m/s toward north, behind the vehicle
+  std::printf("[ measure ] 0.5 m/s current along the arrival: max %.2f m, after 200 s %.2f m\n",
+              h.max_m, h.settled_m);
+  EXPECT_LT(h.max_m, 30.0);  // the 180 deg turn, downstream: far outside 5 m
+  EXPECT_LT(h.settled_m, 3.0);
+}
+
+TEST(StationKeeping, StillWaterLoitersAroundTheGoal) {
+  const Held h = hold_at_goal({0.0, 0.0});
+  std::printf("[ measure ] still water (loiter at u_min): max %.2f m, after 200 s %.2f m\n",
+              h.max_m, h.settled_m);
+  EXPECT_LT(h.max_m, 16.0);
+  EXPECT_LT(h.settled_m, 11.0);  // a pursuit loop around the goal, wider than 5 m
+}
+
+// Stale paths in station keeping still hold, then stop, as in tracking; fresh ones return.
+TEST(StationKeeping, StalePathsStillGoToSafeHoldThenSafeStop) {
+  AutopilotParams p;
+  p.safe_hold_s = 5.0;
+  p.current = {0.5, kPi};
+  Loop loop(p, {-0.5, 0.0});
+  loop.hold(30.0, 20.0, 0.0, [](Loop&) {});
+  ASSERT_EQ(loop.ap.mode(), Mode::kStationKeeping);
+  double entered_hold = -1.0;
+  loop.hold(
+      1.0, 20.0, 0.0,
+      [&](Loop& l) {
+        if (entered_hold < 0 && l.last.mode == Mode::kSafeHold) entered_hold = l.t;
+      },
+      false);
+  ASSERT_GT(entered_hold, 0.0);
+  EXPECT_NEAR(entered_hold - 30.0, (p.max_deadline_misses + 1) * p.path_deadline_s, 0.06);
+  EXPECT_EQ(loop.ap.counters().safe_hold_entries, 1u);
+  loop.hold(
+      6.0, 20.0, 0.0, [](Loop&) {}, false);
+  EXPECT_EQ(loop.ap.mode(), Mode::kSafeStop);
+  EXPECT_EQ(loop.last.thrust_n, 0.0);
+  loop.hold(0.5, 20.0, 0.0, [](Loop&) {});
+  EXPECT_EQ(loop.ap.mode(), Mode::kStationKeeping);
+  // Stale navigation stops at once.
+  loop.ap.on_path({PathKind::kGoalReached, 0.0, 0.0, loop.t, 20.0, 0.0}, loop.t);
+  EXPECT_EQ(loop.ap.update(loop.t + 0.6).mode, Mode::kSafeStop);
 }
 
 TEST(CurrentModel, GaussMarkovCurrentMatchesItsConfiguredLaw) {
