@@ -235,7 +235,10 @@ void summarize_track(const RunData& d, const scenario::Mission& mission, const W
         end_sim <= 0 || st.header().stamp_s() <= end_sim + 0.1;  // not the drift after
     if (in_leg && st.goal_stamp_s() == goal_sim && st.min_clearance_m() >= 0)
       s.min_clearance_m = st.min_clearance_m();
+    if (in_leg && st.goal_stamp_s() == goal_sim && st.goal_hold_m() >= 0)
+      s.goal_hold_m = st.goal_hold_m();
   }
+  s.navigation_tolerance_m = mission.params.navigation.tolerance_m;
   s.required_clearance_m = mission.params.clearance_m - mission.params.navigation.tolerance_m;
   s.clearance_ok = s.min_clearance_m >= s.required_clearance_m;
 }
@@ -460,6 +463,12 @@ std::string summary_json(const RunSummary& s) {
     w.value(s.clearance_ok);
     w.key("nav_error_max_m");
     w.value(s.nav_error_max_m);
+    w.key("navigation_tolerance_m");
+    w.value(s.navigation_tolerance_m);
+    if (s.goal_hold_m >= 0) {
+      w.key("goal_hold_m");
+      w.value(s.goal_hold_m);
+    }
   }
   w.key("deadline_misses_total");
   w.value(s.deadline_misses_total);
@@ -596,6 +605,14 @@ std::string summary_text(const RunSummary& s) {
                 s.min_clearance_m, s.required_clearance_m, s.clearance_ok ? "ok" : "VIOLATED",
                 s.nav_error_max_m);
   o << b;
+  if (s.goal_hold_m >= 0) {
+    std::snprintf(b, sizeof b,
+                  "  goal: the planner declares it reached by the navigation estimate (stated "
+                  "navigation tolerance %.2f m); from the truth, the vehicle stayed within %.2f m "
+                  "of the goal after first reaching it\n",
+                  s.navigation_tolerance_m, s.goal_hold_m);
+    o << b;
+  }
   if (s.runner != "sim") {  // one clock: every hop takes no time
     std::snprintf(b, sizeof b,
                   "  reaction (sonar ping to the first actuator command steering by it, wall time) "

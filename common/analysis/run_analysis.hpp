@@ -94,6 +94,11 @@ struct RunSummary {
   bool clearance_ok = false;
   double final_distance_m = 0;  // [m] true position to goal at the end
   double nav_error_max_m = 0;
+  // The goal is declared reached from the navigation estimate, which may be off the truth by
+  // the mission's stated navigation tolerance; the judge then follows the truth.
+  double navigation_tolerance_m = 0;  // [m] mission.navigation.tolerance_m
+  double goal_hold_m = -1;  // [m] largest true distance from the goal since the true position
+                            // first came within its tolerance (station keeping); -1: never
   std::map<std::string, TopicMisses> topics;
   std::uint64_t deadline_misses_total = 0;           // offered + requested over all topics (Health)
   std::uint64_t deadline_samples = 0;                // samples of the topics with a deadline

@@ -64,6 +64,7 @@ void visit(V& v, VehicleState& m) {
   v.field("goal_reached_s", m.goal_reached_s());
   v.field("collided_s", m.collided_s());
   v.field("min_clearance_m", m.min_clearance_m());
+  v.field("goal_hold_m", m.goal_hold_m());
 }
 template <class V>
 void visit(V& v, SonarImage& m) {
@@ -154,6 +155,7 @@ void visit(V& v, MissionGoal& m) {
   v.field("current_speed_mps", m.current_speed_mps());
   v.field("current_direction_rad", m.current_direction_rad());
   v.field("use_current_estimate", m.use_current_estimate());
+  v.field("navigation_tolerance_m", m.navigation_tolerance_m());
 }
 template <class V>
 void visit(V& v, TopicHealth& m) {
@@ -216,8 +218,9 @@ inline std::span<const std::string_view> enum_names(SegmentKind) {
   return n;
 }
 inline std::span<const std::string_view> enum_names(AutopilotMode) {
-  static constexpr std::array<std::string_view, 4> n{"AUTOPILOT_IDLE", "AUTOPILOT_TRACKING",
-                                                     "AUTOPILOT_SAFE_HOLD", "AUTOPILOT_SAFE_STOP"};
+  static constexpr std::array<std::string_view, 5> n{"AUTOPILOT_IDLE", "AUTOPILOT_TRACKING",
+                                                     "AUTOPILOT_SAFE_HOLD", "AUTOPILOT_SAFE_STOP",
+                                                     "AUTOPILOT_STATION_KEEPING"};
   return n;
 }
 inline std::span<const std::string_view> enum_names(ComponentState) {

@@ -19,7 +19,9 @@ void MissionJudge::check(double x_m, double y_m, double t_s) {
     r_.min_clearance_m = std::min(r_.min_clearance_m.value_or(c), c);
     if (c <= collision_m_ && !r_.collided_s) r_.collided_s = t_s;
   }
-  if (!r_.reached_s && geometry::bg::distance(p, r_.goal) <= r_.tolerance_m) r_.reached_s = t_s;
+  const double d = geometry::bg::distance(p, r_.goal);
+  if (!r_.reached_s && d <= r_.tolerance_m) r_.reached_s = t_s;
+  if (r_.reached_s) r_.hold_m = std::max(r_.hold_m.value_or(d), d);
 }
 
 }  // namespace taut::scenario

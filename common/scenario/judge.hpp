@@ -1,9 +1,10 @@
 #pragma once
 // A mission judged from the truth: goal reached (within the tolerance of the goal), collision
-// (within collision_distance_m of a true obstacle) and the closest approach to the true
-// obstacles. The vehicle simulator runs it at every integration step and carries the results
-// in each VehicleState, latched, so no reader that loses samples under load can miss the
-// moment; `taut run` and `taut sim` both take the outcome from there. Pure (geometry only).
+// (within collision_distance_m of a true obstacle), the closest approach to the true
+// obstacles and, once reached, how far the vehicle strayed from the goal while holding it. The
+// vehicle simulator runs it at every integration step and carries the results in each VehicleState,
+// latched, so no reader that loses samples under load can miss the moment; `taut run` and `taut
+// sim` both take the outcome from there. Pure (geometry only).
 
 #include <optional>
 
@@ -27,6 +28,9 @@ class MissionJudge {
   std::optional<double> collided_s() const { return r_.collided_s; }  // first within the distance
   // Closest approach to a true obstacle since the goal; none without obstacles or checks.
   std::optional<double> min_clearance_m() const { return r_.min_clearance_m; }
+  // Station keeping judged from the truth: the largest true distance from the goal since it
+  // was first reached (the reaching step included); none before.
+  std::optional<double> hold_m() const { return r_.hold_m; }
 
   // The mission and what has been judged of it: a restarted simulator saves it and gives it
   // back, so a collision before the restart is not forgotten.
@@ -34,7 +38,7 @@ class MissionJudge {
     bool has_goal = false;
     geometry::Point goal{0, 0};
     double tolerance_m = 0;
-    std::optional<double> reached_s, collided_s, min_clearance_m;
+    std::optional<double> reached_s, collided_s, min_clearance_m, hold_m;
   };
   const Record& record() const { return r_; }
   void restore(const Record& r) { r_ = r; }

@@ -64,6 +64,28 @@ void PlannerNode::on_map(const msg::ObstacleMap& m) {
   from_msg(m, cb_, known_);
 }
 
+std::string PlannerNode::reached_reason(double nav_distance_m) const {
+  // The planner sees only the navigation estimate: say how far the truth may be from it.
+  char b[360];
+  const double nav_tol = goal_->navigation_tolerance_m();
+  if (nav_tol > 0) {
+    std::snprintf(b, sizeof b,
+                  "mission complete: the goal was reached by the navigation estimate (%.1f m "
+                  "from it, tolerance %g m); the stated navigation tolerance is %g m, so the true "
+                  "position may be up to %g m from the goal; holding station, waiting for a new "
+                  "MissionGoal",
+                  nav_distance_m, goal_->goal_tolerance_m(), nav_tol,
+                  goal_->goal_tolerance_m() + nav_tol);
+  } else {
+    std::snprintf(b, sizeof b,
+                  "mission complete: the goal was reached by the navigation estimate (%.1f m "
+                  "from it, tolerance %g m); no navigation tolerance stated, the true position "
+                  "may be further; holding station, waiting for a new MissionGoal",
+                  nav_distance_m, goal_->goal_tolerance_m());
+  }
+  return b;
+}
+
 msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance& from) {
   const auto t0 = std::chrono::steady_clock::now();
   msg::PlannedPath out;
@@ -93,7 +115,7 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
   } else if (goal_reached_) {
     // The mission is complete: drifting out of the tolerance afterwards does not restart it.
     out.status(msg::PATH_GOAL_REACHED);
-    out.reason("mission complete: the goal was reached; waiting for a new MissionGoal");
+    out.reason(goal_reached_reason_);
     out.start_m().x(state_->nav().x_m());
     out.start_m().y(state_->nav().y_m());
     out.goal_m(goal_->goal_m());
@@ -119,8 +141,12 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
       planner_ = planning::Planner(pp);
     }
     const planning::Plan plan = planner_.plan(pr);
-    if (plan.status == planning::Status::kGoalReached) goal_reached_ = true;
     fill(out, plan);
+    if (plan.status == planning::Status::kGoalReached) {
+      goal_reached_ = true;
+      goal_reached_reason_ = reached_reason(geometry::bg::distance(pr.start, pr.goal));
+      out.reason(goal_reached_reason_);
+    }
     out.start_m().x(pr.start.x());
     out.start_m().y(pr.start.y());
     out.goal_m(goal_->goal_m());

@@ -84,6 +84,8 @@ class PlannerNode {
   std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0;
   std::string remark1_note_;   // empty while d_c > 2 R_min (Remark 1) holds
   bool goal_reached_ = false;  // latched until the next MissionGoal: the mission is complete
+  std::string goal_reached_reason_;
+  std::string reached_reason(double nav_distance_m) const;
 };
 
 }  // namespace taut::components

@@ -17,13 +17,13 @@ namespace {
 constexpr std::string_view kHeader = "taut-vehicle checkpoint 1";
 constexpr std::uintmax_t kMaxBytes = 64 * 1024;
 
-// Every field, in file order. The last three may be "none" (the judge has not latched them).
+// Every field, in file order. The last four may be "none" (the judge has not latched them).
 constexpr const char* kKeys[] = {
-    "sim_s",          "x_m",      "y_m",        "psi_rad",          "u_mps",     "v_mps",
-    "r_radps",        "thrust_n", "rudder_rad", "drift_x_m",        "drift_y_m", "goal_stamp_s",
-    "has_goal",       "goal_x_m", "goal_y_m",   "goal_tolerance_m", "reached_s", "collided_s",
-    "min_clearance_m"};
-constexpr std::size_t kFields = std::size(kKeys), kFirstOptional = kFields - 3;
+    "sim_s",           "x_m",      "y_m",        "psi_rad",          "u_mps",     "v_mps",
+    "r_radps",         "thrust_n", "rudder_rad", "drift_x_m",        "drift_y_m", "goal_stamp_s",
+    "has_goal",        "goal_x_m", "goal_y_m",   "goal_tolerance_m", "reached_s", "collided_s",
+    "min_clearance_m", "hold_m"};
+constexpr std::size_t kFields = std::size(kKeys), kFirstOptional = kFields - 4;
 using Values = std::array<std::optional<double>, kFields>;
 
 Values values_of(const VehicleCheckpoint& c) {
@@ -47,7 +47,8 @@ Values values_of(const VehicleCheckpoint& c) {
           j.tolerance_m,
           j.reached_s,
           j.collided_s,
-          j.min_clearance_m};
+          j.min_clearance_m,
+          j.hold_m};
 }
 
 // Every non-optional value is present (the parser checked).
@@ -65,6 +66,7 @@ VehicleCheckpoint checkpoint_of(const Values& v) {
   j.reached_s = v[16];
   j.collided_s = v[17];
   j.min_clearance_m = v[18];
+  j.hold_m = v[19];
   return c;
 }
 

@@ -99,6 +99,7 @@ msg::VehicleState VehicleNode::step(runtime::Status& ctx, double now) {
   out.goal_reached_s(judge_.reached_s().value_or(-1.0));
   out.collided_s(judge_.collided_s().value_or(-1.0));
   out.min_clearance_m(judge_.min_clearance_m().value_or(-1.0));
+  out.goal_hold_m(judge_.hold_m().value_or(-1.0));
   return out;
 }
 

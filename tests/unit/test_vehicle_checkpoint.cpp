@@ -74,6 +74,23 @@ TEST(VehicleCheckpoint, ARestartedSimulatorContinuesTheFlight) {
   EXPECT_DOUBLE_EQ(after.goal_stamp_s(), 0.5);
 }
 
+// The judge's hold distance (station keeping after the goal) survives a restart, and is none
+// before the goal was reached.
+TEST(VehicleCheckpoint, KeepsTheHoldDistanceOfTheJudge) {
+  VehicleCheckpoint c;
+  c.judge.has_goal = true;
+  c.judge.tolerance_m = 5;
+  c.judge.reached_s = 412.5;
+  c.judge.hold_m = 4.75;
+  const std::string text = checkpoint_text(c);
+  EXPECT_NE(text.find("\nhold_m 4.75\n"), std::string::npos) << text;
+  const VehicleCheckpoint back = parse_checkpoint(text, "t");
+  ASSERT_TRUE(back.judge.hold_m.has_value());
+  EXPECT_DOUBLE_EQ(*back.judge.hold_m, 4.75);
+  c.judge.hold_m.reset();
+  EXPECT_FALSE(parse_checkpoint(checkpoint_text(c), "t").judge.hold_m.has_value());
+}
+
 TEST(VehicleCheckpoint, RoundTripsThroughAFileAndAnAbsentFileIsNone) {
   const auto dir = std::filesystem::temp_directory_path() / "taut-checkpoint-test";
   std::filesystem::create_directories(dir);
