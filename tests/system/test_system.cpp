@@ -653,6 +653,37 @@ TEST(Sim, SameSeedSameFlightOtherSeedDiffers) {
   EXPECT_EQ(json_text(c, "outcome"), "goal_reached");
 }
 
+// At the goal the vehicle keeps station against the current instead of stopping the
+// propeller (issue 22, item 5): Fig. 6(a)'s 1-knot (0.51 m/s) current, held 600 s after the
+// goal was reached; the judge follows the truth all along and the hold distance (the largest
+// true distance from the goal since it was first reached) stays within the goal tolerance.
+TEST(Sim, HoldsStationAtTheGoalAgainstTheCurrent) {
+  const std::string dir = temp_dir("sim-hold");
+  const auto r = run({bin("taut"), "sim", mission("fig6a"), "--seed", "1", "--hold-s", "600",
+                      "--out", dir, "--no-plots"},
+                     240);
+  std::printf("%s", r.out.c_str());
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  const std::string json = slurp(dir + "/summary.json");
+  EXPECT_EQ(json_text(json, "outcome"), "goal_reached") << json;
+  EXPECT_NE(json_text(json, "reason").find("for 600 s after reaching it"), std::string::npos)
+      << json;
+  const double hold = json_number(json, "goal_hold_m");
+  std::printf("[ measure ] fig6a held 600 s at the goal: largest true distance %.2f m\n", hold);
+  EXPECT_GE(hold, 0.0);
+  EXPECT_LE(hold, 5.0);  // the mission's goal_tolerance_m
+  EXPECT_EQ(json_number(json, "navigation_tolerance_m"), 1.0);
+  // The hold was flown: more than 600 s of sim time after the goal was sent.
+  EXPECT_GT(json_number(json, "travel_time_s"), 600.0);
+  EXPECT_NE(r.out.find("reached by the navigation estimate"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+  // A bad value is refused naming the option.
+  const auto bad = run({bin("taut"), "sim", mission("fig6a"), "--hold-s", "-5", "--out", dir}, 30);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--hold-s"), std::string::npos) << bad.err;
+  fs::remove_all(dir);
+}
+
 // A small batch of each family: every mission flown, none collides, the CSV has a row per
 // mission, and the online travel time is close to (random fields) or within a bounded factor
 // of (walls, d_c 40 m > 2 R_min) the optimum in the fully known map.

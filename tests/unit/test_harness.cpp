@@ -2,6 +2,7 @@
 // statuses, and the judge that reads how a leg ended from the vehicle's VehicleState.
 #include <gtest/gtest.h>
 
+#include "common/scenario/judge.hpp"
 #include "common/scenario/mission.hpp"
 #include "tools/harness/mission_setup.hpp"
 
@@ -10,7 +11,8 @@ namespace {
 
 TEST(Outcome, NamesRoundTripAndMapToTheDocumentedExitStatus) {
   const Outcome all[] = {Outcome::kGoalReached, Outcome::kCollision, Outcome::kTimeout,
-                         Outcome::kInterrupted, Outcome::kFailed,    Outcome::kFailedToStart};
+                         Outcome::kInterrupted, Outcome::kFailed,    Outcome::kFailedToStart,
+                         Outcome::kLeftGoal};
   for (const Outcome o : all) {
     const auto back = parse_outcome(to_string(o));
     ASSERT_TRUE(back.has_value()) << to_string(o);
@@ -26,6 +28,7 @@ TEST(Outcome, NamesRoundTripAndMapToTheDocumentedExitStatus) {
   EXPECT_EQ(exit_status(Outcome::kInterrupted), 130);
   EXPECT_EQ(exit_status(Outcome::kFailed), 5);
   EXPECT_EQ(exit_status(Outcome::kFailedToStart), 5);
+  EXPECT_EQ(exit_status(Outcome::kLeftGoal), 6);
 }
 
 msg::VehicleState state(double goal_stamp, double reached, double collided) {
@@ -64,6 +67,58 @@ TEST(MissionJudge, ReadsTheEndOfTheLegFromTheVehiclesVerdictOnTheTruth) {
   const Judged t = timed_out(600, 700);
   EXPECT_EQ(t.outcome, Outcome::kTimeout);
   EXPECT_EQ(t.reason, "goal not reached after 600 s (sim)");
+}
+
+// The truth judge follows the vehicle after the goal: the largest true distance from it since
+// it was first reached, which `taut sim --hold-s` judges the hold by.
+TEST(MissionJudge, RecordsTheLargestDistanceFromTheGoalAfterReachingIt) {
+  scenario::MissionJudge judge;
+  judge.set_goal({0, 0}, 5);
+  judge.check(20, 0, 1);
+  EXPECT_FALSE(judge.hold_m().has_value());  // not reached: the approach does not count
+  judge.check(4, 0, 2);
+  ASSERT_TRUE(judge.hold_m().has_value());
+  EXPECT_DOUBLE_EQ(*judge.hold_m(), 4);
+  judge.check(0, 3, 3);
+  EXPECT_DOUBLE_EQ(*judge.hold_m(), 4);
+  judge.check(-6, 8, 4);
+  EXPECT_DOUBLE_EQ(*judge.hold_m(), 10);
+  EXPECT_DOUBLE_EQ(*judge.reached_s(), 2);
+  judge.set_goal({100, 0}, 5);  // a new mission is judged afresh
+  EXPECT_FALSE(judge.hold_m().has_value());
+}
+
+msg::VehicleState holding(double stamp, double reached, double collided, double hold_m) {
+  msg::VehicleState s = state(100, reached, collided);
+  s.header().stamp_s(stamp);
+  s.goal_hold_m(hold_m);
+  return s;
+}
+
+TEST(MissionJudge, AHoldFliesOnThenJudgesTheHoldDistance) {
+  scenario::MissionParams p;
+  p.goal_tolerance_m = 5;
+  p.collision_distance_m = 0.8;
+  EXPECT_FALSE(judged_hold(holding(300, -1, -1, -1), 100, p, 600).has_value());
+  // Reached at 400: no verdict before 1000.
+  EXPECT_FALSE(judged_hold(holding(999.9, 400, -1, 4.2), 100, p, 600).has_value());
+  auto j = judged_hold(holding(1000, 400, -1, 4.2), 100, p, 600);
+  ASSERT_TRUE(j);
+  EXPECT_EQ(j->outcome, Outcome::kGoalReached);
+  EXPECT_EQ(j->at_s, 1000);
+  EXPECT_EQ(j->reason,
+            "held within 4.20 m of the goal for 600 s after reaching it (goal tolerance 5 m)");
+  j = judged_hold(holding(1000, 400, -1, 9.5), 100, p, 600);
+  ASSERT_TRUE(j);
+  EXPECT_EQ(j->outcome, Outcome::kLeftGoal);
+  EXPECT_EQ(
+      j->reason,
+      "strayed up to 9.50 m from the goal within 600 s after reaching it (goal tolerance 5 m)");
+  // A collision while holding ends the leg at once, as a collision.
+  j = judged_hold(holding(700, 400, 650, 30), 100, p, 600);
+  ASSERT_TRUE(j);
+  EXPECT_EQ(j->outcome, Outcome::kCollision);
+  EXPECT_EQ(j->at_s, 650);
 }
 
 }  // namespace

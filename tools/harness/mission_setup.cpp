@@ -97,6 +97,7 @@ msg::MissionGoal mission_goal(const scenario::Mission& m) {
   g.current_speed_mps(p.current.speed_mps);
   g.current_direction_rad(p.current.direction_deg * std::numbers::pi / 180.0);
   g.use_current_estimate(p.current.use_estimate);
+  g.navigation_tolerance_m(p.navigation.tolerance_m);
   return g;
 }
 
@@ -107,7 +108,8 @@ constexpr std::pair<Outcome, std::string_view> kOutcomeNames[] = {
     {Outcome::kTimeout, "timeout"},
     {Outcome::kInterrupted, "interrupted"},
     {Outcome::kFailed, "failed"},
-    {Outcome::kFailedToStart, "failed_to_start"}};
+    {Outcome::kFailedToStart, "failed_to_start"},
+    {Outcome::kLeftGoal, "left_goal"}};
 }  // namespace
 
 std::string_view to_string(Outcome o) {
@@ -132,6 +134,8 @@ int exit_status(Outcome o) {
       return 4;
     case Outcome::kInterrupted:
       return 130;
+    case Outcome::kLeftGoal:
+      return 6;
     case Outcome::kFailed:
     case Outcome::kFailedToStart:
       return 5;
@@ -160,6 +164,32 @@ std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s,
                   reached};
   }
   return std::nullopt;
+}
+
+std::optional<Judged> judged_hold(const msg::VehicleState& s, double goal_stamp_s,
+                                  const scenario::MissionParams& p, double hold_s) {
+  auto j = judged(s, goal_stamp_s, p);
+  if (!j || j->outcome != Outcome::kGoalReached) return j;
+  const double hit = s.collided_s(), until = s.goal_reached_s() + hold_s;
+  if (hit >= 0) {
+    return Judged{Outcome::kCollision,
+                  "the goal was reached, then the true position came within " +
+                      config::format_number(p.collision_distance_m) +
+                      " m of a true obstacle while holding it",
+                  hit};
+  }
+  if (s.header().stamp_s() < until) return std::nullopt;
+  const double held = s.goal_hold_m();
+  const std::string tail = config::format_number(hold_s) + " s after reaching it (goal tolerance " +
+                           config::format_number(p.goal_tolerance_m) + " m)";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", held);
+  if (held <= p.goal_tolerance_m) {
+    return Judged{Outcome::kGoalReached,
+                  std::string("held within ") + b + " m of the goal for " + tail, until};
+  }
+  return Judged{Outcome::kLeftGoal,
+                std::string("strayed up to ") + b + " m from the goal within " + tail, until};
 }
 
 scenario::Mission return_leg(const scenario::Mission& m) {

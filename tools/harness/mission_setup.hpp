@@ -53,11 +53,21 @@ msg::MissionGoal mission_goal(const scenario::Mission& m);
 
 // How a mission (or a soak's leg) ended. The names are what recordings, summaries and
 // batch.csv carry.
-enum class Outcome { kGoalReached, kCollision, kTimeout, kInterrupted, kFailed, kFailedToStart };
+// kLeftGoal: `taut sim --hold-s`, the goal was reached but the true position left its
+// tolerance while holding it.
+enum class Outcome {
+  kGoalReached,
+  kCollision,
+  kTimeout,
+  kInterrupted,
+  kFailed,
+  kFailedToStart,
+  kLeftGoal
+};
 std::string_view to_string(Outcome o);
 std::optional<Outcome> parse_outcome(std::string_view name);
 // The exit status of `taut run` and `taut sim` for an outcome: 0 goal reached, 3 collision,
-// 4 timeout, 130 interrupted, 5 otherwise.
+// 4 timeout, 6 left the goal while holding it, 130 interrupted, 5 otherwise.
 int exit_status(Outcome o);
 
 // How a leg ended, as the vehicle judged it from the truth (VehicleState.goal_reached_s and
@@ -70,6 +80,12 @@ struct Judged {
 };
 std::optional<Judged> judged(const msg::VehicleState& s, double goal_stamp_s,
                              const scenario::MissionParams& p);
+// The same with a hold (`taut sim --hold-s`): the leg flies on for `hold_s` after the goal was
+// reached; a collision before the end is a collision, then the largest true distance from the
+// goal since it was reached (VehicleState.goal_hold_m) decides: kGoalReached within the goal
+// tolerance, else kLeftGoal. None while it flies on.
+std::optional<Judged> judged_hold(const msg::VehicleState& s, double goal_stamp_s,
+                                  const scenario::MissionParams& p, double hold_s);
 // A leg that ran out of time (`timeout_s` of sim time after its goal).
 Judged timed_out(double timeout_s, double at_s);
 

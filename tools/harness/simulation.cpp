@@ -148,7 +148,12 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
       planner.on_state(s);
       autopilot.on_state(s);
       d.states.push_back(s);
-      if (goal_sent && (ended = judged(s, goal.header().stamp_s(), mission.params))) break;
+      if (goal_sent) {
+        r.hold_m = s.goal_hold_m();
+        ended = o.hold_s > 0 ? judged_hold(s, goal.header().stamp_s(), mission.params, o.hold_s)
+                             : judged(s, goal.header().stamp_s(), mission.params);
+        if (ended) break;
+      }
       state_in = true;
     }
     if (cs.next() <= now) {
@@ -175,7 +180,9 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
     const bool took = state_in || path_stamp >= 0.0;
     if (took || ta.due(now))
       command(ta.due(now) ? runtime::Wake::kRate : runtime::Wake::kInput, took, path_stamp);
-    if (goal_sent && now - o.goal_at_s > timeout) break;
+    // The timeout bounds the way to the goal; a hold flies on after it.
+    const bool holding = o.hold_s > 0 && r.hold_m >= 0;
+    if (goal_sent && !holding && now - o.goal_at_s > timeout) break;
   }
   const double goal_s = o.goal_at_s;
   if (ended) {
@@ -192,6 +199,8 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
   d.meta["seed"] = std::to_string(o.seed);
   d.meta["outcome"] = std::string(to_string(r.outcome));
   d.meta["reason"] = r.reason;
+  if (r.hold_m >= 0) d.meta["hold_m"] = config::format_number(r.hold_m);
+  if (o.hold_s > 0) d.meta["hold_s"] = config::format_number(o.hold_s);
   d.meta["goal_sim_s"] = config::format_number(goal_s);
   d.meta["end_sim_s"] = config::format_number(now);
   d.meta["mission_file"] = mission.file;

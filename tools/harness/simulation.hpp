@@ -18,14 +18,17 @@ struct SimOptions {
   double goal_at_s = 2.0;    // sim time the MissionGoal is sent (the nodes start at 0)
   ConfigFiles config_files;  // --config: files the components' configs start from
   bool record_pings = true;  // keep ping stamps (sonar footprints in the map plot)
+  double hold_s = 0;         // fly on this long after the goal is reached and judge the hold
+                             // (judged_hold); 0: end when it is reached
 };
 
 struct SimResult {
   analysis::RunData data;  // what a run's recording would hold (no SonarImage payloads)
   Outcome outcome = Outcome::kTimeout;  // kGoalReached, kCollision or kTimeout
   std::string reason;
-  double wall_s = 0;  // how long the simulation took
-  double sim_s = 0;   // sim time flown after the goal
+  double wall_s = 0;   // how long the simulation took
+  double sim_s = 0;    // sim time flown after the goal
+  double hold_m = -1;  // the largest true distance from the goal since it was reached; -1: not
 };
 
 // Loads each --config file as its component's config; throws config::ConfigError naming the

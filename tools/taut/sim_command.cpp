@@ -36,6 +36,11 @@ int sim_mission(const std::vector<std::string>& args) {
       .option("out", "DIR", "run folder (default: runs/MISSION-sim-YYYYmmdd-HHMMSS)")
       .number("timeout", "S", "end after S seconds of sim time (default: the mission's)", "0", 0.0,
               1000000.0)
+      .number("hold-s", "S",
+              "after the goal is reached, fly on S seconds of sim time holding station, then "
+              "judge from the truth whether the vehicle stayed within the goal tolerance "
+              "(exit 6 if not; 0: end when the goal is reached; not with --batch)",
+              "0", 0.0, 1000000.0)
       .option("config", "COMPONENT=FILE[,...]",
               "start a component's config from FILE instead of the built-in defaults (the "
               "mission's values still go on top: scenario, start, current, navigation errors, "
@@ -47,8 +52,9 @@ int sim_mission(const std::vector<std::string>& args) {
                         "Flies a mission with the five component nodes in this one process, "
                         "no DDS, on one sim clock, as fast as the CPU allows; the same seed "
                         "gives the same flight. Writes summary.json, summary.txt and the map "
-                        "and heading plots.\nExit status: 0 goal reached, 3 collision, 4 "
-                        "timeout, 2 bad input.",
+                        "and heading plots.\nExit status: 0 goal reached (and held, with "
+                        "--hold-s), 3 collision, 4 timeout, 6 left the goal while holding it, "
+                        "2 bad input.",
                         false);
       rc >= 0) {
     return rc;
@@ -62,6 +68,10 @@ int sim_mission(const std::vector<std::string>& args) {
     return 2;
   }
   if (a.get_int("batch") > 0) {
+    if (a.get_double("hold-s") > 0) {
+      std::fprintf(stderr, "taut sim: --hold-s: not with --batch (one mission only)\n");
+      return 2;
+    }
     BatchOptions b;
     b.count = static_cast<int>(a.get_int("batch"));
     b.seed = a.get_int("seed") > 0 ? static_cast<std::uint32_t>(a.get_int("seed")) : 1u;
@@ -87,6 +97,7 @@ int sim_mission(const std::vector<std::string>& args) {
   if (!load_mission_or_report("taut sim", a.positionals().at(0), mission)) return 2;
   o.seed = static_cast<std::uint32_t>(a.get_int("seed"));  // in range: the parser checked
   o.timeout_s = a.get_double("timeout");
+  o.hold_s = a.get_double("hold-s");
   o.config_files = config_files;
   std::string dir = a.get("out");
   if (dir.empty()) dir = "runs/" + mission.params.name + "-sim-" + local_timestamp();
