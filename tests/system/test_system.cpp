@@ -730,9 +730,9 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    ASSERT_EQ(f.size(), 13u) << line;
-    EXPECT_EQ(f[9] == "1", std::stod(f[8]) >= 39.0) << line;
-    flagged += f[4] == "goal_reached" && f[9] == "0";
+    ASSERT_EQ(f.size(), 16u) << line;
+    EXPECT_EQ(f[12] == "1", std::stod(f[10]) >= 39.0) << line;
+    flagged += f[6] != "collision" && f[12] == "0";
   }
   EXPECT_EQ(flagged, too_close);
   if (ok > 0) {
@@ -741,6 +741,39 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
     EXPECT_LT(std::stod(m[4].str()), 9.0);
   }
   fs::remove_all(dir);
+}
+
+// Harsher water (issue 22): every mission of two families flown at sonar noise x1 and x4
+// and navigation noise 0 and 1 m. Budget: 0 collisions, and every true track keeps d_c less
+// the stated tolerance (1 m, plus 2 sigma of the navigation noise).
+TEST(Sim, NoiseSweepOverRandomFieldsAndWallsAndBaysKeepsTheClearance) {
+  for (const char* family : {"random", "walls"}) {
+    const std::string dir = temp_dir(std::string("sweep-") + family);
+    const auto r = run({bin("taut"), "sim", "--batch", "3", "--family", family, "--noise", "1,4",
+                        "--nav-noise", "0,1", "--jobs", "2", "--out", dir},
+                       600);
+    std::printf("%s", r.out.c_str());
+    EXPECT_EQ(r.code, 0) << family << ": " << r.out << r.err;
+    EXPECT_TRUE(fs::exists(dir + "/sonar-noise-x4.yaml")) << "the level's sonar config is kept";
+    std::istringstream rows(slurp(dir + "/batch.csv"));
+    std::string line;
+    std::getline(rows, line);
+    std::map<std::string, int> flights;  // per level
+    while (std::getline(rows, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      ASSERT_EQ(f.size(), 16u) << line;
+      ++flights[f[0] + "/" + f[1]];
+      EXPECT_NE(f[6], "collision") << family << ": " << line;
+      EXPECT_GE(std::stod(f[10]), std::stod(f[11])) << family << ": " << line;
+      EXPECT_DOUBLE_EQ(std::stod(f[11]), 10.0 - 1.0 - 2.0 * std::stod(f[1])) << line;
+    }
+    const std::map<std::string, int> expected{{"1/0", 3}, {"1/1", 3}, {"4/0", 3}, {"4/1", 3}};
+    EXPECT_EQ(flights, expected) << family;
+    EXPECT_NE(r.out.find("by level"), std::string::npos) << r.out;
+    fs::remove_all(dir);
+  }
 }
 
 }  // namespace
