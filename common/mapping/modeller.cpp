@@ -327,7 +327,8 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
     auto& sh = shadow_[static_cast<std::size_t>(detection_beams_[i])];
     if (detection_ranges_[i] >= sh) continue;
     Grid::Cell* cell = g.find(cell_of(detections_[i]));
-    if (cell && (cell->confirmed || cell->log_odds >= credible)) sh = detection_ranges_[i];
+    if ((cell && (cell->confirmed || cell->log_odds >= credible)) || near_known(detections_[i]))
+      sh = detection_ranges_[i];
   }
 
   // Hits: the strongest per cell per frame. With a stated position error a hit lands, with a
@@ -443,7 +444,7 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
     if (t - g.cells.at(k).last_hit_s > p_.age_out_s) gone.push_back(k);
   }
   auto& list = g.confirmed_list;
-  const std::size_t slice = std::max<std::size_t>(64, list.size() / 150);
+  const std::size_t slice = std::min(list.size(), std::max<std::size_t>(64, list.size() / 150));
   for (std::size_t n = 0; n < slice && !list.empty(); ++n) {
     if (g.fade_cursor >= list.size()) {
       g.fade_cursor = 0;
@@ -464,7 +465,8 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
   for (std::int64_t k : gone) {
     const Grid::Cell* cell = g.find(k);
     if (!cell) continue;  // listed twice
-    if (cell->confirmed) {
+    // A confirmed cell, or a supporting one an outline was traced through, changes it.
+    if (cell->confirmed || cell->id != 0) {
       changed = true;
       if (cell->id != 0) g.dirty_ids.insert(cell->id);
     }

@@ -50,7 +50,7 @@ struct ModellerParams {
   double false_alarm_floor = 1e-4;      // least P_fa per range bin (false returns, clutter)
   double confirm_log_odds = 2.5;        // an obstacle from this log-odds up (3 clean hits)...
   double release_log_odds = 0.5;        // ...until it falls below this
-  double evidence_half_life_s = 120.0;  // log-odds decay toward "unknown"
+  double evidence_half_life_s = 600.0;  // log-odds decay toward "unknown"
   double age_out_s = 4.0;               // unconfirmed cells not hit for this long go
   double position_sigma_m = 0.0;        // the navigation's stated 1-sigma position error
   double bridge_m = 3.0;                // nearest echoes of neighbouring beams: one surface

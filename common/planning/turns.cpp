@@ -65,10 +65,15 @@ class Flight {
       : lim_(lim),
         obs_(obs),
         cn_(pr.c_v_mps * std::cos(pr.psi_c_rad)),
-        ce_(pr.c_v_mps * std::sin(pr.psi_c_rad)) {}
+        ce_(pr.c_v_mps * std::sin(pr.psi_c_rad)),
+        cv_(pr.c_v_mps),
+        psi_c_(pr.psi_c_rad) {}
 
   double radius(double u) const {
     return lim_.radius ? lim_.radius(u) : u / lim_.turn_rate_max_radps;
+  }
+  double heading(double course, double u) const {
+    return vehicle::heading_for_course(course, u, cv_, psi_c_).heading_rad;
   }
 
   // Whether the turn stays within the margin of CB (or no deeper than it starts, plus a
@@ -77,26 +82,32 @@ class Flight {
   // straight on, then the turn at the full rate for the speed of the moment.
   bool fits(const Turn& t, double u, double u_start, bool hold) const {
     const double allowed = std::max(lim_.margin_m, obs_.depth(t.at) + 0.05);
-    const double dt = std::min(0.5, 0.5 / u);
-    double x = t.at.x(), y = t.at.y(), psi = t.course_rad, speed = std::max(u, u_start);
+    double x = t.at.x(), y = t.at.y(), speed = std::max(u, u_start);
+    // Heading through the water, which with the current makes good the course (eq. 7);
+    // the turn ends at the heading for the course out.
+    double psi = heading(t.course_rad, speed);
+    double to_turn = vehicle::wrap_angle(heading(t.course_rad + t.angle_rad, u) - psi);
+    if (to_turn * t.angle_rad < 0) to_turn += std::copysign(2.0 * std::numbers::pi, t.angle_rad);
     double turned = 0, lag_left = lim_.lag_s;
-    for (int step = 0; step < 20000 && turned < std::abs(t.angle_rad); ++step) {
+    for (int step = 0; step < 20000; ++step) {
+      if (turned >= std::abs(to_turn)) return true;
+      const double dt = std::min(0.5, 0.25 / speed);  // steps of 0.25 m at most
       const bool slowing = speed > u + 0.02;
       if (hold && slowing) {
         // straight on
       } else if (lag_left > 0) {
         lag_left -= dt;
       } else {
-        const double d = std::min(std::abs(t.angle_rad) - turned, speed / radius(speed) * dt);
+        const double d = std::min(std::abs(to_turn) - turned, speed / radius(speed) * dt);
         turned += d;
-        psi += std::copysign(d, t.angle_rad);
+        psi += std::copysign(d, to_turn);
       }
       x += (speed * std::cos(psi) + cn_) * dt;
       y += (speed * std::sin(psi) + ce_) * dt;
       if (slowing) speed = std::max(u, speed - speed * speed / lim_.coast_length_m * dt);
       if (obs_.depth(Point(x, y)) > allowed) return false;
     }
-    return true;
+    return false;  // never finished: it does not fit
   }
 
   // The fastest speed in [lo, hi] at which the turn fits (0.05 m/s resolution); 0 if none.
@@ -113,7 +124,7 @@ class Flight {
  private:
   const TurnLimits& lim_;
   const Obstacles& obs_;
-  double cn_, ce_;
+  double cn_, ce_, cv_, psi_c_;
 };
 
 double direction(const Segment& s) {
@@ -142,12 +153,29 @@ TurnCommand fly_turns(const Plan& plan, const Problem& pr, double course_now, do
   std::vector<Turn> turns;
   turns.push_back({plan.segments.front().start, course_now,
                    vehicle::wrap_angle(plan.first_heading_rad - course_now), 0.0});
-  double along = 0;
-  for (std::size_t i = 0; i + 1 < plan.segments.size(); ++i) {
-    along += plan.segments[i].length_m;
+  // The path's corners. A chain of corners the same way, each within a turning radius of
+  // the last (a C-obstacle's rounded cap: 22.5 deg every few metres), is one turn. Segments
+  // shorter than half a metre have no direction to speak of.
+  const double chain_m = flight.radius(top);
+  double along = 0, last_corner = -1e9;
+  int last_sign = 0;
+  std::size_t from = 0;  // the segment the path is flown along into the next corner
+  while (from < plan.segments.size() && plan.segments[from].length_m < 0.5) ++from;
+  for (std::size_t i = from + 1; i < plan.segments.size(); ++i) {
+    along += plan.segments[i - 1].length_m;
     if (along > reach) break;
-    const double in = direction(plan.segments[i]), next = direction(plan.segments[i + 1]);
-    turns.push_back({plan.segments[i].end, in, vehicle::wrap_angle(next - in), along});
+    if (plan.segments[i].length_m < 0.5) continue;
+    const double in = direction(plan.segments[from]), next = direction(plan.segments[i]);
+    const double angle = vehicle::wrap_angle(next - in);
+    const int sign = angle > 0 ? 1 : -1;
+    if (turns.size() > 1 && sign == last_sign && along - last_corner <= chain_m) {
+      turns.back().angle_rad += angle;
+    } else {
+      turns.push_back({plan.segments[i].start, in, angle, along});
+    }
+    last_sign = sign;
+    last_corner = along;
+    from = i;
   }
   constexpr double kSmall = 10.0 * std::numbers::pi / 180.0;
   double now_limit = top;

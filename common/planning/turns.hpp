@@ -24,8 +24,8 @@ struct TurnLimits {
   double turn_rate_max_radps = 5.0 * 3.14159265358979323846 / 180.0;
   double min_speed_mps = 0.6;            // the slowest asked for (rudder authority, the current)
   double coast_length_m = 19.4;          // coasting, speed falls by e over this (m / X_u|u|)
-  double lag_s = 1.5;                    // from a new course to the full turn rate
-  double margin_m = 0.5;                 // how far a turn may reach into CB
+  double lag_s = 4.0;                    // from a new course to the full turn rate
+  double margin_m = 0.0;                 // how far a turn may reach into CB
   double lookahead_m = 80.0;             // turns of the path this far ahead are looked at
   std::function<double(double)> radius;  // R(u) [m]; empty: u / turn_rate_max_radps
 };

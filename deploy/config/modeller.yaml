@@ -13,7 +13,7 @@ modeller:
   false_alarm_floor: 0.0001  # least false-alarm probability per range bin the sensor model assumes (false returns, clutter); a number in [1e-09, 0.5]
   confirm_log_odds: 2.5  # a cell is an obstacle from this log-odds up (a clean hit adds at most 1); a number in [0.1, 50]
   release_log_odds: 0.5  # an obstacle cell is cleared when its log-odds falls below this; a number in [0, 50]
-  evidence_half_life_s: 120  # half-life of a cell's evidence: cells not seen again fade [s]; a number in [1, 1000000]
+  evidence_half_life_s: 600  # half-life of a cell's evidence: cells not seen again fade [s]; a number in [1, 1000000]
   age_out_s: 4  # unconfirmed cells not hit for this long go [s]; a number in [0.1, 600]
   position_sigma_m: 0  # the navigation's stated 1-sigma position error per axis: a hit is spread over the cells it could be in, and a cell is seen through only clear of it [m]; a number in [0, 10]
   bridge_m: 3  # the nearest echoes of neighbouring beams this close are one surface: the cells between them are hit too (0: off) [m]; a number in [0, 20]

@@ -22,29 +22,25 @@ goal_m: [300, 0]
 obstacles:)" + obstacles + "\n");
 }
 
-double modelled_area(const mapping::Map& m) {
-  double a = 0;
-  for (const auto& o : m.obstacles) a += bg::area(o.shape);
-  return a;
-}
-
-// Rayleigh noise twice and four times the shipped sigma (8), 60 s of open water: what the
-// modeller calls an obstacle stays under 0.5 % of what it has seen.
-TEST(EvidenceGrid, SonarNoiseInOpenWaterDecaysInsteadOfAccumulating) {
+// Rayleigh noise twice and four times the shipped sigma (8), 60 s of water with one real
+// obstacle off the track: what the modeller calls an obstacle away from it stays under
+// 0.5 % of what it has seen, and the obstacle itself is modelled.
+TEST(EvidenceGrid, SonarNoiseDecaysWhileARealObstacleIsModelled) {
+  const auto sc = scene(R"(
+  - name: block
+    points_m: [[60, 25], [70, 25], [70, 35], [60, 35]]
+    known: false)");
   for (const double factor : {2.0, 4.0}) {
     test::Survey s;
     s.sonar.noise_sigma = 8.0 * factor;
-    const auto r = test::fly_survey(scene(" []"), {{0, 0}, {90, 0}}, s);  // 60 s at 1.5 m/s
-    double seen = 0;
-    for (const auto& piece : r.map.known_area) seen += bg::area(piece);
-    const double false_area = modelled_area(r.map);
-    std::printf(
-        "[ measure ] noise x%.0f, %d frames: %zu obstacles, %.1f m2 of %.0f m2 seen "
-        "(%.3f %%)\n",
-        factor, r.frames, r.map.obstacles.size(), false_area, seen, 100.0 * false_area / seen);
+    const auto r = test::fly_survey(sc, {{0, 0}, {90, 0}}, s);  // 60 s at 1.5 m/s
+    std::printf("[ measure ] noise x%.0f, %d frames: %zu obstacles; %s\n", factor, r.frames,
+                r.map.obstacles.size(), mapping::to_string(r.eval).c_str());
     ASSERT_GE(r.frames, 899);
-    ASSERT_GT(seen, 10000.0);
-    EXPECT_LT(false_area, 0.005 * seen) << "noise x" << factor;
+    ASSERT_GT(r.eval.known_area_m2, 10000.0);
+    EXPECT_LT(r.eval.false_fraction, 0.005) << "noise x" << factor;
+    EXPECT_GE(r.eval.covered_fraction, 0.9) << "noise x" << factor;
+    EXPECT_TRUE(r.eval.unmodelled.empty()) << "noise x" << factor;
   }
 }
 

@@ -103,8 +103,8 @@ TEST(Turns, ATurnThatFitsOnlyTheLongWayIsAskedForAsAQuarterTurnThatWay) {
 
 TEST(Turns, ATightCornerAheadLowersTheSpeedNowByTheCoastingLaw) {
   // North 3 m, then a right angle east, with a C-obstacle 15 m past the corner: the turn
-  // fits at about 1.2 m/s (lag run 1.5 u plus R = u / r_max), so the vehicle must be below
-  // 1.2 exp(3 / 19.4) = 1.4 m/s now.
+  // fits at about 0.97 m/s (the lag's run 4 u plus R = u / r_max = 11.5 u within 15 m), so
+  // the vehicle must be below 0.97 exp(3 / 19.4) = 1.13 m/s now.
   planning::Problem pr;
   pr.start = Point(0, 0);
   pr.c_u_mps = 1.5;
@@ -112,8 +112,8 @@ TEST(Turns, ATightCornerAheadLowersTheSpeedNowByTheCoastingLaw) {
   const auto plan = plan_through({{0, 0}, {3, 0}, {3, 100}});
   planning::TurnLimits lim;
   const auto c = planning::fly_turns(plan, pr, 0.0, 1.5, lim);
-  EXPECT_LT(c.speed_mps, 1.45) << c.note;
-  EXPECT_GT(c.speed_mps, 1.2) << c.note;
+  EXPECT_LT(c.speed_mps, 1.18) << c.note;
+  EXPECT_GT(c.speed_mps, 1.0) << c.note;
   EXPECT_FALSE(c.holding);
   EXPECT_NEAR(c.course_rad, 0.0, 1e-9);
   // The same corner beyond the coasting reach (19.4 ln(1.5 / 0.6) = 17.8 m) does not bind.
@@ -122,6 +122,44 @@ TEST(Turns, ATightCornerAheadLowersTheSpeedNowByTheCoastingLaw) {
   EXPECT_DOUBLE_EQ(
       planning::fly_turns(plan_through({{0, 0}, {40, 0}, {40, 100}}), far, 0.0, 1.5, lim).speed_mps,
       1.5);
+}
+
+TEST(Turns, AChainOfSmallCornersIsOneTurn) {
+  // A reversal drawn as a C-obstacle's rounded cap: eight corners of 22.5 deg, 2 m apart, in
+  // a bay 26 m wide. Each corner alone fits at 1.5 m/s; the reversal they make does not.
+  planning::Problem pr = bay(13.0);
+  pr.cb[0] = box(-100, -60, 40, -8);
+  pr.cb[1] = box(-100, 18, 40, 60);
+  std::vector<Point> pts{{0, 0}};
+  for (int i = 0; i <= 8; ++i) {
+    const double a = kPi * i / 8.0;
+    pts.emplace_back(5 + 5 * std::sin(a), 5 - 5 * std::cos(a));
+  }
+  pts.emplace_back(-100, 10);
+  const auto c = planning::fly_turns(plan_through(pts), pr, 0.0, 1.5, planning::TurnLimits{});
+  // Alone, each 22.5 deg corner fits at 1.5 m/s (6 m of lag run, 6.5 m of arc, 1.5 m aside).
+  EXPECT_LT(c.speed_mps, 1.2) << c.note;
+}
+
+TEST(Turns, UnderACurrentTheTurnIsFlownFromTheHeadingThatMakesGoodTheCourse) {
+  // The corner ahead as in the coasting test, under a 0.5 m/s current from the east (toward
+  // the west, away from the wall): it fits faster than in still water, and the still-water
+  // answer is not returned.
+  planning::Problem pr;
+  pr.start = Point(0, 0);
+  pr.c_u_mps = 1.5;
+  pr.cb.push_back(box(18, -50, 60, 200));
+  const auto plan = plan_through({{0, 0}, {3, 0}, {3, 100}});
+  const double still = planning::fly_turns(plan, pr, 0.0, 1.5, planning::TurnLimits{}).speed_mps;
+  pr.c_v_mps = 0.5;
+  pr.psi_c_rad = kPi;  // toward the south: away from the wall ahead
+  const double away = planning::fly_turns(plan, pr, 0.0, 1.5, planning::TurnLimits{}).speed_mps;
+  pr.psi_c_rad = 0.0;  // toward the north: onto the wall
+  const double onto = planning::fly_turns(plan, pr, 0.0, 1.5, planning::TurnLimits{}).speed_mps;
+  std::printf("[ measure ] corner speed: still %.2f, current away %.2f, onto %.2f m/s\n", still,
+              away, onto);
+  EXPECT_GT(away, still);
+  EXPECT_LT(onto, still);
 }
 
 TEST(Turns, DepthInsideTheCObstaclesIsTheDistanceToTheirBoundary) {

@@ -233,6 +233,9 @@ int run_batch(const BatchOptions& o) {
       std::snprintf(name, sizeof name, "/sonar-noise-x%g.yaml", f);
       std::ofstream(o.out_dir + name) << y;
       files["sonar"] = o.out_dir + name;
+      // Checked here, not in a worker thread: a factor that takes noise_sigma out of its range
+      // is refused by file and key before anything flies.
+      config::load_file<components::SonarComponentParams>(files["sonar"]);
     }
     level_configs.push_back(files);
   }

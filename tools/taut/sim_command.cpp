@@ -30,8 +30,8 @@ int sim_mission(const std::vector<std::string>& args) {
               "Rayleigh sigma",
               "1")
       .option("nav-noise", "M[,M...]",
-              "--batch: ... and at each navigation noise level, M m per axis (the modeller's "
-              "stated position error; the clearance check allows 2 M more)",
+              "--batch: ... and at each navigation noise level, M m per axis, at most 4 (the "
+              "modeller's stated position error; the clearance check allows 2 M more)",
               "0")
       .integer("jobs", "J", "--batch: missions in parallel", "1", 1, 64)
       .flag("plots", "--batch: also each mission's summary, scenario and plots in DIR/SEED/")
@@ -97,7 +97,7 @@ int sim_mission(const std::vector<std::string>& args) {
                                    : BatchFamily::kRandom;
     try {
       b.noise_factors = harness::parse_levels("--noise", a.get("noise"), 0.0, 12.0);
-      b.nav_noise_m = harness::parse_levels("--nav-noise", a.get("nav-noise"), 0.0, 20.0);
+      b.nav_noise_m = harness::parse_levels("--nav-noise", a.get("nav-noise"), 0.0, 4.0);
     } catch (const std::invalid_argument& e) {
       std::fprintf(stderr, "taut sim: %s\n", e.what());
       return 2;
@@ -106,11 +106,22 @@ int sim_mission(const std::vector<std::string>& args) {
     b.plots = a.has("plots");
     b.config_files = config_files;
     b.out_dir = a.get("out").empty() ? "runs/batch-" + a.get("family") : a.get("out");
-    return run_batch(b);
+    try {
+      return run_batch(b);
+    } catch (const std::exception& e) {  // a level's config that does not load
+      std::fprintf(stderr, "taut sim: %s\n", e.what());
+      return 2;
+    }
   }
   if (a.positionals().empty()) {
     std::fprintf(stderr, "taut sim: expected a MISSION file (or --batch N)\n");
     return 2;
+  }
+  for (const char* batch_only : {"noise", "nav-noise"}) {
+    if (a.get(batch_only) != (std::string(batch_only) == "noise" ? "1" : "0")) {
+      std::fprintf(stderr, "taut sim: --%s sweeps a batch: use it with --batch N\n", batch_only);
+      return 2;
+    }
   }
   scenario::Mission mission;
   SimOptions o;
