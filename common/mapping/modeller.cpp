@@ -322,7 +322,7 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
   // Echoes in cells with no such belief (noise, a false return, an obstacle's first frame)
   // do not stop the beam's pass-through evidence.
   shadow_.assign(static_cast<std::size_t>(scan.beams), kInf);
-  const double credible = p_.confirm_log_odds / 2.0;
+  const double credible = half_confirmed();
   for (std::size_t i = 0; i < detections_.size(); ++i) {
     auto& sh = shadow_[static_cast<std::size_t>(detection_beams_[i])];
     if (detection_ranges_[i] >= sh) continue;
@@ -501,7 +501,7 @@ std::vector<std::vector<std::int64_t>> Modeller::clusters_from(
   std::unordered_set<std::int64_t> done;
   // Cells with half the evidence of a confirmation join the obstacles they touch: a wall
   // seen at grazing incidence, confirmed in stretches, stays one outline.
-  const double support = p_.confirm_log_odds / 2.0;
+  const double support = half_confirmed();
   const auto member = [&](const Grid::Cell* cell) {
     return cell && (cell->confirmed || cell->log_odds >= support);
   };

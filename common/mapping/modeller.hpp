@@ -198,6 +198,9 @@ class Modeller {
     double hit, miss;
   };
   Evidence evidence_at(const SonarScan& scan, double r_m) const;
+  // Half the evidence of a confirmation: an echo there shadows its beam, and a cell there
+  // links the obstacles it touches.
+  double half_confirmed() const { return p_.confirm_log_odds / 2.0; }
 
   std::vector<int> detection_beams_;  // per detection, its beam
   std::vector<double> detection_ranges_;

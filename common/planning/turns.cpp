@@ -70,7 +70,7 @@ class Flight {
         psi_c_(pr.psi_c_rad) {}
 
   double radius(double u) const {
-    return lim_.radius ? lim_.radius(u) : u / lim_.turn_rate_max_radps;
+    return std::max(lim_.full_rudder_radius_m, u / lim_.turn_rate_max_radps);
   }
   double heading(double course, double u) const {
     return vehicle::heading_for_course(course, u, cv_, psi_c_).heading_rad;

@@ -13,7 +13,6 @@
 //   - else the turn is flown at the slowest speed, and the note says so.
 // Pure: geometry and the velocity triangle.
 
-#include <functional>
 #include <string>
 
 #include "common/planning/problem.hpp"
@@ -22,12 +21,14 @@ namespace taut::planning {
 
 struct TurnLimits {
   double turn_rate_max_radps = 5.0 * 3.14159265358979323846 / 180.0;
-  double min_speed_mps = 0.6;            // the slowest asked for (rudder authority, the current)
-  double coast_length_m = 19.4;          // coasting, speed falls by e over this (m / X_u|u|)
-  double lag_s = 4.0;                    // from a new course to the full turn rate
-  double margin_m = 0.0;                 // how far a turn may reach into CB
-  double lookahead_m = 80.0;             // turns of the path this far ahead are looked at
-  std::function<double(double)> radius;  // R(u) [m]; empty: u / turn_rate_max_radps
+  double min_speed_mps = 0.6;    // the slowest asked for (rudder authority, the current)
+  double coast_length_m = 19.4;  // coasting, speed falls by e over this (m / X_u|u|)
+  double lag_s = 4.0;            // from a new course to the full turn rate
+  double margin_m = 0.0;         // how far a turn may reach into CB
+  double lookahead_m = 80.0;     // turns of the path this far ahead are looked at
+  // The full rudder's own turn radius, below which R = u / r_max never goes [m]. REMUS's
+  // steady-turn forces are all of degree 2 in (u, v, r), so it is the same at every speed.
+  double full_rudder_radius_m = 0.0;
 };
 
 struct TurnCommand {

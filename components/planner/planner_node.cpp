@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "common/planning/turns.hpp"
@@ -21,7 +22,9 @@ PlannerNode::PlannerNode(const PlannerComponentParams& p)
                 .boundary_tolerance_m = p.boundary_tolerance_m,
                 .capture_radius_m = p.capture_radius_m,
                 .wall_trigger_m = p.wall_trigger_m,
-                .wall_progress_m = p.wall_progress_m}) {}
+                .wall_progress_m = p.wall_progress_m}),
+      full_rudder_radius_m_(vehicle::min_turning_radius(vehicle::RemusModel{}, 1.0,
+                                                        std::numeric_limits<double>::infinity())) {}
 
 void PlannerNode::start(runtime::Status& st) {
   st.set_mode("NO_GOAL");
@@ -167,9 +170,7 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
       lim.lag_s = params_.turn_lag_s;
       lim.margin_m = params_.turn_margin_m;
       lim.coast_length_m = params_.coast_length_m;
-      const vehicle::RemusModel model;
-      const double r_max = lim.turn_rate_max_radps;
-      lim.radius = [&](double u) { return vehicle::min_turning_radius(model, u, r_max); };
+      lim.full_rudder_radius_m = full_rudder_radius_m_;
       const planning::TurnCommand tc = planning::fly_turns(plan, pr, course, state_->u_mps(), lim);
       out.desired_speed_mps(tc.speed_mps);
       out.desired_heading_rad(tc.course_rad);

@@ -43,14 +43,15 @@ struct Loop {
     const Current g = model.ground_velocity(current);
     return {s.psi_rad, s.r_radps, s.u_mps, s.v_mps, g.north_mps, g.east_mps, s.x_m, s.y_m};
   }
-  // Runs for `seconds` with the planner saying the goal (gn, ge) is reached, at 15 Hz.
+  // Runs for `seconds` with the planner sending `path` (stamped now) at 15 Hz, or none.
   template <class OnStep>
-  void hold(double seconds, double gn, double ge, OnStep on_step, bool paths = true) {
+  void run(double seconds, PathInput path, OnStep on_step, bool paths) {
     const int n = static_cast<int>(std::lround(seconds / kPlantDt));
     double next_path = t;
     for (int i = 0; i < n; ++i) {
       if (paths && t >= next_path - 1e-9) {
-        ap.on_path({PathKind::kGoalReached, 0.0, 0.0, t, gn, ge}, t);
+        path.source_stamp_s = t;
+        ap.on_path(path, t);
         next_path += 1.0 / 15.0;
       }
       if (i % kSub == 0) {
@@ -62,24 +63,15 @@ struct Loop {
       on_step(*this);
     }
   }
-  // Runs for `seconds` with a planner asking for course chi at speed u, paths at 15 Hz.
+  // ... with the planner saying the goal (gn, ge) is reached.
+  template <class OnStep>
+  void hold(double seconds, double gn, double ge, OnStep on_step, bool paths = true) {
+    run(seconds, {PathKind::kGoalReached, 0.0, 0.0, 0.0, gn, ge}, on_step, paths);
+  }
+  // ... with the planner asking for course chi at speed u.
   template <class OnStep>
   void fly(double seconds, double chi, double u, OnStep on_step, bool paths = true) {
-    const int n = static_cast<int>(std::lround(seconds / kPlantDt));
-    double next_path = t;
-    for (int i = 0; i < n; ++i) {
-      if (paths && t >= next_path - 1e-9) {
-        ap.on_path({PathKind::kFollow, chi, u, t}, t);
-        next_path += 1.0 / 15.0;
-      }
-      if (i % kSub == 0) {
-        ap.on_nav(nav(), t);
-        last = ap.update(t);
-      }
-      model.step(kPlantDt, last.thrust_n, last.rudder_rad, current);
-      t += kPlantDt;
-      on_step(*this);
-    }
+    run(seconds, {PathKind::kFollow, chi, u, 0.0}, on_step, paths);
   }
   void fly(double seconds, double chi, double u, bool paths = true) {
     fly(

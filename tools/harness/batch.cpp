@@ -260,6 +260,12 @@ int run_batch(const BatchOptions& o) {
     std::lock_guard lock(warn_mutex);
     warnings.insert(w);
   });
+  // The offline optimum depends on the mission, not the level: once per seed.
+  std::vector<double> optimal(static_cast<std::size_t>(o.count));
+  for (int i = 0; i < o.count; ++i) {
+    optimal[static_cast<std::size_t>(i)] =
+        optimal_time(draw_mission(o.family, o.seed + static_cast<std::uint32_t>(i), clearance));
+  }
   std::atomic<int> next{0}, done{0};
   std::mutex print_mutex;
   const bool tty = ::isatty(1);
@@ -312,7 +318,7 @@ int run_batch(const BatchOptions& o) {
       }
       r.outcome = std::string(to_string(sr.outcome));
       r.travel_s = s.travel_time_s;
-      r.optimal_s = optimal_time(m);
+      r.optimal_s = optimal[static_cast<std::size_t>(i)];
       r.ratio = sr.outcome == Outcome::kGoalReached ? r.travel_s / r.optimal_s
                                                     : std::numeric_limits<double>::infinity();
       r.clearance_m = s.min_clearance_m;
