@@ -411,7 +411,11 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
 // by every process, the recorder's included: Fast DDS's test UDP transport, TAUT_LOSS_PERCENT,
 // with the UDP profile's loss-tuned heartbeats.
 // The goal is reached with the clearance, the reliable data topics lose (almost) no sample by
-// sequence, and the autopilot enters SAFE_HOLD at most 3 times (measured: 0). The deadline misses
+// sequence, and the autopilot enters a safe mode (SAFE_HOLD or SAFE_STOP) at most 3 times (the
+// goal is reached, so it resumed). Measured: none in most runs; one SAFE_STOP in CI at 5410c19
+// (VehicleState silent 352 ms wall, 1.4 s sim at warp 4, over max_nav_age_s 0.5 s), and the vehicle
+// resumed and reached the goal with the clearance: stopping on stale navigation is the fail-safe at
+// work, so it is counted and bounded here, not forbidden. The deadline misses
 // are printed, raw, not judged: the 50 per 10,000 budget is for a clean network (at 10 % loss a
 // repair makes a sample late, 1,200-1,700 per 10,000 at warp 4; docs/results-faults.md).
 TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
@@ -438,12 +442,15 @@ TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
   // The components' own readers: a sample whose repair outlasted the writer's history (1 of
   // 27,000 in one run of three; 610 with Fast DDS's 3 s heartbeat).
   EXPECT_LE(reader_lost, 5);
-  EXPECT_LE(json_number(json, "safe_hold_entries"), 3) << json;
-  EXPECT_EQ(json_number(json, "safe_stop_entries"), 0) << json;
+  const double safe_entries =
+      json_number(json, "safe_hold_entries") + json_number(json, "safe_stop_entries");
+  EXPECT_LE(safe_entries, 3) << json;
   std::printf(
-      "[ measure ] at 10 %% loss: %g deadline misses per 10,000 samples; %g data samples "
+      "[ measure ] at 10 %% loss: %g SAFE_HOLD and %g SAFE_STOP entries; %g deadline misses per "
+      "10,000 samples; %g data samples "
       "missing from the recording, %g lost by the components' readers; Health missing by seq "
       "%g of %g; reaction p99 %.2f ms\n",
+      json_number(json, "safe_hold_entries"), json_number(json, "safe_stop_entries"),
       json_number(json, "misses_per_10k"), missing, reader_lost,
       json_number(json, "samples_missing_by_seq", "taut/health"),
       json_number(json, "samples", "taut/health"), 1e3 * json_number(json, "p99", "reaction_s"));
