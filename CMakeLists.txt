@@ -54,7 +54,7 @@ add_subdirectory(tools/taut)
 include(cmake/TautPure.cmake)
 taut_check_pure(taut::util taut::config taut::clock taut::status taut::vehicle taut::control
   taut::geometry taut::scenario taut::sonar taut::mapping taut::planning taut::launch
-  taut::recording taut::plot taut::analysis)
+  taut::recording taut::plot taut::analysis taut::security)
 
 include(cmake/TautInstall.cmake)
 

@@ -1,5 +1,6 @@
 add_subdirectory(util)
 add_subdirectory(config)
+add_subdirectory(security)
 add_subdirectory(dds)
 add_subdirectory(runtime)
 add_subdirectory(vehicle)

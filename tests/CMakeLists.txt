@@ -33,11 +33,12 @@ add_executable(taut_unit_tests
   unit/test_planning.cpp
   unit/test_nodes.cpp
   unit/test_vehicle_checkpoint.cpp
-  unit/test_harness.cpp)
+  unit/test_harness.cpp
+  unit/test_security.cpp)
 target_link_libraries(taut_unit_tests PRIVATE taut::harness taut::summaries taut::config taut::util taut::clock taut::dds
   taut::vehicle taut::control taut::geometry taut::scenario taut::sonar taut::mapping
   taut::planning taut::nodes taut::launch taut::status taut::recording taut::analysis
-  taut_test_support GTest::gtest_main taut::warnings)
+  taut::security taut_test_support GTest::gtest_main taut::warnings)
 gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 # Another vendor's IDL compiler accepts the data model (Cyclone DDS idlc).

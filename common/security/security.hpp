@@ -47,8 +47,8 @@ const Role* find_role(std::string_view name);
 const Role* role_of_binary(std::string_view binary);
 
 struct Validity {
-  int days = 365;              // each certificate and grant is valid this long
-  std::int64_t start_s = 0;    // from now plus this [s] (tests issue expired ones with < 0)
+  int days = 365;            // each certificate and grant is valid this long
+  std::int64_t start_s = 0;  // from now plus this [s] (tests issue expired ones with < 0)
 };
 
 // Creates DIR (and its parents) with a new CA, every role's identity and permissions, and the
@@ -59,9 +59,10 @@ void init(const std::string& dir, const Validity& validity);
 // identity, or replacing one that expires. The other roles are untouched.
 void issue(const std::string& dir, std::string_view role, const Validity& validity);
 
-// The files one participant hands to Fast DDS.
+// The files one participant hands to Fast DDS: plain paths under DIR (Fast DDS's properties
+// take them with a "file://" prefix).
 struct IdentityFiles {
-  std::string ca_cert;      // identity CA and permissions CA
+  std::string ca_cert;  // identity CA and permissions CA
   std::string cert;
   std::string key;
   std::string governance;   // the signed .p7s
