@@ -29,5 +29,7 @@ int replay_run(const std::vector<std::string>& args);
 int scenario_random(const std::vector<std::string>& args);
 int soak(const std::vector<std::string>& args);
 int sim_mission(const std::vector<std::string>& args);
+// taut security init|issue|check (common/security).
+int security(const std::vector<std::string>& args);
 
 }  // namespace taut::cli

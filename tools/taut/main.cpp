@@ -35,6 +35,12 @@ Planning:
   taut scenario random         write a random obstacle field (seeded) as a scenario file
   taut goal --to X,Y           publish a MissionGoal on the domain (kept for late joiners)
 
+Security (DDS Security: authentication, access control, encryption):
+  taut security init DIR       a CA, every role's identity and signed permissions, the
+                               signed governance (DIR/private must never go to the vehicle)
+  taut security issue DIR ROLE a new key, certificate and permissions for one role
+  taut security check DIR      check every file, and who may publish and subscribe what
+
 Components are separate binaries: taut-sonar, taut-modeller, taut-planner, taut-autopilot,
 taut-vehicle (each with --help).
 )";
@@ -90,6 +96,7 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "sim") return taut::cli::sim_mission({args.begin() + 1, args.end()});
   if (cmd == "soak") return taut::cli::soak({args.begin() + 1, args.end()});
   if (cmd == "replay") return taut::cli::replay_run({args.begin() + 1, args.end()});
+  if (cmd == "security") return taut::cli::security({args.begin() + 1, args.end()});
   std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return 2;
 }
