@@ -63,7 +63,9 @@ ReaderEndpoint::ReaderEndpoint(Participant& p, const TopicSpec& spec, fdds::Type
   fdds::Topic* topic = p.topic(spec, std::move(type));
   reader_ = p.subscriber()->create_datareader(topic, qos ? *qos : p.reader_qos(spec), &listener_,
                                               fdds::StatusMask::all());
-  if (!reader_) throw DdsError("could not create a reader for " + std::string(spec.name));
+  if (!reader_) {
+    throw DdsError("could not create a reader for " + std::string(spec.name) + p.refusal_hint());
+  }
   counters_->deadline_s = seconds_or_zero(reader_->get_qos().deadline().period);
 }
 

@@ -17,6 +17,7 @@
 #include <limits>
 #include <set>
 
+#include "common/security/security.hpp"
 #include "common/util/data_path.hpp"
 
 namespace taut::dds {
@@ -171,7 +172,46 @@ void apply_loss_injection(fdds::DomainParticipantQos& pqos, std::uint32_t domain
   pqos.transport().user_transports.push_back(lossy);
   pqos.transport().use_builtin_transports = false;
 }
+// The builtin DDS Security plugins with the role's files from the security directory, checked
+// first (common/security), so that a missing, expired or altered file is named and the process
+// stops before it joins the domain; Fast DDS alone only fails to create the participant.
+void apply_security(fdds::DomainParticipantQos& pqos, const ParticipantOptions& o) {
+  if (o.security_dir.empty()) return;
+  if (o.security_role.empty()) {
+    throw DdsError("security directory " + o.security_dir + " given, but no role to take from it");
+  }
+  security::IdentityFiles files;
+  try {
+    files = security::check_identity(o.security_dir, o.security_role);
+  } catch (const security::SecurityError& e) {
+    throw DdsError(std::string("DDS Security: ") + e.what());
+  }
+  auto uri = [](const std::string& path) {
+    return "file://" + std::filesystem::absolute(path).lexically_normal().string();
+  };
+  auto& props = pqos.properties().properties();
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  for (const auto& [name, value] : std::vector<std::pair<std::string, std::string>>{
+           {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+           {auth + "identity_ca", uri(files.ca_cert)},
+           {auth + "identity_certificate", uri(files.cert)},
+           {auth + "private_key", uri(files.key)},
+           {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+           {access + "permissions_ca", uri(files.ca_cert)},
+           {access + "governance", uri(files.governance)},
+           {access + "permissions", uri(files.permissions)},
+           {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+       }) {
+    props.emplace_back(name, value);
+  }
+}
 }  // namespace
+
+std::string default_security_dir() {
+  const char* env = std::getenv("TAUT_SECURITY_DIR");
+  return env && *env ? env : "";
+}
 
 Participant::Participant(ParticipantOptions options) : options_(std::move(options)) {
   if (options_.domain_id < 0 || options_.domain_id > 232) {
@@ -203,12 +243,17 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
     heartbeat_period_s_ = s;
   }
   apply_loss_injection(pqos, static_cast<std::uint32_t>(options_.domain_id));
+  apply_security(pqos, options_);
   participant_ = factory->create_participant(
       static_cast<fdds::DomainId_t>(options_.domain_id), pqos, options_.listener,
       options_.listener ? fdds::StatusMask::none() : fdds::StatusMask::all());
   if (!participant_) {
     throw DdsError("could not create a DDS participant on domain " +
-                   std::to_string(options_.domain_id) + " with profile '" + options_.profile + "'");
+                   std::to_string(options_.domain_id) + " with profile '" + options_.profile + "'" +
+                   (options_.security_dir.empty()
+                        ? std::string()
+                        : " and the identity '" + options_.security_role + "' of " +
+                              options_.security_dir + " (Fast DDS's log above says why)"));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -246,7 +291,7 @@ fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
   }
   fdds::Topic* t = participant_->create_topic(std::string(spec.name), std::string(spec.type_name),
                                               fdds::TOPIC_QOS_DEFAULT);
-  if (!t) throw DdsError("could not create topic " + std::string(spec.name));
+  if (!t) throw DdsError("could not create topic " + std::string(spec.name) + refusal_hint());
   topics_.emplace(std::string(spec.name), TopicEntry{t, support});
   return t;
 }
@@ -282,6 +327,13 @@ fdds::DataReaderQos Participant::reader_qos(const TopicSpec& spec) const {
   q.liveliness().lease_duration =
       scaled(q.liveliness().lease_duration, options_.warp, name + "liveliness lease");
   return q;
+}
+
+std::string Participant::refusal_hint() const {
+  if (options_.security_dir.empty()) return "";
+  return " (DDS Security: not allowed by the permissions of '" + options_.security_role + "' in " +
+         security::identity_files(options_.security_dir, options_.security_role).permissions +
+         "; `taut security check " + options_.security_dir + "` prints who may do what)";
 }
 
 std::shared_ptr<EndpointCounters> Participant::add_endpoint(const TopicSpec& spec, bool is_writer) {

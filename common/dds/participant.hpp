@@ -41,7 +41,14 @@ struct ParticipantOptions {
   std::string name = "taut";                            // participant name seen by others
   double warp = 1.0;                                    // deadlines and leases are divided by it
   fdds::DomainParticipantListener* listener = nullptr;  // discovery events (tools)
+  // DDS Security: a directory made by `taut security init` (empty: no security) and the role
+  // whose identity this participant takes from it (common/security/security.hpp).
+  std::string security_dir;
+  std::string security_role;
 };
+
+// TAUT_SECURITY_DIR, or empty.
+std::string default_security_dir();
 
 // TAUT_QOS_FILE if set, else qos/taut_qos.xml in util::data_dir() (share/taut beside this
 // executable's bin/). Throws DdsError when none exists.
@@ -79,6 +86,9 @@ class Participant {
   fdds::Publisher* publisher() const { return publisher_; }
   fdds::Subscriber* subscriber() const { return subscriber_; }
   const ParticipantOptions& options() const { return options_; }
+  // For an entity DDS refused: with security, which permissions may have refused it
+  // (" (DDS Security: ...)"); else empty.
+  std::string refusal_hint() const;
 
   // The topic for a spec, created on first use; checks that the type matches the spec.
   fdds::Topic* topic(const TopicSpec& spec, fdds::TypeSupport type);

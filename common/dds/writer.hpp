@@ -35,7 +35,9 @@ class Writer {
     fdds::Topic* topic = p.topic(spec, checked_type_support<T>());
     writer_ = p.publisher()->create_datawriter(topic, qos ? *qos : p.writer_qos(spec), &listener_,
                                                fdds::StatusMask::all());
-    if (!writer_) throw DdsError("could not create a writer for " + std::string(spec.name));
+    if (!writer_) {
+      throw DdsError("could not create a writer for " + std::string(spec.name) + p.refusal_hint());
+    }
     counters_->deadline_s = seconds_or_zero(writer_->get_qos().deadline().period);
   }
   ~Writer() {

@@ -111,6 +111,7 @@ std::vector<ChildSpec> machine_children(const System& system, const LaunchOption
       "TAUT_PARTICIPANT_PROFILE=" + p.participant_profile,
   };
   if (!p.qos_file.empty()) env.push_back("TAUT_QOS_FILE=" + resolve(system, p.qos_file));
+  if (!p.security.empty()) env.push_back("TAUT_SECURITY_DIR=" + resolve(system, p.security));
   const std::string server =
       p.discovery.server_address + ":" + std::to_string(p.discovery.server_port);
   if (p.discovery.mode == "server") env.push_back("ROS_DISCOVERY_SERVER=" + server);

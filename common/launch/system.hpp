@@ -91,6 +91,7 @@ struct SystemParams {
   std::string qos_file;
   double warp = 1;
   std::string participant_profile = "taut.participant";
+  std::string security;
   DiscoveryParams discovery;
   RestartParams restart;
   std::vector<MachineEntry> machines{MachineEntry{}};
@@ -105,6 +106,9 @@ struct SystemParams {
     v.text("participant_profile", participant_profile,
            "participant profile in the XML file (server mode: a profile for the discovery "
            "server's clients, e.g. taut.participant.lan)");
+    v.text("security", security,
+           "DDS Security directory made by `taut security init` (relative: to this file's "
+           "directory; empty: no security): each process joins with its own identity from it");
     v.section("discovery", discovery, "how the processes find each other");
     v.section("restart", restart, "what happens when a process exits");
     v.list("machines", machines, 1, "the machines and what each runs");

@@ -15,4 +15,4 @@ add_library(taut_runtime STATIC signals.cpp component.cpp main.cpp)
 add_library(taut::runtime ALIAS taut_runtime)
 target_include_directories(taut_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_runtime PUBLIC taut::clock taut::status taut::dds taut::config taut::util
-  Threads::Threads PRIVATE taut::warnings)
+  Threads::Threads PRIVATE taut::security taut::warnings)

@@ -6,6 +6,7 @@
 
 #include "common/runtime/memory.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/security/security.hpp"
 #include "common/util/args.hpp"
 
 namespace taut::runtime {
@@ -31,6 +32,10 @@ void add_runtime_options(util::Args& args) {
       .option("participant-profile", "NAME",
               "participant profile in the XML file (env TAUT_PARTICIPANT_PROFILE)",
               env_or("TAUT_PARTICIPANT_PROFILE", "taut.participant"))
+      .option("security", "DIR",
+              "DDS Security: join with this process's own identity from DIR, made by `taut "
+              "security init` (env TAUT_SECURITY_DIR; empty: no security)",
+              env_or("TAUT_SECURITY_DIR", ""))
       .number("warp", "W", "time warp: sim time runs W times wall time (env TAUT_WARP)",
               env_or("TAUT_WARP", "1"), 0.01, 1000.0)
       .number("epoch", "S",
@@ -43,6 +48,8 @@ ExecutorOptions runtime_options(const util::Args& args) {
   o.participant.domain_id = static_cast<int>(args.get_int("domain"));
   o.participant.qos_file = args.get("qos");
   o.participant.profile = args.get("participant-profile");
+  o.participant.security_dir = args.get("security");
+  o.participant.security_role = "monitor";  // tools read; components and writers say who they are
   o.warp = args.get_double("warp");
   o.epoch_unix_s = args.get_double("epoch");
   o.participant.warp = o.warp;
@@ -108,6 +115,9 @@ int component_main(int argc, char** argv, const ComponentInfo& info,
     component = factory.make(args.get("config"));
     options = runtime_options(args);
     options.max_run_s = args.get_double("run-for");
+    if (const auto* role = security::role_of_binary(info.name)) {
+      options.participant.security_role = role->name;
+    }
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -5,6 +5,7 @@ domain: 0
 qos_file: ""
 warp: 1
 participant_profile: taut.participant
+security: ""
 discovery:
   mode: simple
   server_machine: ""

@@ -7,6 +7,7 @@ domain: 5
 qos_file: ""
 warp: 1
 participant_profile: taut.participant.lan.udp
+security: ""
 discovery:
   mode: server
   server_machine: a

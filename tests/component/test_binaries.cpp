@@ -41,11 +41,26 @@ TEST(Binaries, ExampleConfigValidatesAndHelpDocumentsFlags) {
 
 // Every `taut` command and command group answers --help on stdout with exit 0.
 TEST(Binaries, EveryTautCommandAnswersHelp) {
-  const std::vector<std::vector<std::string>> commands = {
-      {"topic"},  {"topic", "list"}, {"topic", "echo"}, {"topic", "hz"}, {"health"},
-      {"run"},    {"sim"},           {"soak"},          {"plot"},        {"export"},
-      {"replay"}, {"launch"},        {"plan"},          {"scenario"},    {"scenario", "random"},
-      {"goal"}};
+  const std::vector<std::vector<std::string>> commands = {{"topic"},
+                                                          {"topic", "list"},
+                                                          {"topic", "echo"},
+                                                          {"topic", "hz"},
+                                                          {"health"},
+                                                          {"run"},
+                                                          {"sim"},
+                                                          {"soak"},
+                                                          {"plot"},
+                                                          {"export"},
+                                                          {"replay"},
+                                                          {"launch"},
+                                                          {"plan"},
+                                                          {"scenario"},
+                                                          {"scenario", "random"},
+                                                          {"goal"},
+                                                          {"security"},
+                                                          {"security", "init"},
+                                                          {"security", "issue"},
+                                                          {"security", "check"}};
   for (const auto& c : commands) {
     std::vector<std::string> argv{test::bin("taut")};
     argv.insert(argv.end(), c.begin(), c.end());

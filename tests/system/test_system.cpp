@@ -102,6 +102,7 @@ void write(const std::string& path, const std::string& text) {
 std::string two_component_system(int domain) {
   return "name: test\ndomain: " + std::to_string(domain) +
          "\nqos_file: \"\"\nwarp: 1\nparticipant_profile: taut.participant\n"
+         "security: \"\"\n"
          "discovery: {mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: "
          "11811}\n"
          "restart: {backoff_initial_s: 0.2, backoff_max_s: 1, stable_after_s: 30, max_restarts: "
@@ -456,6 +457,60 @@ TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
       json_number(json, "samples", "taut/health"), 1e3 * json_number(json, "p99", "reaction_s"));
   EXPECT_TRUE(pids_with(dir).empty());
   fs::remove_all(dir);
+}
+
+// Fig. 6(a) at warp 4 with DDS Security: `taut security init` makes the material, and `taut run
+// --security` hands each of the seven participants (five components, the recorder, the goal
+// sender) its own identity. The goal is reached with the clearance and every data topic is
+// recorded whole, through authenticated, encrypted endpoints. The reaction and deadline misses
+// are printed beside the plain run's (Run.Fig6aReachesTheGoalWithClearanceAndStopsClean); their
+// side-by-side budget is the perf tier's (tests/perf/reaction.sh --security).
+TEST(Run, Fig6aWithSecurityReachesTheGoalAndRecordsEveryTopic) {
+  const std::string dir = temp_dir("secure");
+  const std::string material = dir + "-security";
+  fs::remove_all(material);
+  const auto init = run({bin("taut"), "security", "init", material, "--days", "2"});
+  ASSERT_EQ(init.code, 0) << init.out << init.err;
+  const auto r =
+      run({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--domain",
+           std::to_string(private_domain(12)), "--out", dir, "--no-plots", "--security", material},
+          280);
+  std::printf("%s", r.out.c_str());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const std::string json = slurp(dir + "/summary.json");
+  EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
+  EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
+  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
+                        "taut/planned_path", "taut/actuator_command"}) {
+    EXPECT_GT(json_number(json, "samples", t), 100) << t;
+    EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
+  }
+  EXPECT_GT(json_number(json, "samples", "taut/mission_goal"), 0);
+  // The system file the run wrote names the material, so `taut launch` relaunches it secure.
+  EXPECT_NE(
+      slurp(dir + "/system.yaml").find("security: " + fs::weakly_canonical(material).string()),
+      std::string::npos);
+  std::printf(
+      "[ measure ] with security: reaction p50 %.2f ms, p99 %.2f ms; %g deadline misses "
+      "per 10,000 samples\n",
+      1e3 * json_number(json, "p50", "reaction_s"), 1e3 * json_number(json, "p99", "reaction_s"),
+      json_number(json, "misses_per_10k"));
+  EXPECT_TRUE(pids_with(dir).empty());
+  fs::remove_all(dir);
+
+  // A damaged identity is named before anything starts.
+  fs::remove(material + "/autopilot/cert.pem");
+  const auto bad =
+      run({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--domain",
+           std::to_string(private_domain(12)), "--out", dir, "--no-plots", "--security", material},
+          60);
+  EXPECT_EQ(bad.code, 2) << bad.out << bad.err;
+  EXPECT_NE(bad.err.find(fs::weakly_canonical(material).string() + "/autopilot/cert.pem"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(dir + "/recording.sqlite"));
+  fs::remove_all(dir);
+  fs::remove_all(material);
 }
 
 // 60 s at 15 Hz (warp 1): every deadline miss counts, raw, against a budget stated here and in

@@ -34,6 +34,7 @@ domain: $domain
 qos_file: "$src/deploy/qos/taut_qos.xml"
 warp: 4
 participant_profile: taut.participant.lan.udp
+security: "${TAUT_TEST_SECURITY_DIR:-}"
 discovery: {mode: server, server_machine: a, server_address: $ipa, server_port: 11811}
 restart: {backoff_initial_s: 0.5, backoff_max_s: 4, stable_after_s: 30, max_restarts: 5}
 machines:

@@ -8,4 +8,4 @@ add_library(taut::harness ALIAS taut_harness)
 target_include_directories(taut_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_harness PUBLIC taut::summaries taut::nodes taut::runtime taut::dds
   taut::launch taut::recording taut::scenario taut::config taut::planning taut::plot
-  yaml-cpp PRIVATE taut::warnings)
+  yaml-cpp PRIVATE taut::security taut::warnings)

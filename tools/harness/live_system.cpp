@@ -27,6 +27,7 @@
 #include "common/runtime/main.hpp"
 #include "common/runtime/memory.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/security/security.hpp"
 #include "common/util/data_path.hpp"
 #include "common/util/text.hpp"
 #include "tools/harness/mission_setup.hpp"
@@ -85,13 +86,14 @@ int component_rt_priority(const std::string& component, int base) {
 // components with their mission configs, the restart policy of any system file.
 launch::SystemParams harness_system(const std::string& name, int domain, double warp,
                                     const std::string& qos, const std::string& profile, int nice,
-                                    int rt_priority) {
+                                    int rt_priority, const std::string& security) {
   launch::SystemParams sp;
   sp.name = name;
   sp.domain = domain;
   sp.qos_file = qos;
   sp.warp = warp;
   sp.participant_profile = profile;
+  sp.security = security;
   sp.machines.assign(1, launch::MachineEntry{});
   sp.machines[0].components.clear();
   for (const char* c : kComponentNames) {
@@ -192,6 +194,7 @@ std::vector<std::string> flying_participants(const dds::ParticipantOptions& o, d
   FlyingListener listener;
   dds::ParticipantOptions probe = o;
   probe.name = "taut-domain-probe";
+  probe.security_role = "monitor";
   probe.listener = &listener;
   {
     dds::Participant p(probe);
@@ -363,6 +366,21 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
                  o.runner.c_str(), why.c_str());
   }
   const auto opts = runtime::runtime_options(a);
+  // With DDS Security, every identity this run hands out is checked before anything starts, so
+  // a bad file is named here rather than by a component that then never comes up.
+  const std::string security_dir =
+      opts.participant.security_dir.empty() ? "" : absolute(opts.participant.security_dir);
+  if (!security_dir.empty()) {
+    std::vector<std::string> roles(std::begin(kComponentNames), std::end(kComponentNames));
+    roles.insert(roles.end(), {"recorder", "mission", "monitor"});
+    for (const auto& role : roles) {
+      try {
+        security::check_identity(security_dir, role);
+      } catch (const security::SecurityError& e) {
+        throw config::ConfigError({std::string("--security: ") + e.what()});
+      }
+    }
+  }
   if (!o.shared_domain) {
     // Two missions on one domain cross-talk: each vehicle follows both planners.
     const auto others = flying_participants(opts.participant, 1.0);
@@ -383,9 +401,9 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   write_file(o.dir + "/system.yaml",
              "# The system `taut " + o.runner +
                  "` launched (relaunch it with `taut launch system.yaml`).\n" +
-                 config::example_yaml(
-                     harness_system("taut-" + o.runner + "-" + mission.params.name, m.domain,
-                                    m.warp, qos, opts.participant.profile, o.nice, o.rt_priority)));
+                 config::example_yaml(harness_system(
+                     "taut-" + o.runner + "-" + mission.params.name, m.domain, m.warp, qos,
+                     opts.participant.profile, o.nice, o.rt_priority, security_dir)));
   const auto system = launch::load_system(o.dir + "/system.yaml");
   launch::LaunchOptions lo;
   lo.epoch_unix_s = m.epoch_unix_s;
@@ -394,6 +412,7 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   m.open(recording);
   auto recorder_opts = opts.participant;
   recorder_opts.name = "taut-" + o.runner;
+  recorder_opts.security_role = "recorder";
   if (!o.recorder_profile.empty()) recorder_opts.profile = o.recorder_profile;
   {
     // The recorder's DDS threads (socket receive, events) inherit this thread's policy when
@@ -411,6 +430,7 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
     m.recorder = std::make_unique<Recorder>(*m.participant, *m.db);
   }
   recorder_opts.name += "-goal";
+  recorder_opts.security_role = "mission";
   m.goal_participant = std::make_unique<dds::Participant>(recorder_opts);
   m.goal_writer = std::make_unique<dds::Writer<msg::MissionGoal>>(*m.goal_participant,
                                                                   dds::topics::kMissionGoal);

@@ -59,7 +59,7 @@ int goal(const std::vector<std::string>& args) {
   try {
     const auto opts = runtime::runtime_options(a);
     const runtime::Clock clock(opts.warp, opts.epoch_unix_s);
-    auto participant = tool_participant(a, "taut-goal");
+    auto participant = tool_participant(a, "taut-goal", nullptr, "mission");
     dds::Writer<msg::MissionGoal> writer(*participant, dds::topics::kMissionGoal);
     msg::MissionGoal g;
     g.mission_id(a.get("mission"));

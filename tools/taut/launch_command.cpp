@@ -57,12 +57,14 @@ class Readiness {
     o.profile = system.params.participant_profile;
     o.warp = system.params.warp;
     o.name = "taut-launch";
+    o.security_role = "monitor";
     for (const auto& c : children) {
       if (c.name == "discovery-server") continue;
       expected_[c.name] = std::filesystem::path(c.argv[0]).filename().string();
       for (const auto& e : c.env) {  // the components' discovery and QoS file are ours too
         const auto eq = e.find('=');
         if (e.compare(0, eq, "TAUT_QOS_FILE") == 0) o.qos_file = e.substr(eq + 1);
+        if (e.compare(0, eq, "TAUT_SECURITY_DIR") == 0) o.security_dir = e.substr(eq + 1);
         if (e.compare(0, eq, "ROS_DISCOVERY_SERVER") == 0)
           ::setenv("ROS_DISCOVERY_SERVER", e.substr(eq + 1).c_str(), 1);
       }

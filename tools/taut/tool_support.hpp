@@ -84,9 +84,10 @@ inline std::string local_timestamp() {
 
 inline std::unique_ptr<dds::Participant> tool_participant(
     const util::Args& a, const std::string& name,
-    dds::fdds::DomainParticipantListener* listener = nullptr) {
+    dds::fdds::DomainParticipantListener* listener = nullptr, const std::string& role = "monitor") {
   auto o = runtime::runtime_options(a);
   o.participant.name = name;
+  o.participant.security_role = role;  // with --security: the identity taken from the directory
   o.participant.listener = listener;
   return std::make_unique<dds::Participant>(o.participant);
 }
