@@ -144,6 +144,12 @@ add_test(NAME two_hosts_mission
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(two_hosts_mission PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
   TIMEOUT 300)
+# The same two hosts with DDS Security (simple discovery: see the script).
+add_test(NAME two_hosts_mission_secure
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_mission.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+          ${PROJECT_SOURCE_DIR} --security)
+set_tests_properties(two_hosts_mission_secure PROPERTIES LABELS system RESOURCE_LOCK dds_host
+  RUN_SERIAL TRUE TIMEOUT 300)
 add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host

@@ -33,6 +33,12 @@ void SystemParams::validate(config::Checker& c) const {
               "expected one of the machines' names, got '" + discovery.server_machine + "'");
     c.require(!discovery.server_address.empty(), "discovery.server_address",
               "expected an IPv4 address");
+    // DDS Security derives each participant's GUID prefix from its certificate, so the server's
+    // is not the one its clients compute from ROS_DISCOVERY_SERVER: in Fast DDS 2.9 no secure
+    // client ever reaches it (secure discovery servers came with Fast DDS 2.10).
+    c.require(security.empty(), "security",
+              "Fast DDS 2.9's discovery server cannot serve secure participants: with security, "
+              "use discovery mode simple (docs/security.md)");
   }
 }
 

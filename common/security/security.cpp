@@ -308,6 +308,10 @@ const std::vector<Role>& roles() {
        "the mission sender: writes the MissionGoal, reads Health",
        {kMissionGoal},
        {kHealth}},
+      {"discovery-server",
+       "the discovery server of a system on several hosts: relays discovery, no topic",
+       {},
+       {}},
   };
   return table;
 }

@@ -6,9 +6,17 @@
 # finds the others through the discovery server. A goal sent from B is reached; the
 # monitoring tools work from either side; no process creates shared-memory files.
 # Needs root and iproute2 (CI has both).
+#   two_hosts_mission.sh BIN_DIR SOURCE_DIR [--security]
+# With --security, `taut security init` makes the material and every process (components,
+# launchers' readiness readers, tools, the goal) joins with its own identity. Fast DDS 2.9's
+# discovery server cannot serve secure participants (DDS Security rewrites the server's GUID
+# prefix, which its clients derive from ROS_DISCOVERY_SERVER; secure discovery servers came in
+# Fast DDS 2.10), so the secure system uses simple discovery (multicast SPDP on the link).
 set -euo pipefail
 bin="$1"
 src="$2"
+secure=0
+[ "${3:-}" = "--security" ] && secure=1
 tag="m$$"
 a="taut_${tag}_a"; b="taut_${tag}_b"
 ipa=10.231.8.1; ipb=10.231.8.2
@@ -26,6 +34,13 @@ trap cleanup EXIT
 . "$(dirname "${BASH_SOURCE[0]}")/../support/netns.sh"
 two_hosts_netns "$a" "$b" "$tag" $ipa $ipb
 
+security=""
+discovery="{mode: server, server_machine: a, server_address: $ipa, server_port: 11811}"
+if [ "$secure" = 1 ]; then
+  security="$work/security"
+  "$bin/taut" security init "$security" --days 1 > /dev/null
+  discovery="{mode: simple, server_machine: \"\", server_address: 127.0.0.1, server_port: 11811}"
+fi
 cfg="$src/deploy/config"
 comp() { echo "      - {name: $1, program: taut-$1, config: $cfg/$1.yaml, args: \"\", restart: on-failure, nice: 0, rt_priority: 0}"; }
 cat > "$work/system.yaml" <<YAML
@@ -34,8 +49,8 @@ domain: $domain
 qos_file: "$src/deploy/qos/taut_qos.xml"
 warp: 4
 participant_profile: taut.participant.lan.udp
-security: "${TAUT_TEST_SECURITY_DIR:-}"
-discovery: {mode: server, server_machine: a, server_address: $ipa, server_port: 11811}
+security: "$security"
+discovery: $discovery
 restart: {backoff_initial_s: 0.5, backoff_max_s: 4, stable_after_s: 30, max_restarts: 5}
 machines:
   - name: a
@@ -55,7 +70,8 @@ pids+=($!)
 ip netns exec "$b" "$bin/taut" launch "$work/system.yaml" --machine b --epoch "$epoch" --log-dir "$work/b" > "$work/b.out" 2>&1 &
 pids+=($!)
 
-export ROS_DISCOVERY_SERVER=$ipa:11811 TAUT_QOS_FILE="$src/deploy/qos/taut_qos.xml"
+export TAUT_QOS_FILE="$src/deploy/qos/taut_qos.xml"
+if [ "$secure" = 1 ]; then export TAUT_SECURITY_DIR="$security"; else export ROS_DISCOVERY_SERVER=$ipa:11811; fi
 tool=(--participant-profile taut.participant.lan.udp --domain "$domain" --warp 4 --epoch "$epoch")
 all=taut-vehicle,taut-sonar,taut-modeller,taut-planner,taut-autopilot
 for ns in "$a" "$b"; do
@@ -89,5 +105,12 @@ shm_after=$(ls /dev/shm | grep -c fastrtps || true)
 echo "Fast DDS shared-memory files before $shm_before, during $shm_after"
 [ "$reached" = yes ] || { cat "$work"/*.out; exit 1; }
 [ "$shm_after" = "$shm_before" ]
-grep -q 'discovery-server' "$work/a.out"
+if [ "$secure" = 1 ]; then
+  # An outsider on host A (no identity) sees no Taut endpoint while the system flies.
+  out=$(ip netns exec "$a" env -u TAUT_SECURITY_DIR "$bin/taut" topic list "${tool[@]}" 2>&1 || true)
+  echo "== taut topic list from $a without an identity"; echo "$out"
+  if echo "$out" | grep -q 'taut/'; then echo "an outsider discovered Taut topics"; exit 1; fi
+else
+  grep -q 'discovery-server' "$work/a.out"
+fi
 echo "two hosts mission: ok"

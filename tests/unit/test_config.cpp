@@ -189,6 +189,28 @@ TEST(Config, MissingFileNamesIt) {
 
 namespace {
 
+// Security with the discovery server is refused, naming the key: Fast DDS 2.9's server cannot
+// serve secure participants.
+TEST(Config, ASecureSystemWithADiscoveryServerIsRefused) {
+  taut::launch::SystemParams sp;
+  sp.security = "security";
+  sp.discovery.mode = "server";
+  sp.discovery.server_machine = sp.machines[0].name;
+  try {
+    taut::config::load_string<taut::launch::SystemParams>(taut::config::example_yaml(sp),
+                                                          "system.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const taut::config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "security: Fast DDS 2.9's discovery server cannot serve secure participants"),
+              std::string::npos)
+        << e.what();
+  }
+  sp.discovery.mode = "simple";
+  EXPECT_NO_THROW(taut::config::load_string<taut::launch::SystemParams>(
+      taut::config::example_yaml(sp), "system.yaml"));
+}
+
 // A system file written through its own Params (`config::example_yaml`, as `taut run` writes
 // system.yaml) loads back to the same Params, awkward strings included.
 TEST(Config, ASystemFileWrittenFromItsParamsLoadsBackTheSame) {
@@ -198,6 +220,7 @@ TEST(Config, ASystemFileWrittenFromItsParamsLoadsBackTheSame) {
   sp.qos_file = "/opt/my \"qos\" dir/back\\slash: #1.xml";
   sp.warp = 2.5;
   sp.participant_profile = "taut.participant.lan";
+  sp.security = "/etc/taut/security";
   sp.restart.backoff_max_s = 4;
   sp.machines[0].name = "vehicle-pc";
   sp.machines[0].components.clear();
@@ -218,6 +241,7 @@ TEST(Config, ASystemFileWrittenFromItsParamsLoadsBackTheSame) {
   EXPECT_EQ(back.qos_file, sp.qos_file);
   EXPECT_EQ(back.warp, 2.5);
   EXPECT_EQ(back.participant_profile, sp.participant_profile);
+  EXPECT_EQ(back.security, sp.security);
   EXPECT_EQ(back.restart.backoff_max_s, 4);
   EXPECT_EQ(back.restart.max_restarts, sp.restart.max_restarts);
   EXPECT_EQ(back.discovery.mode, "simple");
