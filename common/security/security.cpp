@@ -308,10 +308,6 @@ const std::vector<Role>& roles() {
        "the mission sender: writes the MissionGoal, reads Health",
        {kMissionGoal},
        {kHealth}},
-      {"discovery-server",
-       "the discovery server of a system on several hosts: relays discovery, no topic",
-       {},
-       {}},
   };
   return table;
 }
