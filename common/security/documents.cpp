@@ -70,7 +70,10 @@ std::string governance_xml() {
   topic.add("enable_liveliness_protection", "true");
   topic.add("enable_read_access_control", "true");
   topic.add("enable_write_access_control", "true");
-  topic.add("metadata_protection_kind", "SIGN");
+  // Submessages (heartbeats, acknacks, gaps) travel unsigned: signing them (SIGN, a GMAC per
+  // receiver) raised the reaction p99 by 1.4 ms and the system's CPU by 35 % over plain
+  // (docs/results-security.md); the data itself is still encrypted and authenticated.
+  topic.add("metadata_protection_kind", "NONE");
   topic.add("data_protection_kind", "ENCRYPT");
   return xml::write(root);
 }

@@ -184,7 +184,7 @@ TEST_F(Security, GovernanceSaysWhatIsProtected) {
         "<topic_expression>*</topic_expression>",
         "<enable_read_access_control>true</enable_read_access_control>",
         "<enable_write_access_control>true</enable_write_access_control>",
-        "<metadata_protection_kind>SIGN</metadata_protection_kind>",
+        "<metadata_protection_kind>NONE</metadata_protection_kind>",
         "<data_protection_kind>ENCRYPT</data_protection_kind>", "<min>0</min>", "<max>232</max>"}) {
     EXPECT_NE(g.find(expected), std::string::npos) << expected;
   }
