@@ -184,7 +184,8 @@ void apply_security(fdds::DomainParticipantQos& pqos, const ParticipantOptions& 
   try {
     files = security::check_identity(o.security_dir, o.security_role);
   } catch (const security::SecurityError& e) {
-    throw DdsError(std::string("DDS Security: ") + e.what());
+    throw DdsError("DDS Security (--security or TAUT_SECURITY_DIR: " + o.security_dir +
+                   "): " + e.what());
   }
   auto uri = [](const std::string& path) {
     return "file://" + std::filesystem::absolute(path).lexically_normal().string();
@@ -331,7 +332,8 @@ fdds::DataReaderQos Participant::reader_qos(const TopicSpec& spec) const {
 
 std::string Participant::refusal_hint() const {
   if (options_.security_dir.empty()) return "";
-  return " (DDS Security: not allowed by the permissions of '" + options_.security_role + "' in " +
+  return " (DDS Security: probably not allowed by the permissions of '" + options_.security_role +
+         "' in " +
          security::identity_files(options_.security_dir, options_.security_role).permissions +
          "; `taut security check " + options_.security_dir + "` prints who may do what)";
 }

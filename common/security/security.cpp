@@ -233,6 +233,20 @@ Checked check_role(const Files& f, const Role& role, X509* ca, bool with_governa
 
   CertPtr cert = detail::load_certificate(id.cert);
   check_certificate(cert.get(), id.cert, ca, id.ca_cert);
+  // The identity is this role's, not another's copied here (same permissions or not).
+  const std::string expected = "CN=" + role.name + ",O=Taut";
+  if (const std::string s = detail::subject_rfc2253(cert.get()); s != expected) {
+    throw SecurityError(id.cert + ": the certificate of '" + s + "', not of the role " + role.name +
+                        " ('" + expected + "')");
+  }
+  // Like ssh with its keys: a private key others can read is refused, not used.
+  struct stat st {};
+  if (::stat(id.key.c_str(), &st) == 0 && (st.st_mode & 077) != 0) {
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+    throw SecurityError(id.key + ": readable by other users (mode " + mode +
+                        "): expected mode 0600 (chmod 600 " + id.key + ")");
+  }
   KeyPtr key = detail::load_key(id.key);
   if (X509_check_private_key(cert.get(), key.get()) != 1) {
     detail::openssl_errors();
@@ -304,10 +318,7 @@ const std::vector<Role>& roles() {
        {},
        {kVehicleState, kSonarImage, kObstacleMap, kPlannedPath, kActuatorCommand, kMissionGoal,
         kHealth}},
-      {"mission",
-       "the mission sender: writes the MissionGoal, reads Health",
-       {kMissionGoal},
-       {kHealth}},
+      {"mission", "the mission sender: writes the MissionGoal, reads nothing", {kMissionGoal}, {}},
   };
   return table;
 }
@@ -366,6 +377,13 @@ void issue(const std::string& dir, std::string_view role, const Validity& validi
     detail::openssl_errors();
     throw SecurityError(f.ca_key + ": does not match " + f.ca_cert);
   }
+  // An identity cannot outlive its CA: Fast DDS refuses it once the CA has expired.
+  if (const std::time_t ca_end = detail::not_after(ca.get()); w.not_after > ca_end) {
+    throw SecurityError(f.role_file(r.name, "cert.pem") + ": " + std::to_string(validity.days) +
+                        " days would end on " + utc_text(w.not_after) + ", after the CA " +
+                        f.ca_cert + " expires on " + utc_text(ca_end) +
+                        ": issue it for fewer days, or init a new CA");
+  }
   issue_role(f, r, ca.get(), ca_key.get(), w);
 }
 
@@ -405,9 +423,7 @@ CheckReport check_all(const std::string& dir) {
   try {
     check_governance(f, ca.get());
     add(true, "governance",
-        f.governance_p7s + "  signed by the CA; domains " +
-            std::to_string(documents::kFirstDomain) + "-" + std::to_string(documents::kLastDomain) +
-            ": authenticated participants only, discovery, liveliness and data encrypted");
+        f.governance_p7s + "  signed by the CA (its rules, readable: " + f.governance_xml + ")");
   } catch (const SecurityError& e) {
     add(false, "governance", e.what());
   }

@@ -228,11 +228,11 @@ TEST_F(Secure, AnotherVendorsOutsiderIsNotAdmitted) {
   auto monitor = participant(domain, "monitor");
   dds::Reader<msg::Health> health(*monitor, dds::topics::kHealth);
   msg::Health from_vehicle, from_planner;
+  int seen = 0;
   ASSERT_TRUE(test::wait_until(
       [&] {
         std::vector<msg::Health> got;
         health.take(got, 0.0);
-        static int seen = 0;
         for (const auto& h : got) {
           if (h.component_name() == "taut-vehicle") seen |= 1;
           if (h.component_name() == "taut-planner") {
@@ -291,9 +291,19 @@ TEST_F(Secure, ThePlannerMayNotCommandTheActuators) {
   auto planner = participant(domain, "planner");
   dds::Writer<msg::PlannedPath> path(*planner, dds::topics::kPlannedPath);
   dds::Reader<msg::ObstacleMap> map(*planner, dds::topics::kObstacleMap);
-  EXPECT_THROW(dds::Writer<msg::ActuatorCommand>(*planner, dds::topics::kActuatorCommand),
-               dds::DdsError);
-  EXPECT_THROW(dds::Writer<msg::VehicleState>(*planner, dds::topics::kVehicleState), dds::DdsError);
+  const auto refused = [&](auto make) {
+    try {
+      make();
+    } catch (const dds::DdsError& e) {
+      return std::string(e.what()).find("not allowed by the permissions of 'planner'") !=
+             std::string::npos;
+    }
+    return false;
+  };
+  EXPECT_TRUE(refused(
+      [&] { dds::Writer<msg::ActuatorCommand> w(*planner, dds::topics::kActuatorCommand); }));
+  EXPECT_TRUE(
+      refused([&] { dds::Writer<msg::VehicleState> w(*planner, dds::topics::kVehicleState); }));
   // Without security the same participant settings create it: the refusal is the permissions'.
   dds::ParticipantOptions plain = planner->options();
   plain.security_dir.clear();
@@ -360,6 +370,33 @@ TEST_F(Secure, BadMaterialIsRefusedAtStartNamingTheFile) {
     EXPECT_EQ(r.err.find("could not create a DDS participant"), std::string::npos) << r.err;
     fs::remove_all(c.dir);
   }
+}
+
+// `taut launch --security` on a system with a discovery server is refused, naming the option:
+// Fast DDS 2.9's server cannot serve secure participants.
+TEST_F(Secure, LaunchRefusesSecurityWithADiscoveryServer) {
+  const auto r = test::run(
+      {test::bin("taut"), "launch", std::string(TAUT_SOURCE_DIR) + "/deploy/systems/two-hosts.yaml",
+       "--machine", "a", "--security", dir(), "--for", "1"},
+      20);
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--security: Fast DDS 2.9's discovery server cannot serve secure "
+                       "participants"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out.find("processes on domain"), std::string::npos) << "it started: " << r.out;
+
+  // A bad identity of this machine's is named before any process starts.
+  const std::string d = copy_of(dir(), "launch");
+  fs::remove(d + "/autopilot/key.pem");
+  const auto bad = test::run(
+      {test::bin("taut"), "launch", std::string(TAUT_SOURCE_DIR) + "/deploy/systems/local.yaml",
+       "--security", d, "--for", "1"},
+      20);
+  EXPECT_EQ(bad.code, 2) << bad.out << bad.err;
+  EXPECT_NE(bad.err.find(d + "/autopilot/key.pem"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.out.find("processes on domain"), std::string::npos) << "it started: " << bad.out;
+  fs::remove_all(d);
 }
 
 // Each component's interface (--print-interface) is what its identity's permissions allow.

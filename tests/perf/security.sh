@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # perf: what DDS Security costs. Fig. 6(a) at warp 1 for 60 s of the mission, flown plain and
 # with `--security` (every process authenticated, discovery and liveliness encrypted, data
-# encrypted with AES-GCM, submessages signed), RUNS pairs alternating on one machine, so both
+# encrypted with AES-GCM; the shipped governance), RUNS pairs alternating on one machine, so both
 # see the same host. Prints each run's reaction (a sonar ping to the first ActuatorCommand
 # derived from it, wall ms, summary.json "reaction_s") and CPU per process (% of one core while
 # flying), then the medians side by side and their ratio.

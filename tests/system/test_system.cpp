@@ -464,7 +464,7 @@ TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
 // sender) its own identity. The goal is reached with the clearance and every data topic is
 // recorded whole, through authenticated, encrypted endpoints. The reaction and deadline misses
 // are printed beside the plain run's (Run.Fig6aReachesTheGoalWithClearanceAndStopsClean); their
-// side-by-side budget is the perf tier's (tests/perf/reaction.sh --security).
+// side-by-side budget is the perf tier's (tests/perf/security.sh).
 TEST(Run, Fig6aWithSecurityReachesTheGoalAndRecordsEveryTopic) {
   const std::string dir = temp_dir("secure");
   const std::string material = dir + "-security";

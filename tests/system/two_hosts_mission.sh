@@ -106,8 +106,12 @@ echo "Fast DDS shared-memory files before $shm_before, during $shm_after"
 [ "$reached" = yes ] || { cat "$work"/*.out; exit 1; }
 [ "$shm_after" = "$shm_before" ]
 if [ "$secure" = 1 ]; then
-  # An outsider on host A (no identity) sees no Taut endpoint while the system flies.
-  out=$(ip netns exec "$a" env -u TAUT_SECURITY_DIR "$bin/taut" topic list "${tool[@]}" 2>&1 || true)
+  # An outsider on host A (no identity) sees no Taut endpoint while the system flies; the same
+  # command with the monitor identity, over the same window, sees them.
+  out=$(ip netns exec "$a" "$bin/taut" topic list "${tool[@]}" --wait 3)
+  echo "== taut topic list from $a as monitor"; echo "$out"
+  echo "$out" | grep -q 'taut/vehicle_state'
+  out=$(ip netns exec "$a" env -u TAUT_SECURITY_DIR "$bin/taut" topic list "${tool[@]}" --wait 3)
   echo "== taut topic list from $a without an identity"; echo "$out"
   if echo "$out" | grep -q 'taut/'; then echo "an outsider discovered Taut topics"; exit 1; fi
 else

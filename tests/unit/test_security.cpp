@@ -289,16 +289,40 @@ TEST_F(Security, AMissingOrForeignKeyIsNamed) {
 
 TEST_F(Security, AnIdentityUnderAnotherRolesNameIsRefused) {
   init(dir_, Validity{});
-  // sonar's own (valid, CA-signed) certificate and key in planner's place: the planner's
-  // permissions grant CN=planner, not CN=sonar.
-  for (const char* name : {"cert.pem", "key.pem"}) {
-    fs::copy_file(file(std::string("sonar/") + name), file(std::string("planner/") + name),
-                  fs::copy_options::overwrite_existing);
+  // sonar's own (valid, CA-signed) certificate and key in planner's place; and the monitor's
+  // in the recorder's, whose permissions list the same topics: each is another role's.
+  for (const auto& [from, to] : {std::pair{"sonar", "planner"}, std::pair{"monitor", "recorder"}}) {
+    for (const char* name : {"cert.pem", "key.pem"}) {
+      fs::copy_file(file(std::string(from) + "/" + name), file(std::string(to) + "/" + name),
+                    fs::copy_options::overwrite_existing);
+    }
+    const std::string e = error_of([&] { check_identity(dir_, to); });
+    EXPECT_NE(e.find(file(std::string(to) + "/cert.pem") + ": the certificate of 'CN=" + from +
+                     ",O=Taut', not of the role " + to),
+              std::string::npos)
+        << e;
   }
+}
+
+TEST_F(Security, AKeyOthersCanReadIsRefused) {
+  init(dir_, Validity{});
+  fs::permissions(file("planner/key.pem"), fs::perms::owner_read | fs::perms::owner_write |
+                                               fs::perms::group_read | fs::perms::others_read);
   const std::string e = error_of([&] { check_identity(dir_, "planner"); });
-  EXPECT_NE(e.find(file("planner/permissions.p7s") + ": grants 'CN=planner,O=Taut'"),
+  EXPECT_NE(e.find(file("planner/key.pem") + ": readable by other users (mode 0644)"),
             std::string::npos)
       << e;
+  EXPECT_FALSE(check_all(dir_).ok);
+}
+
+TEST_F(Security, AnIdentityCannotOutliveItsCa) {
+  init(dir_, Validity{2, 0});
+  const std::string before = slurp(file("planner/cert.pem"));
+  const std::string e = error_of([&] { issue(dir_, "planner", Validity{365, 0}); });
+  EXPECT_NE(e.find(file("planner/cert.pem") + ": 365 days would end on "), std::string::npos) << e;
+  EXPECT_NE(e.find("after the CA " + file("ca.cert.pem") + " expires on"), std::string::npos) << e;
+  EXPECT_EQ(slurp(file("planner/cert.pem")), before) << "the refused issue changed the identity";
+  EXPECT_EQ(error_of([&] { issue(dir_, "planner", Validity{1, 0}); }), "");
 }
 
 TEST_F(Security, IssueRotatesOneRoleOnly) {

@@ -20,6 +20,7 @@
 #include "common/launch/supervisor.hpp"
 #include "common/launch/system.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/security/security.hpp"
 #include "common/util/data_path.hpp"
 #include "common/util/text.hpp"
 #include "tool_support.hpp"
@@ -58,6 +59,7 @@ class Readiness {
     o.warp = system.params.warp;
     o.name = "taut-launch";
     o.security_role = "monitor";
+    o.security_dir = dds::default_security_dir();  // the children inherit it, unless the file says
     for (const auto& c : children) {
       if (c.name == "discovery-server") continue;
       expected_[c.name] = std::filesystem::path(c.argv[0]).filename().string();
@@ -116,6 +118,9 @@ int launch_system(const std::vector<std::string>& args) {
               "0", 0.0, 10000000000.0)
       .number("for", "S", "stop everything after S wall seconds (0: run until SIGINT/SIGTERM)", "0",
               0.0, 1000000000.0)
+      .option("security", "DIR",
+              "DDS Security directory for every process, instead of the file's security: key "
+              "(made by `taut security init`)")
       .flag("quiet", "do not copy the processes' output to stdout")
       .flag("print-example", "print an example system description and exit");
   if (int rc = parse_or_exit(a, args, "taut launch FILE [options]",
@@ -134,6 +139,18 @@ int launch_system(const std::vector<std::string>& args) {
   std::vector<launch::ChildSpec> children;
   try {
     system = launch::load_system(a.positionals().at(0));
+    // The security directory: --security, else the file's key (resolved in the children's
+    // environment), else TAUT_SECURITY_DIR, which the children inherit.
+    if (a.has("security")) {
+      system.params.security = std::filesystem::absolute(a.get("security")).string();
+    }
+    const bool from_env = system.params.security.empty() && !dds::default_security_dir().empty();
+    if ((from_env || a.has("security")) && system.params.discovery.mode == "server") {
+      throw config::ConfigError(
+          {std::string(from_env ? "TAUT_SECURITY_DIR" : "--security") +
+           ": Fast DDS 2.9's discovery server cannot serve secure participants, and " +
+           system.file + " uses one: with security, use discovery mode simple (docs/security.md)"});
+    }
     launch::LaunchOptions lo;
     lo.machine = a.get("machine");
     lo.epoch_unix_s = a.get_double("epoch");
@@ -144,6 +161,27 @@ int launch_system(const std::vector<std::string>& args) {
     }
     if (!lo.log_dir.empty()) ::mkdir(lo.log_dir.c_str(), 0755);
     children = launch::machine_children(system, lo);
+    // Every identity this machine hands out, and the readiness reader's, is checked before any
+    // process starts: a bad file is named once here, not by components restarting on it.
+    std::string security_dir = dds::default_security_dir();
+    for (const auto& c : children) {
+      for (const auto& e : c.env) {
+        if (e.rfind("TAUT_SECURITY_DIR=", 0) == 0) security_dir = e.substr(e.find('=') + 1);
+      }
+    }
+    if (!security_dir.empty()) {
+      std::vector<std::string> roles{"monitor"};
+      for (const auto& c : children) {
+        if (const auto* role = security::role_of_binary(c.argv[0])) roles.push_back(role->name);
+      }
+      for (const auto& role : roles) {
+        try {
+          security::check_identity(security_dir, role);
+        } catch (const security::SecurityError& e) {
+          throw config::ConfigError({"security: " + std::string(e.what())});
+        }
+      }
+    }
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
