@@ -44,6 +44,7 @@ add_executable(taut_unit_tests
   unit/test_nodes.cpp
   unit/test_vehicle_checkpoint.cpp
   unit/test_harness.cpp
+  unit/test_mcap.cpp
   unit/test_security.cpp)
 target_link_libraries(taut_unit_tests PRIVATE taut::harness taut::summaries taut::config taut::util taut::clock taut::dds
   taut::vehicle taut::control taut::geometry taut::scenario taut::sonar taut::mapping

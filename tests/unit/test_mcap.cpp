@@ -1,0 +1,244 @@
+// The MCAP writer against the specification (mcap.dev/spec, version 0), read back by an
+// independent little reader here: record framing, the CRCs (chunks, data section, summary),
+// message indexes that point at their messages, chunk indexes and statistics that add up.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "common/recording/mcap.hpp"
+
+namespace taut::recording {
+namespace {
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A cursor over little-endian fields.
+struct Cursor {
+  const std::string& b;
+  std::size_t at;
+  template <class T>
+  T le() {
+    T v = 0;
+    for (std::size_t i = 0; i < sizeof(T); ++i) {
+      v |= static_cast<T>(static_cast<T>(static_cast<unsigned char>(b.at(at + i))) << (8 * i));
+    }
+    at += sizeof(T);
+    return v;
+  }
+  std::string str() {
+    const auto n = le<std::uint32_t>();
+    std::string s = b.substr(at, n);
+    at += n;
+    return s;
+  }
+};
+
+struct Record {
+  std::uint8_t op;
+  std::size_t start, content, end;  // offsets: the opcode, the content, one past the record
+};
+Record record_at(const std::string& b, std::size_t at) {
+  Cursor c{b, at + 1};
+  const auto len = c.le<std::uint64_t>();
+  return {static_cast<std::uint8_t>(b.at(at)), at, at + 9, at + 9 + static_cast<std::size_t>(len)};
+}
+
+const std::string kMagic("\x89MCAP0\r\n", 8);
+
+class Mcap : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (fs::temp_directory_path() /
+             ("taut-mcap-" + std::to_string(::getpid()) + "-" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".mcap"))
+                .string();
+  }
+  void TearDown() override { fs::remove(path_); }
+  std::string path_;
+};
+
+TEST(Crc32, MatchesTheCheckValue) {
+  // The CRC-32/ISO-HDLC check value, and continuing a CRC over two parts.
+  EXPECT_EQ(crc32("123456789", 9), 0xCBF43926u);
+  EXPECT_EQ(crc32("6789", 4, crc32("12345", 5)), 0xCBF43926u);
+}
+
+TEST_F(Mcap, AWrittenFileReadsBackWholeWithEveryCrcAndIndex) {
+  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::string>>> sent;
+  {
+    McapWriter w(path_, {"", "taut-test", 4096});  // small chunks: many of them
+    const auto s1 = w.add_schema("taut::msg::A", "omgidl", "struct A { long x; };");
+    const auto s2 = w.add_schema("B", "jsonschema", "{}");
+    const auto a = w.add_channel("taut/a", "cdr", s1, {{"k", "v"}});
+    const auto b = w.add_channel("taut/b", "json", s2);
+    const auto c = w.add_channel("taut/c", "cdr", 0);
+    for (std::uint32_t i = 0; i < 500; ++i) {
+      const std::uint16_t ch = i % 7 == 0 ? c : (i % 2 ? a : b);
+      const std::string payload(10 + i % 50, static_cast<char>('a' + i % 26));
+      const std::uint64_t t = 1'000'000'000ull + 1'000'000ull * i;
+      w.write(ch, i, t, t - 5, payload.data(), payload.size());
+      sent[ch].emplace_back(t, payload);
+    }
+    EXPECT_EQ(w.message_count(), 500u);
+    w.close();
+  }
+  const std::string f = slurp(path_);
+  ASSERT_GE(f.size(), 2 * kMagic.size());
+  EXPECT_EQ(f.substr(0, 8), kMagic);
+  EXPECT_EQ(f.substr(f.size() - 8), kMagic);
+
+  // The footer: summary offsets, and the summary CRC over summary, offsets and footer head.
+  const std::size_t footer = f.size() - 8 - (1 + 8 + 20);
+  ASSERT_EQ(static_cast<unsigned char>(f[footer]), 0x02);
+  Cursor fc{f, footer + 9};
+  const auto summary_start = fc.le<std::uint64_t>();
+  const auto offsets_start = fc.le<std::uint64_t>();
+  const auto summary_crc = fc.le<std::uint32_t>();
+  ASSERT_GT(summary_start, 0u);
+  ASSERT_GT(offsets_start, summary_start);
+  EXPECT_EQ(crc32(f.data() + summary_start, footer + 1 + 8 + 16 - summary_start), summary_crc);
+
+  // The data section: header, schemas, channels, chunks with their message indexes, data end.
+  std::size_t at = 8;
+  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::string>>> got;
+  std::map<std::uint16_t, std::string> topics;
+  int chunks = 0;
+  bool data_end = false;
+  while (at < summary_start) {
+    const Record r = record_at(f, at);
+    ASSERT_LE(r.end, summary_start) << "record at " << at;
+    Cursor c{f, r.content};
+    if (r.op == 0x01) {
+      EXPECT_EQ(c.str(), "");
+      EXPECT_EQ(c.str(), "taut-test");
+    } else if (r.op == 0x04) {
+      const auto id = c.le<std::uint16_t>();
+      c.le<std::uint16_t>();
+      topics[id] = c.str();
+    } else if (r.op == 0x06) {
+      ++chunks;
+      const auto start = c.le<std::uint64_t>(), end = c.le<std::uint64_t>();
+      const auto size = c.le<std::uint64_t>();
+      const auto crc = c.le<std::uint32_t>();
+      EXPECT_EQ(c.str(), "");
+      ASSERT_EQ(c.le<std::uint64_t>(), size);
+      EXPECT_EQ(crc32(f.data() + c.at, size), crc) << "chunk at " << at;
+      const std::size_t records = c.at;
+      std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> offsets;
+      for (std::size_t m = records; m < records + size;) {
+        const Record mr = record_at(f, m);
+        ASSERT_EQ(mr.op, 0x05);
+        Cursor mc{f, mr.content};
+        const auto ch = mc.le<std::uint16_t>();
+        mc.le<std::uint32_t>();
+        const auto t = mc.le<std::uint64_t>();
+        EXPECT_EQ(mc.le<std::uint64_t>(), t - 5);
+        EXPECT_GE(t, start);
+        EXPECT_LE(t, end);
+        got[ch].emplace_back(t, f.substr(mc.at, mr.end - mc.at));
+        offsets[ch].emplace_back(t, m - records);
+        m = mr.end;
+      }
+      // The message indexes after the chunk: one per channel in it, pointing at each message.
+      std::size_t i = r.end;
+      for (std::size_t n = 0; n < offsets.size(); ++n) {
+        const Record ir = record_at(f, i);
+        ASSERT_EQ(ir.op, 0x07);
+        Cursor ic{f, ir.content};
+        const auto ch = ic.le<std::uint16_t>();
+        const auto bytes = ic.le<std::uint32_t>();
+        ASSERT_EQ(bytes, offsets[ch].size() * 16);
+        for (const auto& [t, off] : offsets[ch]) {
+          EXPECT_EQ(ic.le<std::uint64_t>(), t);
+          EXPECT_EQ(ic.le<std::uint64_t>(), off);
+        }
+        i = ir.end;
+      }
+      at = i;
+      continue;
+    } else if (r.op == 0x0F) {
+      EXPECT_EQ(c.le<std::uint32_t>(), crc32(f.data(), r.start)) << "data section CRC";
+      data_end = true;
+    }
+    at = r.end;
+  }
+  EXPECT_TRUE(data_end);
+  EXPECT_GT(chunks, 5);
+  EXPECT_EQ(got, sent);
+  EXPECT_EQ(topics,
+            (std::map<std::uint16_t, std::string>{{0, "taut/a"}, {1, "taut/b"}, {2, "taut/c"}}));
+
+  // The summary: schemas, channels, statistics and chunk indexes, each group where the summary
+  // offsets say it is.
+  std::map<std::uint8_t, int> kinds;
+  for (std::size_t s = summary_start; s < offsets_start;) {
+    const Record r = record_at(f, s);
+    ++kinds[r.op];
+    Cursor c{f, r.content};
+    if (r.op == 0x0B) {
+      EXPECT_EQ(c.le<std::uint64_t>(), 500u);
+      EXPECT_EQ(c.le<std::uint16_t>(), 2u);
+      EXPECT_EQ(c.le<std::uint32_t>(), 3u);
+      c.le<std::uint32_t>();
+      c.le<std::uint32_t>();
+      EXPECT_EQ(c.le<std::uint32_t>(), static_cast<std::uint32_t>(chunks));
+      EXPECT_EQ(c.le<std::uint64_t>(), 1'000'000'000u);
+      EXPECT_EQ(c.le<std::uint64_t>(), 1'000'000'000u + 499'000'000u);
+    } else if (r.op == 0x08) {
+      c.le<std::uint64_t>();
+      c.le<std::uint64_t>();
+      const auto chunk_at = c.le<std::uint64_t>();
+      const auto chunk_length = c.le<std::uint64_t>();
+      const Record chunk = record_at(f, chunk_at);
+      EXPECT_EQ(chunk.op, 0x06);
+      EXPECT_EQ(chunk.end - chunk.start, chunk_length);
+    }
+    s = r.end;
+  }
+  EXPECT_EQ(kinds[0x03], 2);
+  EXPECT_EQ(kinds[0x04], 3);
+  EXPECT_EQ(kinds[0x0B], 1);
+  EXPECT_EQ(kinds[0x08], chunks);
+  int groups = 0;
+  for (std::size_t s = offsets_start; s < footer;) {
+    const Record r = record_at(f, s);
+    ASSERT_EQ(r.op, 0x0E);
+    Cursor c{f, r.content};
+    const auto op = static_cast<std::uint8_t>(f[c.at]);
+    c.at += 1;
+    const auto start = c.le<std::uint64_t>();
+    EXPECT_EQ(record_at(f, start).op, op);
+    ++groups;
+    s = r.end;
+  }
+  EXPECT_EQ(groups, 4);
+}
+
+TEST_F(Mcap, BadUseIsRefusedNamingTheFile) {
+  McapWriter w(path_, {});
+  EXPECT_THROW(w.add_channel("t", "cdr", 3), McapError);
+  EXPECT_THROW(w.write(0, 0, 0, 0, "x", 1), McapError);
+  w.close();
+  EXPECT_THROW(w.add_schema("a", "omgidl", ""), McapError);
+  try {
+    McapWriter bad("/nonexistent-dir/x.mcap", {});
+    ADD_FAILURE() << "created";
+  } catch (const McapError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent-dir/x.mcap: cannot create the MCAP file");
+  }
+}
+
+}  // namespace
+}  // namespace taut::recording
