@@ -81,6 +81,9 @@ gtest_discover_tests(taut_component_tests PROPERTIES LABELS component RESOURCE_L
 
 # system: `taut launch` and `taut run` over the five component processes (whole missions).
 add_executable(taut_system_tests system/test_system.cpp)
+# The outside readers (tests/js) run from BUILD/js, where tools/setup installs their packages.
+target_compile_definitions(taut_system_tests PRIVATE TAUT_JS_DIR="${CMAKE_BINARY_DIR}/js")
+configure_file(js/mcap_check.mjs ${CMAKE_BINARY_DIR}/js/mcap_check.mjs COPYONLY)
 target_link_libraries(taut_system_tests PRIVATE taut_test_support GTest::gtest_main taut::warnings)
 add_dependencies(taut_system_tests taut taut-sonar taut-modeller taut-planner taut-autopilot
   taut-vehicle)

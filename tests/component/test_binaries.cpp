@@ -106,6 +106,20 @@ TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
   for (const auto& f : {bad, unknown, missing}) std::filesystem::remove(f);
 }
 
+// `taut export --mcap`: a missing recording is named, and --mcap does not mix with one topic's
+// options.
+TEST(Binaries, ExportToMcapRefusesBadUse) {
+  const auto missing = test::run(
+      {test::bin("taut"), "export", "/nonexistent-run", "--mcap", "/tmp/taut-unused.mcap"});
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(missing.err, "taut export: /nonexistent-run/recording.sqlite: no such file\n");
+  const auto mixed = test::run({test::bin("taut"), "export", "/nonexistent-run", "--mcap",
+                                "/tmp/taut-unused.mcap", "--topic", "taut/health"});
+  EXPECT_EQ(mixed.code, 2);
+  EXPECT_NE(mixed.err.find("--mcap writes every topic"), std::string::npos) << mixed.err;
+  EXPECT_FALSE(std::filesystem::exists("/tmp/taut-unused.mcap"));
+}
+
 TEST(Binaries, PlanRefusesAStartOrGoalInsideAnObstacleOrOutOfBounds) {
   const std::string fig6a = std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/fig6a.yaml";
   const auto inside = test::run({test::bin("taut"), "plan", "--scenario", fig6a, "--to", "90,-15"});

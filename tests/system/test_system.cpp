@@ -400,6 +400,31 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   EXPECT_EQ(json_number(sim_json, "max", "reaction_s"), 0.0);
   fs::remove_all(sim_dir);
 
+  // The recording as MCAP (`taut export --mcap`), read by outside code: npm's @mcap/core
+  // through the summary and with every CRC checked, and each message decoded by Foxglove's OMG
+  // IDL parser and CDR reader from the channel's own schema (tests/js/mcap_check.mjs).
+  const auto mcap = run({bin("taut"), "export", dir, "--mcap", dir + "/run.mcap"}, 120);
+  ASSERT_EQ(mcap.code, 0) << mcap.out << mcap.err;
+  const auto check =
+      run({"/usr/bin/env", "node", std::string(TAUT_JS_DIR) + "/mcap_check.mjs", dir + "/run.mcap"},
+          300);
+  ASSERT_EQ(check.code, 0) << check.err << "(tools/setup installs the npm packages in build/js)";
+  const std::string topics = json.substr(json.find("\"topics\":"));
+  double exported = 0;
+  for (const auto& t :
+       {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map", "taut/planned_path",
+        "taut/actuator_command", "taut/mission_goal", "taut/health"}) {
+    SCOPED_TRACE(t);
+    EXPECT_EQ(json_number(check.out, "messages", t), json_number(topics, "samples", t));
+    EXPECT_EQ(json_number(check.out, "decodeFailures", t), 0) << check.out;
+    exported += json_number(check.out, "messages", t);
+  }
+  EXPECT_EQ(json_number(check.out, "statisticsMessages"), exported);
+  EXPECT_EQ(check.out.find("\"schemaEncoding\":\"\""), std::string::npos) << check.out;
+  std::printf("[ measure ] MCAP export: %g messages, %.1f MB (recording.sqlite %.1f MB)\n",
+              exported, static_cast<double>(fs::file_size(dir + "/run.mcap")) / 1e6,
+              static_cast<double>(fs::file_size(dir + "/recording.sqlite")) / 1e6);
+
   // `taut plot` redraws from the recording alone.
   fs::remove(dir + "/map.png");
   const auto p = run({bin("taut"), "plot", dir}, 60);

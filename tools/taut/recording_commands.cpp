@@ -11,6 +11,7 @@
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/topics.hpp"
 #include "common/dds/writer.hpp"
+#include "common/recording/mcap_export.hpp"
 #include "common/recording/run_db.hpp"
 #include "tool_support.hpp"
 
@@ -102,13 +103,37 @@ int export_run(const std::vector<std::string>& args) {
       .option("topic", "T", "topic to export, e.g. taut/vehicle_state (required)")
       .flag("csv", "comma-separated values with a header row (the default)")
       .flag("json", "one JSON object per line instead")
-      .option("out", "FILE", "write here instead of stdout");
-  if (int rc = parse_or_exit(a, args, "taut export RUN --topic T [--csv|--json] [--out FILE]",
+      .option("out", "FILE", "write here instead of stdout")
+      .option("mcap", "FILE",
+              "instead: the whole recording as MCAP (every topic, CDR as received, IDL "
+              "schemas), which Foxglove opens");
+  if (int rc = parse_or_exit(a, args,
+                             "taut export RUN --topic T [--csv|--json] [--out FILE] | "
+                             "taut export RUN --mcap FILE",
                              "Writes one topic of a run's recording as CSV (reception time, "
-                             "stamps, sequence, writer, then every field) or JSON lines.",
+                             "stamps, sequence, writer, then every field) or JSON lines; or the "
+                             "whole recording as MCAP.",
                              false);
       rc >= 0) {
     return rc;
+  }
+  if (a.has("mcap")) {
+    if (a.has("topic") || a.has("csv") || a.has("json") || a.has("out")) {
+      std::fprintf(stderr,
+                   "taut export: --mcap writes every topic to its own FILE: drop --topic, "
+                   "--csv, --json and --out\n");
+      return 2;
+    }
+    try {
+      recording::RunDb db(db_path(a.positionals().at(0)), recording::RunDb::Mode::kRead);
+      const auto r = recording::export_mcap(db, a.get("mcap"));
+      std::printf("%s: %llu messages on %zu topics\n", a.get("mcap").c_str(),
+                  static_cast<unsigned long long>(r.messages), r.per_topic.size());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "taut export: %s\n", e.what());
+      return 2;
+    }
+    return 0;
   }
   const std::string topic = a.get("topic");
   const auto* spec = dds::find_topic(topic);
