@@ -8,10 +8,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
+#include "common/recording/idl_schemas.hpp"
 #include "common/recording/mcap.hpp"
+#include "common/recording/mcap_export.hpp"
+#include "common/recording/run_db.hpp"
 
 namespace taut::recording {
 namespace {
@@ -45,11 +49,11 @@ struct Cursor {
   }
 };
 
-struct Record {
+struct Rec {
   std::uint8_t op;
   std::size_t start, content, end;  // offsets: the opcode, the content, one past the record
 };
-Record record_at(const std::string& b, std::size_t at) {
+Rec record_at(const std::string& b, std::size_t at) {
   Cursor c{b, at + 1};
   const auto len = c.le<std::uint64_t>();
   return {static_cast<std::uint8_t>(b.at(at)), at, at + 9, at + 9 + static_cast<std::size_t>(len)};
@@ -117,7 +121,7 @@ TEST_F(Mcap, AWrittenFileReadsBackWholeWithEveryCrcAndIndex) {
   int chunks = 0;
   bool data_end = false;
   while (at < summary_start) {
-    const Record r = record_at(f, at);
+    const Rec r = record_at(f, at);
     ASSERT_LE(r.end, summary_start) << "record at " << at;
     Cursor c{f, r.content};
     if (r.op == 0x01) {
@@ -138,7 +142,7 @@ TEST_F(Mcap, AWrittenFileReadsBackWholeWithEveryCrcAndIndex) {
       const std::size_t records = c.at;
       std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> offsets;
       for (std::size_t m = records; m < records + size;) {
-        const Record mr = record_at(f, m);
+        const Rec mr = record_at(f, m);
         ASSERT_EQ(mr.op, 0x05);
         Cursor mc{f, mr.content};
         const auto ch = mc.le<std::uint16_t>();
@@ -154,7 +158,7 @@ TEST_F(Mcap, AWrittenFileReadsBackWholeWithEveryCrcAndIndex) {
       // The message indexes after the chunk: one per channel in it, pointing at each message.
       std::size_t i = r.end;
       for (std::size_t n = 0; n < offsets.size(); ++n) {
-        const Record ir = record_at(f, i);
+        const Rec ir = record_at(f, i);
         ASSERT_EQ(ir.op, 0x07);
         Cursor ic{f, ir.content};
         const auto ch = ic.le<std::uint16_t>();
@@ -184,7 +188,7 @@ TEST_F(Mcap, AWrittenFileReadsBackWholeWithEveryCrcAndIndex) {
   // offsets say it is.
   std::map<std::uint8_t, int> kinds;
   for (std::size_t s = summary_start; s < offsets_start;) {
-    const Record r = record_at(f, s);
+    const Rec r = record_at(f, s);
     ++kinds[r.op];
     Cursor c{f, r.content};
     if (r.op == 0x0B) {
@@ -201,7 +205,7 @@ TEST_F(Mcap, AWrittenFileReadsBackWholeWithEveryCrcAndIndex) {
       c.le<std::uint64_t>();
       const auto chunk_at = c.le<std::uint64_t>();
       const auto chunk_length = c.le<std::uint64_t>();
-      const Record chunk = record_at(f, chunk_at);
+      const Rec chunk = record_at(f, chunk_at);
       EXPECT_EQ(chunk.op, 0x06);
       EXPECT_EQ(chunk.end - chunk.start, chunk_length);
     }
@@ -213,7 +217,7 @@ TEST_F(Mcap, AWrittenFileReadsBackWholeWithEveryCrcAndIndex) {
   EXPECT_EQ(kinds[0x08], chunks);
   int groups = 0;
   for (std::size_t s = offsets_start; s < footer;) {
-    const Record r = record_at(f, s);
+    const Rec r = record_at(f, s);
     ASSERT_EQ(r.op, 0x0E);
     Cursor c{f, r.content};
     const auto op = static_cast<std::uint8_t>(f[c.at]);
@@ -238,6 +242,73 @@ TEST_F(Mcap, BadUseIsRefusedNamingTheFile) {
   } catch (const McapError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent-dir/x.mcap: cannot create the MCAP file");
   }
+}
+
+TEST(IdlSchemas, ATypesSchemaIsItsIdlWithCommonInPlaceOfTheInclude) {
+  const std::string s = omgidl_schema("taut::msg::VehicleState");
+  EXPECT_EQ(s.find("#include"), std::string::npos) << s;
+  EXPECT_NE(s.find("struct SampleHeader"), std::string::npos);
+  EXPECT_LT(s.find("struct SampleHeader"), s.find("struct VehicleState"));
+  EXPECT_EQ(s.find("struct Health"), std::string::npos) << "another file's type came along";
+  EXPECT_NE(omgidl_schema("taut::msg::Health").find("struct TopicHealth"), std::string::npos);
+  EXPECT_THROW(omgidl_schema("taut::msg::Vehicle"), std::invalid_argument);
+}
+
+// A recording exported to MCAP: one channel per topic with its type's IDL, every record as a
+// message, the statistics of the summary counting them.
+TEST_F(Mcap, ARecordingExportsEveryRecordWithItsSchema) {
+  const std::string db_file = path_ + ".sqlite";
+  fs::remove(db_file);
+  {
+    RunDb db(db_file, RunDb::Mode::kCreate);
+    for (int i = 0; i < 30; ++i) {
+      Record r;
+      r.topic = i % 3 ? "taut/vehicle_state" : "taut/health";
+      r.type = i % 3 ? "taut::msg::VehicleState" : "taut::msg::Health";
+      r.reception_s = 1.8e9 + 0.05 * i;
+      r.seq = static_cast<std::uint64_t>(i);
+      r.cdr = {0, 1, 0, 0, static_cast<std::uint8_t>(i)};
+      db.insert(r);
+    }
+    db.commit();
+  }
+  const RunDb db(db_file, RunDb::Mode::kRead);
+  const McapExport e = export_mcap(db, path_);
+  fs::remove(db_file);
+  EXPECT_EQ(e.messages, 30u);
+  EXPECT_EQ(e.per_topic.at("taut/vehicle_state"), 20u);
+  EXPECT_EQ(e.per_topic.at("taut/health"), 10u);
+
+  const std::string f = slurp(path_);
+  const std::size_t footer = f.size() - 8 - (1 + 8 + 20);
+  Cursor fc{f, footer + 9};
+  const auto summary_start = fc.le<std::uint64_t>();
+  std::map<std::string, std::string> schemas;  // name -> encoding
+  std::set<std::string> topics;
+  std::uint64_t counted = 0;
+  for (std::size_t s = summary_start; s < footer;) {
+    const Rec r = record_at(f, s);
+    Cursor c{f, r.content};
+    if (r.op == 0x03) {
+      c.le<std::uint16_t>();
+      const std::string name = c.str();
+      const std::string encoding = c.str();
+      EXPECT_EQ(c.str(), omgidl_schema(name));
+      schemas[name] = encoding;
+    } else if (r.op == 0x04) {
+      c.le<std::uint16_t>();
+      EXPECT_GT(c.le<std::uint16_t>(), 0u) << "a channel without its schema";
+      topics.insert(c.str());
+      EXPECT_EQ(c.str(), "cdr");
+    } else if (r.op == 0x0B) {
+      counted = c.le<std::uint64_t>();
+    }
+    s = r.end;
+  }
+  EXPECT_EQ(schemas, (std::map<std::string, std::string>{{"taut::msg::Health", "omgidl"},
+                                                         {"taut::msg::VehicleState", "omgidl"}}));
+  EXPECT_EQ(topics, (std::set<std::string>{"taut/health", "taut/vehicle_state"}));
+  EXPECT_EQ(counted, 30u);
 }
 
 }  // namespace
