@@ -401,6 +401,13 @@ IdentityFiles check_identity(const std::string& dir, std::string_view role) {
   return check_role(f, r, ca.get(), true).files;
 }
 
+void check_identities(const std::string& dir, const std::vector<std::string>& roles) {
+  const Files f(dir);
+  CertPtr ca = check_ca(f);
+  check_governance(f, ca.get());
+  for (const auto& role : roles) check_role(f, need_role(role), ca.get(), false);
+}
+
 CheckReport check_all(const std::string& dir) {
   CheckReport report;
   const Files f(dir);

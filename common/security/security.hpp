@@ -76,6 +76,9 @@ IdentityFiles identity_files(const std::string& dir, std::string_view role);
 // by the CA, unaltered, and the permissions grant the certificate's subject and are valid now.
 // Throws SecurityError naming the file and what is wrong.
 IdentityFiles check_identity(const std::string& dir, std::string_view role);
+// The same for several roles (the CA and the governance read once), as a launcher checks every
+// identity it hands out before it starts anything; throws on the first failure.
+void check_identities(const std::string& dir, const std::vector<std::string>& roles);
 
 // `taut security check DIR`: every role checked as above, and who may do what. `ok` is false
 // when any role fails; the text names each failure.

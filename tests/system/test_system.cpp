@@ -52,6 +52,23 @@ double json_number(const std::string& json, const std::string& key, const std::s
   return std::stod(json.substr(at + key.size() + 3));
 }
 
+// The topics of a Taut system; the data topics are those held lossless (Health writers keep only
+// their last sample, so one the recorder missed cannot be repaired).
+constexpr const char* kDataTopics[] = {"taut/vehicle_state", "taut/sonar_image",
+                                       "taut/obstacle_map", "taut/planned_path",
+                                       "taut/actuator_command"};
+constexpr const char* kAllTopics[] = {
+    "taut/vehicle_state",    "taut/sonar_image",  "taut/obstacle_map", "taut/planned_path",
+    "taut/actuator_command", "taut/mission_goal", "taut/health"};
+
+// Every data topic recorded (more than 100 samples), none missing by sequence number.
+void expect_every_data_topic_recorded(const std::string& json) {
+  for (const char* t : kDataTopics) {
+    EXPECT_GT(json_number(json, "samples", t), 100) << t;
+    EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
+  }
+}
+
 std::string json_text(const std::string& json, const std::string& key) {
   const std::regex re("\"" + key + "\":\"([^\"]*)\"");
   std::smatch m;
@@ -340,11 +357,7 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   // Every topic was recorded, none lost by sequence number.
   // (Health is recorded too, but its writers keep only their last sample for late joiners,
   // so one the recorder missed cannot be repaired; the data topics are held lossless.)
-  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
-                        "taut/planned_path", "taut/actuator_command"}) {
-    EXPECT_GT(json_number(json, "samples", t), 100) << t;
-    EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
-  }
+  expect_every_data_topic_recorded(json);
   std::printf("[ measure ] Health samples missing from the recording by seq: %g of %g\n",
               json_number(json, "samples_missing_by_seq", "taut/health"),
               json_number(json, "samples", "taut/health"));
@@ -411,9 +424,7 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   ASSERT_EQ(check.code, 0) << check.err << "(tools/setup installs the npm packages in build/js)";
   const std::string topics = json.substr(json.find("\"topics\":"));
   double exported = 0;
-  for (const auto& t :
-       {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map", "taut/planned_path",
-        "taut/actuator_command", "taut/mission_goal", "taut/health"}) {
+  for (const auto& t : kAllTopics) {
     SCOPED_TRACE(t);
     EXPECT_EQ(json_number(check.out, "messages", t), json_number(topics, "samples", t));
     EXPECT_EQ(json_number(check.out, "decodeFailures", t), 0) << check.out;
@@ -458,8 +469,7 @@ TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
   // Missing from the recording by sequence: 0 in each of three runs at 10 % (4 in one run at
   // 5 %, 207 with Fast DDS's 3 s heartbeat); the test allows 3 over the five data topics.
   double reader_lost = 0, missing = 0;
-  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
-                        "taut/planned_path", "taut/actuator_command"}) {
+  for (const char* t : kDataTopics) {
     EXPECT_GT(json_number(json, "samples", t), 100) << t;
     missing += json_number(json, "samples_missing_by_seq", t);
     reader_lost += json_number(json, "reader_lost", t);
@@ -505,11 +515,7 @@ TEST(Run, Fig6aWithSecurityReachesTheGoalAndRecordsEveryTopic) {
   const std::string json = slurp(dir + "/summary.json");
   EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
-  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
-                        "taut/planned_path", "taut/actuator_command"}) {
-    EXPECT_GT(json_number(json, "samples", t), 100) << t;
-    EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
-  }
+  expect_every_data_topic_recorded(json);
   // The system file the run wrote names the material, so `taut launch` relaunches it secure.
   EXPECT_NE(slurp(dir + "/system.yaml")
                 .find("security: \"" + fs::weakly_canonical(material).string() + "\""),
@@ -566,8 +572,7 @@ TEST(Run, SixtySecondSoakStaysWithinTheMissBudget) {
   EXPECT_EQ(json_number(json, "samples_lost"), 0);
   EXPECT_EQ(json_number(json, "safe_hold_entries", "autopilot"), 0);
   EXPECT_NE(json.find("\"host_wakeups\":[{"), std::string::npos) << "no stall profile recorded";
-  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
-                        "taut/planned_path", "taut/actuator_command"}) {
+  for (const char* t : kDataTopics) {
     EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
     EXPECT_GT(json_number(json, "samples", t), 800) << t;  // 60 s at 15-20 Hz
     std::printf(
@@ -597,8 +602,7 @@ TEST(Soak, OneLaunchFliesThereAndBackAndChartsEveryProcess) {
   EXPECT_EQ(json_number(json, "failed_legs"), 0) << json;
   EXPECT_EQ(json_number(json, "restarts"), 0) << json;
   EXPECT_GE(json_number(json, "goal_reached", "outcomes"), 2) << json;  // there and back
-  for (const char* t : {"taut/vehicle_state", "taut/sonar_image", "taut/obstacle_map",
-                        "taut/planned_path", "taut/actuator_command"}) {
+  for (const char* t : kDataTopics) {
     EXPECT_EQ(json_number(json, "samples_missing_by_seq", t), 0) << t;
   }
   // The way back ends at the start.

@@ -373,12 +373,10 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   if (!security_dir.empty()) {
     std::vector<std::string> roles(std::begin(kComponentNames), std::end(kComponentNames));
     roles.insert(roles.end(), {"recorder", "mission", "monitor"});
-    for (const auto& role : roles) {
-      try {
-        security::check_identity(security_dir, role);
-      } catch (const security::SecurityError& e) {
-        throw config::ConfigError({std::string("--security: ") + e.what()});
-      }
+    try {
+      security::check_identities(security_dir, roles);
+    } catch (const security::SecurityError& e) {
+      throw config::ConfigError({std::string("--security: ") + e.what()});
     }
   }
   if (!o.shared_domain) {

@@ -174,12 +174,10 @@ int launch_system(const std::vector<std::string>& args) {
       for (const auto& c : children) {
         if (const auto* role = security::role_of_binary(c.argv[0])) roles.push_back(role->name);
       }
-      for (const auto& role : roles) {
-        try {
-          security::check_identity(security_dir, role);
-        } catch (const security::SecurityError& e) {
-          throw config::ConfigError({"security: " + std::string(e.what())});
-        }
+      try {
+        security::check_identities(security_dir, roles);
+      } catch (const security::SecurityError& e) {
+        throw config::ConfigError({"security: " + std::string(e.what())});
       }
     }
   } catch (const config::ConfigError& e) {
