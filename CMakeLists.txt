@@ -48,13 +48,14 @@ add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(components)
 add_subdirectory(tools/harness)
+add_subdirectory(tools/bridge)
 add_subdirectory(tools/taut)
 
 # The pure libraries: the build refuses any of them a path to DDS (cmake/TautPure.cmake).
 include(cmake/TautPure.cmake)
 taut_check_pure(taut::util taut::config taut::clock taut::status taut::vehicle taut::control
   taut::geometry taut::scenario taut::sonar taut::mapping taut::planning taut::launch
-  taut::recording taut::plot taut::analysis taut::security)
+  taut::recording taut::plot taut::analysis taut::security taut::foxglove)
 
 include(cmake/TautInstall.cmake)
 

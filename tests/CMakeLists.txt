@@ -69,11 +69,17 @@ add_executable(taut_component_tests
   component/test_sonar_modeller.cpp
   component/test_planner.cpp
   component/test_hostile_inputs.cpp
-  component/test_security.cpp)
+  component/test_security.cpp
+  component/test_bridge.cpp)
 target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut::sonar taut::mapping
   taut::polygon_msgs taut::security
   taut::scenario taut_test_support
   GTest::gtest_main taut::warnings)
+# Foxglove's WebSocket client (tests/js/bridge_client.mjs) runs from BUILD/js.
+target_compile_definitions(taut_component_tests PRIVATE TAUT_JS_DIR="${CMAKE_BINARY_DIR}/js")
+find_package(nlohmann_json 3.11 REQUIRED)
+target_link_libraries(taut_component_tests PRIVATE nlohmann_json::nlohmann_json)
+configure_file(js/bridge_client.mjs ${CMAKE_BINARY_DIR}/js/bridge_client.mjs COPYONLY)
 add_dependencies(taut_component_tests taut-test-peer taut-cyclone-peer taut taut-sonar taut-modeller taut-planner
   taut-autopilot taut-vehicle)
 gtest_discover_tests(taut_component_tests PROPERTIES LABELS component RESOURCE_LOCK dds_host

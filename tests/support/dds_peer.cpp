@@ -1,6 +1,7 @@
 // taut-test-peer: the other process of the component tests. It publishes on a test domain
 // in one of several ways and runs until SIGINT or SIGTERM (or SIGKILL, on purpose).
-//   publish-all --seed S --rate HZ            every type on its topic, filled from the seed
+//   publish-all --seed S --rate HZ [--sonar-bins N]   every type on its topic, filled from the
+//                                             seed (sonar images of N bins a beam: large ones)
 //   stream --topic T --rate HZ [--stall-after N]   stamped samples; stop writing after N
 //   garbage --rate HZ                         malformed payloads and invalid samples on
 //                                             taut/vehicle_state and taut/sonar_image,
@@ -38,7 +39,7 @@ class Pacer {
   std::chrono::steady_clock::time_point next_;
 };
 
-int publish_all(dds::Participant& p, std::uint64_t seed, double rate) {
+int publish_all(dds::Participant& p, std::uint64_t seed, double rate, long sonar_bins) {
   dds::Writer<msg::VehicleState> w1(p, dds::topics::kVehicleState);
   dds::Writer<msg::SonarImage> w2(p, dds::topics::kSonarImage);
   dds::Writer<msg::ObstacleMap> w3(p, dds::topics::kObstacleMap);
@@ -48,6 +49,10 @@ int publish_all(dds::Participant& p, std::uint64_t seed, double rate) {
   dds::Writer<msg::Health> w7(p, dds::topics::kHealth);
   auto s1 = dds::filled_sample<msg::VehicleState>(seed);
   auto s2 = dds::filled_sample<msg::SonarImage>(seed);
+  if (sonar_bins > 0) {
+    s2.bin_count(static_cast<std::uint32_t>(sonar_bins));
+    s2.intensity().resize(static_cast<std::size_t>(s2.beam_count()) * s2.bin_count(), 7);
+  }
   auto s3 = dds::filled_sample<msg::ObstacleMap>(seed);
   auto s4 = dds::filled_sample<msg::PlannedPath>(seed);
   auto s5 = dds::filled_sample<msg::ActuatorCommand>(seed);
@@ -148,7 +153,9 @@ int main(int argc, char** argv) {
       .option("seed", "S", "sample seed", "1")
       .option("rate", "HZ", "write rate", "20")
       .option("topic", "T", "topic for stream", "taut/vehicle_state")
-      .option("stall-after", "N", "stream: stop writing after N samples (-1: never)", "-1");
+      .option("stall-after", "N", "stream: stop writing after N samples (-1: never)", "-1")
+      .option("sonar-bins", "N", "publish-all: range bins a beam of the sonar images (0: filled)",
+              "0");
   runtime::add_runtime_options(a);
   try {
     a.parse(argc, argv);
@@ -158,7 +165,8 @@ int main(int argc, char** argv) {
     if (mode == "garbage") return garbage(o.participant, a.get_double("rate"));
     taut::dds::Participant p(o.participant);
     if (mode == "publish-all") {
-      return publish_all(p, static_cast<std::uint64_t>(a.get_int("seed")), a.get_double("rate"));
+      return publish_all(p, static_cast<std::uint64_t>(a.get_int("seed")), a.get_double("rate"),
+                         a.get_int("sonar-bins"));
     }
     if (mode == "stream") {
       return stream(p, a.get("topic"), a.get_double("rate"), a.get_int("stall-after"));

@@ -31,5 +31,7 @@ int soak(const std::vector<std::string>& args);
 int sim_mission(const std::vector<std::string>& args);
 // taut security init|issue|check (common/security).
 int security(const std::vector<std::string>& args);
+// taut bridge: Foxglove WebSocket server and live page (tools/bridge).
+int bridge_run(const std::vector<std::string>& args);
 
 }  // namespace taut::cli

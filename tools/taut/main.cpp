@@ -18,6 +18,8 @@ Monitoring (run from any machine on the DDS domain; every command takes --domain
   taut topic echo TOPIC        print samples as readable text or JSON lines (--json)
   taut topic hz TOPIC          receive rate with min, max and standard deviation of the period
   taut health                  a table of every component's Health sample
+  taut bridge                  the mission live: a map page at http://127.0.0.1:8765/ and
+                               every topic and the scene for Foxglove (ws://127.0.0.1:8765)
 
 Running a system:
   taut run MISSION.yaml        fly a mission with every component on this machine; records
@@ -96,6 +98,7 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "sim") return taut::cli::sim_mission({args.begin() + 1, args.end()});
   if (cmd == "soak") return taut::cli::soak({args.begin() + 1, args.end()});
   if (cmd == "replay") return taut::cli::replay_run({args.begin() + 1, args.end()});
+  if (cmd == "bridge") return taut::cli::bridge_run({args.begin() + 1, args.end()});
   if (cmd == "security") return taut::cli::security({args.begin() + 1, args.end()});
   std::fprintf(stderr, "taut: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return 2;

@@ -1,0 +1,510 @@
+#include "tools/bridge/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/dds/reflect.hpp"
+#include "common/util/json.hpp"
+
+namespace taut::bridge {
+
+namespace {
+
+using util::JsonWriter;
+constexpr double kPi = std::numbers::pi;
+
+struct Color {
+  double r, g, b, a;
+};
+// The palette of the live page and the Foxglove layout (deploy/foxglove).
+constexpr Color kObstacle{1.0, 0.55, 0.0, 1.0};
+constexpr Color kObstacleUnconfirmed{1.0, 0.55, 0.0, 0.45};
+constexpr Color kCObstacle{0.9, 0.1, 0.1, 1.0};
+constexpr Color kKnown{0.35, 0.6, 0.9, 0.8};
+constexpr Color kPath{0.1, 0.75, 0.2, 1.0};
+constexpr Color kGoal{0.85, 0.2, 0.85, 1.0};
+constexpr Color kVehicle{0.1, 0.1, 0.1, 1.0};
+constexpr Color kNav{0.45, 0.45, 0.45, 1.0};
+constexpr Color kTrack{0.2, 0.2, 0.7, 1.0};
+constexpr Color kCurrent{0.0, 0.6, 0.7, 1.0};
+constexpr Color kSonar{0.95, 0.8, 0.1, 0.9};
+
+struct Point {
+  double x, y;  // ENU: east, north
+};
+Point enu(double north, double east) { return {east, north}; }
+Point enu(const msg::Vec2& v) { return {v.y(), v.x()}; }
+// ENU yaw (counterclockwise from east) of a NED heading (clockwise from north).
+double enu_yaw(double psi) { return kPi / 2 - psi; }
+
+struct Line {
+  int type = 0;  // 0 LINE_STRIP, 1 LINE_LOOP, 2 LINE_LIST
+  std::vector<Point> points;
+  Color color{};
+  double thickness = 2;  // [px] scale invariant
+};
+struct Arrow {
+  Point at{};
+  double yaw = 0, length = 1;
+  Color color{};
+};
+struct Sphere {
+  Point at{};
+  double diameter = 1;
+  Color color{};
+};
+struct Text {
+  Point at{};
+  std::string text;
+  Color color{};
+};
+struct Entity {
+  std::string id;
+  std::vector<Line> lines;
+  std::vector<Arrow> arrows;
+  std::vector<Sphere> spheres;
+  std::vector<Text> texts;
+};
+
+void time(JsonWriter& w, std::string_view key, std::uint64_t ns) {
+  w.key(key);
+  w.begin_object();
+  w.key("sec");
+  w.value(static_cast<std::uint64_t>(ns / 1000000000ull));
+  w.key("nsec");
+  w.value(static_cast<std::uint64_t>(ns % 1000000000ull));
+  w.end_object();
+}
+void color(JsonWriter& w, const Color& c) {
+  w.key("color");
+  w.begin_object();
+  w.key("r");
+  w.value(c.r);
+  w.key("g");
+  w.value(c.g);
+  w.key("b");
+  w.value(c.b);
+  w.key("a");
+  w.value(c.a);
+  w.end_object();
+}
+void vec3(JsonWriter& w, std::string_view key, double x, double y, double z) {
+  w.key(key);
+  w.begin_object();
+  w.key("x");
+  w.value(x);
+  w.key("y");
+  w.value(y);
+  w.key("z");
+  w.value(z);
+  w.end_object();
+}
+void quat(JsonWriter& w, std::string_view key, double yaw) {
+  w.key(key);
+  w.begin_object();
+  w.key("x");
+  w.value(0.0);
+  w.key("y");
+  w.value(0.0);
+  w.key("z");
+  w.value(std::sin(yaw / 2));
+  w.key("w");
+  w.value(std::cos(yaw / 2));
+  w.end_object();
+}
+void pose(JsonWriter& w, Point at, double yaw) {
+  w.key("pose");
+  w.begin_object();
+  vec3(w, "position", at.x, at.y, 0.0);
+  quat(w, "orientation", yaw);
+  w.end_object();
+}
+void empty_array(JsonWriter& w, std::string_view key) {
+  w.key(key);
+  w.begin_array();
+  w.end_array();
+}
+
+std::string scene(const std::vector<Entity>& entities, std::uint64_t ns) {
+  JsonWriter w;
+  w.begin_object();
+  empty_array(w, "deletions");
+  w.key("entities");
+  w.begin_array();
+  for (const Entity& e : entities) {
+    w.begin_object();
+    time(w, "timestamp", ns);
+    w.key("frame_id");
+    w.value(std::string_view("map"));
+    w.key("id");
+    w.value(std::string_view(e.id));
+    time(w, "lifetime", 0);
+    w.key("frame_locked");
+    w.value(false);
+    empty_array(w, "metadata");
+    w.key("arrows");
+    w.begin_array();
+    for (const Arrow& a : e.arrows) {
+      w.begin_object();
+      pose(w, a.at, a.yaw);
+      w.key("shaft_length");
+      w.value(a.length * 0.75);
+      w.key("shaft_diameter");
+      w.value(a.length * 0.06);
+      w.key("head_length");
+      w.value(a.length * 0.25);
+      w.key("head_diameter");
+      w.value(a.length * 0.16);
+      color(w, a.color);
+      w.end_object();
+    }
+    w.end_array();
+    empty_array(w, "cubes");
+    w.key("spheres");
+    w.begin_array();
+    for (const Sphere& s : e.spheres) {
+      w.begin_object();
+      pose(w, s.at, 0.0);
+      vec3(w, "size", s.diameter, s.diameter, 0.2);
+      color(w, s.color);
+      w.end_object();
+    }
+    w.end_array();
+    empty_array(w, "cylinders");
+    w.key("lines");
+    w.begin_array();
+    for (const Line& l : e.lines) {
+      w.begin_object();
+      w.key("type");
+      w.value(static_cast<std::int64_t>(l.type));
+      pose(w, {0, 0}, 0.0);
+      w.key("thickness");
+      w.value(l.thickness);
+      w.key("scale_invariant");
+      w.value(true);
+      w.key("points");
+      w.begin_array();
+      for (const Point& p : l.points) {
+        w.begin_object();
+        w.key("x");
+        w.value(p.x);
+        w.key("y");
+        w.value(p.y);
+        w.key("z");
+        w.value(0.0);
+        w.end_object();
+      }
+      w.end_array();
+      color(w, l.color);
+      empty_array(w, "colors");
+      empty_array(w, "indices");
+      w.end_object();
+    }
+    w.end_array();
+    empty_array(w, "triangles");
+    w.key("texts");
+    w.begin_array();
+    for (const Text& t : e.texts) {
+      w.begin_object();
+      pose(w, t.at, 0.0);
+      w.key("billboard");
+      w.value(true);
+      w.key("font_size");
+      w.value(14.0);
+      w.key("scale_invariant");
+      w.value(true);
+      color(w, t.color);
+      w.key("text");
+      w.value(std::string_view(t.text));
+      w.end_object();
+    }
+    w.end_array();
+    empty_array(w, "models");
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+  return w.str();
+}
+
+Line ring(const msg::Ring& r, Color c, double thickness = 2) {
+  Line l;
+  l.type = 1;
+  l.color = c;
+  l.thickness = thickness;
+  l.points.reserve(r.points().size());
+  for (const auto& p : r.points()) l.points.push_back(enu(p));
+  return l;
+}
+void polygon(std::vector<Line>& out, const msg::Polygon& p, Color c, double thickness = 2) {
+  out.push_back(ring(p.outer(), c, thickness));
+  for (const auto& h : p.holes()) out.push_back(ring(h, c, thickness));
+}
+
+// The outline of a vehicle pose: a 3 m hull pointing along its heading.
+Line hull(const msg::Pose2& p, Color c) {
+  const double cs = std::cos(p.psi_rad()), sn = std::sin(p.psi_rad());
+  auto at = [&](double fwd, double stbd) {
+    return enu(p.x_m() + fwd * cs - stbd * sn, p.y_m() + fwd * sn + stbd * cs);
+  };
+  Line l;
+  l.type = 1;
+  l.color = c;
+  l.thickness = 3;
+  l.points = {at(1.6, 0), at(-1.2, 0.6), at(-0.8, 0), at(-1.2, -0.6)};
+  return l;
+}
+
+}  // namespace
+
+void to_geodetic(const Datum& d, double north_m, double east_m, double& lat_deg, double& lon_deg) {
+  // WGS 84 radii of curvature at the datum's latitude (meridian and prime vertical).
+  constexpr double a = 6378137.0, e2 = 6.69437999014e-3;
+  const double phi = d.latitude_deg * kPi / 180;
+  const double s = std::sin(phi);
+  const double w = std::sqrt(1 - e2 * s * s);
+  const double m = a * (1 - e2) / (w * w * w), n = a / w;
+  lat_deg = d.latitude_deg + north_m / m * 180 / kPi;
+  lon_deg = d.longitude_deg + east_m / (n * std::cos(phi)) * 180 / kPi;
+}
+
+std::string obstacles_scene(const msg::ObstacleMap& m, std::uint64_t ns) {
+  Entity e{"obstacles", {}, {}, {}, {}};
+  for (const auto& o : m.obstacles()) {
+    polygon(e.lines, o.shape(), o.confirmed() ? kObstacle : kObstacleUnconfirmed);
+  }
+  return scene({e}, ns);
+}
+
+std::string c_obstacles_scene(const msg::ObstacleMap& m, std::uint64_t ns) {
+  Entity e{"c_obstacles", {}, {}, {}, {}};
+  for (const auto& c : m.c_obstacles()) polygon(e.lines, c.shape(), kCObstacle);
+  return scene({e}, ns);
+}
+
+std::string known_area_scene(const msg::ObstacleMap& m, std::uint64_t ns) {
+  Entity e{"known_area", {}, {}, {}, {}};
+  for (const auto& p : m.known_area()) polygon(e.lines, p, kKnown, 1);
+  return scene({e}, ns);
+}
+
+std::string path_scene(const msg::PlannedPath& p, std::uint64_t ns) {
+  Entity e{"path", {}, {}, {}, {}};
+  Line l;
+  l.color = kPath;
+  l.thickness = 3;
+  for (const auto& s : p.segments()) {
+    if (l.points.empty()) l.points.push_back(enu(s.start_m()));
+    if (s.kind() == msg::SEGMENT_ARC && s.radius_m() > 0) {
+      const double cx = s.center_m().x(), cy = s.center_m().y();
+      const double t0 = std::atan2(s.start_m().y() - cy, s.start_m().x() - cx);
+      // Clockwise on a north-up map is the heading angle increasing.
+      const double sweep = (s.clockwise() ? 1 : -1) * s.length_m() / s.radius_m();
+      const int n = std::clamp(static_cast<int>(std::ceil(std::abs(sweep) / (kPi / 36))), 1, 720);
+      for (int i = 1; i < n; ++i) {
+        const double t = t0 + sweep * i / n;
+        l.points.push_back(enu(cx + s.radius_m() * std::cos(t), cy + s.radius_m() * std::sin(t)));
+      }
+    }
+    l.points.push_back(enu(s.end_m()));
+  }
+  if (!l.points.empty()) e.lines.push_back(std::move(l));
+  return scene({e}, ns);
+}
+
+std::string goal_scene(const msg::MissionGoal& g, std::uint64_t ns) {
+  Entity e{"goal", {}, {}, {}, {}};
+  const Point at = enu(g.goal_m());
+  e.spheres.push_back({at, std::max(1.0, 2 * g.goal_tolerance_m()), kGoal});
+  e.texts.push_back({at, g.mission_id(), kGoal});
+  return scene({e}, ns);
+}
+
+std::string vehicle_scene(const msg::VehicleState& s, std::uint64_t ns) {
+  Entity e{"vehicle", {}, {}, {}, {}};
+  e.lines.push_back(hull(s.truth(), kVehicle));
+  if (s.nav_error_m() > 0.1) e.lines.push_back(hull(s.nav(), kNav));  // where it believes it is
+  return scene({e}, ns);
+}
+
+std::string current_scene(const msg::VehicleState& s, std::uint64_t ns) {
+  Entity e{"current", {}, {}, {}, {}};
+  const double cx = s.current_mps().x(), cy = s.current_mps().y();
+  const double speed = std::hypot(cx, cy);
+  if (speed > 1e-3) {
+    // 20 m of arrow per m/s, from the vehicle.
+    e.arrows.push_back(
+        {enu(s.nav().x_m(), s.nav().y_m()), std::atan2(cx, cy), 20 * speed, kCurrent});
+    char text[48];
+    std::snprintf(text, sizeof text, "current %.2f m/s", speed);
+    e.texts.push_back({enu(s.nav().x_m() + 20 * cx, s.nav().y_m() + 20 * cy), text, kCurrent});
+  }
+  return scene({e}, ns);
+}
+
+std::string sonar_fan_scene(const msg::SonarImage& img, const msg::Pose2& pose, std::uint64_t ns) {
+  Entity e{"sonar_fan", {}, {}, {}, {}};
+  Line l;
+  l.type = 1;
+  l.color = kSonar;
+  l.thickness = 1;
+  const double half = img.fov_horizontal_rad() / 2;
+  auto at = [&](double r, double bearing) {
+    const double psi = pose.psi_rad() + bearing;
+    return enu(pose.x_m() + r * std::cos(psi), pose.y_m() + r * std::sin(psi));
+  };
+  constexpr int kSteps = 24;
+  for (int i = 0; i <= kSteps; ++i)
+    l.points.push_back(at(img.range_max_m(), -half + 2 * half * i / kSteps));
+  for (int i = kSteps; i >= 0; --i)
+    l.points.push_back(at(img.range_min_m(), -half + 2 * half * i / kSteps));
+  e.lines.push_back(std::move(l));
+  return scene({e}, ns);
+}
+
+std::string track_scene(const std::vector<msg::Vec2>& track, std::uint64_t ns) {
+  Entity e{"track", {}, {}, {}, {}};
+  Line l;
+  l.color = kTrack;
+  l.thickness = 1.5;
+  l.points.reserve(track.size());
+  for (const auto& p : track) l.points.push_back(enu(p));
+  if (l.points.size() >= 2) e.lines.push_back(std::move(l));
+  return scene({e}, ns);
+}
+
+std::string vehicle_transform(const msg::VehicleState& s, std::uint64_t ns) {
+  JsonWriter w;
+  w.begin_object();
+  time(w, "timestamp", ns);
+  w.key("parent_frame_id");
+  w.value(std::string_view("map"));
+  w.key("child_frame_id");
+  w.value(std::string_view("vehicle"));
+  const Point p = enu(s.truth().x_m(), s.truth().y_m());
+  vec3(w, "translation", p.x, p.y, -s.depth_m());
+  quat(w, "rotation", enu_yaw(s.truth().psi_rad()));
+  w.end_object();
+  return w.str();
+}
+
+std::string location_fix(const msg::VehicleState& s, const Datum& datum, std::uint64_t ns) {
+  double lat = 0, lon = 0;
+  to_geodetic(datum, s.nav().x_m(), s.nav().y_m(), lat, lon);
+  JsonWriter w;
+  w.begin_object();
+  time(w, "timestamp", ns);
+  w.key("frame_id");
+  w.value(std::string_view("vehicle"));
+  w.key("latitude");
+  w.value(lat);
+  w.key("longitude");
+  w.value(lon);
+  w.key("altitude");
+  w.value(-s.depth_m());
+  w.key("position_covariance");
+  w.begin_array();
+  for (int i = 0; i < 9; ++i) w.value(0.0);
+  w.end_array();
+  w.key("position_covariance_type");
+  w.value(static_cast<std::int64_t>(0));  // UNKNOWN
+  w.end_object();
+  return w.str();
+}
+
+std::string health_table(const std::map<std::string, msg::Health>& latest, double now_s,
+                         std::uint64_t ns) {
+  JsonWriter w;
+  w.begin_object();
+  time(w, "timestamp", ns);
+  w.key("components");
+  w.begin_array();
+  for (const auto& [key, h] : latest) {
+    std::uint64_t misses = 0;
+    for (const auto& t : h.topics()) misses += t.deadline_misses();
+    w.begin_object();
+    w.key("component");
+    w.value(std::string_view(h.component_name()));
+    w.key("host");
+    w.value(std::string_view(h.host()));
+    w.key("pid");
+    w.value(static_cast<std::uint64_t>(h.pid()));
+    w.key("state");
+    w.value(msg::enum_name(h.state()));
+    w.key("mode");
+    w.value(std::string_view(h.mode()));
+    w.key("cycles");
+    w.value(static_cast<std::uint64_t>(h.cycles()));
+    w.key("cycle_p99_ms");
+    w.value(1e3 * h.cycle_p99_s());
+    w.key("deadline_misses");
+    w.value(misses);
+    w.key("errors");
+    w.value(static_cast<std::uint64_t>(h.errors()));
+    w.key("last_error");
+    w.value(std::string_view(h.last_error()));
+    w.key("age_s");
+    w.value(std::max(0.0, now_s - h.header().stamp_s()));
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+  return w.str();
+}
+
+std::string json_schema(const std::string& name) {
+  const auto object = [](std::string_view title, std::string_view properties) {
+    return std::string(R"({"$schema":"https://json-schema.org/draft/2020-12/schema","title":")") +
+           std::string(title) + R"(","type":"object","properties":{)" + std::string(properties) +
+           "}}";
+  };
+  constexpr std::string_view time =
+      R"({"type":"object","properties":{"sec":{"type":"integer"},"nsec":{"type":"integer"}}})";
+  constexpr std::string_view vec3 =
+      R"({"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}}})";
+  if (name == "foxglove.SceneUpdate") {
+    return object(name, R"("deletions":{"type":"array","items":{"type":"object"}},)"
+                        R"("entities":{"type":"array","items":{"type":"object","properties":{)"
+                        R"("timestamp":)" +
+                            std::string(time) +
+                            R"(,"frame_id":{"type":"string"},"id":{"type":"string"},)"
+                            R"("lifetime":)" +
+                            std::string(time) +
+                            R"(,"frame_locked":{"type":"boolean"},"metadata":{"type":"array"},)"
+                            R"("arrows":{"type":"array"},"cubes":{"type":"array"},)"
+                            R"("spheres":{"type":"array"},"cylinders":{"type":"array"},)"
+                            R"("lines":{"type":"array"},"triangles":{"type":"array"},)"
+                            R"("texts":{"type":"array"},"models":{"type":"array"}}}})");
+  }
+  if (name == "foxglove.FrameTransform") {
+    return object(
+        name,
+        R"("timestamp":)" + std::string(time) +
+            R"(,"parent_frame_id":{"type":"string"},"child_frame_id":{"type":"string"},)"
+            R"("translation":)" +
+            std::string(vec3) +
+            R"(,"rotation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},"w":{"type":"number"}}})");
+  }
+  if (name == "foxglove.LocationFix") {
+    return object(name, R"("timestamp":)" + std::string(time) +
+                            R"(,"frame_id":{"type":"string"},"latitude":{"type":"number"},)"
+                            R"("longitude":{"type":"number"},"altitude":{"type":"number"},)"
+                            R"("position_covariance":{"type":"array","items":{"type":"number"}},)"
+                            R"("position_covariance_type":{"type":"integer"})");
+  }
+  if (name == "taut.HealthTable") {
+    return object(name,
+                  R"("timestamp":)" + std::string(time) +
+                      R"(,"components":{"type":"array","items":{"type":"object","properties":{)"
+                      R"("component":{"type":"string"},"host":{"type":"string"},)"
+                      R"("pid":{"type":"integer"},"state":{"type":"string"},)"
+                      R"("mode":{"type":"string"},"cycles":{"type":"integer"},)"
+                      R"("cycle_p99_ms":{"type":"number"},"deadline_misses":{"type":"integer"},)"
+                      R"("errors":{"type":"integer"},"last_error":{"type":"string"},)"
+                      R"("age_s":{"type":"number"}}}})");
+  }
+  throw std::invalid_argument("no JSON schema for '" + name + "'");
+}
+
+}  // namespace taut::bridge

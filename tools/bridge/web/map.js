@@ -1,0 +1,229 @@
+// The Taut live map: a Foxglove WebSocket client (subprotocol foxglove.websocket.v1) of the
+// bridge that serves this page. It subscribes to the scene channels (foxglove.SceneUpdate in
+// JSON, frame "map": x east, y north), /tf and /health, and draws them on a canvas.
+"use strict";
+
+const SCENE_ORDER = ["/scene/known_area", "/scene/c_obstacles", "/scene/obstacles",
+  "/scene/sonar_fan", "/scene/track", "/scene/path", "/scene/goal", "/scene/current",
+  "/scene/vehicle"];
+const FILLS = { "/scene/known_area": "rgba(89,153,230,0.10)", "/scene/c_obstacles": "rgba(230,26,26,0.10)" };
+
+const canvas = document.getElementById("canvas");
+const ctx = canvas.getContext("2d");
+const view = { cx: 0, cy: 0, scale: 2, fitted: false };  // world centre [m], pixels per metre
+const layers = {};     // topic -> entities of its newest SceneUpdate
+let vehicle = null;    // {x, y, yaw} from /tf
+let messages = 0;
+let dirty = true;
+
+function colorCss(c, alphaScale = 1) {
+  const k = (v) => Math.round(255 * v);
+  return `rgba(${k(c.r)},${k(c.g)},${k(c.b)},${c.a * alphaScale})`;
+}
+function toScreen(x, y) {
+  return [canvas.width / 2 + (x - view.cx) * view.scale, canvas.height / 2 - (y - view.cy) * view.scale];
+}
+function toWorld(px, py) {
+  return [view.cx + (px - canvas.width / 2) / view.scale, view.cy - (py - canvas.height / 2) / view.scale];
+}
+function yawOf(q) { return 2 * Math.atan2(q.z, q.w); }
+
+function drawEntities(topic, entities) {
+  for (const e of entities) {
+    for (const l of e.lines) {
+      if (l.points.length < 2) continue;
+      ctx.beginPath();
+      l.points.forEach((p, i) => {
+        const [sx, sy] = toScreen(p.x, p.y);
+        if (i === 0) ctx.moveTo(sx, sy); else ctx.lineTo(sx, sy);
+      });
+      if (l.type === 1) {
+        ctx.closePath();
+        if (FILLS[topic]) { ctx.fillStyle = FILLS[topic]; ctx.fill(); }
+      }
+      ctx.strokeStyle = colorCss(l.color);
+      ctx.lineWidth = l.thickness;
+      ctx.stroke();
+    }
+    for (const s of e.spheres) {
+      const [sx, sy] = toScreen(s.pose.position.x, s.pose.position.y);
+      ctx.beginPath();
+      ctx.arc(sx, sy, Math.max(3, s.size.x / 2 * view.scale), 0, 2 * Math.PI);
+      ctx.strokeStyle = colorCss(s.color);
+      ctx.lineWidth = 2;
+      ctx.stroke();
+      ctx.fillStyle = colorCss(s.color, 0.2);
+      ctx.fill();
+    }
+    for (const a of e.arrows) {
+      const yaw = yawOf(a.pose.orientation);
+      const len = (a.shaft_length + a.head_length) * view.scale;
+      const [sx, sy] = toScreen(a.pose.position.x, a.pose.position.y);
+      const ex = sx + len * Math.cos(yaw), ey = sy - len * Math.sin(yaw);
+      ctx.strokeStyle = colorCss(a.color);
+      ctx.lineWidth = 2;
+      ctx.beginPath(); ctx.moveTo(sx, sy); ctx.lineTo(ex, ey);
+      const h = Math.max(6, a.head_length * view.scale);
+      for (const side of [-1, 1]) {
+        ctx.moveTo(ex, ey);
+        ctx.lineTo(ex - h * Math.cos(yaw + side * 0.45), ey + h * Math.sin(yaw + side * 0.45));
+      }
+      ctx.stroke();
+    }
+    for (const t of e.texts) {
+      const [sx, sy] = toScreen(t.pose.position.x, t.pose.position.y);
+      ctx.fillStyle = colorCss(t.color);
+      ctx.font = "12px system-ui, sans-serif";
+      ctx.fillText(t.text, sx + 6, sy - 6);
+    }
+  }
+}
+
+function gridStep() {
+  const target = 80 / view.scale;  // about 80 px between lines
+  const p = Math.pow(10, Math.floor(Math.log10(target)));
+  return [1, 2, 5, 10].map((k) => k * p).find((s) => s >= target);
+}
+
+function draw() {
+  dirty = false;
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
+  if (document.getElementById("follow").checked && vehicle) { view.cx = vehicle.x; view.cy = vehicle.y; }
+  ctx.clearRect(0, 0, w, h);
+  const step = gridStep();
+  document.getElementById("grid").textContent = step;
+  const [x0, y1] = toWorld(0, 0), [x1, y0] = toWorld(w, h);
+  ctx.strokeStyle = "#e1e6ec";
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) {
+    const [sx] = toScreen(x, 0); ctx.moveTo(sx, 0); ctx.lineTo(sx, h);
+  }
+  for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
+    const [, sy] = toScreen(0, y); ctx.moveTo(0, sy); ctx.lineTo(w, sy);
+  }
+  ctx.stroke();
+  for (const topic of SCENE_ORDER) if (layers[topic]) drawEntities(topic, layers[topic]);
+}
+function redraw() {
+  if (!dirty) { dirty = true; requestAnimationFrame(draw); }
+}
+
+// Fits the goal and the vehicle (and what is known) in the view, once data is there.
+function fit() {
+  const pts = [];
+  for (const topic of ["/scene/goal", "/scene/vehicle", "/scene/known_area"]) {
+    for (const e of layers[topic] || []) {
+      for (const l of e.lines) for (const p of l.points) pts.push([p.x, p.y]);
+      for (const s of e.spheres) pts.push([s.pose.position.x, s.pose.position.y]);
+    }
+  }
+  if (pts.length === 0) return false;
+  const xs = pts.map((p) => p[0]), ys = pts.map((p) => p[1]);
+  const minx = Math.min(...xs), maxx = Math.max(...xs), miny = Math.min(...ys), maxy = Math.max(...ys);
+  view.cx = (minx + maxx) / 2; view.cy = (miny + maxy) / 2;
+  const span = Math.max(maxx - minx, maxy - miny, 50) * 1.25;
+  view.scale = Math.min(canvas.clientWidth, canvas.clientHeight) / span;
+  redraw();
+  return true;
+}
+
+function showHealth(table) {
+  const body = document.querySelector("#health tbody");
+  body.replaceChildren(...table.components.map((c) => {
+    const tr = document.createElement("tr");
+    tr.dataset.component = c.component;
+    const cells = [[c.component + (c.host ? "@" + c.host : ""), ""], [c.state.replace("STATE_", ""), ""],
+      [c.mode, ""], [c.cycle_p99_ms.toFixed(2), "n"], [String(c.deadline_misses), "n"], [c.age_s.toFixed(1), "n"]];
+    for (const [text, cls] of cells) {
+      const td = document.createElement("td");
+      td.textContent = text;
+      if (cls) td.className = cls;
+      if (text === c.state.replace("STATE_", "")) td.classList.add(text);
+      tr.appendChild(td);
+    }
+    return tr;
+  }));
+}
+
+function connect() {
+  const status = document.getElementById("status");
+  const ws = new WebSocket(`ws://${location.host}/`, ["foxglove.websocket.v1"]);
+  ws.binaryType = "arraybuffer";
+  const topics = {};  // subscription id -> topic
+  const decoder = new TextDecoder();
+  ws.onopen = () => { status.textContent = "connected"; status.className = ""; };
+  ws.onclose = () => {
+    status.textContent = "disconnected: retrying"; status.className = "down";
+    setTimeout(connect, 1000);
+  };
+  ws.onmessage = (ev) => {
+    if (typeof ev.data === "string") {
+      const m = JSON.parse(ev.data);
+      if (m.op === "advertise") {
+        const subs = [];
+        for (const c of m.channels) {
+          if (c.encoding !== "json") continue;
+          const id = subs.length + 1;
+          topics[id] = c.topic;
+          subs.push({ id, channelId: c.id });
+        }
+        ws.send(JSON.stringify({ op: "subscribe", subscriptions: subs }));
+      } else if (m.op === "status" && m.level >= 2) {
+        status.textContent = "bridge: " + m.message;
+      }
+      return;
+    }
+    const data = new DataView(ev.data);
+    if (data.getUint8(0) !== 1) return;
+    const topic = topics[data.getUint32(1, true)];
+    const msg = JSON.parse(decoder.decode(new Uint8Array(ev.data, 13)));
+    ++messages;
+    if (topic === "/tf") {
+      vehicle = { x: msg.translation.x, y: msg.translation.y, yaw: yawOf(msg.rotation) };
+      document.getElementById("vehicle-pos").textContent =
+        `vehicle: N ${vehicle.y.toFixed(1)} m, E ${vehicle.x.toFixed(1)} m`;
+    } else if (topic === "/health") {
+      showHealth(msg);
+    } else if (topic && topic.startsWith("/scene/")) {
+      layers[topic] = msg.entities;
+      if (!view.fitted) view.fitted = fit();
+    }
+    status.textContent = `connected: ${messages} messages`;
+    redraw();
+  };
+}
+
+// Pan by dragging, zoom with the wheel about the pointer.
+let drag = null;
+canvas.addEventListener("mousedown", (e) => { drag = [e.clientX, e.clientY]; });
+window.addEventListener("mouseup", () => { drag = null; });
+window.addEventListener("mousemove", (e) => {
+  if (!drag) return;
+  view.cx -= (e.clientX - drag[0]) / view.scale;
+  view.cy += (e.clientY - drag[1]) / view.scale;
+  drag = [e.clientX, e.clientY];
+  redraw();
+});
+canvas.addEventListener("wheel", (e) => {
+  e.preventDefault();
+  const r = canvas.getBoundingClientRect();
+  const [wx, wy] = toWorld(e.clientX - r.left, e.clientY - r.top);
+  view.scale *= Math.exp(-e.deltaY * 0.0015);
+  const [nx, ny] = toWorld(e.clientX - r.left, e.clientY - r.top);
+  view.cx += wx - nx; view.cy += wy - ny;
+  redraw();
+}, { passive: false });
+window.addEventListener("resize", redraw);
+document.getElementById("fit").addEventListener("click", fit);
+document.getElementById("follow").addEventListener("change", redraw);
+
+// For tests and the curious: where the vehicle is, in the world and on the screen.
+window.tautMap = {
+  vehicle: () => vehicle,
+  vehicleOnScreen: () => (vehicle ? toScreen(vehicle.x, vehicle.y) : null),
+  messages: () => messages,
+  components: () => [...document.querySelectorAll("#health tbody tr")].map((tr) => tr.dataset.component),
+};
+connect();
