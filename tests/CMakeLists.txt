@@ -90,7 +90,9 @@ add_executable(taut_system_tests system/test_system.cpp)
 # The outside readers (tests/js) run from BUILD/js, where tools/setup installs their packages.
 target_compile_definitions(taut_system_tests PRIVATE TAUT_JS_DIR="${CMAKE_BINARY_DIR}/js")
 configure_file(js/mcap_check.mjs ${CMAKE_BINARY_DIR}/js/mcap_check.mjs COPYONLY)
-target_link_libraries(taut_system_tests PRIVATE taut_test_support GTest::gtest_main taut::warnings)
+configure_file(js/live_page_check.mjs ${CMAKE_BINARY_DIR}/js/live_page_check.mjs COPYONLY)
+target_link_libraries(taut_system_tests PRIVATE taut_test_support GTest::gtest_main
+  nlohmann_json::nlohmann_json taut::warnings)
 add_dependencies(taut_system_tests taut taut-sonar taut-modeller taut-planner taut-autopilot
   taut-vehicle)
 # RUN_SERIAL: whole missions at 15 Hz (warp 1 to 4) measure deadlines, nothing runs beside them.

@@ -19,6 +19,8 @@
 #include <string>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/support/process.hpp"
 
 namespace taut::test {
@@ -541,6 +543,59 @@ TEST(Run, Fig6aWithSecurityReachesTheGoalAndRecordsEveryTopic) {
   EXPECT_FALSE(fs::exists(dir + "/recording.sqlite"));
   fs::remove_all(dir);
   fs::remove_all(material);
+}
+
+// The live view of a flying mission in a real browser: `taut run --view` starts the bridge
+// beside the components; Debian's headless Chromium (puppeteer-core, tests/js/
+// live_page_check.mjs) loads the page, sees the five components in the Health table and the
+// vehicle move between two screenshots, which land in the run folder, and logs no error.
+TEST(Run, Fig6aLiveViewInABrowserShowsTheVehicleMovingAndEveryComponent) {
+  const std::string dir = temp_dir("view");
+  const int port = 20000 + private_domain(13) * 10 + static_cast<int>(::getpid() % 10);
+  Process run_proc({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--domain",
+                    std::to_string(private_domain(13)), "--out", dir, "--no-plots", "--view",
+                    "--view-port", std::to_string(port)});
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return run_proc.out().find("live map at") != std::string::npos || !run_proc.running();
+      },
+      60))
+      << run_proc.out() << run_proc.err();
+  const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/";
+  EXPECT_NE(run_proc.out().find("live map at " + url), std::string::npos) << run_proc.out();
+  const auto page = run(
+      {"/usr/bin/env", "node", std::string(TAUT_JS_DIR) + "/live_page_check.mjs", url, dir, "5"},
+      180);
+  ASSERT_EQ(page.code, 0) << page.err;
+  const auto got = nlohmann::json::parse(page.out);
+  std::printf("live page: %s\n", page.out.c_str());
+  EXPECT_TRUE(got["errors"].empty()) << got["errors"].dump();
+  std::set<std::string> components;
+  for (const auto& c : got["components"]) components.insert(c.get<std::string>());
+  EXPECT_EQ(components, (std::set<std::string>{"taut-autopilot", "taut-modeller", "taut-planner",
+                                               "taut-sonar", "taut-vehicle"}));
+  ASSERT_TRUE(got["first"].is_object() && got["second"].is_object()) << page.out;
+  const auto& a = got["first"];
+  const auto& b = got["second"];
+  const double moved =
+      std::hypot(b["vehicle"]["x"].get<double>() - a["vehicle"]["x"].get<double>(),
+                 b["vehicle"]["y"].get<double>() - a["vehicle"]["y"].get<double>());
+  const double moved_px = std::hypot(b["screen"][0].get<double>() - a["screen"][0].get<double>(),
+                                     b["screen"][1].get<double>() - a["screen"][1].get<double>());
+  // 5 s of wall time at warp 4 and 1.5 m/s: about 30 m.
+  EXPECT_GT(moved, 10.0);
+  EXPECT_GT(moved_px, 3.0) << "the marker did not move on the screen";
+  EXPECT_GT(b["frames"].get<int>(), a["frames"].get<int>());
+  EXPECT_GT(a["inked"].get<int>(), 1000) << "the map drew nothing";
+  for (const auto& shot : got["screenshots"]) {
+    EXPECT_GT(fs::file_size(shot.get<std::string>()), 10000u) << shot;
+  }
+  EXPECT_EQ(run_proc.wait(280), 0) << run_proc.out() << run_proc.err();
+  EXPECT_EQ(json_text(slurp(dir + "/summary.json"), "outcome"), "goal_reached");
+  EXPECT_TRUE(pids_with("--view-port " + std::to_string(port)).empty());
+  EXPECT_TRUE(pids_with("bridge --port " + std::to_string(port)).empty())
+      << "the bridge outlived the run";
+  EXPECT_TRUE(fs::exists(dir + "/live-view-2.png"));
 }
 
 // 60 s at 15 Hz (warp 1): every deadline miss counts, raw, against a budget stated here and in

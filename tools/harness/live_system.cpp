@@ -437,7 +437,18 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   so.output = o.show_logs ? stdout : nullptr;
   so.backoff = launch::backoff_of(system.params);
   m.sup = std::make_unique<launch::Supervisor>(so);
-  for (auto& c : launch::machine_children(system, lo)) m.sup->add(c);
+  auto children = launch::machine_children(system, lo);
+  if (o.view_port >= 0 && !children.empty()) {
+    // A reader like any monitor: the components' domain, QoS and security, its own process.
+    launch::ChildSpec b;
+    b.name = "bridge";
+    b.argv = {util::exe_dir() + "/taut",   "bridge", "--port",
+              std::to_string(o.view_port), "--bind", o.view_bind};
+    b.env = children.back().env;
+    b.log_file = o.dir + "/logs/bridge.log";
+    children.push_back(std::move(b));
+  }
+  for (auto& c : children) m.sup->add(c);
   // Above every component (SCHED_FIFO 1 still outranks components at a niceness).
   if (!m.stall_monitor.start(o.rt_priority > 0 ? component_rt_priority("vehicle", o.rt_priority) + 1
                                                : 1)) {

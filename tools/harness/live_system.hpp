@@ -48,6 +48,10 @@ class LiveSystem {
     std::string recorder_profile;  // participant profile of the recorder (empty: the system's)
     bool shared_domain = false;    // skip the check that no other Taut system flies there
     ConfigFiles config_files;      // --config: files the components' configs start from
+    // The live view: `taut bridge` beside the components, serving the map page and Foxglove
+    // at view_bind:view_port (-1: no bridge).
+    int view_port = -1;
+    std::string view_bind = "127.0.0.1";
     // Fault injection: the recorder takes nothing for this long [s, sim] from this long after
     // the goal (0: never).
     double pause_recorder_at_s = 0, pause_recorder_for_s = 0;

@@ -1,16 +1,39 @@
 // taut run MISSION.yaml: launch the whole system here, fly the mission, record, summarize.
+#include <spawn.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "commands.hpp"
 #include "common/analysis/run_analysis.hpp"
 #include "common/analysis/run_plots.hpp"
 #include "common/launch/shm.hpp"
+#include "common/launch/supervisor.hpp"
 #include "tool_support.hpp"
 #include "tools/harness/live_system.hpp"
 #include "tools/harness/mission_setup.hpp"
 
 namespace taut::cli {
+
+namespace {
+// Prints the live map's address, and opens it with xdg-open when there is a display (no shell:
+// the program is run directly, and not waited for).
+void open_view(const std::string& bind, int port) {
+  const std::string url = "http://" + (bind == "0.0.0.0" ? std::string("127.0.0.1") : bind) + ":" +
+                          std::to_string(port) + "/";
+  std::printf("  live map at %s (Foxglove: ws://%s:%d; logs/bridge.log)\n", url.c_str(),
+              bind.c_str(), port);
+  std::fflush(stdout);
+  const std::string opener = launch::find_program("xdg-open", {});
+  if (opener.empty() || (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))) return;
+  char* argv[] = {const_cast<char*>(opener.c_str()), const_cast<char*>(url.c_str()), nullptr};
+  pid_t pid = 0;
+  if (::posix_spawn(&pid, opener.c_str(), nullptr, nullptr, argv, environ) != 0) {
+    std::printf("  (xdg-open could not be started: open the address yourself)\n");
+  }
+}
+}  // namespace
 
 int run_mission(const std::vector<std::string>& args) {
   util::Args a;
@@ -54,7 +77,14 @@ int run_mission(const std::vector<std::string>& args) {
               "seeds), e.g. sonar=harsh-sonar.yaml",
               "")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
-      .flag("no-plots", "do not draw the plots");
+      .flag("no-plots", "do not draw the plots")
+      .flag("view",
+            "watch it live: run `taut bridge` beside the components and print the live map's "
+            "address (opened in a browser when there is a display)")
+      .integer("view-port", "N", "--view: port of the live map and of Foxglove's WebSocket", "8765",
+               1, 65535)
+      .option("view-bind", "ADDR", "--view: address to serve on (0.0.0.0: every interface)",
+              "127.0.0.1");
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
                              "Launches the five components here over DDS, publishes the mission's "
                              "goal, shows progress, and ends at the goal, at a collision or at the "
@@ -107,7 +137,12 @@ int run_mission(const std::vector<std::string>& args) {
     lo.config_files = config_files;
     lo.pause_recorder_at_s = pause_at;
     lo.pause_recorder_for_s = pause_for;
+    if (a.has("view")) {
+      lo.view_port = static_cast<int>(a.get_int("view-port"));
+      lo.view_bind = a.get("view-bind");
+    }
     LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
+    if (a.has("view")) open_view(lo.view_bind, lo.view_port);
     std::string reason = sys.wait_ready(a.get_double("start-timeout"));
     if (!reason.empty()) {
       outcome = runtime::StopSignal::requested() ? Outcome::kInterrupted : Outcome::kFailedToStart;

@@ -14,7 +14,8 @@ const view = { cx: 0, cy: 0, scale: 2, fitted: false };  // world centre [m], pi
 const layers = {};     // topic -> entities of its newest SceneUpdate
 let vehicle = null;    // {x, y, yaw} from /tf
 let messages = 0;
-let dirty = true;
+let scheduled = false;  // a frame is requested
+let frames = 0;
 
 function colorCss(c, alphaScale = 1) {
   const k = (v) => Math.round(255 * v);
@@ -86,7 +87,8 @@ function gridStep() {
 }
 
 function draw() {
-  dirty = false;
+  scheduled = false;
+  ++frames;
   const w = canvas.clientWidth, h = canvas.clientHeight;
   if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
   if (document.getElementById("follow").checked && vehicle) { view.cx = vehicle.x; view.cy = vehicle.y; }
@@ -105,9 +107,17 @@ function draw() {
   }
   ctx.stroke();
   for (const topic of SCENE_ORDER) if (layers[topic]) drawEntities(topic, layers[topic]);
+  if (vehicle) {  // a marker of fixed size, seen at any zoom
+    const [sx, sy] = toScreen(vehicle.x, vehicle.y);
+    ctx.beginPath();
+    ctx.arc(sx, sy, 5, 0, 2 * Math.PI);
+    ctx.strokeStyle = "#111";
+    ctx.lineWidth = 2;
+    ctx.stroke();
+  }
 }
 function redraw() {
-  if (!dirty) { dirty = true; requestAnimationFrame(draw); }
+  if (!scheduled) { scheduled = true; requestAnimationFrame(draw); }
 }
 
 // Fits the goal and the vehicle (and what is known) in the view, once data is there.
@@ -134,13 +144,13 @@ function showHealth(table) {
   body.replaceChildren(...table.components.map((c) => {
     const tr = document.createElement("tr");
     tr.dataset.component = c.component;
-    const cells = [[c.component + (c.host ? "@" + c.host : ""), ""], [c.state.replace("STATE_", ""), ""],
+    const state = c.state.replace("STATE_", "");
+    const cells = [[c.component + (c.host ? "@" + c.host : ""), ""], [state, state],
       [c.mode, ""], [c.cycle_p99_ms.toFixed(2), "n"], [String(c.deadline_misses), "n"], [c.age_s.toFixed(1), "n"]];
     for (const [text, cls] of cells) {
       const td = document.createElement("td");
       td.textContent = text;
       if (cls) td.className = cls;
-      if (text === c.state.replace("STATE_", "")) td.classList.add(text);
       tr.appendChild(td);
     }
     return tr;
@@ -188,7 +198,7 @@ function connect() {
       showHealth(msg);
     } else if (topic && topic.startsWith("/scene/")) {
       layers[topic] = msg.entities;
-      if (!view.fitted) view.fitted = fit();
+      if (!view.fitted && layers["/scene/goal"] && layers["/scene/vehicle"]) view.fitted = fit();
     }
     status.textContent = `connected: ${messages} messages`;
     redraw();
@@ -224,6 +234,14 @@ window.tautMap = {
   vehicle: () => vehicle,
   vehicleOnScreen: () => (vehicle ? toScreen(vehicle.x, vehicle.y) : null),
   messages: () => messages,
+  frames: () => frames,
+  // Pixels of the map drawn in something other than the background (a coarse sample).
+  inkedPixels: () => {
+    const d = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+    let n = 0;
+    for (let i = 3; i < d.length; i += 4 * 7) if (d[i] > 0) ++n;
+    return n;
+  },
   components: () => [...document.querySelectorAll("#health tbody tr")].map((tr) => tr.dataset.component),
 };
 connect();
