@@ -45,11 +45,17 @@ add_executable(taut_unit_tests
   unit/test_vehicle_checkpoint.cpp
   unit/test_harness.cpp
   unit/test_mcap.cpp
-  unit/test_security.cpp)
+  unit/test_security.cpp
+  unit/test_foxglove.cpp)
 target_link_libraries(taut_unit_tests PRIVATE taut::harness taut::summaries taut::config taut::util taut::clock taut::dds
   taut::vehicle taut::control taut::geometry taut::scenario taut::sonar taut::mapping
   taut::planning taut::nodes taut::launch taut::status taut::recording taut::analysis
-  taut::security taut_test_support GTest::gtest_main taut::warnings)
+  taut::security taut::foxglove taut::bridge taut_test_support GTest::gtest_main taut::warnings)
+find_package(nlohmann_json 3.11 REQUIRED)
+target_link_libraries(taut_unit_tests PRIVATE nlohmann_json::nlohmann_json)
+# Asio's scheduler, inlined into the test's WebSocket client (as in common/foxglove).
+set_source_files_properties(unit/test_foxglove.cpp PROPERTIES COMPILE_OPTIONS
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
 gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 # Another vendor's IDL compiler accepts the data model (Cyclone DDS idlc).
