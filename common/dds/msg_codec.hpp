@@ -288,6 +288,11 @@ inline std::string check_consistency(const msg::MissionGoal& g) {
   if (!(g.current_speed_mps() >= 0 && g.current_speed_mps() <= 5))
     return "current_speed_mps " + util::format_double(g.current_speed_mps()) +
            " is outside 0 to 5 m/s";
+  if (g.has_datum() &&
+      !(std::abs(g.datum_latitude_deg()) <= 90 && std::abs(g.datum_longitude_deg()) <= 180))
+    return "datum " + util::format_double(g.datum_latitude_deg()) + ", " +
+           util::format_double(g.datum_longitude_deg()) +
+           " is not a latitude within 90 deg and a longitude within 180 deg";
   return {};
 }
 
@@ -314,6 +319,8 @@ inline void make_consistent(msg::MissionGoal& g) {  // within check_consistency'
   g.clearance_m(std::fmod(std::abs(g.clearance_m()), 500.0));
   g.goal_tolerance_m(0.1 + std::fmod(std::abs(g.goal_tolerance_m()), 999.0));
   g.current_speed_mps(std::fmod(std::abs(g.current_speed_mps()), 5.0));
+  g.datum_latitude_deg(std::fmod(g.datum_latitude_deg(), 90.0));
+  g.datum_longitude_deg(std::fmod(g.datum_longitude_deg(), 180.0));
 }
 template <class T>
 void make_consistent(T&) {}

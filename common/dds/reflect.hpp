@@ -156,6 +156,9 @@ void visit(V& v, MissionGoal& m) {
   v.field("current_direction_rad", m.current_direction_rad());
   v.field("use_current_estimate", m.use_current_estimate());
   v.field("navigation_tolerance_m", m.navigation_tolerance_m());
+  v.field("has_datum", m.has_datum());
+  v.field("datum_latitude_deg", m.datum_latitude_deg());
+  v.field("datum_longitude_deg", m.datum_longitude_deg());
 }
 template <class V>
 void visit(V& v, TopicHealth& m) {

@@ -44,6 +44,21 @@ struct MissionNavigationParams {
   }
 };
 
+// Where the mission's NED origin is on the earth (for charts: Foxglove's Map panel, the
+// bridge's /location). Unknown by default: a simulated basin needs none.
+struct MissionDatumParams {
+  bool known = false;
+  double latitude_deg = 0;
+  double longitude_deg = 0;
+  template <class V>
+  void describe(V& v) {
+    v.flag("known", known, "the NED origin's latitude and longitude below are known");
+    v.number("latitude_deg", latitude_deg, -90, 90, "latitude of the NED origin [deg, WGS 84]");
+    v.number("longitude_deg", longitude_deg, -180, 180,
+             "longitude of the NED origin [deg, WGS 84]");
+  }
+};
+
 // Letters, digits, '_', '.' and '-' only, not empty, not "." or "..": safe as a file name.
 bool is_plain_name(std::string_view name);
 
@@ -58,6 +73,7 @@ struct MissionParams {
   double collision_distance_m = 0.8;
   MissionCurrentParams current;
   MissionNavigationParams navigation;
+  MissionDatumParams datum;
   template <class V>
   void describe(V& v) {
     v.text("name", name, "mission name (MissionGoal.mission_id, the run folder's prefix)");
@@ -75,6 +91,7 @@ struct MissionParams {
              "REMUS beam plus margin) [m]");
     v.section("current", current, "the sea current");
     v.section("navigation", navigation, "navigation errors of the simulated vehicle");
+    v.section("datum", datum, "the geodetic position of the NED origin (MissionGoal)");
   }
   // The name becomes a folder name (runs/NAME-...): never a path.
   template <class C>

@@ -17,3 +17,7 @@ navigation:
   drift_north_mps: 0
   drift_east_mps: 0
   tolerance_m: 1
+datum:
+  known: false
+  latitude_deg: 0
+  longitude_deg: 0

@@ -19,3 +19,9 @@ navigation:
   drift_north_mps: 0
   drift_east_mps: 0
   tolerance_m: 1
+# Where the NED origin is, for charts (Foxglove's Map panel): an example position, open water
+# off Toulon; the simulated basin is not a survey of it.
+datum:
+  known: true
+  latitude_deg: 43.05
+  longitude_deg: 5.95

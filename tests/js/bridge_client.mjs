@@ -3,7 +3,8 @@
 // channel and decodes each message by its channel's schema (OMG IDL CDR with Foxglove's
 // decoder, or JSON). Prints one JSON object:
 //   {"serverInfo":{...},"channels":{TOPIC:{"id":N,"encoding":E,"schemaName":S,
-//    "schemaEncoding":SE,"messages":N,"decodeFailures":N,"firstError":T,"firstS":T,"lastS":T}},
+//    "schemaEncoding":SE,"messages":N,"decodeFailures":N,"firstError":T,"firstS":T,"lastS":T,
+//    "last":MESSAGE (JSON channels, messages under 2 kB)}},
 //    "statuses":[...]}
 //   node bridge_client.mjs URL SECONDS            every channel, read as fast as they come
 //   node bridge_client.mjs URL SECONDS --stall    subscribe, then stop reading the socket
@@ -63,7 +64,8 @@ client.on("message", ({ subscriptionId, data }) => {
   if (s.entry.firstS < 0) s.entry.firstS = t;
   s.entry.lastS = t;
   try {
-    s.decode(new Uint8Array(data.buffer, data.byteOffset, data.byteLength));
+    const m = s.decode(new Uint8Array(data.buffer, data.byteOffset, data.byteLength));
+    if (s.entry.encoding === "json" && data.byteLength < 2048) s.entry.last = m;
   } catch (e) {
     s.entry.decodeFailures += 1;
     if (!s.entry.firstError) s.entry.firstError = String(e).slice(0, 200);

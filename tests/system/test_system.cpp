@@ -569,6 +569,16 @@ TEST(Run, Fig6aLiveViewInABrowserShowsTheVehicleMovingAndEveryComponent) {
   ASSERT_EQ(page.code, 0) << page.err;
   const auto got = nlohmann::json::parse(page.out);
   std::printf("live page: %s\n", page.out.c_str());
+  // Foxglove's Map panel: the vehicle's LocationFix from the mission's datum (43.05 N, 5.95 E),
+  // within a kilometre of it.
+  const auto fox = run({"/usr/bin/env", "node", std::string(TAUT_JS_DIR) + "/bridge_client.mjs",
+                        "ws://127.0.0.1:" + std::to_string(port), "2"},
+                       60);
+  ASSERT_EQ(fox.code, 0) << fox.err;
+  const auto location = nlohmann::json::parse(fox.out)["channels"]["/location"];
+  ASSERT_TRUE(location.contains("last")) << location.dump();
+  EXPECT_NEAR(location["last"]["latitude"].get<double>(), 43.05, 0.01);
+  EXPECT_NEAR(location["last"]["longitude"].get<double>(), 5.95, 0.01);
   EXPECT_TRUE(got["errors"].empty()) << got["errors"].dump();
   std::set<std::string> components;
   for (const auto& c : got["components"]) components.insert(c.get<std::string>());

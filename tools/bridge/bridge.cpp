@@ -105,7 +105,13 @@ struct Bridge::State {
     for (Layer l : layers) dirty[l] = true;
   }
 
-  std::optional<Datum> datum() const { return o.datum; }
+  // --datum, else the mission's.
+  std::optional<Datum> datum() const {
+    if (o.datum) return o.datum;
+    if (goal && goal->has_datum())
+      return Datum{goal->datum_latitude_deg(), goal->datum_longitude_deg()};
+    return std::nullopt;
+  }
 
   void on(const msg::VehicleState& s) {
     if (!track.empty()) {
@@ -145,7 +151,7 @@ struct Bridge::State {
   void on(const msg::MissionGoal& g) {
     if (!goal || goal->header().stamp_s() != g.header().stamp_s()) track.clear();  // a new leg
     goal = g;
-    mark({kGoal, kTrack});
+    mark({kGoal, kTrack, kLocation});
   }
   void on(const msg::Health& h) {
     health[h.host() + "/" + h.component_name()] = h;

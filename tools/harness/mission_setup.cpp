@@ -102,6 +102,9 @@ msg::MissionGoal mission_goal(const scenario::Mission& m) {
   g.current_direction_rad(p.current.direction_deg * std::numbers::pi / 180.0);
   g.use_current_estimate(p.current.use_estimate);
   g.navigation_tolerance_m(p.navigation.tolerance_m);
+  g.has_datum(p.datum.known);
+  g.datum_latitude_deg(p.datum.latitude_deg);
+  g.datum_longitude_deg(p.datum.longitude_deg);
   return g;
 }
 

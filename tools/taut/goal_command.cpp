@@ -27,6 +27,8 @@ int goal(const std::vector<std::string>& args) {
               "toward [deg, clockwise from north]",
               "0,0")
       .flag("estimate-current", "use the navigation's current estimate instead of the assumption")
+      .option("datum", "LAT,LON",
+              "latitude and longitude [deg, WGS 84] of the NED origin, for charts (default: none)")
       .number("for", "S", "stop after S wall seconds (default: until SIGINT)", "0", 0.0,
               1000000000.0);
   if (int rc = parse_or_exit(a, args, "taut goal --to X,Y [options]",
@@ -53,6 +55,16 @@ int goal(const std::vector<std::string>& args) {
                  a.get("current").c_str());
     return 2;
   }
+  double lat = 0, lon = 0;
+  const bool datum = !a.get("datum").empty();
+  if (datum &&
+      (!parse_pair(a.get("datum"), lat, lon) || std::abs(lat) > 90 || std::abs(lon) > 180)) {
+    std::fprintf(stderr,
+                 "taut goal: --datum: expected LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), "
+                 "got '%s'\n",
+                 a.get("datum").c_str());
+    return 2;
+  }
   // Checked in range by the parser.
   const double speed = a.get_double("speed"), tolerance = a.get_double("tolerance"),
                clearance = a.get_double("clearance"), seconds = a.get_double("for");
@@ -71,6 +83,9 @@ int goal(const std::vector<std::string>& args) {
     g.current_speed_mps(cv);
     g.current_direction_rad(cdir * std::numbers::pi / 180.0);
     g.use_current_estimate(a.has("estimate-current"));
+    g.has_datum(datum);
+    g.datum_latitude_deg(lat);
+    g.datum_longitude_deg(lon);
     writer.write(g, clock.now(), clock.now(), clock.now());
     std::printf(
         "MissionGoal '%s' published: goal (%g, %g), %g m/s, d_c %g m, current %g m/s toward %g "
