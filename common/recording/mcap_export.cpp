@@ -8,7 +8,7 @@
 
 namespace taut::recording {
 
-McapExport export_mcap(const RunDb& db, const std::string& path) {
+McapExport export_mcap(const RunDb& db, const std::string& path, const McapDerived* derived) {
   McapWriter w(path, {});
   std::map<std::string, std::uint16_t> schema_of_type, channel_of_topic;
   for (const auto& t : db.topics()) {
@@ -19,13 +19,38 @@ McapExport export_mcap(const RunDb& db, const std::string& path) {
     }
     channel_of_topic[t.topic] = w.add_channel(t.topic, "cdr", s->second);
   }
+  std::vector<std::uint16_t> derived_channel;
+  std::vector<std::uint32_t> derived_seq;
+  if (derived) {
+    for (const auto& c : derived->channels) {
+      auto s = schema_of_type.find(c.schema_name);
+      if (s == schema_of_type.end()) {
+        s = schema_of_type
+                .emplace(c.schema_name, w.add_schema(c.schema_name, c.schema_encoding, c.schema))
+                .first;
+      }
+      derived_channel.push_back(w.add_channel(c.topic, c.message_encoding, s->second));
+      derived_seq.push_back(0);
+    }
+  }
   McapExport out;
+  std::vector<std::pair<std::size_t, std::string>> extra;
   db.for_each("", [&](const Record& r) {
     const auto ns = static_cast<std::uint64_t>(std::llround(std::max(0.0, r.reception_s) * 1e9));
     w.write(channel_of_topic.at(r.topic), static_cast<std::uint32_t>(r.seq), ns, ns, r.cdr.data(),
             r.cdr.size());
     ++out.messages;
     ++out.per_topic[r.topic];
+    if (derived && derived->derive) {
+      extra.clear();
+      derived->derive(r, extra);
+      for (const auto& [index, payload] : extra) {
+        w.write(derived_channel.at(index), ++derived_seq.at(index), ns, ns, payload.data(),
+                payload.size());
+        ++out.messages;
+        ++out.per_topic[derived->channels[index].topic];
+      }
+    }
     return true;
   });
   w.close();

@@ -4,8 +4,11 @@
 // type's IDL; log and publish times are the reception time (Unix ns). Pure.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/recording/run_db.hpp"
 
@@ -16,8 +19,20 @@ struct McapExport {
   std::map<std::string, std::uint64_t> per_topic;
 };
 
-// Writes every record of `db` to `path` (truncated); throws McapError or DbError naming the
-// file, std::invalid_argument for a topic whose type has no IDL.
-McapExport export_mcap(const RunDb& db, const std::string& path);
+// Channels derived from the records and written beside them (the bridge's scene): derive() is
+// called with each record in order and appends (index into channels, payload) pairs, logged
+// at the record's reception time.
+struct McapDerived {
+  struct Channel {
+    std::string topic, message_encoding, schema_name, schema_encoding, schema;
+  };
+  std::vector<Channel> channels;
+  std::function<void(const Record&, std::vector<std::pair<std::size_t, std::string>>&)> derive;
+};
+
+// Writes every record of `db` to `path` (truncated), and what `derived` makes of them; throws
+// McapError or DbError naming the file, std::invalid_argument for a topic whose type has no IDL.
+McapExport export_mcap(const RunDb& db, const std::string& path,
+                       const McapDerived* derived = nullptr);
 
 }  // namespace taut::recording

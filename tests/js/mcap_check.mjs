@@ -1,6 +1,6 @@
 // An outside reader of a Taut MCAP file, for the tests: npm's @mcap/core (the indexed reader,
 // through the summary, then the stream reader validating every CRC) and Foxglove's OMG IDL
-// parser and CDR decoder on each channel's schema. Prints one JSON object:
+// parser and CDR decoder on each channel's schema (JSON.parse for JSON channels). Prints one JSON object:
 //   {"channels":{TOPIC:{"schema":NAME,"encoding":E,"schemaEncoding":SE,"messages":N,
 //    "decodeFailures":N,"firstError":TEXT}},"statisticsMessages":N,"streamRecords":N}
 //   node mcap_check.mjs FILE
@@ -28,15 +28,22 @@ for (const [id, ch] of reader.channelsById) {
     decodeFailures: 0,
     firstError: "",
   };
-  if (schema) {
-    decoders.set(id, new MessageReader(schema.name, parseIDL(new TextDecoder().decode(schema.data))));
+  if (schema && schema.encoding === "omgidl" && ch.messageEncoding === "cdr") {
+    const reader = new MessageReader(schema.name, parseIDL(new TextDecoder().decode(schema.data)));
+    decoders.set(id, (data) => reader.readMessage(data));
+  } else if (schema && schema.encoding === "jsonschema" && ch.messageEncoding === "json") {
+    JSON.parse(new TextDecoder().decode(schema.data));  // the schema itself is JSON
+    const text = new TextDecoder();
+    decoders.set(id, (data) => JSON.parse(text.decode(data)));
+  } else {
+    decoders.set(id, () => { throw new Error(`no decoder for ${ch.messageEncoding}/${schema ? schema.encoding : "none"}`); });
   }
 }
 for await (const m of reader.readMessages()) {
   const c = channels[reader.channelsById.get(m.channelId).topic];
   c.messages += 1;
   try {
-    decoders.get(m.channelId).readMessage(m.data);
+    decoders.get(m.channelId)(m.data);
   } catch (e) {
     c.decodeFailures += 1;
     if (!c.firstError) c.firstError = String(e).slice(0, 200);

@@ -432,7 +432,18 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
     EXPECT_EQ(json_number(check.out, "decodeFailures", t), 0) << check.out;
     exported += json_number(check.out, "messages", t);
   }
-  EXPECT_EQ(json_number(check.out, "statisticsMessages"), exported);
+  // The bridge's scene beside the samples, as Foxglove's 3D and Map panels read it (fig6a has
+  // a datum, so /location too).
+  double scene = 0;
+  for (const char* t : {"/scene/obstacles", "/scene/c_obstacles", "/scene/known_area",
+                        "/scene/sonar_fan", "/scene/path", "/scene/goal", "/scene/vehicle",
+                        "/scene/track", "/scene/current", "/tf", "/location", "/health"}) {
+    SCOPED_TRACE(t);
+    EXPECT_GE(json_number(check.out, "messages", t), 1) << check.out;
+    EXPECT_EQ(json_number(check.out, "decodeFailures", t), 0);
+    scene += json_number(check.out, "messages", t);
+  }
+  EXPECT_EQ(json_number(check.out, "statisticsMessages"), exported + scene);
   EXPECT_EQ(check.out.find("\"schemaEncoding\":\"\""), std::string::npos) << check.out;
   std::printf("[ measure ] MCAP export: %g messages, %.1f MB (recording.sqlite %.1f MB)\n",
               exported, static_cast<double>(fs::file_size(dir + "/run.mcap")) / 1e6,

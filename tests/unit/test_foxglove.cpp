@@ -15,6 +15,7 @@
 #include "common/foxglove/server.hpp"
 #include "tools/bridge/bridge.hpp"
 #include "tools/bridge/scene.hpp"
+#include "tools/bridge/scene_stream.hpp"
 
 namespace taut {
 namespace {
@@ -240,5 +241,36 @@ TEST(BridgeScene, EveryChannelHasAParsableSchema) {
   EXPECT_EQ(channels.size(), dds::topics::kAll.size() + 12);
 }
 
+}  // namespace
+}  // namespace taut
+
+namespace taut {
+namespace {
+// The scene stream: at most max_hz per channel, the map only on a new version, the track once
+// a second.
+TEST(SceneStream, RateLimitsAndPublishesOnlyWhatChanged) {
+  bridge::SceneStream scene(std::nullopt, 10.0, 1000);
+  auto vs = dds::filled_sample<msg::VehicleState>(1);
+  auto map = dds::filled_sample<msg::ObstacleMap>(1);
+  std::map<std::uint32_t, int> count;
+  std::vector<bridge::SceneStream::Message> out;
+  for (int i = 0; i < 1000; ++i) {  // 10 s at 100 Hz
+    const double t = 0.01 * i;
+    vs.truth().x_m(t);  // moving 1 m/s
+    scene.on(vs);
+    scene.on(map);  // the same version every time
+    out.clear();
+    scene.take(t, 0, out);
+    for (const auto& m : out) ++count[m.channel];
+  }
+  std::map<std::string, int> by_topic;
+  for (const auto& c : bridge::scene_channels()) by_topic[c.topic] = count[c.id];
+  EXPECT_NEAR(by_topic["/tf"], 100, 1);  // 10 Hz over 10 s
+  EXPECT_NEAR(by_topic["/scene/vehicle"], 100, 1);
+  EXPECT_EQ(by_topic["/scene/obstacles"], 1) << "an unchanged map is sent once";
+  EXPECT_NEAR(by_topic["/scene/track"], 10, 1);
+  EXPECT_EQ(by_topic["/location"], 0) << "no datum";
+  EXPECT_EQ(by_topic["/scene/goal"], 0) << "no goal";
+}
 }  // namespace
 }  // namespace taut

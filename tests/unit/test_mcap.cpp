@@ -313,3 +313,41 @@ TEST_F(Mcap, ARecordingExportsEveryRecordWithItsSchema) {
 
 }  // namespace
 }  // namespace taut::recording
+
+namespace taut::recording {
+namespace {
+// Derived channels (the bridge's scene) are written beside the records, counted per topic.
+TEST(McapDerivedChannels, AreWrittenBesideTheRecords) {
+  const std::string base =
+      (std::filesystem::temp_directory_path() / ("taut-mcap-derived-" + std::to_string(::getpid())))
+          .string();
+  std::filesystem::remove(base + ".sqlite");
+  {
+    RunDb db(base + ".sqlite", RunDb::Mode::kCreate);
+    for (int i = 0; i < 10; ++i) {
+      Record r;
+      r.topic = "taut/vehicle_state";
+      r.type = "taut::msg::VehicleState";
+      r.reception_s = 1.8e9 + i;
+      r.cdr = {0, 1, 0, 0};
+      db.insert(r);
+    }
+    db.commit();
+  }
+  McapDerived d;
+  d.channels = {{"/even", "json", "x.Even", "jsonschema", "{}"}};
+  int seen = 0;
+  d.derive = [&](const Record&, std::vector<std::pair<std::size_t, std::string>>& out) {
+    if (seen++ % 2 == 0) out.emplace_back(0, "{\"n\":" + std::to_string(seen) + "}");
+  };
+  const RunDb db(base + ".sqlite", RunDb::Mode::kRead);
+  const McapExport e = export_mcap(db, base + ".mcap", &d);
+  EXPECT_EQ(seen, 10);
+  EXPECT_EQ(e.messages, 15u);
+  EXPECT_EQ(e.per_topic.at("/even"), 5u);
+  EXPECT_EQ(e.per_topic.at("taut/vehicle_state"), 10u);
+  std::filesystem::remove(base + ".sqlite");
+  std::filesystem::remove(base + ".mcap");
+}
+}  // namespace
+}  // namespace taut::recording

@@ -6,8 +6,8 @@
 // bytes as received and the type's IDL as its "omgidl" schema; the scene in Foxglove's schemas
 // as JSON (scene.hpp): /scene/{obstacles, c_obstacles, known_area, sonar_fan, path, goal,
 // vehicle, track, current}, /tf, /location (with a datum) and /health (taut.HealthTable).
-// Taut topics are forwarded sample by sample; each scene channel is rebuilt from the newest
-// samples at most scene_hz times a second (the track once a second), only when it changed.
+// Taut topics are forwarded sample by sample; the scene is a SceneStream (scene_stream.hpp)
+// on the bridge's clock.
 
 #include <chrono>
 #include <cstdint>

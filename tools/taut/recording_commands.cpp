@@ -14,6 +14,7 @@
 #include "common/recording/mcap_export.hpp"
 #include "common/recording/run_db.hpp"
 #include "tool_support.hpp"
+#include "tools/bridge/scene_stream.hpp"
 
 namespace taut::cli {
 
@@ -106,7 +107,8 @@ int export_run(const std::vector<std::string>& args) {
       .option("out", "FILE", "write here instead of stdout")
       .option("mcap", "FILE",
               "instead: the whole recording as MCAP (every topic, CDR as received, IDL "
-              "schemas), which Foxglove opens");
+              "schemas) with the scene channels of `taut bridge`, which Foxglove opens")
+      .flag("no-scene", "--mcap: the recorded topics only, without the scene channels");
   if (int rc = parse_or_exit(a, args,
                              "taut export RUN --topic T [--csv|--json] [--out FILE] | "
                              "taut export RUN --mcap FILE",
@@ -117,6 +119,10 @@ int export_run(const std::vector<std::string>& args) {
       rc >= 0) {
     return rc;
   }
+  if (a.has("no-scene") && !a.has("mcap")) {
+    std::fprintf(stderr, "taut export: --no-scene is an option of --mcap FILE\n");
+    return 2;
+  }
   if (a.has("mcap")) {
     if (a.has("topic") || a.has("csv") || a.has("json") || a.has("out")) {
       std::fprintf(stderr,
@@ -126,7 +132,9 @@ int export_run(const std::vector<std::string>& args) {
     }
     try {
       recording::RunDb db(db_path(a.positionals().at(0)), recording::RunDb::Mode::kRead);
-      const auto r = recording::export_mcap(db, a.get("mcap"));
+      const auto scene = bridge::mcap_scene(std::nullopt);
+      const auto r =
+          recording::export_mcap(db, a.get("mcap"), a.has("no-scene") ? nullptr : &scene);
       std::printf("%s: %llu messages on %zu topics\n", a.get("mcap").c_str(),
                   static_cast<unsigned long long>(r.messages), r.per_topic.size());
     } catch (const std::exception& e) {
