@@ -218,6 +218,13 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
   if (options_.domain_id < 0 || options_.domain_id > 232) {
     throw DdsError("domain id must be in [0, 232], got " + std::to_string(options_.domain_id));
   }
+  if (options_.names == WireNames::kRos2 && !options_.security_dir.empty()) {
+    // The permissions (taut security init) grant Taut's topic names, not ROS 2's.
+    throw DdsError(
+        "ROS 2 names (TAUT_NAMES=ros2, --names ros2) with DDS Security: the permissions of " +
+        options_.security_dir +
+        " name Taut's topics (taut/...), not rt/taut/...; use one or the other");
+  }
   if (options_.qos_file.empty()) options_.qos_file = default_qos_file();
   load_qos_file(options_.qos_file);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -271,6 +278,11 @@ Participant::~Participant() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
+WireNames default_wire_names() {
+  const char* v = std::getenv("TAUT_NAMES");
+  return v && std::string_view(v) == "ros2" ? WireNames::kRos2 : WireNames::kTaut;
+}
+
 fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
   std::lock_guard lock(mutex_);
   const std::type_index support(typeid(*type.get()));
@@ -287,10 +299,11 @@ fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
     throw DdsError("topic " + std::string(spec.name) + " carries " + std::string(spec.type_name) +
                    ", not " + type.get_type_name());
   }
-  if (type.register_type(participant_) != ReturnCode::RETCODE_OK) {
-    throw DdsError("could not register type " + std::string(spec.type_name));
+  const std::string wire_type = wire_type_name(spec.type_name, options_.names);
+  if (type.register_type(participant_, wire_type) != ReturnCode::RETCODE_OK) {
+    throw DdsError("could not register type " + wire_type);
   }
-  fdds::Topic* t = participant_->create_topic(std::string(spec.name), std::string(spec.type_name),
+  fdds::Topic* t = participant_->create_topic(wire_topic_name(spec.name, options_.names), wire_type,
                                               fdds::TOPIC_QOS_DEFAULT);
   if (!t) throw DdsError("could not create topic " + std::string(spec.name) + refusal_hint());
   topics_.emplace(std::string(spec.name), TopicEntry{t, support});

@@ -34,6 +34,10 @@ class DdsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// TAUT_NAMES: "ros2" for ROS 2's names, else (unset, "taut") Taut's. Other values are refused
+// where the option is parsed (runtime::runtime_options).
+WireNames default_wire_names();
+
 struct ParticipantOptions {
   int domain_id = 0;                                    // 0..232
   std::string qos_file;                                 // empty: default_qos_file()
@@ -45,6 +49,8 @@ struct ParticipantOptions {
   // whose identity this participant takes from it (common/security/security.hpp).
   std::string security_dir;
   std::string security_role;
+  // Topic and type names on the wire (topics.hpp): Taut's, or ROS 2's (env TAUT_NAMES=ros2).
+  WireNames names = default_wire_names();
 };
 
 // TAUT_SECURITY_DIR, or empty.

@@ -4,6 +4,7 @@
 // no DDS, so tools and tests can use them.
 
 #include <array>
+#include <string>
 #include <string_view>
 
 namespace taut::dds {
@@ -33,6 +34,22 @@ inline constexpr TopicSpec kHealth{"taut/health", "taut::msg::Health", "taut.hea
 inline constexpr std::array kAll{kVehicleState,    kSonarImage,  kObstacleMap, kPlannedPath,
                                  kActuatorCommand, kMissionGoal, kHealth};
 }  // namespace topics
+
+// Names on the wire: Taut's own, or ROS 2's (the "rt/" prefix of ROS 2 topics, and the
+// "dds_" module and trailing "_" of its type names, as fastddsgen -typeros2 writes them), so
+// ROS 2 tools and nodes find Taut's topics: taut/vehicle_state carrying taut::msg::VehicleState
+// is rt/taut/vehicle_state carrying taut::msg::dds_::VehicleState_.
+enum class WireNames { kTaut, kRos2 };
+
+inline std::string wire_topic_name(std::string_view name, WireNames n) {
+  return n == WireNames::kRos2 ? "rt/" + std::string(name) : std::string(name);
+}
+inline std::string wire_type_name(std::string_view type, WireNames n) {
+  if (n != WireNames::kRos2) return std::string(type);
+  const auto at = type.rfind("::");
+  if (at == std::string_view::npos) return "dds_::" + std::string(type) + "_";
+  return std::string(type.substr(0, at)) + "::dds_::" + std::string(type.substr(at + 2)) + "_";
+}
 
 // The spec of a topic by DDS name, or nullptr.
 constexpr const TopicSpec* find_topic(std::string_view name) {

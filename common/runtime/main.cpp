@@ -36,6 +36,10 @@ void add_runtime_options(util::Args& args) {
               "DDS Security: join with this process's own identity from DIR, made by `taut "
               "security init` (env TAUT_SECURITY_DIR; empty: no security)",
               env_or("TAUT_SECURITY_DIR", ""))
+      .option("names", "taut|ros2",
+              "topic and type names on the wire: Taut's (taut/vehicle_state) or ROS 2's "
+              "(rt/taut/vehicle_state, taut::msg::dds_::VehicleState_) (env TAUT_NAMES)",
+              env_or("TAUT_NAMES", "taut"))
       .number("warp", "W", "time warp: sim time runs W times wall time (env TAUT_WARP)",
               env_or("TAUT_WARP", "1"), 0.01, 1000.0)
       .number("epoch", "S",
@@ -50,6 +54,11 @@ ExecutorOptions runtime_options(const util::Args& args) {
   o.participant.profile = args.get("participant-profile");
   o.participant.security_dir = args.get("security");
   o.participant.security_role = "monitor";  // tools read; components and writers say who they are
+  const std::string names = args.get("names");
+  if (names != "taut" && names != "ros2") {
+    throw util::ArgError("--names: expected taut or ros2, got '" + names + "'");
+  }
+  o.participant.names = names == "ros2" ? dds::WireNames::kRos2 : dds::WireNames::kTaut;
   o.warp = args.get_double("warp");
   o.epoch_unix_s = args.get_double("epoch");
   o.participant.warp = o.warp;

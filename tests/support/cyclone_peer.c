@@ -4,7 +4,9 @@
  * reads taut/vehicle_state and taut/health; then it prints one line of counts and exits 0:
  *   goal_readers_matched=N vehicle_state_writers_matched=N vehicle_state_samples=N health_samples=N
  * Discovery stays on 127.0.0.1 by unicast (no multicast on lo), as Taut's own profiles do.
- *   taut-cyclone-peer DOMAIN SECONDS
+ *   taut-cyclone-peer DOMAIN SECONDS [--ros2]
+ * With --ros2 it uses ROS 2's names, as a ROS 2 node on Cyclone DDS would see Taut run with
+ * --names ros2: topics rt/taut/..., types taut::msg::dds_::..._.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -43,8 +45,9 @@ static int take_all(dds_entity_t reader) {
 }
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    fprintf(stderr, "usage: taut-cyclone-peer DOMAIN SECONDS\n");
+  const int ros2 = argc == 4 && strcmp(argv[3], "--ros2") == 0;
+  if (argc != 3 && !ros2) {
+    fprintf(stderr, "usage: taut-cyclone-peer DOMAIN SECONDS [--ros2]\n");
     return 2;
   }
   const dds_domainid_t domain = (dds_domainid_t)atoi(argv[1]);
@@ -54,12 +57,21 @@ int main(int argc, char** argv) {
   const dds_entity_t pp = dds_create_participant(domain, NULL, NULL);
   if (pp < 0) return fail("dds_create_participant", pp);
 
-  const dds_entity_t goal_topic =
-      dds_create_topic(pp, &taut_msg_MissionGoal_desc, "taut/mission_goal", NULL, NULL);
-  const dds_entity_t state_topic =
-      dds_create_topic(pp, &taut_msg_VehicleState_desc, "taut/vehicle_state", NULL, NULL);
+  /* The same types under ROS 2's type names (the descriptors are copied, their name replaced). */
+  dds_topic_descriptor_t goal_desc = taut_msg_MissionGoal_desc;
+  dds_topic_descriptor_t state_desc = taut_msg_VehicleState_desc;
+  dds_topic_descriptor_t health_desc = taut_msg_Health_desc;
+  if (ros2) {
+    goal_desc.m_typename = "taut::msg::dds_::MissionGoal_";
+    state_desc.m_typename = "taut::msg::dds_::VehicleState_";
+    health_desc.m_typename = "taut::msg::dds_::Health_";
+  }
+  const dds_entity_t goal_topic = dds_create_topic(
+      pp, &goal_desc, ros2 ? "rt/taut/mission_goal" : "taut/mission_goal", NULL, NULL);
+  const dds_entity_t state_topic = dds_create_topic(
+      pp, &state_desc, ros2 ? "rt/taut/vehicle_state" : "taut/vehicle_state", NULL, NULL);
   const dds_entity_t health_topic =
-      dds_create_topic(pp, &taut_msg_Health_desc, "taut/health", NULL, NULL);
+      dds_create_topic(pp, &health_desc, ros2 ? "rt/taut/health" : "taut/health", NULL, NULL);
   if (goal_topic < 0 || state_topic < 0 || health_topic < 0) return fail("dds_create_topic", -1);
 
   dds_qos_t* wq = dds_create_qos();

@@ -406,6 +406,7 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   launch::LaunchOptions lo;
   lo.epoch_unix_s = m.epoch_unix_s;
   lo.log_dir = o.dir + "/logs";
+  if (opts.participant.names == dds::WireNames::kRos2) lo.extra_env.push_back("TAUT_NAMES=ros2");
 
   m.open(recording);
   auto recorder_opts = opts.participant;
