@@ -29,6 +29,9 @@ constexpr std::size_t kMaxSubscriptions = 256;
 constexpr std::size_t kMaxTexts = 64;
 // Publications posted to the I/O thread and not yet handed out; beyond it they are dropped.
 constexpr std::uint64_t kMaxPosted = 4096;
+// HTTP connections being read or answered at once (each holds at most a small request);
+// beyond it a new connection is closed at once.
+constexpr std::size_t kMaxHttpSessions = 64;
 
 bool offers_subprotocol(std::string_view header) {
   std::size_t pos = 0;
@@ -42,6 +45,26 @@ bool offers_subprotocol(std::string_view header) {
     pos = end + 1;
   }
   return false;
+}
+
+// Whether a browser page at `origin` may open the WebSocket: none given (Foxglove's desktop
+// app, Node, tools), this server's own page (the same host and port), or Foxglove's web app.
+// Any other site's page in the operator's browser is refused, so it cannot read the mission.
+bool origin_allowed(std::string_view origin, std::string_view host) {
+  if (origin.empty() || origin == "null" || origin.starts_with("file://")) return true;
+  std::string_view rest = origin;
+  if (rest.starts_with("http://")) {
+    rest.remove_prefix(7);
+  } else if (rest.starts_with("https://")) {
+    rest.remove_prefix(8);
+  } else {
+    return false;
+  }
+  if (const auto slash = rest.find('/'); slash != std::string_view::npos)
+    rest = rest.substr(0, slash);
+  if (rest == host) return true;
+  const std::string_view site = rest.substr(0, rest.find(':'));
+  return site == "foxglove.dev" || site.ends_with(".foxglove.dev");
 }
 
 }  // namespace
@@ -61,6 +84,9 @@ struct Server::Impl {
   std::map<std::uint32_t, std::pair<std::uint64_t, std::shared_ptr<const std::string>>> latest;
   std::atomic<std::uint64_t> clients{0}, clients_total{0}, clients_refused{0}, sent{0}, dropped{0},
       bytes{0}, bad_requests{0}, http_requests{0}, posted{0};
+  std::size_t http_sessions = 0;  // I/O thread only
+  std::uint16_t port = 0;
+  net::steady_timer accept_delay{ioc};
   std::thread thread;
 
   void accept();
@@ -165,6 +191,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     }
     for (std::uint32_t id : r.unsubscriptions) {
       if (!subs_.erase(id)) refuse("unsubscribe: no subscription " + std::to_string(id));
+      std::erase(ready_, id);  // ready_ holds only live subscriptions: bounded by kMaxSubscriptions
     }
   }
 
@@ -253,6 +280,15 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void on_read(error_code ec) {
     if (ec) return;
     if (websocket::is_upgrade(req_)) {
+      const auto origin = req_[http::field::origin];
+      const auto host = req_[http::field::host];
+      if (!origin_allowed(std::string_view(origin.data(), origin.size()),
+                          std::string_view(host.data(), host.size()))) {
+        ++s_.clients_refused;
+        return respond(http::status::forbidden, "a page of another site (Origin " +
+                                                    std::string(origin) +
+                                                    ") may not read this server\n");
+      }
       const auto offered = req_[http::field::sec_websocket_protocol];
       if (!offers_subprotocol(std::string_view(offered.data(), offered.size()))) {
         ++s_.clients_refused;
@@ -302,6 +338,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   beast::tcp_stream stream_;
   Server::Impl& s_;
   beast::flat_buffer buffer_;
+  http::request_parser<http::string_body> parser_;
   http::request<http::string_body> req_;
   http::response<http::string_body> res_;
 };
@@ -311,7 +348,16 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 void Server::Impl::accept() {
   acceptor.async_accept([this](error_code ec, tcp::socket socket) {
     if (ec == net::error::operation_aborted) return;
-    if (!ec) std::make_shared<HttpSession>(std::move(socket), *this)->run();
+    if (ec) {  // e.g. out of file descriptors: try again shortly, not in a busy loop
+      accept_delay.expires_after(std::chrono::milliseconds(100));
+      accept_delay.async_wait([this](error_code e) {
+        if (!e) accept();
+      });
+      return;
+    }
+    if (http_sessions < kMaxHttpSessions) {
+      std::make_shared<HttpSession>(std::move(socket), *this)->run();
+    }  // else the socket closes here
     accept();
   });
 }
@@ -344,6 +390,7 @@ Server::Server(ServerOptions options, std::vector<Channel> channels)
   if (!ec) m.acceptor.bind(endpoint, ec);
   if (!ec) m.acceptor.listen(net::socket_base::max_listen_connections, ec);
   if (ec) throw std::runtime_error("cannot listen on " + where + ": " + ec.message());
+  m.port = m.acceptor.local_endpoint().port();
   m.accept();
   m.thread = std::thread([&m] { m.ioc.run(); });
 }
@@ -358,7 +405,7 @@ Server::~Server() {
   if (m.thread.joinable()) m.thread.join();
 }
 
-std::uint16_t Server::port() const { return impl_->acceptor.local_endpoint().port(); }
+std::uint16_t Server::port() const { return impl_->port; }
 
 void Server::publish(std::uint32_t channel, std::uint64_t receive_ns,
                      std::shared_ptr<const std::string> payload) {

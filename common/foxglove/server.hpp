@@ -8,7 +8,10 @@
 // a slow client sees fewer messages, never older ones, and never grows the server. Payloads are
 // shared between clients, not copied. Clients beyond max_clients are refused with HTTP 503.
 // A new subscription gets the channel's newest message at once (one kept per channel), so
-// what changes rarely is shown without waiting for its next change.
+// what changes rarely is shown without waiting for its next change. A WebSocket from a web
+// page of another site (its Origin neither this server nor Foxglove's web app) is refused
+// (403), so a page open in the operator's browser cannot read the mission; there is no other
+// authentication (bind to 127.0.0.1, the default, or tunnel).
 
 #include <atomic>
 #include <cstdint>

@@ -184,6 +184,29 @@ TEST(Bridge, ServesThePageAndRefusesWhatItDoesNotOffer) {
   const std::string plain = http(port, upgrade + "\r\n");
   EXPECT_EQ(plain.rfind("HTTP/1.1 400", 0), 0u) << plain;
   EXPECT_NE(plain.find("foxglove.websocket.v1 only"), std::string::npos) << plain;
+  // A page of another site in the operator's browser may not read the mission; the bridge's
+  // own page may.
+  const std::string with_protocol = upgrade + "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n";
+  const std::string foreign = http(port, with_protocol + "Origin: http://evil.example\r\n\r\n");
+  EXPECT_EQ(foreign.rfind("HTTP/1.1 403", 0), 0u) << foreign;
+  const int own = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::connect(own, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  const std::string same = "GET / HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                           "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+                           "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: "
+                           "13\r\nSec-WebSocket-Protocol: foxglove.websocket.v1\r\nOrigin: "
+                           "http://127.0.0.1:" +
+                           std::to_string(port) + "\r\n\r\n";
+  ASSERT_EQ(::send(own, same.data(), same.size(), 0), static_cast<ssize_t>(same.size()));
+  char reply[512] = {};
+  ASSERT_GT(::recv(own, reply, sizeof reply - 1, 0), 12);
+  EXPECT_EQ(std::string(reply).rfind("HTTP/1.1 101", 0), 0u) << reply;
+  ::close(own);
+
   // Garbage is answered, never fatal: the bridge still serves after it.
   EXPECT_EQ(http(port, "\x01\x02 not http\r\n\r\n").find("HTTP/1.1 200"), std::string::npos);
   EXPECT_EQ(http(port, "GET / HTTP/1.1\r\nHost: t\r\n\r\n").rfind("HTTP/1.1 200", 0), 0u);

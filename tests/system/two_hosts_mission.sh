@@ -74,8 +74,10 @@ export TAUT_QOS_FILE="$src/deploy/qos/taut_qos.xml"
 if [ "$secure" = 1 ]; then export TAUT_SECURITY_DIR="$security"; else export ROS_DISCOVERY_SERVER=$ipa:11811; fi
 tool=(--participant-profile taut.participant.lan.udp --domain "$domain" --warp 4 --epoch "$epoch")
 all=taut-vehicle,taut-sonar,taut-modeller,taut-planner,taut-autopilot
+# Within 60 s: a fresh secure participant has once taken over 30 s in CI to authenticate with
+# the other host's processes (Fast DDS 2.9's PKI-DH handshake across the link, under load).
 for ns in "$a" "$b"; do
-  out=$(ip netns exec "$ns" "$bin/taut" health "${tool[@]}" --expect "$all" --wait 30) || { echo "$out"; cat "$work"/*.out; exit 1; }
+  out=$(ip netns exec "$ns" "$bin/taut" health "${tool[@]}" --expect "$all" --wait 60) || { echo "$out"; cat "$work"/*.out; exit 1; }
   echo "== taut health from $ns"; echo "$out"
 done
 # The planner runs on B; its paths reach A (and the vehicle's states reach B).

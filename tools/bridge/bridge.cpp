@@ -76,7 +76,6 @@ struct Bridge::State {
 
 Bridge::Bridge(dds::Participant& p, BridgeOptions o, std::function<void()> on_data)
     : s_(std::make_unique<State>(o)) {
-  std::uint32_t id = 1;
   auto make = [&]<class T>(Topic<T>& t, const dds::TopicSpec& spec) {
     // Streams best effort (a slow bridge never holds a writer back); the goal and Health
     // reliable and durable, so a bridge started mid-mission shows them at once.
@@ -84,7 +83,10 @@ Bridge::Bridge(dds::Participant& p, BridgeOptions o, std::function<void()> on_da
         spec.name == dds::topics::kMissionGoal.name || spec.name == dds::topics::kHealth.name;
     const auto qos = p.reader_qos(dds::TopicSpec{
         spec.name, spec.type_name, durable ? "taut.monitor.durable" : "taut.monitor", 0.0});
-    t.channel = id++;
+    // The channel ids of bridge_channels(): a topic's place in kAll, from 1.
+    for (std::size_t i = 0; i < dds::topics::kAll.size(); ++i) {
+      if (dds::topics::kAll[i].name == spec.name) t.channel = static_cast<std::uint32_t>(i + 1);
+    }
     t.reader = dds::RawReader::of<T>(p, spec, {on_data, &qos});
   };
   auto& [vs, si, om, pp, ac, mg, he] = s_->topics;

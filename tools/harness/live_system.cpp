@@ -306,12 +306,15 @@ struct LiveSystem::Impl {
   }
   static constexpr std::chrono::milliseconds kPumpPeriod{25};
   std::chrono::steady_clock::time_point next_pump = std::chrono::steady_clock::now();
+  // A component that exited for good (the live view's bridge is not one: a viewer that
+  // cannot serve, say on a port in use, says so in its log and never ends the mission).
   std::string gave_up() const {
     for (const auto& s : sup->status()) {
-      if (s.gave_up) return s.name;
+      if (s.gave_up && s.name != kBridge) return s.name;
     }
     return {};
   }
+  static constexpr const char* kBridge = "bridge";
   // The new file is complete before the recorder moves to it, and the old one is closed only
   // after: a failure here leaves the recorder on a live database.
   void open(const std::string& path) {
@@ -442,7 +445,7 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   if (o.view_port >= 0 && !children.empty()) {
     // A reader like any monitor: the components' domain, QoS and security, its own process.
     launch::ChildSpec b;
-    b.name = "bridge";
+    b.name = Impl::kBridge;
     b.argv = {util::exe_dir() + "/taut",   "bridge", "--port",
               std::to_string(o.view_port), "--bind", o.view_bind};
     b.env = children.back().env;

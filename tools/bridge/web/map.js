@@ -28,6 +28,8 @@ function toWorld(px, py) {
   return [view.cx + (px - canvas.width / 2) / view.scale, view.cy - (py - canvas.height / 2) / view.scale];
 }
 function yawOf(q) { return 2 * Math.atan2(q.z, q.w); }
+// From 1 px per km to 1,000 px per metre: the grid stays finite and the view recoverable.
+function clampScale(s) { return Math.min(1000, Math.max(0.001, s)); }
 
 function drawEntities(topic, entities) {
   for (const e of entities) {
@@ -129,12 +131,15 @@ function fit() {
       for (const s of e.spheres) pts.push([s.pose.position.x, s.pose.position.y]);
     }
   }
-  if (pts.length === 0) return false;
-  const xs = pts.map((p) => p[0]), ys = pts.map((p) => p[1]);
-  const minx = Math.min(...xs), maxx = Math.max(...xs), miny = Math.min(...ys), maxy = Math.max(...ys);
+  const side = Math.min(canvas.clientWidth, canvas.clientHeight);
+  if (pts.length === 0 || side <= 0) return false;
+  let minx = Infinity, maxx = -Infinity, miny = Infinity, maxy = -Infinity;
+  for (const [x, y] of pts) {  // a loop: spreading a long known area into Math.min overflows
+    minx = Math.min(minx, x); maxx = Math.max(maxx, x); miny = Math.min(miny, y); maxy = Math.max(maxy, y);
+  }
   view.cx = (minx + maxx) / 2; view.cy = (miny + maxy) / 2;
   const span = Math.max(maxx - minx, maxy - miny, 50) * 1.25;
-  view.scale = Math.min(canvas.clientWidth, canvas.clientHeight) / span;
+  view.scale = clampScale(side / span);
   redraw();
   return true;
 }
@@ -220,7 +225,7 @@ canvas.addEventListener("wheel", (e) => {
   e.preventDefault();
   const r = canvas.getBoundingClientRect();
   const [wx, wy] = toWorld(e.clientX - r.left, e.clientY - r.top);
-  view.scale *= Math.exp(-e.deltaY * 0.0015);
+  view.scale = clampScale(view.scale * Math.exp(-e.deltaY * 0.0015));
   const [nx, ny] = toWorld(e.clientX - r.left, e.clientY - r.top);
   view.cx += wx - nx; view.cy += wy - ny;
   redraw();
