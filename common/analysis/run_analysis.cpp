@@ -1,5 +1,7 @@
 #include "common/analysis/run_analysis.hpp"
 
+#include "common/recording/mcap_reader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -105,7 +107,8 @@ std::vector<double> planner_times(const RunData& d) {
 }
 
 RunData load_run(const std::string& db_path) {
-  recording::RunDb db(db_path, recording::RunDb::Mode::kRead);
+  const auto source = recording::open_recording(db_path);
+  const recording::RecordingSource& db = *source;
   RunData d;
   d.meta = db.all_meta();
   std::vector<std::uint8_t> last_map;

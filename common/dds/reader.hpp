@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "common/dds/cdr.hpp"
-#include "common/dds/cdr_header.hpp"
 #include "common/dds/checked_type.hpp"
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/participant.hpp"
+#include "common/recording/cdr_header.hpp"
 
 namespace taut::dds {
 

@@ -1,7 +1,8 @@
 #pragma once
 // The common header (idl/common.idl, SampleHeader) read straight from a sample's serialized
 // bytes, without decoding the sample: what the recorder needs to index a payload it stores
-// as it came off the wire. Pure: no DDS.
+// as it came off the wire, and what reads a recording back. Pure: no DDS (it lives with the
+// recordings so the pure libraries can use it; the namespace is the DDS layer's, its user).
 //
 // Every Taut type is @final and starts with `SampleHeader header`, so its plain CDR bytes are
 // a 4-byte encapsulation (0x0000 big-endian CDR, 0x0001 little-endian CDR), then seq

@@ -20,6 +20,8 @@ enum Op : std::uint8_t {
   kMessageIndex = 0x07,
   kChunkIndex = 0x08,
   kStatistics = 0x0B,
+  kMetadata = 0x0C,
+  kMetadataIndex = 0x0D,
   kSummaryOffset = 0x0E,
   kDataEnd = 0x0F,
 };
@@ -134,6 +136,26 @@ std::uint16_t McapWriter::add_channel(std::string_view topic, std::string_view m
   return id;
 }
 
+void McapWriter::add_metadata(std::string_view name,
+                              const std::map<std::string, std::string>& entries) {
+  if (closed_) throw McapError(path_ + ": add_metadata after close");
+  std::string content;
+  str(content, name);
+  std::string map;
+  for (const auto& [k, v] : entries) {
+    str(map, k);
+    str(map, v);
+  }
+  str(content, map);
+  const std::string r = record(kMetadata, content);
+  std::string index;
+  le<std::uint64_t>(index, offset_);
+  le<std::uint64_t>(index, r.size());
+  str(index, name);
+  emit(r);
+  metadata_indexes_.push_back(record(kMetadataIndex, index));
+}
+
 void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
                        std::uint64_t publish_time_ns, const void* data, std::size_t size) {
   if (closed_) throw McapError(path_ + ": write after close");
@@ -234,7 +256,7 @@ void McapWriter::close() {
     le<std::uint16_t>(s, static_cast<std::uint16_t>(schema_records_.size()));
     le<std::uint32_t>(s, static_cast<std::uint32_t>(channel_records_.size()));
     le<std::uint32_t>(s, 0);  // attachments
-    le<std::uint32_t>(s, 0);  // metadata
+    le<std::uint32_t>(s, static_cast<std::uint32_t>(metadata_indexes_.size()));
     le<std::uint32_t>(s, static_cast<std::uint32_t>(chunks_.size()));
     le<std::uint64_t>(s, first_ns_);
     le<std::uint64_t>(s, last_ns_);
@@ -266,6 +288,7 @@ void McapWriter::close() {
     indexes.push_back(record(kChunkIndex, s));
   }
   group(kChunkIndex, indexes);
+  group(kMetadataIndex, metadata_indexes_);
 
   const std::uint64_t offsets_start = offset_;
   for (const auto& g : groups) {

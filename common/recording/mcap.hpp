@@ -49,6 +49,9 @@ class McapWriter {
   void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
              std::uint64_t publish_time_ns, const void* data, std::size_t size);
 
+  // A Metadata record (name, key/value pairs), with its index in the summary.
+  void add_metadata(std::string_view name, const std::map<std::string, std::string>& entries);
+
   // Writes the last chunk, the summary, the footer and the closing magic; throws McapError
   // naming the file on a write error. Idempotent.
   void close();
@@ -71,7 +74,7 @@ class McapWriter {
   std::uint32_t data_crc_ = 0;
   bool closed_ = false;
 
-  std::vector<std::string> schema_records_, channel_records_;
+  std::vector<std::string> schema_records_, channel_records_, metadata_indexes_;
   std::map<std::uint16_t, std::uint64_t> channel_message_counts_;
   std::uint64_t message_count_ = 0, first_ns_ = 0, last_ns_ = 0;
 

@@ -8,17 +8,28 @@
 
 namespace taut::recording {
 
-McapExport export_mcap(const RunDb& db, const std::string& path, const McapDerived* derived) {
+McapExport export_mcap(const RecordingSource& db, const std::string& path,
+                       const McapDerived* derived) {
   McapWriter w(path, {});
-  std::map<std::string, std::uint16_t> schema_of_type, channel_of_topic;
+  std::map<std::string, std::uint16_t> schema_of_type;
+  std::map<std::pair<std::string, std::string>, std::uint16_t> channel_of;  // (topic, writer)
   for (const auto& t : db.topics()) {
-    auto s = schema_of_type.find(t.type);
-    if (s == schema_of_type.end()) {
-      s = schema_of_type.emplace(t.type, w.add_schema(t.type, "omgidl", omgidl_schema(t.type)))
-              .first;
+    if (!schema_of_type.count(t.type)) {
+      schema_of_type[t.type] = w.add_schema(t.type, "omgidl", omgidl_schema(t.type));
     }
-    channel_of_topic[t.topic] = w.add_channel(t.topic, "cdr", s->second);
   }
+  w.add_metadata("taut", db.all_meta());
+  auto channel = [&](const Record& r) {
+    const auto key = std::make_pair(r.topic, r.writer);
+    auto it = channel_of.find(key);
+    if (it == channel_of.end()) {
+      std::map<std::string, std::string> meta;
+      if (!r.writer.empty()) meta["writer"] = r.writer;
+      it = channel_of.emplace(key, w.add_channel(r.topic, "cdr", schema_of_type.at(r.type), meta))
+               .first;
+    }
+    return it->second;
+  };
   std::vector<std::uint16_t> derived_channel;
   std::vector<std::uint32_t> derived_seq;
   if (derived) {
@@ -35,10 +46,10 @@ McapExport export_mcap(const RunDb& db, const std::string& path, const McapDeriv
   }
   McapExport out;
   std::vector<std::pair<std::size_t, std::string>> extra;
+  std::uint64_t last_ns = 0;
   db.for_each("", [&](const Record& r) {
     const auto ns = static_cast<std::uint64_t>(std::llround(std::max(0.0, r.reception_s) * 1e9));
-    w.write(channel_of_topic.at(r.topic), static_cast<std::uint32_t>(r.seq), ns, ns, r.cdr.data(),
-            r.cdr.size());
+    w.write(channel(r), static_cast<std::uint32_t>(r.seq), ns, ns, r.cdr.data(), r.cdr.size());
     ++out.messages;
     ++out.per_topic[r.topic];
     if (derived && derived->derive) {
@@ -51,8 +62,19 @@ McapExport export_mcap(const RunDb& db, const std::string& path, const McapDeriv
         ++out.per_topic[derived->channels[index].topic];
       }
     }
+    last_ns = ns;
     return true;
   });
+  if (derived && derived->finish) {
+    extra.clear();
+    derived->finish(extra);
+    for (const auto& [index, payload] : extra) {
+      w.write(derived_channel.at(index), ++derived_seq.at(index), last_ns, last_ns, payload.data(),
+              payload.size());
+      ++out.messages;
+      ++out.per_topic[derived->channels[index].topic];
+    }
+  }
   w.close();
   return out;
 }

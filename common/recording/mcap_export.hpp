@@ -28,11 +28,15 @@ struct McapDerived {
   };
   std::vector<Channel> channels;
   std::function<void(const Record&, std::vector<std::pair<std::size_t, std::string>>&)> derive;
+  // After the last record: what is still pending (logged at the last record's time).
+  std::function<void(std::vector<std::pair<std::size_t, std::string>>&)> finish;
 };
 
 // Writes every record of `db` to `path` (truncated), and what `derived` makes of them; throws
 // McapError or DbError naming the file, std::invalid_argument for a topic whose type has no IDL.
-McapExport export_mcap(const RunDb& db, const std::string& path,
+// The recording's meta is a Metadata record named "taut"; each (topic, writer) is a channel
+// whose metadata names the writer, so a reader gets every record back as it was (mcap_reader).
+McapExport export_mcap(const RecordingSource& db, const std::string& path,
                        const McapDerived* derived = nullptr);
 
 }  // namespace taut::recording

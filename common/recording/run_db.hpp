@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -43,7 +44,22 @@ struct TopicCount {
   std::uint64_t samples = 0;
 };
 
-class RunDb {
+// What reads a recording back (taut plot, export, replay, the summaries): a RunDb, or an MCAP
+// file (mcap_reader.hpp); open_recording() picks by the file's first bytes.
+class RecordingSource {
+ public:
+  virtual ~RecordingSource() = default;
+  virtual const std::string& path() const = 0;
+  virtual std::string meta(const std::string& key, const std::string& fallback = "") const = 0;
+  virtual std::map<std::string, std::string> all_meta() const = 0;
+  virtual std::vector<TopicCount> topics() const = 0;
+  // Every record of `topic` (empty: all topics) in recording order; stop early by returning
+  // false. Records of `skip_payload_of` may come without their CDR bytes (large images).
+  virtual void for_each(const std::string& topic, const std::function<bool(const Record&)>& f,
+                        const std::string& skip_payload_of = "") const = 0;
+};
+
+class RunDb final : public RecordingSource {
  public:
   enum class Mode { kCreate, kRead };
   // kCreate: a new file (refuses an existing one); kRead: an existing Taut recording.
@@ -53,7 +69,7 @@ class RunDb {
   RunDb(const RunDb&) = delete;
   RunDb& operator=(const RunDb&) = delete;
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const override { return path_; }
 
   // Writing: inserts are grouped into transactions; commit() ends the current one.
   void insert(const Record& r);
@@ -61,13 +77,13 @@ class RunDb {
   void set_meta(const std::string& key, const std::string& value);
 
   // Reading.
-  std::string meta(const std::string& key, const std::string& fallback = "") const;
-  std::map<std::string, std::string> all_meta() const;
-  std::vector<TopicCount> topics() const;
+  std::string meta(const std::string& key, const std::string& fallback = "") const override;
+  std::map<std::string, std::string> all_meta() const override;
+  std::vector<TopicCount> topics() const override;
   // Every record of `topic` (empty: all topics) in recording order; stop early by returning false.
   // Records of `skip_payload_of` come without their CDR bytes (large images: stamps only).
   void for_each(const std::string& topic, const std::function<bool(const Record&)>& f,
-                const std::string& skip_payload_of = "") const;
+                const std::string& skip_payload_of = "") const override;
 
  private:
   void exec(const char* sql) const;

@@ -449,6 +449,23 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
               exported, static_cast<double>(fs::file_size(dir + "/run.mcap")) / 1e6,
               static_cast<double>(fs::file_size(dir + "/recording.sqlite")) / 1e6);
 
+  // `taut export` reads the MCAP back: the same VehicleState CSV as from recording.sqlite, but
+  // for the reception time (nanoseconds in MCAP), column 1.
+  const auto from_db =
+      run({bin("taut"), "export", dir, "--topic", "taut/vehicle_state", "--csv"}, 120);
+  const auto from_mcap = run(
+      {bin("taut"), "export", dir + "/run.mcap", "--topic", "taut/vehicle_state", "--csv"}, 120);
+  ASSERT_EQ(from_mcap.code, 0) << from_mcap.err;
+  auto without_reception = [](const std::string& csv) {
+    std::string out;
+    std::istringstream in(csv);
+    for (std::string line; std::getline(in, line);) out += line.substr(line.find(',')) + "\n";
+    return out;
+  };
+  EXPECT_GT(from_db.out.size(), 100000u);
+  EXPECT_TRUE(without_reception(from_db.out) == without_reception(from_mcap.out))
+      << "the MCAP reads back differently";
+
   // `taut plot` redraws from the recording alone.
   fs::remove(dir + "/map.png");
   const auto p = run({bin("taut"), "plot", dir}, 60);

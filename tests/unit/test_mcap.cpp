@@ -15,6 +15,7 @@
 #include "common/recording/idl_schemas.hpp"
 #include "common/recording/mcap.hpp"
 #include "common/recording/mcap_export.hpp"
+#include "common/recording/mcap_reader.hpp"
 #include "common/recording/run_db.hpp"
 
 namespace taut::recording {
@@ -349,5 +350,140 @@ TEST(McapDerivedChannels, AreWrittenBesideTheRecords) {
   std::filesystem::remove(base + ".sqlite");
   std::filesystem::remove(base + ".mcap");
 }
+}  // namespace
+}  // namespace taut::recording
+
+namespace taut::recording {
+namespace {
+
+// A payload that starts with a SampleHeader (little-endian CDR): seq, stamp, source stamp.
+std::vector<std::uint8_t> header_cdr(std::uint64_t seq, double stamp, double source) {
+  std::vector<std::uint8_t> b = {0, 1, 0, 0};
+  auto put = [&](auto v) {
+    std::uint8_t raw[8];
+    std::memcpy(raw, &v, 8);
+    b.insert(b.end(), raw, raw + 8);
+  };
+  put(seq);
+  put(stamp);
+  put(source);
+  put(stamp);
+  b.push_back(0x5a);  // the rest of a sample
+  return b;
+}
+
+class McapRead : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    base_ = (std::filesystem::temp_directory_path() /
+             ("taut-mcap-read-" + std::to_string(::getpid()) + "-" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+                .string();
+    std::filesystem::remove(base_ + ".sqlite");
+    RunDb db(base_ + ".sqlite", RunDb::Mode::kCreate);
+    db.set_meta("mission_file", "/m/fig6a.yaml");
+    db.set_meta("warp", "4");
+    for (int i = 0; i < 3000; ++i) {
+      Record r;
+      r.topic = i % 3 ? "taut/vehicle_state" : "taut/health";
+      r.type = i % 3 ? "taut::msg::VehicleState" : "taut::msg::Health";
+      r.writer = i % 2 ? "w-odd" : "w-even";
+      r.reception_s = 1.8e9 + 0.01 * i;
+      r.seq = static_cast<std::uint64_t>(i + 1);
+      r.stamp_s = 0.04 * i;
+      r.source_stamp_s = 0.04 * i - 0.5;
+      r.cdr = header_cdr(r.seq, r.stamp_s, r.source_stamp_s);
+      r.cdr.resize(r.cdr.size() + 800, static_cast<std::uint8_t>(i));  // several chunks
+      db.insert(r);
+      records_.push_back(r);
+    }
+    db.commit();
+  }
+  void TearDown() override {
+    std::filesystem::remove(base_ + ".sqlite");
+    std::filesystem::remove(base_ + ".mcap");
+    std::filesystem::remove(base_ + ".cut.mcap");
+  }
+  std::string base_;
+  std::vector<Record> records_;
+};
+
+// An exported recording reads back record for record: topic, type, writer, reception time,
+// the header's stamps and sequence, the bytes; and its meta.
+TEST_F(McapRead, AnExportReadsBackAsTheRecording) {
+  {
+    const RunDb db(base_ + ".sqlite", RunDb::Mode::kRead);
+    export_mcap(db, base_ + ".mcap");
+  }
+  const auto source = open_recording(base_ + ".mcap");
+  const auto* reader = dynamic_cast<const McapReader*>(source.get());
+  ASSERT_NE(reader, nullptr) << "picked by its magic bytes";
+  EXPECT_EQ(source->meta("mission_file"), "/m/fig6a.yaml");
+  EXPECT_EQ(source->meta("warp"), "4");
+  EXPECT_EQ(source->meta("nothing", "fallback"), "fallback");
+  std::map<std::string, std::uint64_t> counts;
+  for (const auto& t : source->topics()) counts[t.topic] = t.samples;
+  EXPECT_EQ(counts["taut/vehicle_state"], 2000u);
+  EXPECT_EQ(counts["taut/health"], 1000u);
+  std::size_t i = 0;
+  source->for_each("", [&](const Record& r) {
+    const Record& want = records_.at(i++);
+    EXPECT_EQ(r.topic, want.topic);
+    EXPECT_EQ(r.type, want.type);
+    EXPECT_EQ(r.writer, want.writer);
+    EXPECT_EQ(r.seq, want.seq);
+    EXPECT_DOUBLE_EQ(r.stamp_s, want.stamp_s);
+    EXPECT_DOUBLE_EQ(r.source_stamp_s, want.source_stamp_s);
+    EXPECT_NEAR(r.reception_s, want.reception_s, 1e-6);
+    EXPECT_EQ(r.cdr, want.cdr);
+    return !HasFailure();
+  });
+  EXPECT_EQ(i, records_.size());
+  std::size_t health = 0;
+  source->for_each(
+      "taut/health",
+      [&](const Record& r) {
+        ++health;
+        EXPECT_TRUE(r.cdr.empty()) << "skip_payload_of";
+        return true;
+      },
+      "taut/health");
+  EXPECT_EQ(health, 1000u);
+  if (reader) {
+    EXPECT_FALSE(reader->truncated());
+  }
+  // And the SQLite file is still opened as such.
+  EXPECT_NE(dynamic_cast<RunDb*>(open_recording(base_ + ".sqlite").get()), nullptr);
+}
+
+// A file cut off mid-chunk (a writer that died) reads up to its last complete chunk.
+TEST_F(McapRead, ACutFileReadsToItsLastCompleteRecord) {
+  {
+    const RunDb db(base_ + ".sqlite", RunDb::Mode::kRead);
+    export_mcap(db, base_ + ".mcap");
+  }
+  const std::string whole = slurp(base_ + ".mcap");
+  std::ofstream(base_ + ".cut.mcap", std::ios::binary) << whole.substr(0, whole.size() / 2);
+  const McapReader cut(base_ + ".cut.mcap");
+  std::size_t n = 0;
+  cut.for_each("", [&](const Record& r) {
+    EXPECT_EQ(r.cdr, records_.at(n).cdr);
+    ++n;
+    return true;
+  });
+  EXPECT_TRUE(cut.truncated());
+  EXPECT_GT(n, 500u);
+  EXPECT_LT(n, records_.size());
+  // Not MCAP: named.
+  std::ofstream(base_ + ".cut.mcap", std::ios::binary) << "SQLite format 3";
+  try {
+    McapReader bad(base_ + ".cut.mcap");
+    FAIL() << "no error";
+  } catch (const McapError& e) {
+    EXPECT_NE(std::string(e.what()).find(base_ + ".cut.mcap: not an MCAP file"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace taut::recording

@@ -10,11 +10,11 @@
 #include <sstream>
 
 #include "common/dds/cdr.hpp"
-#include "common/dds/cdr_header.hpp"
 #include "common/dds/checked_type.hpp"
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/topics.hpp"
+#include "common/recording/cdr_header.hpp"
 
 namespace taut {
 namespace {

@@ -131,7 +131,7 @@ void SceneStream::take(double now_s, std::uint64_t stamp_ns, std::vector<Message
     const auto l = static_cast<Layer>(c.id);
     if (!dirty_[l]) continue;
     const double gap = (l == kTrack || l == kHealth) ? 1.0 : min_gap_s_;
-    if (sent_[l] && now_s - last_s_[l] < gap - 1e-9) continue;  // (rounding of the clock)
+    if (!flushing_ && sent_[l] && now_s - last_s_[l] < gap - 1e-9) continue;  // (clock rounding)
     dirty_[l] = false;
     std::string json = build(l, stamp_ns);
     if (json.empty()) continue;
@@ -139,6 +139,12 @@ void SceneStream::take(double now_s, std::uint64_t stamp_ns, std::vector<Message
     last_s_[l] = now_s;
     out.push_back({c.id, std::move(json)});
   }
+}
+
+void SceneStream::flush(std::uint64_t stamp_ns, std::vector<Message>& out) {
+  flushing_ = true;
+  take(0.0, stamp_ns, out);
+  flushing_ = false;
 }
 
 recording::McapDerived mcap_scene(std::optional<Datum> datum, double max_hz) {
@@ -151,8 +157,10 @@ recording::McapDerived mcap_scene(std::optional<Datum> datum, double max_hz) {
   }
   auto scene = std::make_shared<SceneStream>(datum, max_hz, 20000);
   auto due = std::make_shared<std::vector<SceneStream::Message>>();
-  d.derive = [scene, due, index_of](const recording::Record& r,
-                                    std::vector<std::pair<std::size_t, std::string>>& out) {
+  auto last_ns = std::make_shared<std::uint64_t>(0);
+  d.derive = [scene, due, index_of, last_ns](
+                 const recording::Record& r,
+                 std::vector<std::pair<std::size_t, std::string>>& out) {
     const bool decoded = dds::dispatch_type(r.type, [&]<class T>(std::type_identity<T>) {
       T sample;
       if (dds::from_cdr(r.cdr, sample) && dds::validate_sample(sample).empty()) scene->on(sample);
@@ -161,6 +169,13 @@ recording::McapDerived mcap_scene(std::optional<Datum> datum, double max_hz) {
     due->clear();
     scene->take(r.reception_s,
                 static_cast<std::uint64_t>(std::llround(std::max(0.0, r.reception_s) * 1e9)), *due);
+    for (auto& m : *due) out.emplace_back(index_of.at(m.channel), std::move(m.json));
+    *last_ns = static_cast<std::uint64_t>(std::llround(std::max(0.0, r.reception_s) * 1e9));
+  };
+  d.finish = [scene, due, index_of,
+              last_ns](std::vector<std::pair<std::size_t, std::string>>& out) {
+    due->clear();
+    scene->flush(*last_ns, *due);
     for (auto& m : *due) out.emplace_back(index_of.at(m.channel), std::move(m.json));
   };
   return d;

@@ -46,6 +46,8 @@ class SceneStream {
   // Appends the messages due at `now_s` (any clock in seconds: wall time live, reception time
   // in a recording), stamped `stamp_ns`.
   void take(double now_s, std::uint64_t stamp_ns, std::vector<Message>& out);
+  // Everything still pending, whatever the rate (the end of a recording).
+  void flush(std::uint64_t stamp_ns, std::vector<Message>& out);
 
  private:
   enum Layer : std::uint32_t {
@@ -81,6 +83,7 @@ class SceneStream {
   bool dirty_[kEnd] = {};
   double last_s_[kEnd] = {};
   bool sent_[kEnd] = {};
+  bool flushing_ = false;
 };
 
 // The scene as derived channels of an MCAP export (taut export --mcap): each record decoded

@@ -12,6 +12,7 @@
 #include "common/dds/topics.hpp"
 #include "common/dds/writer.hpp"
 #include "common/recording/mcap_export.hpp"
+#include "common/recording/mcap_reader.hpp"
 #include "common/recording/run_db.hpp"
 #include "tool_support.hpp"
 #include "tools/bridge/scene_stream.hpp"
@@ -20,14 +21,7 @@ namespace taut::cli {
 
 namespace {
 
-std::string db_path(const std::string& run) {
-  const std::string suffix = ".sqlite";
-  if (run.size() > suffix.size() &&
-      run.compare(run.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    return run;
-  }
-  return run + "/recording.sqlite";
-}
+std::string db_path(const std::string& run) { return recording::recording_in(run); }
 
 std::string csv_quote(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -100,7 +94,7 @@ std::string csv_row(T sample, bool header) {
 
 int export_run(const std::vector<std::string>& args) {
   util::Args a;
-  a.positional("RUN", "run folder (or its recording.sqlite)")
+  a.positional("RUN", "run folder, or a recording (recording.sqlite, or an MCAP file)")
       .option("topic", "T", "topic to export, e.g. taut/vehicle_state (required)")
       .flag("csv", "comma-separated values with a header row (the default)")
       .flag("json", "one JSON object per line instead")
@@ -131,10 +125,10 @@ int export_run(const std::vector<std::string>& args) {
       return 2;
     }
     try {
-      recording::RunDb db(db_path(a.positionals().at(0)), recording::RunDb::Mode::kRead);
+      const auto db = recording::open_recording(db_path(a.positionals().at(0)));
       const auto scene = bridge::mcap_scene(std::nullopt);
       const auto r =
-          recording::export_mcap(db, a.get("mcap"), a.has("no-scene") ? nullptr : &scene);
+          recording::export_mcap(*db, a.get("mcap"), a.has("no-scene") ? nullptr : &scene);
       std::printf("%s: %llu messages on %zu topics\n", a.get("mcap").c_str(),
                   static_cast<unsigned long long>(r.messages), r.per_topic.size());
     } catch (const std::exception& e) {
@@ -154,7 +148,7 @@ int export_run(const std::vector<std::string>& args) {
     return 2;
   }
   try {
-    recording::RunDb db(db_path(a.positionals().at(0)), recording::RunDb::Mode::kRead);
+    const auto db = recording::open_recording(db_path(a.positionals().at(0)));
     std::ofstream file;
     if (a.has("out")) {
       file.open(a.get("out"));
@@ -172,7 +166,7 @@ int export_run(const std::vector<std::string>& args) {
     std::uint64_t rows = 0, undecodable = 0;
     dds::dispatch_type(spec->type_name, [&]<class T>(std::type_identity<T>) {
       if (!json) emit("reception_s,writer," + csv_row(T{}, true));
-      db.for_each(topic, [&](const recording::Record& r) {
+      db->for_each(topic, [&](const recording::Record& r) {
         T s;
         if (!dds::from_cdr(r.cdr, s)) {
           ++undecodable;
@@ -207,7 +201,7 @@ int export_run(const std::vector<std::string>& args) {
 
 int replay_run(const std::vector<std::string>& args) {
   util::Args a;
-  a.positional("RUN", "run folder (or its recording.sqlite)")
+  a.positional("RUN", "run folder, or a recording (recording.sqlite, or an MCAP file)")
       .number("speed", "X", "replay X times as fast as recorded (wall time)", "1", 0.01, 1000.0)
       .option("topics", "T[,T]", "replay only these topics (default: all but taut/health)")
       .number("delay", "S",
@@ -235,12 +229,12 @@ int replay_run(const std::vector<std::string>& args) {
     }
   }
   try {
-    recording::RunDb db(db_path(a.positionals().at(0)), recording::RunDb::Mode::kRead);
+    const auto db = recording::open_recording(db_path(a.positionals().at(0)));
     auto participant = tool_participant(a, "taut-replay");
     // One writer per recorded topic, made before the first sample so readers can match.
     std::map<std::string, std::function<bool(const recording::Record&)>> writers;
     std::vector<std::shared_ptr<void>> keep;
-    for (const auto& t : db.topics()) {
+    for (const auto& t : db->topics()) {
       const auto* spec = dds::find_topic(t.topic);
       const bool wanted = only.empty() ? t.topic != dds::topics::kHealth.name
                                        : std::find(only.begin(), only.end(), t.topic) != only.end();
@@ -262,7 +256,7 @@ int replay_run(const std::vector<std::string>& args) {
     std::uint64_t sent = 0, failed = 0;
     double first_rx = -1;
     const auto t0 = std::chrono::steady_clock::now();
-    db.for_each("", [&](const recording::Record& r) {
+    db->for_each("", [&](const recording::Record& r) {
       if (runtime::StopSignal::requested()) return false;
       auto w = writers.find(r.topic);
       if (w == writers.end()) return true;

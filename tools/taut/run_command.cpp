@@ -10,6 +10,7 @@
 #include "common/analysis/run_plots.hpp"
 #include "common/launch/shm.hpp"
 #include "common/launch/supervisor.hpp"
+#include "common/recording/mcap_reader.hpp"
 #include "tool_support.hpp"
 #include "tools/harness/live_system.hpp"
 #include "tools/harness/mission_setup.hpp"
@@ -183,7 +184,9 @@ int run_mission(const std::vector<std::string>& args) {
 
 int plot_run(const std::vector<std::string>& args) {
   util::Args a;
-  a.positional("RUN", "run folder written by `taut run`")
+  a.positional("RUN",
+               "run folder written by `taut run` (its recording.sqlite, or recording.mcap), or a "
+               "recording file (SQLite or MCAP): the plots go beside it")
       .option("mission", "FILE", "mission file (default: the one the run recorded)");
   if (int rc = parse_or_exit(a, args, "taut plot RUN [options]",
                              "Redraws a run's map and heading plots and rewrites its summary from "
@@ -192,9 +195,16 @@ int plot_run(const std::vector<std::string>& args) {
       rc >= 0) {
     return rc;
   }
-  const std::string dir = a.positionals().at(0);
+  // A run folder, or a recording file whose folder gets the plots.
+  const std::string run = a.positionals().at(0);
+  const std::string recording_file = recording::recording_in(run);
+  std::string dir = run;
+  if (recording_file == run) {
+    dir = std::filesystem::path(run).parent_path().string();
+    if (dir.empty()) dir = ".";
+  }
   try {
-    const RunData data = load_run(dir + "/recording.sqlite");
+    const RunData data = load_run(recording_file);
     std::string mission_file = a.get("mission");
     if (mission_file.empty()) {
       auto it = data.meta.find("mission_file");
