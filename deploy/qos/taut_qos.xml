@@ -342,7 +342,10 @@
       </times>
     </data_reader>
 
-    <!-- ActuatorCommand, 20 Hz: period 50 ms, deadline 75 ms. -->
+    <!-- ActuatorCommand, 20 Hz: period 50 ms, deadline 75 ms. Written on each VehicleState
+         and on each PlannedPath as well, so about 36 Hz in flight: 24 samples hold 0.67 s for
+         repair (10 held 0.28 s, 70 ms of wall time at warp 4: a 112 ms host stall during a
+         repair at 10 % loss cost the recorder 4 commands, CI at 7eb1989). -->
     <data_writer profile_name="taut.actuator_command">
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -354,7 +357,7 @@
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>24</depth></historyQos></topic>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>12000000</nanosec></heartbeatPeriod>

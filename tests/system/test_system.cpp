@@ -497,7 +497,9 @@ TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
   EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
   // Missing from the recording by sequence: 0 in each of three runs at 10 % (4 in one run at
-  // 5 %, 207 with Fast DDS's 3 s heartbeat); the test allows 3 over the five data topics.
+  // 5 %, 207 with Fast DDS's 3 s heartbeat); 4 ActuatorCommands in CI at 7eb1989, rotated out
+  // of a 10-sample writer history (0.28 s at its real 36 Hz) during a 112 ms host stall, since
+  // held 24 deep (deploy/qos); the test allows 3 over the five data topics.
   double reader_lost = 0, missing = 0;
   for (const char* t : kDataTopics) {
     EXPECT_GT(json_number(json, "samples", t), 100) << t;
@@ -582,7 +584,7 @@ TEST(Run, Fig6aLiveViewInABrowserShowsTheVehicleMovingAndEveryComponent) {
   const int port = 20000 + private_domain(13) * 10 + static_cast<int>(::getpid() % 10);
   Process run_proc({bin("taut"), "run", mission("fig6a"), "--warp", "4", "--domain",
                     std::to_string(private_domain(13)), "--out", dir, "--no-plots", "--view",
-                    "--view-port", std::to_string(port)});
+                    "--view-port", std::to_string(port), "--mcap"});
   ASSERT_TRUE(wait_until(
       [&] {
         return run_proc.out().find("live map at") != std::string::npos || !run_proc.running();
@@ -634,6 +636,13 @@ TEST(Run, Fig6aLiveViewInABrowserShowsTheVehicleMovingAndEveryComponent) {
   EXPECT_TRUE(pids_with("bridge --port " + std::to_string(port)).empty())
       << "the bridge outlived the run";
   EXPECT_TRUE(fs::exists(dir + "/live-view-2.png"));
+  // --mcap: the run folder's recording.mcap, which Taut's tools read too.
+  const auto from_mcap = run(
+      {bin("taut"), "export", dir + "/recording.mcap", "--topic", "taut/planned_path", "--json"},
+      120);
+  EXPECT_EQ(from_mcap.code, 0) << from_mcap.err;
+  EXPECT_NE(from_mcap.out.find("\"status\":\"PATH_OK\""), std::string::npos);
+  EXPECT_GT(std::count(from_mcap.out.begin(), from_mcap.out.end(), '\n'), 1000);
 }
 
 // 60 s at 15 Hz (warp 1): every deadline miss counts, raw, against a budget stated here and in
