@@ -10,8 +10,10 @@
 #include "common/analysis/run_plots.hpp"
 #include "common/launch/shm.hpp"
 #include "common/launch/supervisor.hpp"
+#include "common/recording/mcap_export.hpp"
 #include "common/recording/mcap_reader.hpp"
 #include "tool_support.hpp"
+#include "tools/bridge/scene_stream.hpp"
 #include "tools/harness/live_system.hpp"
 #include "tools/harness/mission_setup.hpp"
 
@@ -85,7 +87,10 @@ int run_mission(const std::vector<std::string>& args) {
       .integer("view-port", "N", "--view: port of the live map and of Foxglove's WebSocket", "8765",
                1, 65535)
       .option("view-bind", "ADDR", "--view: address to serve on (0.0.0.0: every interface)",
-              "127.0.0.1");
+              "127.0.0.1")
+      .flag("mcap",
+            "also write the recording as recording.mcap in the run folder, with the scene, for "
+            "Foxglove (as `taut export --mcap`; about 0.8 times the SQLite file's size)");
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
                              "Launches the five components here over DDS, publishes the mission's "
                              "goal, shows progress, and ends at the goal, at a collision or at the "
@@ -178,6 +183,18 @@ int run_mission(const std::vector<std::string>& args) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "taut run: summary: %s\n", e.what());
     exit_code = 5;
+  }
+  if (a.has("mcap")) {
+    try {
+      const recording::RunDb db(dir + "/recording.sqlite", recording::RunDb::Mode::kRead);
+      const auto scene = bridge::mcap_scene(std::nullopt);
+      const auto r = recording::export_mcap(db, dir + "/recording.mcap", &scene);
+      std::printf("  MCAP %s/recording.mcap: %llu messages (Foxglove opens it)\n", dir.c_str(),
+                  static_cast<unsigned long long>(r.messages));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "taut run: MCAP: %s\n", e.what());
+      exit_code = 5;
+    }
   }
   return outcome == Outcome::kGoalReached ? exit_code : exit_status(outcome);
 }
