@@ -345,7 +345,7 @@
     <!-- ActuatorCommand, 20 Hz: period 50 ms, deadline 75 ms. Written on each VehicleState
          and on each PlannedPath as well, so about 36 Hz in flight: 24 samples hold 0.67 s for
          repair (10 held 0.28 s, 70 ms of wall time at warp 4: a 112 ms host stall during a
-         repair at 10 % loss cost the recorder 4 commands, CI at 7eb1989). -->
+         repair at 10 % loss cost the recorder 4 commands, CI at d7a4fc3). -->
     <data_writer profile_name="taut.actuator_command">
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>

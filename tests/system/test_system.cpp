@@ -497,7 +497,7 @@ TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
   EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
   EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
   // Missing from the recording by sequence: 0 in each of three runs at 10 % (4 in one run at
-  // 5 %, 207 with Fast DDS's 3 s heartbeat); 4 ActuatorCommands in CI at 7eb1989, rotated out
+  // 5 %, 207 with Fast DDS's 3 s heartbeat); 4 ActuatorCommands in CI at d7a4fc3, rotated out
   // of a 10-sample writer history (0.28 s at its real 36 Hz) during a 112 ms host stall, since
   // held 24 deep (deploy/qos); the test allows 3 over the five data topics.
   double reader_lost = 0, missing = 0;
