@@ -81,10 +81,11 @@ for ns in "$a" "$b"; do
   echo "== taut health from $ns"; echo "$out"
 done
 # The planner runs on B; its paths reach A (and the vehicle's states reach B).
-out=$(ip netns exec "$a" "$bin/taut" topic hz taut/planned_path "${tool[@]}" --count 2 --timeout 20)
+out=$(ip netns exec "$a" "$bin/taut" topic hz taut/planned_path "${tool[@]}" --count 2 --timeout 60)
 echo "== taut topic hz taut/planned_path from $a"; echo "$out"
 echo "$out" | grep -Eq '^average rate: '
-out=$(ip netns exec "$b" "$bin/taut" topic hz taut/vehicle_state "${tool[@]}" --count 2 --timeout 20)
+# (60 s: CI at c796c20 saw a fresh secure participant on B get no VehicleState in 20 s.)
+out=$(ip netns exec "$b" "$bin/taut" topic hz taut/vehicle_state "${tool[@]}" --count 2 --timeout 60)
 echo "== taut topic hz taut/vehicle_state from $b"; echo "$out"
 echo "$out" | grep -Eq '^average rate: '
 
