@@ -47,6 +47,15 @@ McapExport export_mcap(const RecordingSource& db, const std::string& path,
   McapExport out;
   std::vector<std::pair<std::size_t, std::string>> extra;
   std::uint64_t last_ns = 0;
+  // The derived messages in `extra`, logged at `ns`.
+  auto write_extra = [&](std::uint64_t ns) {
+    for (const auto& [index, payload] : extra) {
+      w.write(derived_channel.at(index), ++derived_seq.at(index), ns, ns, payload.data(),
+              payload.size());
+      ++out.messages;
+      ++out.per_topic[derived->channels[index].topic];
+    }
+  };
   db.for_each("", [&](const Record& r) {
     const auto ns = static_cast<std::uint64_t>(std::llround(std::max(0.0, r.reception_s) * 1e9));
     w.write(channel(r), static_cast<std::uint32_t>(r.seq), ns, ns, r.cdr.data(), r.cdr.size());
@@ -55,12 +64,7 @@ McapExport export_mcap(const RecordingSource& db, const std::string& path,
     if (derived && derived->derive) {
       extra.clear();
       derived->derive(r, extra);
-      for (const auto& [index, payload] : extra) {
-        w.write(derived_channel.at(index), ++derived_seq.at(index), ns, ns, payload.data(),
-                payload.size());
-        ++out.messages;
-        ++out.per_topic[derived->channels[index].topic];
-      }
+      write_extra(ns);
     }
     last_ns = ns;
     return true;
@@ -68,12 +72,7 @@ McapExport export_mcap(const RecordingSource& db, const std::string& path,
   if (derived && derived->finish) {
     extra.clear();
     derived->finish(extra);
-    for (const auto& [index, payload] : extra) {
-      w.write(derived_channel.at(index), ++derived_seq.at(index), last_ns, last_ns, payload.data(),
-              payload.size());
-      ++out.messages;
-      ++out.per_topic[derived->channels[index].topic];
-    }
+    write_extra(last_ns);
   }
   w.close();
   return out;

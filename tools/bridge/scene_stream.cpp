@@ -158,7 +158,11 @@ recording::McapDerived mcap_scene(std::optional<Datum> datum, double max_hz) {
   auto scene = std::make_shared<SceneStream>(datum, max_hz, 20000);
   auto due = std::make_shared<std::vector<SceneStream::Message>>();
   auto last_ns = std::make_shared<std::uint64_t>(0);
-  d.derive = [scene, due, index_of, last_ns](
+  // The scene's messages due now, as (derived channel index, payload) pairs.
+  auto hand_out = [due, index_of](std::vector<std::pair<std::size_t, std::string>>& out) {
+    for (auto& m : *due) out.emplace_back(index_of.at(m.channel), std::move(m.json));
+  };
+  d.derive = [scene, due, last_ns, hand_out](
                  const recording::Record& r,
                  std::vector<std::pair<std::size_t, std::string>>& out) {
     const bool decoded = dds::dispatch_type(r.type, [&]<class T>(std::type_identity<T>) {
@@ -166,17 +170,16 @@ recording::McapDerived mcap_scene(std::optional<Datum> datum, double max_hz) {
       if (dds::from_cdr(r.cdr, sample) && dds::validate_sample(sample).empty()) scene->on(sample);
     });
     if (!decoded) return;
-    due->clear();
-    scene->take(r.reception_s,
-                static_cast<std::uint64_t>(std::llround(std::max(0.0, r.reception_s) * 1e9)), *due);
-    for (auto& m : *due) out.emplace_back(index_of.at(m.channel), std::move(m.json));
     *last_ns = static_cast<std::uint64_t>(std::llround(std::max(0.0, r.reception_s) * 1e9));
+    due->clear();
+    scene->take(r.reception_s, *last_ns, *due);
+    hand_out(out);
   };
-  d.finish = [scene, due, index_of,
-              last_ns](std::vector<std::pair<std::size_t, std::string>>& out) {
+  d.finish = [scene, due, last_ns,
+              hand_out](std::vector<std::pair<std::size_t, std::string>>& out) {
     due->clear();
     scene->flush(*last_ns, *due);
-    for (auto& m : *due) out.emplace_back(index_of.at(m.channel), std::move(m.json));
+    hand_out(out);
   };
   return d;
 }
