@@ -44,6 +44,7 @@ add_library(taut::warnings ALIAS taut_warnings)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/deploy ${CMAKE_BINARY_DIR}/share/taut SYMBOLIC)
 
+include(cmake/TautEmbed.cmake)
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(components)

@@ -7,16 +7,6 @@ target_include_directories(taut_bridge PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_bridge PUBLIC taut::foxglove taut::dds taut::msgs taut::recording
   PRIVATE taut::util taut::warnings)
 
-# The page's files as C++ raw strings (web_files.inc), regenerated when one changes.
+# The page's files (web/), embedded (web_files.cpp).
 file(GLOB taut_web_files ${CMAKE_CURRENT_SOURCE_DIR}/web/*)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${taut_web_files})
-set(inc "")
-foreach(f IN LISTS taut_web_files)
-  get_filename_component(name ${f} NAME)
-  file(READ ${f} text)
-  string(APPEND inc "    {\"/${name}\", R\"taut_web(${text})taut_web\"},\n")
-endforeach()
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/web_files.inc.new "${inc}")
-configure_file(${CMAKE_CURRENT_BINARY_DIR}/web_files.inc.new
-  ${CMAKE_CURRENT_BINARY_DIR}/web_files.inc COPYONLY)
-target_include_directories(taut_bridge PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+taut_embed_texts(taut_bridge web_files.inc "/" ${taut_web_files})
