@@ -190,7 +190,11 @@ bool Modeller::seen_through(const SonarScan& scan, const Pose& pose, const Point
   const auto rel = static_cast<float>(wrap(std::atan2(dy, dx) - pose.psi_rad));
   if (rel < angles[0] || rel > angles[nb - 1]) return false;
   const int b = static_cast<int>(std::lower_bound(angles, angles + nb, rel) - angles);
-  const double sigma2 = 2.0 * p_.position_sigma_m;
+  // Seen through: every beam within one sigma of the position error saw past the cell by
+  // one sigma. (Two sigma kept the scatter of a wall's echoes, which reaches two sigma in
+  // front of it, from ever being seen through: the wall grew by its error band, and a
+  // channel 3 d_c wide closed in C-space under 1 m of navigation noise.)
+  const double sigma2 = p_.position_sigma_m;
   const double spacing = scan.fov_rad / nb;
   const int w =
       1 + (sigma2 > 0.0 ? static_cast<int>(std::ceil(std::atan2(sigma2, r) / spacing)) : 0);
@@ -283,15 +287,20 @@ void Modeller::detect(const SonarScan& s, const Pose& pose) {
   }
 }
 
-Modeller::Evidence Modeller::evidence_at(const SonarScan& scan, double r) const {
+Modeller::Evidence Modeller::evidence_at(const SonarScan& scan, double r, double cells) const {
   // The cell spans c / dr range bins and, at range r, c / (r dtheta) beams (at least one of
-  // each); a false alarm in any of them is a false hit of the cell.
+  // each); a false alarm in any of them is a false hit of the cell. A hit spread over `cells`
+  // cells (the position error) is a false hit of each of them when a false alarm falls in
+  // any: near the vehicle, where a cell spans many beams, that makes a spread hit worth
+  // nothing, instead of noise that confirms cells around the vehicle.
   const double c = p_.cell_m;
   const double bins = std::max(1.0, c / scan.range_resolution_m);
   const double beams = std::max(1.0, c / (std::max(r, c) * scan.fov_rad / scan.beams));
-  const double p_fa = -std::expm1(bins * beams * std::log1p(-false_alarm_bin_));
+  const double log_clear = std::log1p(-false_alarm_bin_);
+  const double p_fa = -std::expm1(bins * beams * log_clear);
+  const double p_fa_hit = -std::expm1(bins * beams * cells * log_clear);
   const double p_d = p_.detection_probability;
-  return {std::clamp(std::log(p_d / p_fa), 0.0, 1.0),
+  return {std::clamp(std::log(p_d / p_fa_hit), 0.0, 1.0),
           std::min(0.0, std::log((1.0 - p_d) / (1.0 - p_fa)))};
 }
 
@@ -359,11 +368,14 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
                           detection_ranges_[i] + f * (detection_ranges_[j] - detection_ranges_[i]));
     }
   }
+  // The cells within the spread's radius (1 without one): a hit's false-alarm rate is theirs.
+  const double spread_cells =
+      spread > 0 ? std::max(1.0, std::numbers::pi * 4.0 * sigma * sigma / (c * c)) : 1.0;
   std::unordered_map<std::int64_t, double> frame_hits;
   std::vector<std::int64_t> hit;  // the cells the echoes fell in
   for (const auto& [d, range] : points) {
     if (near_known(d)) continue;
-    const double l = evidence_at(scan, range).hit;
+    const double l = evidence_at(scan, range, spread_cells).hit;
     const std::int64_t centre = cell_of(d);
     hit.push_back(centre);
     for (int ddx = -spread; ddx <= spread; ++ddx) {
@@ -433,7 +445,7 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
         if (!seen_through(scan, pose, centre, scan.range_max_m - c)) continue;
         fade(cell);
         const double range = std::hypot(centre.x() - pose.x_m, centre.y() - pose.y_m);
-        cell.log_odds = std::max(cell.log_odds + evidence_at(scan, range).miss, -top);
+        cell.log_odds = std::max(cell.log_odds + evidence_at(scan, range, 1.0).miss, -top);
         going(k, cell);
       }
     }

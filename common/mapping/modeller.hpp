@@ -8,8 +8,9 @@
 //               frame's noise level) over the bins and beams of the cell; a cell the beams
 //               saw through adds log((1 - P_d) / (1 - P_fa)). A beam is seen through up to
 //               its first echo in a cell already believed occupied: noise does not shadow.
-//               With a stated position error a hit is spread over the cells it could be in,
-//               and a cell counts as seen through only if every beam within that error did.
+//               With a stated position error a hit is spread over the cells it could be in
+//               (within 2 sigma, its false-alarm rate that of all of them), and a cell
+//               counts as seen through only if every beam within 1 sigma saw past it.
 //               Evidence fades with a half-life; a cell is an obstacle from confirm_log_odds
 //               until it falls below release_log_odds
 //   polygons    connected confirmed cells (gaps up to `link_cells` bridged by a closing,
@@ -197,7 +198,7 @@ class Modeller {
   struct Evidence {
     double hit, miss;
   };
-  Evidence evidence_at(const SonarScan& scan, double r_m) const;
+  Evidence evidence_at(const SonarScan& scan, double r_m, double cells) const;
   // Half the evidence of a confirmation: an echo there shadows its beam, and a cell there
   // links the obstacles it touches.
   double half_confirmed() const { return p_.confirm_log_odds / 2.0; }

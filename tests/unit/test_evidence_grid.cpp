@@ -86,5 +86,40 @@ TEST(EvidenceGrid, AWallSeenEdgeOnYieldsOneOutline) {
   EXPECT_GE(r.eval.covered_fraction, 0.8);
 }
 
+// A 0.4 m wall 15 m to port of a 120 m leg, under 1 m of white navigation noise. A hit is
+// spread over the cells within 2 sigma; near the vehicle, where a cell spans dozens of beams,
+// noise spread that way once confirmed small obstacles on the track itself (3 of them here;
+// one in a bay of the walls family, seed 2, turned the vehicle into a wall). The track stays
+// clear, and the wall is not modelled wider than its error band: its outline reaches at most
+// 2 sigma in front of the near face (2.5 m before this test).
+TEST(EvidenceGrid, AWallUnderNavigationNoiseLeavesTheTrackClear) {
+  const auto sc = scene(R"(
+  - name: wall
+    points_m: [[0, -15.4], [200, -15.4], [200, -15], [0, -15]]
+    known: false)");
+  test::Survey s;
+  s.nav_noise_m = 1.0;
+  s.modeller.position_sigma_m = 1.0;
+  const auto r = test::fly_survey(sc, {{0, 0}, {120, 0}}, s);  // 80 s at 1.5 m/s
+  double intrusion = 0;  // how far the model reaches from the near face toward the track
+  for (const auto& o : r.map.obstacles) {
+    geometry::Box b;
+    bg::envelope(o.shape, b);
+    std::printf("  obstacle x %.1f..%.1f, y %.1f..%.1f\n", b.min_corner().x(), b.max_corner().x(),
+                b.min_corner().y(), b.max_corner().y());
+    EXPECT_LT(b.max_corner().y(), -10.0) << "an obstacle off the wall, near the track";
+    for (const auto& q : o.shape.outer()) {
+      if (q.x() > 10 && q.x() < 110) intrusion = std::max(intrusion, q.y() + 15.0);
+    }
+  }
+  std::printf(
+      "[ measure ] wall under 1 m nav noise, %d frames: %zu obstacles, outline %.2f m "
+      "in front of the near face; %s\n",
+      r.frames, r.map.obstacles.size(), intrusion, mapping::to_string(r.eval).c_str());
+  EXPECT_FALSE(r.map.obstacles.empty());
+  EXPECT_GE(r.eval.covered_fraction, 0.9);
+  EXPECT_LE(intrusion, 2.0 + 1e-6) << "the wall grew beyond its 2 sigma error band";
+}
+
 }  // namespace
 }  // namespace taut
