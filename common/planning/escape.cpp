@@ -38,8 +38,17 @@ Exit find_exit(const FreeSpace& space, const Problem& pr, const PlannerParams& p
     out.depth_m = exits.front().d;
     return out;
   }
-  for (std::size_t i = 0; i < exits.size() && i < 16; ++i) {
-    if (space.strictly_inside(exits[i].at)) continue;
+  // A way out never crosses what CB was grown from (a thin wall's far side can be the
+  // nearest free water, when its C-obstacle is merged with another's).
+  const auto crosses = [&](const Point& to) {
+    const geometry::Segment leg(pr.start, to);
+    for (const auto& o : pr.obstacles) {
+      if (bg::intersects(leg, o)) return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < exits.size() && i < 64; ++i) {
+    if (space.strictly_inside(exits[i].at) || crosses(exits[i].at)) continue;
     out.kind = Exit::Kind::kLeg;
     out.leg.start = pr.start;
     out.leg.end = exits[i].at;

@@ -1,6 +1,7 @@
 #pragma once
 // The planning problem and its answer (OMPL's habit: the problem apart from the algorithm).
-// q_init, q_goal, the C-obstacles CB (polygons, grown by d_c), the known area, the current
+// q_init, q_goal, the C-obstacles CB (polygons, grown by d_c) and the obstacles they were
+// grown from, the known area, the current
 // (c_v toward psi_c) and the vehicle's speed through water c_u; the planner's parameters; the
 // plan it returns.
 
@@ -16,6 +17,7 @@ namespace taut::planning {
 struct Problem {
   geometry::Point start, goal;
   geometry::MultiPolygon cb;          // C-obstacles
+  geometry::MultiPolygon obstacles;   // what CB was grown from (empty: not known)
   geometry::MultiPolygon known_area;  // pieces (may share borders); empty: all unknown
   double c_u_mps = 1.5;               // vehicle speed through water
   double c_v_mps = 0.0;               // current speed

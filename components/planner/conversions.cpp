@@ -5,11 +5,13 @@
 namespace taut::components {
 
 void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb,
-              geometry::MultiPolygon& known) {
+              geometry::MultiPolygon& obstacles, geometry::MultiPolygon& known) {
   // The C-obstacles arrive united (ObstacleMap's contract, the modeller's output): taken
   // as they are, not united again on every map.
   cb.clear();
   for (const auto& c : m.c_obstacles()) cb.push_back(from_msg(c.shape()));
+  obstacles.clear();
+  for (const auto& o : m.obstacles()) obstacles.push_back(from_msg(o.shape()));
   known.clear();
   for (const auto& k : m.known_area()) known.push_back(from_msg(k));
 }

@@ -6,8 +6,10 @@
 #include "taut/msg/planned_path.h"
 
 namespace taut::components {
-// CB (the C-obstacles, already united by the modeller) and the known area of a map.
-void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb, geometry::MultiPolygon& known);
+// CB (the C-obstacles, already united by the modeller), the obstacles it was grown from and
+// the known area of a map.
+void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb,
+              geometry::MultiPolygon& obstacles, geometry::MultiPolygon& known);
 // The first of a map's C-obstacles that is not a valid polygon (fewer than 3 points, a ring
 // that crosses itself like a bow tie, ...), named, or empty. taut-planner counts and reports
 // such maps in Health.

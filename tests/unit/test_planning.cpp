@@ -327,6 +327,39 @@ TEST(Planner, AHairInsideTheBoundaryIsOnItNotAnEscape) {
             0.5);
 }
 
+// The way out of CB never crosses what CB was grown from. A thin wall's C-obstacle merged
+// with a block's to its north: from 3 m north of the wall the nearest free water is 13.2 m
+// south, across the wall (the escape went there before; walls seed 2 flew it into the wall).
+// The way out goes along the gap between them instead.
+TEST(Planner, AnEscapeNeverCrossesTheObstacleCBWasGrownFrom) {
+  const double dc = 10.0;
+  const auto wall = geometry::make_polygon({{0, -0.2}, {100, -0.2}, {100, 0.2}, {0, 0.2}});
+  const auto block = geometry::make_polygon({{0, 12}, {100, 12}, {100, 30}, {0, 30}});
+  geometry::MultiPolygon cb;
+  bg::union_(geometry::grow(wall, dc), geometry::grow(block, dc), cb);
+  ASSERT_EQ(cb.size(), 1u);
+  Problem pr;
+  pr.cb = cb;
+  pr.start = {50, 3};
+  pr.goal = {50, -60};
+  // Without the obstacles the way out is the nearest: across the wall.
+  const Plan blind = Planner().plan(pr);
+  ASSERT_EQ(blind.status, Status::kEscaping) << blind.reason;
+  EXPECT_LT(blind.segments.front().end.y(), -10.0);
+  EXPECT_TRUE(bg::intersects(geometry::Segment(pr.start, blind.segments.front().end), wall));
+  pr.obstacles = {wall, block};
+  const Plan p = Planner().plan(pr);
+  ASSERT_EQ(p.status, Status::kEscaping) << p.reason;
+  const Segment& leg = p.segments.front();
+  std::printf("[ measure ] escape from (50, 3): leg to (%.1f, %.1f)\n", leg.end.x(), leg.end.y());
+  EXPECT_FALSE(bg::intersects(geometry::Segment(leg.start, leg.end), wall));
+  EXPECT_FALSE(bg::intersects(geometry::Segment(leg.start, leg.end), block));
+  EXPECT_FALSE(bg::within(leg.end, cb));
+  Plan after = p;
+  after.segments.erase(after.segments.begin());
+  expect_clear(after, cb, "after the way out");
+}
+
 // A node closer than the capture radius counts as reached: psi_d aims past it, so the course
 // does not swing while the vehicle passes over the node.
 TEST(Planner, PsiDAimsPastANodeWithinTheCaptureRadius) {
