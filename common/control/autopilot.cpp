@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "common/vehicle/velocity_triangle.hpp"
@@ -155,7 +156,7 @@ AutopilotOutput Autopilot::update(double now) {
     return out;  // propeller off, rudder neutral
   }
 
-  if (mode_ == Mode::kStationKeeping) {
+  if (mode_ == Mode::kStationKeeping || (mode_ == Mode::kTracking && approaching(cn, ce))) {
     station_keep(out, cn, ce, dt);
     return out;
   }
@@ -182,6 +183,20 @@ AutopilotOutput Autopilot::update(double now) {
   out.rudder_rad = heading_.update(sol.heading_rad, nav_.psi_rad, nav_.r_radps, nav_.u_mps, dt);
   out.thrust_n = speed_.update(speed, nav_.u_mps, dt);
   return out;
+}
+
+bool Autopilot::approaching(double cn, double ce) const {
+  const StationKeepingParams& k = p_.station;
+  const double c = std::hypot(cn, ce);
+  if (!k.approach || !path_.goal_in_sight || c < k.min_speed_mps) return false;
+  const double e = std::hypot(path_.goal_north_m - nav_.north_m, path_.goal_east_m - nav_.east_m);
+  const double r_max = p_.heading.turn_rate_max_radps;
+  const double turn =
+      std::abs(std::remainder(std::atan2(-ce, -cn) - nav_.psi_rad, 2.0 * std::numbers::pi));
+  const double reach =
+      c * (turn / r_max + k.approach_lag_s) +
+      k.min_speed_mps / r_max * std::sin(std::min(turn, std::numbers::pi / 2));
+  return e <= reach;
 }
 
 void Autopilot::station_keep(AutopilotOutput& out, double cn, double ce, double dt) {

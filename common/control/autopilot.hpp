@@ -26,6 +26,16 @@
 // the law is a pure pursuit of the goal, which settles into a circle of radius about
 // u_min / r_max around it (a loiter). Where |w| is below min_command_mps the last heading is
 // kept. Stale paths or navigation leave it for SAFE_HOLD / SAFE_STOP as from TRACKING.
+//
+// The approach: a vehicle that reaches the goal on a course away from the current must then
+// turn into it, and the current carries it off while it turns (0.5 m/s for the 36 s of a
+// reversal at 5 deg/s: 18 m). So, tracking a path that is one free leg to the goal, the
+// autopilot flies the same law from the distance
+//   D = c (|psi_into - psi| / r_max + t_lag) + (u / r_max) sin(min(|psi_into - psi|, 90 deg))
+// (what the current carries it while it turns, and how far forward the turn itself reaches)
+// and arrives pointing into the current. Against the current D is the lag's share only, and
+// in water slower than u_min (nothing to point into) there is no approach. Its mode stays
+// TRACKING until the planner says the goal is reached.
 
 #include <cstdint>
 #include <string>
@@ -46,6 +56,7 @@ struct PathInput {
   double speed_mps = 0.0;                        // u_d: speed through water
   double source_stamp_s = 0.0;                   // the sonar ping behind the path (sim time)
   double goal_north_m = 0.0, goal_east_m = 0.0;  // q_goal, world NED (station keeping)
+  bool goal_in_sight = false;  // the path is one free leg to the goal (the approach may start)
 };
 
 // What navigation said (from VehicleState).
@@ -69,6 +80,9 @@ struct StationKeepingParams {
   double min_speed_mps = 0.3;         // u_min [m/s]: the rudder keeps authority
   double max_speed_mps = 1.5;         // u_max [m/s]
   double min_command_mps = 0.02;      // |w| below this keeps the last heading [m/s]
+  bool approach = true;               // start the law before the goal (see the top of the file)
+  double approach_lag_s = 8.0;        // t_lag [s]: the heading loop's lag and the slowing (4 s
+                                      // left a quartering 0.5 m/s current at 5.19 m)
 
   template <class V>
   void describe(V& v) {
@@ -83,6 +97,11 @@ struct StationKeepingParams {
     v.number("max_speed_mps", max_speed_mps, 0.1, 2.5, "largest speed through water [m/s]");
     v.number("min_command_mps", min_command_mps, 0.0, 1.0,
              "a water velocity command below this keeps the last heading [m/s]");
+    v.flag("approach", approach,
+           "with the goal in sight, start the law as far before the goal as the current "
+           "carries the vehicle while it turns into it (false: at the goal)");
+    v.number("approach_lag_s", approach_lag_s, 0.0, 60.0,
+             "the heading loop's lag the approach allows for [s]");
   }
 };
 
@@ -139,6 +158,8 @@ class Autopilot {
  private:
   bool path_fresh(double now) const;
   void enter(Mode m, double now);
+  // TRACKING with the goal in sight, close enough to start the station-keeping law.
+  bool approaching(double cn, double ce) const;
   // STATION_KEEPING's law, with the current (cn, ce) eq. 7 would use.
   void station_keep(AutopilotOutput& out, double cn, double ce, double dt);
 

@@ -22,6 +22,8 @@ station:
   min_speed_mps: 0.3  # least speed through water, so the rudder keeps authority; in still water the vehicle circles the goal at this speed, radius about min_speed / turn_rate_max [m/s]; a number in [0.1, 2.5]
   max_speed_mps: 1.5  # largest speed through water [m/s]; a number in [0.1, 2.5]
   min_command_mps: 0.02  # a water velocity command below this keeps the last heading [m/s]; a number in [0, 1]
+  approach: true  # with the goal in sight, start the law as far before the goal as the current carries the vehicle while it turns into it (false: at the goal); true or false
+  approach_lag_s: 8  # the heading loop's lag the approach allows for [s]; a number in [0, 60]
 # heading controller
 heading:
   kp: 1.2  # proportional gain at nominal speed [rad rudder / rad]; a number in [0, 20]

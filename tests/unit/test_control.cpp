@@ -435,6 +435,75 @@ TEST(StationKeeping, StillWaterLoitersAroundTheGoal) {
   EXPECT_LT(h.settled_m, 11.0);  // a pursuit loop around the goal, wider than 5 m
 }
 
+// The approach (autopilot.hpp): the vehicle flies to the goal from 80 m south at 1.5 m/s,
+// as the planner would send it (a free leg to the goal, course toward it at 15 Hz), until it
+// is within the 5 m tolerance; then the planner says the goal is reached and the vehicle
+// holds it 600 s. What counts is the largest true distance from the goal once reached.
+struct Approach {
+  double held_max_m = 0;  // after the goal was first reached
+  double reached_s = -1;  // when
+};
+
+Approach approach_and_hold(const HoldCase& c, bool approach) {
+  AutopilotParams p;
+  p.station.approach = approach;
+  const double cv = std::hypot(c.current_north_mps, c.current_east_mps);
+  p.current = {cv, std::atan2(c.current_east_mps, c.current_north_mps)};
+  Loop loop(p, {c.current_north_mps, c.current_east_mps});
+  vehicle::VehicleState s;
+  s.x_m = -80.0;
+  s.u_mps = 1.5;
+  s.thrust_n = 1.62 * 1.5 * 1.5;
+  loop.model.set_state(s);
+  Approach a;
+  double next_path = 0;
+  const int n = static_cast<int>(std::lround(900.0 / kPlantDt));
+  for (int i = 0; i < n; ++i) {
+    const auto& st = loop.model.state();
+    const double d = std::hypot(st.x_m, st.y_m);
+    if (a.reached_s < 0 && d <= 5.0) a.reached_s = loop.t;
+    if (a.reached_s >= 0) a.held_max_m = std::max(a.held_max_m, d);
+    if (loop.t >= next_path - 1e-9) {
+      PathInput path{PathKind::kFollow, std::atan2(-st.y_m, -st.x_m), 1.5, loop.t, 0.0, 0.0};
+      if (a.reached_s >= 0) path.kind = PathKind::kGoalReached;
+      path.goal_in_sight = true;
+      loop.ap.on_path(path, loop.t);
+      next_path += 1.0 / 15.0;
+    }
+    if (i % kSub == 0) {
+      loop.ap.on_nav(loop.nav(), loop.t);
+      loop.last = loop.ap.update(loop.t);
+    }
+    loop.model.step(kPlantDt, loop.last.thrust_n, loop.last.rudder_rad, loop.current);
+    loop.t += kPlantDt;
+  }
+  return a;
+}
+
+// Under 0.5 m/s from any side the vehicle stays within the 5 m tolerance for the 600 s
+// (without the approach: 5.67 m across, 26.5 m along, 14.7 m quartering). The price is the
+// arrival: downstream it must turn into the current early and drift onto the goal at
+// c - u_min, about two minutes later. Not asserted, and printed: a weak current (0.3 m/s,
+// no faster than u_min: nothing to hold against) and still water, where the law loiters
+// around the goal wider than the tolerance.
+TEST(StationKeeping, TheApproachArrivesIntoTheCurrentAndStaysWithinTheGoalTolerance) {
+  const struct {
+    const char* name;
+    HoldCase c;
+    bool held;  // asserted to stay within the tolerance
+  } cases[] = {{"against", {-0.5, 0.0}, true},     {"across", {0.0, 0.5}, true},
+               {"along", {0.5, 0.0}, true},        {"quartering", {0.35, 0.35}, true},
+               {"across, 0.3", {0.0, 0.3}, false}, {"still", {0.0, 0.0}, false}};
+  for (const auto& k : cases) {
+    const Approach before = approach_and_hold(k.c, false);
+    const Approach after = approach_and_hold(k.c, true);
+    std::printf("[ measure ] %-12s reached at %.0f s -> %.0f s; held within %.2f m -> %.2f m\n",
+                k.name, before.reached_s, after.reached_s, before.held_max_m, after.held_max_m);
+    ASSERT_GE(after.reached_s, 0.0) << k.name;
+    if (k.held) EXPECT_LE(after.held_max_m, 5.05) << k.name;
+  }
+}
+
 // Stale paths in station keeping still hold, then stop, as in tracking; fresh ones return.
 TEST(StationKeeping, StalePathsStillGoToSafeHoldThenSafeStop) {
   AutopilotParams p;
