@@ -936,15 +936,14 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
 }
 
 // Harsher water (issue 22): every mission of two families flown at sonar noise x1 and x4
-// and navigation noise 0 and 0.5 m. Budget: 0 collisions, and every true track keeps d_c
-// less the stated tolerance (1 m, plus 2 sigma of the navigation noise). 1 m of navigation
-// noise is not in it: there the bay of walls seed 2 collides at x4 (0.80 m), a known failure
-// of issue 22 (docs/results-harsh-water.md), not a budget this test may loosen.
+// and navigation noise 0 and 1 m (the sweep's harshest). Budget: 0 collisions, and every
+// true track keeps d_c less the stated tolerance (1 m, plus 2 sigma of the navigation noise).
+// Before 57c8dc9 the bay of walls seed 2 collided here at x4 and 1 m (0.80 m).
 TEST(Sim, NoiseSweepOverRandomFieldsAndWallsAndBaysKeepsTheClearance) {
   for (const char* family : {"random", "walls"}) {
     const std::string dir = temp_dir(std::string("sweep-") + family);
     const auto r = run({bin("taut"), "sim", "--batch", "3", "--family", family, "--noise", "1,4",
-                        "--nav-noise", "0,0.5", "--jobs", "2", "--out", dir},
+                        "--nav-noise", "0,1", "--jobs", "2", "--out", dir},
                        600);
     std::printf("%s", r.out.c_str());
     EXPECT_EQ(r.code, 0) << family << ": " << r.out << r.err;
@@ -963,7 +962,7 @@ TEST(Sim, NoiseSweepOverRandomFieldsAndWallsAndBaysKeepsTheClearance) {
       EXPECT_GE(std::stod(f[10]), std::stod(f[11])) << family << ": " << line;
       EXPECT_DOUBLE_EQ(std::stod(f[11]), 10.0 - 1.0 - 2.0 * std::stod(f[1])) << line;
     }
-    const std::map<std::string, int> expected{{"1/0", 3}, {"1/0.5", 3}, {"4/0", 3}, {"4/0.5", 3}};
+    const std::map<std::string, int> expected{{"1/0", 3}, {"1/1", 3}, {"4/0", 3}, {"4/1", 3}};
     EXPECT_EQ(flights, expected) << family;
     EXPECT_NE(r.out.find("by level"), std::string::npos) << r.out;
     fs::remove_all(dir);
