@@ -220,6 +220,43 @@ TEST(Planner, Fig4TieTakesTheRightHandPathAndKeepsItWithHysteresis) {
   EXPECT_EQ(planner.plan(pr).side, Side::kLeft);
 }
 
+// The hysteresis covers changes of the map, not only ties and the vehicle's motion: a block
+// across the track whose modelled outline gains a 3 m bump on one side, then on the other,
+// map after map (a wall's fragments merging and splitting). A fresh planner's best side
+// flips with every map; the planner that remembers its side keeps it.
+TEST(Planner, TheRouteDoesNotFlipWithAMapThatWavers) {
+  const auto block = geometry::make_polygon({{90, -20}, {110, -20}, {110, 20}, {90, 20}});
+  const auto bump = [](double sign) {
+    return geometry::make_polygon(
+        {{96, sign * 19}, {104, sign * 19}, {104, sign * 23}, {96, sign * 23}});
+  };
+  Planner kept;
+  int fresh_flips = 0, kept_flips = 0;
+  Side fresh_last = Side::kStraight, kept_last = Side::kStraight;
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    geometry::MultiPolygon shape;
+    bg::union_(block, bump(cycle % 2 == 0 ? 1.0 : -1.0), shape);
+    Problem pr;
+    pr.start = {0, 0};
+    pr.goal = {200, 0};
+    pr.cb = geometry::grow(shape.front(), 5.0);
+    const Plan f = Planner().plan(pr), k = kept.plan(pr);
+    ASSERT_EQ(k.status, Status::kOk);
+    const Search other = astar(pr, f.side == Side::kRight ? Side::kLeft : Side::kRight);
+    ASSERT_LT(other.cost_s, f.cost_s * 1.05) << "the two sides are within the hysteresis";
+    fresh_flips += cycle > 0 && f.side != fresh_last;
+    kept_flips += cycle > 0 && k.side != kept_last;
+    fresh_last = f.side;
+    kept_last = k.side;
+  }
+  std::printf(
+      "[ measure ] wavering map, 20 cycles: a fresh planner changed side %d times, the "
+      "planner %d\n",
+      fresh_flips, kept_flips);
+  EXPECT_GE(fresh_flips, 19);
+  EXPECT_EQ(kept_flips, 0);
+}
+
 TEST(Planner, Fig6ArrangementsGiveDifferentPaths) {
   const auto a = load("fig6a"), b = load("fig6b");
   auto plan_of = [](const scenario::Scenario& s) {
