@@ -193,9 +193,8 @@ bool Autopilot::approaching(double cn, double ce) const {
   const double r_max = p_.heading.turn_rate_max_radps;
   const double turn =
       std::abs(std::remainder(std::atan2(-ce, -cn) - nav_.psi_rad, 2.0 * std::numbers::pi));
-  const double reach =
-      c * (turn / r_max + k.approach_lag_s) +
-      k.min_speed_mps / r_max * std::sin(std::min(turn, std::numbers::pi / 2));
+  const double reach = c * (turn / r_max + k.approach_lag_s) +
+                       k.min_speed_mps / r_max * std::sin(std::min(turn, std::numbers::pi / 2));
   return e <= reach;
 }
 
