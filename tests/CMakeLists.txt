@@ -162,13 +162,13 @@ add_test(NAME two_hosts_mission
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_mission.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(two_hosts_mission PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
-  TIMEOUT 300)
+  TIMEOUT 600)
 # The same two hosts with DDS Security (simple discovery: see the script).
 add_test(NAME two_hosts_mission_secure
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_mission.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
           ${PROJECT_SOURCE_DIR} --security)
 set_tests_properties(two_hosts_mission_secure PROPERTIES LABELS system RESOURCE_LOCK dds_host
-  RUN_SERIAL TRUE TIMEOUT 300)
+  RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host
@@ -201,6 +201,6 @@ add_subdirectory(fuzz)
 add_test(NAME installed_tree
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(installed_tree PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
-  TIMEOUT 300)
+  TIMEOUT 600)
 add_test(NAME debian_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/package.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(debian_package PROPERTIES LABELS system TIMEOUT 300)

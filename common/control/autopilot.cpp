@@ -156,8 +156,19 @@ AutopilotOutput Autopilot::update(double now) {
     return out;  // propeller off, rudder neutral
   }
 
-  if (mode_ == Mode::kStationKeeping || (mode_ == Mode::kTracking && approaching(cn, ce))) {
+  // The approach, once begun, lasts while the path stays one known leg to the goal: the
+  // distance shrinks as the vehicle turns into the current, and a check on every update
+  // would hand it back to the path's course and speed half way round.
+  if (mode_ != Mode::kTracking || !path_.goal_in_sight) {
+    approach_ = false;
+  } else if (!approach_) {
+    approach_ = approaching(cn, ce);
+  }
+  if (mode_ == Mode::kStationKeeping || approach_) {
     station_keep(out, cn, ce, dt);
+    // SAFE_HOLD from an approach holds the path's course (a leg known to be free), not the
+    // heading into the current, which may point across it.
+    if (approach_) hold_course_rad_ = path_.course_rad;
     return out;
   }
 

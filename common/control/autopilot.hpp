@@ -31,8 +31,9 @@
 // turn into it, and the current carries it off while it turns (0.5 m/s for the 36 s of a
 // reversal at 5 deg/s: 18 m). So, tracking a path that is one free leg to the goal, the
 // autopilot flies the same law from the distance
-//   D = c (|psi_into - psi| / r_max + t_lag) + (u / r_max) sin(min(|psi_into - psi|, 90 deg))
-// (what the current carries it while it turns, and how far forward the turn itself reaches)
+//   D = c (|psi_into - psi| / r_max + t_lag) + (u_min / r_max) sin(min(|psi_into - psi|, 90 deg))
+// (what the current carries it while it turns, and how far forward the turn itself reaches),
+// and stays under it while the path remains that one leg
 // and arrives pointing into the current. Against the current D is the lag's share only, and
 // in water slower than u_min (nothing to point into) there is no approach. Its mode stays
 // TRACKING until the planner says the goal is reached.
@@ -56,7 +57,8 @@ struct PathInput {
   double speed_mps = 0.0;                        // u_d: speed through water
   double source_stamp_s = 0.0;                   // the sonar ping behind the path (sim time)
   double goal_north_m = 0.0, goal_east_m = 0.0;  // q_goal, world NED (station keeping)
-  bool goal_in_sight = false;  // the path is one free leg to the goal (the approach may start)
+  bool goal_in_sight = false;  // the path is one known, free leg to the goal (the approach may
+                               // start)
 };
 
 // What navigation said (from VehicleState).
@@ -182,6 +184,7 @@ class Autopilot {
   double hold_course_rad_ = 0.0;
   bool tracked_once_ = false;
   double station_heading_rad_ = 0.0;  // the last station-keeping heading command
+  bool approach_ = false;             // TRACKING under the station-keeping law
 };
 
 }  // namespace taut::control

@@ -194,11 +194,11 @@ bool Modeller::seen_through(const SonarScan& scan, const Pose& pose, const Point
   // one sigma. (Two sigma kept the scatter of a wall's echoes, which reaches two sigma in
   // front of it, from ever being seen through: the wall grew by its error band, and a
   // channel 3 d_c wide closed in C-space under 1 m of navigation noise.)
-  const double sigma2 = p_.position_sigma_m;
+  const double reach_m = p_.position_sigma_m;
   const double spacing = scan.fov_rad / nb;
   const int w =
-      1 + (sigma2 > 0.0 ? static_cast<int>(std::ceil(std::atan2(sigma2, r) / spacing)) : 0);
-  const double beyond = r + p_.cell_m + sigma2;
+      1 + (reach_m > 0.0 ? static_cast<int>(std::ceil(std::atan2(reach_m, r) / spacing)) : 0);
+  const double beyond = r + p_.cell_m + reach_m;
   for (int k = std::max(0, b - w); k <= std::min(nb - 1, b + w); ++k) {
     if (!(shadow_[static_cast<std::size_t>(k)] > beyond)) return false;
   }

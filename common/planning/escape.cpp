@@ -39,24 +39,37 @@ Exit find_exit(const FreeSpace& space, const Problem& pr, const PlannerParams& p
     return out;
   }
   // A way out never crosses what CB was grown from (a thin wall's far side can be the
-  // nearest free water, when its C-obstacle is merged with another's).
+  // nearest free water, when its C-obstacle is merged with another's). An obstacle the
+  // vehicle's estimate is already in or on does not count: every leg would meet it.
+  std::vector<const geometry::Polygon*> around;
+  for (const auto& o : pr.obstacles) {
+    if (!bg::intersects(pr.start, o)) around.push_back(&o);
+  }
   const auto crosses = [&](const Point& to) {
     const geometry::Segment leg(pr.start, to);
-    for (const auto& o : pr.obstacles) {
-      if (bg::intersects(leg, o)) return true;
+    for (const auto* o : around) {
+      if (bg::intersects(leg, *o)) return true;
     }
     return false;
   };
-  for (std::size_t i = 0; i < exits.size() && i < 64; ++i) {
-    if (space.strictly_inside(exits[i].at) || crosses(exits[i].at)) continue;
+  const auto leg_to = [&](const Point& to) {
     out.kind = Exit::Kind::kLeg;
     out.leg.start = pr.start;
-    out.leg.end = exits[i].at;
+    out.leg.end = to;
     out.leg.length_m = bg::distance(out.leg.start, out.leg.end);
     out.leg.travel_time_s = edge_time(pr, out.leg.start, out.leg.end);
-    out.from = exits[i].at;
+    out.from = to;
     return out;
+  };
+  const Candidate* nearest = nullptr;  // the nearest way out, crossing or not
+  for (std::size_t i = 0; i < exits.size() && i < 64; ++i) {
+    if (space.strictly_inside(exits[i].at)) continue;
+    if (!nearest) nearest = &exits[i];
+    if (!crosses(exits[i].at)) return leg_to(exits[i].at);
   }
+  // Every way out nearby crosses an obstacle: the nearest, as without the obstacles, rather
+  // than none.
+  if (nearest) return leg_to(nearest->at);
   out.kind = Exit::Kind::kTrapped;
   return out;
 }

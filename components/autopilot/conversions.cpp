@@ -25,7 +25,8 @@ control::PathInput from_msg(const msg::PlannedPath& p) {
   in.source_stamp_s = p.header().source_stamp_s();
   in.goal_north_m = p.goal_m().x();
   in.goal_east_m = p.goal_m().y();
-  in.goal_in_sight = p.status() == msg::PATH_OK && p.segments().size() == 1;
+  in.goal_in_sight =
+      p.status() == msg::PATH_OK && p.segments().size() == 1 && !p.segments()[0].in_unknown();
   return in;
 }
 

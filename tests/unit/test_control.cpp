@@ -442,6 +442,7 @@ TEST(StationKeeping, StillWaterLoitersAroundTheGoal) {
 struct Approach {
   double held_max_m = 0;  // after the goal was first reached
   double reached_s = -1;  // when
+  int resumed = 0;        // times the path's speed came back after the law took over
 };
 
 Approach approach_and_hold(const HoldCase& c, bool approach) {
@@ -472,7 +473,9 @@ Approach approach_and_hold(const HoldCase& c, bool approach) {
     }
     if (i % kSub == 0) {
       loop.ap.on_nav(loop.nav(), loop.t);
+      const double before = loop.last.speed_ref_mps;
       loop.last = loop.ap.update(loop.t);
+      a.resumed += a.reached_s < 0 && before > 0 && before < 1.49 && loop.last.speed_ref_mps > 1.49;
     }
     loop.model.step(kPlantDt, loop.last.thrust_n, loop.last.rudder_rad, loop.current);
     loop.t += kPlantDt;
@@ -481,11 +484,12 @@ Approach approach_and_hold(const HoldCase& c, bool approach) {
 }
 
 // Under 0.5 m/s from any side the vehicle stays within the 5 m tolerance for the 600 s
-// (without the approach: 5.67 m across, 26.5 m along, 14.7 m quartering). The price is the
-// arrival: downstream it must turn into the current early and drift onto the goal at
-// c - u_min, about two minutes later. Not asserted, and printed: a weak current (0.3 m/s,
-// no faster than u_min: nothing to hold against) and still water, where the law loiters
-// around the goal wider than the tolerance.
+// (without the approach: 5.67 m across, 26.5 m along, 14.7 m quartering); the bound is 5.05 m
+// because the vehicle is 5.0 m off when it enters the circle. The price is the arrival:
+// downstream it must turn into the current early and drift onto the goal at c - u_min,
+// about two minutes later. Not asserted, and printed: a weak current (0.3 m/s, slower than
+// u_min + v_max, so the law cannot point into it and make good v_max against it) and still
+// water, where the law loiters around the goal wider than the tolerance.
 TEST(StationKeeping, TheApproachArrivesIntoTheCurrentAndStaysWithinTheGoalTolerance) {
   const struct {
     const char* name;
@@ -500,7 +504,10 @@ TEST(StationKeeping, TheApproachArrivesIntoTheCurrentAndStaysWithinTheGoalTolera
     std::printf("[ measure ] %-12s reached at %.0f s -> %.0f s; held within %.2f m -> %.2f m\n",
                 k.name, before.reached_s, after.reached_s, before.held_max_m, after.held_max_m);
     ASSERT_GE(after.reached_s, 0.0) << k.name;
-    if (k.held) EXPECT_LE(after.held_max_m, 5.05) << k.name;
+    EXPECT_EQ(after.resumed, 0) << k.name << ": the approach began, then gave way to the path";
+    if (k.held) {
+      EXPECT_LE(after.held_max_m, 5.05) << k.name;
+    }
   }
 }
 

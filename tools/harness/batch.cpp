@@ -150,6 +150,7 @@ double optimal_time(const scenario::Mission& m) {
   pr.start = m.scenario.start;
   pr.goal = m.scenario.goal;
   pr.cb = geometry::grow(m.scenario.obstacle_union(), m.params.clearance_m);
+  pr.obstacles = m.scenario.obstacle_union();
   pr.c_u_mps = m.params.speed_mps;
   pr.c_v_mps = m.params.current.speed_mps;
   pr.psi_c_rad = m.params.current.direction_deg * kDeg;

@@ -100,6 +100,7 @@ int plan(const std::vector<std::string>& args) {
   pr.psi_c_rad = dir * std::numbers::pi / 180.0;
   const auto t0 = std::chrono::steady_clock::now();
   pr.cb = clearance > 0 ? geometry::grow(sc.obstacle_union(), clearance) : sc.obstacle_union();
+  pr.obstacles = sc.obstacle_union();
   const auto t1 = std::chrono::steady_clock::now();
   planning::Planner planner;
   const planning::Plan p = planner.plan(pr);
