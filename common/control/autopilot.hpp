@@ -33,10 +33,9 @@
 // autopilot flies the same law from the distance
 //   D = c (|psi_into - psi| / r_max + t_lag) + (u_min / r_max) sin(min(|psi_into - psi|, 90 deg))
 // (what the current carries it while it turns, and how far forward the turn itself reaches),
-// and stays under it while the path remains that one leg
-// and arrives pointing into the current. Against the current D is the lag's share only, and
-// in water slower than u_min (nothing to point into) there is no approach. Its mode stays
-// TRACKING until the planner says the goal is reached.
+// stays under it while the path remains that one leg, and arrives pointing into the current.
+// Against the current D is the lag's share only, and in water slower than u_min (nothing to point
+// into) there is no approach. Its mode stays TRACKING until the planner says the goal is reached.
 
 #include <cstdint>
 #include <string>
@@ -160,7 +159,8 @@ class Autopilot {
  private:
   bool path_fresh(double now) const;
   void enter(Mode m, double now);
-  // TRACKING with the goal in sight, close enough to start the station-keeping law.
+  // Close enough to the goal in sight to start the station-keeping law (update() checks
+  // TRACKING and the goal in sight).
   bool approaching(double cn, double ce) const;
   // STATION_KEEPING's law, with the current (cn, ce) eq. 7 would use.
   void station_keep(AutopilotOutput& out, double cn, double ce, double dt);

@@ -287,7 +287,7 @@ void Modeller::detect(const SonarScan& s, const Pose& pose) {
   }
 }
 
-Modeller::Evidence Modeller::evidence_at(const SonarScan& scan, double r, double cells) const {
+double Modeller::false_alarm(const SonarScan& scan, double r, double cells) const {
   // The cell spans c / dr range bins and, at range r, c / (r dtheta) beams (at least one of
   // each); a false alarm in any of them is a false hit of the cell. A hit spread over `cells`
   // cells (the position error) is a false hit of each of them when a false alarm falls in
@@ -296,12 +296,16 @@ Modeller::Evidence Modeller::evidence_at(const SonarScan& scan, double r, double
   const double c = p_.cell_m;
   const double bins = std::max(1.0, c / scan.range_resolution_m);
   const double beams = std::max(1.0, c / (std::max(r, c) * scan.fov_rad / scan.beams));
-  const double log_clear = std::log1p(-false_alarm_bin_);
-  const double p_fa = -std::expm1(bins * beams * log_clear);
-  const double p_fa_hit = -std::expm1(bins * beams * cells * log_clear);
+  return -std::expm1(bins * beams * cells * std::log1p(-false_alarm_bin_));
+}
+
+double Modeller::hit_evidence(const SonarScan& scan, double r, double cells) const {
+  return std::clamp(std::log(p_.detection_probability / false_alarm(scan, r, cells)), 0.0, 1.0);
+}
+
+double Modeller::miss_evidence(const SonarScan& scan, double r) const {
   const double p_d = p_.detection_probability;
-  return {std::clamp(std::log(p_d / p_fa_hit), 0.0, 1.0),
-          std::min(0.0, std::log((1.0 - p_d) / (1.0 - p_fa)))};
+  return std::min(0.0, std::log((1.0 - p_d) / (1.0 - false_alarm(scan, r, 1.0))));
 }
 
 UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) {
@@ -375,7 +379,7 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
   std::vector<std::int64_t> hit;  // the cells the echoes fell in
   for (const auto& [d, range] : points) {
     if (near_known(d)) continue;
-    const double l = evidence_at(scan, range, spread_cells).hit;
+    const double l = hit_evidence(scan, range, spread_cells);
     const std::int64_t centre = cell_of(d);
     hit.push_back(centre);
     for (int ddx = -spread; ddx <= spread; ++ddx) {
@@ -445,7 +449,7 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) 
         if (!seen_through(scan, pose, centre, scan.range_max_m - c)) continue;
         fade(cell);
         const double range = std::hypot(centre.x() - pose.x_m, centre.y() - pose.y_m);
-        cell.log_odds = std::max(cell.log_odds + evidence_at(scan, range, 1.0).miss, -top);
+        cell.log_odds = std::max(cell.log_odds + miss_evidence(scan, range), -top);
         going(k, cell);
       }
     }

@@ -195,10 +195,11 @@ class Modeller {
   std::vector<geometry::Box> known_boxes_;  // grown by one cell
   std::vector<geometry::Point> detections_;
   // Log-odds of a hit and of a pass-through at range r, this frame's detector.
-  struct Evidence {
-    double hit, miss;
-  };
-  Evidence evidence_at(const SonarScan& scan, double r_m, double cells) const;
+  // The sensor model at range r_m: a cell's false-alarm probability in a frame (over `cells`
+  // cells for a spread hit), and the log-odds a hit and a pass-through add.
+  double false_alarm(const SonarScan& scan, double r_m, double cells) const;
+  double hit_evidence(const SonarScan& scan, double r_m, double cells) const;
+  double miss_evidence(const SonarScan& scan, double r_m) const;
   // Half the evidence of a confirmation: an echo there shadows its beam, and a cell there
   // links the obstacles it touches.
   double half_confirmed() const { return p_.confirm_log_odds / 2.0; }

@@ -1,9 +1,8 @@
 #pragma once
 // The planning problem and its answer (OMPL's habit: the problem apart from the algorithm).
 // q_init, q_goal, the C-obstacles CB (polygons, grown by d_c) and the obstacles they were
-// grown from, the known area, the current
-// (c_v toward psi_c) and the vehicle's speed through water c_u; the planner's parameters; the
-// plan it returns.
+// grown from, the known area, the current (c_v toward psi_c) and the vehicle's speed through
+// water c_u; the planner's parameters; the plan it returns.
 
 #include <cstdint>
 #include <limits>

@@ -4,16 +4,15 @@
 
 namespace taut::components {
 
-void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb,
-              geometry::MultiPolygon& obstacles, geometry::MultiPolygon& known) {
+void from_msg(const msg::ObstacleMap& m, planning::Problem& pr) {
   // The C-obstacles arrive united (ObstacleMap's contract, the modeller's output): taken
   // as they are, not united again on every map.
-  cb.clear();
-  for (const auto& c : m.c_obstacles()) cb.push_back(from_msg(c.shape()));
-  obstacles.clear();
-  for (const auto& o : m.obstacles()) obstacles.push_back(from_msg(o.shape()));
-  known.clear();
-  for (const auto& k : m.known_area()) known.push_back(from_msg(k));
+  pr.cb.clear();
+  for (const auto& c : m.c_obstacles()) pr.cb.push_back(from_msg(c.shape()));
+  pr.obstacles.clear();
+  for (const auto& o : m.obstacles()) pr.obstacles.push_back(from_msg(o.shape()));
+  pr.known_area.clear();
+  for (const auto& k : m.known_area()) pr.known_area.push_back(from_msg(k));
 }
 
 std::string invalid_shapes(const msg::ObstacleMap& m) {

@@ -6,10 +6,9 @@
 #include "taut/msg/planned_path.h"
 
 namespace taut::components {
-// CB (the C-obstacles, already united by the modeller), the obstacles it was grown from and
-// the known area of a map.
-void from_msg(const msg::ObstacleMap& m, geometry::MultiPolygon& cb,
-              geometry::MultiPolygon& obstacles, geometry::MultiPolygon& known);
+// A map's part of the planning problem: CB (the C-obstacles, already united by the modeller),
+// the obstacles it was grown from and the known area.
+void from_msg(const msg::ObstacleMap& m, planning::Problem& pr);
 // The first of a map's C-obstacles that is not a valid polygon (fewer than 3 points, a ring
 // that crosses itself like a bow tie, ...), named, or empty. taut-planner counts and reports
 // such maps in Health.

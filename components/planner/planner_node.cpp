@@ -65,7 +65,7 @@ void PlannerNode::on_goal(const msg::MissionGoal& g) {
 void PlannerNode::on_map(const msg::ObstacleMap& m) {
   map_ = m;
   fresh_map_ = true;
-  from_msg(m, cb_, obstacles_, known_);
+  from_msg(m, problem_);
 }
 
 std::string PlannerNode::reached_reason(double nav_distance_m) const {
@@ -126,12 +126,9 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
     out.desired_speed_mps(0.0);
     ctx.set_mode("GOAL_REACHED");
   } else {
-    planning::Problem pr;
+    planning::Problem& pr = problem_;
     pr.start = {state_->nav().x_m(), state_->nav().y_m()};
     pr.goal = {goal_->goal_m().x(), goal_->goal_m().y()};
-    pr.cb = cb_;
-    pr.obstacles = obstacles_;
-    pr.known_area = known_;
     pr.c_u_mps = goal_->desired_speed_mps();
     if (goal_->use_current_estimate()) {
       pr.c_v_mps = std::hypot(state_->current_mps().x(), state_->current_mps().y());

@@ -98,7 +98,9 @@ class PlannerNode {
   std::optional<msg::VehicleState> state_;
   std::optional<msg::ObstacleMap> map_;
   bool fresh_map_ = false;  // a map came since the last step
-  geometry::MultiPolygon cb_, obstacles_, known_;
+  // The problem planned every cycle. Its map part is set when a map comes, not copied each
+  // cycle; the vehicle's position, the goal and the current are set on each.
+  planning::Problem problem_;
   std::string config_rate() const;
   std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0;
   std::string remark1_note_;     // empty while d_c > 2 R_min (Remark 1) holds
