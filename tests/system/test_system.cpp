@@ -938,7 +938,7 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
 // Harsher water (issue 22): every mission of two families flown at sonar noise x1 and x4
 // and navigation noise 0 and 1 m (the sweep's harshest). Budget: 0 collisions, and every
 // true track keeps d_c less the stated tolerance (1 m, plus 2 sigma of the navigation noise).
-// Before 57c8dc9 the bay of walls seed 2 collided here at x4 and 1 m (0.80 m).
+// Before 240d9c9 the bay of walls seed 2 collided here at x4 and 1 m (0.80 m).
 TEST(Sim, NoiseSweepOverRandomFieldsAndWallsAndBaysKeepsTheClearance) {
   for (const char* family : {"random", "walls"}) {
     const std::string dir = temp_dir(std::string("sweep-") + family);
