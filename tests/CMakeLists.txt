@@ -41,6 +41,7 @@ add_executable(taut_unit_tests
   unit/test_evidence_grid.cpp
   unit/test_turns.cpp
   unit/test_planning.cpp
+  unit/test_clearance_property.cpp
   unit/test_nodes.cpp
   unit/test_vehicle_checkpoint.cpp
   unit/test_harness.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -184,9 +185,9 @@ MultiPolygon unite_all(std::vector<MultiPolygon> parts) {
   return std::move(parts.front());
 }
 
-// Union of shapes of which most are apart: groups of overlapping boxes (an R-tree and
-// union-find) united one group at a time, the rest passed through.
-MultiPolygon unite_overlapping(std::vector<MultiPolygon> parts) {
+// Groups of shapes whose boxes overlap, directly or through others (an R-tree and
+// union-find): the indices of each group.
+std::vector<std::vector<std::size_t>> overlapping_groups(const std::vector<MultiPolygon>& parts) {
   const std::size_t n = parts.size();
   using Entry = std::pair<Box, std::size_t>;
   std::vector<Entry> boxes;
@@ -208,22 +209,18 @@ MultiPolygon unite_overlapping(std::vector<MultiPolygon> parts) {
     tree.query(bgi::intersects(boxes[i].first), std::back_inserter(near));
     for (const auto& [b, j] : near) parent[find(i)] = find(j);
   }
-  std::vector<std::vector<MultiPolygon>> groups(n);
-  for (std::size_t i = 0; i < n; ++i) groups[find(i)].push_back(std::move(parts[i]));
-  MultiPolygon out;
-  for (auto& g : groups) {
-    if (g.empty()) continue;
-    MultiPolygon u = g.size() == 1 ? std::move(g.front()) : unite_all(std::move(g));
-    out.insert(out.end(), std::make_move_iterator(u.begin()), std::make_move_iterator(u.end()));
-  }
+  std::vector<std::vector<std::size_t>> by_root(n), out;
+  for (std::size_t i = 0; i < n; ++i) by_root[find(i)].push_back(i);
+  for (auto& g : by_root)
+    if (!g.empty()) out.push_back(std::move(g));
   return out;
 }
 
-// Any polygon: itself, united with one convex piece per edge of every ring, the hull of the
-// circumscribed discs at its two ends. Each disc has tangents along both its edges, both
+// Any polygon's growth in pieces: itself, and one convex piece per edge of every ring, the hull
+// of the circumscribed discs at its two ends. Each disc has tangents along both its edges, both
 // ways, so a piece's two long sides lie exactly d from its edge; every point within d of the
 // polygon lies in some piece, and no piece reaches beyond d / cos(step / 2).
-MultiPolygon grow_general(const Polygon& poly, double d, double step) {
+std::vector<MultiPolygon> general_pieces(const Polygon& poly, double d, double step) {
   std::vector<MultiPolygon> parts;
   parts.push_back(MultiPolygon{poly});
   auto add_ring = [&](const Ring& closed) {
@@ -250,7 +247,7 @@ MultiPolygon grow_general(const Polygon& poly, double d, double step) {
   };
   add_ring(poly.outer());
   for (const auto& h : poly.inners()) add_ring(h);
-  return unite_all(std::move(parts));
+  return parts;
 }
 
 // Drops repeated and collinear vertices: the joints where union output meets two pieces
@@ -285,11 +282,119 @@ double corner_tolerance(double d, int points_per_circle) {
   return d * (1.0 / std::cos(std::numbers::pi / std::max(8, points_per_circle)) - 1.0);
 }
 
+double growth_tolerance(double d) { return 1e-6 * std::max(1.0, d); }
+
+std::string cover_problem(const Polygon& shape, double d, const MultiPolygon& grown) {
+  const std::vector<Point> outer = open_ring(shape.outer());
+  if (outer.empty()) return "";
+  if (!bg::covered_by(outer.front(), grown)) return "the shape is not inside its growth";
+  Box near;
+  bg::envelope(shape, near);
+  bg::expand(near, Point(near.min_corner().x() - 2 * d, near.min_corner().y() - 2 * d));
+  bg::expand(near, Point(near.max_corner().x() + 2 * d, near.max_corner().y() + 2 * d));
+  const double floor_m = d - growth_tolerance(d);
+  auto ring_problem = [&](const Ring& r) -> std::string {
+    if (r.size() < 2 || bg::disjoint(r, near)) return "";
+    const Linestring ls(r.begin(), r.end());
+    const double at = bg::distance(shape, ls);
+    if (at >= floor_m) return "";
+    char b[160];
+    std::snprintf(b, sizeof b, "the grown boundary comes within %.9g m of the shape (d %.9g m)", at,
+                  d);
+    return b;
+  };
+  for (const auto& g : grown) {
+    if (std::string why = ring_problem(g.outer()); !why.empty()) return why;
+    for (const auto& h : g.inners())
+      if (std::string why = ring_problem(h); !why.empty()) return why;
+  }
+  return "";
+}
+
+namespace {
+
+void tidy_all(MultiPolygon& mp) {
+  for (auto& p : mp) {
+    tidy(p.outer());
+    for (auto& h : p.inners()) tidy(h);
+  }
+  bg::correct(mp);
+}
+
+MultiPolygon translated(const MultiPolygon& mp, double dx, double dy) {
+  MultiPolygon out = mp;
+  for (auto& p : out) {
+    auto move = [&](Ring& r) {
+      for (auto& q : r) q = Point(q.x() + dx, q.y() + dy);
+    };
+    move(p.outer());
+    for (auto& h : p.inners()) move(h);
+  }
+  return out;
+}
+
+// Boost's overlay (1.74, without rescaling) now and then drops a ring, cuts a notch or
+// returns a self-intersecting ring where pieces share edges or vertices (the repro maps of
+// issue 32; 5 % of tests/support/hostile_maps.hpp's maps). Each way of uniting is checked
+// against what it must hold; the next is tried when one fails. The ways differ in what
+// Boost's rounding meets: the order of the unions and the origin of the coordinates.
+constexpr int kWays = 5;
+MultiPolygon unite_way(std::vector<MultiPolygon> parts, int way) {
+  if (way == 0) return unite_all(std::move(parts));
+  if (way == 4) {  // one at a time, in the reverse order
+    MultiPolygon acc;
+    for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+      MultiPolygon u;
+      bg::union_(acc, *it, u);
+      acc = std::move(u);
+    }
+    return acc;
+  }
+  if (way == 3) {  // the balanced tree over the reverse order
+    std::reverse(parts.begin(), parts.end());
+    return unite_all(std::move(parts));
+  }
+  // About another origin: every coordinate rounded otherwise.
+  Box b;
+  bg::envelope(parts.front(), b);
+  const double w = std::max(1.0, b.max_corner().x() - b.min_corner().x());
+  const double ox = way == 1 ? std::round(b.min_corner().x()) : b.min_corner().x() - 0.37 * w;
+  const double oy = way == 1 ? std::round(b.min_corner().y()) : b.min_corner().y() - 0.61 * w;
+  for (auto& p : parts) p = translated(p, -ox, -oy);
+  return translated(unite_all(std::move(parts)), ox, oy);
+}
+
+}  // namespace
+
+MultiPolygon unite_grown(std::vector<MultiPolygon> parts, const std::vector<Clearance>& hold,
+                         GrowStats* stats) {
+  if (parts.empty()) return {};
+  if (parts.size() == 1 && hold.empty()) return std::move(parts.front());
+  for (int way = 0; way < kWays; ++way) {
+    MultiPolygon u = unite_way(parts, way);
+    tidy_all(u);
+    bool ok = validity_problem(u).empty();
+    for (std::size_t i = 0; ok && i < hold.size(); ++i)
+      ok = cover_problem(*hold[i].shape, hold[i].d, u).empty();
+    if (ok) {
+      if (stats && way > 0) ++stats->retried;
+      return u;
+    }
+  }
+  // No union passed: the parts as they are, each valid, overlapping where they meet. They
+  // hold everything they must; a planner treats overlapping C-obstacles as their union.
+  if (stats) ++stats->unmerged;
+  MultiPolygon out;
+  for (auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
 MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o) {
   if (shapes.empty()) return {};
   if (!(d > 0.0)) return shapes;
   const double step = kTwoPi / std::max(8, o.points_per_circle);
   std::vector<MultiPolygon> grown;
+  std::vector<Polygon> sources;
   for (Polygon p : shapes) {
     bg::correct(p);
     const std::vector<Point> outer = open_ring(p.outer());
@@ -297,15 +402,23 @@ MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o) {
     if (p.inners().empty() && convex_ccw(outer)) {
       grown.push_back(MultiPolygon{grow_convex(outer, d, step)});
     } else {
-      grown.push_back(grow_general(p, d, step));
+      grown.push_back(unite_grown(general_pieces(p, d, step), {Clearance{&p, d}}, o.stats));
     }
+    sources.push_back(std::move(p));
   }
-  MultiPolygon out = unite_overlapping(std::move(grown));
-  for (auto& p : out) {
-    tidy(p.outer());
-    for (auto& h : p.inners()) tidy(h);
+  MultiPolygon out;
+  for (const auto& g : overlapping_groups(grown)) {
+    std::vector<MultiPolygon> parts;
+    std::vector<Clearance> hold;
+    for (std::size_t i : g) {
+      parts.push_back(std::move(grown[i]));
+      hold.push_back({&sources[i], d});
+    }
+    MultiPolygon u =
+        g.size() == 1 ? std::move(parts.front()) : unite_grown(std::move(parts), hold, o.stats);
+    if (g.size() == 1) tidy_all(u);
+    out.insert(out.end(), std::make_move_iterator(u.begin()), std::make_move_iterator(u.end()));
   }
-  bg::correct(out);
   return out;
 }
 

@@ -53,8 +53,15 @@ bool first_crossing(const std::vector<std::array<double, 2>>& pts, Crossing& out
 std::string validity_problem(const Polygon& p);
 std::string validity_problem(const MultiPolygon& mp);
 
+// How often grow() and unite_grown() had to try another way of uniting (see unite_grown).
+struct GrowStats {
+  std::size_t retried = 0;   // a union failed its check; another way passed
+  std::size_t unmerged = 0;  // no way passed: the parts were kept apart, overlapping
+};
+
 struct GrowOptions {
   int points_per_circle = 16;  // corner arcs: at most 2 pi / this per vertex
+  GrowStats* stats = nullptr;  // counted into, when given
 };
 
 // Grows by d (the Minkowski sum with a disc of radius d: isotropic growth by d_c), united
@@ -63,12 +70,33 @@ struct GrowOptions {
 // sides tangent to the true arc, so every point of the boundary is within [d, d + tolerance]
 // of the shape and every point within d is covered. A door of width w between two faces
 // stays open exactly when w > 2 d. Convex shapes are built directly; others as the union of
-// the shape with one convex piece per edge. Valid output, outer rings counter-clockwise.
+// the shape with one convex piece per edge. Every union is checked (unite_grown). Valid
+// polygons, outer rings counter-clockwise; the shapes may overlap one another.
 MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o = {});
 MultiPolygon grow(const Polygon& shape, double d, const GrowOptions& o = {});
 // How far beyond d a corner vertex of grow() may lie: d (1 / cos(pi / points_per_circle) - 1),
 // 1.96 % of d at 16.
 double corner_tolerance(double d, int points_per_circle = GrowOptions{}.points_per_circle);
+
+// The check behind every union of grown shapes: empty when `grown` holds every point within d
+// of `shape` (the shape lies in it, and no boundary of it comes nearer the shape than
+// d - growth_tolerance(d)); otherwise what is wrong.
+std::string cover_problem(const Polygon& shape, double d, const MultiPolygon& grown);
+// The numerical tolerance of growth: 1 um per metre of d, at least 1 um.
+double growth_tolerance(double d);
+
+// What a union of grown shapes must hold: every point within d of `shape`.
+struct Clearance {
+  const Polygon* shape;
+  double d;
+};
+// The union of grown shapes, checked: valid, and holding every Clearance (cover_problem).
+// Boost's overlay (1.74, used without rescaling so that flat sides stay at exactly d) can drop
+// a ring or cut a notch where pieces share edges; a union that fails is tried again another
+// way (about a local origin, then one part at a time), and when none passes the parts are
+// returned as they are: each valid, overlapping where they meet, holding all they must.
+MultiPolygon unite_grown(std::vector<MultiPolygon> parts, const std::vector<Clearance>& hold,
+                         GrowStats* stats = nullptr);
 
 // Union of polygons (any overlap merges; result valid, outer rings counter-clockwise).
 MultiPolygon unite(const std::vector<Polygon>& shapes);

@@ -32,6 +32,7 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
     } else {
       g.shape = *o.shape;
       g.slack_m = o.slack_m;
+      go.stats = &stats_.growth;
       g.grown = geometry::grow(*o.shape, clearance_m_ + o.slack_m, go);
       bg::envelope(g.grown, g.box);
       g.fresh = true;
@@ -95,10 +96,16 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
       unions.emplace(std::move(ids), std::move(it->second));
       continue;
     }
-    geometry::MultiPolygon acc;
+    // Checked: every member's obstacle grown by its own d_c + slack is held by the union.
+    std::vector<geometry::MultiPolygon> parts;
+    std::vector<geometry::Clearance> hold;
     for (auto i : members) {
-      acc = acc.empty() ? order[i].second->grown : geometry::unite(acc, order[i].second->grown);
+      parts.push_back(order[i].second->grown);
+      hold.push_back({&order[i].second->shape, clearance_m_ + order[i].second->slack_m});
     }
+    geometry::MultiPolygon acc =
+        members.size() == 1 ? std::move(parts.front())
+                            : geometry::unite_grown(std::move(parts), hold, &stats_.growth);
     ++stats_.united;
     unions.emplace(std::move(ids), std::move(acc));
   }

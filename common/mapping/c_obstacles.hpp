@@ -36,6 +36,7 @@ class CObstacleBuilder {
 
   struct Stats {
     std::size_t regrown = 0, united = 0;  // in the last build
+    geometry::GrowStats growth;           // unions tried again or kept apart, in the last build
   };
   const Stats& stats() const { return stats_; }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "common/planning/clearance_guard.hpp"
 #include "common/planning/escape.hpp"
 #include "common/planning/search.hpp"
 #include "common/planning/shaping.hpp"
@@ -84,9 +85,77 @@ Graph rb_visibility_graph(const Problem& pr) {
 void Planner::reset() {
   last_side_ = Side::kStraight;
   wall_.reset();
+  last_valid_.reset();
 }
 
-Plan Planner::plan(const Problem& in) {
+namespace {
+bool moving(Status s) {
+  return s == Status::kOk || s == Status::kEscaping || s == Status::kWallFollowing;
+}
+
+// The rest of `old` from q: to the end of the segment nearest q, then on as before.
+Plan continued(const Plan& old, const Problem& pr) {
+  Plan p = old;
+  p.segments.clear();
+  std::size_t from = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < old.segments.size(); ++i) {
+    const double d =
+        bg::distance(pr.start, geometry::Segment(old.segments[i].start, old.segments[i].end));
+    if (d < best) best = d, from = i;
+  }
+  p.cost_s = p.length_m = 0;
+  for (std::size_t i = from; i < old.segments.size(); ++i) {
+    Segment s = old.segments[i];
+    if (i == from) {
+      s.start = pr.start;
+      s.length_m = bg::distance(s.start, s.end);
+      s.travel_time_s = edge_time(pr, s.start, s.end);
+    }
+    if (s.length_m <= 0.0) continue;
+    p.cost_s += s.travel_time_s;
+    p.length_m += s.length_m;
+    p.segments.push_back(s);
+  }
+  if (!p.segments.empty()) {
+    const auto& s = p.segments.front();
+    p.first_heading_rad = std::atan2(s.end.y() - s.start.y(), s.end.x() - s.start.x());
+  }
+  return p;
+}
+}  // namespace
+
+Plan Planner::plan(const Problem& in) { return guard(in, plan_unchecked(in)); }
+
+Plan Planner::guard(const Problem& in, Plan p) {
+  if (!moving(p.status)) {
+    if (p.status == Status::kGoalReached) last_valid_.reset();
+    return p;
+  }
+  const ClearanceVerdict v = check_clearance(p, in.obstacles, in.clearance_m);
+  if (v.ok) {
+    last_valid_ = p;
+    return p;
+  }
+  ++refusals_;
+  const std::string refused = "the planned path was refused: " + v.why();
+  if (last_valid_) {
+    Plan old = continued(*last_valid_, in);
+    if (!old.segments.empty() && check_clearance(old, in.obstacles, in.clearance_m).ok) {
+      old.refused = refused;
+      old.reason = refused + "; flying the last valid path";
+      return old;
+    }
+  }
+  Plan stop;
+  stop.refused = refused;
+  stop.reason = refused + "; no valid path to fall back on: stop";
+  stop.graph_nodes = p.graph_nodes;
+  stop.graph_edges = p.graph_edges;
+  return stop;
+}
+
+Plan Planner::plan_unchecked(const Problem& in) {
   wall_.track(in.start, in.goal, last_side_);
   Plan failed;
   if (bg::distance(in.start, in.goal) <= p_.goal_tolerance_m) {

@@ -47,9 +47,14 @@ class Planner {
  public:
   explicit Planner(PlannerParams p = {}) : p_(p), wall_(p.wall_trigger_m, p.wall_progress_m) {}
   // Plans one cycle; remembers the chosen side (hysteresis) and the progress made toward
-  // the goal (wall following) from one cycle to the next.
+  // the goal (wall following) from one cycle to the next. Every path is checked against
+  // `problem.obstacles` at `problem.clearance_m` (clearance_guard.hpp) before it is returned;
+  // one that fails is refused (Plan::refused says why, refusals() counts them) and replaced
+  // by the last valid path continued from q(t) if that still passes the check, else by
+  // NO_PATH, on which the autopilot stops (SAFE_STOP).
   Plan plan(const Problem& problem);
   void reset();
+  std::uint64_t refusals() const { return refusals_; }
   const PlannerParams& params() const { return p_; }
   bool wall_following() const { return wall_.active(); }
   const CornerGraph& graph() const { return graph_; }
@@ -58,12 +63,16 @@ class Planner {
   std::optional<Plan> plan_wall_following(const Problem& pr, CycleSearch& search, const Exit& exit,
                                           const geometry::Point& vehicle);
   Plan plan_best(const Problem& pr, CycleSearch& search, const geometry::Point& vehicle);
+  Plan plan_unchecked(const Problem& problem);
+  Plan guard(const Problem& problem, Plan p);
 
   PlannerParams p_;
   Side last_side_ = Side::kStraight;
   WallFollower wall_;
   // The corner graph, reused while the map changes little from one cycle to the next.
   CornerGraph graph_;
+  std::optional<Plan> last_valid_;  // the last path that passed the clearance guard
+  std::uint64_t refusals_ = 0;
 };
 
 // The search alone, for tests and baselines: A* over the graph built afresh, optionally

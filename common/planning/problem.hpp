@@ -15,8 +15,10 @@ namespace taut::planning {
 
 struct Problem {
   geometry::Point start, goal;
-  geometry::MultiPolygon cb;          // C-obstacles
-  geometry::MultiPolygon obstacles;   // what CB was grown from (empty: not known)
+  geometry::MultiPolygon cb;         // C-obstacles
+  geometry::MultiPolygon obstacles;  // what CB was grown from (empty: not known)
+  // d_c: every path returned keeps this far from `obstacles` (clearance_guard.hpp); 0: unchecked.
+  double clearance_m = 0.0;
   geometry::MultiPolygon known_area;  // pieces (may share borders); empty: all unknown
   double c_u_mps = 1.5;               // vehicle speed through water
   double c_v_mps = 0.0;               // current speed
@@ -66,6 +68,9 @@ struct Plan {
   Side side = Side::kStraight;
   std::size_t graph_nodes = 0, graph_edges = 0;  // nodes, links evaluated
   std::size_t expansions = 0;
+  // Set when this cycle's path was refused by the clearance guard (why); the plan is then the
+  // last valid path continued from q(t), or NO_PATH.
+  std::string refused;
   double first_heading_rad = 0;  // psi_d: from q(t) toward the first node past the capture radius
   // Flyability: the largest circular arc tangent to both segments at a corner, within half
   // of the shorter one (so neighbouring corners' arcs never overlap), has radius

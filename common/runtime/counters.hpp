@@ -23,10 +23,11 @@ enum class Counter : std::uint8_t {
   kNoPoseForPing,      // frames without a pose at their ping time
   kFramesOverwritten,  // frames replaced by a newer one before they were modelled
   // planner
-  kCyclesOverBudget,  // cycles longer than the replanning budget
-  kNoPathCycles,      // cycles without a path
-  kMapLateCycles,     // cycles planned on a map older than its deadline
-  kInvalidMapShapes,  // maps with a C-obstacle the geometry calls invalid (a bow tie, ...)
+  kCyclesOverBudget,    // cycles longer than the replanning budget
+  kNoPathCycles,        // cycles without a path
+  kMapLateCycles,       // cycles planned on a map older than its deadline
+  kInvalidMapShapes,    // maps with a C-obstacle the geometry calls invalid (a bow tie, ...)
+  kUnsafePathsRefused,  // paths the clearance guard refused (nearer an obstacle than d_c)
   // autopilot
   kSafeHoldEntries,
   kSafeStopEntries,
@@ -62,6 +63,8 @@ constexpr std::string_view to_string(Counter c) {
       return "map_late_cycles";
     case Counter::kInvalidMapShapes:
       return "invalid_map_shapes";
+    case Counter::kUnsafePathsRefused:
+      return "unsafe_paths_refused";
     case Counter::kSafeHoldEntries:
       return "safe_hold_entries";
     case Counter::kSafeStopEntries:

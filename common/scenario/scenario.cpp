@@ -79,6 +79,12 @@ geometry::MultiPolygon Scenario::obstacle_union() const {
   return geometry::unite(shapes);
 }
 
+geometry::MultiPolygon Scenario::obstacle_shapes() const {
+  geometry::MultiPolygon out;
+  for (const auto& o : obstacles) out.push_back(o.shape);
+  return out;
+}
+
 Scenario load_scenario(const std::string& path) {
   config::Source src;
   try {

@@ -69,6 +69,9 @@ struct Scenario {
 
   // All obstacle outlines as one multipolygon (overlapping ones united).
   geometry::MultiPolygon obstacle_union() const;
+  // Each obstacle as it is, not united (they may overlap): what growth and clearance checks
+  // take, with no union of the obstacles in between to lose one.
+  geometry::MultiPolygon obstacle_shapes() const;
 };
 
 // Loads and validates; throws config::ConfigError listing every problem.

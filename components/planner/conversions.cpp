@@ -11,6 +11,7 @@ void from_msg(const msg::ObstacleMap& m, planning::Problem& pr) {
   for (const auto& c : m.c_obstacles()) pr.cb.push_back(from_msg(c.shape()));
   pr.obstacles.clear();
   for (const auto& o : m.obstacles()) pr.obstacles.push_back(from_msg(o.shape()));
+  pr.clearance_m = m.clearance_m();
   pr.known_area.clear();
   for (const auto& k : m.known_area()) pr.known_area.push_back(from_msg(k));
 }

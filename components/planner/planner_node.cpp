@@ -31,6 +31,7 @@ void PlannerNode::start(runtime::Status& st) {
   st.set_counter(runtime::Counter::kCyclesOverBudget, 0);
   st.set_counter(runtime::Counter::kNoPathCycles, 0);
   st.set_counter(runtime::Counter::kMapLateCycles, 0);
+  st.set_counter(runtime::Counter::kUnsafePathsRefused, 0);
 }
 
 std::string PlannerNode::config_rate() const {
@@ -178,6 +179,12 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
     if (plan.status == planning::Status::kNoPath)
       ctx.set_counter(runtime::Counter::kNoPathCycles, ++no_path_);
     if (map_late) ctx.set_counter(runtime::Counter::kMapLateCycles, ++map_late_);
+    // The clearance guard refused this cycle's path: counted and named (it must never happen).
+    if (!plan.refused.empty()) {
+      ctx.set_counter(runtime::Counter::kUnsafePathsRefused, ++unsafe_paths_);
+      ctx.set_note("unsafe_path", plan.refused);
+      runtime::warn("taut-planner: " + plan.refused);
+    }
     if (!map_note.empty() && out.reason().empty()) out.reason(map_note);
     ctx.set_mode(std::string(planning::status_name(plan.status)) + (map_late ? " MAP_LATE" : ""));
     ctx.set_note("remark1", remark1_note_);

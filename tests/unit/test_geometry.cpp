@@ -8,6 +8,8 @@
 #include "common/config/config.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/scenario/scenario.hpp"
+#include "tests/support/clearance_oracle.hpp"
+#include "tests/support/hostile_maps.hpp"
 
 namespace taut {
 namespace {
@@ -103,6 +105,98 @@ TEST(Geometry, GrownBoundaryLiesBetweenDcAndTheCornerTolerance) {
                       3.0, 16, "a slot narrower than 2 d");
   expect_exact_growth(geometry::make_polygon({{0, 0}, {10, 0}, {20, 1e-7}, {30, 0}, {30, 5}}), 2.0,
                       16, "nearly collinear");
+}
+
+// The oracle's view of a growth (tests/support/clearance_oracle.hpp, no Boost): every obstacle
+// lies inside it and no point of its boundary comes nearer an obstacle than d - tolerance. The
+// growth may be pieces that overlap: a boundary point inside another piece is not on the
+// boundary of their union. Boundary points every d / 50 and at every vertex.
+std::string oracle_cover_problem(const std::vector<oracle::Shape>& obstacles, double d,
+                                 const MultiPolygon& grown) {
+  std::vector<oracle::Shape> pieces;
+  for (const auto& p : grown) {
+    oracle::Shape s;
+    auto ring = [](const geometry::Ring& r) {
+      std::vector<oracle::Pt> out;
+      for (std::size_t i = 0; i + 1 < r.size(); ++i) out.push_back({r[i].x(), r[i].y()});
+      return out;
+    };
+    s.push_back(ring(p.outer()));
+    for (const auto& h : p.inners()) s.push_back(ring(h));
+    pieces.push_back(std::move(s));
+  }
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    bool in = false;
+    for (const auto& s : pieces) in = in || oracle::inside(obstacles[k][0][0], s);
+    if (!in) return "obstacle " + std::to_string(k) + " is outside the growth";
+  }
+  const double need = d - geometry::growth_tolerance(d);
+  for (std::size_t j = 0; j < pieces.size(); ++j) {
+    for (const auto& r : pieces[j]) {
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const oracle::Pt a = r[i], b = r[(i + 1) % r.size()];
+        const int n = 1 + static_cast<int>(std::hypot(b[0] - a[0], b[1] - a[1]) / (d / 50));
+        for (int t = 0; t < n; ++t) {
+          const oracle::Pt q{a[0] + (b[0] - a[0]) * t / n, a[1] + (b[1] - a[1]) * t / n};
+          bool covered = false;
+          for (std::size_t o = 0; o < pieces.size() && !covered; ++o)
+            covered = o != j && oracle::inside(q, pieces[o]);
+          if (covered) continue;
+          for (std::size_t k = 0; k < obstacles.size(); ++k) {
+            const double at = oracle::point_shape(q, obstacles[k]);
+            if (at < need)
+              return "a boundary point " + std::to_string(at) + " m from obstacle " +
+                     std::to_string(k) + " (d " + std::to_string(d) + ")";
+          }
+        }
+      }
+    }
+  }
+  return "";
+}
+
+TEST(Geometry, AFrameOfWallsSharingTheirEndsKeepsEveryWallGrown) {
+  // hm069's frame (../shared/repro): four walls whose ends share edges exactly. Boost's overlay
+  // dropped the frame's C-obstacle and the planner flew through it.
+  const std::vector<oracle::Shape> walls{{{{-1845.873, -737.348},
+                                           {-1836.664, -739.845},
+                                           {-1874.927, -673.106},
+                                           {-1877.424, -682.315}}},
+                                         {{{-1877.424, -682.315},
+                                           {-1874.927, -673.106},
+                                           {-1941.666, -711.369},
+                                           {-1932.457, -713.866}}},
+                                         {{{-1932.457, -713.866},
+                                           {-1941.666, -711.369},
+                                           {-1903.403, -778.108},
+                                           {-1900.906, -768.899}}},
+                                         {{{-1845.873, -737.348},
+                                           {-1836.664, -739.845},
+                                           {-1903.403, -778.108},
+                                           {-1900.906, -768.899}}}};
+  MultiPolygon shapes;
+  for (const auto& w : walls) shapes.push_back(geometry::make_polygon({w[0].begin(), w[0].end()}));
+  for (double d : {6.59, 2.0, 20.0}) {
+    const MultiPolygon g = geometry::grow(shapes, d);
+    EXPECT_EQ(oracle_cover_problem(walls, d, g), "") << d;
+    for (const auto& s : shapes) EXPECT_EQ(geometry::cover_problem(s, d, g), "") << d;
+  }
+}
+
+TEST(Geometry, GrowthHoldsTheClearanceOnThousandsOfHostileMaps) {
+  // The oracle on every growth of tests/support/hostile_maps.hpp: touching, overlapping,
+  // comb-shaped, framed and star-shaped obstacles, d 1-50 m, anywhere within +-1e5 m.
+  test::HostileMapMaker maker(77);
+  int failed = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const test::HostileMap m = maker.make();
+    MultiPolygon shapes;
+    for (const auto& o : m.obstacles)
+      shapes.push_back(geometry::make_polygon({o[0].begin(), o[0].end()}));
+    const std::string why = oracle_cover_problem(m.obstacles, m.d_c, geometry::grow(shapes, m.d_c));
+    if (!why.empty() && ++failed <= 5) ADD_FAILURE() << "map " << i << ": " << why;
+  }
+  EXPECT_EQ(failed, 0);
 }
 
 TEST(Geometry, FlatSidesAreExactSoADoorWiderThanTwoDcStaysOpen) {

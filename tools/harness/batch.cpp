@@ -149,8 +149,9 @@ double optimal_time(const scenario::Mission& m) {
   planning::Problem pr;
   pr.start = m.scenario.start;
   pr.goal = m.scenario.goal;
-  pr.cb = geometry::grow(m.scenario.obstacle_union(), m.params.clearance_m);
-  pr.obstacles = m.scenario.obstacle_union();
+  pr.obstacles = m.scenario.obstacle_shapes();
+  pr.cb = geometry::grow(pr.obstacles, m.params.clearance_m);
+  pr.clearance_m = m.params.clearance_m;
   pr.c_u_mps = m.params.speed_mps;
   pr.c_v_mps = m.params.current.speed_mps;
   pr.psi_c_rad = m.params.current.direction_deg * kDeg;

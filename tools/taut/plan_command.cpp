@@ -99,8 +99,9 @@ int plan(const std::vector<std::string>& args) {
   pr.c_v_mps = cv;
   pr.psi_c_rad = dir * std::numbers::pi / 180.0;
   const auto t0 = std::chrono::steady_clock::now();
-  pr.cb = clearance > 0 ? geometry::grow(sc.obstacle_union(), clearance) : sc.obstacle_union();
-  pr.obstacles = sc.obstacle_union();
+  pr.obstacles = sc.obstacle_shapes();
+  pr.cb = clearance > 0 ? geometry::grow(pr.obstacles, clearance) : sc.obstacle_union();
+  pr.clearance_m = clearance;
   const auto t1 = std::chrono::steady_clock::now();
   planning::Planner planner;
   const planning::Plan p = planner.plan(pr);
@@ -118,6 +119,7 @@ int plan(const std::vector<std::string>& args) {
     field("scenario", std::string_view(sc.name));
     field("status", std::string_view(planning::status_name(p.status)));
     field("reason", std::string_view(p.reason));
+    field("refused", std::string_view(p.refused));
     j.key("cost_s");
     if (std::isfinite(p.cost_s) && p.status != planning::Status::kNoPath)
       j.value(p.cost_s);
