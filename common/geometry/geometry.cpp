@@ -154,7 +154,7 @@ Polygon closed_polygon(std::vector<Point> pts) {
 
 // A convex polygon grown directly: each edge moved out by d, each corner a circumscribed arc
 // between the two edges' normals. Exact on the flat sides, and convex.
-Polygon grow_convex(const std::vector<Point>& r, double d, double step) {
+Polygon grow_convex(const std::vector<Point>& r, double d, const std::vector<double>& steps) {
   const std::size_t n = r.size();
   std::vector<Point> out;
   for (std::size_t i = 0; i < n; ++i) {
@@ -163,7 +163,7 @@ Polygon grow_convex(const std::vector<Point>& r, double d, double step) {
     const Point& next = r[(i + 1) % n];
     const double from = normal_angle(prev, p);
     const double sweep = wrap_2pi(normal_angle(p, next) - from);
-    circumscribed_arc(p, d, from, sweep > kTwoPi - 1e-12 ? 0.0 : sweep, step, out);
+    circumscribed_arc(p, d, from, sweep > kTwoPi - 1e-12 ? 0.0 : sweep, steps[i], out);
   }
   return closed_polygon(std::move(out));
 }
@@ -220,9 +220,11 @@ std::vector<std::vector<std::size_t>> overlapping_groups(const std::vector<Multi
 // of the circumscribed discs at its two ends. Each disc has tangents along both its edges, both
 // ways, so a piece's two long sides lie exactly d from its edge; every point within d of the
 // polygon lies in some piece, and no piece reaches beyond d / cos(step / 2).
-std::vector<MultiPolygon> general_pieces(const Polygon& poly, double d, double step) {
+std::vector<MultiPolygon> general_pieces(const Polygon& poly, double d,
+                                         const std::vector<double>& steps) {
   std::vector<MultiPolygon> parts;
   parts.push_back(MultiPolygon{poly});
+  std::size_t first = 0;  // the ring's first vertex in `steps`
   auto add_ring = [&](const Ring& closed) {
     const std::vector<Point> r = open_ring(closed);
     const std::size_t n = r.size();
@@ -231,9 +233,10 @@ std::vector<MultiPolygon> general_pieces(const Polygon& poly, double d, double s
     for (std::size_t i = 0; i < n; ++i) {
       const double a = normal_angle(r[(i + n - 1) % n], r[i]);
       const double b = normal_angle(r[i], r[(i + 1) % n]);
-      discs[i] =
-          circumscribed_disc(r[i], d, {a, a + std::numbers::pi, b, b + std::numbers::pi}, step);
+      discs[i] = circumscribed_disc(r[i], d, {a, a + std::numbers::pi, b, b + std::numbers::pi},
+                                    steps[first + i]);
     }
+    first += n;
     for (std::size_t i = 0; i < n; ++i) {
       bg::model::multi_point<Point> both;
       both.insert(both.end(), discs[i].begin(), discs[i].end());
@@ -389,21 +392,114 @@ MultiPolygon unite_grown(std::vector<MultiPolygon> parts, const std::vector<Clea
   return out;
 }
 
+std::vector<bool> door_corners(const Polygon& shape, double d, const MultiPolygon& others,
+                               int points_per_circle) {
+  // Every edge near the shape, its own and the others'; for each vertex, an edge across a gap
+  // of [2 d, 2 d + both corners' tolerance): a door that coarse corners would close.
+  struct Edge {
+    Point a, b;
+    std::size_t ring = 0, index = 0;  // for the shape's own edges: which, to skip neighbours
+    bool own = false;
+  };
+  const double tol = corner_tolerance(d, points_per_circle);
+  const double lo = 2 * d * (1 - 1e-9), hi = 2 * d + 2 * tol;
+  std::vector<std::vector<Point>> rings{open_ring(shape.outer())};
+  for (const auto& h : shape.inners()) rings.push_back(open_ring(h));
+  std::vector<Edge> edges;
+  Box near;
+  bg::envelope(shape, near);
+  bg::expand(near, Point(near.min_corner().x() - hi, near.min_corner().y() - hi));
+  bg::expand(near, Point(near.max_corner().x() + hi, near.max_corner().y() + hi));
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    for (std::size_t i = 0; i < rings[k].size(); ++i)
+      edges.push_back({rings[k][i], rings[k][(i + 1) % rings[k].size()], k, i, true});
+  }
+  auto add_other = [&](const Ring& r) {
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) {
+      const Segment e(r[i], r[i + 1]);
+      if (bg::intersects(e, near)) edges.push_back({r[i], r[i + 1], 0, 0, false});
+    }
+  };
+  for (const auto& o : others) {
+    if (bg::disjoint(o, near)) continue;
+    add_other(o.outer());
+    for (const auto& h : o.inners()) add_other(h);
+  }
+  using Entry = std::pair<Box, std::size_t>;
+  std::vector<Entry> boxes;
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    boxes.push_back({bg::return_envelope<Box>(Segment(edges[i].a, edges[i].b)), i});
+  const bgi::rtree<Entry, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
+  std::vector<bool> fine;
+  std::vector<Entry> hits;
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const std::size_t n = rings[k].size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point& v = rings[k][i];
+      hits.clear();
+      tree.query(bgi::intersects(Box(Point(v.x() - hi, v.y() - hi), Point(v.x() + hi, v.y() + hi))),
+                 std::back_inserter(hits));
+      bool door = false;
+      for (const auto& [b, j] : hits) {
+        const Edge& e = edges[j];
+        if (e.own && e.ring == k && (e.index == i || e.index == (i + n - 1) % n)) continue;
+        const double at = bg::distance(v, Segment(e.a, e.b));
+        if (at >= lo && at < hi) door = true;
+      }
+      fine.push_back(door);
+    }
+  }
+  return fine;
+}
+
+namespace {
+// The arc step at each vertex: the coarse one, or the door one where door_corners says.
+std::vector<double> corner_steps(const Polygon& p, double d, const MultiPolygon& others,
+                                 const GrowOptions& o) {
+  const double coarse = kTwoPi / std::max(8, o.points_per_circle);
+  const double fine = kTwoPi / std::max(o.points_per_circle, o.door_points_per_circle);
+  std::vector<double> steps;
+  for (bool f : door_corners(p, d, others, o.points_per_circle)) steps.push_back(f ? fine : coarse);
+  return steps;
+}
+
+MultiPolygon grow_one(Polygon p, double d, const MultiPolygon& others, const GrowOptions& o) {
+  bg::correct(p);
+  const std::vector<Point> outer = open_ring(p.outer());
+  if (outer.size() < 3) return {};
+  const std::vector<double> steps = corner_steps(p, d, others, o);
+  if (p.inners().empty() && convex_ccw(outer)) return MultiPolygon{grow_convex(outer, d, steps)};
+  return unite_grown(general_pieces(p, d, steps), {Clearance{&p, d}}, o.stats);
+}
+}  // namespace
+
 MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o) {
   if (shapes.empty()) return {};
   if (!(d > 0.0)) return shapes;
-  const double step = kTwoPi / std::max(8, o.points_per_circle);
   std::vector<MultiPolygon> grown;
   std::vector<Polygon> sources;
-  for (Polygon p : shapes) {
+  // Doors with the other shapes near each one, and with the given neighbours.
+  using Entry = std::pair<Box, std::size_t>;
+  std::vector<Entry> boxes;
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    boxes.push_back({bg::return_envelope<Box>(shapes[i]), i});
+  const bgi::rtree<Entry, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
+  const double reach = 2 * d + 2 * corner_tolerance(d, o.points_per_circle);
+  std::vector<Entry> near;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    Polygon p = shapes[i];
     bg::correct(p);
-    const std::vector<Point> outer = open_ring(p.outer());
-    if (outer.size() < 3) continue;
-    if (p.inners().empty() && convex_ccw(outer)) {
-      grown.push_back(MultiPolygon{grow_convex(outer, d, step)});
-    } else {
-      grown.push_back(unite_grown(general_pieces(p, d, step), {Clearance{&p, d}}, o.stats));
-    }
+    if (open_ring(p.outer()).size() < 3) continue;
+    Box around = boxes[i].first;
+    bg::expand(around, Point(around.min_corner().x() - reach, around.min_corner().y() - reach));
+    bg::expand(around, Point(around.max_corner().x() + reach, around.max_corner().y() + reach));
+    near.clear();
+    tree.query(bgi::intersects(around), std::back_inserter(near));
+    MultiPolygon others;
+    for (const auto& [b, j] : near)
+      if (j != i) others.push_back(shapes[j]);
+    if (o.neighbours) others.insert(others.end(), o.neighbours->begin(), o.neighbours->end());
+    grown.push_back(grow_one(p, d, others, o));
     sources.push_back(std::move(p));
   }
   MultiPolygon out;

@@ -1,6 +1,7 @@
 // Growth by d_c, union (Fig. 2), simplification, and scenario loading with its errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
@@ -197,6 +198,62 @@ TEST(Geometry, GrowthHoldsTheClearanceOnThousandsOfHostileMaps) {
     if (!why.empty() && ++failed <= 5) ADD_FAILURE() << "map " << i << ": " << why;
   }
   EXPECT_EQ(failed, 0);
+}
+
+// Doors between corners (issue 32): tip to tip, tip to face and face to face, 1.001 and 0.999
+// x 2 d wide, the whole turned by several angles and one tip turned about itself. A door the
+// true growth leaves open stays open; a narrower one is closed.
+TEST(Geometry, DoorsBetweenTipsAndFacesStayOpenAtOnePerMilleOverTwoDc) {
+  const double d = 10.0;
+  auto turned = [](std::vector<std::array<double, 2>> pts, double a, double cx, double cy) {
+    for (auto& p : pts) {
+      const double x = p[0] - cx, y = p[1] - cy;
+      p = {cx + std::cos(a) * x - std::sin(a) * y, cy + std::sin(a) * x + std::cos(a) * y};
+    }
+    return pts;
+  };
+  // A diamond with its tip at (x, 0) pointing toward +x (dir 1) or -x (dir -1).
+  auto diamond = [](double x, int dir) {
+    const double c = x - dir * 20.0;
+    return std::vector<std::array<double, 2>>{{c - 20, 0}, {c, -8}, {c + 20, 0}, {c, 8}};
+  };
+  auto face = [](double x, int dir) {  // a block whose face is the line x, on the side dir
+    const double far = x + dir * 10.0;
+    return std::vector<std::array<double, 2>>{{x, -60}, {far, -60}, {far, 60}, {x, 60}};
+  };
+  const double deg = std::numbers::pi / 180.0;
+  int cases = 0;
+  for (const char* kind : {"tip-tip", "tip-face", "face-face"}) {
+    for (double theta : {0.0, 17.0, 45.0, 73.0, 130.0}) {
+      for (double phi : {0.0, 11.0}) {  // the second tip turned about itself
+        for (double f : {1.001, 0.999}) {
+          const double w = f * 2 * d;
+          std::vector<std::array<double, 2>> a, b;
+          const std::string k = kind;
+          a = k == "face-face" ? face(-w / 2, -1) : diamond(-w / 2, 1);
+          b = k == "tip-tip" ? turned(diamond(w / 2, -1), phi * deg, w / 2, 0) : face(w / 2, 1);
+          MultiPolygon shapes{geometry::make_polygon(turned(a, theta * deg, 0, 0)),
+                              geometry::make_polygon(turned(b, theta * deg, 0, 0))};
+          const MultiPolygon g = geometry::grow(shapes, d);
+          const std::string what = k + " theta " + std::to_string(theta) + " phi " +
+                                   std::to_string(phi) + " x " + std::to_string(f);
+          if (f > 1) {
+            ASSERT_EQ(g.size(), 2u) << what;
+            EXPECT_FALSE(bg::intersects(g[0], g[1])) << what;
+          } else {
+            EXPECT_EQ(g.size(), 1u) << what;
+          }
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 60);
+  // Only the corners across the door are fine: the far tips keep 16 points per circle.
+  const MultiPolygon two{geometry::make_polygon(diamond(-10.01, 1)),
+                         geometry::make_polygon(diamond(10.01, -1))};
+  const auto fine = geometry::door_corners(two[0], d, MultiPolygon{two[1]}, 16);
+  EXPECT_EQ(std::count(fine.begin(), fine.end(), true), 1);
 }
 
 TEST(Geometry, FlatSidesAreExactSoADoorWiderThanTwoDcStaysOpen) {
