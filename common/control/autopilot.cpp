@@ -199,7 +199,7 @@ AutopilotOutput Autopilot::update(double now) {
 bool Autopilot::approaching(double cn, double ce) const {
   const StationKeepingParams& k = p_.station;
   const double c = std::hypot(cn, ce);
-  if (!k.approach || c < k.min_speed_mps) return false;
+  if (!hold_station_ || !k.approach || c < k.min_speed_mps) return false;
   const double e = std::hypot(path_.goal_north_m - nav_.north_m, path_.goal_east_m - nav_.east_m);
   const double r_max = p_.heading.turn_rate_max_radps;
   const double turn =

@@ -147,6 +147,10 @@ class Autopilot {
   void on_nav(const NavInput& nav, double now_s);
   // The assumed current (e.g. from the MissionGoal); optionally switches to the estimate.
   void set_current_assumption(const CurrentAssumption& c, bool use_estimate);
+  // The mission holds the goal once reached (MissionGoal.hold_station): only then does the
+  // vehicle turn into the current before the goal (the approach); a mission that only reaches
+  // the goal arrives on the planned course.
+  void set_hold_station(bool hold) { hold_station_ = hold; }
 
   AutopilotOutput update(double now_s);
 
@@ -185,6 +189,7 @@ class Autopilot {
   bool tracked_once_ = false;
   double station_heading_rad_ = 0.0;  // the last station-keeping heading command
   bool approach_ = false;             // TRACKING under the station-keeping law
+  bool hold_station_ = false;         // the mission holds the goal (set_hold_station)
 };
 
 }  // namespace taut::control

@@ -159,6 +159,7 @@ void visit(V& v, MissionGoal& m) {
   v.field("has_datum", m.has_datum());
   v.field("datum_latitude_deg", m.datum_latitude_deg());
   v.field("datum_longitude_deg", m.datum_longitude_deg());
+  v.field("hold_station", m.hold_station());
 }
 template <class V>
 void visit(V& v, TopicHealth& m) {

@@ -71,6 +71,7 @@ struct MissionParams {
   double goal_tolerance_m = 5;
   double timeout_s = 900;
   double collision_distance_m = 0.8;
+  bool hold_station = false;
   MissionCurrentParams current;
   MissionNavigationParams navigation;
   MissionDatumParams datum;
@@ -89,6 +90,10 @@ struct MissionParams {
     v.number("collision_distance_m", collision_distance_m, 0, 10,
              "a collision: the true position comes this close to a true obstacle (half the "
              "REMUS beam plus margin) [m]");
+    v.flag("hold_station", hold_station,
+           "the mission holds the goal once reached: the vehicle turns into the current before "
+           "it (the station-keeping approach); false: it arrives on the planned course "
+           "(taut sim --hold-s sets it)");
     v.section("current", current, "the sea current");
     v.section("navigation", navigation, "navigation errors of the simulated vehicle");
     v.section("datum", datum, "the geodetic position of the NED origin (MissionGoal)");

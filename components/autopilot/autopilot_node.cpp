@@ -41,6 +41,7 @@ void AutopilotNode::start(runtime::Status& st) {
 }
 
 void AutopilotNode::on_goal(const msg::MissionGoal& goal) {
+  autopilot_.set_hold_station(goal.hold_station());
   if (params_.current.source == "mission") {
     autopilot_.set_current_assumption({goal.current_speed_mps(), goal.current_direction_rad()},
                                       goal.use_current_estimate());

@@ -445,12 +445,13 @@ struct Approach {
   int resumed = 0;        // times the path's speed came back after the law took over
 };
 
-Approach approach_and_hold(const HoldCase& c, bool approach) {
+Approach approach_and_hold(const HoldCase& c, bool approach, bool hold_station = true) {
   AutopilotParams p;
   p.station.approach = approach;
   const double cv = std::hypot(c.current_north_mps, c.current_east_mps);
   p.current = {cv, std::atan2(c.current_east_mps, c.current_north_mps)};
   Loop loop(p, {c.current_north_mps, c.current_east_mps});
+  loop.ap.set_hold_station(hold_station);
   vehicle::VehicleState s;
   s.x_m = -80.0;
   s.u_mps = 1.5;
@@ -509,6 +510,19 @@ TEST(StationKeeping, TheApproachArrivesIntoTheCurrentAndStaysWithinTheGoalTolera
       EXPECT_LE(after.held_max_m, 5.05) << k.name;
     }
   }
+}
+
+// A mission that only reaches its goal (MissionGoal.hold_station false) arrives on the planned
+// course: the approach is flown only when the goal is to be held.
+TEST(StationKeeping, WithoutAHoldTheVehicleArrivesOnThePlannedCourse) {
+  for (const HoldCase c : {HoldCase{0.5, 0.0}, HoldCase{0.35, 0.35}, HoldCase{0.0, 0.5}}) {
+    const Approach plain = approach_and_hold(c, false);
+    const Approach reach_only = approach_and_hold(c, true, false);
+    EXPECT_EQ(reach_only.reached_s, plain.reached_s) << c.current_north_mps;
+  }
+  // Along the current, the hold's approach costs the arrival (the price it is paid for).
+  EXPECT_GT(approach_and_hold({0.5, 0.0}, true).reached_s,
+            approach_and_hold({0.5, 0.0}, true, false).reached_s + 30.0);
 }
 
 // Stale paths in station keeping still hold, then stop, as in tracking; fresh ones return.

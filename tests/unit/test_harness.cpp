@@ -2,9 +2,16 @@
 // statuses, and the judge that reads how a leg ended from the vehicle's VehicleState.
 #include <gtest/gtest.h>
 
+#include "common/analysis/run_analysis.hpp"
 #include "common/scenario/judge.hpp"
 #include "common/scenario/mission.hpp"
+#include "common/vehicle/velocity_triangle.hpp"
 #include "tools/harness/mission_setup.hpp"
+#include "tools/harness/simulation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
 
 namespace taut::harness {
 namespace {
@@ -120,6 +127,39 @@ TEST(MissionJudge, AHoldFliesOnThenJudgesTheHoldDistance) {
   EXPECT_EQ(j->outcome, Outcome::kCollision);
   EXPECT_EQ(j->at_s, 650);
 }
+
+// Issue 32, item 4: open water, 600 m north at 1.5 m/s under 0.5 m/s from 8 directions,
+// flown by the whole chain (taut sim's nodes): each arrival within 1 % of eq. 6 over the
+// 595 m to the goal disc. A mission that only reaches its goal arrives on the planned course;
+// before the approach was gated on hold_station, 386 s were flown along the current against
+// 297.5 s by eq. 6.
+class OpenWater : public ::testing::TestWithParam<int> {};
+
+TEST_P(OpenWater, ArrivalIsWithinOnePercentOfEq6) {
+  {
+    const int k = GetParam();
+    scenario::Mission m;
+    m.params.name = "open";
+    m.params.speed_mps = 1.5;
+    m.params.clearance_m = 10;
+    m.params.goal_tolerance_m = 5;
+    m.params.timeout_s = 900;
+    m.params.current.speed_mps = 0.5;
+    m.params.current.direction_deg = 45.0 * k;
+    m.scenario.name = "open";
+    m.scenario.start = {0, 0};
+    m.scenario.goal = {600, 0};
+    const SimResult r = simulate(m, SimOptions{});
+    ASSERT_EQ(r.outcome, Outcome::kGoalReached) << k;
+    const double flown = analysis::summarize_run(r.data, m).travel_time_s;
+    const double eq6 = vehicle::travel_time(595.0, 1.5, 0.5, 45.0 * k * std::numbers::pi / 180.0);
+    std::printf("[ measure ] current toward %3d deg: %.1f s flown, %.1f s by eq. 6 (%+.2f %%)\n",
+                45 * k, flown, eq6, 100 * (flown / eq6 - 1));
+    EXPECT_NEAR(flown / eq6, 1.0, 0.01) << "current toward " << 45 * k << " deg";
+  }
+}
+// One direction of the current each (0, 45, ... 315 deg), so that ctest flies them side by side.
+INSTANTIATE_TEST_SUITE_P(CurrentDirections, OpenWater, ::testing::Range(0, 8));
 
 }  // namespace
 }  // namespace taut::harness

@@ -105,6 +105,7 @@ msg::MissionGoal mission_goal(const scenario::Mission& m) {
   g.has_datum(p.datum.known);
   g.datum_latitude_deg(p.datum.latitude_deg);
   g.datum_longitude_deg(p.datum.longitude_deg);
+  g.hold_station(p.hold_station);
   return g;
 }
 

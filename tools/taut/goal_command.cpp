@@ -27,6 +27,8 @@ int goal(const std::vector<std::string>& args) {
               "toward [deg, clockwise from north]",
               "0,0")
       .flag("estimate-current", "use the navigation's current estimate instead of the assumption")
+      .flag("hold-station",
+            "hold the goal once reached: arrive into the current (default: on the planned course)")
       .option("datum", "LAT,LON",
               "latitude and longitude [deg, WGS 84] of the NED origin, for charts (default: none)")
       .number("for", "S", "stop after S wall seconds (default: until SIGINT)", "0", 0.0,
@@ -83,6 +85,7 @@ int goal(const std::vector<std::string>& args) {
     g.current_speed_mps(cv);
     g.current_direction_rad(cdir * std::numbers::pi / 180.0);
     g.use_current_estimate(a.has("estimate-current"));
+    g.hold_station(a.has("hold-station"));
     g.has_datum(datum);
     g.datum_latitude_deg(lat);
     g.datum_longitude_deg(lon);

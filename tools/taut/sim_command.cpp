@@ -129,6 +129,7 @@ int sim_mission(const std::vector<std::string>& args) {
   o.seed = static_cast<std::uint32_t>(a.get_int("seed"));  // in range: the parser checked
   o.timeout_s = a.get_double("timeout");
   o.hold_s = a.get_double("hold-s");
+  if (o.hold_s > 0) mission.params.hold_station = true;  // a hold is judged: fly the approach
   o.config_files = config_files;
   std::string dir = a.get("out");
   if (dir.empty()) dir = "runs/" + mission.params.name + "-sim-" + local_timestamp();
