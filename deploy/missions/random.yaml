@@ -7,6 +7,7 @@ clearance_m: 10
 goal_tolerance_m: 5
 timeout_s: 900
 collision_distance_m: 0.8
+hold_station: false
 current:
   model: constant
   speed_mps: 0.5144
