@@ -850,3 +850,51 @@ TEST(WallFollowing, DoublingKeepsTheLongWallFamilyWithinABoundedFactor) {
 
 }  // namespace
 }  // namespace taut::planning
+
+namespace taut::planning {
+namespace {
+
+// A square spiral of thin walls (their ends overlapping at each turn), `turns` turns, with a
+// corridor `f` x 2 d_c wide; the start at its centre, the goal outside it.
+Problem spiral(double d_c, double f, int turns) {
+  const double w = f * 2 * d_c, t = 1.0, pitch = w + t;
+  const double dirs[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  double x = 0, y = 0;
+  Problem pr;
+  for (int i = 0; i < 4 * turns; ++i) {
+    const double len = (i / 2 + 1) * pitch;
+    const double nx = x + dirs[i % 4][0] * len, ny = y + dirs[i % 4][1] * len;
+    const double x0 = std::min(x, nx) - t / 2, x1 = std::max(x, nx) + t / 2;
+    const double y0 = std::min(y, ny) - t / 2, y1 = std::max(y, ny) + t / 2;
+    pr.obstacles.push_back(geometry::make_polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}));
+    x = nx;
+    y = ny;
+  }
+  pr.cb = geometry::grow(pr.obstacles, d_c);
+  pr.clearance_m = d_c;
+  pr.start = {pitch / 2, pitch / 2};
+  pr.goal = {(2 * turns + 2) * pitch, (2 * turns + 2) * pitch};
+  return pr;
+}
+
+// Issue 32, item 3: a spiral corridor 1.58 x 2 d_c wide with 8 turns is found, at the cost of
+// the brute-force search over the full visibility graph, and keeps d_c; a corridor narrower
+// than 2 d_c is closed.
+TEST(Planner, ASpiralCorridorIsFollowedToItsEnd) {
+  for (double f : {1.58, 1.02}) {
+    const Problem pr = spiral(5.0, f, 8);
+    Planner planner;
+    const Plan p = planner.plan(pr);
+    ASSERT_EQ(p.status, Status::kOk) << f << ": " << p.reason;
+    EXPECT_TRUE(p.refused.empty()) << p.refused;
+    const Search d = test::naive_dijkstra(pr);
+    EXPECT_NEAR(p.cost_s, d.cost_s, 1e-9 * d.cost_s) << f;
+    // Out through every turn: longer than the 8 loops' inner perimeter.
+    EXPECT_GT(p.length_m, 8 * 4 * (f * 2 * 5.0 + 1.0)) << f;
+  }
+  Planner planner;
+  EXPECT_EQ(planner.plan(spiral(5.0, 0.98, 8)).status, Status::kNoPath);
+}
+
+}  // namespace
+}  // namespace taut::planning
