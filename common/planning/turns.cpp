@@ -76,21 +76,21 @@ class Flight {
     return vehicle::heading_for_course(course, u, cv_, psi_c_).heading_rad;
   }
 
-  // Whether the turn stays within the margin of CB (or no deeper than it starts, plus a
-  // hair, when it starts inside): entered at u_start, the speed coasting down to u (quadratic
-  // drag: du/dt = -u^2 / L) and no lower; with `hold`, straight on until slowed, then the lag
-  // straight on, then the turn at the full rate for the speed of the moment.
-  bool fits(const Turn& t, double u, double u_start, bool hold) const {
-    const double allowed = std::max(lim_.margin_m, obs_.depth(t.at) + 0.05);
+  // How deep into CB the turn reaches, entered at u_start, the speed coasting down to u
+  // (quadratic drag: du/dt = -u^2 / L) and no lower; with `hold`, straight on until slowed,
+  // then the lag straight on, then the turn at the full rate for the speed of the moment.
+  // Stops once deeper than `stop_at`; +inf if the turn never finishes.
+  double reach(const Turn& t, double u, double u_start, bool hold,
+               double stop_at = std::numeric_limits<double>::infinity()) const {
     double x = t.at.x(), y = t.at.y(), speed = std::max(u, u_start);
     // Heading through the water, which with the current makes good the course (eq. 7);
     // the turn ends at the heading for the course out.
     double psi = heading(t.course_rad, speed);
     double to_turn = vehicle::wrap_angle(heading(t.course_rad + t.angle_rad, u) - psi);
     if (to_turn * t.angle_rad < 0) to_turn += std::copysign(2.0 * std::numbers::pi, t.angle_rad);
-    double turned = 0, lag_left = lim_.lag_s;
+    double turned = 0, lag_left = lim_.lag_s, deepest = 0;
     for (int step = 0; step < 20000; ++step) {
-      if (turned >= std::abs(to_turn)) return true;
+      if (turned >= std::abs(to_turn)) return deepest;
       const double dt = std::min(0.5, 0.25 / speed);  // steps of 0.25 m at most
       const bool slowing = speed > u + 0.02;
       if (hold && slowing) {
@@ -105,9 +105,17 @@ class Flight {
       x += (speed * std::cos(psi) + cn_) * dt;
       y += (speed * std::sin(psi) + ce_) * dt;
       if (slowing) speed = std::max(u, speed - speed * speed / lim_.coast_length_m * dt);
-      if (obs_.depth(Point(x, y)) > allowed) return false;
+      deepest = std::max(deepest, obs_.depth(Point(x, y)));
+      if (deepest > stop_at) return deepest;
     }
-    return false;  // never finished: it does not fit
+    return std::numeric_limits<double>::infinity();  // never finished
+  }
+
+  // Whether the turn stays within the margin of CB (or no deeper than it starts, plus a
+  // hair, when it starts inside).
+  bool fits(const Turn& t, double u, double u_start, bool hold) const {
+    const double allowed = std::max(lim_.margin_m, obs_.depth(t.at) + 0.05);
+    return reach(t, u, u_start, hold, allowed) <= allowed;
   }
 
   // The fastest speed in [lo, hi] at which the turn fits (0.05 m/s resolution); 0 if none.
@@ -218,10 +226,21 @@ TurnCommand fly_turns(const Plan& plan, const Problem& pr, double course_now, do
                     "a %.0f deg turn fits only the long way round: %.0f deg at %.2f m/s",
                     std::abs(now.angle_rad) * deg, std::abs(other.angle_rad) * deg, u);
     } else {
+      // Neither way fits: the way that reaches less deep into CB (a reversal begun heading
+      // toward a wall is turned away from it, the long way, not into it).
       u = slowest;
+      const double short_m = flight.reach(now, u, speed_now, false);
+      const double long_m = flight.reach(other, u, speed_now, false);
+      out.long_way = long_m < short_m;
+      if (out.long_way)
+        out.course_rad = vehicle::wrap_angle(
+            course_now + std::copysign(0.5 * std::numbers::pi, other.angle_rad));
       std::snprintf(b, sizeof b,
-                    "a %.0f deg turn fits at no speed either way: flown at %.2f m/s, the slowest",
-                    std::abs(now.angle_rad) * deg, u);
+                    "a %.0f deg turn fits at no speed either way: flown at %.2f m/s, the slowest, "
+                    "%s (%.2f m into the C-obstacles; %.2f m the other way)",
+                    std::abs(now.angle_rad) * deg, u,
+                    out.long_way ? "the long way round" : "the short way",
+                    std::min(short_m, long_m), std::max(short_m, long_m));
     }
     out.speed_mps = std::min(out.speed_mps, u);
     out.note = b;

@@ -101,6 +101,31 @@ TEST(Turns, ATurnThatFitsOnlyTheLongWayIsAskedForAsAQuarterTurnThatWay) {
   EXPECT_NEAR(c.course_rad, -kPi / 2, 1e-9) << "a quarter turn to port";
 }
 
+// Issue 32 (Fig. 5's wall, seed 2): a reversal asked for while the vehicle heads toward a
+// C-obstacle 2 m off, where neither way fits. The short way turned into it and the vehicle
+// came 1.86 m inside d_c; the way that reaches less deep is turned, here away from it.
+TEST(Turns, WhenNeitherWayFitsTheTurnIsMadeTheWayThatReachesLessDeep) {
+  planning::Problem pr;
+  pr.start = Point(0, 0);
+  pr.c_u_mps = 1.5;
+  pr.cb.push_back(box(2, -200, 60, 200));             // 2 m ahead (north), across the way
+  pr.cb.push_back(box(-60, 6, 60, 60));               // and 6 m to starboard (east)
+  const double heading = 35.0 * kPi / 180.0;          // north-east, toward both
+  const double back = heading - 150.0 * kPi / 180.0;  // shorter to port: turning into the wall
+  const auto plan = plan_through({{0, 0}, {100 * std::cos(back), 100 * std::sin(back)}});
+  const auto c = planning::fly_turns(plan, pr, heading, 0.8, planning::TurnLimits{});
+  EXPECT_FALSE(c.fits);
+  EXPECT_NE(c.note.find("either way"), std::string::npos) << c.note;
+  // Whichever way it turns, it is the one the note says reaches less deep.
+  const auto into = c.note.find("m into the C-obstacles; ");
+  ASSERT_NE(into, std::string::npos) << c.note;
+  const double chosen = std::stod(c.note.substr(c.note.rfind('(', into) + 1));
+  const double other = std::stod(c.note.substr(into + 24));
+  EXPECT_LE(chosen, other) << c.note;
+  EXPECT_TRUE(c.long_way) << c.note;
+  EXPECT_NEAR(c.course_rad, heading + kPi / 2, 1e-9) << "a quarter turn to starboard";
+}
+
 TEST(Turns, ATightCornerAheadLowersTheSpeedNowByTheCoastingLaw) {
   // North 3 m, then a right angle east, with a C-obstacle 15 m past the corner: the turn
   // fits at about 0.97 m/s (the lag's run 4 u plus R = u / r_max = 11.5 u within 15 m), so
