@@ -244,6 +244,16 @@ TurnCommand fly_turns(const Plan& plan, const Problem& pr, double course_now, do
     }
     out.speed_mps = std::min(out.speed_mps, u);
     out.note = b;
+    // The autopilot turns its heading the shorter way to the heading for the course asked
+    // (eq. 7); under a current that can be the other way from the turn chosen here. Then
+    // the course asked is a quarter turn the way chosen, until the rest is the shorter way.
+    const double way = out.long_way ? other.angle_rad : now.angle_rad;
+    const double swing = vehicle::wrap_angle(flight.heading(out.course_rad, out.speed_mps) -
+                                             flight.heading(course_now, out.speed_mps));
+    if (!out.holding && swing * way < 0) {
+      out.course_rad = vehicle::wrap_angle(course_now + std::copysign(0.5 * std::numbers::pi, way));
+      out.note += "; a quarter turn at a time, so that the heading turns that way";
+    }
   } else if (out.speed_mps < top - 1e-9) {
     std::snprintf(b, sizeof b, "%.2f m/s so that the turns ahead fit within the clearance%s",
                   out.speed_mps, out.fits ? "" : " (one fits at no speed)");
