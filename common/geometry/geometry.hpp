@@ -63,8 +63,8 @@ struct GrowOptions {
   int points_per_circle = 16;  // corner arcs: at most 2 pi / this per vertex
   // Corners across a door of 2 d to 2 d + 2 corner_tolerance() from another edge (where coarse
   // corners would close a door the true growth leaves open): at most 2 pi / this per vertex,
-  // 0.0075 % beyond d at 256, so that a door of 1.001 x 2 d between tips stays open.
-  int door_points_per_circle = 256;
+  // 0.030 % beyond d at 128, so that a door of 1.001 x 2 d between tips stays open.
+  int door_points_per_circle = 128;
   // Shapes besides those grown whose doors with them must stay open (door_corners).
   const MultiPolygon* neighbours = nullptr;
   GrowStats* stats = nullptr;  // counted into, when given
@@ -82,7 +82,7 @@ std::vector<bool> door_corners(const Polygon& shape, double d, const MultiPolygo
 // sides tangent to the true arc, so every point of the boundary is within [d, d + tolerance]
 // of the shape and every point within d is covered. A door of width w between two faces
 // stays open exactly when w > 2 d, and between corners or a corner and a face when w > 2 d
-// (1 + 0.0075 %) (door_points_per_circle). Convex shapes are built directly; others as the union of
+// (1 + 0.03 %) (door_points_per_circle). Convex shapes are built directly; others as the union of
 // the shape with one convex piece per edge. Every union is checked (unite_grown). Valid
 // polygons, outer rings counter-clockwise; the shapes may overlap one another.
 MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o = {});
