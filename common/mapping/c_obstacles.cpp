@@ -20,26 +20,74 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
   stats_ = {};
   geometry::GrowOptions go;
   go.points_per_circle = points_per_circle_;
-  // Grow what changed; forget what is gone.
+  // Neighbours: obstacles whose shapes come within both growths and their corners' tolerance
+  // of each other (boxes of the shapes, each widened by its own reach), for doors.
+  const std::size_t n_in = obstacles.size();
+  using Entry = std::pair<geometry::Box, std::size_t>;
+  std::vector<Entry> reach_boxes;
+  for (std::size_t i = 0; i < n_in; ++i) {
+    const double d = clearance_m_ + obstacles[i].slack_m;
+    const double r = d + geometry::corner_tolerance(d, points_per_circle_);
+    geometry::Box b = bg::return_envelope<geometry::Box>(*obstacles[i].shape);
+    b.min_corner() = {b.min_corner().x() - r, b.min_corner().y() - r};
+    b.max_corner() = {b.max_corner().x() + r, b.max_corner().y() + r};
+    reach_boxes.push_back({b, i});
+  }
+  const bgi::rtree<Entry, bgi::rstar<16>> reach_tree(reach_boxes.begin(), reach_boxes.end());
+  std::vector<bool> changed(n_in);
+  for (std::size_t i = 0; i < n_in; ++i) {
+    const auto& o = obstacles[i];
+    auto it = grown_.find(o.id);
+    changed[i] = it == grown_.end() || it->second.slack_m != o.slack_m ||
+                 !geometry::identical(it->second.shape, *o.shape);
+  }
+  // Grow what changed, and what has a door (corners that face a neighbour across nearly 2 d)
+  // that changed with its neighbours; forget what is gone.
   std::unordered_map<std::uint32_t, Grown> grown;
   std::vector<std::pair<std::uint32_t, Grown*>> order;
-  for (const auto& o : obstacles) {
+  std::vector<Entry> near;
+  for (std::size_t i = 0; i < n_in; ++i) {
+    const auto& o = obstacles[i];
+    near.clear();
+    reach_tree.query(bgi::intersects(reach_boxes[i].first), std::back_inserter(near));
+    std::vector<std::uint32_t> ids;
+    bool neighbour_changed = false;
+    for (const auto& [b, j] : near) {
+      if (j == i) continue;
+      ids.push_back(obstacles[j].id);
+      neighbour_changed = neighbour_changed || changed[j];
+    }
+    std::sort(ids.begin(), ids.end());
+    auto it = grown_.find(o.id);
+    const bool kept = !changed[i] && it != grown_.end();
     Grown g;
-    if (auto it = grown_.find(o.id); it != grown_.end() && it->second.slack_m == o.slack_m &&
-                                     geometry::identical(it->second.shape, *o.shape)) {
-      g = std::move(it->second);
+    if (kept) g = std::move(it->second);
+    const double d = clearance_m_ + o.slack_m;
+    geometry::MultiPolygon others;
+    std::vector<bool> doors = g.doors;
+    if (!kept || neighbour_changed || ids != g.neighbours) {
+      for (const auto& [b, j] : near)
+        if (j != i) others.push_back(*obstacles[j].shape);
+      doors = geometry::door_corners(*o.shape, d, others, points_per_circle_);
+    }
+    if (kept && doors == g.doors) {
+      g.neighbours = std::move(ids);
       g.fresh = false;
     } else {
       g.shape = *o.shape;
       g.slack_m = o.slack_m;
+      g.doors = std::move(doors);
+      g.neighbours = std::move(ids);
       go.stats = &stats_.growth;
-      g.grown = geometry::grow(*o.shape, clearance_m_ + o.slack_m, go);
+      go.neighbours = &others;
+      g.grown = geometry::grow(*o.shape, d, go);
+      go.neighbours = nullptr;
       bg::envelope(g.grown, g.box);
       g.fresh = true;
       ++stats_.regrown;
     }
-    auto [it, inserted] = grown.insert_or_assign(o.id, std::move(g));
-    order.push_back({o.id, &it->second});
+    auto [at, inserted] = grown.insert_or_assign(o.id, std::move(g));
+    order.push_back({o.id, &at->second});
   }
   grown_ = std::move(grown);  // the elements stay where they are: `order` still points at them
 
@@ -51,12 +99,10 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  using Entry = std::pair<geometry::Box, std::size_t>;
   std::vector<Entry> boxes;
   for (std::size_t i = 0; i < n; ++i) boxes.push_back({order[i].second->box, i});
   const bgi::rtree<Entry, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
   std::unordered_map<std::uint64_t, bool> meets;
-  std::vector<Entry> near;
   for (std::size_t i = 0; i < n; ++i) {
     const Grown& a = *order[i].second;
     near.clear();

@@ -1,6 +1,8 @@
 #pragma once
 // C-obstacles from modelled obstacles (Fig. 2): each obstacle grown by d_c (plus the slack its
-// outline may lie inside the evidence), then the union of those whose growths overlap. Kept
+// outline may lie inside the evidence), then the union of those whose growths overlap. Corners
+// that face a neighbour across a door of nearly 2 d get fine arcs (geometry::door_corners),
+// so an obstacle is also regrown when its doors change with its neighbours. Kept
 // from one map version to the next: an obstacle is regrown only when its outline or slack
 // changed, overlapping pairs are found through an R-tree of the grown boxes (and a pair's
 // verdict is kept while neither was regrown), and a group is united again only when one of
@@ -46,7 +48,9 @@ class CObstacleBuilder {
     double slack_m = 0;
     geometry::MultiPolygon grown;
     geometry::Box box;
-    bool fresh = true;  // regrown in this build
+    std::vector<bool> doors;                // geometry::door_corners at its last growth
+    std::vector<std::uint32_t> neighbours;  // the obstacles near it then, ascending ids
+    bool fresh = true;                      // regrown in this build
   };
   double clearance_m_;
   int points_per_circle_;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "common/geometry/geometry.hpp"
+#include "common/mapping/c_obstacles.hpp"
 #include "tests/support/sonar_sim.hpp"
 
 namespace taut {
@@ -271,6 +272,33 @@ TEST(Modeller, CObstaclesHoldEveryPointWithinTheClearance) {
     }
   }
   EXPECT_EQ(r.map.clearance_m, 6.0);
+}
+
+// Issue 32, item 2 in flight: the modeller's C-obstacles keep a door between two tips open
+// at 1.001 x 2 d (fine corners where a tip faces its neighbour) and close it at 0.999; an
+// obstacle is regrown when its neighbour moves to or from its door, and not otherwise.
+TEST(CObstacleBuilder, ADoorBetweenTwoModelledTipsStaysOpenAndFollowsItsNeighbour) {
+  const double d = 10.0;
+  auto diamond = [](double tip_x, int dir) {  // a tip at (tip_x, 0) pointing along dir
+    const double c = tip_x - dir * 20.0;
+    return geometry::make_polygon({{c - 20, 0}, {c, -8}, {c + 20, 0}, {c, 8}});
+  };
+  for (double f : {1.001, 0.999}) {
+    const geometry::Polygon a = diamond(-f * d, 1), b = diamond(f * d, -1);
+    mapping::CObstacleBuilder builder(d, 16);
+    const auto cb = builder.build({{1, &a, 0.0}, {2, &b, 0.0}});
+    EXPECT_EQ(cb.size(), f > 1 ? 2u : 1u) << f;
+  }
+  mapping::CObstacleBuilder builder(d, 16);
+  const geometry::Polygon a = diamond(-1.001 * d, 1), b = diamond(1.001 * d, -1);
+  const geometry::Polygon far = diamond(200.0, -1), c = diamond(-300.0, 1);
+  ASSERT_EQ(builder.build({{1, &a, 0.0}, {2, &b, 0.0}, {3, &c, 0.0}}).size(), 3u);
+  // Obstacle 2 moves away: obstacle 1 loses its door and is regrown with coarse corners.
+  builder.build({{1, &a, 0.0}, {2, &far, 0.0}, {3, &c, 0.0}});
+  EXPECT_EQ(builder.stats().regrown, 2u);
+  // Nothing changes: nothing is regrown.
+  builder.build({{1, &a, 0.0}, {2, &far, 0.0}, {3, &c, 0.0}});
+  EXPECT_EQ(builder.stats().regrown, 0u);
 }
 
 TEST(Modeller, NavigationNoiseDegradesGracefully) {
