@@ -291,10 +291,7 @@ std::string cover_problem(const Polygon& shape, double d, const MultiPolygon& gr
   const std::vector<Point> outer = open_ring(shape.outer());
   if (outer.empty()) return "";
   if (!bg::covered_by(outer.front(), grown)) return "the shape is not inside its growth";
-  Box near;
-  bg::envelope(shape, near);
-  bg::expand(near, Point(near.min_corner().x() - 2 * d, near.min_corner().y() - 2 * d));
-  bg::expand(near, Point(near.max_corner().x() + 2 * d, near.max_corner().y() + 2 * d));
+  const Box near = widened(bg::return_envelope<Box>(shape), 2 * d);
   const double floor_m = d - growth_tolerance(d);
   auto ring_problem = [&](const Ring& r) -> std::string {
     if (r.size() < 2 || bg::disjoint(r, near)) return "";
@@ -406,10 +403,7 @@ std::vector<bool> door_corners(const Polygon& shape, double d, const MultiPolygo
   std::vector<std::vector<Point>> rings{open_ring(shape.outer())};
   for (const auto& h : shape.inners()) rings.push_back(open_ring(h));
   std::vector<Edge> edges;
-  Box near;
-  bg::envelope(shape, near);
-  bg::expand(near, Point(near.min_corner().x() - hi, near.min_corner().y() - hi));
-  bg::expand(near, Point(near.max_corner().x() + hi, near.max_corner().y() + hi));
+  const Box near = widened(bg::return_envelope<Box>(shape), hi);
   for (std::size_t k = 0; k < rings.size(); ++k) {
     for (std::size_t i = 0; i < rings[k].size(); ++i)
       edges.push_back({rings[k][i], rings[k][(i + 1) % rings[k].size()], k, i, true});
@@ -437,14 +431,13 @@ std::vector<bool> door_corners(const Polygon& shape, double d, const MultiPolygo
     for (std::size_t i = 0; i < n; ++i) {
       const Point& v = rings[k][i];
       hits.clear();
-      tree.query(bgi::intersects(Box(Point(v.x() - hi, v.y() - hi), Point(v.x() + hi, v.y() + hi))),
-                 std::back_inserter(hits));
+      tree.query(bgi::intersects(widened(Box(v, v), hi)), std::back_inserter(hits));
       bool door = false;
-      for (const auto& [b, j] : hits) {
-        const Edge& e = edges[j];
+      for (std::size_t h = 0; h < hits.size() && !door; ++h) {
+        const Edge& e = edges[hits[h].second];
         if (e.own && e.ring == k && (e.index == i || e.index == (i + n - 1) % n)) continue;
         const double at = bg::distance(v, Segment(e.a, e.b));
-        if (at >= lo && at < hi) door = true;
+        door = at >= lo && at < hi;
       }
       fine.push_back(door);
     }
@@ -453,21 +446,15 @@ std::vector<bool> door_corners(const Polygon& shape, double d, const MultiPolygo
 }
 
 namespace {
-// The arc step at each vertex: the coarse one, or the door one where door_corners says.
-std::vector<double> corner_steps(const Polygon& p, double d, const MultiPolygon& others,
-                                 const GrowOptions& o) {
+// One corrected shape of at least 3 vertices; the arc step at each vertex the coarse one, or
+// the door one where `doors` says.
+MultiPolygon grow_one(const Polygon& p, double d, const std::vector<bool>& doors,
+                      const GrowOptions& o) {
+  const std::vector<Point> outer = open_ring(p.outer());
   const double coarse = kTwoPi / std::max(8, o.points_per_circle);
   const double fine = kTwoPi / std::max(o.points_per_circle, o.door_points_per_circle);
   std::vector<double> steps;
-  for (bool f : door_corners(p, d, others, o.points_per_circle)) steps.push_back(f ? fine : coarse);
-  return steps;
-}
-
-MultiPolygon grow_one(Polygon p, double d, const MultiPolygon& others, const GrowOptions& o) {
-  bg::correct(p);
-  const std::vector<Point> outer = open_ring(p.outer());
-  if (outer.size() < 3) return {};
-  const std::vector<double> steps = corner_steps(p, d, others, o);
+  for (bool f : doors) steps.push_back(f ? fine : coarse);
   if (p.inners().empty() && convex_ccw(outer)) return MultiPolygon{grow_convex(outer, d, steps)};
   return unite_grown(general_pieces(p, d, steps), {Clearance{&p, d}}, o.stats);
 }
@@ -478,7 +465,7 @@ MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o) {
   if (!(d > 0.0)) return shapes;
   std::vector<MultiPolygon> grown;
   std::vector<Polygon> sources;
-  // Doors with the other shapes near each one, and with the given neighbours.
+  // Doors with the other shapes near each one.
   using Entry = std::pair<Box, std::size_t>;
   std::vector<Entry> boxes;
   for (std::size_t i = 0; i < shapes.size(); ++i)
@@ -490,16 +477,12 @@ MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o) {
     Polygon p = shapes[i];
     bg::correct(p);
     if (open_ring(p.outer()).size() < 3) continue;
-    Box around = boxes[i].first;
-    bg::expand(around, Point(around.min_corner().x() - reach, around.min_corner().y() - reach));
-    bg::expand(around, Point(around.max_corner().x() + reach, around.max_corner().y() + reach));
     near.clear();
-    tree.query(bgi::intersects(around), std::back_inserter(near));
+    tree.query(bgi::intersects(widened(boxes[i].first, reach)), std::back_inserter(near));
     MultiPolygon others;
     for (const auto& [b, j] : near)
       if (j != i) others.push_back(shapes[j]);
-    if (o.neighbours) others.insert(others.end(), o.neighbours->begin(), o.neighbours->end());
-    grown.push_back(grow_one(p, d, others, o));
+    grown.push_back(grow_one(p, d, door_corners(p, d, others, o.points_per_circle), o));
     sources.push_back(std::move(p));
   }
   MultiPolygon out;
@@ -522,6 +505,22 @@ MultiPolygon grow(const Polygon& shape, double d, const GrowOptions& o) {
   MultiPolygon mp;
   mp.push_back(shape);
   return grow(mp, d, o);
+}
+
+MultiPolygon grow(const Polygon& shape, double d, const std::vector<bool>& door_corners,
+                  const GrowOptions& o) {
+  if (!(d > 0.0)) return MultiPolygon{shape};
+  Polygon p = shape;
+  bg::correct(p);
+  if (open_ring(p.outer()).size() < 3) return {};
+  MultiPolygon u = grow_one(p, d, door_corners, o);
+  tidy_all(u);
+  return u;
+}
+
+Box widened(const Box& b, double margin) {
+  return Box(Point(b.min_corner().x() - margin, b.min_corner().y() - margin),
+             Point(b.max_corner().x() + margin, b.max_corner().y() + margin));
 }
 
 MultiPolygon unite(const MultiPolygon& a, const MultiPolygon& b) {

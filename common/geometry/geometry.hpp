@@ -65,12 +65,11 @@ struct GrowOptions {
   // corners would close a door the true growth leaves open): at most 2 pi / this per vertex,
   // 0.030 % beyond d at 128, so that a door of 1.001 x 2 d between tips stays open.
   int door_points_per_circle = 128;
-  // Shapes besides those grown whose doors with them must stay open (door_corners).
-  const MultiPolygon* neighbours = nullptr;
   GrowStats* stats = nullptr;  // counted into, when given
 };
 
-// Per vertex of `shape` (the outer ring's, then each hole's, without closing repeats): whether
+// Per vertex of `shape` (as bg::correct leaves it: the outer ring's, then each hole's, without
+// closing repeats): whether
 // an edge of `others` or a non-adjacent edge of the shape itself lies 2 d to 2 d + 2
 // corner_tolerance(d) from it, so that coarse corners there would close a door.
 std::vector<bool> door_corners(const Polygon& shape, double d, const MultiPolygon& others,
@@ -87,6 +86,10 @@ std::vector<bool> door_corners(const Polygon& shape, double d, const MultiPolygo
 // polygons, outer rings counter-clockwise; the shapes may overlap one another.
 MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o = {});
 MultiPolygon grow(const Polygon& shape, double d, const GrowOptions& o = {});
+// One shape whose door corners are already known (door_corners of it against its neighbours,
+// as a C-obstacle builder keeps them): grown with fine arcs there.
+MultiPolygon grow(const Polygon& shape, double d, const std::vector<bool>& door_corners,
+                  const GrowOptions& o = {});
 // How far beyond d a corner vertex of grow() may lie: d (1 / cos(pi / points_per_circle) - 1),
 // 1.96 % of d at 16.
 double corner_tolerance(double d, int points_per_circle = GrowOptions{}.points_per_circle);
@@ -122,6 +125,9 @@ MultiPolygon simplify(const MultiPolygon& mp, double tolerance_m);
 // The same vertices in the same order, compared exactly (a cache's "has this shape changed").
 bool identical(const Polygon& a, const Polygon& b);
 bool identical(const MultiPolygon& a, const MultiPolygon& b);
+
+// The box grown by `margin` on every side.
+Box widened(const Box& b, double margin);
 
 // Vertices of the outer ring and holes, without the closing repeats.
 std::size_t vertex_count(const Polygon& p);

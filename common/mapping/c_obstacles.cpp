@@ -28,10 +28,8 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
   for (std::size_t i = 0; i < n_in; ++i) {
     const double d = clearance_m_ + obstacles[i].slack_m;
     const double r = d + geometry::corner_tolerance(d, points_per_circle_);
-    geometry::Box b = bg::return_envelope<geometry::Box>(*obstacles[i].shape);
-    b.min_corner() = {b.min_corner().x() - r, b.min_corner().y() - r};
-    b.max_corner() = {b.max_corner().x() + r, b.max_corner().y() + r};
-    reach_boxes.push_back({b, i});
+    reach_boxes.push_back(
+        {geometry::widened(bg::return_envelope<geometry::Box>(*obstacles[i].shape), r), i});
   }
   const bgi::rtree<Entry, bgi::rstar<16>> reach_tree(reach_boxes.begin(), reach_boxes.end());
   std::vector<bool> changed(n_in);
@@ -63,12 +61,14 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
     Grown g;
     if (kept) g = std::move(it->second);
     const double d = clearance_m_ + o.slack_m;
-    geometry::MultiPolygon others;
+    geometry::Polygon corrected = *o.shape;
+    bg::correct(corrected);  // as grow() takes it: door_corners' vertex order
     std::vector<bool> doors = g.doors;
     if (!kept || neighbour_changed || ids != g.neighbours) {
+      geometry::MultiPolygon others;
       for (const auto& [b, j] : near)
         if (j != i) others.push_back(*obstacles[j].shape);
-      doors = geometry::door_corners(*o.shape, d, others, points_per_circle_);
+      doors = geometry::door_corners(corrected, d, others, points_per_circle_);
     }
     if (kept && doors == g.doors) {
       g.neighbours = std::move(ids);
@@ -76,12 +76,10 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
     } else {
       g.shape = *o.shape;
       g.slack_m = o.slack_m;
-      g.doors = std::move(doors);
       g.neighbours = std::move(ids);
       go.stats = &stats_.growth;
-      go.neighbours = &others;
-      g.grown = geometry::grow(*o.shape, d, go);
-      go.neighbours = nullptr;
+      g.grown = geometry::grow(corrected, d, doors, go);
+      g.doors = std::move(doors);
       bg::envelope(g.grown, g.box);
       g.fresh = true;
       ++stats_.regrown;

@@ -26,9 +26,7 @@ ClearanceVerdict check_clearance(const Plan& plan, const geometry::MultiPolygon&
   boxes.reserve(obstacles.size());
   for (const auto& o : obstacles) boxes.push_back(bg::return_envelope<geometry::Box>(o));
   const auto nearest = [&](const geometry::Segment& s) {
-    geometry::Box near = bg::return_envelope<geometry::Box>(s);
-    near.min_corner() = {near.min_corner().x() - d_c, near.min_corner().y() - d_c};
-    near.max_corner() = {near.max_corner().x() + d_c, near.max_corner().y() + d_c};
+    const geometry::Box near = geometry::widened(bg::return_envelope<geometry::Box>(s), d_c);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       if (bg::disjoint(boxes[i], near)) continue;
