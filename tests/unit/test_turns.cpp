@@ -126,6 +126,33 @@ TEST(Turns, WhenNeitherWayFitsTheTurnIsMadeTheWayThatReachesLessDeep) {
   EXPECT_NEAR(c.course_rad, heading + kPi / 2, 1e-9) << "a quarter turn to starboard";
 }
 
+// Issue 32 (Fig. 5's wall): the autopilot turns its heading the shorter way to the heading
+// that makes good the course asked (eq. 7). Under a current that can be the other way from
+// the turn chosen: then the course asked is a quarter turn the chosen way, until the rest of
+// the turn is the shorter way for the heading too.
+TEST(Turns, UnderACurrentTheTurnChosenIsAskedAQuarterAtATime) {
+  planning::Problem pr;
+  pr.start = Point(0, 0);
+  pr.c_u_mps = 1.5;
+  pr.cb.push_back(box(4, -200, 60, 200));   // 4 m ahead (north), across the way
+  pr.cb.push_back(box(-60, -200, 60, -2));  // and 2 m to port (west): the long way is deeper
+  const double back = 170.0 * kPi / 180.0;  // a reversal, shorter to starboard
+  const auto plan = plan_through({{0, 0}, {100 * std::cos(back), 100 * std::sin(back)}});
+  const auto still = planning::fly_turns(plan, pr, 0.0, 0.8, planning::TurnLimits{});
+  ASSERT_FALSE(still.fits) << still.note;
+  ASSERT_FALSE(still.long_way) << still.note;
+  EXPECT_EQ(still.note.find("quarter turn"), std::string::npos) << still.note;
+  // 0.15 m/s toward the south-east: at 0.6 m/s the heading that makes good the course now is
+  // about -10 deg and the one for 170 deg about 178 deg, 188 deg to starboard: the heading's
+  // shorter way is to port, though the turn chosen is to starboard.
+  pr.c_v_mps = 0.15;
+  pr.psi_c_rad = 0.75 * kPi;
+  const auto c = planning::fly_turns(plan, pr, 0.0, 0.8, planning::TurnLimits{});
+  ASSERT_FALSE(c.long_way) << c.note;
+  EXPECT_NE(c.note.find("a quarter turn at a time"), std::string::npos) << c.note;
+  EXPECT_NEAR(c.course_rad, kPi / 2, 1e-9) << "a quarter turn to starboard: " << c.note;
+}
+
 TEST(Turns, ATightCornerAheadLowersTheSpeedNowByTheCoastingLaw) {
   // North 3 m, then a right angle east, with a C-obstacle 15 m past the corner: the turn
   // fits at about 0.97 m/s (the lag's run 4 u plus R = u / r_max = 11.5 u within 15 m), so
