@@ -12,6 +12,7 @@
 #include "common/planning/planner.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/vehicle/velocity_triangle.hpp"
+#include "tests/support/clearance_oracle.hpp"
 #include "tests/support/naive_dijkstra.hpp"
 
 namespace taut::planning {
@@ -894,6 +895,56 @@ TEST(Planner, ASpiralCorridorIsFollowedToItsEnd) {
   }
   Planner planner;
   EXPECT_EQ(planner.plan(spiral(5.0, 0.98, 8)).status, Status::kNoPath);
+}
+
+// The same as a round spiral far from the origin: an Archimedean wall of short pieces (each
+// its own obstacle, neighbours overlapping at their joints), rotated, at (3e4, -2e4), under a
+// current. The path keeps d_c by the independent check and runs the corridor out: no shorter
+// than the corridor's inner edge (the wall one turn in, grown by d_c) from the first turn out,
+// less 1 % for the pieces' chords.
+TEST(Planner, ARoundSpiralOfShortWallsFarFromTheOriginIsFollowedOut) {
+  const double d_c = 5.0, pitch = 1.58 * 2 * d_c + 1.0, t = 1.0, rot = 0.7;
+  const int turns = 8, per_turn = 24;
+  const Point o(3e4, -2e4);
+  auto at = [&](double th) {
+    const double r = pitch * th / (2 * kPi) + pitch / 2;
+    return oracle::Pt{o.x() + r * std::cos(th + rot), o.y() + r * std::sin(th + rot)};
+  };
+  Problem pr;
+  std::vector<oracle::Shape> shapes;
+  double inner_m = 0;
+  for (int k = 0; k < turns * per_turn; ++k) {
+    const oracle::Pt a = at(2 * kPi * k / per_turn), b = at(2 * kPi * (k + 1) / per_turn);
+    const double l = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const double ux = (b[0] - a[0]) / l * t / 2, uy = (b[1] - a[1]) / l * t / 2;
+    if (k >= per_turn)  // the inner edge beside this piece: r - pitch + t / 2 + d_c
+      inner_m +=
+          2 * kPi / per_turn * (std::hypot(a[0] - o.x(), a[1] - o.y()) - pitch + t / 2 + d_c);
+    oracle::Shape s{{{a[0] - ux - uy, a[1] - uy + ux},
+                     {b[0] + ux - uy, b[1] + uy + ux},
+                     {b[0] + ux + uy, b[1] + uy - ux},
+                     {a[0] - ux + uy, a[1] - uy - ux}}};
+    shapes.push_back(s);
+    pr.obstacles.push_back(geometry::make_polygon(s[0]));
+  }
+  pr.cb = geometry::grow(pr.obstacles, d_c);
+  pr.clearance_m = d_c;
+  pr.start = o;
+  const oracle::Pt g = at(2 * kPi * (turns + 2));
+  pr.goal = Point(g[0], g[1]);
+  pr.c_v_mps = 0.3;
+  pr.psi_c_rad = 1.0;
+  Planner planner;
+  const Plan p = planner.plan(pr);
+  ASSERT_EQ(p.status, Status::kOk) << p.reason;
+  EXPECT_TRUE(p.refused.empty()) << p.refused;
+  std::vector<oracle::Pt> path{{p.segments.front().start.x(), p.segments.front().start.y()}};
+  for (const auto& seg : p.segments) path.push_back({seg.end.x(), seg.end.y()});
+  const oracle::Closest c = oracle::path_clearance(path, shapes);
+  EXPECT_GE(c.distance_m, d_c - 1e-6 * d_c) << "segment " << c.segment << ", wall " << c.shape;
+  std::printf("[ measure ] round spiral: path %.0f m, the corridor's inner edge %.0f m\n",
+              p.length_m, inner_m);
+  EXPECT_GT(p.length_m, 0.99 * inner_m);
 }
 
 }  // namespace
