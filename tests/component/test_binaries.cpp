@@ -187,13 +187,8 @@ TEST(Binaries, EachRunsAloneOnItsExampleConfigAndStopsCleanly) {
     std::filesystem::remove(config);
   }
   // Every entity deleted: no shared-memory file of theirs (nor of ours) is left behind.
-  auto after = test::shm_files();
-  std::vector<std::string> extra;
-  std::set<std::string> before(shm_before.begin(), shm_before.end());
-  for (const auto& f : after) {
-    if (!before.count(f)) extra.push_back(f);
-  }
-  EXPECT_TRUE(extra.empty()) << "left in /dev/shm: " << extra.front();
+  const auto left = test::left_shm_files(shm_before);
+  EXPECT_TRUE(left.empty()) << "left in /dev/shm: " << left.front();
 }
 
 TEST(Binaries, TimeWarpScalesEveryRate) {

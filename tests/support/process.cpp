@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +11,9 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -20,7 +24,27 @@ namespace taut::test {
 
 std::string bin(const std::string& name) { return std::string(TAUT_BIN_DIR) + "/" + name; }
 
-int private_domain(int offset) { return 40 + (static_cast<int>(getpid()) * 7 + offset) % 190; }
+int private_domain(int offset) {
+  static std::mutex m;
+  static std::map<int, int> held;  // offset -> domain, its lock's descriptor kept open
+  const std::lock_guard<std::mutex> lock(m);
+  if (const auto it = held.find(offset); it != held.end()) return it->second;
+  constexpr int kDomains = 180;  // 40..79 and 90..229
+  const int first = (static_cast<int>(getpid()) * 7 + offset) % kDomains;
+  for (int k = 0; k < kDomains; ++k) {
+    int d = 40 + (first + k) % kDomains;
+    if (d >= 80) d += 10;
+    const std::string path = "/tmp/taut-test-domain-" + std::to_string(d) + ".lock";
+    const int fd = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      held[offset] = d;
+      return d;
+    }
+    ::close(fd);
+  }
+  throw std::runtime_error("private_domain: every test domain is held by a live test process");
+}
 
 namespace {
 std::string temp_path(const std::string& tag) {
@@ -130,9 +154,53 @@ std::vector<std::string> shm_files() {
   return out;
 }
 
+std::vector<std::string> shm_files_in_use() {
+  std::set<std::string> used;
+  std::error_code ec;
+  const std::string shm = "/dev/shm/";
+  auto add = [&](const std::string& path) {
+    if (path.rfind(shm, 0) != 0) return;
+    std::string n = path.substr(shm.size());
+    if (const auto del = n.find(" (deleted)"); del != std::string::npos) n.resize(del);
+    used.insert(n);
+  };
+  for (const auto& e : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream maps(e.path() / "maps");
+    for (std::string line; std::getline(maps, line);) {
+      if (const auto at = line.find(shm); at != std::string::npos) add(line.substr(at));
+    }
+    std::error_code fd_ec;
+    for (const auto& fd : std::filesystem::directory_iterator(e.path() / "fd", fd_ec)) {
+      std::error_code link_ec;
+      add(std::filesystem::read_symlink(fd.path(), link_ec).string());
+    }
+  }
+  return {used.begin(), used.end()};
+}
+
+std::vector<std::string> left_shm_files(const std::vector<std::string>& before, double settle_s) {
+  auto left = [&] {
+    const auto used = shm_files_in_use();
+    std::vector<std::string> out;
+    for (const auto& f : shm_files()) {
+      if (std::find(before.begin(), before.end(), f) == before.end() &&
+          std::find(used.begin(), used.end(), f) == used.end())
+        out.push_back(f);
+    }
+    return out;
+  };
+  std::vector<std::string> out;
+  wait_until([&] { return (out = left()).empty(); }, settle_s);
+  return out;
+}
+
 void remove_shm_files_except(const std::vector<std::string>& keep) {
+  const auto used = shm_files_in_use();
   for (const auto& f : shm_files()) {
-    if (std::find(keep.begin(), keep.end(), f) == keep.end()) {
+    if (std::find(keep.begin(), keep.end(), f) == keep.end() &&
+        std::find(used.begin(), used.end(), f) == used.end()) {
       std::error_code ec;
       std::filesystem::remove(std::filesystem::path("/dev/shm") / f, ec);
     }

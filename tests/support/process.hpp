@@ -9,7 +9,10 @@ namespace taut::test {
 
 // Where the build put the binaries (build/bin).
 std::string bin(const std::string& name);
-// A DDS domain id private to this test process (and `offset`), in [40, 230).
+// A DDS domain id private to this test process (and `offset`), in [40, 230) but not 80-89
+// (kept for scripts that name a domain). Tests run side by side (ctest -j), so each domain is
+// held, for the life of the process, by an advisory lock on /tmp/taut-test-domain-N.lock:
+// no two live test processes get the same one. Tests that judge a domain's traffic need this.
 int private_domain(int offset = 0);
 
 class Process {
@@ -53,8 +56,16 @@ RunResult run(std::vector<std::string> argv, double timeout_s = 60.0);
 
 // Fast DDS files in /dev/shm (shared-memory transport and data-sharing segments).
 std::vector<std::string> shm_files();
-// Removes the Fast DDS files in /dev/shm that are not in `keep` (after a test SIGKILLed
-// the only process that could have made them).
+// Removes the Fast DDS files in /dev/shm that are not in `keep` and that no live process
+// holds (after a test SIGKILLed the only process that could have made them; a file held is a
+// test's running beside this one).
 void remove_shm_files_except(const std::vector<std::string>& keep);
+// The shared-memory files that a live process has open or mapped (from /proc).
+std::vector<std::string> shm_files_in_use();
+// The shared-memory files new since `before` that no live process holds: left behind. A file
+// held by a process (of a test running beside this one) is not left; one whose process is on
+// its way out goes within `settle_s`, so the answer is what stays that long.
+std::vector<std::string> left_shm_files(const std::vector<std::string>& before,
+                                        double settle_s = 2.0);
 
 }  // namespace taut::test

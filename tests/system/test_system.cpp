@@ -94,14 +94,6 @@ std::vector<int> pids_with(const std::string& needle) {
   return out;
 }
 
-std::vector<std::string> new_shm_files(const std::vector<std::string>& before) {
-  std::vector<std::string> out;
-  for (const auto& f : shm_files()) {
-    if (std::find(before.begin(), before.end(), f) == before.end()) out.push_back(f);
-  }
-  return out;
-}
-
 // The pid from the launcher's "[NAME] -- started, pid N" line, the `nth` one (0-based).
 int started_pid(const std::string& out, const std::string& name, int nth) {
   const std::regex re("\\[" + name + "\\] -- started, pid ([0-9]+)");
@@ -172,7 +164,7 @@ TEST(Launch, RestartsAKilledProcessForwardsSigtermAndLeavesNothing) {
   EXPECT_NE(launch.out().find("autopilot        starts 2, restarts 1"), std::string::npos)
       << launch.out();
   // The SIGKILLed autopilot's shared-memory files were removed by the launcher.
-  EXPECT_EQ(new_shm_files(shm_before), std::vector<std::string>{}) << launch.out();
+  EXPECT_EQ(test::left_shm_files(shm_before), std::vector<std::string>{}) << launch.out();
   fs::remove_all(dir);
 }
 
@@ -394,7 +386,7 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   }
   EXPECT_GT(fs::file_size(dir + "/map.png"), 10000u);
   EXPECT_TRUE(pids_with(dir).empty());
-  EXPECT_EQ(new_shm_files(shm_before), std::vector<std::string>{});
+  EXPECT_EQ(test::left_shm_files(shm_before), std::vector<std::string>{});
 
   // The same mission and seed in one process (`taut sim`): the same outcome, and a travel time
   // within 2 % (the processes start and run unsynchronised; the sim's nodes share one clock).
@@ -747,7 +739,7 @@ TEST(Soak, OneLaunchFliesThereAndBackAndChartsEveryProcess) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   }
   EXPECT_TRUE(pids_with(dir).empty());
-  EXPECT_EQ(new_shm_files(shm_before), std::vector<std::string>{});
+  EXPECT_EQ(test::left_shm_files(shm_before), std::vector<std::string>{});
   fs::remove_all(dir);
 }
 

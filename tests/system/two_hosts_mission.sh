@@ -64,7 +64,18 @@ $(comp planner)
 $(comp autopilot)
 YAML
 epoch=$(date +%s)
-shm_before=$(ls /dev/shm | grep -c fastrtps || true)
+# Shared-memory files that the processes in the two namespaces have mapped or open (other
+# tests may run beside this one, so /dev/shm as a whole says nothing about ours).
+shm_held() {
+  local n=0 p
+  for ns in "$a" "$b"; do
+    for p in $(ip netns pids "$ns"); do
+      n=$(( n + $(grep -c '/dev/shm/' "/proc/$p/maps" 2>/dev/null || true) ))
+      n=$(( n + $(ls -l "/proc/$p/fd" 2>/dev/null | grep -c '/dev/shm/' || true) ))
+    done
+  done
+  echo "$n"
+}
 ip netns exec "$a" "$bin/taut" launch "$work/system.yaml" --machine a --epoch "$epoch" --log-dir "$work/a" > "$work/a.out" 2>&1 &
 pids+=($!)
 ip netns exec "$b" "$bin/taut" launch "$work/system.yaml" --machine b --epoch "$epoch" --log-dir "$work/b" > "$work/b.out" 2>&1 &
@@ -127,10 +138,10 @@ while [ $(( $(date +%s) - start )) -lt 200 ]; do
   sleep 3
 done
 echo "goal reached: $reached"
-shm_after=$(ls /dev/shm | grep -c fastrtps || true)
-echo "Fast DDS shared-memory files before $shm_before, during $shm_after"
+shm_during=$(shm_held)
+echo "shared-memory files held by the processes of the two hosts while flying: $shm_during"
 [ "$reached" = yes ] || { cat "$work"/*.out; exit 1; }
-[ "$shm_after" = "$shm_before" ]
+[ "$shm_during" = 0 ]
 if [ "$secure" = 1 ]; then
   # An outsider on host A (no identity) sees no Taut endpoint while the system flies; the same
   # command with the monitor identity, over the same window, sees them.
