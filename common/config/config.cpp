@@ -1,5 +1,7 @@
 #include "common/config/config.hpp"
 
+#include "common/util/data_path.hpp"
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -180,6 +182,26 @@ void Loader::text(std::string_view key, std::string& out, std::string_view /*doc
     return;
   }
   out = n.Scalar();
+}
+
+void Loader::file(std::string_view key, std::string& out, std::string_view doc) {
+  const std::size_t problems = state_->problems.size() + state_->more;
+  text(key, out, doc);
+  if (state_->problems.size() + state_->more != problems || out.empty()) return;
+  const std::string named = out;
+  const int at = state_->source.line_of(path(key));
+  try {
+    const std::string found = util::find_data_file(named, state_->source.file);
+    if (const std::string why = check_regular_file(found); !why.empty()) {
+      state_->problem(at, path(key), "'" + named + "' " + why);
+      return;
+    }
+    out = found;
+  } catch (const std::runtime_error& e) {
+    std::string why = e.what();
+    if (why.rfind(named + ": ", 0) == 0) why.erase(0, named.size() + 2);
+    state_->problem(at, path(key), "'" + named + "': " + why);
+  }
 }
 
 void Loader::choice(std::string_view key, std::string& out, const std::vector<std::string>& choices,

@@ -83,6 +83,10 @@ class Loader {
   }
   void flag(std::string_view key, bool& out, std::string_view doc);
   void text(std::string_view key, std::string& out, std::string_view doc);
+  // A file named by this one (empty: none): found as util::find_data_file finds it (the
+  // working directory, beside this file, share/taut) and checked to be a readable regular file
+  // here, so that a problem names this file, the line and the key; `out` becomes the path found.
+  void file(std::string_view key, std::string& out, std::string_view doc);
   void choice(std::string_view key, std::string& out, const std::vector<std::string>& choices,
               std::string_view doc);
   // A list of [a, b] pairs (e.g. polygon vertices [north, east]) of length in
@@ -168,6 +172,7 @@ class ExamplePrinter {
   }
   void flag(std::string_view key, bool& v, std::string_view doc);
   void text(std::string_view key, std::string& v, std::string_view doc);
+  void file(std::string_view key, std::string& v, std::string_view doc) { text(key, v, doc); }
   void choice(std::string_view key, std::string& v, const std::vector<std::string>& choices,
               std::string_view doc);
   void numbers(std::string_view key, std::vector<double>& v, std::size_t min_len,

@@ -63,6 +63,12 @@ std::string default_qos_file();
 // Loads an XML profile file once per process; throws DdsError naming the file on failure.
 void load_qos_file(const std::string& path);
 
+// What Taut takes from a QoS file and the file does not have: the participant profile
+// `participant` and each Taut topic's data_writer and data_reader profile, e.g.
+// "participant profile 'no.such'", "data_writer profile 'taut.health'". Empty: all there.
+std::vector<std::string> missing_profiles(const std::string& qos_file,
+                                          const std::string& participant);
+
 // A QoS duration in seconds; 0 for an infinite one (no deadline).
 double seconds_or_zero(const eprosima::fastrtps::Duration_t& d);
 

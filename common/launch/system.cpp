@@ -51,7 +51,7 @@ std::string resolve(const System& s, const std::string& p) {
 
 System load_system(const std::string& path) {
   System s;
-  config::Source source;
+  config::Source& source = s.source;
   s.params = config::load_file<SystemParams>(path, &source);
   s.file = path;
   const auto slash = path.rfind('/');
@@ -75,6 +75,10 @@ System load_system(const std::string& path) {
   }
   if (!problems.empty()) throw config::ConfigError(std::move(problems));
   return s;
+}
+
+std::string qos_file_of(const System& s, const std::string& fallback) {
+  return s.params.qos_file.empty() ? fallback : resolve(s, s.params.qos_file);
 }
 
 Backoff backoff_of(const SystemParams& p) {

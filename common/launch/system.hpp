@@ -118,12 +118,15 @@ struct SystemParams {
 
 struct System {
   SystemParams params;
-  std::string file;  // where it was loaded from
-  std::string dir;   // its directory (relative paths are resolved from here)
+  std::string file;       // where it was loaded from
+  std::string dir;        // its directory (relative paths are resolved from here)
+  config::Source source;  // the line of each key, for later checks' messages
 };
 
 // Loads and validates; throws config::ConfigError listing every problem.
 System load_system(const std::string& path);
+// The QoS file the processes will load: the file's qos_file (beside it), else `fallback`.
+std::string qos_file_of(const System& s, const std::string& fallback);
 
 struct LaunchOptions {
   std::string machine;                 // empty: the only machine of the file

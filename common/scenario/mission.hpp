@@ -79,7 +79,7 @@ struct MissionParams {
   void describe(V& v) {
     v.text("name", name, "mission name (MissionGoal.mission_id, the run folder's prefix)");
     v.text("description", description, "what the mission shows");
-    v.text("scenario", scenario,
+    v.file("scenario", scenario,
            "scenario file: true obstacles, start and goal (relative: to the working directory, "
            "else beside the mission, else in share/taut, the installed deploy/)");
     v.number("speed_mps", speed_mps, 0.1, 2.5, "desired speed through water c_u [m/s]");

@@ -23,7 +23,7 @@ struct ModellerComponentParams {
 
   template <class V>
   void describe(V& v) {
-    v.text("known_obstacles_scenario", known_obstacles_scenario,
+    v.file("known_obstacles_scenario", known_obstacles_scenario,
            "scenario whose obstacles flagged known are on the prior map (empty: none)");
     v.number("max_pose_gap_s", max_pose_gap_s, 0.01, 5.0,
              "a ping further than this from any navigation fix is skipped [s]");

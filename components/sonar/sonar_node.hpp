@@ -28,7 +28,7 @@ struct SonarComponentParams {
         "rate_limit", rate_limit, {"warn", "enforce"},
         "a single-ping sonar cannot ping faster than c / (2 range_max_m) (7.5 Hz at 100 m): "
         "warn (ping at rate_hz anyway, as the paper's 15 Hz does) or enforce (ping at the limit)");
-    v.text("scenario", scenario,
+    v.file("scenario", scenario,
            "scenario file with the true obstacles (relative: to the working "
            "directory, else in share/taut, the installed deploy/)");
     v.number("max_state_age_s", max_state_age_s, 0.01, 10.0,

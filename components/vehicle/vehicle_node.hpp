@@ -60,7 +60,7 @@ struct VehicleParams {
     double collision_distance_m = 1.0;
     template <class V>
     void describe(V& v) {
-      v.text("scenario", scenario,
+      v.file("scenario", scenario,
              "scenario file with the true obstacles to judge collisions and "
              "clearance against (empty: the goal only)");
       v.number("collision_distance_m", collision_distance_m, 0.0, 1000.0,

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,19 @@ class HostileInputs : public ::testing::Test {
     const auto at = text.find(from);
     if (at == std::string::npos) ADD_FAILURE() << "no '" << from << "' to replace";
     return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  }
+  // The 1-based line of the first line of `text` that starts with `key` (after indentation).
+  static std::string line_of(const std::string& text, const std::string& key) {
+    std::istringstream in(text);
+    int n = 0;
+    for (std::string l; std::getline(in, l);) {
+      ++n;
+      const auto first = l.find_first_not_of(' ');
+      if (first != std::string::npos && l.compare(first, key.size(), key) == 0)
+        return std::to_string(n);
+    }
+    ADD_FAILURE() << "no line starting with '" << key << "'";
+    return "?";
   }
   // Each case: exit 2 within 10 s (a hang is a failure, not a wait), the expected text.
   static void expect_refused(const std::vector<Case>& cases) {
@@ -180,8 +194,12 @@ TEST_F(HostileInputs, ContentsThatContradictOrOverflowNameFileLineAndKey) {
       {{"taut-modeller", "--validate-config", many}, "and 4980 more problems"},
       {{"taut-modeller", "--validate-config", many}, "junk_key_0: unknown key"},
       {{"taut-sonar", "--validate-config", ranges}, "sonar.range_min_m: must be below"},
-      {{"taut-sonar", "--validate-config", no_scenario}, "nowhere.yaml: no such file"},
-      {{"taut-modeller", "--validate-config", no_known}, "nowhere/known.yaml: no such file"},
+      {{"taut-sonar", "--validate-config", no_scenario},
+       no_scenario + ":" + line_of(sonar_, "scenario:") +
+           ": scenario: 'deploy/scenarios/nowhere.yaml': no such file (looked in "},
+      {{"taut-modeller", "--validate-config", no_known},
+       no_known + ":" + line_of(modeller_, "known_obstacles_scenario:") +
+           ": known_obstacles_scenario: 'nowhere/known.yaml': no such file (looked in "},
       {{"taut-sonar", "--validate-config", syntax}, "syntax.yaml:2:"},
       {{"taut", "run", path_name}, "path-name.yaml:4: name: '../../x': use only letters"},
       {{"taut", "sim", path_name}, "name: '../../x'"},
@@ -261,6 +279,54 @@ TEST(SameDomain, ARunRefusesADomainWhereAnotherSystemFlies) {
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(out + "/config")) << "nothing is written for a refused run";
   std::filesystem::remove_all(out);
+}
+
+}  // namespace
+}  // namespace taut::test
+
+namespace taut::test {
+namespace {
+
+// Issue 33, item 8: a file named inside another file (a mission's or the sonar's `scenario`, the
+// modeller's `known_obstacles_scenario`, the vehicle judge's `scenario`) that is missing, a
+// directory or a device is named with the referring file, line and key; a system file naming
+// a participant profile that the QoS file does not have is refused before anything starts.
+TEST_F(HostileInputs, AFileNamedInAnotherIsNamedWithTheReferringFileLineAndKey) {
+  const std::string to_dir = file(
+      "to-dir.yaml",
+      replaced(mission_, "scenario: deploy/scenarios/fig6a.yaml", "scenario: " + dir_.string()));
+  const std::string to_device = file(
+      "to-device.yaml",
+      replaced(sonar_, "scenario: \"deploy/scenarios/fig6a.yaml\"", "scenario: \"/dev/null\""));
+  const std::string known_dir =
+      file("known-dir.yaml", replaced(modeller_, "known_obstacles_scenario: \"\"",
+                                      "known_obstacles_scenario: \"" + dir_.string() + "\""));
+  const std::string local = slurp(std::string(TAUT_SOURCE_DIR) + "/deploy/systems/local.yaml");
+  ASSERT_NE(local.find("participant_profile:"), std::string::npos) << local;
+  std::string no_profile = local;
+  no_profile = std::regex_replace(no_profile, std::regex("participant_profile: [^\n]*"),
+                                  "participant_profile: no.such.profile");
+  no_profile = std::regex_replace(no_profile, std::regex("\\.\\./config/"),
+                                  std::string(TAUT_SOURCE_DIR) + "/deploy/config/");
+  const std::string profile_file = file("no-profile.yaml", no_profile);
+  expect_refused({
+      {{"taut", "sim", to_dir, "--out", path("out")},
+       to_dir + ":" + line_of(mission_, "scenario:") + ": scenario: '" + dir_.string() +
+           "' is a directory, not a file"},
+      {{"taut-sonar", "--validate-config", to_device},
+       to_device + ":" + line_of(sonar_, "scenario:") +
+           ": scenario: '/dev/null' is a device, not a regular file"},
+      {{"taut-modeller", "--validate-config", known_dir},
+       known_dir + ":" + line_of(modeller_, "known_obstacles_scenario:") +
+           ": known_obstacles_scenario: '" + dir_.string() + "' is a directory, not a file"},
+      {{"taut", "launch", profile_file},
+       profile_file + ":" + line_of(no_profile, "participant_profile:") +
+           ": participant_profile: "},
+      {{"taut", "launch", profile_file}, " has no participant profile 'no.such.profile'"},
+  });
+  // Refused before anything started.
+  const auto r = run({bin("taut"), "launch", profile_file}, 10);
+  EXPECT_EQ(r.out.find("started, pid"), std::string::npos) << r.out;
 }
 
 }  // namespace

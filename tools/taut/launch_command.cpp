@@ -47,6 +47,23 @@ bool validate_configs(const std::vector<launch::ChildSpec>& children) {
   return ok;
 }
 
+// Every profile the processes will ask the QoS file for is in it: refused here, before anything
+// starts, naming the system file's line and key (a participant profile that is not there would
+// otherwise be replaced by the default one without a word).
+void check_profiles(const launch::System& system, const std::string& default_qos) {
+  const std::string qos = launch::qos_file_of(system, default_qos);
+  if (qos.empty()) return;  // no QoS file at all: the processes say so
+  std::vector<std::string> problems;
+  for (const auto& m : dds::missing_profiles(qos, system.params.participant_profile)) {
+    const bool participant = m.rfind("participant", 0) == 0;
+    const std::string key = participant ? "participant_profile" : "qos_file";
+    const int line = system.source.line_of(key);
+    problems.push_back(system.file + ":" + std::to_string(line > 0 ? line : 1) + ": " + key + ": " +
+                       qos + " has no " + m);
+  }
+  if (!problems.empty()) throw config::ConfigError(std::move(problems));
+}
+
 // Readiness for a service manager: every component this launcher started has published a
 // Health from the process it started (its pid), past configuration. Reads Health on the
 // system's domain with the components' own participant settings.
@@ -161,6 +178,7 @@ int launch_system(const std::vector<std::string>& args) {
     }
     if (!lo.log_dir.empty()) ::mkdir(lo.log_dir.c_str(), 0755);
     children = launch::machine_children(system, lo);
+    check_profiles(system, lo.default_qos_file);
     // Every identity this machine hands out, and the readiness reader's, is checked before any
     // process starts: a bad file is named once here, not by components restarting on it.
     std::string security_dir = dds::default_security_dir();
