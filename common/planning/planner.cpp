@@ -158,7 +158,7 @@ Plan Planner::guard(const Problem& in, Plan p) {
 Plan Planner::plan_unchecked(const Problem& in) {
   wall_.track(in.start, in.goal, last_side_);
   Plan failed;
-  if (bg::distance(in.start, in.goal) <= p_.goal_tolerance_m) {
+  if (bg::distance(in.start, in.goal) <= in.goal_tolerance_m) {
     failed.status = Status::kGoalReached;
     failed.reason = "within the goal tolerance";
     return failed;

@@ -23,10 +23,10 @@ struct Problem {
   double c_u_mps = 1.5;               // vehicle speed through water
   double c_v_mps = 0.0;               // current speed
   double psi_c_rad = 0.0;             // direction the current flows toward, NED
+  double goal_tolerance_m = 5.0;      // q(t) this near the goal: reached (the mission's)
 };
 
 struct PlannerParams {
-  double goal_tolerance_m = 5.0;
   double tie_tolerance = 1e-3;   // relative cost difference counted as a tie
   double hysteresis = 0.05;      // keep last cycle's side while within this of the best
   double escape_margin_m = 0.5;  // how far outside CB an escape leg ends

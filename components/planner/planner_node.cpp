@@ -15,8 +15,7 @@ namespace taut::components {
 
 PlannerNode::PlannerNode(const PlannerComponentParams& p)
     : params_(p),
-      planner_({.goal_tolerance_m = 5.0,
-                .tie_tolerance = p.tie_tolerance,
+      planner_({.tie_tolerance = p.tie_tolerance,
                 .hysteresis = p.hysteresis,
                 .escape_margin_m = p.escape_margin_m,
                 .boundary_tolerance_m = p.boundary_tolerance_m,
@@ -138,11 +137,7 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
       pr.c_v_mps = goal_->current_speed_mps();
       pr.psi_c_rad = goal_->current_direction_rad();
     }
-    if (goal_->goal_tolerance_m() != planner_.params().goal_tolerance_m) {
-      planning::PlannerParams pp = planner_.params();
-      pp.goal_tolerance_m = goal_->goal_tolerance_m();
-      planner_ = planning::Planner(pp);
-    }
+    pr.goal_tolerance_m = goal_->goal_tolerance_m();
     const planning::Plan plan = planner_.plan(pr);
     fill(out, plan);
     if (plan.status == planning::Status::kGoalReached) {
