@@ -30,7 +30,7 @@ struct SonarComponentParams {
         "warn (ping at rate_hz anyway, as the paper's 15 Hz does) or enforce (ping at the limit)");
     v.file("scenario", scenario,
            "scenario file with the true obstacles (relative: to the working "
-           "directory, else in share/taut, the installed deploy/)");
+           "directory, else beside this file, else in share/taut, the installed deploy/)");
     v.number("max_state_age_s", max_state_age_s, 0.01, 10.0,
              "no ping when the newest VehicleState is older than this [s]");
     v.section("sonar", sonar, "sonar geometry, physics and noise");

@@ -1,7 +1,7 @@
 # taut-sonar config: every key is required; units are in the key names.
 rate_hz: 15  # ping rate, sim time [Hz]; a number in [0.1, 100]
 rate_limit: warn  # a single-ping sonar cannot ping faster than c / (2 range_max_m) (7.5 Hz at 100 m): warn (ping at rate_hz anyway, as the paper's 15 Hz does) or enforce (ping at the limit); one of: warn, enforce
-scenario: "deploy/scenarios/fig6a.yaml"  # scenario file with the true obstacles (relative: to the working directory, else in share/taut, the installed deploy/); a string
+scenario: "deploy/scenarios/fig6a.yaml"  # scenario file with the true obstacles (relative: to the working directory, else beside this file, else in share/taut, the installed deploy/); a string
 max_state_age_s: 0.5  # no ping when the newest VehicleState is older than this [s]; a number in [0.01, 10]
 # sonar geometry, physics and noise
 sonar:
