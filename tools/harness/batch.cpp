@@ -221,7 +221,8 @@ std::vector<double> parse_levels(const std::string& option, const std::string& t
 int run_batch(const BatchOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   const bool wall = o.family == BatchFamily::kWall;
-  const double clearance = o.clearance_m > 0 ? o.clearance_m : (wall ? 40.0 : 10.0);
+  const double clearance =
+      o.clearance_m > 0 ? o.clearance_m : (wall ? 40.0 : geometry::kDefaultClearanceM);
   // One sonar config per noise level, kept in the batch folder: a row is flown again with
   // `taut sim --config sonar=DIR/sonar-noise-xF.yaml`.
   std::vector<ConfigFiles> level_configs;
@@ -262,11 +263,18 @@ int run_batch(const BatchOptions& o) {
     std::lock_guard lock(warn_mutex);
     warnings.insert(w);
   });
-  // The offline optimum depends on the mission, not the level: once per seed.
+  // The offline optimum depends on the mission, not the level: once per seed. Each drawn
+  // scenario is written to DIR/scenarios/, the file the components' configs name (and a row
+  // to fly again with `taut plan` or in a mission file).
   std::vector<double> optimal(static_cast<std::size_t>(o.count));
+  std::vector<std::string> scenario_files(static_cast<std::size_t>(o.count));
+  std::filesystem::create_directories(o.out_dir + "/scenarios");
   for (int i = 0; i < o.count; ++i) {
-    optimal[static_cast<std::size_t>(i)] =
-        optimal_time(draw_mission(o.family, o.seed + static_cast<std::uint32_t>(i), clearance));
+    const auto m = draw_mission(o.family, o.seed + static_cast<std::uint32_t>(i), clearance);
+    optimal[static_cast<std::size_t>(i)] = optimal_time(m);
+    const std::string file = o.out_dir + "/scenarios/" + m.scenario.name + ".yaml";
+    std::ofstream(file) << scenario::scenario_yaml(m.scenario);
+    scenario_files[static_cast<std::size_t>(i)] = file;
   }
   std::atomic<int> next{0}, done{0};
   std::mutex print_mutex;
@@ -293,6 +301,7 @@ int run_batch(const BatchOptions& o) {
       const double nav = o.nav_noise_m[level % o.nav_noise_m.size()];
       const std::uint32_t seed = o.seed + static_cast<std::uint32_t>(i);
       scenario::Mission m = draw_mission(o.family, seed, clearance);
+      m.params.scenario = m.scenario_file = scenario_files[static_cast<std::size_t>(i)];
       m.params.navigation.position_noise_m = nav;
       m.params.navigation.tolerance_m += 2.0 * nav;
       Row& r = rows[static_cast<std::size_t>(task)];
