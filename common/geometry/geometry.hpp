@@ -86,6 +86,12 @@ std::vector<bool> door_corners(const Polygon& shape, double d, const MultiPolygo
 // polygons, outer rings counter-clockwise; the shapes may overlap one another.
 MultiPolygon grow(const MultiPolygon& shapes, double d, const GrowOptions& o = {});
 MultiPolygon grow(const Polygon& shape, double d, const GrowOptions& o = {});
+
+// d_c where nothing says otherwise: a mission file's example, the modeller's before a
+// MissionGoal brings the mission's, `taut plan`, `taut goal` and random batches. The one
+// default; everything else takes it from here or requires its own.
+inline constexpr double kDefaultClearanceM = 10.0;
+
 // One shape whose door corners are already known (door_corners of it against its neighbours,
 // as a C-obstacle builder keeps them): grown with fine arcs there.
 MultiPolygon grow(const Polygon& shape, double d, const std::vector<bool>& door_corners,

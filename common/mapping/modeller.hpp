@@ -58,8 +58,8 @@ struct ModellerParams {
   int link_cells = 2;                   // cells this close (Chebyshev) belong to one obstacle
   double simplify_m = 0.4;              // outline simplification tolerance
   int max_vertices = 48;                // per obstacle outline
-  double clearance_m = 5.0;             // d_c
-  int points_per_circle = 16;           // round joins of the growth
+  double clearance_m = geometry::kDefaultClearanceM;  // d_c
+  int points_per_circle = 16;                         // round joins of the growth
   double known_area_simplify_m = 1.0;
   double known_area_min_move_m = 1.0;    // add a footprint after this much motion...
   double known_area_min_turn_deg = 3.0;  // ...or this much turn

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/geometry/geometry.hpp"
 #include "common/scenario/scenario.hpp"
 
 namespace taut::scenario {
@@ -67,7 +68,7 @@ struct MissionParams {
   std::string description = "one obstacle between start and goal";
   std::string scenario = "deploy/scenarios/fig6a.yaml";
   double speed_mps = 1.5;
-  double clearance_m = 10;
+  double clearance_m = geometry::kDefaultClearanceM;
   double goal_tolerance_m = 5;
   double timeout_s = 900;
   double collision_distance_m = 0.8;

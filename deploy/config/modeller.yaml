@@ -20,7 +20,7 @@ modeller:
   link_cells: 2  # cells this close belong to one obstacle; an integer in [1, 10]
   simplify_m: 0.4  # outline simplification tolerance [m]; a number in [0, 5]
   max_vertices: 48  # vertex bound per obstacle outline; an integer in [4, 1000]
-  clearance_m: 5  # d_c, growth into C-obstacles, until a MissionGoal brings the mission's [m]; a number in [0, 500]
+  clearance_m: 10  # d_c, growth into C-obstacles, until a MissionGoal brings the mission's [m]; a number in [0, 500]
   points_per_circle: 16  # vertices per circle of the growth; an integer in [8, 128]
   known_area_simplify_m: 1  # known-area simplification tolerance [m]; a number in [0, 20]
   known_area_min_move_m: 1  # add a footprint to the known area after this much motion [m]; a number in [0, 50]

@@ -11,6 +11,7 @@
 
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
+#include "common/geometry/geometry.hpp"
 #include "common/runtime/clock.hpp"
 #include "components/common/polygon_msgs.hpp"
 #include "dds_fixture.hpp"
@@ -187,7 +188,7 @@ TEST(SonarModeller, ObstacleMapOverDdsPassesTheAccuracyThresholds) {
   EXPECT_LT(eval.false_fraction, 0.005);
   EXPECT_TRUE(eval.unmodelled.empty());
   EXPECT_FALSE(got.back().c_obstacles().empty());
-  EXPECT_EQ(got.back().clearance_m(), 5.0);
+  EXPECT_EQ(got.back().clearance_m(), geometry::kDefaultClearanceM);  // no goal yet
 }
 
 }  // namespace

@@ -6,7 +6,9 @@
 #include <numbers>
 
 #include "commands.hpp"
+#include "common/config/config.hpp"
 #include "common/dds/writer.hpp"
+#include "common/geometry/geometry.hpp"
 #include "common/runtime/clock.hpp"
 #include "common/runtime/signals.hpp"
 #include "common/scenario/scenario.hpp"
@@ -21,7 +23,8 @@ int goal(const std::vector<std::string>& args) {
       .option("mission", "NAME", "mission id", "manual")
       .number("speed", "MPS", "desired speed through water c_u [m/s]", "1.5", 0.1, 2.5)
       .number("tolerance", "M", "goal tolerance [m]", "5", 0.1, 1000.0)
-      .number("clearance", "M", "d_c: growth of obstacles into C-obstacles [m]", "5", 0.0, 500.0)
+      .number("clearance", "M", "d_c: growth of obstacles into C-obstacles [m]",
+              config::format_number(geometry::kDefaultClearanceM), 0.0, 500.0)
       .option("current", "SPEED,DIR_DEG",
               "assumed current: speed [m/s] and the direction it flows "
               "toward [deg, clockwise from north]",

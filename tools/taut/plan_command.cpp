@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "common/config/config.hpp"
+#include "common/geometry/geometry.hpp"
 #include "common/planning/planner.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/util/data_path.hpp"
@@ -26,8 +27,8 @@ int plan(const std::vector<std::string>& args) {
               "[deg, clockwise from north]",
               "0,0")
       .number("speed", "MPS", "vehicle speed through water c_u [m/s]", "1.5", 0.1, 2.5)
-      .number("clearance", "M", "d_c: growth of the obstacles into C-obstacles [m]", "5", 0.0,
-              500.0)
+      .number("clearance", "M", "d_c: growth of the obstacles into C-obstacles [m]",
+              config::format_number(geometry::kDefaultClearanceM), 0.0, 500.0)
       .flag("json", "print the plan as one JSON object");
   if (int rc =
           parse_or_exit(a, args, "taut plan --scenario FILE [options]",
