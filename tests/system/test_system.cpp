@@ -882,6 +882,9 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
       r.out.find("success 4 (100.0 %), collisions 0, timeouts 0, below the required clearance 0"),
       std::string::npos);
   EXPECT_TRUE(fs::exists(dir + "/ratio_histogram.png"));
+  // Each drawn scenario, as a file `taut plan` takes.
+  const auto again = run({bin("taut"), "plan", "--scenario", dir + "/scenarios/random-4.yaml"});
+  EXPECT_EQ(again.code, 0) << again.err;
   const std::regex ratio_re(
       "competitive ratio \\([^)]*\\): min ([0-9.]+), p50 ([0-9.]+), p90 ([0-9.]+), max ([0-9.]+)");
   std::smatch m;

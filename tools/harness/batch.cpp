@@ -272,7 +272,7 @@ int run_batch(const BatchOptions& o) {
   for (int i = 0; i < o.count; ++i) {
     const auto m = draw_mission(o.family, o.seed + static_cast<std::uint32_t>(i), clearance);
     optimal[static_cast<std::size_t>(i)] = optimal_time(m);
-    const std::string file = o.out_dir + "/scenarios/" + m.scenario.name + ".yaml";
+    const std::string file = o.out_dir + "/scenarios/" + m.params.name + ".yaml";
     std::ofstream(file) << scenario::scenario_yaml(m.scenario);
     scenario_files[static_cast<std::size_t>(i)] = file;
   }
@@ -446,8 +446,8 @@ int run_batch(const BatchOptions& o) {
                     "deg; c_u 1.5 m/s\n";
   for (const auto& w : warnings) text += "  (every mission) " + w + "\n";
   std::ofstream(o.out_dir + "/batch.txt") << text;
-  std::printf("%s  written: %s/batch.csv, batch.txt, ratio_histogram.png/.svg\n", text.c_str(),
-              o.out_dir.c_str());
+  std::printf("%s  written: %s/batch.csv, batch.txt, ratio_histogram.png/.svg, scenarios/\n",
+              text.c_str(), o.out_dir.c_str());
   return collisions == 0 && too_close == 0 ? 0 : 1;
 }
 
