@@ -2,17 +2,10 @@
 #include <string>
 #include <vector>
 
-namespace taut::harness {}
-namespace taut::analysis {}
-namespace taut::recording {}
-
 // The command line: each command parses its arguments and calls the harness (tools/harness:
 // flying missions, live and simulated), the analysis (common/analysis: summaries and plots) and
 // the recordings (common/recording).
 namespace taut::cli {
-using namespace taut::harness;
-using namespace taut::analysis;
-using namespace taut::recording;
 
 // Each returns the process exit code: 0 ok, 1 nothing observed in time, 2 usage error.
 int topic_list(const std::vector<std::string>& args);

@@ -102,7 +102,7 @@ int run_mission(const std::vector<std::string>& args) {
     return rc;
   }
   scenario::Mission mission;
-  if (!load_mission_or_report("taut run", a.positionals().at(0), mission)) return 2;
+  if (!harness::load_mission_or_report("taut run", a.positionals().at(0), mission)) return 2;
   const auto& mp = mission.params;
   const auto opts = runtime::runtime_options(a);
   const double warp = opts.warp;
@@ -136,9 +136,9 @@ int run_mission(const std::vector<std::string>& args) {
 
   const auto shm_before = launch::fastdds_shm_files();
   int exit_code = 0;
-  Outcome outcome = Outcome::kFailed;
+  harness::Outcome outcome = harness::Outcome::kFailed;
   try {
-    LiveSystem::Options lo = live_options(a, dir, "run");
+    harness::LiveSystem::Options lo = harness::live_options(a, dir, "run");
     lo.show_logs = a.has("show-logs");
     lo.config_files = config_files;
     lo.pause_recorder_at_s = pause_at;
@@ -147,14 +147,15 @@ int run_mission(const std::vector<std::string>& args) {
       lo.view_port = static_cast<int>(a.get_int("view-port"));
       lo.view_bind = a.get("view-bind");
     }
-    LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
+    harness::LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
     if (a.has("view")) open_view(lo.view_bind, lo.view_port);
     std::string reason = sys.wait_ready(a.get_double("start-timeout"));
     if (!reason.empty()) {
-      outcome = runtime::StopSignal::requested() ? Outcome::kInterrupted : Outcome::kFailedToStart;
+      outcome = runtime::StopSignal::requested() ? harness::Outcome::kInterrupted
+                                                 : harness::Outcome::kFailedToStart;
       sys.abandon(outcome, reason);
     } else {
-      const LegResult r = sys.fly(mission, timeout_s);
+      const harness::LegResult r = sys.fly(mission, timeout_s);
       outcome = r.outcome;
       reason = r.reason;
     }
@@ -175,8 +176,8 @@ int run_mission(const std::vector<std::string>& args) {
   }
 
   try {
-    const auto out =
-        write_run_outputs(load_run(dir + "/recording.sqlite"), mission, dir, !a.has("no-plots"));
+    const auto out = analysis::write_run_outputs(analysis::load_run(dir + "/recording.sqlite"),
+                                                 mission, dir, !a.has("no-plots"));
     std::printf("\n%s", out.text.c_str());
     for (const auto& f : out.plots) std::printf("  plot %s\n", f.c_str());
     std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
@@ -196,7 +197,7 @@ int run_mission(const std::vector<std::string>& args) {
       exit_code = 5;
     }
   }
-  return outcome == Outcome::kGoalReached ? exit_code : exit_status(outcome);
+  return outcome == harness::Outcome::kGoalReached ? exit_code : harness::exit_status(outcome);
 }
 
 int plot_run(const std::vector<std::string>& args) {
@@ -221,7 +222,7 @@ int plot_run(const std::vector<std::string>& args) {
     if (dir.empty()) dir = ".";
   }
   try {
-    const RunData data = load_run(recording_file);
+    const analysis::RunData data = analysis::load_run(recording_file);
     std::string mission_file = a.get("mission");
     if (mission_file.empty()) {
       auto it = data.meta.find("mission_file");
@@ -231,8 +232,8 @@ int plot_run(const std::vector<std::string>& args) {
     }
     auto mission = scenario::load_mission(mission_file);
     if (data.meta.count("reversed") && data.meta.at("reversed") == "1")
-      mission = return_leg(mission);  // a soak's way back
-    for (const auto& f : write_run_outputs(data, mission, dir, true).plots)
+      mission = harness::return_leg(mission);  // a soak's way back
+    for (const auto& f : analysis::write_run_outputs(data, mission, dir, true).plots)
       std::printf("%s\n", f.c_str());
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -82,7 +82,7 @@ int sim_mission(const std::vector<std::string>& args) {
       std::fprintf(stderr, "taut sim: --hold-s: not with --batch (one mission only)\n");
       return 2;
     }
-    BatchOptions b;
+    harness::BatchOptions b;
     b.count = static_cast<int>(a.get_int("batch"));
     b.seed = a.get_int("seed") > 0 ? static_cast<std::uint32_t>(a.get_int("seed")) : 1u;
     b.jobs = static_cast<int>(a.get_int("jobs"));  // 1 to 64: the parser checked
@@ -92,9 +92,9 @@ int sim_mission(const std::vector<std::string>& args) {
                    family.c_str());
       return 2;
     }
-    b.family = family == "wall"    ? BatchFamily::kWall
-               : family == "walls" ? BatchFamily::kWalls
-                                   : BatchFamily::kRandom;
+    b.family = family == "wall"    ? harness::BatchFamily::kWall
+               : family == "walls" ? harness::BatchFamily::kWalls
+                                   : harness::BatchFamily::kRandom;
     try {
       b.noise_factors = harness::parse_levels("--noise", a.get("noise"), 0.0, 12.0);
       b.nav_noise_m = harness::parse_levels("--nav-noise", a.get("nav-noise"), 0.0, 4.0);
@@ -107,7 +107,7 @@ int sim_mission(const std::vector<std::string>& args) {
     b.config_files = config_files;
     b.out_dir = a.get("out").empty() ? "runs/batch-" + a.get("family") : a.get("out");
     try {
-      return run_batch(b);
+      return harness::run_batch(b);
     } catch (const std::exception& e) {  // a level's config that does not load
       std::fprintf(stderr, "taut sim: %s\n", e.what());
       return 2;
@@ -124,8 +124,8 @@ int sim_mission(const std::vector<std::string>& args) {
     }
   }
   scenario::Mission mission;
-  SimOptions o;
-  if (!load_mission_or_report("taut sim", a.positionals().at(0), mission)) return 2;
+  harness::SimOptions o;
+  if (!harness::load_mission_or_report("taut sim", a.positionals().at(0), mission)) return 2;
   o.seed = static_cast<std::uint32_t>(a.get_int("seed"));  // in range: the parser checked
   o.timeout_s = a.get_double("timeout");
   o.hold_s = a.get_double("hold-s");
@@ -135,15 +135,15 @@ int sim_mission(const std::vector<std::string>& args) {
   if (dir.empty()) dir = "runs/" + mission.params.name + "-sim-" + local_timestamp();
   try {
     std::filesystem::create_directories(dir);
-    const SimResult r = simulate(mission, o);
-    const auto out = write_run_outputs(r.data, mission, dir, !a.has("no-plots"));
+    const harness::SimResult r = simulate(mission, o);
+    const auto out = analysis::write_run_outputs(r.data, mission, dir, !a.has("no-plots"));
     std::printf(
         "taut sim: %s: %s in %.1f s of sim time, %.2f s of wall time (%.0fx real time)\n\n%s",
         mission.params.name.c_str(), std::string(to_string(r.outcome)).c_str(), r.sim_s, r.wall_s,
         r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, out.text.c_str());
     for (const auto& f : out.plots) std::printf("  plot %s\n", f.c_str());
     std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
-    return exit_status(r.outcome);
+    return harness::exit_status(r.outcome);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "taut sim: %s\n", e.what());
     return 2;

@@ -60,13 +60,13 @@ int soak(const std::vector<std::string>& args) {
       rc >= 0) {
     return rc;
   }
-  SoakOptions o;
+  harness::SoakOptions o;
   o.minutes = a.get_double("minutes");  // > 0: the parser checked its range
   scenario::Mission mission;
-  if (!load_mission_or_report("taut soak", a.get("mission"), mission)) return 2;
+  if (!harness::load_mission_or_report("taut soak", a.get("mission"), mission)) return 2;
   if (!warp_supported("taut soak", runtime::runtime_options(a))) return 2;  // before any removal
   o.dir = a.get("out");
-  o.live = live_options(a, o.dir, "soak");
+  o.live = harness::live_options(a, o.dir, "soak");
   try {
     o.live.config_files = harness::parse_config_files(a.get("config"));
     harness::validate_config_files(o.live.config_files);
@@ -77,7 +77,7 @@ int soak(const std::vector<std::string>& args) {
   o.start_timeout_s = a.get_double("start-timeout");
   o.plots = a.has("plots");
   o.keep_recordings = a.has("keep-recordings");
-  SoakReport r;
+  analysis::SoakReport r;
   try {
     r = harness::soak(a, mission, o);
   } catch (const config::ConfigError& e) {
@@ -88,7 +88,7 @@ int soak(const std::vector<std::string>& args) {
     return 5;
   }
   std::printf("\n%s  written to %s: soak.txt, soak.json, processes.csv, rss.png, cpu.png\n",
-              soak_text(r).c_str(), o.dir.c_str());
+              analysis::soak_text(r).c_str(), o.dir.c_str());
   if (r.interrupted) return 130;
   return r.passed() ? 0 : 1;
 }
