@@ -44,6 +44,27 @@ struct PlannerParams {
   // 0 disables it.
   double wall_trigger_m = 150.0;
   double wall_progress_m = 10.0;
+
+  template <class V>
+  void describe(V& v) {
+    v.number("tie_tolerance", tie_tolerance, 0.0, 0.5, "relative cost difference counted as a tie");
+    v.number("hysteresis", hysteresis, 0.0, 1.0,
+             "keep last cycle's side while within this of the best");
+    v.number("escape_margin_m", escape_margin_m, 0.0, 10.0,
+             "inside a C-obstacle: the escape leg ends this far outside [m]");
+    v.number(
+        "boundary_tolerance_m", boundary_tolerance_m, 0.0, 5.0,
+        "inside a C-obstacle by at most this counts as on its boundary: planned from there, no "
+        "escape [m]");
+    v.number("capture_radius_m", capture_radius_m, 0.0, 5.0,
+             "psi_d aims at the first path node at least this far away; a nearer one counts as "
+             "reached (its corner is cut by at most this x sin(turn)) [m]");
+    v.number("wall_trigger_m", wall_trigger_m, 0.0, 1e5,
+             "wall following: travelled this far without progress, search both sides with doubling "
+             "leashes (0: never, the paper's plain method) [m]");
+    v.number("wall_progress_m", wall_progress_m, 0.1, 1000.0,
+             "getting this much closer to the goal counts as progress [m]");
+  }
 };
 
 enum class Status { kOk, kNoPath, kGoalReached, kEscaping, kWallFollowing };

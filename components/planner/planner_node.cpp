@@ -15,13 +15,7 @@ namespace taut::components {
 
 PlannerNode::PlannerNode(const PlannerComponentParams& p)
     : params_(p),
-      planner_({.tie_tolerance = p.tie_tolerance,
-                .hysteresis = p.hysteresis,
-                .escape_margin_m = p.escape_margin_m,
-                .boundary_tolerance_m = p.boundary_tolerance_m,
-                .capture_radius_m = p.capture_radius_m,
-                .wall_trigger_m = p.wall_trigger_m,
-                .wall_progress_m = p.wall_progress_m}),
+      planner_(p.planner),
       full_rudder_radius_m_(vehicle::min_turning_radius(vehicle::RemusModel{}, 1.0,
                                                         std::numeric_limits<double>::infinity())) {}
 

@@ -21,13 +21,7 @@ struct PlannerComponentParams {
   double rate_hz = 15.0;
   double budget_s = 0.0667;
   double turn_rate_max_deg_s = 5.0;
-  double tie_tolerance = 1e-3;
-  double hysteresis = 0.05;
-  double escape_margin_m = 0.5;
-  double boundary_tolerance_m = 0.25;
-  double capture_radius_m = 0.1;
-  double wall_trigger_m = 150.0;
-  double wall_progress_m = 10.0;
+  planning::PlannerParams planner;  // the library's own (common/planning/problem.hpp)
   bool fly_turns = true;
   double turn_min_speed_mps = 0.6;
   double turn_lag_s = 4.0;
@@ -44,23 +38,7 @@ struct PlannerComponentParams {
     v.number(
         "turn_rate_max_deg_s", turn_rate_max_deg_s, 0.1, 90.0,
         "the autopilot's turn-rate limit r_max, for R_min = u / r_max (Remark 1: d_c > 2 R_min)");
-    v.number("tie_tolerance", tie_tolerance, 0.0, 0.5, "relative cost difference counted as a tie");
-    v.number("hysteresis", hysteresis, 0.0, 1.0,
-             "keep last cycle's side while within this of the best");
-    v.number("escape_margin_m", escape_margin_m, 0.0, 10.0,
-             "inside a C-obstacle: the escape leg ends this far outside [m]");
-    v.number(
-        "boundary_tolerance_m", boundary_tolerance_m, 0.0, 5.0,
-        "inside a C-obstacle by at most this counts as on its boundary: planned from there, no "
-        "escape [m]");
-    v.number("capture_radius_m", capture_radius_m, 0.0, 5.0,
-             "psi_d aims at the first path node at least this far away; a nearer one counts as "
-             "reached (its corner is cut by at most this x sin(turn)) [m]");
-    v.number("wall_trigger_m", wall_trigger_m, 0.0, 1e5,
-             "wall following: travelled this far without progress, search both sides with doubling "
-             "leashes (0: never, the paper's plain method) [m]");
-    v.number("wall_progress_m", wall_progress_m, 0.1, 1000.0,
-             "getting this much closer to the goal counts as progress [m]");
+    v.section("planner", planner, "the VRBVG planner: ties, escapes, wall following");
     v.flag("fly_turns", fly_turns,
            "slow down for the turns ahead so that each fits within the clearance at R = u / "
            "r_max, slow before a reversal, and turn the long way when only that fits "
