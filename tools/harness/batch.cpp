@@ -218,14 +218,12 @@ std::vector<double> parse_levels(const std::string& option, const std::string& t
   return out;
 }
 
-int run_batch(const BatchOptions& o) {
-  std::filesystem::create_directories(o.out_dir);
-  const bool wall = o.family == BatchFamily::kWall;
-  const double clearance =
-      o.clearance_m > 0 ? o.clearance_m : (wall ? 40.0 : geometry::kDefaultClearanceM);
-  // One sonar config per noise level, kept in the batch folder: a row is flown again with
-  // `taut sim --config sonar=DIR/sonar-noise-xF.yaml`.
-  std::vector<ConfigFiles> level_configs;
+namespace {
+
+// One sonar config per noise level, kept in the batch folder: a row is flown again with
+// `taut sim --config sonar=DIR/sonar-noise-xF.yaml`.
+std::vector<ConfigFiles> noise_level_configs(const BatchOptions& o) {
+  std::vector<ConfigFiles> out;
   for (double f : o.noise_factors) {
     ConfigFiles files = o.config_files;
     if (f != 1.0) {
@@ -240,143 +238,184 @@ int run_batch(const BatchOptions& o) {
       // is refused by file and key before anything flies.
       config::load_file<components::SonarComponentParams>(files["sonar"]);
     }
-    level_configs.push_back(files);
+    out.push_back(files);
   }
-  const std::size_t levels = o.noise_factors.size() * o.nav_noise_m.size();
-  const int tasks = o.count * static_cast<int>(levels);
-  struct Row {
-    double noise = 1, nav_noise_m = 0, required_m = 0;
-    std::uint32_t seed = 0;
-    std::size_t obstacles = 0;
-    double current_mps = 0, current_deg = 0;
-    std::string outcome;
-    double travel_s = 0, optimal_s = 0, ratio = 0, clearance_m = 0, length_m = 0;
-    bool clearance_ok = false;  // at least d_c less the navigation tolerance all along
-    double planner_p99_s = 0;
-    std::vector<double> planner_times;
-    double wall_s = 0;
-  };
-  std::vector<Row> rows(static_cast<std::size_t>(tasks));
-  std::set<std::string> warnings;
+  return out;
+}
+
+// What a batch flies, fixed before any flight.
+struct BatchPlan {
+  double clearance_m = 0;
+  std::size_t levels = 0;  // noise levels x navigation noise levels
+  int tasks = 0;           // missions x levels, level-major
+  std::vector<ConfigFiles> level_configs;
+  // Per seed: the offline optimum (it depends on the mission, not the level), and the drawn
+  // scenario's file in DIR/scenarios/ (the file the components' configs name, and a row to
+  // fly again with `taut plan` or in a mission file).
+  std::vector<double> optimal;
+  std::vector<std::string> scenario_files;
+};
+
+BatchPlan plan_batch(const BatchOptions& o) {
+  BatchPlan b;
+  b.clearance_m = o.clearance_m > 0                ? o.clearance_m
+                  : o.family == BatchFamily::kWall ? 40.0
+                                                   : geometry::kDefaultClearanceM;
+  b.level_configs = noise_level_configs(o);
+  b.levels = o.noise_factors.size() * o.nav_noise_m.size();
+  b.tasks = o.count * static_cast<int>(b.levels);
+  std::filesystem::create_directories(o.out_dir + "/scenarios");
+  for (int i = 0; i < o.count; ++i) {
+    const auto m = draw_mission(o.family, o.seed + static_cast<std::uint32_t>(i), b.clearance_m);
+    b.optimal.push_back(optimal_time(m));
+    const std::string file = o.out_dir + "/scenarios/" + m.params.name + ".yaml";
+    std::ofstream(file) << scenario::scenario_yaml(m.scenario);
+    b.scenario_files.push_back(file);
+  }
+  return b;
+}
+
+struct Row {
+  double noise = 1, nav_noise_m = 0, required_m = 0;
+  std::uint32_t seed = 0;
+  std::size_t obstacles = 0;
+  double current_mps = 0, current_deg = 0;
+  std::string outcome;
+  double travel_s = 0, optimal_s = 0, ratio = 0, clearance_m = 0, length_m = 0;
+  bool clearance_ok = false;  // at least d_c less the navigation tolerance all along
+  double planner_p99_s = 0;
+  std::vector<double> planner_times;
+  double wall_s = 0;
+};
+
+// One flight of the batch: mission `task % count` at level `task / count`.
+Row fly(const BatchOptions& o, const BatchPlan& b, int task) {
+  const auto level = static_cast<std::size_t>(task / o.count);
+  const int i = task % o.count;
+  const std::size_t noise_i = level / o.nav_noise_m.size();
+  const double nav = o.nav_noise_m[level % o.nav_noise_m.size()];
+  const std::uint32_t seed = o.seed + static_cast<std::uint32_t>(i);
+  scenario::Mission m = draw_mission(o.family, seed, b.clearance_m);
+  m.params.scenario = m.scenario_file = b.scenario_files[static_cast<std::size_t>(i)];
+  m.params.navigation.position_noise_m = nav;
+  m.params.navigation.tolerance_m += 2.0 * nav;
+  Row r;
+  r.noise = o.noise_factors[noise_i];
+  r.nav_noise_m = nav;
+  r.required_m = b.clearance_m - m.params.navigation.tolerance_m;
+  r.seed = seed;
+  r.obstacles = m.scenario.obstacles.size();
+  r.current_mps = m.params.current.speed_mps;
+  r.current_deg = m.params.current.direction_deg;
+  SimOptions so;
+  so.seed = seed;
+  so.record_pings = false;
+  so.config_files = b.level_configs[noise_i];
+  const SimResult sr = simulate(m, so);
+  const RunSummary s = summarize_run(sr.data, m);
+  if (o.plots) {
+    char level_dir[64];
+    std::snprintf(level_dir, sizeof level_dir, "/noise-x%g-nav-%gm/", r.noise, r.nav_noise_m);
+    const std::string dir =
+        o.out_dir + (b.levels > 1 ? std::string(level_dir) : "/") + std::to_string(seed);
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/scenario.yaml") << scenario::scenario_yaml(m.scenario);
+    write_run_outputs(sr.data, m, dir, true);
+  }
+  r.outcome = std::string(to_string(sr.outcome));
+  r.travel_s = s.travel_time_s;
+  r.optimal_s = b.optimal[static_cast<std::size_t>(i)];
+  r.ratio = sr.outcome == Outcome::kGoalReached ? r.travel_s / r.optimal_s
+                                                : std::numeric_limits<double>::infinity();
+  r.clearance_m = s.min_clearance_m;
+  r.clearance_ok = s.clearance_ok;
+  r.length_m = s.path_length_m;
+  r.planner_p99_s = s.planner_time_s.p99;
+  for (const auto& p : sr.data.paths) r.planner_times.push_back(p.planning_time_s());
+  r.wall_s = sr.wall_s;
+  return r;
+}
+
+// "d/N missions", a bar on a terminal, every tenth otherwise.
+class Progress {
+ public:
+  explicit Progress(int tasks) : tasks_(tasks), tty_(::isatty(1) != 0) {}
+  ~Progress() {
+    if (tty_) std::printf("\n");
+  }
+  void one_done() {
+    std::lock_guard lock(m_);
+    const int d = ++done_;
+    const int width = 40;
+    const int filled = tasks_ ? d * width / tasks_ : width;
+    if (tty_) {
+      std::printf("\r  [%s%s] %d/%d", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                  std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), d, tasks_);
+    } else if (tasks_ < 10 || d % std::max(1, tasks_ / 10) == 0 || d == tasks_) {
+      std::printf("  %d/%d missions\n", d, tasks_);
+    }
+    std::fflush(stdout);
+  }
+
+ private:
+  std::mutex m_;
+  int tasks_, done_ = 0;
+  bool tty_;
+};
+
+// Every flight, on `jobs` threads; the warnings the components gave, once each.
+std::vector<Row> fly_all(const BatchOptions& o, const BatchPlan& b,
+                         std::set<std::string>& warnings) {
+  std::vector<Row> rows(static_cast<std::size_t>(b.tasks));
   std::mutex warn_mutex;
   runtime::set_warning_sink([&](const std::string& w) {
     std::lock_guard lock(warn_mutex);
     warnings.insert(w);
   });
-  // The offline optimum depends on the mission, not the level: once per seed. Each drawn
-  // scenario is written to DIR/scenarios/, the file the components' configs name (and a row
-  // to fly again with `taut plan` or in a mission file).
-  std::vector<double> optimal(static_cast<std::size_t>(o.count));
-  std::vector<std::string> scenario_files(static_cast<std::size_t>(o.count));
-  std::filesystem::create_directories(o.out_dir + "/scenarios");
-  for (int i = 0; i < o.count; ++i) {
-    const auto m = draw_mission(o.family, o.seed + static_cast<std::uint32_t>(i), clearance);
-    optimal[static_cast<std::size_t>(i)] = optimal_time(m);
-    const std::string file = o.out_dir + "/scenarios/" + m.params.name + ".yaml";
-    std::ofstream(file) << scenario::scenario_yaml(m.scenario);
-    scenario_files[static_cast<std::size_t>(i)] = file;
-  }
-  std::atomic<int> next{0}, done{0};
-  std::mutex print_mutex;
-  const bool tty = ::isatty(1);
-  auto progress = [&] {
-    std::lock_guard lock(print_mutex);
-    const int d = done.load();
-    const int width = 40;
-    const int filled = tasks ? d * width / tasks : width;
-    if (tty) {
-      std::printf("\r  [%s%s] %d/%d", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                  std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), d, tasks);
-    } else if (tasks < 10 || d % std::max(1, tasks / 10) == 0 || d == tasks) {
-      std::printf("  %d/%d missions\n", d, tasks);
-    }
-    std::fflush(stdout);
-  };
-  auto worker = [&] {
-    for (int task; (task = next++) < tasks;) {
-      // Level-major: the whole batch at the first level, then at the next.
-      const auto level = static_cast<std::size_t>(task / o.count);
-      const int i = task % o.count;
-      const std::size_t noise_i = level / o.nav_noise_m.size();
-      const double nav = o.nav_noise_m[level % o.nav_noise_m.size()];
-      const std::uint32_t seed = o.seed + static_cast<std::uint32_t>(i);
-      scenario::Mission m = draw_mission(o.family, seed, clearance);
-      m.params.scenario = m.scenario_file = scenario_files[static_cast<std::size_t>(i)];
-      m.params.navigation.position_noise_m = nav;
-      m.params.navigation.tolerance_m += 2.0 * nav;
-      Row& r = rows[static_cast<std::size_t>(task)];
-      r.noise = o.noise_factors[noise_i];
-      r.nav_noise_m = nav;
-      r.required_m = clearance - m.params.navigation.tolerance_m;
-      r.seed = seed;
-      r.obstacles = m.scenario.obstacles.size();
-      r.current_mps = m.params.current.speed_mps;
-      r.current_deg = m.params.current.direction_deg;
-      SimOptions so;
-      so.seed = seed;
-      so.record_pings = false;
-      so.config_files = level_configs[noise_i];
-      const SimResult sr = simulate(m, so);
-      const RunSummary s = summarize_run(sr.data, m);
-      if (o.plots) {
-        char level_dir[64];
-        std::snprintf(level_dir, sizeof level_dir, "/noise-x%g-nav-%gm/", r.noise, r.nav_noise_m);
-        const std::string dir =
-            o.out_dir + (levels > 1 ? std::string(level_dir) : "/") + std::to_string(seed);
-        std::filesystem::create_directories(dir);
-        std::ofstream(dir + "/scenario.yaml") << scenario::scenario_yaml(m.scenario);
-        write_run_outputs(sr.data, m, dir, true);
+  std::atomic<int> next{0};
+  {
+    Progress progress(b.tasks);
+    auto worker = [&] {
+      for (int task; (task = next++) < b.tasks;) {
+        rows[static_cast<std::size_t>(task)] = fly(o, b, task);
+        progress.one_done();
       }
-      r.outcome = std::string(to_string(sr.outcome));
-      r.travel_s = s.travel_time_s;
-      r.optimal_s = optimal[static_cast<std::size_t>(i)];
-      r.ratio = sr.outcome == Outcome::kGoalReached ? r.travel_s / r.optimal_s
-                                                    : std::numeric_limits<double>::infinity();
-      r.clearance_m = s.min_clearance_m;
-      r.clearance_ok = s.clearance_ok;
-      r.length_m = s.path_length_m;
-      r.planner_p99_s = s.planner_time_s.p99;
-      for (const auto& p : sr.data.paths) r.planner_times.push_back(p.planning_time_s());
-      r.wall_s = sr.wall_s;
-      ++done;
-      progress();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, o.jobs); ++j) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
+    };
+    std::vector<std::thread> threads;
+    for (int j = 0; j < std::max(1, o.jobs); ++j) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+  }
   runtime::set_warning_sink(nullptr);
-  if (tty) std::printf("\n");
+  return rows;
+}
 
-  // CSV, one row per mission and level.
-  std::ofstream csv(o.out_dir + "/batch.csv");
+struct Tally {
+  int missions = 0, success = 0, collisions = 0, timeouts = 0, too_close = 0;
+  double min_clearance_m = std::numeric_limits<double>::infinity(), required_m = 0;
+  void add(const Row& r) {
+    ++missions;
+    // A mission that came closer to an obstacle than the clearance allows failed, whether
+    // or not it reached the goal.
+    if (r.outcome == "collision") {
+      ++collisions;
+    } else if (!r.clearance_ok) {
+      ++too_close;
+    } else if (r.outcome == "goal_reached") {
+      ++success;
+    }
+    if (r.outcome == "timeout") ++timeouts;
+    min_clearance_m = std::min(min_clearance_m, r.clearance_m);
+    required_m = r.required_m;
+  }
+};
+
+// batch.csv, one row per mission and level.
+void write_csv(const std::string& path, const std::vector<Row>& rows) {
+  std::ofstream csv(path);
   csv << "noise_factor,nav_noise_m,seed,obstacles,current_mps,current_dir_deg,outcome,"
          "travel_time_s,optimal_time_s,competitive_ratio,min_clearance_m,required_clearance_m,"
          "clearance_ok,path_length_m,planner_p99_s,wall_s\n";
-  struct Tally {
-    int missions = 0, success = 0, collisions = 0, timeouts = 0, too_close = 0;
-    double min_clearance_m = std::numeric_limits<double>::infinity(), required_m = 0;
-    void add(const Row& r) {
-      ++missions;
-      // A mission that came closer to an obstacle than the clearance allows failed, whether
-      // or not it reached the goal.
-      if (r.outcome == "collision") {
-        ++collisions;
-      } else if (!r.clearance_ok) {
-        ++too_close;
-      } else if (r.outcome == "goal_reached") {
-        ++success;
-      }
-      if (r.outcome == "timeout") ++timeouts;
-      min_clearance_m = std::min(min_clearance_m, r.clearance_m);
-      required_m = r.required_m;
-    }
-  };
-  Tally all;
-  std::vector<Tally> by_level(levels);
-  std::vector<double> ratios, planner;
-  for (std::size_t t = 0; t < rows.size(); ++t) {
-    const Row& r = rows[t];
+  for (const Row& r : rows) {
     char b[600];
     std::snprintf(b, sizeof b,
                   "%g,%g,%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%.3f,%d,%.2f,%.6f,%.2f\n", r.noise,
@@ -384,71 +423,96 @@ int run_batch(const BatchOptions& o) {
                   r.outcome.c_str(), r.travel_s, r.optimal_s, r.ratio, r.clearance_m, r.required_m,
                   r.clearance_ok ? 1 : 0, r.length_m, r.planner_p99_s, r.wall_s);
     csv << b;
+  }
+}
+
+std::string family_name(BatchFamily f) {
+  return f == BatchFamily::kWall    ? "long-wall family (Fig. 5)"
+         : f == BatchFamily::kWalls ? "thin walls and bays"
+                                    : "random obstacle fields";
+}
+
+std::string distributions(BatchFamily f) {
+  return f == BatchFamily::kWall
+             ? "  distributions: wall 100 m ahead across the way, short end U(40, 300) m on a "
+               "random side, long end U(400, 2000) m; c_u 1.5 m/s, current 0.5144 m/s toward 180 "
+               "deg\n"
+         : f == BatchFamily::kWalls
+             ? "  distributions: by seed mod 3, 0.4 m walls turned U(-5, 5) deg: a channel "
+               "3 d_c wide, 200 m long, converging by U(0, 2) m; a wall across the way with "
+               "a short end U(20, 60) m and a second wall 120 m on from it; a bay U(50, 70) m "
+               "wide and deep open toward the start, the goal 60 m behind it; current "
+               "U(0, 0.5) m/s toward U(0, 360) deg; c_u 1.5 m/s\n"
+             : "  distributions: U{4..14} convex obstacles of 10 m to U(20, 50) m across in a "
+               "400 x 200 m field (start and goal 40 m clear); current U(0, 0.75) m/s toward "
+               "U(0, 360) deg; c_u 1.5 m/s\n";
+}
+
+// The table by level, when there is more than the default one.
+std::string level_table(const BatchOptions& o, const std::vector<Tally>& by_level) {
+  if (by_level.size() <= 1 && o.noise_factors[0] == 1.0 && o.nav_noise_m[0] == 0.0) return "";
+  std::string text =
+      "  by level: sonar noise (x the config's Rayleigh sigma), navigation noise per axis "
+      "(the modeller's stated error; the clearance check allows the mission's tolerance plus "
+      "2 sigma)\n"
+      "    noise   nav m  missions  success  collisions  timeouts  below  min clearance m  "
+      "required m\n";
+  for (std::size_t l = 0; l < by_level.size(); ++l) {
+    const Tally& t = by_level[l];
+    char b[256];
+    std::snprintf(b, sizeof b, "    x%-5g %6.2f %9d %8d %11d %9d %6d %16.2f %11.2f\n",
+                  o.noise_factors[l / o.nav_noise_m.size()],
+                  o.nav_noise_m[l % o.nav_noise_m.size()], t.missions, t.success, t.collisions,
+                  t.timeouts, t.too_close, t.min_clearance_m, t.required_m);
+    text += b;
+  }
+  return text;
+}
+
+}  // namespace
+
+int run_batch(const BatchOptions& o) {
+  std::filesystem::create_directories(o.out_dir);
+  const BatchPlan b = plan_batch(o);
+  std::set<std::string> warnings;
+  const std::vector<Row> rows = fly_all(o, b, warnings);
+  write_csv(o.out_dir + "/batch.csv", rows);
+  Tally all;
+  std::vector<Tally> by_level(b.levels);
+  std::vector<double> ratios, planner;
+  for (std::size_t t = 0; t < rows.size(); ++t) {
+    const Row& r = rows[t];
     all.add(r);
     by_level[t / static_cast<std::size_t>(o.count)].add(r);
     if (r.outcome == "goal_reached" && r.clearance_ok) ratios.push_back(r.ratio);
     planner.insert(planner.end(), r.planner_times.begin(), r.planner_times.end());
   }
-  const int success = all.success, collisions = all.collisions, timeouts = all.timeouts,
-            too_close = all.too_close;
-  const double min_clear = rows.empty() ? 0 : all.min_clearance_m;
   std::sort(ratios.begin(), ratios.end());
-  const double p50 = util::percentile(ratios, 0.5), p90 = util::percentile(ratios, 0.9);
-  const double worst = ratios.empty() ? 0 : ratios.back();
   const auto pt = util::summarize(planner);
-  const bool walls = o.family == BatchFamily::kWalls;
-  const std::string family = wall    ? "long-wall family (Fig. 5)"
-                             : walls ? "thin walls and bays"
-                                     : "random obstacle fields";
-  histogram(ratios, "Competitive ratio, " + family + ", " + std::to_string(tasks) + " flights",
+  const std::string family = family_name(o.family);
+  histogram(ratios, "Competitive ratio, " + family + ", " + std::to_string(b.tasks) + " flights",
             o.out_dir + "/ratio_histogram");
-  char b[1024];
+  char text_b[1024];
   std::snprintf(
-      b, sizeof b,
+      text_b, sizeof text_b,
       "taut sim --batch: %d missions, %s, seeds %u..%u, %zu level(s), %d flights\n"
       "  success %d (%.1f %%), collisions %d, timeouts %d, below the required clearance %d\n"
       "  minimum clearance over all missions %.2f m (d_c %g m)\n"
       "  competitive ratio (successful missions; travel time to the goal disc over the offline "
       "optimum to it): min %.3f, p50 %.3f, p90 %.3f, max %.3f\n"
       "  planner time over %zu cycles: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
-      o.count, family.c_str(), o.seed, o.seed + static_cast<std::uint32_t>(o.count) - 1, levels,
-      tasks, success, tasks ? 100.0 * success / tasks : 0.0, collisions, timeouts, too_close,
-      min_clear, clearance, ratios.empty() ? 0.0 : ratios.front(), p50, p90, worst, pt.count,
-      pt.p50 * 1e3, pt.p99 * 1e3, pt.max * 1e3);
-  std::string text = b;
-  if (levels > 1 || o.noise_factors[0] != 1.0 || o.nav_noise_m[0] != 0.0) {
-    text +=
-        "  by level: sonar noise (x the config's Rayleigh sigma), navigation noise per axis "
-        "(the modeller's stated error; the clearance check allows the mission's tolerance plus "
-        "2 sigma)\n"
-        "    noise   nav m  missions  success  collisions  timeouts  below  min clearance m  "
-        "required m\n";
-    for (std::size_t l = 0; l < levels; ++l) {
-      const Tally& t = by_level[l];
-      std::snprintf(b, sizeof b, "    x%-5g %6.2f %9d %8d %11d %9d %6d %16.2f %11.2f\n",
-                    o.noise_factors[l / o.nav_noise_m.size()],
-                    o.nav_noise_m[l % o.nav_noise_m.size()], t.missions, t.success, t.collisions,
-                    t.timeouts, t.too_close, t.min_clearance_m, t.required_m);
-      text += b;
-    }
-  }
-  text += wall    ? "  distributions: wall 100 m ahead across the way, short end U(40, 300) m on a "
-                    "random side, "
-                    "long end U(400, 2000) m; c_u 1.5 m/s, current 0.5144 m/s toward 180 deg\n"
-          : walls ? "  distributions: by seed mod 3, 0.4 m walls turned U(-5, 5) deg: a channel "
-                    "3 d_c wide, 200 m long, converging by U(0, 2) m; a wall across the way with "
-                    "a short end U(20, 60) m and a second wall 120 m on from it; a bay U(50, 70) m "
-                    "wide and deep open toward the start, the goal 60 m behind it; current "
-                    "U(0, 0.5) m/s toward U(0, 360) deg; c_u 1.5 m/s\n"
-                  : "  distributions: U{4..14} convex obstacles of 10 m to U(20, 50) m across in a "
-                    "400 x 200 m "
-                    "field (start and goal 40 m clear); current U(0, 0.75) m/s toward U(0, 360) "
-                    "deg; c_u 1.5 m/s\n";
+      o.count, family.c_str(), o.seed, o.seed + static_cast<std::uint32_t>(o.count) - 1, b.levels,
+      b.tasks, all.success, b.tasks ? 100.0 * all.success / b.tasks : 0.0, all.collisions,
+      all.timeouts, all.too_close, rows.empty() ? 0 : all.min_clearance_m, b.clearance_m,
+      ratios.empty() ? 0.0 : ratios.front(), util::percentile(ratios, 0.5),
+      util::percentile(ratios, 0.9), ratios.empty() ? 0 : ratios.back(), pt.count, pt.p50 * 1e3,
+      pt.p99 * 1e3, pt.max * 1e3);
+  std::string text = text_b + level_table(o, by_level) + distributions(o.family);
   for (const auto& w : warnings) text += "  (every mission) " + w + "\n";
   std::ofstream(o.out_dir + "/batch.txt") << text;
   std::printf("%s  written: %s/batch.csv, batch.txt, ratio_histogram.png/.svg, scenarios/\n",
               text.c_str(), o.out_dir.c_str());
-  return collisions == 0 && too_close == 0 ? 0 : 1;
+  return all.collisions == 0 && all.too_close == 0 ? 0 : 1;
 }
 
 }  // namespace taut::harness
