@@ -90,8 +90,11 @@ target_link_libraries(taut_component_tests PRIVATE nlohmann_json::nlohmann_json)
 configure_file(js/bridge_client.mjs ${CMAKE_BINARY_DIR}/js/bridge_client.mjs COPYONLY)
 add_dependencies(taut_component_tests taut-test-peer taut-cyclone-peer taut taut-sonar taut-modeller taut-planner
   taut-autopilot taut-vehicle)
+# Component tests time real processes (a speed held, a path per map within a quarter period):
+# one at a time (dds_host) and PROCESSORS 2, so that under ctest -j 3 only one other test runs
+# beside each, as on two cores before the tiers ran side by side.
 gtest_discover_tests(taut_component_tests PROPERTIES LABELS component RESOURCE_LOCK dds_host
-  DISCOVERY_TIMEOUT 30)
+  PROCESSORS 2 DISCOVERY_TIMEOUT 30)
 
 # system: `taut launch` and `taut run` over the five component processes (whole missions).
 add_executable(taut_system_tests system/test_system.cpp)
@@ -183,7 +186,7 @@ set_tests_properties(two_hosts_mission_secure PROPERTIES LABELS system PROCESSOR
 add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host
-  TIMEOUT 120)
+  PROCESSORS 2 TIMEOUT 120)
 
 # perf: the chain's reaction over DDS (issue 14's budgets) and the whole system's CPU at warp 1
 # (issue 15's): five 60 s runs at warp 1, one whole mission at warp 4; about 8 minutes. Prints each budget's verdict and fails on a miss.
