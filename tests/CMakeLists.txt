@@ -90,11 +90,8 @@ target_link_libraries(taut_component_tests PRIVATE nlohmann_json::nlohmann_json)
 configure_file(js/bridge_client.mjs ${CMAKE_BINARY_DIR}/js/bridge_client.mjs COPYONLY)
 add_dependencies(taut_component_tests taut-test-peer taut-cyclone-peer taut taut-sonar taut-modeller taut-planner
   taut-autopilot taut-vehicle)
-# Component tests time real processes (a speed held, a path per map within a quarter period):
-# one at a time (dds_host) and PROCESSORS 2, so that under ctest -j 3 only one other test runs
-# beside each, as on two cores before the tiers ran side by side.
 gtest_discover_tests(taut_component_tests PROPERTIES LABELS component RESOURCE_LOCK dds_host
-  PROCESSORS 2 DISCOVERY_TIMEOUT 30)
+  DISCOVERY_TIMEOUT 30)
 
 # system: `taut launch` and `taut run` over the five component processes (whole missions).
 add_executable(taut_system_tests system/test_system.cpp)
@@ -106,21 +103,9 @@ target_link_libraries(taut_system_tests PRIVATE taut_test_support GTest::gtest_m
   nlohmann_json::nlohmann_json taut::warnings)
 add_dependencies(taut_system_tests taut taut-sonar taut-modeller taut-planner taut-autopilot
   taut-vehicle)
-# Each test flies on a domain of its own (tests/support/process.hpp: private_domain) and judges
-# only the shared-memory files its own processes hold, so missions run side by side (tools/test
-# runs ctest -j 3): a mission at warp 4 takes about a quarter of one core here, and its
-# components run at a higher priority than the tests beside them. Three kinds:
-# - judged against timing budgets (deadline misses, the chain's reaction, CPU): nothing beside;
-# - using both CPUs (`taut sim --jobs 2`): PROCESSORS 2;
-# - the rest: PROCESSORS 1.
-set(timed "Run.Fig6aReachesTheGoalWithClearanceAndStopsClean:Run.SixtySecondSoakStaysWithinTheMissBudget")
-set(both_cpus "Sim.BatchesOfRandomFieldsAndWallsComplete:Sim.NoiseSweepOverRandomFieldsAndWallsAndBaysKeepsTheClearance")
-gtest_discover_tests(taut_system_tests TEST_FILTER "${timed}"
-  PROPERTIES LABELS system RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
-gtest_discover_tests(taut_system_tests TEST_FILTER "${both_cpus}"
-  PROPERTIES LABELS system PROCESSORS 2 DISCOVERY_TIMEOUT 30)
-gtest_discover_tests(taut_system_tests TEST_FILTER "-${timed}:${both_cpus}"
-  PROPERTIES LABELS system PROCESSORS 1 DISCOVERY_TIMEOUT 30)
+# RUN_SERIAL: whole missions at 15 Hz (warp 1 to 4) measure deadlines, nothing runs beside them.
+gtest_discover_tests(taut_system_tests PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
+  DISCOVERY_TIMEOUT 30)
 
 # perf: benchmarks (tools/bench). They report medians and spread; the only verdicts are budgets
 # stated beside them (bench_reaction), never a unit test asserting on wall time.
@@ -177,16 +162,18 @@ endif()
 add_test(NAME two_hosts_mission
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_mission.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
           ${PROJECT_SOURCE_DIR})
-set_tests_properties(two_hosts_mission PROPERTIES LABELS system PROCESSORS 1 TIMEOUT 600)
+set_tests_properties(two_hosts_mission PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
+  TIMEOUT 600)
 # The same two hosts with DDS Security (simple discovery: see the script).
 add_test(NAME two_hosts_mission_secure
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_mission.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
           ${PROJECT_SOURCE_DIR} --security)
-set_tests_properties(two_hosts_mission_secure PROPERTIES LABELS system PROCESSORS 1 TIMEOUT 600)
+set_tests_properties(two_hosts_mission_secure PROPERTIES LABELS system RESOURCE_LOCK dds_host
+  RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host
-  PROCESSORS 2 TIMEOUT 120)
+  TIMEOUT 120)
 
 # perf: the chain's reaction over DDS (issue 14's budgets) and the whole system's CPU at warp 1
 # (issue 15's): five 60 s runs at warp 1, one whole mission at warp 4; about 8 minutes. Prints each budget's verdict and fails on a miss.
@@ -214,7 +201,7 @@ add_subdirectory(fuzz)
 # project) and the Debian package (file list, Depends, binaries, systemd unit).
 add_test(NAME installed_tree
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-# Domains 86 and 87, which private_domain() never gives.
-set_tests_properties(installed_tree PROPERTIES LABELS system PROCESSORS 1 TIMEOUT 600)
+set_tests_properties(installed_tree PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
+  TIMEOUT 600)
 add_test(NAME debian_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/package.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(debian_package PROPERTIES LABELS system TIMEOUT 300)
