@@ -82,24 +82,24 @@ void load_qos_file(const std::string& path) {
   loaded.insert(path);
 }
 
-std::vector<std::string> missing_profiles(const std::string& qos_file,
-                                          const std::string& participant) {
+std::vector<MissingProfile> missing_profiles(const std::string& qos_file,
+                                             const std::string& participant) {
   namespace xml = eprosima::fastrtps::xmlparser;
   load_qos_file(qos_file);
-  std::vector<std::string> out;
+  std::vector<MissingProfile> out;
   eprosima::fastrtps::ParticipantAttributes pa;
   if (xml::XMLProfileManager::fillParticipantAttributes(participant, pa, false) !=
       xml::XMLP_ret::XML_OK)
-    out.push_back("participant profile '" + participant + "'");
+    out.push_back({true, "participant profile '" + participant + "'"});
   for (const auto& t : topics::kAll) {
     const std::string profile(t.qos_profile);
     eprosima::fastrtps::PublisherAttributes w;
     if (xml::XMLProfileManager::fillPublisherAttributes(profile, w, false) != xml::XMLP_ret::XML_OK)
-      out.push_back("data_writer profile '" + profile + "'");
+      out.push_back({false, "data_writer profile '" + profile + "'"});
     eprosima::fastrtps::SubscriberAttributes r;
     if (xml::XMLProfileManager::fillSubscriberAttributes(profile, r, false) !=
         xml::XMLP_ret::XML_OK)
-      out.push_back("data_reader profile '" + profile + "'");
+      out.push_back({false, "data_reader profile '" + profile + "'"});
   }
   return out;
 }

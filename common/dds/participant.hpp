@@ -64,10 +64,13 @@ std::string default_qos_file();
 void load_qos_file(const std::string& path);
 
 // What Taut takes from a QoS file and the file does not have: the participant profile
-// `participant` and each Taut topic's data_writer and data_reader profile, e.g.
-// "participant profile 'no.such'", "data_writer profile 'taut.health'". Empty: all there.
-std::vector<std::string> missing_profiles(const std::string& qos_file,
-                                          const std::string& participant);
+// `participant` and each Taut topic's data_writer and data_reader profile. Empty: all there.
+struct MissingProfile {
+  bool participant = false;  // the participant profile (else a topic's)
+  std::string what;  // e.g. "participant profile 'no.such'", "data_writer profile 'taut.health'"
+};
+std::vector<MissingProfile> missing_profiles(const std::string& qos_file,
+                                             const std::string& participant);
 
 // A QoS duration in seconds; 0 for an infinite one (no deadline).
 double seconds_or_zero(const eprosima::fastrtps::Duration_t& d);

@@ -141,8 +141,7 @@ std::vector<ChildSpec> machine_children(const System& system, const LaunchOption
               p.discovery.server_address,
               "-p",
               std::to_string(p.discovery.server_port)};
-    const std::string qos =
-        p.qos_file.empty() ? options.default_qos_file : resolve(system, p.qos_file);
+    const std::string qos = qos_file_of(system, options.default_qos_file);
     if (!qos.empty()) {
       s.argv.push_back("-x");
       s.argv.push_back("taut.discovery_server@" + qos);

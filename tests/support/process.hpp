@@ -60,7 +60,9 @@ std::vector<std::string> shm_files();
 // holds (after a test SIGKILLed the only process that could have made them; a file held is a
 // test's running beside this one).
 void remove_shm_files_except(const std::vector<std::string>& keep);
-// The shared-memory files that a live process has open or mapped (from /proc).
+// The shared-memory files that a live process has open or mapped (from /proc). Not the lock
+// files launch::clean_fastdds_shm tests: this judges the launcher's cleanup, so it is written
+// apart from it.
 std::vector<std::string> shm_files_in_use();
 // The shared-memory files new since `before` that no live process holds: left behind. A file
 // held by a process (of a test running beside this one) is not left; one whose process is on

@@ -249,11 +249,11 @@ struct BatchPlan {
   std::size_t levels = 0;  // noise levels x navigation noise levels
   int tasks = 0;           // missions x levels, level-major
   std::vector<ConfigFiles> level_configs;
-  // Per seed: the offline optimum (it depends on the mission, not the level), and the drawn
-  // scenario's file in DIR/scenarios/ (the file the components' configs name, and a row to
-  // fly again with `taut plan` or in a mission file).
+  // Per seed: the mission drawn, its scenario_file the scenario written to DIR/scenarios/ (the
+  // file the components' configs name, and a row to fly again with `taut plan` or in a mission
+  // file), and the offline optimum (it depends on the mission, not the level).
+  std::vector<scenario::Mission> missions;
   std::vector<double> optimal;
-  std::vector<std::string> scenario_files;
 };
 
 BatchPlan plan_batch(const BatchOptions& o) {
@@ -266,11 +266,11 @@ BatchPlan plan_batch(const BatchOptions& o) {
   b.tasks = o.count * static_cast<int>(b.levels);
   std::filesystem::create_directories(o.out_dir + "/scenarios");
   for (int i = 0; i < o.count; ++i) {
-    const auto m = draw_mission(o.family, o.seed + static_cast<std::uint32_t>(i), b.clearance_m);
+    auto m = draw_mission(o.family, o.seed + static_cast<std::uint32_t>(i), b.clearance_m);
     b.optimal.push_back(optimal_time(m));
-    const std::string file = o.out_dir + "/scenarios/" + m.params.name + ".yaml";
-    std::ofstream(file) << scenario::scenario_yaml(m.scenario);
-    b.scenario_files.push_back(file);
+    m.params.scenario = m.scenario_file = o.out_dir + "/scenarios/" + m.params.name + ".yaml";
+    std::ofstream(m.scenario_file) << scenario::scenario_yaml(m.scenario);
+    b.missions.push_back(std::move(m));
   }
   return b;
 }
@@ -295,8 +295,7 @@ Row fly(const BatchOptions& o, const BatchPlan& b, int task) {
   const std::size_t noise_i = level / o.nav_noise_m.size();
   const double nav = o.nav_noise_m[level % o.nav_noise_m.size()];
   const std::uint32_t seed = o.seed + static_cast<std::uint32_t>(i);
-  scenario::Mission m = draw_mission(o.family, seed, b.clearance_m);
-  m.params.scenario = m.scenario_file = b.scenario_files[static_cast<std::size_t>(i)];
+  scenario::Mission m = b.missions[static_cast<std::size_t>(i)];
   m.params.navigation.position_noise_m = nav;
   m.params.navigation.tolerance_m += 2.0 * nav;
   Row r;

@@ -55,11 +55,10 @@ void check_profiles(const launch::System& system, const std::string& default_qos
   if (qos.empty()) return;  // no QoS file at all: the processes say so
   std::vector<std::string> problems;
   for (const auto& m : dds::missing_profiles(qos, system.params.participant_profile)) {
-    const bool participant = m.rfind("participant", 0) == 0;
-    const std::string key = participant ? "participant_profile" : "qos_file";
+    const std::string key = m.participant ? "participant_profile" : "qos_file";
     const int line = system.source.line_of(key);
     problems.push_back(system.file + ":" + std::to_string(line > 0 ? line : 1) + ": " + key + ": " +
-                       qos + " has no " + m);
+                       qos + " has no " + m.what);
   }
   if (!problems.empty()) throw config::ConfigError(std::move(problems));
 }
