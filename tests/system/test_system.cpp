@@ -917,8 +917,9 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    ASSERT_EQ(f.size(), 16u) << line;
+    ASSERT_EQ(f.size(), 18u) << line;
     EXPECT_EQ(f[12] == "1", std::stod(f[10]) >= 39.0) << line;
+    EXPECT_EQ(f[17], "0") << "maps with an invalid shape: " << line;
     flagged += f[6] != "collision" && f[12] == "0";
   }
   EXPECT_EQ(flagged, too_close);
@@ -934,6 +935,8 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
 // and navigation noise 0 and 1 m (the sweep's harshest). Budget: 0 collisions, and every
 // true track keeps d_c less the stated tolerance (1 m, plus 2 sigma of the navigation noise).
 // Before 240d9c9 the bay of walls seed 2 collided here at x4 and 1 m (0.80 m).
+// And every map the modeller gave (tens of thousands per family) passes Boost.Geometry's
+// is_valid, obstacle by obstacle and C-obstacle by C-obstacle (issue 33, item 3).
 TEST(Sim, NoiseSweepOverRandomFieldsAndWallsAndBaysKeepsTheClearance) {
   for (const char* family : {"random", "walls"}) {
     const std::string dir = temp_dir(std::string("sweep-") + family);
@@ -947,11 +950,14 @@ TEST(Sim, NoiseSweepOverRandomFieldsAndWallsAndBaysKeepsTheClearance) {
     std::string line;
     std::getline(rows, line);
     std::map<std::string, int> flights;  // per level
+    long maps = 0;
     while (std::getline(rows, line)) {
       std::vector<std::string> f;
       std::stringstream ss(line);
       for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-      ASSERT_EQ(f.size(), 16u) << line;
+      ASSERT_EQ(f.size(), 18u) << line;
+      maps += std::stol(f[16]);
+      EXPECT_EQ(f[17], "0") << family << ": maps with an invalid shape: " << line;
       ++flights[f[0] + "/" + f[1]];
       EXPECT_NE(f[6], "collision") << family << ": " << line;
       EXPECT_GE(std::stod(f[10]), std::stod(f[11])) << family << ": " << line;
@@ -959,6 +965,12 @@ TEST(Sim, NoiseSweepOverRandomFieldsAndWallsAndBaysKeepsTheClearance) {
     }
     const std::map<std::string, int> expected{{"1/0", 3}, {"1/1", 3}, {"4/0", 3}, {"4/1", 3}};
     EXPECT_EQ(flights, expected) << family;
+    EXPECT_GE(maps, 1000) << family;
+    EXPECT_NE(
+        r.out.find("maps with an invalid obstacle or C-obstacle (Boost.Geometry is_valid): 0 of " +
+                   std::to_string(maps)),
+        std::string::npos)
+        << r.out;
     EXPECT_NE(r.out.find("by level"), std::string::npos) << r.out;
     fs::remove_all(dir);
   }

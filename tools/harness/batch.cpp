@@ -286,6 +286,8 @@ struct Row {
   double planner_p99_s = 0;
   std::vector<double> planner_times;
   double wall_s = 0;
+  std::size_t maps = 0, invalid_maps = 0;  // maps the modeller gave; with an invalid shape
+  std::string first_invalid;
 };
 
 // One flight of the batch: mission `task % count` at level `task / count`.
@@ -332,6 +334,9 @@ Row fly(const BatchOptions& o, const BatchPlan& b, int task) {
   r.planner_p99_s = s.planner_time_s.p99;
   for (const auto& p : sr.data.paths) r.planner_times.push_back(p.planning_time_s());
   r.wall_s = sr.wall_s;
+  r.maps = sr.maps;
+  r.invalid_maps = sr.invalid_maps;
+  r.first_invalid = sr.first_invalid;
   return r;
 }
 
@@ -391,8 +396,14 @@ std::vector<Row> fly_all(const BatchOptions& o, const BatchPlan& b,
 struct Tally {
   int missions = 0, success = 0, collisions = 0, timeouts = 0, too_close = 0;
   double min_clearance_m = std::numeric_limits<double>::infinity(), required_m = 0;
+  std::size_t maps = 0, invalid_maps = 0;
+  std::string first_invalid;  // "seed S: map V ..."
   void add(const Row& r) {
     ++missions;
+    maps += r.maps;
+    invalid_maps += r.invalid_maps;
+    if (first_invalid.empty() && r.invalid_maps > 0)
+      first_invalid = "seed " + std::to_string(r.seed) + ": " + r.first_invalid;
     // A mission that came closer to an obstacle than the clearance allows failed, whether
     // or not it reached the goal.
     if (r.outcome == "collision") {
@@ -413,14 +424,15 @@ void write_csv(const std::string& path, const std::vector<Row>& rows) {
   std::ofstream csv(path);
   csv << "noise_factor,nav_noise_m,seed,obstacles,current_mps,current_dir_deg,outcome,"
          "travel_time_s,optimal_time_s,competitive_ratio,min_clearance_m,required_clearance_m,"
-         "clearance_ok,path_length_m,planner_p99_s,wall_s\n";
+         "clearance_ok,path_length_m,planner_p99_s,wall_s,maps,invalid_maps\n";
   for (const Row& r : rows) {
     char b[600];
     std::snprintf(b, sizeof b,
-                  "%g,%g,%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%.3f,%d,%.2f,%.6f,%.2f\n", r.noise,
+                  "%g,%g,%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%.3f,%d,%.2f,%.6f,%.2f,%zu,%zu\n", r.noise,
                   r.nav_noise_m, r.seed, r.obstacles, r.current_mps, r.current_deg,
                   r.outcome.c_str(), r.travel_s, r.optimal_s, r.ratio, r.clearance_m, r.required_m,
-                  r.clearance_ok ? 1 : 0, r.length_m, r.planner_p99_s, r.wall_s);
+                  r.clearance_ok ? 1 : 0, r.length_m, r.planner_p99_s, r.wall_s, r.maps,
+                  r.invalid_maps);
     csv << b;
   }
 }
@@ -506,12 +518,16 @@ int run_batch(const BatchOptions& o) {
       ratios.empty() ? 0.0 : ratios.front(), util::percentile(ratios, 0.5),
       util::percentile(ratios, 0.9), ratios.empty() ? 0 : ratios.back(), pt.count, pt.p50 * 1e3,
       pt.p99 * 1e3, pt.max * 1e3);
-  std::string text = text_b + level_table(o, by_level) + distributions(o.family);
+  std::string text = text_b;
+  text += "  maps with an invalid obstacle or C-obstacle (Boost.Geometry is_valid): " +
+          std::to_string(all.invalid_maps) + " of " + std::to_string(all.maps) +
+          (all.first_invalid.empty() ? "" : ", first " + all.first_invalid) + "\n";
+  text += level_table(o, by_level) + distributions(o.family);
   for (const auto& w : warnings) text += "  (every mission) " + w + "\n";
   std::ofstream(o.out_dir + "/batch.txt") << text;
   std::printf("%s  written: %s/batch.csv, batch.txt, ratio_histogram.png/.svg, scenarios/\n",
               text.c_str(), o.out_dir.c_str());
-  return all.collisions == 0 && all.too_close == 0 ? 0 : 1;
+  return all.collisions == 0 && all.too_close == 0 && all.invalid_maps == 0 ? 0 : 1;
 }
 
 }  // namespace taut::harness

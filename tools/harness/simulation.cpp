@@ -7,6 +7,7 @@
 
 #include "common/config/config.hpp"
 #include "common/runtime/component.hpp"
+#include "components/common/polygon_msgs.hpp"
 #include "components/autopilot/autopilot_node.hpp"
 #include "components/modeller/modeller_node.hpp"
 #include "components/planner/planner_node.hpp"
@@ -61,6 +62,25 @@ void check_config_files(const ConfigFiles& files) {
     if (component == "autopilot") config::load_file<AutopilotComponentParams>(file);
   }
 }
+
+namespace {
+
+// Counts `map` in r.maps, and in r.invalid_maps if any of its shapes is not a valid polygon.
+void check_shapes(const msg::ObstacleMap& map, SimResult& r) {
+  ++r.maps;
+  std::string why;
+  for (std::size_t i = 0; i < map.obstacles().size() && why.empty(); ++i)
+    if (auto w = components::invalid_shape(map.obstacles()[i].shape()); !w.empty())
+      why = "obstacles[" + std::to_string(i) + "]: " + w;
+  for (std::size_t i = 0; i < map.c_obstacles().size() && why.empty(); ++i)
+    if (auto w = components::invalid_shape(map.c_obstacles()[i].shape()); !w.empty())
+      why = "c_obstacles[" + std::to_string(i) + "]: " + w;
+  if (why.empty()) return;
+  if (r.invalid_maps++ == 0)
+    r.first_invalid = "map " + std::to_string(map.map_version()) + " " + why;
+}
+
+}  // namespace
 
 SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
   using namespace components;
@@ -166,6 +186,7 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
         if (modeller.on_image(ms, img, map)) {
           stamp(map, seq_map, now, img.ping_stamp_s(), img.ping_stamp_s());
           if (o.record_pings) d.map_stamps.push_back({now, img.ping_stamp_s()});
+          check_shapes(map, r);
           planner.on_map(map);
           d.last_map = std::move(map);
           plan(runtime::Wake::kInput, true);

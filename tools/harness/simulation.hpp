@@ -29,6 +29,10 @@ struct SimResult {
   double wall_s = 0;   // how long the simulation took
   double sim_s = 0;    // sim time flown after the goal
   double hold_m = -1;  // the largest true distance from the goal since it was reached; -1: not
+  // Every map the modeller gave, checked shape by shape with Boost.Geometry's is_valid: how
+  // many there were, how many held an invalid obstacle or C-obstacle, and the first problem.
+  std::size_t maps = 0, invalid_maps = 0;
+  std::string first_invalid;
 };
 
 // Loads each --config file as its component's config; throws config::ConfigError naming the
