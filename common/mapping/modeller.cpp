@@ -17,6 +17,20 @@ using geometry::MultiPolygon;
 using geometry::Point;
 using geometry::Polygon;
 
+namespace {
+
+// A shape Boost.Geometry calls invalid becomes its convex hull: valid, and holding all of the
+// shape, so that no point of it comes nearer anything. True if it was replaced.
+bool make_valid(Polygon& p) {
+  if (geometry::validity_problem(p).empty()) return false;
+  Polygon hull;
+  bg::convex_hull(p, hull);
+  p = std::move(hull);
+  return true;
+}
+
+}  // namespace
+
 Modeller::Modeller(ModellerParams p, std::vector<Polygon> known)
     : p_(std::move(p)),
       grid_(p_),
@@ -29,6 +43,7 @@ Modeller::Modeller(ModellerParams p, std::vector<Polygon> known)
     o.id = next_id_++;
     bg::correct(k);
     o.shape = std::move(k);
+    if (make_valid(o.shape)) ++repaired_;
     o.confirmed = true;
     o.known_a_priori = true;
     geometry::Box box;
@@ -172,6 +187,7 @@ ModelledObstacle Modeller::model_piece(Polygon poly, std::uint32_t piece_id, con
   if (o.first_seen_s == 0.0) o.first_seen_s = t;
   if (o.hits == 0) o.hits = 1;
   if (o.last_seen_s == 0.0) o.last_seen_s = t;
+  if (make_valid(o.shape)) ++repaired_;
   return o;
 }
 
@@ -306,6 +322,8 @@ void Modeller::rebuild_c_obstacles() {
   std::vector<CObstacleBuilder::Input> in;
   for (const auto& o : map_.obstacles) in.push_back({o.id, &o.shape, o.outline_tolerance_m});
   map_.c_obstacles = c_obstacles_.build(in);
+  for (auto& c : map_.c_obstacles)
+    if (make_valid(c.shape)) ++repaired_;
 }
 
 void Modeller::add_footprint(const SonarScan& s, const Pose& pose) {

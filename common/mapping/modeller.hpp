@@ -84,6 +84,11 @@ class Modeller {
   void set_clearance(double clearance_m);
   const ModellerParams& params() const { return p_; }
 
+  // Shapes that left the modeller as their convex hull because Boost.Geometry called them
+  // invalid (a self-intersecting union or outline): every obstacle and C-obstacle in map()
+  // passes boost::geometry::is_valid, and a hull holds all of the shape it replaced.
+  std::uint64_t repaired_shapes() const { return repaired_; }
+
   // The echoes of the last frame, world frame (for tests and plots).
   const std::vector<geometry::Point>& last_detections() const { return detections_.points; }
 
@@ -115,6 +120,7 @@ class Modeller {
   std::vector<geometry::Box> known_boxes_;  // grown by one cell
   Detections detections_;                   // the last frame's
   std::uint32_t next_id_ = 1;
+  std::uint64_t repaired_ = 0;
   std::unordered_map<std::uint32_t, bool> concave_;  // sticky: hull would swallow free water
   std::unordered_map<std::uint32_t, std::size_t> cluster_cells_;  // cells per id, last build
   std::unordered_map<std::uint32_t, std::uint32_t> owner_;        // piece id -> cluster id

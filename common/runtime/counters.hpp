@@ -22,6 +22,7 @@ enum class Counter : std::uint8_t {
   kFrames,             // sonar frames modelled
   kNoPoseForPing,      // frames without a pose at their ping time
   kFramesOverwritten,  // frames replaced by a newer one before they were modelled
+  kRepairedShapes,     // modelled shapes Boost.Geometry called invalid, sent as their hull
   // planner
   kCyclesOverBudget,    // cycles longer than the replanning budget
   kNoPathCycles,        // cycles without a path
@@ -55,6 +56,8 @@ constexpr std::string_view to_string(Counter c) {
       return "no_pose_for_ping";
     case Counter::kFramesOverwritten:
       return "frames_overwritten";
+    case Counter::kRepairedShapes:
+      return "repaired_shapes";
     case Counter::kCyclesOverBudget:
       return "cycles_over_budget";
     case Counter::kNoPathCycles:

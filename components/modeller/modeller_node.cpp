@@ -12,6 +12,7 @@ void ModellerNode::start(runtime::Status& st) {
   st.set_counter(runtime::Counter::kFrames, 0);
   st.set_counter(runtime::Counter::kNoPoseForPing, 0);
   st.set_counter(runtime::Counter::kFramesOverwritten, 0);
+  st.set_counter(runtime::Counter::kRepairedShapes, 0);
 }
 
 void ModellerNode::on_goal(const msg::MissionGoal& g) {
@@ -43,6 +44,7 @@ bool ModellerNode::on_image(runtime::Status& ctx, const msg::SonarImage& img,
   modeller_.update(scan_of(img), pose, img.ping_stamp_s());
   out = to_msg(modeller_.map());
   ctx.set_counter(runtime::Counter::kFrames, ++frames_);
+  ctx.set_counter(runtime::Counter::kRepairedShapes, modeller_.repaired_shapes());
   ctx.set_mode("MODELLING");
   return true;
 }

@@ -11,6 +11,7 @@
 #include "common/mapping/detection.hpp"
 #include "common/mapping/evidence_grid.hpp"
 #include "common/mapping/known_area.hpp"
+#include "common/mapping/modeller.hpp"
 #include "common/mapping/outline.hpp"
 
 namespace taut::mapping {
@@ -219,6 +220,25 @@ TEST(KnownArea, FootprintsAddUpByTileOnlyAfterTheVehicleMovedOrTurned) {
   double more = 0;
   for (const auto& piece : known.pieces()) more += bg::area(piece);
   EXPECT_GT(more, area + 0.3 * sector);
+}
+
+// The modeller's hand-off: whatever its parts made, a shape Boost.Geometry calls invalid
+// leaves as its convex hull, counted. A bow tie given as a known obstacle goes through the
+// same hand-off as a traced outline and a union.
+TEST(Modeller, AShapeTheGeometryCallsInvalidLeavesAsItsHullAndIsCounted) {
+  const auto bow_tie = geometry::polygon_from_points({{0, 0}, {10, 10}, {10, 0}, {0, 10}, {0, 0}});
+  ASSERT_NE(geometry::validity_problem(bow_tie), "");
+  const auto square =
+      geometry::polygon_from_points({{40, 0}, {50, 0}, {50, 10}, {40, 10}, {40, 0}});
+  ModellerParams p;
+  Modeller m(p, {bow_tie, square});
+  EXPECT_EQ(m.repaired_shapes(), 1u);
+  ASSERT_EQ(m.map().obstacles.size(), 2u);
+  for (const auto& o : m.map().obstacles) EXPECT_EQ(geometry::validity_problem(o.shape), "");
+  for (const auto& c : m.map().c_obstacles) EXPECT_EQ(geometry::validity_problem(c.shape), "");
+  for (const auto& v : bow_tie.outer()) EXPECT_TRUE(bg::covered_by(v, m.map().obstacles[0].shape));
+  EXPECT_NEAR(bg::area(m.map().obstacles[0].shape), 100.0, 1e-9);  // the hull: the square 0..10
+  EXPECT_NEAR(bg::area(m.map().obstacles[1].shape), 100.0, 1e-9);  // unchanged
 }
 
 }  // namespace
