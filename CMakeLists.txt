@@ -52,11 +52,11 @@ add_subdirectory(tools/harness)
 add_subdirectory(tools/bridge)
 add_subdirectory(tools/taut)
 
-# The pure libraries: the build refuses any of them a path to DDS (cmake/TautPure.cmake).
+# The pure libraries, every library of common/ outside its DDS-side folders: the build
+# refuses any of them a path to DDS or a header of a library it does not link
+# (cmake/TautPure.cmake).
 include(cmake/TautPure.cmake)
-taut_check_pure(taut::util taut::config taut::clock taut::status taut::vehicle taut::control
-  taut::geometry taut::scenario taut::sonar taut::mapping taut::planning taut::launch
-  taut::recording taut::plot taut::analysis taut::security taut::foxglove)
+taut_check_pure_folders()
 
 include(cmake/TautInstall.cmake)
 

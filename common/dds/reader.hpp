@@ -19,7 +19,7 @@
 #include "common/dds/checked_type.hpp"
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/participant.hpp"
-#include "common/recording/cdr_header.hpp"
+#include "common/cdr/cdr_header.hpp"
 
 namespace taut::dds {
 
@@ -163,7 +163,7 @@ class Reader {
 // and the common header read from them.
 struct RawSample {
   std::vector<std::uint8_t> cdr;
-  CdrHeader header;
+  cdr::CdrHeader header;
 };
 
 // A type support registered under T's name whose samples are RawSample: it matches T's writers
@@ -209,8 +209,8 @@ class RawReader {
     return endpoint_.take(
         now_s, scratch_,
         [](RawSample& s) {
-          const auto h = cdr_header(s.cdr);
-          if (!h) return cdr_header_problem(s.cdr);
+          const auto h = cdr::cdr_header(s.cdr);
+          if (!h) return cdr::cdr_header_problem(s.cdr);
           s.header = *h;
           return std::string();
         },

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <string_view>
 
-#include "common/recording/cdr_header.hpp"
+#include "common/cdr/cdr_header.hpp"
 #include "common/recording/mcap.hpp"
 
 namespace taut::recording {
@@ -215,7 +215,7 @@ void McapReader::for_each(const std::string& topic, const std::function<bool(con
     r.writer = it->second.writer;
     r.reception_s = static_cast<double>(log_time) * 1e-9;
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(data.data());
-    const auto h = dds::cdr_header(std::span<const std::uint8_t>(bytes, data.size()));
+    const auto h = cdr::cdr_header(std::span<const std::uint8_t>(bytes, data.size()));
     r.seq = h ? h->seq : sequence;
     r.stamp_s = h ? h->stamp_s : 0;
     r.source_stamp_s = h ? h->source_stamp_s : 0;

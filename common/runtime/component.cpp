@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "common/runtime/memory.hpp"
+#include "common/status/memory.hpp"
 #include "common/runtime/signals.hpp"
 
 namespace taut::runtime {

@@ -16,9 +16,9 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/topics.hpp"
 #include "common/dds/writer.hpp"
-#include "common/runtime/clock.hpp"
-#include "common/runtime/schedule.hpp"
-#include "common/runtime/status.hpp"
+#include "common/clock/clock.hpp"
+#include "common/status/schedule.hpp"
+#include "common/status/status.hpp"
 #include "common/util/stats.hpp"
 
 namespace taut::runtime {

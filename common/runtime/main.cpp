@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "common/runtime/memory.hpp"
+#include "common/status/memory.hpp"
 #include "common/runtime/signals.hpp"
 #include "common/security/security.hpp"
 #include "common/util/args.hpp"

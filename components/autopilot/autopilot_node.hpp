@@ -8,8 +8,8 @@
 #include <string>
 
 #include "common/control/autopilot.hpp"
-#include "common/runtime/schedule.hpp"
-#include "common/runtime/status.hpp"
+#include "common/status/schedule.hpp"
+#include "common/status/status.hpp"
 #include "components/common/provenance.hpp"
 #include "taut/msg/actuator_command.h"
 #include "taut/msg/mission_goal.h"

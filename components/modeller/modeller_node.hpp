@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/mapping/modeller.hpp"
-#include "common/runtime/status.hpp"
+#include "common/status/status.hpp"
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/obstacle_map.h"
 #include "taut/msg/sonar_image.h"

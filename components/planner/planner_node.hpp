@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "common/planning/planner.hpp"
-#include "common/runtime/schedule.hpp"
-#include "common/runtime/status.hpp"
+#include "common/status/schedule.hpp"
+#include "common/status/status.hpp"
 #include "components/common/provenance.hpp"
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/obstacle_map.h"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "common/runtime/status.hpp"
+#include "common/status/status.hpp"
 #include "common/sonar/sonar.hpp"
 #include "taut/msg/sonar_image.h"
 #include "taut/msg/vehicle_state.h"

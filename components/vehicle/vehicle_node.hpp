@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "common/runtime/schedule.hpp"
-#include "common/runtime/status.hpp"
+#include "common/status/schedule.hpp"
+#include "common/status/status.hpp"
 #include "common/scenario/judge.hpp"
 #include "common/vehicle/current_model.hpp"
 #include "common/vehicle/navigation.hpp"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "common/dds/participant.hpp"
-#include "common/runtime/counters.hpp"
+#include "common/status/counters.hpp"
 #include "taut/msg/health.h"
 #include "tests/support/process.hpp"
 

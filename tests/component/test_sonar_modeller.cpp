@@ -12,7 +12,7 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/geometry/geometry.hpp"
-#include "common/runtime/clock.hpp"
+#include "common/clock/clock.hpp"
 #include "components/common/polygon_msgs.hpp"
 #include "dds_fixture.hpp"
 #include "tests/support/sonar_sim.hpp"

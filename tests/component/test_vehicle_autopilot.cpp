@@ -16,7 +16,7 @@
 
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/runtime/clock.hpp"
+#include "common/clock/clock.hpp"
 #include "dds_fixture.hpp"
 
 namespace taut {

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "common/runtime/clock.hpp"
+#include "common/clock/clock.hpp"
 
 using taut::runtime::Clock;
 

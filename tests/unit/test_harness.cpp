@@ -2,7 +2,7 @@
 // statuses, and the judge that reads how a leg ended from the vehicle's VehicleState.
 #include <gtest/gtest.h>
 
-#include "common/analysis/run_analysis.hpp"
+#include "common/summaries/run_analysis.hpp"
 #include "common/scenario/judge.hpp"
 #include "common/scenario/mission.hpp"
 #include "common/vehicle/velocity_triangle.hpp"

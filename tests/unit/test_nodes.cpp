@@ -8,7 +8,7 @@
 
 #include "common/analysis/chain_latency.hpp"
 #include "common/launch/system.hpp"
-#include "common/runtime/schedule.hpp"
+#include "common/status/schedule.hpp"
 #include "common/scenario/mission.hpp"
 #include "components/autopilot/autopilot_node.hpp"
 #include "components/common/polygon_msgs.hpp"

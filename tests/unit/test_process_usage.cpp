@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "common/runtime/memory.hpp"
+#include "common/status/memory.hpp"
 
 // The process usage every component's Health reports: resident memory follows pages touched,
 // CPU time follows work done.

@@ -14,7 +14,7 @@
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/topics.hpp"
-#include "common/recording/cdr_header.hpp"
+#include "common/cdr/cdr_header.hpp"
 
 namespace taut {
 namespace {
@@ -134,13 +134,13 @@ TYPED_TEST(EveryType, HeaderReadsFromTheBytesWithoutDecoding) {
   sample.header().source_stamp_s(-3.25);
   sample.header().nav_stamp_s(1e9 + 0.125);
   const auto cdr = dds::to_cdr(sample);
-  const auto h = dds::cdr_header(cdr);
+  const auto h = cdr::cdr_header(cdr);
   ASSERT_TRUE(h.has_value());
   EXPECT_EQ(h->seq, 0x0102030405060708ull);
   EXPECT_EQ(h->stamp_s, 12.5);
   EXPECT_EQ(h->source_stamp_s, -3.25);
   EXPECT_EQ(h->nav_stamp_s, 1e9 + 0.125);
-  EXPECT_EQ(dds::cdr_header_problem(cdr), "");
+  EXPECT_EQ(cdr::cdr_header_problem(cdr), "");
 }
 
 TYPED_TEST(EveryType, PassThroughTypeKeepsTheBytesExactly) {
@@ -168,7 +168,7 @@ TEST(CdrHeader, BigEndianAndRefusals) {
   put(std::bit_cast<std::uint64_t>(2.5));
   put(std::bit_cast<std::uint64_t>(-1.0));
   put(std::bit_cast<std::uint64_t>(7.75));
-  const auto h = dds::cdr_header(be);
+  const auto h = cdr::cdr_header(be);
   ASSERT_TRUE(h.has_value());
   EXPECT_EQ(h->seq, 42u);
   EXPECT_EQ(h->stamp_s, 2.5);
@@ -176,14 +176,14 @@ TEST(CdrHeader, BigEndianAndRefusals) {
   EXPECT_EQ(h->nav_stamp_s, 7.75);
 
   const std::vector<std::uint8_t> short_one(be.begin(), be.begin() + 35);
-  EXPECT_FALSE(dds::cdr_header(short_one));
-  EXPECT_EQ(dds::cdr_header_problem(short_one),
+  EXPECT_FALSE(cdr::cdr_header(short_one));
+  EXPECT_EQ(cdr::cdr_header_problem(short_one),
             "payload of 35 bytes, shorter than a sample header (36)");
   // XCDR2 little-endian: another alignment, not what our writers send.
   std::vector<std::uint8_t> cdr2{0x00, 0x07};
   cdr2.insert(cdr2.end(), be.begin() + 2, be.end());
-  EXPECT_FALSE(dds::cdr_header(cdr2));
-  EXPECT_EQ(dds::cdr_header_problem(cdr2),
+  EXPECT_FALSE(cdr::cdr_header(cdr2));
+  EXPECT_EQ(cdr::cdr_header_problem(cdr2),
             "payload encapsulation 0,7 is not plain CDR (0,0 or 0,1)");
 }
 

@@ -1,7 +1,7 @@
 // A soak's report: legs added up, the verdict, and each process's usage over the soak.
 #include <gtest/gtest.h>
 
-#include "common/analysis/soak_report.hpp"
+#include "common/summaries/soak_report.hpp"
 
 namespace taut::analysis {
 namespace {

@@ -14,12 +14,12 @@
 #include <set>
 #include <thread>
 
-#include "common/analysis/run_plots.hpp"
+#include "common/summaries/run_plots.hpp"
 #include "common/config/config.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/planning/planner.hpp"
 #include "common/plot/figure.hpp"
-#include "common/runtime/status.hpp"
+#include "common/status/status.hpp"
 #include "common/scenario/random_field.hpp"
 #include "common/util/stats.hpp"
 #include "common/util/text.hpp"

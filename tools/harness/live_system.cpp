@@ -23,9 +23,9 @@
 #include "common/dds/writer.hpp"
 #include "common/launch/capture.hpp"
 #include "common/launch/system.hpp"
-#include "common/recording/recorder.hpp"
+#include "tools/harness/recorder.hpp"
 #include "common/runtime/main.hpp"
-#include "common/runtime/memory.hpp"
+#include "common/status/memory.hpp"
 #include "common/runtime/signals.hpp"
 #include "common/security/security.hpp"
 #include "common/util/data_path.hpp"
@@ -34,7 +34,6 @@
 
 namespace taut::harness {
 using analysis::StallMonitor;
-using recording::Recorder;
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;

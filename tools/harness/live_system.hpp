@@ -10,7 +10,7 @@
 #include "common/dds/participant.hpp"
 #include "common/launch/supervisor.hpp"
 #include "common/recording/run_db.hpp"
-#include "common/runtime/clock.hpp"
+#include "common/clock/clock.hpp"
 #include "common/scenario/mission.hpp"
 #include "common/util/args.hpp"
 #include "taut/msg/health.h"

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "common/analysis/run_analysis.hpp"
+#include "common/summaries/run_analysis.hpp"
 #include "common/scenario/mission.hpp"
 #include "tools/harness/mission_setup.hpp"
 

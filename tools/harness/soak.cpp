@@ -6,7 +6,7 @@
 #include <map>
 #include <vector>
 
-#include "common/analysis/run_plots.hpp"
+#include "common/summaries/run_plots.hpp"
 #include "common/launch/shm.hpp"
 #include "common/runtime/main.hpp"
 #include "common/runtime/signals.hpp"

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "common/analysis/soak_report.hpp"
+#include "common/summaries/soak_report.hpp"
 #include "common/scenario/mission.hpp"
 #include "common/util/args.hpp"
 #include "tools/harness/live_system.hpp"

@@ -9,7 +9,7 @@
 #include "common/config/config.hpp"
 #include "common/dds/writer.hpp"
 #include "common/geometry/geometry.hpp"
-#include "common/runtime/clock.hpp"
+#include "common/clock/clock.hpp"
 #include "common/runtime/signals.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/util/text.hpp"

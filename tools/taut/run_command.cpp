@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "commands.hpp"
-#include "common/analysis/run_analysis.hpp"
-#include "common/analysis/run_plots.hpp"
+#include "common/summaries/run_analysis.hpp"
+#include "common/summaries/run_plots.hpp"
 #include "common/launch/shm.hpp"
 #include "common/launch/supervisor.hpp"
 #include "common/recording/mcap_export.hpp"

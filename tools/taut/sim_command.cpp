@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "commands.hpp"
-#include "common/analysis/run_analysis.hpp"
-#include "common/analysis/run_plots.hpp"
+#include "common/summaries/run_analysis.hpp"
+#include "common/summaries/run_plots.hpp"
 #include "common/util/data_path.hpp"
 #include "tool_support.hpp"
 #include "tools/harness/batch.hpp"

@@ -1,4 +1,4 @@
-#include "common/analysis/run_plots.hpp"
+#include "common/summaries/run_plots.hpp"
 
 #include <algorithm>
 #include <cmath>

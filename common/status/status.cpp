@@ -1,4 +1,4 @@
-#include "common/runtime/status.hpp"
+#include "common/status/status.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "common/analysis/soak_report.hpp"
+#include "common/summaries/soak_report.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "common/analysis/process_usage.hpp"
+#include "common/summaries/process_usage.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "common/plot/figure.hpp"
-#include "common/runtime/counters.hpp"
+#include "common/status/counters.hpp"
 #include "common/util/stats.hpp"
 
 namespace taut::analysis {

@@ -1,4 +1,4 @@
-#include "common/analysis/run_analysis.hpp"
+#include "common/summaries/run_analysis.hpp"
 
 #include "common/recording/mcap_reader.hpp"
 

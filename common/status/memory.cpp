@@ -1,4 +1,4 @@
-#include "common/runtime/memory.hpp"
+#include "common/status/memory.hpp"
 
 #include <malloc.h>
 #include <sys/mman.h>

@@ -1,8 +1,8 @@
 #pragma once
 // The common header (idl/common.idl, SampleHeader) read straight from a sample's serialized
 // bytes, without decoding the sample: what the recorder needs to index a payload it stores
-// as it came off the wire, and what reads a recording back. Pure: no DDS (it lives with the
-// recordings so the pure libraries can use it; the namespace is the DDS layer's, its user).
+// as it came off the wire, and what reads a recording back. Pure (std only): the DDS layer's
+// pass-through readers and the recordings both take it from here.
 //
 // Every Taut type is @final and starts with `SampleHeader header`, so its plain CDR bytes are
 // a 4-byte encapsulation (0x0000 big-endian CDR, 0x0001 little-endian CDR), then seq
@@ -16,7 +16,7 @@
 #include <span>
 #include <string>
 
-namespace taut::dds {
+namespace taut::cdr {
 
 struct CdrHeader {
   std::uint64_t seq = 0;
@@ -52,4 +52,4 @@ inline std::string cdr_header_problem(std::span<const std::uint8_t> cdr) {
          " is not plain CDR (0,0 or 0,1)";
 }
 
-}  // namespace taut::dds
+}  // namespace taut::cdr

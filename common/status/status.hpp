@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/runtime/counters.hpp"
+#include "common/status/counters.hpp"
 #include "common/util/stats.hpp"
 
 namespace taut::runtime {

@@ -18,7 +18,7 @@
 #include "common/dds/topics.hpp"
 #include "common/recording/run_db.hpp"
 
-namespace taut::recording {
+namespace taut::harness {
 
 inline std::string handle_text(const dds::fdds::InstanceHandle_t& h) {
   std::string out;
@@ -125,4 +125,4 @@ class Recorder {
   std::uint64_t recorded_ = 0;
 };
 
-}  // namespace taut::recording
+}  // namespace taut::harness

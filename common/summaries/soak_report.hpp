@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "common/analysis/process_usage.hpp"
-#include "common/analysis/run_analysis.hpp"
+#include "common/summaries/process_usage.hpp"
+#include "common/summaries/run_analysis.hpp"
 
 namespace taut::analysis {
 

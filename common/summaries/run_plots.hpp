@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "common/analysis/run_analysis.hpp"
+#include "common/summaries/run_analysis.hpp"
 
 namespace taut::analysis {
 

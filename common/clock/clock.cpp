@@ -1,4 +1,4 @@
-#include "common/runtime/clock.hpp"
+#include "common/clock/clock.hpp"
 
 #include <cmath>
 #include <stdexcept>
