@@ -16,7 +16,7 @@
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/topics.hpp"
 #include "common/geometry/geometry.hpp"
-#include "common/runtime/counters.hpp"
+#include "common/status/counters.hpp"
 #include "common/util/json.hpp"
 #include "common/util/text.hpp"
 
@@ -430,78 +430,26 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
   return s;
 }
 
-std::string summary_json(const RunSummary& s) {
-  util::JsonWriter w;
+namespace {
+
+// `name`: {count, p50, p99, max}.
+void summary_field(util::JsonWriter& w, const char* name, const util::Summary& u) {
+  w.key(name);
   w.begin_object();
-  w.key("mission");
-  w.value(std::string_view(s.mission));
-  w.key("runner");
-  w.value(std::string_view(s.runner));
-  w.key("outcome");
-  w.value(std::string_view(s.outcome));
-  w.key("reason");
-  w.value(std::string_view(s.reason));
-  w.key("warp");
-  w.value(s.warp);
-  w.key("flown");
-  w.value(s.flown);
-  w.key("complete");
-  w.value(s.complete);
-  if (s.flown) {  // a run that never began has no travel time and no clearance
-    if (s.complete) {
-      w.key("travel_time_s");
-      w.value(s.travel_time_s);
-    }
-    w.key("path_length_m");
-    w.value(s.path_length_m);
-    w.key("straight_line_m");
-    w.value(s.straight_line_m);
-    w.key("final_distance_m");
-    w.value(s.final_distance_m);
-    w.key("min_clearance_m");
-    w.value(s.min_clearance_m);
-    w.key("required_clearance_m");
-    w.value(s.required_clearance_m);
-    w.key("clearance_ok");
-    w.value(s.clearance_ok);
-    w.key("nav_error_max_m");
-    w.value(s.nav_error_max_m);
-    w.key("navigation_tolerance_m");
-    w.value(s.navigation_tolerance_m);
-    if (s.goal_hold_m >= 0) {
-      w.key("goal_hold_m");
-      w.value(s.goal_hold_m);
-    }
-  }
-  w.key("deadline_misses_total");
-  w.value(s.deadline_misses_total);
-  w.key("deadline_samples");
-  w.value(s.deadline_samples);
-  w.key("misses_per_10k");
-  w.value(s.misses_per_10k);
-  w.key("samples_lost");
-  w.value(s.samples_lost);
-  w.key("verdict");
-  w.begin_object();
-  w.key("pass");
-  w.value(s.verdict.pass);
-  w.key("failures");
-  w.begin_array();
-  for (const auto& f : s.verdict.failures) w.value(std::string_view(f));
-  w.end_array();
+  w.field("count", static_cast<std::uint64_t>(u.count));
+  w.field("p50", u.p50);
+  w.field("p99", u.p99);
+  w.field("max", u.max);
   w.end_object();
-  w.key("host_stalls");
-  w.value(s.host_stalls);
-  w.key("host_stall_worst_s");
-  w.value(s.host_stall_worst_s);
-  w.key("host_wakeups");
+}
+
+// Per CPU the stall monitor watched: its wake-ups and how late they were, by bucket.
+void host_wakeups_json(util::JsonWriter& w, const std::vector<WakeupHistogram>& host_wakeups) {
   w.begin_array();
-  for (const auto& h : s.host_wakeups) {
+  for (const auto& h : host_wakeups) {
     w.begin_object();
-    w.key("cpu");
-    w.value(static_cast<std::int64_t>(h.cpu));
-    w.key("wakeups");
-    w.value(h.wakeups);
+    w.field("cpu", static_cast<std::int64_t>(h.cpu));
+    w.field("wakeups", h.wakeups);
     w.key("late_ms_upper");
     w.begin_array();
     for (const double u : WakeupHistogram::kUpperMs) w.value(u);
@@ -510,32 +458,63 @@ std::string summary_json(const RunSummary& s) {
     w.begin_array();
     for (const auto n : h.late) w.value(n);
     w.end_array();
-    w.key("worst_s");
-    w.value(h.worst_s);
+    w.field("worst_s", h.worst_s);
     w.end_object();
   }
   w.end_array();
-  w.key("stall_monitor");
-  w.value(s.stall_monitor);
+}
+
+}  // namespace
+
+std::string summary_json(const RunSummary& s) {
+  util::JsonWriter w;
+  w.begin_object();
+  w.field("mission", s.mission);
+  w.field("runner", s.runner);
+  w.field("outcome", s.outcome);
+  w.field("reason", s.reason);
+  w.field("warp", s.warp);
+  w.field("flown", s.flown);
+  w.field("complete", s.complete);
+  if (s.flown) {  // a run that never began has no travel time and no clearance
+    if (s.complete) {
+      w.field("travel_time_s", s.travel_time_s);
+    }
+    w.field("path_length_m", s.path_length_m);
+    w.field("straight_line_m", s.straight_line_m);
+    w.field("final_distance_m", s.final_distance_m);
+    w.field("min_clearance_m", s.min_clearance_m);
+    w.field("required_clearance_m", s.required_clearance_m);
+    w.field("clearance_ok", s.clearance_ok);
+    w.field("nav_error_max_m", s.nav_error_max_m);
+    w.field("navigation_tolerance_m", s.navigation_tolerance_m);
+    if (s.goal_hold_m >= 0) {
+      w.field("goal_hold_m", s.goal_hold_m);
+    }
+  }
+  w.field("deadline_misses_total", s.deadline_misses_total);
+  w.field("deadline_samples", s.deadline_samples);
+  w.field("misses_per_10k", s.misses_per_10k);
+  w.field("samples_lost", s.samples_lost);
+  w.key("verdict");
+  w.begin_object();
+  w.field("pass", s.verdict.pass);
+  w.key("failures");
+  w.begin_array();
+  for (const auto& f : s.verdict.failures) w.value(std::string_view(f));
+  w.end_array();
+  w.end_object();
+  w.field("host_stalls", s.host_stalls);
+  w.field("host_stall_worst_s", s.host_stall_worst_s);
+  w.key("host_wakeups");
+  host_wakeups_json(w, s.host_wakeups);
+  w.field("stall_monitor", s.stall_monitor);
   w.object("undecodable_samples", s.undecodable);
   w.object("invalid_samples", s.invalid);
   w.key("topics");
   topics_json(w, s.topics);
-  auto summary = [&](const char* name, const util::Summary& u) {
-    w.key(name);
-    w.begin_object();
-    w.key("count");
-    w.value(static_cast<std::uint64_t>(u.count));
-    w.key("p50");
-    w.value(u.p50);
-    w.key("p99");
-    w.value(u.p99);
-    w.key("max");
-    w.value(u.max);
-    w.end_object();
-  };
-  w.key("pings");
-  w.value(s.pings);
+  const auto summary = [&](const char* name, const util::Summary& u) { summary_field(w, name, u); };
+  w.field("pings", s.pings);
   summary("reaction_s", s.reaction_s);
   w.key("hops_s");
   w.begin_object();
@@ -546,24 +525,17 @@ std::string summary_json(const RunSummary& s) {
   summary("ping_age_s", s.ping_age_s);
   summary("nav_age_s", s.nav_age_s);
   summary("planner_time_s", s.planner_time_s);
-  w.key("planner_cycles_over_budget");
-  w.value(s.planner_cycles_over_budget);
+  w.field("planner_cycles_over_budget", s.planner_cycles_over_budget);
   w.key("autopilot");
   w.begin_object();
-  w.key("safe_hold_entries");
-  w.value(s.safe_hold_entries);
-  w.key("safe_stop_entries");
-  w.value(s.safe_stop_entries);
-  w.key("resumes");
-  w.value(s.resumes);
+  w.field("safe_hold_entries", s.safe_hold_entries);
+  w.field("safe_stop_entries", s.safe_stop_entries);
+  w.field("resumes", s.resumes);
   w.end_object();
-  w.key("track_jumps");
-  w.value(s.track_jumps);
-  w.key("worst_jump_m");
-  w.value(s.worst_jump_m);
+  w.field("track_jumps", s.track_jumps);
+  w.field("worst_jump_m", s.worst_jump_m);
   w.object("cpu_percent", s.cpu_percent);
-  w.key("cpu_percent_total");
-  w.value(s.cpu_percent_total);
+  w.field("cpu_percent_total", s.cpu_percent_total);
   w.object("major_page_faults", s.major_page_faults);
   w.object("restarts", s.restarts);
   w.end_object();
@@ -723,23 +695,16 @@ void topics_json(util::JsonWriter& w, const std::map<std::string, TopicMisses>& 
   for (const auto& [t, m] : topics) {
     w.key(t);
     w.begin_object();
-    w.key("samples");
-    w.value(m.samples);
-    w.key("offered_deadline_misses");
-    w.value(m.offered);
-    w.key("requested_deadline_misses");
-    w.value(m.requested);
-    w.key("recording_gaps_over_deadline");
-    w.value(m.recording_gaps);
-    w.key("max_reception_gap_s");
-    w.value(m.max_gap_s);
-    w.key("samples_missing_by_seq");
-    w.value(m.seq_gaps);
+    w.field("samples", m.samples);
+    w.field("offered_deadline_misses", m.offered);
+    w.field("requested_deadline_misses", m.requested);
+    w.field("recording_gaps_over_deadline", m.recording_gaps);
+    w.field("max_reception_gap_s", m.max_gap_s);
+    w.field("samples_missing_by_seq", m.seq_gaps);
     w.key("misses_per_10k");
     w.value(m.samples ? 1e4 * static_cast<double>(m.misses()) / static_cast<double>(m.samples)
                       : 0.0);
-    w.key("reader_lost");
-    w.value(m.reader_lost);
+    w.field("reader_lost", m.reader_lost);
     w.end_object();
   }
   w.end_object();

@@ -28,6 +28,18 @@ class JsonWriter {
   void value(bool v);
   void value(std::string_view v);
   void null();
+  // `k`: v, written as its type is (any arithmetic type as a number, a bool, text).
+  template <class T>
+  void field(std::string_view k, const T& v) {
+    key(k);
+    if constexpr (std::is_same_v<T, bool>) {
+      value(v);
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      number(v);
+    } else {
+      value(std::string_view(v));
+    }
+  }
   // `key`: an object of the map's entries, each name to its number.
   template <class Map>
   void object(std::string_view name, const Map& entries) {

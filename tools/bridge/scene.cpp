@@ -70,47 +70,34 @@ struct Entity {
 void time(JsonWriter& w, std::string_view key, std::uint64_t ns) {
   w.key(key);
   w.begin_object();
-  w.key("sec");
-  w.value(static_cast<std::uint64_t>(ns / 1000000000ull));
-  w.key("nsec");
-  w.value(static_cast<std::uint64_t>(ns % 1000000000ull));
+  w.field("sec", static_cast<std::uint64_t>(ns / 1000000000ull));
+  w.field("nsec", static_cast<std::uint64_t>(ns % 1000000000ull));
   w.end_object();
 }
 void color(JsonWriter& w, const Color& c) {
   w.key("color");
   w.begin_object();
-  w.key("r");
-  w.value(c.r);
-  w.key("g");
-  w.value(c.g);
-  w.key("b");
-  w.value(c.b);
-  w.key("a");
-  w.value(c.a);
+  w.field("r", c.r);
+  w.field("g", c.g);
+  w.field("b", c.b);
+  w.field("a", c.a);
   w.end_object();
 }
 void vec3(JsonWriter& w, std::string_view key, double x, double y, double z) {
   w.key(key);
   w.begin_object();
-  w.key("x");
-  w.value(x);
-  w.key("y");
-  w.value(y);
-  w.key("z");
-  w.value(z);
+  w.field("x", x);
+  w.field("y", y);
+  w.field("z", z);
   w.end_object();
 }
 void quat(JsonWriter& w, std::string_view key, double yaw) {
   w.key(key);
   w.begin_object();
-  w.key("x");
-  w.value(0.0);
-  w.key("y");
-  w.value(0.0);
-  w.key("z");
-  w.value(std::sin(yaw / 2));
-  w.key("w");
-  w.value(std::cos(yaw / 2));
+  w.field("x", 0.0);
+  w.field("y", 0.0);
+  w.field("z", std::sin(yaw / 2));
+  w.field("w", std::cos(yaw / 2));
   w.end_object();
 }
 void pose(JsonWriter& w, Point at, double yaw) {
@@ -135,27 +122,20 @@ std::string scene(const std::vector<Entity>& entities, std::uint64_t ns) {
   for (const Entity& e : entities) {
     w.begin_object();
     time(w, "timestamp", ns);
-    w.key("frame_id");
-    w.value(std::string_view("map"));
-    w.key("id");
-    w.value(std::string_view(e.id));
+    w.field("frame_id", "map");
+    w.field("id", e.id);
     time(w, "lifetime", 0);
-    w.key("frame_locked");
-    w.value(false);
+    w.field("frame_locked", false);
     empty_array(w, "metadata");
     w.key("arrows");
     w.begin_array();
     for (const Arrow& a : e.arrows) {
       w.begin_object();
       pose(w, a.at, a.yaw);
-      w.key("shaft_length");
-      w.value(a.length * 0.75);
-      w.key("shaft_diameter");
-      w.value(a.length * 0.06);
-      w.key("head_length");
-      w.value(a.length * 0.25);
-      w.key("head_diameter");
-      w.value(a.length * 0.16);
+      w.field("shaft_length", a.length * 0.75);
+      w.field("shaft_diameter", a.length * 0.06);
+      w.field("head_length", a.length * 0.25);
+      w.field("head_diameter", a.length * 0.16);
       color(w, a.color);
       w.end_object();
     }
@@ -176,23 +156,17 @@ std::string scene(const std::vector<Entity>& entities, std::uint64_t ns) {
     w.begin_array();
     for (const Line& l : e.lines) {
       w.begin_object();
-      w.key("type");
-      w.value(static_cast<std::int64_t>(l.type));
+      w.field("type", static_cast<std::int64_t>(l.type));
       pose(w, {0, 0}, 0.0);
-      w.key("thickness");
-      w.value(l.thickness);
-      w.key("scale_invariant");
-      w.value(true);
+      w.field("thickness", l.thickness);
+      w.field("scale_invariant", true);
       w.key("points");
       w.begin_array();
       for (const Point& p : l.points) {
         w.begin_object();
-        w.key("x");
-        w.value(p.x);
-        w.key("y");
-        w.value(p.y);
-        w.key("z");
-        w.value(0.0);
+        w.field("x", p.x);
+        w.field("y", p.y);
+        w.field("z", 0.0);
         w.end_object();
       }
       w.end_array();
@@ -208,15 +182,11 @@ std::string scene(const std::vector<Entity>& entities, std::uint64_t ns) {
     for (const Text& t : e.texts) {
       w.begin_object();
       pose(w, t.at, 0.0);
-      w.key("billboard");
-      w.value(true);
-      w.key("font_size");
-      w.value(14.0);
-      w.key("scale_invariant");
-      w.value(true);
+      w.field("billboard", true);
+      w.field("font_size", 14.0);
+      w.field("scale_invariant", true);
       color(w, t.color);
-      w.key("text");
-      w.value(std::string_view(t.text));
+      w.field("text", t.text);
       w.end_object();
     }
     w.end_array();
@@ -378,10 +348,8 @@ std::string vehicle_transform(const msg::VehicleState& s, std::uint64_t ns) {
   JsonWriter w;
   w.begin_object();
   time(w, "timestamp", ns);
-  w.key("parent_frame_id");
-  w.value(std::string_view("map"));
-  w.key("child_frame_id");
-  w.value(std::string_view("vehicle"));
+  w.field("parent_frame_id", "map");
+  w.field("child_frame_id", "vehicle");
   const Point p = enu(s.truth().x_m(), s.truth().y_m());
   vec3(w, "translation", p.x, p.y, -s.depth_m());
   quat(w, "rotation", enu_yaw(s.truth().psi_rad()));
@@ -395,14 +363,10 @@ std::string location_fix(const msg::VehicleState& s, const Datum& datum, std::ui
   JsonWriter w;
   w.begin_object();
   time(w, "timestamp", ns);
-  w.key("frame_id");
-  w.value(std::string_view("vehicle"));
-  w.key("latitude");
-  w.value(lat);
-  w.key("longitude");
-  w.value(lon);
-  w.key("altitude");
-  w.value(-s.depth_m());
+  w.field("frame_id", "vehicle");
+  w.field("latitude", lat);
+  w.field("longitude", lon);
+  w.field("altitude", -s.depth_m());
   w.key("position_covariance");
   w.begin_array();
   for (int i = 0; i < 9; ++i) w.value(0.0);
@@ -424,28 +388,17 @@ std::string health_table(const std::map<std::string, msg::Health>& latest, doubl
     std::uint64_t misses = 0;
     for (const auto& t : h.topics()) misses += t.deadline_misses();
     w.begin_object();
-    w.key("component");
-    w.value(std::string_view(h.component_name()));
-    w.key("host");
-    w.value(std::string_view(h.host()));
-    w.key("pid");
-    w.value(static_cast<std::uint64_t>(h.pid()));
-    w.key("state");
-    w.value(msg::enum_name(h.state()));
-    w.key("mode");
-    w.value(std::string_view(h.mode()));
-    w.key("cycles");
-    w.value(static_cast<std::uint64_t>(h.cycles()));
-    w.key("cycle_p99_ms");
-    w.value(1e3 * h.cycle_p99_s());
-    w.key("deadline_misses");
-    w.value(misses);
-    w.key("errors");
-    w.value(static_cast<std::uint64_t>(h.errors()));
-    w.key("last_error");
-    w.value(std::string_view(h.last_error()));
-    w.key("age_s");
-    w.value(std::max(0.0, now_s - h.header().stamp_s()));
+    w.field("component", h.component_name());
+    w.field("host", h.host());
+    w.field("pid", static_cast<std::uint64_t>(h.pid()));
+    w.field("state", msg::enum_name(h.state()));
+    w.field("mode", h.mode());
+    w.field("cycles", static_cast<std::uint64_t>(h.cycles()));
+    w.field("cycle_p99_ms", 1e3 * h.cycle_p99_s());
+    w.field("deadline_misses", misses);
+    w.field("errors", static_cast<std::uint64_t>(h.errors()));
+    w.field("last_error", h.last_error());
+    w.field("age_s", std::max(0.0, now_s - h.header().stamp_s()));
     w.end_object();
   }
   w.end_array();

@@ -17,7 +17,9 @@
 
 namespace taut::cli {
 
-int plan(const std::vector<std::string>& args) {
+namespace {
+
+util::Args plan_options() {
   util::Args a;
   a.option("scenario", "FILE", "scenario with the obstacles (required)")
       .option("from", "X,Y", "start [north, east] in metres (default: the scenario's start)")
@@ -30,6 +32,132 @@ int plan(const std::vector<std::string>& args) {
       .number("clearance", "M", "d_c: growth of the obstacles into C-obstacles [m]",
               config::format_number(geometry::kDefaultClearanceM), 0.0, 500.0)
       .flag("json", "print the plan as one JSON object");
+  return a;
+}
+
+// The problem the options and the scenario pose (without its obstacles); false, the reason
+// printed, when an option is malformed or puts the start or the goal out of bounds or inside
+// an obstacle.
+bool pose_problem(const util::Args& a, const scenario::Scenario& sc, planning::Problem& pr) {
+  pr.start = sc.start;
+  pr.goal = sc.goal;
+  double x, y, cv = 0, dir = 0;
+  if (a.has("from")) {
+    if (!parse_pair(a.get("from"), x, y)) {
+      std::fprintf(stderr, "taut plan: --from: expected X,Y in metres, got '%s'\n",
+                   a.get("from").c_str());
+      return false;
+    }
+    pr.start = {x, y};
+  }
+  if (a.has("to")) {
+    if (!parse_pair(a.get("to"), x, y)) {
+      std::fprintf(stderr, "taut plan: --to: expected X,Y in metres, got '%s'\n",
+                   a.get("to").c_str());
+      return false;
+    }
+    pr.goal = {x, y};
+  }
+  // The bounds and the obstacles a scenario file's start and goal are checked against.
+  for (const auto& [option, q] : {std::pair{"from", pr.start}, std::pair{"to", pr.goal}}) {
+    const char* what = std::string_view(option) == "from" ? "start" : "goal";
+    if (!(std::abs(q.x()) <= scenario::kBound_m && std::abs(q.y()) <= scenario::kBound_m)) {
+      std::fprintf(stderr,
+                   "taut plan: --%s: the %s (%g, %g) is out of bounds (each coordinate within "
+                   "+-%g m, as in scenario files)\n",
+                   option, what, q.x(), q.y(), scenario::kBound_m);
+      return false;
+    }
+    for (const auto& o : sc.obstacles) {
+      if (boost::geometry::disjoint(q, o.shape)) continue;
+      std::fprintf(stderr, "taut plan: --%s: the %s (%g, %g) lies inside obstacle '%s' of %s\n",
+                   option, what, q.x(), q.y(), o.name.c_str(), sc.name.c_str());
+      return false;
+    }
+  }
+  if (!parse_pair(a.get("current"), cv, dir) || cv < 0) {
+    std::fprintf(stderr, "taut plan: --current: expected SPEED,DIR_DEG with SPEED >= 0, got '%s'\n",
+                 a.get("current").c_str());
+    return false;
+  }
+  pr.c_u_mps = a.get_double("speed");  // in range: the parser checked it
+  pr.c_v_mps = cv;
+  pr.psi_c_rad = dir * std::numbers::pi / 180.0;
+  return true;
+}
+
+struct Timed {
+  planning::Plan plan;
+  double grow_s = 0, plan_s = 0;
+};
+
+void print_json(const scenario::Scenario& sc, const planning::Problem& pr, const Timed& t) {
+  const planning::Plan& p = t.plan;
+  const double plan_s = t.plan_s, grow_s = t.grow_s;
+  util::JsonWriter j;
+  j.begin_object();
+  j.field("scenario", sc.name);
+  j.field("status", planning::status_name(p.status));
+  j.field("reason", p.reason);
+  j.field("refused", p.refused);
+  j.key("cost_s");
+  if (std::isfinite(p.cost_s) && p.status != planning::Status::kNoPath)
+    j.value(p.cost_s);
+  else
+    j.null();
+  j.field("length_m", p.length_m);
+  j.field("first_heading_deg", p.first_heading_rad * 180.0 / std::numbers::pi);
+  j.field("graph_nodes", static_cast<std::uint64_t>(p.graph_nodes));
+  j.field("graph_links_evaluated", static_cast<std::uint64_t>(p.graph_edges));
+  j.field("cb_vertices", static_cast<std::uint64_t>(geometry::vertex_count(pr.cb)));
+  j.field("min_fillet_radius_m", p.min_fillet_radius_m);  // null when infinite
+  j.field("planning_time_s", plan_s);
+  j.field("growth_time_s", grow_s);
+  j.key("path");
+  j.begin_array();
+  auto point = [&](const geometry::Point& q) {
+    j.begin_array();
+    j.value(q.x());
+    j.value(q.y());
+    j.end_array();
+  };
+  if (!p.segments.empty()) point(p.segments.front().start);
+  for (const auto& s : p.segments) point(s.end);
+  j.end_array();
+  j.end_object();
+  std::printf("%s\n", j.str().c_str());
+}
+
+void print_text(const scenario::Scenario& sc, const planning::Problem& pr, const Timed& t) {
+  const planning::Plan& p = t.plan;
+  const double plan_s = t.plan_s, grow_s = t.grow_s, clearance = pr.clearance_m;
+  std::printf("scenario %s: %s%s%s\n", sc.name.c_str(), planning::status_name(p.status),
+              p.reason.empty() ? "" : ": ", p.reason.c_str());
+  if (!p.segments.empty()) {
+    std::printf("path (north, east) [m]:\n  %.2f, %.2f\n", p.segments.front().start.x(),
+                p.segments.front().start.y());
+    for (const auto& s : p.segments) {
+      std::printf("  %.2f, %.2f   (%.1f m, %.1f s%s)\n", s.end.x(), s.end.y(), s.length_m,
+                  s.travel_time_s, s.along_obstacle ? ", along an obstacle" : "");
+    }
+  }
+  if (!p.segments.empty()) {
+    std::printf("cost %.2f s, length %.2f m, first heading %.2f deg\n", p.cost_s, p.length_m,
+                p.first_heading_rad * 180.0 / std::numbers::pi);
+  }
+  if (std::isfinite(p.min_fillet_radius_m)) {
+    std::printf("tightest corner: an arc of radius %.1f m fits (compare R_min)\n",
+                p.min_fillet_radius_m);
+  }
+  std::printf("graph: %zu nodes, %zu links evaluated; C-obstacles: %zu vertices (d_c %g m)\n",
+              p.graph_nodes, p.graph_edges, geometry::vertex_count(pr.cb), clearance);
+  std::printf("time: planning %.3f ms, growth %.3f ms\n", plan_s * 1e3, grow_s * 1e3);
+}
+
+}  // namespace
+
+int plan(const std::vector<std::string>& args) {
+  util::Args a = plan_options();
   if (int rc =
           parse_or_exit(a, args, "taut plan --scenario FILE [options]",
                         "Plans once on a scenario's obstacles, treated as fully known, and prints "
@@ -53,128 +181,25 @@ int plan(const std::vector<std::string>& args) {
     return 2;
   }
   planning::Problem pr;
-  pr.start = sc.start;
-  pr.goal = sc.goal;
-  double x, y, cv = 0, dir = 0;
-  if (a.has("from")) {
-    if (!parse_pair(a.get("from"), x, y)) {
-      std::fprintf(stderr, "taut plan: --from: expected X,Y in metres, got '%s'\n",
-                   a.get("from").c_str());
-      return 2;
-    }
-    pr.start = {x, y};
-  }
-  if (a.has("to")) {
-    if (!parse_pair(a.get("to"), x, y)) {
-      std::fprintf(stderr, "taut plan: --to: expected X,Y in metres, got '%s'\n",
-                   a.get("to").c_str());
-      return 2;
-    }
-    pr.goal = {x, y};
-  }
-  // The bounds and the obstacles a scenario file's start and goal are checked against.
-  for (const auto& [option, q] : {std::pair{"from", pr.start}, std::pair{"to", pr.goal}}) {
-    const char* what = std::string_view(option) == "from" ? "start" : "goal";
-    if (!(std::abs(q.x()) <= scenario::kBound_m && std::abs(q.y()) <= scenario::kBound_m)) {
-      std::fprintf(stderr,
-                   "taut plan: --%s: the %s (%g, %g) is out of bounds (each coordinate within "
-                   "+-%g m, as in scenario files)\n",
-                   option, what, q.x(), q.y(), scenario::kBound_m);
-      return 2;
-    }
-    for (const auto& o : sc.obstacles) {
-      if (boost::geometry::disjoint(q, o.shape)) continue;
-      std::fprintf(stderr, "taut plan: --%s: the %s (%g, %g) lies inside obstacle '%s' of %s\n",
-                   option, what, q.x(), q.y(), o.name.c_str(), sc.name.c_str());
-      return 2;
-    }
-  }
-  if (!parse_pair(a.get("current"), cv, dir) || cv < 0) {
-    std::fprintf(stderr, "taut plan: --current: expected SPEED,DIR_DEG with SPEED >= 0, got '%s'\n",
-                 a.get("current").c_str());
-    return 2;
-  }
-  // In range: the parser checked them.
-  const double speed = a.get_double("speed"), clearance = a.get_double("clearance");
-  pr.c_u_mps = speed;
-  pr.c_v_mps = cv;
-  pr.psi_c_rad = dir * std::numbers::pi / 180.0;
+  if (!pose_problem(a, sc, pr)) return 2;
+  const double clearance = a.get_double("clearance");  // in range: the parser checked it
+  Timed t;
   const auto t0 = std::chrono::steady_clock::now();
   pr.obstacles = sc.obstacle_shapes();
   pr.cb = clearance > 0 ? geometry::grow(pr.obstacles, clearance) : sc.obstacle_union();
   pr.clearance_m = clearance;
   const auto t1 = std::chrono::steady_clock::now();
   planning::Planner planner;
-  const planning::Plan p = planner.plan(pr);
+  t.plan = planner.plan(pr);
   const auto t2 = std::chrono::steady_clock::now();
-  const double grow_s = std::chrono::duration<double>(t1 - t0).count();
-  const double plan_s = std::chrono::duration<double>(t2 - t1).count();
-
+  t.grow_s = std::chrono::duration<double>(t1 - t0).count();
+  t.plan_s = std::chrono::duration<double>(t2 - t1).count();
   if (a.has("json")) {
-    util::JsonWriter j;
-    j.begin_object();
-    auto field = [&](const char* k, auto v) {
-      j.key(k);
-      j.value(v);
-    };
-    field("scenario", std::string_view(sc.name));
-    field("status", std::string_view(planning::status_name(p.status)));
-    field("reason", std::string_view(p.reason));
-    field("refused", std::string_view(p.refused));
-    j.key("cost_s");
-    if (std::isfinite(p.cost_s) && p.status != planning::Status::kNoPath)
-      j.value(p.cost_s);
-    else
-      j.null();
-    field("length_m", p.length_m);
-    field("first_heading_deg", p.first_heading_rad * 180.0 / std::numbers::pi);
-    field("graph_nodes", static_cast<std::uint64_t>(p.graph_nodes));
-    field("graph_links_evaluated", static_cast<std::uint64_t>(p.graph_edges));
-    field("cb_vertices", static_cast<std::uint64_t>(geometry::vertex_count(pr.cb)));
-    j.key("min_fillet_radius_m");
-    if (std::isfinite(p.min_fillet_radius_m))
-      j.value(p.min_fillet_radius_m);
-    else
-      j.null();
-    field("planning_time_s", plan_s);
-    field("growth_time_s", grow_s);
-    j.key("path");
-    j.begin_array();
-    auto point = [&](const geometry::Point& q) {
-      j.begin_array();
-      j.value(q.x());
-      j.value(q.y());
-      j.end_array();
-    };
-    if (!p.segments.empty()) point(p.segments.front().start);
-    for (const auto& s : p.segments) point(s.end);
-    j.end_array();
-    j.end_object();
-    std::printf("%s\n", j.str().c_str());
+    print_json(sc, pr, t);
   } else {
-    std::printf("scenario %s: %s%s%s\n", sc.name.c_str(), planning::status_name(p.status),
-                p.reason.empty() ? "" : ": ", p.reason.c_str());
-    if (!p.segments.empty()) {
-      std::printf("path (north, east) [m]:\n  %.2f, %.2f\n", p.segments.front().start.x(),
-                  p.segments.front().start.y());
-      for (const auto& s : p.segments) {
-        std::printf("  %.2f, %.2f   (%.1f m, %.1f s%s)\n", s.end.x(), s.end.y(), s.length_m,
-                    s.travel_time_s, s.along_obstacle ? ", along an obstacle" : "");
-      }
-    }
-    if (!p.segments.empty()) {
-      std::printf("cost %.2f s, length %.2f m, first heading %.2f deg\n", p.cost_s, p.length_m,
-                  p.first_heading_rad * 180.0 / std::numbers::pi);
-    }
-    if (std::isfinite(p.min_fillet_radius_m)) {
-      std::printf("tightest corner: an arc of radius %.1f m fits (compare R_min)\n",
-                  p.min_fillet_radius_m);
-    }
-    std::printf("graph: %zu nodes, %zu links evaluated; C-obstacles: %zu vertices (d_c %g m)\n",
-                p.graph_nodes, p.graph_edges, geometry::vertex_count(pr.cb), clearance);
-    std::printf("time: planning %.3f ms, growth %.3f ms\n", plan_s * 1e3, grow_s * 1e3);
+    print_text(sc, pr, t);
   }
-  return p.status != planning::Status::kNoPath ? 0 : 1;
+  return t.plan.status != planning::Status::kNoPath ? 0 : 1;
 }
 
 }  // namespace taut::cli
