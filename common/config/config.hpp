@@ -25,6 +25,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace taut::config {
@@ -67,6 +68,34 @@ std::string describe_integer(std::int64_t min, std::int64_t max);
 std::string describe_choice(const std::vector<std::string>& choices);
 std::string format_number(double v);
 
+// A choice among an enum's values, read, checked and printed by its name (the visitor's
+// choice of text) and held as the enum, so that the choice is parsed once, at load.
+// `names`: each value with its name in the file.
+template <class E>
+using EnumNames = std::vector<std::pair<std::string, E>>;
+
+template <class Visitor, class E>
+void enum_choice(Visitor& v, std::string_view key, E& out, const EnumNames<E>& names,
+                 std::string_view doc) {
+  std::string name;
+  std::vector<std::string> list;
+  for (const auto& [n, e] : names) {
+    list.push_back(n);
+    if (e == out) name = n;
+  }
+  v.choice(key, name, list, doc);
+  for (const auto& [n, e] : names)
+    if (n == name) out = e;
+}
+
+// The name of `value` in `names` ("" if it has none).
+template <class E>
+std::string name_of(E value, const EnumNames<E>& names) {
+  for (const auto& [n, e] : names)
+    if (e == value) return n;
+  return {};
+}
+
 // Reads the keys of one YAML mapping.
 class Loader {
  public:
@@ -89,6 +118,12 @@ class Loader {
   void file(std::string_view key, std::string& out, std::string_view doc);
   void choice(std::string_view key, std::string& out, const std::vector<std::string>& choices,
               std::string_view doc);
+  template <class E>
+  requires std::is_enum_v<E>
+  void choice(std::string_view key, E& out, const EnumNames<std::type_identity_t<E>>& names,
+              std::string_view doc) {
+    enum_choice(*this, key, out, names, doc);
+  }
   // A list of [a, b] pairs (e.g. polygon vertices [north, east]) of length in
   // [min_len, max_len], each number in [min, max]; source lines are kept per point.
   void points(std::string_view key, std::vector<std::array<double, 2>>& out, std::size_t min_len,
@@ -175,6 +210,12 @@ class ExamplePrinter {
   void file(std::string_view key, std::string& v, std::string_view doc) { text(key, v, doc); }
   void choice(std::string_view key, std::string& v, const std::vector<std::string>& choices,
               std::string_view doc);
+  template <class E>
+  requires std::is_enum_v<E>
+  void choice(std::string_view key, E& out, const EnumNames<std::type_identity_t<E>>& names,
+              std::string_view doc) {
+    enum_choice(*this, key, out, names, doc);
+  }
   void numbers(std::string_view key, std::vector<double>& v, std::size_t min_len,
                std::size_t max_len, double min, double max, std::string_view doc);
   void points(std::string_view key, std::vector<std::array<double, 2>>& v, std::size_t min_len,

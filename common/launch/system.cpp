@@ -28,7 +28,7 @@ void SystemParams::validate(config::Checker& c) const {
       c.require(!comp.program.empty(), cpath + ".program", "expected a program, got an empty one");
     }
   }
-  if (discovery.mode == "server") {
+  if (discovery.mode == Discovery::kServer) {
     c.require(machine_names.count(discovery.server_machine) > 0, "discovery.server_machine",
               "expected one of the machines' names, got '" + discovery.server_machine + "'");
     c.require(!discovery.server_address.empty(), "discovery.server_address",
@@ -124,14 +124,14 @@ std::vector<ChildSpec> machine_children(const System& system, const LaunchOption
   if (!p.security.empty()) env.push_back("TAUT_SECURITY_DIR=" + resolve(system, p.security));
   const std::string server =
       p.discovery.server_address + ":" + std::to_string(p.discovery.server_port);
-  if (p.discovery.mode == "server") env.push_back("ROS_DISCOVERY_SERVER=" + server);
+  if (p.discovery.mode == Discovery::kServer) env.push_back("ROS_DISCOVERY_SERVER=" + server);
   for (const auto& e : options.extra_env) env.push_back(e);
 
   auto log_of = [&](const std::string& name) {
     return options.log_dir.empty() ? std::string() : options.log_dir + "/" + name + ".log";
   };
   std::vector<ChildSpec> out;
-  if (p.discovery.mode == "server" && p.discovery.server_machine == machine->name) {
+  if (p.discovery.mode == Discovery::kServer && p.discovery.server_machine == machine->name) {
     ChildSpec s;
     s.name = "discovery-server";
     s.argv = {"fast-discovery-server",

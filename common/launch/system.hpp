@@ -50,14 +50,17 @@ struct MachineEntry {
   }
 };
 
+// How the participants find each other.
+enum class Discovery { kSimple, kServer };
+
 struct DiscoveryParams {
-  std::string mode = "simple";
+  Discovery mode = Discovery::kSimple;
   std::string server_machine;
   std::string server_address = "127.0.0.1";
   int server_port = 11811;
   template <class V>
   void describe(V& v) {
-    v.choice("mode", mode, {"simple", "server"},
+    v.choice("mode", mode, {{"simple", Discovery::kSimple}, {"server", Discovery::kServer}},
              "simple: every process on one host with the default participant profile; server: "
              "Fast DDS discovery server (fast-discovery-server), for several hosts");
     v.text("server_machine", server_machine,

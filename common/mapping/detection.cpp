@@ -13,7 +13,7 @@ void detect(const ModellerParams& p, const SonarScan& s, const Pose& pose, Detec
   out.ranges_m.clear();
   double& fa = out.false_alarm_bin;
   const auto nr = static_cast<std::size_t>(s.bins);
-  const bool cfar = p.detector == "cfar";
+  const bool cfar = p.detector == Detector::kCfar;
   // The detector's false-alarm rate per bin in Rayleigh noise. CA-CFAR on amplitude: the
   // threshold is `scale` x the mean of 2 N training bins, about a power ratio T = scale^2
   // pi / 4 over the noise power, and P_fa = (1 + T / 2N)^-2N whatever the noise level. The

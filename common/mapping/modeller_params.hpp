@@ -8,13 +8,15 @@
 
 namespace taut::mapping {
 
+enum class Detector { kThreshold, kCfar };
+
 struct ModellerParams {
-  std::string detector = "cfar";  // "cfar" | "threshold"
-  double threshold = 50.0;        // amplitude for "threshold"
-  double cfar_scale = 5.0;        // detection when amplitude > scale x training mean
-  int cfar_training_bins = 8;     // each side
-  int cfar_guard_bins = 2;        // each side
-  double cell_m = 0.5;            // evidence grid resolution
+  Detector detector = Detector::kCfar;
+  double threshold = 50.0;     // amplitude for "threshold"
+  double cfar_scale = 5.0;     // detection when amplitude > scale x training mean
+  int cfar_training_bins = 8;  // each side
+  int cfar_guard_bins = 2;     // each side
+  double cell_m = 0.5;         // evidence grid resolution
   // The sensor model: a frame's detection in a cell adds log(P_d / P_fa) to its log-odds
   // (at most 1), a beam that saw through it adds log((1 - P_d) / (1 - P_fa)); P_fa is the
   // detector's false-alarm rate over the cell's range bins and beams.
@@ -37,7 +39,7 @@ struct ModellerParams {
 
   template <class V>
   void describe(V& v) {
-    v.choice("detector", detector, {"threshold", "cfar"},
+    v.choice("detector", detector, {{"threshold", Detector::kThreshold}, {"cfar", Detector::kCfar}},
              "threshold: amplitude above `threshold`; cfar: cell-averaging CFAR along each beam");
     v.number("threshold", threshold, 1.0, 255.0, "detection amplitude [0..255]");
     v.number("cfar_scale", cfar_scale, 1.0, 100.0, "CFAR: amplitude over training mean");

@@ -13,7 +13,7 @@ control::AutopilotParams control_params(const AutopilotComponentParams& p) {
   control::AutopilotParams c;
   c.heading = p.heading;
   c.speed = p.speed;
-  c.estimate_current = p.current.source == "estimate";
+  c.estimate_current = p.current.source == CurrentSource::kEstimate;
   c.current = {p.current.speed_mps, p.current.direction_deg * kDegToRad};
   c.current_filter_time_constant_s = p.current.filter_time_constant_s;
   c.path_deadline_s = p.fail_safe.path_deadline_s;
@@ -42,7 +42,7 @@ void AutopilotNode::start(runtime::Status& st) {
 
 void AutopilotNode::on_goal(const msg::MissionGoal& goal) {
   autopilot_.set_hold_station(goal.hold_station());
-  if (params_.current.source == "mission") {
+  if (params_.current.source == CurrentSource::kMission) {
     autopilot_.set_current_assumption({goal.current_speed_mps(), goal.current_direction_rad()},
                                       goal.use_current_estimate());
   }

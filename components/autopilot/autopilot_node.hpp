@@ -18,15 +18,21 @@
 
 namespace taut::components {
 
+// Where the autopilot takes the current it corrects for (eq. 7).
+enum class CurrentSource { kMission, kAssumed, kEstimate };
+
 struct AutopilotComponentParams {
   double rate_hz = 20.0;
   struct Current {
-    std::string source = "mission";
+    CurrentSource source = CurrentSource::kMission;
     double speed_mps = 0.0, direction_deg = 0.0;
     double filter_time_constant_s = 20.0;
     template <class V>
     void describe(V& v) {
-      v.choice("source", source, {"mission", "assumed", "estimate"},
+      v.choice("source", source,
+               {{"mission", CurrentSource::kMission},
+                {"assumed", CurrentSource::kAssumed},
+                {"estimate", CurrentSource::kEstimate}},
                "mission: the MissionGoal's assumption or estimate flag (until one arrives, the "
                "assumed values below); assumed: speed_mps and direction_deg (Assumption 2); "
                "estimate: ground velocity minus water velocity, filtered");

@@ -12,7 +12,7 @@ SonarNode::SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygo
   const double limit = emulator_.max_ping_rate_hz();
   if (p.rate_hz > limit) {
     char b[320];
-    if (p.rate_limit == "enforce") {
+    if (p.rate_limit == RateLimit::kEnforce) {
       ping_rate_hz_ = limit;
       std::snprintf(b, sizeof b,
                     "taut-sonar: rate_hz %g is above the single-ping limit c/(2R) = %.2f Hz; "

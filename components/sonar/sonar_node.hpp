@@ -7,16 +7,19 @@
 #include <string>
 #include <vector>
 
-#include "common/status/status.hpp"
 #include "common/sonar/sonar.hpp"
+#include "common/status/status.hpp"
 #include "taut/msg/sonar_image.h"
 #include "taut/msg/vehicle_state.h"
 
 namespace taut::components {
 
+// What the sonar does with a rate_hz above its single-ping limit.
+enum class RateLimit { kWarn, kEnforce };
+
 struct SonarComponentParams {
   double rate_hz = 15.0;
-  std::string rate_limit = "warn";
+  RateLimit rate_limit = RateLimit::kWarn;
   std::string scenario = "deploy/scenarios/fig6a.yaml";
   double max_state_age_s = 0.5;
   sonar::SonarParams sonar;
@@ -25,7 +28,7 @@ struct SonarComponentParams {
   void describe(V& v) {
     v.number("rate_hz", rate_hz, 0.1, 100.0, "ping rate, sim time [Hz]");
     v.choice(
-        "rate_limit", rate_limit, {"warn", "enforce"},
+        "rate_limit", rate_limit, {{"warn", RateLimit::kWarn}, {"enforce", RateLimit::kEnforce}},
         "a single-ping sonar cannot ping faster than c / (2 range_max_m) (7.5 Hz at 100 m): "
         "warn (ping at rate_hz anyway, as the paper's 15 Hz does) or enforce (ping at the limit)");
     v.file("scenario", scenario,

@@ -194,7 +194,7 @@ namespace {
 TEST(Config, ASecureSystemWithADiscoveryServerIsRefused) {
   taut::launch::SystemParams sp;
   sp.security = "security";
-  sp.discovery.mode = "server";
+  sp.discovery.mode = taut::launch::Discovery::kServer;
   sp.discovery.server_machine = sp.machines[0].name;
   try {
     taut::config::load_string<taut::launch::SystemParams>(taut::config::example_yaml(sp),
@@ -206,7 +206,7 @@ TEST(Config, ASecureSystemWithADiscoveryServerIsRefused) {
               std::string::npos)
         << e.what();
   }
-  sp.discovery.mode = "simple";
+  sp.discovery.mode = taut::launch::Discovery::kSimple;
   EXPECT_NO_THROW(taut::config::load_string<taut::launch::SystemParams>(
       taut::config::example_yaml(sp), "system.yaml"));
 }
@@ -244,7 +244,7 @@ TEST(Config, ASystemFileWrittenFromItsParamsLoadsBackTheSame) {
   EXPECT_EQ(back.security, sp.security);
   EXPECT_EQ(back.restart.backoff_max_s, 4);
   EXPECT_EQ(back.restart.max_restarts, sp.restart.max_restarts);
-  EXPECT_EQ(back.discovery.mode, "simple");
+  EXPECT_EQ(back.discovery.mode, taut::launch::Discovery::kSimple);
   ASSERT_EQ(back.machines.size(), 1u);
   EXPECT_EQ(back.machines[0].name, "vehicle-pc");
   ASSERT_EQ(back.machines[0].components.size(), 2u);
@@ -259,6 +259,37 @@ TEST(Config, ASystemFileWrittenFromItsParamsLoadsBackTheSame) {
     EXPECT_EQ(b.nice, -5);
     EXPECT_EQ(b.rt_priority, 40);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A choice held as an enum: parsed once at load by its name, a bad name refused with the
+// file, line and key and the names it may take, and printed back by its name.
+enum class Colour { kRed, kGreen };
+struct Paint {
+  Colour colour = Colour::kGreen;
+  template <class V>
+  void describe(V& v) {
+    v.choice("colour", colour, {{"red", Colour::kRed}, {"green", Colour::kGreen}}, "the colour");
+  }
+};
+
+TEST(Config, AnEnumChoiceLoadsByNameRefusesOthersAndPrintsItsName) {
+  EXPECT_EQ(taut::config::load_string<Paint>("colour: red\n", "paint.yaml").colour, Colour::kRed);
+  try {
+    taut::config::load_string<Paint>("\ncolour: blue\n", "paint.yaml");
+    ADD_FAILURE() << "blue was accepted";
+  } catch (const taut::config::ConfigError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0], "paint.yaml:2: colour: expected one of: red, green, got 'blue'");
+  }
+  Paint p;
+  EXPECT_NE(taut::config::example_yaml(p).find("colour: green"), std::string::npos);
+  p.colour = Colour::kRed;
+  EXPECT_EQ(taut::config::load_string<Paint>(taut::config::example_yaml(p), "back.yaml").colour,
+            Colour::kRed);
 }
 
 }  // namespace

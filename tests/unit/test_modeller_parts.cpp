@@ -54,7 +54,7 @@ TEST(Detection, TheThresholdFindsAnEchoWhereItsRunBegins) {
   TestFrame f(9, 200, 0);
   for (int bin = 80; bin < 85; ++bin) f.at(4, bin) = 200;  // one run on the middle beam
   ModellerParams p;
-  p.detector = "threshold";
+  p.detector = Detector::kThreshold;
   p.threshold = 100;
   Detections d;
   const Pose pose{10.0, 20.0, std::numbers::pi / 2};

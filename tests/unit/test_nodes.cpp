@@ -8,8 +8,8 @@
 
 #include "common/analysis/chain_latency.hpp"
 #include "common/launch/system.hpp"
-#include "common/status/schedule.hpp"
 #include "common/scenario/mission.hpp"
+#include "common/status/schedule.hpp"
 #include "components/autopilot/autopilot_node.hpp"
 #include "components/common/polygon_msgs.hpp"
 #include "components/modeller/modeller_node.hpp"
@@ -372,7 +372,7 @@ TEST(ShippedFiles, SystemsAndMissionsLoad) {
       launch::LaunchOptions o;
       o.machine = m.name;
       EXPECT_EQ(launch::machine_children(s, o).size(),
-                m.components.size() + (s.params.discovery.mode == "server" &&
+                m.components.size() + (s.params.discovery.mode == launch::Discovery::kServer &&
                                                s.params.discovery.server_machine == m.name
                                            ? 1u
                                            : 0u))

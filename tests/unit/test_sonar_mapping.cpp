@@ -312,7 +312,7 @@ TEST(Modeller, NavigationNoiseDegradesGracefully) {
 
 TEST(Modeller, CfarDetectorMapsAsWellAsTheThreshold) {
   test::Survey s;
-  s.modeller.detector = "cfar";
+  s.modeller.detector = mapping::Detector::kCfar;
   const auto r = test::fly_survey(load("fig6a"), {{0, 0}, {60, 20}, {130, 20}}, s);
   std::printf("[ measure ] fig6a with CA-CFAR: %s\n", mapping::to_string(r.eval).c_str());
   EXPECT_GE(r.eval.covered_fraction, 0.95);

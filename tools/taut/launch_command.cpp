@@ -161,7 +161,8 @@ int launch_system(const std::vector<std::string>& args) {
       system.params.security = std::filesystem::absolute(a.get("security")).string();
     }
     const bool from_env = system.params.security.empty() && !dds::default_security_dir().empty();
-    if ((from_env || a.has("security")) && system.params.discovery.mode == "server") {
+    if ((from_env || a.has("security")) &&
+        system.params.discovery.mode == launch::Discovery::kServer) {
       throw config::ConfigError(
           {std::string(from_env ? "TAUT_SECURITY_DIR" : "--security") +
            ": Fast DDS 2.9's discovery server cannot serve secure participants, and " +
