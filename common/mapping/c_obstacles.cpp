@@ -1,6 +1,7 @@
 #include "common/mapping/c_obstacles.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include <boost/geometry/index/rtree.hpp>
 
@@ -18,6 +19,14 @@ void CObstacleBuilder::set_clearance(double clearance_m) {
 
 std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacles) {
   stats_ = {};
+  const auto order = regrow(obstacles);
+  return unite(order, group(order));
+}
+
+// Grows what changed, and what has a door (corners that face a neighbour across nearly 2 d)
+// that changed with its neighbours; forgets what is gone. The grown obstacles in input order.
+std::vector<std::pair<std::uint32_t, CObstacleBuilder::Grown*>> CObstacleBuilder::regrow(
+    const std::vector<Input>& obstacles) {
   geometry::GrowOptions go;
   go.points_per_circle = points_per_circle_;
   // Neighbours: obstacles whose shapes come within both growths and their corners' tolerance
@@ -39,8 +48,6 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
     changed[i] = it == grown_.end() || it->second.slack_m != o.slack_m ||
                  !geometry::identical(it->second.shape, *o.shape);
   }
-  // Grow what changed, and what has a door (corners that face a neighbour across nearly 2 d)
-  // that changed with its neighbours; forget what is gone.
   std::unordered_map<std::uint32_t, Grown> grown;
   std::vector<std::pair<std::uint32_t, Grown*>> order;
   std::vector<Entry> near;
@@ -88,8 +95,16 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
     order.push_back({o.id, &at->second});
   }
   grown_ = std::move(grown);  // the elements stay where they are: `order` still points at them
+  return order;
+}
 
-  // Overlapping pairs through an R-tree of the grown boxes; groups by union-find.
+// Overlapping pairs through an R-tree of the grown boxes (a pair's verdict kept while neither
+// was regrown); groups by union-find, each a list of indices into `order`.
+std::vector<std::vector<std::size_t>> CObstacleBuilder::group(
+    const std::vector<std::pair<std::uint32_t, Grown*>>& order) {
+  using Entry = std::pair<geometry::Box, std::size_t>;
+  std::vector<Entry> near;
+
   const std::size_t n = order.size();
   std::vector<std::size_t> parent(n);
   for (std::size_t i = 0; i < n; ++i) parent[i] = i;
@@ -123,11 +138,19 @@ std::vector<CObstacle> CObstacleBuilder::build(const std::vector<Input>& obstacl
   }
   meets_ = std::move(meets);
 
-  // Each group's union, kept while its members and their growths are the same.
-  std::unordered_map<std::size_t, std::vector<std::size_t>> groups;
+  std::map<std::size_t, std::vector<std::size_t>> groups;
   for (std::size_t i = 0; i < n; ++i) groups[find(i)].push_back(i);
+  std::vector<std::vector<std::size_t>> out;
+  for (auto& [root, members] : groups) out.push_back(std::move(members));
+  return out;
+}
+
+// Each group's union, kept while its members and their growths are the same.
+std::vector<CObstacle> CObstacleBuilder::unite(
+    const std::vector<std::pair<std::uint32_t, Grown*>>& order,
+    const std::vector<std::vector<std::size_t>>& groups) {
   std::map<std::vector<std::uint32_t>, geometry::MultiPolygon> unions;
-  for (auto& [root, members] : groups) {
+  for (const auto& members : groups) {
     std::vector<std::uint32_t> ids;
     bool any_fresh = false;
     for (auto i : members) {

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "common/geometry/geometry.hpp"
@@ -52,6 +53,12 @@ class CObstacleBuilder {
     std::vector<std::uint32_t> neighbours;  // the obstacles near it then, ascending ids
     bool fresh = true;                      // regrown in this build
   };
+  std::vector<std::pair<std::uint32_t, Grown*>> regrow(const std::vector<Input>& obstacles);
+  std::vector<std::vector<std::size_t>> group(
+      const std::vector<std::pair<std::uint32_t, Grown*>>& order);
+  std::vector<CObstacle> unite(const std::vector<std::pair<std::uint32_t, Grown*>>& order,
+                               const std::vector<std::vector<std::size_t>>& groups);
+
   double clearance_m_;
   int points_per_circle_;
   std::unordered_map<std::uint32_t, Grown> grown_;
