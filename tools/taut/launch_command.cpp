@@ -123,7 +123,9 @@ class Readiness {
 };
 }  // namespace
 
-int launch_system(const std::vector<std::string>& args) {
+namespace {
+
+util::Args launch_options() {
   util::Args a;
   a.positional("FILE", "system description (YAML), e.g. deploy/systems/local.yaml")
       .option("machine", "NAME", "which machine of the file this is (needed if it has several)")
@@ -139,6 +141,105 @@ int launch_system(const std::vector<std::string>& args) {
               "(made by `taut security init`)")
       .flag("quiet", "do not copy the processes' output to stdout")
       .flag("print-example", "print an example system description and exit");
+  return a;
+}
+
+// The system file with --security applied, and this machine's children. Throws
+// config::ConfigError naming what is wrong.
+std::vector<launch::ChildSpec> load_children(const util::Args& a, launch::System& system) {
+  system = launch::load_system(a.positionals().at(0));
+  // The security directory: --security, else the file's key (resolved in the children's
+  // environment), else TAUT_SECURITY_DIR, which the children inherit.
+  if (a.has("security")) {
+    system.params.security = std::filesystem::absolute(a.get("security")).string();
+  }
+  const bool from_env = system.params.security.empty() && !dds::default_security_dir().empty();
+  if ((from_env || a.has("security")) &&
+      system.params.discovery.mode == launch::Discovery::kServer) {
+    throw config::ConfigError(
+        {std::string(from_env ? "TAUT_SECURITY_DIR" : "--security") +
+         ": Fast DDS 2.9's discovery server cannot serve secure participants, and " + system.file +
+         " uses one: with security, use discovery mode simple (docs/security.md)"});
+  }
+  launch::LaunchOptions lo;
+  lo.machine = a.get("machine");
+  lo.epoch_unix_s = a.get_double("epoch");
+  lo.log_dir = a.get("log-dir");
+  try {
+    lo.default_qos_file = dds::default_qos_file();
+  } catch (const std::exception&) {
+  }
+  if (!lo.log_dir.empty()) ::mkdir(lo.log_dir.c_str(), 0755);
+  auto children = launch::machine_children(system, lo);
+  check_profiles(system, lo.default_qos_file);
+  return children;
+}
+
+// Every identity this machine hands out, and the readiness reader's, is checked before any
+// process starts: a bad file is named once here, not by components restarting on it. Throws
+// config::ConfigError.
+void check_identities(const std::vector<launch::ChildSpec>& children) {
+  std::string security_dir = dds::default_security_dir();
+  for (const auto& c : children) {
+    for (const auto& e : c.env) {
+      if (e.rfind("TAUT_SECURITY_DIR=", 0) == 0) security_dir = e.substr(e.find('=') + 1);
+    }
+  }
+  if (!security_dir.empty()) {
+    std::vector<std::string> roles{"monitor"};
+    for (const auto& c : children) {
+      if (const auto* role = security::role_of_binary(c.argv[0])) roles.push_back(role->name);
+    }
+    try {
+      security::check_identities(security_dir, roles);
+    } catch (const security::SecurityError& e) {
+      throw config::ConfigError({"security: " + std::string(e.what())});
+    }
+  }
+}
+
+// Starts the processes and runs until SIGINT/SIGTERM, every process done, or `run_for_s`
+// (0: no limit).
+void supervise(launch::Supervisor& sup, const launch::System& system,
+               const std::vector<launch::ChildSpec>& children, double run_for_s) {
+  // Under systemd (Type=notify, $NOTIFY_SOCKET set): READY=1 once every component is up.
+  const auto started = std::chrono::steady_clock::now();
+  sup.start();
+  std::unique_ptr<Readiness> readiness;
+  if (launch::service_manager_listening()) {
+    try {
+      readiness = std::make_unique<Readiness>(system, children);
+    } catch (const std::exception& e) {  // the components run; only readiness is not told
+      std::fprintf(stderr, "taut launch: cannot watch Health for readiness: %s\n", e.what());
+    }
+  }
+  const auto until = run_for_s > 0
+                         ? std::chrono::system_clock::now() +
+                               std::chrono::milliseconds(static_cast<long>(run_for_s * 1000))
+                         : std::chrono::system_clock::time_point::max();
+  while (!runtime::StopSignal::requested() && !sup.all_done() &&
+         std::chrono::system_clock::now() < until) {
+    if (readiness && readiness->up(sup.status()) == readiness->expected()) {
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      char status[160];
+      std::snprintf(status, sizeof status, "%zu components reporting Health after %.1f s",
+                    readiness->expected(), s);
+      launch::notify_service_manager(std::string("READY=1\nSTATUS=") + status);
+      std::printf("taut launch: ready: %s\n", status);
+      std::fflush(stdout);
+      readiness.reset();
+    }
+    runtime::StopSignal::wait_until(
+        std::min(until, std::chrono::system_clock::now() + std::chrono::milliseconds(200)),
+        [&] { return sup.all_done(); });
+  }
+}
+
+}  // namespace
+
+int launch_system(const std::vector<std::string>& args) {
+  util::Args a = launch_options();
   if (int rc = parse_or_exit(a, args, "taut launch FILE [options]",
                              "Starts this machine's processes of a system description, prefixes "
                              "and captures their output, restarts crashed ones with backoff, and "
@@ -154,50 +255,8 @@ int launch_system(const std::vector<std::string>& args) {
   launch::System system;
   std::vector<launch::ChildSpec> children;
   try {
-    system = launch::load_system(a.positionals().at(0));
-    // The security directory: --security, else the file's key (resolved in the children's
-    // environment), else TAUT_SECURITY_DIR, which the children inherit.
-    if (a.has("security")) {
-      system.params.security = std::filesystem::absolute(a.get("security")).string();
-    }
-    const bool from_env = system.params.security.empty() && !dds::default_security_dir().empty();
-    if ((from_env || a.has("security")) &&
-        system.params.discovery.mode == launch::Discovery::kServer) {
-      throw config::ConfigError(
-          {std::string(from_env ? "TAUT_SECURITY_DIR" : "--security") +
-           ": Fast DDS 2.9's discovery server cannot serve secure participants, and " +
-           system.file + " uses one: with security, use discovery mode simple (docs/security.md)"});
-    }
-    launch::LaunchOptions lo;
-    lo.machine = a.get("machine");
-    lo.epoch_unix_s = a.get_double("epoch");
-    lo.log_dir = a.get("log-dir");
-    try {
-      lo.default_qos_file = dds::default_qos_file();
-    } catch (const std::exception&) {
-    }
-    if (!lo.log_dir.empty()) ::mkdir(lo.log_dir.c_str(), 0755);
-    children = launch::machine_children(system, lo);
-    check_profiles(system, lo.default_qos_file);
-    // Every identity this machine hands out, and the readiness reader's, is checked before any
-    // process starts: a bad file is named once here, not by components restarting on it.
-    std::string security_dir = dds::default_security_dir();
-    for (const auto& c : children) {
-      for (const auto& e : c.env) {
-        if (e.rfind("TAUT_SECURITY_DIR=", 0) == 0) security_dir = e.substr(e.find('=') + 1);
-      }
-    }
-    if (!security_dir.empty()) {
-      std::vector<std::string> roles{"monitor"};
-      for (const auto& c : children) {
-        if (const auto* role = security::role_of_binary(c.argv[0])) roles.push_back(role->name);
-      }
-      try {
-        security::check_identities(security_dir, roles);
-      } catch (const security::SecurityError& e) {
-        throw config::ConfigError({"security: " + std::string(e.what())});
-      }
-    }
+    children = load_children(a, system);
+    check_identities(children);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
@@ -225,38 +284,7 @@ int launch_system(const std::vector<std::string>& args) {
       a.get("machine").empty() ? system.params.machines[0].name.c_str() : a.get("machine").c_str(),
       children.size(), system.params.domain, config::format_number(system.params.warp).c_str());
   std::fflush(stdout);
-  // Under systemd (Type=notify, $NOTIFY_SOCKET set): READY=1 once every component is up.
-  const auto started = std::chrono::steady_clock::now();
-  sup.start();
-  std::unique_ptr<Readiness> readiness;
-  if (launch::service_manager_listening()) {
-    try {
-      readiness = std::make_unique<Readiness>(system, children);
-    } catch (const std::exception& e) {  // the components run; only readiness is not told
-      std::fprintf(stderr, "taut launch: cannot watch Health for readiness: %s\n", e.what());
-    }
-  }
-  const double run_for = a.get_double("for");
-  const auto until = run_for > 0 ? std::chrono::system_clock::now() +
-                                       std::chrono::milliseconds(static_cast<long>(run_for * 1000))
-                                 : std::chrono::system_clock::time_point::max();
-  while (!runtime::StopSignal::requested() && !sup.all_done() &&
-         std::chrono::system_clock::now() < until) {
-    if (readiness && readiness->up(sup.status()) == readiness->expected()) {
-      const double s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      char status[160];
-      std::snprintf(status, sizeof status, "%zu components reporting Health after %.1f s",
-                    readiness->expected(), s);
-      launch::notify_service_manager(std::string("READY=1\nSTATUS=") + status);
-      std::printf("taut launch: ready: %s\n", status);
-      std::fflush(stdout);
-      readiness.reset();
-    }
-    runtime::StopSignal::wait_until(
-        std::min(until, std::chrono::system_clock::now() + std::chrono::milliseconds(200)),
-        [&] { return sup.all_done(); });
-  }
+  supervise(sup, system, children, a.get_double("for"));
   if (launch::service_manager_listening()) launch::notify_service_manager("STOPPING=1");
   const auto t0 = std::chrono::steady_clock::now();
   sup.stop();

@@ -6,12 +6,12 @@
 #include <filesystem>
 
 #include "commands.hpp"
-#include "common/summaries/run_analysis.hpp"
-#include "common/summaries/run_plots.hpp"
 #include "common/launch/shm.hpp"
 #include "common/launch/supervisor.hpp"
 #include "common/recording/mcap_export.hpp"
 #include "common/recording/mcap_reader.hpp"
+#include "common/summaries/run_analysis.hpp"
+#include "common/summaries/run_plots.hpp"
 #include "tool_support.hpp"
 #include "tools/bridge/scene_stream.hpp"
 #include "tools/harness/live_system.hpp"
@@ -38,7 +38,9 @@ void open_view(const std::string& bind, int port) {
 }
 }  // namespace
 
-int run_mission(const std::vector<std::string>& args) {
+namespace {
+
+util::Args run_options() {
   util::Args a;
   a.positional("MISSION", "mission file, e.g. deploy/missions/fig6a.yaml")
       .option("out", "DIR", "run folder (default: runs/MISSION-YYYYmmdd-HHMMSS)")
@@ -91,6 +93,80 @@ int run_mission(const std::vector<std::string>& args) {
       .flag("mcap",
             "also write the recording as recording.mcap in the run folder, with the scene, for "
             "Foxglove (as `taut export --mcap`; about 0.8 times the SQLite file's size)");
+  return a;
+}
+
+struct Pause {
+  double at_s = 0, for_s = 0;
+};
+
+// Launches the system, flies the mission, stops it; the outcome. Throws what the launch and
+// the flight throw (config::ConfigError: bad input).
+harness::Outcome fly_live(const util::Args& a, const scenario::Mission& mission,
+                          const std::string& dir, const harness::ConfigFiles& config_files,
+                          Pause pause, double timeout_s) {
+  harness::Outcome outcome = harness::Outcome::kFailed;
+  harness::LiveSystem::Options lo = harness::live_options(a, dir, "run");
+  lo.show_logs = a.has("show-logs");
+  lo.config_files = config_files;
+  lo.pause_recorder_at_s = pause.at_s;
+  lo.pause_recorder_for_s = pause.for_s;
+  if (a.has("view")) {
+    lo.view_port = static_cast<int>(a.get_int("view-port"));
+    lo.view_bind = a.get("view-bind");
+  }
+  harness::LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
+  if (a.has("view")) open_view(lo.view_bind, lo.view_port);
+  std::string reason = sys.wait_ready(a.get_double("start-timeout"));
+  if (!reason.empty()) {
+    outcome = runtime::StopSignal::requested() ? harness::Outcome::kInterrupted
+                                               : harness::Outcome::kFailedToStart;
+    sys.abandon(outcome, reason);
+  } else {
+    const harness::LegResult r = sys.fly(mission, timeout_s);
+    outcome = r.outcome;
+    reason = r.reason;
+  }
+  const double stop_ms = sys.stop();
+  std::printf("  %s: %s; %llu samples recorded; all stopped in %.0f ms\n",
+              std::string(to_string(outcome)).c_str(), reason.c_str(),
+              static_cast<unsigned long long>(sys.recorded()), stop_ms);
+  return outcome;
+}
+
+// The summary, the plots and (--mcap) the MCAP file from the run's recording: 0, or 5 if one
+// could not be written.
+int write_outputs(const util::Args& a, const scenario::Mission& mission, const std::string& dir) {
+  int exit_code = 0;
+  try {
+    const auto out = analysis::write_run_outputs(analysis::load_run(dir + "/recording.sqlite"),
+                                                 mission, dir, !a.has("no-plots"));
+    std::printf("\n%s", out.text.c_str());
+    for (const auto& f : out.plots) std::printf("  plot %s\n", f.c_str());
+    std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut run: summary: %s\n", e.what());
+    exit_code = 5;
+  }
+  if (a.has("mcap")) {
+    try {
+      const recording::RunDb db(dir + "/recording.sqlite", recording::RunDb::Mode::kRead);
+      const auto scene = bridge::mcap_scene(std::nullopt);
+      const auto r = recording::export_mcap(db, dir + "/recording.mcap", &scene);
+      std::printf("  MCAP %s/recording.mcap: %llu messages (Foxglove opens it)\n", dir.c_str(),
+                  static_cast<unsigned long long>(r.messages));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "taut run: MCAP: %s\n", e.what());
+      exit_code = 5;
+    }
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+int run_mission(const std::vector<std::string>& args) {
+  util::Args a = run_options();
   if (int rc = parse_or_exit(a, args, "taut run MISSION.yaml [options]",
                              "Launches the five components here over DDS, publishes the mission's "
                              "goal, shows progress, and ends at the goal, at a collision or at the "
@@ -107,10 +183,10 @@ int run_mission(const std::vector<std::string>& args) {
   const auto opts = runtime::runtime_options(a);
   const double warp = opts.warp;
   if (!warp_supported("taut run", opts)) return 2;
-  double pause_at = 0, pause_for = 0;
+  Pause pause;
   if (!a.get("pause-recorder").empty() &&
-      (!parse_pair(a.get("pause-recorder"), pause_at, pause_for) || pause_at < 0 ||
-       pause_for <= 0)) {
+      (!parse_pair(a.get("pause-recorder"), pause.at_s, pause.for_s) || pause.at_s < 0 ||
+       pause.for_s <= 0)) {
     std::fprintf(
         stderr,
         "taut run: --pause-recorder: expected AT,FOR in seconds of sim time (AT >= 0, FOR > 0), "
@@ -135,34 +211,9 @@ int run_mission(const std::vector<std::string>& args) {
   std::fflush(stdout);
 
   const auto shm_before = launch::fastdds_shm_files();
-  int exit_code = 0;
   harness::Outcome outcome = harness::Outcome::kFailed;
   try {
-    harness::LiveSystem::Options lo = harness::live_options(a, dir, "run");
-    lo.show_logs = a.has("show-logs");
-    lo.config_files = config_files;
-    lo.pause_recorder_at_s = pause_at;
-    lo.pause_recorder_for_s = pause_for;
-    if (a.has("view")) {
-      lo.view_port = static_cast<int>(a.get_int("view-port"));
-      lo.view_bind = a.get("view-bind");
-    }
-    harness::LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
-    if (a.has("view")) open_view(lo.view_bind, lo.view_port);
-    std::string reason = sys.wait_ready(a.get_double("start-timeout"));
-    if (!reason.empty()) {
-      outcome = runtime::StopSignal::requested() ? harness::Outcome::kInterrupted
-                                                 : harness::Outcome::kFailedToStart;
-      sys.abandon(outcome, reason);
-    } else {
-      const harness::LegResult r = sys.fly(mission, timeout_s);
-      outcome = r.outcome;
-      reason = r.reason;
-    }
-    const double stop_ms = sys.stop();
-    std::printf("  %s: %s; %llu samples recorded; all stopped in %.0f ms\n",
-                std::string(to_string(outcome)).c_str(), reason.c_str(),
-                static_cast<unsigned long long>(sys.recorded()), stop_ms);
+    outcome = fly_live(a, mission, dir, config_files, pause, timeout_s);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "taut run: %s\n", e.what());
     return 2;
@@ -175,28 +226,7 @@ int run_mission(const std::vector<std::string>& args) {
     std::printf("  removed %d shared-memory files left by our processes\n", shm.removed_files);
   }
 
-  try {
-    const auto out = analysis::write_run_outputs(analysis::load_run(dir + "/recording.sqlite"),
-                                                 mission, dir, !a.has("no-plots"));
-    std::printf("\n%s", out.text.c_str());
-    for (const auto& f : out.plots) std::printf("  plot %s\n", f.c_str());
-    std::printf("  summary %s/summary.txt, %s/summary.json\n", dir.c_str(), dir.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "taut run: summary: %s\n", e.what());
-    exit_code = 5;
-  }
-  if (a.has("mcap")) {
-    try {
-      const recording::RunDb db(dir + "/recording.sqlite", recording::RunDb::Mode::kRead);
-      const auto scene = bridge::mcap_scene(std::nullopt);
-      const auto r = recording::export_mcap(db, dir + "/recording.mcap", &scene);
-      std::printf("  MCAP %s/recording.mcap: %llu messages (Foxglove opens it)\n", dir.c_str(),
-                  static_cast<unsigned long long>(r.messages));
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "taut run: MCAP: %s\n", e.what());
-      exit_code = 5;
-    }
-  }
+  const int exit_code = write_outputs(a, mission, dir);
   return outcome == harness::Outcome::kGoalReached ? exit_code : harness::exit_status(outcome);
 }
 

@@ -15,7 +15,9 @@
 
 namespace taut::cli {
 
-int sim_mission(const std::vector<std::string>& args) {
+namespace {
+
+util::Args sim_options() {
   util::Args a;
   a.positional("MISSION", "mission file, e.g. deploy/missions/fig6a.yaml (not with --batch)", false)
       .integer("batch", "N",
@@ -57,62 +59,49 @@ int sim_mission(const std::vector<std::string>& args) {
               "seeds), e.g. sonar=harsh-sonar.yaml; with --batch too",
               "")
       .flag("no-plots", "do not draw the plots");
-  if (int rc =
-          parse_or_exit(a, args, "taut sim MISSION.yaml [options] | taut sim --batch N [options]",
-                        "Flies a mission with the five component nodes in this one process, "
-                        "no DDS, on one sim clock, as fast as the CPU allows; the same seed "
-                        "gives the same flight. Writes summary.json, summary.txt and the map "
-                        "and heading plots.\nExit status: 0 goal reached (and held, with "
-                        "--hold-s), 3 collision, 4 timeout, 6 left the goal while holding it, "
-                        "2 bad input.",
-                        false);
-      rc >= 0) {
-    return rc;
+  return a;
+}
+
+// taut sim --batch N: the batch's options checked, then the batch flown; its exit status.
+int sim_batch(const util::Args& a, const harness::ConfigFiles& config_files) {
+  if (a.get_double("hold-s") > 0) {
+    std::fprintf(stderr, "taut sim: --hold-s: not with --batch (one mission only)\n");
+    return 2;
   }
-  harness::ConfigFiles config_files;
+  harness::BatchOptions b;
+  b.count = static_cast<int>(a.get_int("batch"));
+  b.seed = a.get_int("seed") > 0 ? static_cast<std::uint32_t>(a.get_int("seed")) : 1u;
+  b.jobs = static_cast<int>(a.get_int("jobs"));  // 1 to 64: the parser checked
+  const std::string family = a.get("family");
+  if (family != "random" && family != "wall" && family != "walls") {
+    std::fprintf(stderr, "taut sim: --family: expected random, wall or walls, got '%s'\n",
+                 family.c_str());
+    return 2;
+  }
+  b.family = family == "wall"    ? harness::BatchFamily::kWall
+             : family == "walls" ? harness::BatchFamily::kWalls
+                                 : harness::BatchFamily::kRandom;
   try {
-    config_files = harness::parse_config_files(a.get("config"));
-    harness::check_config_files(config_files);
-  } catch (const std::exception& e) {  // std::invalid_argument, config::ConfigError
+    b.noise_factors = harness::parse_levels("--noise", a.get("noise"), 0.0, 12.0);
+    b.nav_noise_m = harness::parse_levels("--nav-noise", a.get("nav-noise"), 0.0, 4.0);
+  } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "taut sim: %s\n", e.what());
     return 2;
   }
-  if (a.get_int("batch") > 0) {
-    if (a.get_double("hold-s") > 0) {
-      std::fprintf(stderr, "taut sim: --hold-s: not with --batch (one mission only)\n");
-      return 2;
-    }
-    harness::BatchOptions b;
-    b.count = static_cast<int>(a.get_int("batch"));
-    b.seed = a.get_int("seed") > 0 ? static_cast<std::uint32_t>(a.get_int("seed")) : 1u;
-    b.jobs = static_cast<int>(a.get_int("jobs"));  // 1 to 64: the parser checked
-    const std::string family = a.get("family");
-    if (family != "random" && family != "wall" && family != "walls") {
-      std::fprintf(stderr, "taut sim: --family: expected random, wall or walls, got '%s'\n",
-                   family.c_str());
-      return 2;
-    }
-    b.family = family == "wall"    ? harness::BatchFamily::kWall
-               : family == "walls" ? harness::BatchFamily::kWalls
-                                   : harness::BatchFamily::kRandom;
-    try {
-      b.noise_factors = harness::parse_levels("--noise", a.get("noise"), 0.0, 12.0);
-      b.nav_noise_m = harness::parse_levels("--nav-noise", a.get("nav-noise"), 0.0, 4.0);
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "taut sim: %s\n", e.what());
-      return 2;
-    }
-    b.clearance_m = a.get_double("clearance");
-    b.plots = a.has("plots");
-    b.config_files = config_files;
-    b.out_dir = a.get("out").empty() ? "runs/batch-" + a.get("family") : a.get("out");
-    try {
-      return harness::run_batch(b);
-    } catch (const std::exception& e) {  // a level's config that does not load
-      std::fprintf(stderr, "taut sim: %s\n", e.what());
-      return 2;
-    }
+  b.clearance_m = a.get_double("clearance");
+  b.plots = a.has("plots");
+  b.config_files = config_files;
+  b.out_dir = a.get("out").empty() ? "runs/batch-" + a.get("family") : a.get("out");
+  try {
+    return harness::run_batch(b);
+  } catch (const std::exception& e) {  // a level's config that does not load
+    std::fprintf(stderr, "taut sim: %s\n", e.what());
+    return 2;
   }
+}
+
+// taut sim MISSION: one mission flown and its outputs written; the exit status.
+int sim_one(const util::Args& a, const harness::ConfigFiles& config_files) {
   if (a.positionals().empty()) {
     std::fprintf(stderr, "taut sim: expected a MISSION file (or --batch N)\n");
     return 2;
@@ -151,6 +140,33 @@ int sim_mission(const std::vector<std::string>& args) {
     std::fprintf(stderr, "taut sim: %s\n", e.what());
     return 5;
   }
+}
+
+}  // namespace
+
+int sim_mission(const std::vector<std::string>& args) {
+  util::Args a = sim_options();
+  if (int rc =
+          parse_or_exit(a, args, "taut sim MISSION.yaml [options] | taut sim --batch N [options]",
+                        "Flies a mission with the five component nodes in this one process, "
+                        "no DDS, on one sim clock, as fast as the CPU allows; the same seed "
+                        "gives the same flight. Writes summary.json, summary.txt and the map "
+                        "and heading plots.\nExit status: 0 goal reached (and held, with "
+                        "--hold-s), 3 collision, 4 timeout, 6 left the goal while holding it, "
+                        "2 bad input.",
+                        false);
+      rc >= 0) {
+    return rc;
+  }
+  harness::ConfigFiles config_files;
+  try {
+    config_files = harness::parse_config_files(a.get("config"));
+    harness::check_config_files(config_files);
+  } catch (const std::exception& e) {  // std::invalid_argument, config::ConfigError
+    std::fprintf(stderr, "taut sim: %s\n", e.what());
+    return 2;
+  }
+  return a.get_int("batch") > 0 ? sim_batch(a, config_files) : sim_one(a, config_files);
 }
 
 }  // namespace taut::cli
