@@ -542,23 +542,11 @@ std::string summary_json(const RunSummary& s) {
   return w.str() + "\n";
 }
 
-std::string summary_text(const RunSummary& s) {
-  std::ostringstream o;
+namespace {
+
+// Travel time, path, clearance and the goal hold.
+void flight_text(const RunSummary& s, std::ostringstream& o) {
   char b[512];
-  std::snprintf(b, sizeof b, "mission %s: %s (%s)\n", s.mission.c_str(), s.outcome.c_str(),
-                s.reason.c_str());
-  o << b;
-  auto restarts_line = [&] {
-    if (s.restarts.empty()) return;
-    o << "  restarts:";
-    for (const auto& [k, v] : s.restarts) o << " " << k << " " << v;
-    o << "\n";
-  };
-  if (!s.flown) {
-    o << "  the mission was never flown: no travel time, clearance or latency to report\n";
-    restarts_line();
-    return o.str();
-  }
   const std::string how =
       s.runner == "sim" ? std::string("taut sim") : "warp " + config::format_number(s.warp);
   if (s.complete) {
@@ -588,6 +576,12 @@ std::string summary_text(const RunSummary& s) {
                   s.navigation_tolerance_m, s.goal_hold_m);
     o << b;
   }
+}
+
+// The chain's reaction and its hops (not in taut sim: one clock), the age of each command's
+// data, the planner's time and the autopilot's safe modes.
+void timing_text(const RunSummary& s, std::ostringstream& o) {
+  char b[512];
   if (s.runner != "sim") {  // one clock: every hop takes no time
     std::snprintf(b, sizeof b,
                   "  reaction (sonar ping to the first actuator command steering by it, wall time) "
@@ -616,48 +610,76 @@ std::string summary_text(const RunSummary& s) {
                 static_cast<unsigned long long>(s.safe_stop_entries),
                 static_cast<unsigned long long>(s.resumes));
   o << b;
-  if (s.runner != "sim") {  // one process, one clock: no DDS, no deadlines
-    std::snprintf(
-        b, sizeof b,
-        "  deadline misses: %llu over %llu samples of the topics with a deadline (Health, every "
-        "endpoint, none excused): %.1f per 10,000; data samples missing from the recording: %llu\n",
-        static_cast<unsigned long long>(s.deadline_misses_total),
-        static_cast<unsigned long long>(s.deadline_samples), s.misses_per_10k,
-        static_cast<unsigned long long>(s.samples_lost));
+}
+
+// What only a run over DDS has: deadline misses, the host's stalls, samples that did not
+// decode or validate, the topics, CPU and page faults.
+void dds_text(const RunSummary& s, std::ostringstream& o) {
+  char b[512];
+  std::snprintf(
+      b, sizeof b,
+      "  deadline misses: %llu over %llu samples of the topics with a deadline (Health, every "
+      "endpoint, none excused): %.1f per 10,000; data samples missing from the recording: %llu\n",
+      static_cast<unsigned long long>(s.deadline_misses_total),
+      static_cast<unsigned long long>(s.deadline_samples), s.misses_per_10k,
+      static_cast<unsigned long long>(s.samples_lost));
+  o << b;
+  o << host_profile(s.host_wakeups, s.host_stalls, s.host_stall_worst_s);
+  if (!s.stall_monitor.empty()) o << "  host stall monitor: " << s.stall_monitor << "\n";
+  for (const auto& [topic, n] : s.undecodable) {
+    std::snprintf(b, sizeof b,
+                  "  warning: %llu %s samples do not decode into this build's types (a recording "
+                  "by another version of Taut?); what they carry is missing above\n",
+                  static_cast<unsigned long long>(n), topic.c_str());
     o << b;
-    o << host_profile(s.host_wakeups, s.host_stalls, s.host_stall_worst_s);
-    if (!s.stall_monitor.empty()) o << "  host stall monitor: " << s.stall_monitor << "\n";
-    for (const auto& [topic, n] : s.undecodable) {
-      std::snprintf(b, sizeof b,
-                    "  warning: %llu %s samples do not decode into this build's types (a recording "
-                    "by another version of Taut?); what they carry is missing above\n",
-                    static_cast<unsigned long long>(n), topic.c_str());
-      o << b;
-    }
-    for (const auto& [topic, n] : s.invalid) {
-      std::snprintf(b, sizeof b,
-                    "  warning: %llu %s samples were recorded as received but are invalid (a "
-                    "non-finite field, an unknown enumerator...); left out above\n",
-                    static_cast<unsigned long long>(n), topic.c_str());
-      o << b;
-    }
-    o << topic_table(s.topics);
-    if (!s.cpu_percent.empty()) {
-      o << "  CPU while flying (% of one core):";
-      char pct[32];
-      for (const auto& [k, v] : s.cpu_percent) {
-        std::snprintf(pct, sizeof pct, " %.1f", v);
-        o << " " << k << pct;
-      }
-      std::snprintf(pct, sizeof pct, "; all %.1f\n", s.cpu_percent_total);
-      o << pct;
-    }
-    if (!s.major_page_faults.empty()) {
-      o << "  major page faults (pages read back from disk):";
-      for (const auto& [k, v] : s.major_page_faults) o << " " << k << " " << v;
-      o << "\n";
-    }
   }
+  for (const auto& [topic, n] : s.invalid) {
+    std::snprintf(b, sizeof b,
+                  "  warning: %llu %s samples were recorded as received but are invalid (a "
+                  "non-finite field, an unknown enumerator...); left out above\n",
+                  static_cast<unsigned long long>(n), topic.c_str());
+    o << b;
+  }
+  o << topic_table(s.topics);
+  if (!s.cpu_percent.empty()) {
+    o << "  CPU while flying (% of one core):";
+    char pct[32];
+    for (const auto& [k, v] : s.cpu_percent) {
+      std::snprintf(pct, sizeof pct, " %.1f", v);
+      o << " " << k << pct;
+    }
+    std::snprintf(pct, sizeof pct, "; all %.1f\n", s.cpu_percent_total);
+    o << pct;
+  }
+  if (!s.major_page_faults.empty()) {
+    o << "  major page faults (pages read back from disk):";
+    for (const auto& [k, v] : s.major_page_faults) o << " " << k << " " << v;
+    o << "\n";
+  }
+}
+
+}  // namespace
+
+std::string summary_text(const RunSummary& s) {
+  std::ostringstream o;
+  char b[512];
+  std::snprintf(b, sizeof b, "mission %s: %s (%s)\n", s.mission.c_str(), s.outcome.c_str(),
+                s.reason.c_str());
+  o << b;
+  auto restarts_line = [&] {
+    if (s.restarts.empty()) return;
+    o << "  restarts:";
+    for (const auto& [k, v] : s.restarts) o << " " << k << " " << v;
+    o << "\n";
+  };
+  if (!s.flown) {
+    o << "  the mission was never flown: no travel time, clearance or latency to report\n";
+    restarts_line();
+    return o.str();
+  }
+  flight_text(s, o);
+  timing_text(s, o);
+  if (s.runner != "sim") dds_text(s, o);  // one process, one clock: no DDS, no deadlines
   restarts_line();
   o << "  verdict: " << (s.verdict.pass ? "PASS" : "FAIL");
   for (std::size_t i = 0; i < s.verdict.failures.size(); ++i)
