@@ -84,16 +84,22 @@ void Figure::legend(std::string label, const Style& s) {
   legend_.emplace_back(std::move(label), s);
 }
 
-void Figure::render(void* cairo) const {
+double Figure::px(double x) const {
+  const double pw = width_ - kLeft - kRight;
+  return kLeft + (x - x0_) / (x1_ - x0_) * pw;
+}
+
+double Figure::py(double y) const {
+  const double ph = height_ - kTop - kBottom;
+  return kTop + ph - (y - y0_) / (y1_ - y0_) * ph;
+}
+
+// Grid lines and tick labels.
+void Figure::draw_grid(void* cairo) const {
   auto* cr = static_cast<cairo_t*>(cairo);
   const double pw = width_ - kLeft - kRight, ph = height_ - kTop - kBottom;
-  auto X = [&](double x) { return kLeft + (x - x0_) / (x1_ - x0_) * pw; };
-  auto Y = [&](double y) { return kTop + ph - (y - y0_) / (y1_ - y0_) * ph; };
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-
-  // Grid and ticks.
+  auto X = [&](double x) { return px(x); };
+  auto Y = [&](double y) { return py(y); };
   cairo_set_font_size(cr, 11);
   cairo_set_line_width(cr, 0.5);
   const auto xt = nice_ticks(x0_, x1_, std::max(3, static_cast<int>(pw / 90)));
@@ -122,67 +128,117 @@ void Figure::render(void* cairo) const {
     cairo_move_to(cr, kLeft - 6 - ext.width, Y(v) + ext.height / 2);
     cairo_show_text(cr, t.c_str());
   }
+}
+
+void Figure::draw_item(void* cairo, const Item& it) const {
+  auto* cr = static_cast<cairo_t*>(cairo);
+  auto X = [&](double x) { return px(x); };
+  auto Y = [&](double y) { return py(y); };
+  apply(cr, it.style);
+  switch (it.kind) {
+    case Item::kPolygon:
+    case Item::kPolyline: {
+      if (it.pts.empty()) break;
+      cairo_new_path(cr);
+      for (const auto& p : it.pts) cairo_line_to(cr, X(p[0]), Y(p[1]));
+      if (it.kind == Item::kPolygon) {
+        cairo_close_path(cr);
+        if (it.style.fill.a > 0) {
+          set_color(cr, it.style.fill);
+          cairo_fill_preserve(cr);
+        }
+      }
+      set_color(cr, it.style.stroke);
+      cairo_stroke(cr);
+      break;
+    }
+    case Item::kMarker: {
+      const double x = X(it.pts[0][0]), y = Y(it.pts[0][1]);
+      cairo_new_path(cr);
+      cairo_arc(cr, x, y, it.size / 2, 0, 2 * M_PI);
+      set_color(cr, it.style.fill.a > 0 ? it.style.fill : it.style.stroke);
+      cairo_fill_preserve(cr);
+      set_color(cr, it.style.stroke);
+      cairo_stroke(cr);
+      if (!it.label.empty()) {
+        cairo_set_font_size(cr, 12);
+        cairo_move_to(cr, x + it.size, y - it.size);
+        cairo_show_text(cr, it.label.c_str());
+      }
+      break;
+    }
+    case Item::kArrow: {
+      const double ax = X(it.pts[0][0]), ay = Y(it.pts[0][1]);
+      const double bx = X(it.pts[1][0]), by = Y(it.pts[1][1]);
+      const double ang = std::atan2(by - ay, bx - ax);
+      set_color(cr, it.style.stroke);
+      cairo_new_path(cr);
+      cairo_move_to(cr, ax, ay);
+      cairo_line_to(cr, bx, by);
+      cairo_stroke(cr);
+      cairo_move_to(cr, bx, by);
+      cairo_line_to(cr, bx - it.size * std::cos(ang - 0.4), by - it.size * std::sin(ang - 0.4));
+      cairo_line_to(cr, bx - it.size * std::cos(ang + 0.4), by - it.size * std::sin(ang + 0.4));
+      cairo_close_path(cr);
+      cairo_fill(cr);
+      if (!it.label.empty()) {
+        cairo_set_font_size(cr, 12);
+        cairo_move_to(cr, std::min(ax, bx), std::min(ay, by) - 6);
+        cairo_show_text(cr, it.label.c_str());
+      }
+      break;
+    }
+  }
+}
+
+// The legend, top right inside the plot.
+void Figure::draw_legend(void* cairo) const {
+  auto* cr = static_cast<cairo_t*>(cairo);
+  const double pw = width_ - kLeft - kRight;
+  cairo_text_extents_t ext;
+  cairo_set_font_size(cr, 11);
+  double w = 0;
+  for (const auto& [label, s] : legend_) {
+    cairo_text_extents(cr, label.c_str(), &ext);
+    w = std::max(w, ext.width);
+  }
+  const double lx = kLeft + pw - w - 48, ly = kTop + 8, row = 16;
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+  cairo_rectangle(cr, lx - 6, ly - 4, w + 50, row * static_cast<double>(legend_.size()) + 6);
+  cairo_fill(cr);
+  double y = ly + row / 2;
+  for (const auto& [label, s] : legend_) {
+    if (s.fill.a > 0) {
+      set_color(cr, s.fill);
+      cairo_rectangle(cr, lx, y - 5, 26, 10);
+      cairo_fill(cr);
+    }
+    apply(cr, s);
+    set_color(cr, s.stroke);
+    cairo_move_to(cr, lx, y);
+    cairo_line_to(cr, lx + 26, y);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_move_to(cr, lx + 34, y + 4);
+    cairo_show_text(cr, label.c_str());
+    y += row;
+  }
+}
+
+void Figure::render(void* cairo) const {
+  auto* cr = static_cast<cairo_t*>(cairo);
+  const double pw = width_ - kLeft - kRight, ph = height_ - kTop - kBottom;
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+
+  draw_grid(cr);
   // Data, clipped to the plot area.
   cairo_save(cr);
   cairo_rectangle(cr, kLeft, kTop, pw, ph);
   cairo_clip(cr);
-  for (const auto& it : items_) {
-    apply(cr, it.style);
-    switch (it.kind) {
-      case Item::kPolygon:
-      case Item::kPolyline: {
-        if (it.pts.empty()) break;
-        cairo_new_path(cr);
-        for (const auto& p : it.pts) cairo_line_to(cr, X(p[0]), Y(p[1]));
-        if (it.kind == Item::kPolygon) {
-          cairo_close_path(cr);
-          if (it.style.fill.a > 0) {
-            set_color(cr, it.style.fill);
-            cairo_fill_preserve(cr);
-          }
-        }
-        set_color(cr, it.style.stroke);
-        cairo_stroke(cr);
-        break;
-      }
-      case Item::kMarker: {
-        const double x = X(it.pts[0][0]), y = Y(it.pts[0][1]);
-        cairo_new_path(cr);
-        cairo_arc(cr, x, y, it.size / 2, 0, 2 * M_PI);
-        set_color(cr, it.style.fill.a > 0 ? it.style.fill : it.style.stroke);
-        cairo_fill_preserve(cr);
-        set_color(cr, it.style.stroke);
-        cairo_stroke(cr);
-        if (!it.label.empty()) {
-          cairo_set_font_size(cr, 12);
-          cairo_move_to(cr, x + it.size, y - it.size);
-          cairo_show_text(cr, it.label.c_str());
-        }
-        break;
-      }
-      case Item::kArrow: {
-        const double ax = X(it.pts[0][0]), ay = Y(it.pts[0][1]);
-        const double bx = X(it.pts[1][0]), by = Y(it.pts[1][1]);
-        const double ang = std::atan2(by - ay, bx - ax);
-        set_color(cr, it.style.stroke);
-        cairo_new_path(cr);
-        cairo_move_to(cr, ax, ay);
-        cairo_line_to(cr, bx, by);
-        cairo_stroke(cr);
-        cairo_move_to(cr, bx, by);
-        cairo_line_to(cr, bx - it.size * std::cos(ang - 0.4), by - it.size * std::sin(ang - 0.4));
-        cairo_line_to(cr, bx - it.size * std::cos(ang + 0.4), by - it.size * std::sin(ang + 0.4));
-        cairo_close_path(cr);
-        cairo_fill(cr);
-        if (!it.label.empty()) {
-          cairo_set_font_size(cr, 12);
-          cairo_move_to(cr, std::min(ax, bx), std::min(ay, by) - 6);
-          cairo_show_text(cr, it.label.c_str());
-        }
-        break;
-      }
-    }
-  }
+  for (const auto& it : items_) draw_item(cr, it);
   cairo_restore(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
   cairo_set_source_rgb(cr, 0, 0, 0);
@@ -191,6 +247,7 @@ void Figure::render(void* cairo) const {
   cairo_stroke(cr);
 
   // Title and axis labels.
+  cairo_text_extents_t ext;
   cairo_set_font_size(cr, 15);
   cairo_text_extents(cr, title_.c_str(), &ext);
   cairo_move_to(cr, kLeft + (pw - ext.width) / 2, kTop - 14);
@@ -206,37 +263,7 @@ void Figure::render(void* cairo) const {
   cairo_show_text(cr, y_label_.c_str());
   cairo_restore(cr);
 
-  // Legend, top right inside the plot.
-  if (!legend_.empty()) {
-    cairo_set_font_size(cr, 11);
-    double w = 0;
-    for (const auto& [label, s] : legend_) {
-      cairo_text_extents(cr, label.c_str(), &ext);
-      w = std::max(w, ext.width);
-    }
-    const double lx = kLeft + pw - w - 48, ly = kTop + 8, row = 16;
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-    cairo_rectangle(cr, lx - 6, ly - 4, w + 50, row * static_cast<double>(legend_.size()) + 6);
-    cairo_fill(cr);
-    double y = ly + row / 2;
-    for (const auto& [label, s] : legend_) {
-      if (s.fill.a > 0) {
-        set_color(cr, s.fill);
-        cairo_rectangle(cr, lx, y - 5, 26, 10);
-        cairo_fill(cr);
-      }
-      apply(cr, s);
-      set_color(cr, s.stroke);
-      cairo_move_to(cr, lx, y);
-      cairo_line_to(cr, lx + 26, y);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0);
-      cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-      cairo_move_to(cr, lx + 34, y + 4);
-      cairo_show_text(cr, label.c_str());
-      y += row;
-    }
-  }
+  if (!legend_.empty()) draw_legend(cr);
 }
 
 void Figure::save_png(const std::string& path) const {

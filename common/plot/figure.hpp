@@ -49,7 +49,12 @@ class Figure {
     double size = 0;
     std::string label;
   };
-  void render(void* cairo) const;
+  void render(void* cairo) const;  // cairo_t*
+  void draw_grid(void* cairo) const;
+  void draw_item(void* cairo, const Item& it) const;
+  void draw_legend(void* cairo) const;
+  double px(double x) const;  // plot coordinates to the image's
+  double py(double y) const;
 
   int width_, height_;
   std::string title_, x_label_, y_label_;
