@@ -14,13 +14,13 @@
 #include <set>
 #include <thread>
 
-#include "common/summaries/run_plots.hpp"
 #include "common/config/config.hpp"
 #include "common/geometry/geometry.hpp"
 #include "common/planning/planner.hpp"
 #include "common/plot/figure.hpp"
-#include "common/status/status.hpp"
 #include "common/scenario/random_field.hpp"
+#include "common/status/status.hpp"
+#include "common/summaries/run_plots.hpp"
 #include "common/util/stats.hpp"
 #include "common/util/text.hpp"
 #include "components/sonar/sonar_node.hpp"
@@ -34,6 +34,106 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // One mission of the batch, drawn from its seed.
+using Unit = std::uniform_real_distribution<double>;
+
+// The random family: U{4..14} convex obstacles in a 400 x 200 m field (fewer when too crowded).
+void draw_random(scenario::Mission& m, std::mt19937& rng, Unit& unit, std::uint32_t seed) {
+  auto& p = m.params;
+  scenario::RandomFieldParams f;
+  f.seed = seed;
+  f.obstacles = 4 + static_cast<int>(unit(rng) * 11);  // 4..14
+  f.size_min_m = 10;
+  f.size_max_m = 20 + 30 * unit(rng);  // up to 20..50 m across
+  f.length_m = 400;
+  f.width_m = 200;
+  p.current.speed_mps = 0.75 * unit(rng);  // up to half of c_u
+  p.current.direction_deg = 360 * unit(rng);
+  p.timeout_s = 1200;
+  while (true) {
+    try {
+      m.scenario = scenario::random_field(f);
+      break;
+    } catch (const std::runtime_error&) {
+      --f.obstacles;  // too crowded for these sizes: one fewer
+    }
+  }
+}
+
+void draw_walls(scenario::Mission& m, std::mt19937& rng, Unit& unit, std::uint32_t seed,
+                double clearance_m) {
+  auto& p = m.params;
+  // Thin walls (0.4 m) and a bay, by seed: a channel 3 d_c wide along the way, a wall across
+  // it with a second one running on from its short end, or a bay open toward the start
+  // with the goal behind it. Each drawn a few degrees and metres off the neat layout.
+  p.current.speed_mps = 0.5 * unit(rng);
+  p.current.direction_deg = 360 * unit(rng);
+  p.timeout_s = 1500;
+  m.scenario.name = p.name;
+  m.scenario.start = geometry::Point(0, 0);
+  const double tilt = (unit(rng) - 0.5) * 10 * kDeg;  // the whole layout, +-5 deg
+  const double c = std::cos(tilt), sn = std::sin(tilt);
+  auto wall = [&](const std::string& name, double x0, double y0, double x1, double y1) {
+    // A 0.4 m strip from (x0, y0) to (x1, y1), turned by the tilt about the start.
+    const double len = std::hypot(x1 - x0, y1 - y0);
+    const double nx = -(y1 - y0) / len * 0.4, ny = (x1 - x0) / len * 0.4;
+    auto turn = [&](double x, double y) {
+      return std::array<double, 2>{c * x - sn * y, sn * x + c * y};
+    };
+    scenario::Obstacle o;
+    o.name = name;
+    o.shape = geometry::make_polygon(
+        {turn(x0, y0), turn(x1, y1), turn(x1 + nx, y1 + ny), turn(x0 + nx, y0 + ny)});
+    m.scenario.obstacles.push_back(o);
+  };
+  const double dc = clearance_m;
+  switch (seed % 3) {
+    case 0: {  // a channel of 3 d_c, the walls slightly converging
+      const double half = 1.5 * dc, squeeze = 2.0 * unit(rng);
+      wall("west wall", 80, -half, 280, -half + squeeze);
+      wall("east wall", 80, half, 280, half - squeeze);
+      m.scenario.goal = geometry::Point(340, 0);
+      break;
+    }
+    case 1: {  // a wall across the way, a second one on from its short end, toward the goal
+      const double short_end = 20 + 40 * unit(rng), long_end = 150 + 100 * unit(rng);
+      const double side = unit(rng) < 0.5 ? -1.0 : 1.0;
+      wall("cross wall", 120, -side * long_end, 120, side * short_end);
+      wall("run-on wall", 120, side * short_end, 240, side * (short_end + 10 * unit(rng)));
+      m.scenario.goal = geometry::Point(300, side * 20);
+      break;
+    }
+    default: {  // a bay 50-70 m wide, 50-70 m deep, open toward the start; the goal behind
+      const double half = 25 + 10 * unit(rng), depth = 50 + 20 * unit(rng), mouth = 90;
+      wall("bay back", mouth + depth, -half, mouth + depth, half);
+      wall("bay west side", mouth, -half, mouth + depth, -half);
+      wall("bay east side", mouth, half, mouth + depth, half);
+      m.scenario.goal = geometry::Point(mouth + depth + 60, 0);
+      break;
+    }
+  }
+  const double gx = m.scenario.goal.x(), gy = m.scenario.goal.y();
+  m.scenario.goal = geometry::Point(c * gx - sn * gy, sn * gx + c * gy);
+}
+
+void draw_wall(scenario::Mission& m, std::mt19937& rng, Unit& unit) {
+  auto& p = m.params;
+  // Fig. 5's family: a wall across the way 100 m ahead, one end short, the other long.
+  const double short_end = 40 + 260 * unit(rng);   // 40..300 m
+  const double long_end = 400 + 1600 * unit(rng);  // 400..2000 m
+  const bool short_west = unit(rng) < 0.5;
+  const double west = short_west ? short_end : long_end, east = short_west ? long_end : short_end;
+  p.current.speed_mps = 0.5144;
+  p.current.direction_deg = 180;
+  p.timeout_s = 6000;
+  m.scenario.name = p.name;
+  m.scenario.start = geometry::Point(0, 0);
+  m.scenario.goal = geometry::Point(200, 0);
+  scenario::Obstacle wall;
+  wall.name = "wall";
+  wall.shape = geometry::make_polygon({{100, -west}, {102, -west}, {102, east}, {100, east}});
+  m.scenario.obstacles.push_back(wall);
+}
+
 scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double clearance_m) {
   std::mt19937 rng(seed * 2654435761u + 1);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -50,92 +150,11 @@ scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double cl
   p.current.model = "constant";
   p.current.use_estimate = false;
   if (family == BatchFamily::kRandom) {
-    scenario::RandomFieldParams f;
-    f.seed = seed;
-    f.obstacles = 4 + static_cast<int>(unit(rng) * 11);  // 4..14
-    f.size_min_m = 10;
-    f.size_max_m = 20 + 30 * unit(rng);  // up to 20..50 m across
-    f.length_m = 400;
-    f.width_m = 200;
-    p.current.speed_mps = 0.75 * unit(rng);  // up to half of c_u
-    p.current.direction_deg = 360 * unit(rng);
-    p.timeout_s = 1200;
-    while (true) {
-      try {
-        m.scenario = scenario::random_field(f);
-        break;
-      } catch (const std::runtime_error&) {
-        --f.obstacles;  // too crowded for these sizes: one fewer
-      }
-    }
+    draw_random(m, rng, unit, seed);
   } else if (family == BatchFamily::kWalls) {
-    // Thin walls (0.4 m) and a bay, by seed: a channel 3 d_c wide along the way, a wall across
-    // it with a second one running on from its short end, or a bay open toward the start
-    // with the goal behind it. Each drawn a few degrees and metres off the neat layout.
-    p.current.speed_mps = 0.5 * unit(rng);
-    p.current.direction_deg = 360 * unit(rng);
-    p.timeout_s = 1500;
-    m.scenario.name = p.name;
-    m.scenario.start = geometry::Point(0, 0);
-    const double tilt = (unit(rng) - 0.5) * 10 * kDeg;  // the whole layout, +-5 deg
-    const double c = std::cos(tilt), sn = std::sin(tilt);
-    auto wall = [&](const std::string& name, double x0, double y0, double x1, double y1) {
-      // A 0.4 m strip from (x0, y0) to (x1, y1), turned by the tilt about the start.
-      const double len = std::hypot(x1 - x0, y1 - y0);
-      const double nx = -(y1 - y0) / len * 0.4, ny = (x1 - x0) / len * 0.4;
-      auto turn = [&](double x, double y) {
-        return std::array<double, 2>{c * x - sn * y, sn * x + c * y};
-      };
-      scenario::Obstacle o;
-      o.name = name;
-      o.shape = geometry::make_polygon(
-          {turn(x0, y0), turn(x1, y1), turn(x1 + nx, y1 + ny), turn(x0 + nx, y0 + ny)});
-      m.scenario.obstacles.push_back(o);
-    };
-    const double dc = clearance_m;
-    switch (seed % 3) {
-      case 0: {  // a channel of 3 d_c, the walls slightly converging
-        const double half = 1.5 * dc, squeeze = 2.0 * unit(rng);
-        wall("west wall", 80, -half, 280, -half + squeeze);
-        wall("east wall", 80, half, 280, half - squeeze);
-        m.scenario.goal = geometry::Point(340, 0);
-        break;
-      }
-      case 1: {  // a wall across the way, a second one on from its short end, toward the goal
-        const double short_end = 20 + 40 * unit(rng), long_end = 150 + 100 * unit(rng);
-        const double side = unit(rng) < 0.5 ? -1.0 : 1.0;
-        wall("cross wall", 120, -side * long_end, 120, side * short_end);
-        wall("run-on wall", 120, side * short_end, 240, side * (short_end + 10 * unit(rng)));
-        m.scenario.goal = geometry::Point(300, side * 20);
-        break;
-      }
-      default: {  // a bay 50-70 m wide, 50-70 m deep, open toward the start; the goal behind
-        const double half = 25 + 10 * unit(rng), depth = 50 + 20 * unit(rng), mouth = 90;
-        wall("bay back", mouth + depth, -half, mouth + depth, half);
-        wall("bay west side", mouth, -half, mouth + depth, -half);
-        wall("bay east side", mouth, half, mouth + depth, half);
-        m.scenario.goal = geometry::Point(mouth + depth + 60, 0);
-        break;
-      }
-    }
-    const double gx = m.scenario.goal.x(), gy = m.scenario.goal.y();
-    m.scenario.goal = geometry::Point(c * gx - sn * gy, sn * gx + c * gy);
+    draw_walls(m, rng, unit, seed, clearance_m);
   } else {
-    // Fig. 5's family: a wall across the way 100 m ahead, one end short, the other long.
-    const double short_end = 40 + 260 * unit(rng);   // 40..300 m
-    const double long_end = 400 + 1600 * unit(rng);  // 400..2000 m
-    const bool short_west = unit(rng) < 0.5;
-    const double west = short_west ? short_end : long_end, east = short_west ? long_end : short_end;
-    p.current.speed_mps = 0.5144;
-    p.current.direction_deg = 180;
-    p.timeout_s = 6000;
-    m.scenario.name = p.name;
-    m.scenario.start = geometry::Point(0, 0);
-    m.scenario.goal = geometry::Point(200, 0);
-    scenario::Obstacle wall;
-    wall.name = "wall";
-    wall.shape = geometry::make_polygon({{100, -west}, {102, -west}, {102, east}, {100, east}});
-    m.scenario.obstacles.push_back(wall);
+    draw_wall(m, rng, unit);
   }
   m.params.scenario = "<batch " + p.name + ">";
   m.scenario_file = m.params.scenario;
@@ -428,8 +447,8 @@ void write_csv(const std::string& path, const std::vector<Row>& rows) {
   for (const Row& r : rows) {
     char b[600];
     std::snprintf(b, sizeof b,
-                  "%g,%g,%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%.3f,%d,%.2f,%.6f,%.2f,%zu,%zu\n", r.noise,
-                  r.nav_noise_m, r.seed, r.obstacles, r.current_mps, r.current_deg,
+                  "%g,%g,%u,%zu,%.4f,%.2f,%s,%.3f,%.3f,%.5f,%.3f,%.3f,%d,%.2f,%.6f,%.2f,%zu,%zu\n",
+                  r.noise, r.nav_noise_m, r.seed, r.obstacles, r.current_mps, r.current_deg,
                   r.outcome.c_str(), r.travel_s, r.optimal_s, r.ratio, r.clearance_m, r.required_m,
                   r.clearance_ok ? 1 : 0, r.length_m, r.planner_p99_s, r.wall_s, r.maps,
                   r.invalid_maps);
