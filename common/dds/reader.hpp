@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "common/cdr/cdr_header.hpp"
 #include "common/dds/cdr.hpp"
 #include "common/dds/checked_type.hpp"
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/participant.hpp"
-#include "common/cdr/cdr_header.hpp"
 
 namespace taut::dds {
 

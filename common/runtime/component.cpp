@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "common/status/memory.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/status/memory.hpp"
 
 namespace taut::runtime {
 

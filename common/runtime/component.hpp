@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
+#include "common/clock/clock.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/topics.hpp"
 #include "common/dds/writer.hpp"
-#include "common/clock/clock.hpp"
 #include "common/status/schedule.hpp"
 #include "common/status/status.hpp"
 #include "common/util/stats.hpp"

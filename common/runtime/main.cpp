@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "common/status/memory.hpp"
 #include "common/runtime/signals.hpp"
 #include "common/security/security.hpp"
+#include "common/status/memory.hpp"
 #include "common/util/args.hpp"
 
 namespace taut::runtime {

@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
+#include "common/scenario/judge.hpp"
 #include "common/status/schedule.hpp"
 #include "common/status/status.hpp"
-#include "common/scenario/judge.hpp"
 #include "common/vehicle/current_model.hpp"
 #include "common/vehicle/navigation.hpp"
 #include "common/vehicle/remus_model.hpp"

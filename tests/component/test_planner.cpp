@@ -11,9 +11,9 @@
 #include <map>
 #include <thread>
 
+#include "common/clock/clock.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/clock/clock.hpp"
 #include "dds_fixture.hpp"
 
 namespace taut {

@@ -9,10 +9,10 @@
 #include <cstdio>
 #include <thread>
 
+#include "common/clock/clock.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/geometry/geometry.hpp"
-#include "common/clock/clock.hpp"
 #include "components/common/polygon_msgs.hpp"
 #include "dds_fixture.hpp"
 #include "tests/support/sonar_sim.hpp"

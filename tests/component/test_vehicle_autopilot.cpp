@@ -14,9 +14,9 @@
 #include <set>
 #include <thread>
 
+#include "common/clock/clock.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/clock/clock.hpp"
 #include "dds_fixture.hpp"
 
 namespace taut {

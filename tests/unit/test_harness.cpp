@@ -2,9 +2,9 @@
 // statuses, and the judge that reads how a leg ended from the vehicle's VehicleState.
 #include <gtest/gtest.h>
 
-#include "common/summaries/run_analysis.hpp"
 #include "common/scenario/judge.hpp"
 #include "common/scenario/mission.hpp"
+#include "common/summaries/run_analysis.hpp"
 #include "common/vehicle/velocity_triangle.hpp"
 #include "tools/harness/mission_setup.hpp"
 #include "tools/harness/simulation.hpp"

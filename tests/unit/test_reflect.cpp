@@ -9,12 +9,12 @@
 #include <regex>
 #include <sstream>
 
+#include "common/cdr/cdr_header.hpp"
 #include "common/dds/cdr.hpp"
 #include "common/dds/checked_type.hpp"
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/topics.hpp"
-#include "common/cdr/cdr_header.hpp"
 
 namespace taut {
 namespace {

@@ -2,8 +2,8 @@
 // nothing is computed from what a recording lacks.
 #include <gtest/gtest.h>
 
-#include "common/summaries/run_analysis.hpp"
 #include "common/status/counters.hpp"
+#include "common/summaries/run_analysis.hpp"
 
 namespace taut::analysis {
 namespace {

@@ -23,14 +23,14 @@
 #include "common/dds/writer.hpp"
 #include "common/launch/capture.hpp"
 #include "common/launch/system.hpp"
-#include "tools/harness/recorder.hpp"
 #include "common/runtime/main.hpp"
-#include "common/status/memory.hpp"
 #include "common/runtime/signals.hpp"
 #include "common/security/security.hpp"
+#include "common/status/memory.hpp"
 #include "common/util/data_path.hpp"
 #include "common/util/text.hpp"
 #include "tools/harness/mission_setup.hpp"
+#include "tools/harness/recorder.hpp"
 
 namespace taut::harness {
 using analysis::StallMonitor;

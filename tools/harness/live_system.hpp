@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
+#include "common/clock/clock.hpp"
 #include "common/dds/participant.hpp"
 #include "common/launch/supervisor.hpp"
 #include "common/recording/run_db.hpp"
-#include "common/clock/clock.hpp"
 #include "common/scenario/mission.hpp"
 #include "common/util/args.hpp"
 #include "taut/msg/health.h"

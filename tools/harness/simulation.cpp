@@ -7,8 +7,8 @@
 
 #include "common/config/config.hpp"
 #include "common/runtime/component.hpp"
-#include "components/common/polygon_msgs.hpp"
 #include "components/autopilot/autopilot_node.hpp"
+#include "components/common/polygon_msgs.hpp"
 #include "components/modeller/modeller_node.hpp"
 #include "components/planner/planner_node.hpp"
 #include "components/sonar/sonar_node.hpp"

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "common/summaries/run_analysis.hpp"
 #include "common/scenario/mission.hpp"
+#include "common/summaries/run_analysis.hpp"
 #include "tools/harness/mission_setup.hpp"
 
 namespace taut::harness {

@@ -6,10 +6,10 @@
 #include <map>
 #include <vector>
 
-#include "common/summaries/run_plots.hpp"
 #include "common/launch/shm.hpp"
 #include "common/runtime/main.hpp"
 #include "common/runtime/signals.hpp"
+#include "common/summaries/run_plots.hpp"
 #include "tools/harness/live_system.hpp"
 #include "tools/harness/mission_setup.hpp"
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "common/summaries/soak_report.hpp"
 #include "common/scenario/mission.hpp"
+#include "common/summaries/soak_report.hpp"
 #include "common/util/args.hpp"
 #include "tools/harness/live_system.hpp"
 

@@ -6,10 +6,10 @@
 #include <numbers>
 
 #include "commands.hpp"
+#include "common/clock/clock.hpp"
 #include "common/config/config.hpp"
 #include "common/dds/writer.hpp"
 #include "common/geometry/geometry.hpp"
-#include "common/clock/clock.hpp"
 #include "common/runtime/signals.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/util/text.hpp"
