@@ -66,19 +66,37 @@ void check_config_files(const ConfigFiles& files) {
 namespace {
 
 // Counts `map` in r.maps, and in r.invalid_maps if any of its shapes is not a valid polygon.
-void check_shapes(const msg::ObstacleMap& map, SimResult& r) {
-  ++r.maps;
-  std::string why;
-  for (std::size_t i = 0; i < map.obstacles().size() && why.empty(); ++i)
-    if (auto w = components::invalid_shape(map.obstacles()[i].shape()); !w.empty())
-      why = "obstacles[" + std::to_string(i) + "]: " + w;
-  for (std::size_t i = 0; i < map.c_obstacles().size() && why.empty(); ++i)
-    if (auto w = components::invalid_shape(map.c_obstacles()[i].shape()); !w.empty())
-      why = "c_obstacles[" + std::to_string(i) + "]: " + w;
-  if (why.empty()) return;
-  if (r.invalid_maps++ == 0)
-    r.first_invalid = "map " + std::to_string(map.map_version()) + " " + why;
-}
+// A shape equal to the one at its place in the last map, which passed, is not checked again
+// (most maps only add to the known area).
+class ShapeCheck {
+ public:
+  void check(const msg::ObstacleMap& map, SimResult& r) {
+    ++r.maps;
+    std::string why = first_invalid(map.obstacles(), passed_obstacles_, "obstacles");
+    const std::string c = first_invalid(map.c_obstacles(), passed_c_obstacles_, "c_obstacles");
+    if (why.empty()) why = c;
+    if (why.empty()) return;
+    if (r.invalid_maps++ == 0)
+      r.first_invalid = "map " + std::to_string(map.map_version()) + " " + why;
+  }
+
+ private:
+  template <class Items>
+  static std::string first_invalid(const Items& items, std::vector<msg::Polygon>& passed,
+                                   const char* what) {
+    std::string why;
+    passed.resize(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const msg::Polygon& shape = items[i].shape();
+      if (shape == passed[i] && !shape.outer().points().empty()) continue;
+      const std::string w = components::invalid_shape(shape);
+      passed[i] = w.empty() ? shape : msg::Polygon{};
+      if (!w.empty() && why.empty()) why = std::string(what) + "[" + std::to_string(i) + "]: " + w;
+    }
+    return why;
+  }
+  std::vector<msg::Polygon> passed_obstacles_, passed_c_obstacles_;  // by place; empty: failed
+};
 
 }  // namespace
 
@@ -112,6 +130,7 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
 
   SimResult r;
   auto& d = r.data;
+  ShapeCheck shapes;
   std::optional<Judged> ended;  // as the vehicle judged the truth
   const double timeout = o.timeout_s > 0 ? o.timeout_s : mission.params.timeout_s;
   // The vehicle and the sonar tick by count, so no time drifts from summing periods; the
@@ -186,7 +205,7 @@ SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
         if (modeller.on_image(ms, img, map)) {
           stamp(map, seq_map, now, img.ping_stamp_s(), img.ping_stamp_s());
           if (o.record_pings) d.map_stamps.push_back({now, img.ping_stamp_s()});
-          check_shapes(map, r);
+          shapes.check(map, r);
           planner.on_map(map);
           d.last_map = std::move(map);
           plan(runtime::Wake::kInput, true);
