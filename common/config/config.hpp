@@ -88,14 +88,6 @@ void enum_choice(Visitor& v, std::string_view key, E& out, const EnumNames<E>& n
     if (n == name) out = e;
 }
 
-// The name of `value` in `names` ("" if it has none).
-template <class E>
-std::string name_of(E value, const EnumNames<E>& names) {
-  for (const auto& [n, e] : names)
-    if (e == value) return n;
-  return {};
-}
-
 // Reads the keys of one YAML mapping.
 class Loader {
  public:

@@ -165,7 +165,7 @@ std::vector<std::int64_t> EvidenceGrid::add_hits(const Detections& det, int beam
       }
     }
   }
-  const double top = 2.0 * p_.confirm_log_odds;  // saturation
+  const double top = saturation();
   for (const auto& [k, l] : frame_hits) {
     if (l <= 0.0) continue;
     auto& cell = at(k);
@@ -193,7 +193,7 @@ std::vector<std::int64_t> EvidenceGrid::clear_seen(const FrameView& view, const 
   // found by tile. Unconfirmed cells with no belief left go, confirmed ones below the
   // release level.
   const double c = p_.cell_m;
-  const double top = 2.0 * p_.confirm_log_odds;
+  const double top = saturation();
   const SonarScan& scan = view.scan();
   const Pose& pose = view.pose();
   std::vector<std::int64_t> gone;

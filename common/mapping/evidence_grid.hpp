@@ -80,6 +80,8 @@ class EvidenceGrid {
   // Half the evidence of a confirmation: an echo there shadows its beam, and a cell there
   // links the obstacles it touches.
   double half_confirmed() const { return p_.confirm_log_odds / 2.0; }
+  // The log-odds a cell saturates at, either way.
+  double saturation() const { return 2.0 * p_.confirm_log_odds; }
 
   Cell& at(std::int64_t k);
   Cell* find(std::int64_t k);

@@ -60,10 +60,6 @@ Modeller::Modeller(ModellerParams p, std::vector<Polygon> known)
   }
 }
 
-Modeller::~Modeller() = default;
-Modeller::Modeller(Modeller&&) noexcept = default;
-Modeller& Modeller::operator=(Modeller&&) noexcept = default;
-
 bool Modeller::near_known(const Point& p) const {
   for (std::size_t i = 0; i < known_.size(); ++i) {
     const auto& b = known_boxes_[i];

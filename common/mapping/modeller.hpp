@@ -24,7 +24,6 @@
 
 #include <cstdint>
 #include <map>
-#include <memory>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -73,9 +72,6 @@ struct UpdateStats {
 class Modeller {
  public:
   Modeller(ModellerParams p, std::vector<geometry::Polygon> known_obstacles = {});
-  ~Modeller();
-  Modeller(Modeller&&) noexcept;
-  Modeller& operator=(Modeller&&) noexcept;
 
   // One sonar frame taken at `pose` (the navigation pose at the ping) at time t.
   UpdateStats update(const SonarScan& scan, const Pose& pose, double t_s);
