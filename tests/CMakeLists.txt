@@ -58,13 +58,33 @@ target_link_libraries(taut_unit_tests PRIVATE nlohmann_json::nlohmann_json)
 # Asio's scheduler, inlined into the test's WebSocket client (as in common/foxglove).
 set_source_files_properties(unit/test_foxglove.cpp PROPERTIES COMPILE_OPTIONS
   $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
-gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit RESOURCE_GROUPS cpu:100
+  DISCOVERY_TIMEOUT 30)
+
+# How the tiers share the machine (tools/test runs ctest -j with a resource spec):
+# - Whole missions (the five processes at 15 Hz, warp 1 to 8) run alone (RUN_SERIAL), as does
+#   every test that judges wall time (deadline misses, rates, latency, CPU). Measured on the
+#   2-core VM: three missions and a batch at once made 8,998 deadline misses per 10,000
+#   samples, lost 28,597 samples from a recording and arrived 33 s late; a mission is a
+#   real-time load, and nothing may run beside the CPU its verdicts depend on.
+# - Every other test declares the CPU it takes as the resource `cpu`, in % of one core (the
+#   unit of the summaries' cpu_percent); tools/test offers 100 per core. Measured: `taut sim
+#   --batch --jobs 2` takes 120 % (Sim.Batches: 92.4 s of CPU in 77.9 s), the component tests
+#   that judge no wall time 38 % on average (30.8 s in 81.8 s, their processes included); a
+#   unit test counts as one core.
+# - Each test has a DDS domain of its own (test::private_domain). Component tests hold
+#   `dds_host` (one at a time, as they were written for); those that SIGKILL a process of ours
+#   or count the files left in /dev/shm run alone, as one test's leftover is another's failure.
+# taut_discover(TARGET FILTER PROPERTY VALUE...): the tests of TARGET matching the gtest FILTER.
+function(taut_discover target filter)
+  gtest_discover_tests(${target} TEST_FILTER "${filter}" PROPERTIES ${ARGN} DISCOVERY_TIMEOUT 30)
+endfunction()
 
 # Another vendor's IDL compiler accepts the data model (Cyclone DDS idlc).
 add_test(NAME idl_accepted_by_cyclone_idlc
   COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${PROJECT_SOURCE_DIR}/idl -DOUT_DIR=${CMAKE_BINARY_DIR}/idlc-check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_idlc.cmake)
-set_tests_properties(idl_accepted_by_cyclone_idlc PROPERTIES LABELS unit)
+set_tests_properties(idl_accepted_by_cyclone_idlc PROPERTIES LABELS unit RESOURCE_GROUPS cpu:100)
 
 # component: real DDS between real processes on a test-private domain.
 add_executable(taut_component_tests
@@ -91,8 +111,19 @@ target_link_libraries(taut_component_tests PRIVATE nlohmann_json::nlohmann_json)
 configure_file(js/bridge_client.mjs ${CMAKE_BINARY_DIR}/js/bridge_client.mjs COPYONLY)
 add_dependencies(taut_component_tests taut-test-peer taut-cyclone-peer taut taut-sonar taut-modeller taut-planner
   taut-autopilot taut-vehicle)
-gtest_discover_tests(taut_component_tests PROPERTIES LABELS component RESOURCE_LOCK dds_host
-  DISCOVERY_TIMEOUT 30)
+# Timed: false deadline misses, liveliness within the lease, a path per map at 15 Hz, a command
+# at once, the bridge's forwarding rates, `taut topic hz`, rates under warp.
+set(timed_component "Deadline.*:Liveliness.*:PlannerProcess.OnePathPerMap*:Autopilot.EachFresh*:\
+Bridge.Advertises*:Bridge.SlowClient*:MonitorCli.HzMeasuresTheRate:Binaries.TimeWarpScalesEveryRate")
+set(shm_component "Binaries.EachRunsAloneOnItsExampleConfigAndStopsCleanly:\
+VehicleAutopilot.KilledAutopilot*")
+taut_discover(taut_component_tests "${timed_component}" LABELS component RESOURCE_LOCK dds_host
+  RUN_SERIAL TRUE)
+# Alone as well: a test cannot hold two locks through gtest_discover_tests' PROPERTIES.
+taut_discover(taut_component_tests "${shm_component}" LABELS component RESOURCE_LOCK dds_host
+  RUN_SERIAL TRUE)
+taut_discover(taut_component_tests "-${timed_component}:${shm_component}" LABELS component
+  RESOURCE_LOCK dds_host RESOURCE_GROUPS cpu:50)
 
 # system: `taut launch` and `taut run` over the five component processes (whole missions).
 add_executable(taut_system_tests system/test_system.cpp)
@@ -104,9 +135,13 @@ target_link_libraries(taut_system_tests PRIVATE taut_test_support GTest::gtest_m
   nlohmann_json::nlohmann_json taut::warnings)
 add_dependencies(taut_system_tests taut taut-sonar taut-modeller taut-planner taut-autopilot
   taut-vehicle)
-# RUN_SERIAL: whole missions at 15 Hz (warp 1 to 4) measure deadlines, nothing runs beside them.
-gtest_discover_tests(taut_system_tests PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
-  DISCOVERY_TIMEOUT 30)
+# Alone: every whole mission. Beside the others: `taut sim` (in-process, judged in sim time)
+# and the short launch and refusal tests.
+set(short_system "Launch.TellsTheServiceManager*:Launch.BadSystemFile*:Run.WarpTheQos*:\
+Run.ComponentsThatNeverStart*")
+taut_discover(taut_system_tests "Sim.*" LABELS system RESOURCE_GROUPS cpu:120)
+taut_discover(taut_system_tests "${short_system}" LABELS system RESOURCE_GROUPS cpu:100)
+taut_discover(taut_system_tests "-Sim.*:${short_system}" LABELS system RUN_SERIAL TRUE)
 
 # perf: benchmarks (tools/bench). They report medians and spread; the only verdicts are budgets
 # stated beside them (bench_reaction), never a unit test asserting on wall time.
@@ -163,18 +198,17 @@ endif()
 add_test(NAME two_hosts_mission
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_mission.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
           ${PROJECT_SOURCE_DIR})
-set_tests_properties(two_hosts_mission PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
-  TIMEOUT 600)
+set_tests_properties(two_hosts_mission PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 # The same two hosts with DDS Security (simple discovery: see the script).
 add_test(NAME two_hosts_mission_secure
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_mission.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
           ${PROJECT_SOURCE_DIR} --security)
-set_tests_properties(two_hosts_mission_secure PROPERTIES LABELS system RESOURCE_LOCK dds_host
-  RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(two_hosts_mission_secure PROPERTIES LABELS system RUN_SERIAL TRUE
+  TIMEOUT 600)
 add_test(NAME two_hosts_monitoring
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/component/two_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(two_hosts_monitoring PROPERTIES LABELS component RESOURCE_LOCK dds_host
-  TIMEOUT 120)
+  RESOURCE_GROUPS cpu:50 TIMEOUT 120)
 
 # perf: the chain's reaction over DDS (issue 14's budgets) and the whole system's CPU at warp 1
 # (issue 15's): five 60 s runs at warp 1, one whole mission at warp 4; about 8 minutes. Prints each budget's verdict and fails on a miss.
@@ -202,7 +236,7 @@ add_subdirectory(fuzz)
 # project) and the Debian package (file list, Depends, binaries, systemd unit).
 add_test(NAME installed_tree
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(installed_tree PROPERTIES LABELS system RESOURCE_LOCK dds_host RUN_SERIAL TRUE
-  TIMEOUT 600)
+# A whole mission (warp 8, on domain 86, outside the private domains): alone.
+set_tests_properties(installed_tree PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME debian_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/package.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(debian_package PROPERTIES LABELS system TIMEOUT 300)
+set_tests_properties(debian_package PROPERTIES LABELS system RESOURCE_GROUPS cpu:100 TIMEOUT 300)

@@ -14,7 +14,8 @@ foreach(target config samples)
     target_link_libraries(taut_fuzz_${target}_replay PRIVATE ${fuzz_${target}_libs} taut::warnings)
     add_test(NAME fuzz_${target}_corpus
       COMMAND taut_fuzz_${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
-    set_tests_properties(fuzz_${target}_corpus PROPERTIES LABELS unit TIMEOUT 120)
+    set_tests_properties(fuzz_${target}_corpus PROPERTIES LABELS unit RESOURCE_GROUPS cpu:100
+      TIMEOUT 120)
   endif()
 endforeach()
 if(NOT TAUT_FUZZ)
