@@ -17,19 +17,16 @@ target_include_directories(taut_nodes PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_nodes PUBLIC taut::msgs taut::status taut::vehicle taut::control
   taut::sonar taut::mapping taut::planning taut::scenario taut::polygon_msgs PRIVATE taut::warnings)
 
-add_executable(taut-planner planner/main.cpp planner/planner_component.cpp)
-target_link_libraries(taut-planner PRIVATE taut::runtime taut::dds taut::nodes taut::warnings)
+# The DDS shells, one per component (components/common/dds_binding.hpp): what each binary
+# runs, and what tests/component/test_bindings.cpp drives beside the nodes.
+add_library(taut_shells STATIC
+  vehicle/vehicle_component.cpp sonar/sonar_component.cpp modeller/modeller_component.cpp
+  planner/planner_component.cpp autopilot/autopilot_component.cpp)
+add_library(taut::shells ALIAS taut_shells)
+target_link_libraries(taut_shells PUBLIC taut::runtime taut::dds taut::nodes taut::scenario
+  PRIVATE taut::warnings)
 
-add_executable(taut-vehicle vehicle/main.cpp vehicle/vehicle_component.cpp)
-target_link_libraries(taut-vehicle PRIVATE taut::runtime taut::dds taut::nodes taut::scenario taut::warnings)
-
-add_executable(taut-autopilot autopilot/main.cpp autopilot/autopilot_component.cpp)
-target_link_libraries(taut-autopilot PRIVATE taut::runtime taut::dds taut::nodes taut::warnings)
-
-add_executable(taut-sonar sonar/main.cpp sonar/sonar_component.cpp)
-target_link_libraries(taut-sonar PRIVATE taut::runtime taut::dds taut::nodes taut::scenario
-  taut::warnings)
-
-add_executable(taut-modeller modeller/main.cpp modeller/modeller_component.cpp)
-target_link_libraries(taut-modeller PRIVATE taut::runtime taut::dds taut::nodes taut::scenario
-  taut::warnings)
+foreach(component vehicle sonar modeller planner autopilot)
+  add_executable(taut-${component} ${component}/main.cpp)
+  target_link_libraries(taut-${component} PRIVATE taut::shells taut::warnings)
+endforeach()

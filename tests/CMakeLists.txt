@@ -99,8 +99,10 @@ add_executable(taut_component_tests
   component/test_hostile_inputs.cpp
   component/test_security.cpp
   component/test_bridge.cpp
-  component/test_ros2_names.cpp)
-target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut::sonar taut::mapping
+  component/test_ros2_names.cpp
+  component/test_bindings.cpp)
+target_link_libraries(taut_component_tests PRIVATE taut::dds taut::runtime taut::shells taut::sonar
+  taut::mapping
   taut::polygon_msgs taut::security
   taut::scenario taut_test_support
   GTest::gtest_main taut::warnings)

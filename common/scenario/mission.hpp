@@ -8,17 +8,18 @@
 
 #include "common/geometry/geometry.hpp"
 #include "common/scenario/scenario.hpp"
+#include "common/vehicle/current_model.hpp"
 
 namespace taut::scenario {
 
 struct MissionCurrentParams {
-  std::string model = "constant";
+  vehicle::CurrentKind model = vehicle::CurrentKind::kConstant;
   double speed_mps = 0.5144;   // 1 knot, the paper's section IV
   double direction_deg = 180;  // psi_c = pi: flowing toward south
   bool use_estimate = false;
   template <class V>
   void describe(V& v) {
-    v.choice("model", model, {"constant", "gauss_markov"},
+    v.choice("model", model, vehicle::current_kind_names(),
              "true current of the simulated sea: constant or Gauss-Markov around the mean");
     v.number("speed_mps", speed_mps, 0, 3, "mean current speed u_c [m/s]");
     v.number("direction_deg", direction_deg, -360, 360,

@@ -8,6 +8,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -24,6 +25,11 @@ void set_warning_sink(std::function<void(const std::string&)> sink);  // nullptr
 class Status {
  public:
   void set_mode(std::string mode);
+  // A mode from a component's own enum of modes, named by the mode_name() beside the enum.
+  // What is not a mode (a late map, a current too strong for the course) is a note.
+  template <class E>
+  requires std::is_enum_v<E>
+  void set_mode(E mode) { set_mode(std::string(mode_name(mode))); }
   void set_degraded(bool degraded) { degraded_ = degraded; }
   void report_error(std::string message);
   // A setting the component runs with by design that a reader could take for a fault (Health

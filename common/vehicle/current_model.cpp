@@ -6,7 +6,7 @@
 namespace taut::vehicle {
 
 CurrentModel::CurrentModel(const CurrentParams& p) : p_(p) {
-  if (p_.gauss_markov) {
+  if (p_.kind == CurrentKind::kGaussMarkov) {
     speed_.emplace(p_.speed_mps, p_.speed_sigma_mps, p_.time_constant_s, p_.seed);
     direction_.emplace(p_.direction_rad, p_.direction_sigma_rad, p_.time_constant_s,
                        p_.seed * 2654435761u + 1u);

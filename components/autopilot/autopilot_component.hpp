@@ -17,7 +17,6 @@ class AutopilotComponent : public runtime::Component {
   explicit AutopilotComponent(const AutopilotComponentParams& p) : node_(p) {}
   runtime::Schedule schedule() const override { return node_.schedule(); }
   void configure(runtime::Context& ctx) override;
-  void activate(runtime::Context& ctx) override { node_.start(ctx); }
   bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:

@@ -33,7 +33,7 @@ AutopilotNode::AutopilotNode(const AutopilotComponentParams& p)
     : params_(p), autopilot_(control_params(p)) {}
 
 void AutopilotNode::start(runtime::Status& st) {
-  st.set_mode(control::mode_name(autopilot_.mode()));
+  st.set_mode(autopilot_.mode());
   for (const auto c : {runtime::Counter::kSafeHoldEntries, runtime::Counter::kSafeStopEntries,
                        runtime::Counter::kResumes, runtime::Counter::kInfeasibleCycles}) {
     st.set_counter(c, 0);
@@ -60,6 +60,20 @@ void AutopilotNode::on_path(const msg::PlannedPath& p, double now) {
   path_from_map_ = p.map_version() > 0;
 }
 
+bool AutopilotNode::cycle(runtime::Status& st, double now, runtime::Wake why, const Inputs& in,
+                          const Emit<msg::ActuatorCommand>& emit) {
+  if (in.goal) on_goal(*in.goal);
+  for (const auto& s : in.states) on_state(s);
+  for (const auto& p : in.paths) on_path(p, now);
+  const bool took_input = !in.states.empty() || !in.paths.empty();
+  if (!took_input && why == runtime::Wake::kInput) return false;
+  Provenance from;
+  msg::ActuatorCommand cmd = step(st, now, from);
+  const double sent = emit(cmd, from);
+  published(st, sent, from, in.paths.empty() ? -1.0 : in.paths.back().header().stamp_s());
+  return took_input;
+}
+
 void AutopilotNode::published(runtime::Status& st, double stamp_s, const Provenance& from,
                               double path_stamp_s) {
   if (from.nav_s) st.add_age("nav_age", stamp_s - *from.nav_s);
@@ -80,9 +94,12 @@ msg::ActuatorCommand AutopilotNode::step(runtime::Status& ctx, double now, Prove
   if (steering && path_from_map_) from.ping_s = path_source_stamp_s_;
   if (have_nav_) from.nav_s = nav_stamp_s_;
 
-  std::string mode = control::mode_name(out.mode);
-  if (!out.course_feasible) mode += " CURRENT_TOO_STRONG";
-  ctx.set_mode(std::move(mode));
+  ctx.set_mode(out.mode);
+  ctx.set_note("current", out.course_feasible
+                              ? ""
+                              : "the current is too strong for the path's course: no heading "
+                                "makes it good (eq. 7); steering to cancel what cross current "
+                                "it can");
   ctx.set_degraded(out.mode == control::Mode::kSafeHold || out.mode == control::Mode::kSafeStop ||
                    !out.course_feasible);
   const auto& c = autopilot_.counters();

@@ -5,7 +5,9 @@
 // reaches the rudder at once), and at least at rate_hz (the fail-safe's clock when inputs
 // stop). taut-autopilot wraps it with DDS; `taut sim` calls it directly.
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "common/control/autopilot.hpp"
 #include "common/status/schedule.hpp"
@@ -90,8 +92,24 @@ struct AutopilotComponentParams {
 
 class AutopilotNode {
  public:
+  // What a cycle takes: the newest goal, and every state and path that came since the last
+  // cycle, oldest first.
+  struct Inputs {
+    std::optional<msg::MissionGoal> goal;
+    std::vector<msg::VehicleState> states;
+    std::vector<msg::PlannedPath> paths;
+  };
+
   explicit AutopilotNode(const AutopilotComponentParams& p);
   void start(runtime::Status& st);
+  // One cycle, the same in taut-autopilot and in `taut sim` (docs/architecture.md): a command
+  // per state and per path, and at the rate when both stop (the fail-safe's clock); a wake
+  // that brought neither commands nothing. The command goes to `emit`, then published()
+  // records its latencies. Returns whether a state or a path came.
+  bool cycle(runtime::Status& st, double now, runtime::Wake why, const Inputs& in,
+             const Emit<msg::ActuatorCommand>& emit);
+
+  // The parts of a cycle, for tests.
   void on_goal(const msg::MissionGoal& g);
   void on_state(const msg::VehicleState& s);
   void on_path(const msg::PlannedPath& p, double now);

@@ -6,6 +6,7 @@
 // a ping is followed down the chain by equality, and another host's clock ahead of ours shows
 // as a negative age rather than being hidden.
 
+#include <functional>
 #include <optional>
 
 namespace taut::components {
@@ -16,5 +17,11 @@ struct Provenance {
   double ping_or(double stamp_s) const { return ping_s.value_or(stamp_s); }
   double nav_or(double stamp_s) const { return nav_s.value_or(stamp_s); }
 };
+
+// Where a node's cycle sends an output: its binding (the component's DDS writer, or `taut sim`
+// handing it to the readers in process) stamps the sample's header with `from` and the moment it
+// goes out, sends it, and returns that stamp [s, sim time].
+template <class T>
+using Emit = std::function<double(T& sample, const Provenance& from)>;
 
 }  // namespace taut::components

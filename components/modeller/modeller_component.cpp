@@ -3,6 +3,7 @@
 #include "common/dds/topics.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/util/data_path.hpp"
+#include "components/common/dds_binding.hpp"
 
 namespace taut::components {
 namespace {
@@ -30,25 +31,15 @@ void ModellerComponent::configure(runtime::Context& ctx) {
   states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState);
   goals_ = std::make_unique<dds::Reader<msg::MissionGoal>>(p, dds::topics::kMissionGoal);
   maps_ = std::make_unique<dds::Writer<msg::ObstacleMap>>(p, dds::topics::kObstacleMap);
-  ctx.set_mode("WAITING_FOR_SONAR");
+  node_.start(ctx);
 }
 
 bool ModellerComponent::cycle(runtime::Context& ctx, double now) {
-  msg::MissionGoal goal;
-  if (goals_->take_latest(goal, now)) node_.on_goal(goal);
-  std::vector<msg::VehicleState> states;
-  states_->take(states, now);
-  for (const auto& s : states) node_.on_state(s);
-  std::vector<msg::SonarImage> images;
-  images_->take(images, now);
-  msg::ObstacleMap out;
-  for (const auto& img : images) {
-    if (!node_.on_image(ctx, img, out)) continue;
-    const double t = ctx.now();
-    maps_->write(out, t, img.ping_stamp_s(), img.ping_stamp_s());
-    ctx.add_latency("hop", t - img.header().stamp_s());  // image written to map written
-  }
-  return !images.empty();
+  ModellerNode::Inputs in;
+  take_latest(*goals_, in.goal, now);
+  take_all(*states_, in.states, now);
+  take_all(*images_, in.images, now);
+  return node_.cycle(ctx, in, write_to(*maps_, ctx));
 }
 
 }  // namespace taut::components

@@ -17,7 +17,6 @@ class ModellerComponent : public runtime::Component {
   explicit ModellerComponent(const ModellerComponentParams& p);
   runtime::Schedule schedule() const override { return {0.0, true}; }
   void configure(runtime::Context& ctx) override;
-  void activate(runtime::Context& ctx) override { node_.start(ctx); }
   bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:

@@ -8,7 +8,7 @@ ModellerNode::ModellerNode(const ModellerComponentParams& p, std::vector<geometr
     : params_(p), modeller_(p.modeller, std::move(known)) {}
 
 void ModellerNode::start(runtime::Status& st) {
-  st.set_mode("WAITING_FOR_SONAR");
+  st.set_mode(ModellerMode::kWaitingForSonar);
   st.set_counter(runtime::Counter::kFrames, 0);
   st.set_counter(runtime::Counter::kNoPoseForPing, 0);
   st.set_counter(runtime::Counter::kFramesOverwritten, 0);
@@ -25,6 +25,19 @@ void ModellerNode::on_state(const msg::VehicleState& s) {
   poses_.add(s.header().stamp_s(), {s.nav().x_m(), s.nav().y_m(), s.nav().psi_rad()});
 }
 
+bool ModellerNode::cycle(runtime::Status& st, const Inputs& in,
+                         const Emit<msg::ObstacleMap>& emit) {
+  if (in.goal) on_goal(*in.goal);
+  for (const auto& s : in.states) on_state(s);
+  msg::ObstacleMap out;
+  for (const auto& img : in.images) {
+    if (!on_image(st, img, out)) continue;
+    const double sent = emit(out, {img.ping_stamp_s(), img.ping_stamp_s()});
+    st.add_latency("hop", sent - img.header().stamp_s());  // frame to map
+  }
+  return !in.images.empty();
+}
+
 bool ModellerNode::on_image(runtime::Status& ctx, const msg::SonarImage& img,
                             msg::ObstacleMap& out) {
   // The reader keeps the newest frames (KEEP_LAST): a frame it overwrote before this cycle
@@ -38,14 +51,14 @@ bool ModellerNode::on_image(runtime::Status& ctx, const msg::SonarImage& img,
   mapping::Pose pose;
   if (!poses_.at(img.ping_stamp_s(), pose, params_.max_pose_gap_s)) {
     ctx.set_counter(runtime::Counter::kNoPoseForPing, ++no_pose_);
-    ctx.set_mode("NO_POSE");
+    ctx.set_mode(ModellerMode::kNoPose);
     return false;
   }
   modeller_.update(scan_of(img), pose, img.ping_stamp_s());
   out = to_msg(modeller_.map());
   ctx.set_counter(runtime::Counter::kFrames, ++frames_);
   ctx.set_counter(runtime::Counter::kRepairedShapes, modeller_.repaired_shapes());
-  ctx.set_mode("MODELLING");
+  ctx.set_mode(ModellerMode::kModelling);
   return true;
 }
 

@@ -4,11 +4,13 @@
 // publish (its source stamp is the ping's). d_c comes from the MissionGoal when one arrives.
 // taut-modeller wraps it with DDS; `taut sim` calls it directly.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/mapping/modeller.hpp"
 #include "common/status/status.hpp"
+#include "components/common/provenance.hpp"
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/obstacle_map.h"
 #include "taut/msg/sonar_image.h"
@@ -31,11 +33,40 @@ struct ModellerComponentParams {
   }
 };
 
+// The modeller's modes (Health).
+enum class ModellerMode { kWaitingForSonar, kNoPose, kModelling };
+constexpr const char* mode_name(ModellerMode m) {
+  switch (m) {
+    case ModellerMode::kWaitingForSonar:
+      return "WAITING_FOR_SONAR";
+    case ModellerMode::kNoPose:
+      return "NO_POSE";
+    case ModellerMode::kModelling:
+      return "MODELLING";
+  }
+  return "?";
+}
+
 class ModellerNode {
  public:
+  // What a cycle takes: the newest goal, and every state and frame that came since the last
+  // cycle, oldest first.
+  struct Inputs {
+    std::optional<msg::MissionGoal> goal;
+    std::vector<msg::VehicleState> states;
+    std::vector<msg::SonarImage> images;
+  };
+
   // `known`: obstacles on the prior map.
   ModellerNode(const ModellerComponentParams& p, std::vector<geometry::Polygon> known);
   void start(runtime::Status& st);
+  // One cycle, the same in taut-modeller and in `taut sim` (docs/architecture.md): the goal,
+  // then the states, then each frame in turn; a map per frame with a pose goes to `emit`
+  // (derived from that ping), with the hop from the frame's stamp to the map's recorded.
+  // Returns whether a frame came.
+  bool cycle(runtime::Status& st, const Inputs& in, const Emit<msg::ObstacleMap>& emit);
+
+  // The parts of a cycle, for tests.
   void on_goal(const msg::MissionGoal& g);
   void on_state(const msg::VehicleState& s);
   // Maps one frame; false (nothing to publish) when no pose is known at its ping.

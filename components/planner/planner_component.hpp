@@ -20,7 +20,6 @@ class PlannerComponent : public runtime::Component {
   explicit PlannerComponent(const PlannerComponentParams& p) : node_(p) {}
   runtime::Schedule schedule() const override { return node_.schedule(); }
   void configure(runtime::Context& ctx) override;
-  void activate(runtime::Context& ctx) override { node_.start(ctx); }
   bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:
@@ -29,7 +28,6 @@ class PlannerComponent : public runtime::Component {
   std::unique_ptr<dds::Reader<msg::VehicleState>> states_;
   std::unique_ptr<dds::Reader<msg::MissionGoal>> goals_;
   std::unique_ptr<dds::Writer<msg::PlannedPath>> paths_;
-  std::uint64_t invalid_map_shapes_ = 0;
 };
 
 }  // namespace taut::components

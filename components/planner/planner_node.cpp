@@ -13,6 +13,22 @@
 
 namespace taut::components {
 
+PlannerMode mode_of(planning::Status s) {
+  switch (s) {
+    case planning::Status::kOk:
+      return PlannerMode::kOk;
+    case planning::Status::kNoPath:
+      return PlannerMode::kNoPath;
+    case planning::Status::kGoalReached:
+      return PlannerMode::kGoalReached;
+    case planning::Status::kEscaping:
+      return PlannerMode::kEscaping;
+    case planning::Status::kWallFollowing:
+      return PlannerMode::kWallFollowing;
+  }
+  return PlannerMode::kNoPath;
+}
+
 PlannerNode::PlannerNode(const PlannerComponentParams& p)
     : params_(p),
       planner_(p.planner),
@@ -20,7 +36,7 @@ PlannerNode::PlannerNode(const PlannerComponentParams& p)
                                                         std::numeric_limits<double>::infinity())) {}
 
 void PlannerNode::start(runtime::Status& st) {
-  st.set_mode("NO_GOAL");
+  st.set_mode(PlannerMode::kNoGoal);
   st.set_counter(runtime::Counter::kCyclesOverBudget, 0);
   st.set_counter(runtime::Counter::kNoPathCycles, 0);
   st.set_counter(runtime::Counter::kMapLateCycles, 0);
@@ -56,10 +72,33 @@ void PlannerNode::on_goal(const msg::MissionGoal& g) {
   }
 }
 
-void PlannerNode::on_map(const msg::ObstacleMap& m) {
-  map_ = m;
-  fresh_map_ = true;
+void PlannerNode::on_map(runtime::Status& st, msg::ObstacleMap m) {
+  // Reported, not refused: the modeller publishes only valid shapes (issue 33), but a map from
+  // another publisher with a bow tie is counted and named in Health, and flown on.
+  if (std::string why = invalid_shapes(m); !why.empty()) {
+    st.set_counter(runtime::Counter::kInvalidMapShapes, ++invalid_map_shapes_);
+    st.set_note("invalid_map_shape", "map " + std::to_string(m.map_version()) + ": " + why);
+  }
   from_msg(m, problem_);
+  map_ = std::move(m);
+  fresh_map_ = true;
+}
+
+bool PlannerNode::cycle(runtime::Status& st, double now, runtime::Wake why, Inputs in,
+                        const Emit<msg::PlannedPath>& emit) {
+  if (in.goal) on_goal(*in.goal);
+  if (in.state) on_state(*in.state);
+  const bool fresh = in.map.has_value();
+  const double map_stamp_s = fresh ? in.map->header().stamp_s() : 0.0;
+  if (fresh) on_map(st, std::move(*in.map));
+  // One path per map; the rate is the watchdog for when maps stop coming. A wake that
+  // brought no map (a match event, or a map an earlier cycle already took) plans nothing.
+  if (!fresh && why == runtime::Wake::kInput) return false;
+  Provenance from;
+  msg::PlannedPath path = step(st, now, from);
+  const double sent = emit(path, from);
+  if (fresh) st.add_latency("hop", sent - map_stamp_s);  // map to path
+  return fresh;
 }
 
 std::string PlannerNode::reached_reason(double nav_distance_m) const {
@@ -84,6 +123,83 @@ std::string PlannerNode::reached_reason(double nav_distance_m) const {
   return b;
 }
 
+std::string PlannerNode::map_note(double now, bool map_late) const {
+  if (!map_) return "no ObstacleMap yet: planned at " + config_rate() + " through unknown water";
+  if (!map_late) return "";
+  char b[160];
+  std::snprintf(b, sizeof b,
+                "no ObstacleMap for %.2f s: replanned at %s from the vehicle's motion "
+                "through the map of ping %.2f s",
+                now - map_->header().stamp_s(), config_rate().c_str(),
+                map_->header().source_stamp_s());
+  return b;
+}
+
+std::string PlannerNode::fly_turns(const planning::Plan& plan, const planning::Problem& pr,
+                                   msg::PlannedPath& out) const {
+  const auto& nav = state_->nav();
+  const auto& gv = state_->ground_velocity_mps();
+  const double course =
+      std::hypot(gv.x(), gv.y()) > 0.2 ? std::atan2(gv.y(), gv.x()) : nav.psi_rad();
+  planning::TurnLimits lim;
+  lim.turn_rate_max_radps = params_.turn_rate_max_deg_s * std::numbers::pi / 180.0;
+  lim.min_speed_mps = std::max(params_.turn_min_speed_mps, 1.5 * pr.c_v_mps);
+  lim.lag_s = params_.turn_lag_s;
+  lim.margin_m = params_.turn_margin_m;
+  lim.coast_length_m = params_.coast_length_m;
+  lim.full_rudder_radius_m = full_rudder_radius_m_;
+  const planning::TurnCommand tc = planning::fly_turns(plan, pr, course, state_->u_mps(), lim);
+  out.desired_speed_mps(tc.speed_mps);
+  out.desired_heading_rad(tc.course_rad);
+  return tc.note;
+}
+
+void PlannerNode::plan_to_goal(runtime::Status& ctx, bool map_late, const std::string& map_note,
+                               msg::PlannedPath& out) {
+  planning::Problem& pr = problem_;
+  pr.start = {state_->nav().x_m(), state_->nav().y_m()};
+  pr.goal = {goal_->goal_m().x(), goal_->goal_m().y()};
+  pr.c_u_mps = goal_->desired_speed_mps();
+  if (goal_->use_current_estimate()) {
+    pr.c_v_mps = std::hypot(state_->current_mps().x(), state_->current_mps().y());
+    pr.psi_c_rad = std::atan2(state_->current_mps().y(), state_->current_mps().x());
+  } else {
+    pr.c_v_mps = goal_->current_speed_mps();
+    pr.psi_c_rad = goal_->current_direction_rad();
+  }
+  pr.goal_tolerance_m = goal_->goal_tolerance_m();
+  const planning::Plan plan = planner_.plan(pr);
+  fill(out, plan);
+  if (plan.status == planning::Status::kGoalReached) {
+    goal_reached_ = true;
+    goal_reached_reason_ = reached_reason(geometry::bg::distance(pr.start, pr.goal));
+    out.reason(goal_reached_reason_);
+  }
+  out.start_m().x(pr.start.x());
+  out.start_m().y(pr.start.y());
+  out.goal_m(goal_->goal_m());
+  const bool moving = plan.status == planning::Status::kOk ||
+                      plan.status == planning::Status::kEscaping ||
+                      plan.status == planning::Status::kWallFollowing;
+  out.desired_speed_mps(moving ? goal_->desired_speed_mps() : 0.0);
+  const std::string turn_note = moving && params_.fly_turns ? fly_turns(plan, pr, out) : "";
+  if (map_) out.map_version(map_->map_version());
+  if (plan.status == planning::Status::kNoPath)
+    ctx.set_counter(runtime::Counter::kNoPathCycles, ++no_path_);
+  if (map_late) ctx.set_counter(runtime::Counter::kMapLateCycles, ++map_late_);
+  // The clearance guard refused this cycle's path: counted and named (it must never happen).
+  if (!plan.refused.empty()) {
+    ctx.set_counter(runtime::Counter::kUnsafePathsRefused, ++unsafe_paths_);
+    ctx.set_note("unsafe_path", plan.refused);
+    runtime::warn("taut-planner: " + plan.refused);
+  }
+  if (!map_note.empty() && out.reason().empty()) out.reason(map_note);
+  ctx.set_note("map_late", map_late ? map_note : "");
+  ctx.set_mode(mode_of(plan.status));
+  ctx.set_note("remark1", remark1_note_);
+  ctx.set_note("turns", turn_note);
+}
+
 msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance& from) {
   const auto t0 = std::chrono::steady_clock::now();
   msg::PlannedPath out;
@@ -94,22 +210,10 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
   // on from the vehicle's motion through the last one. Say so: a silent sonar is a fault.
   const bool map_late = map_ && !fresh_map_;
   fresh_map_ = false;
-  const double map_age = map_ ? now - map_->header().stamp_s() : -1.0;
-  std::string map_note;
-  if (!map_) {
-    map_note = "no ObstacleMap yet: planned at " + config_rate() + " through unknown water";
-  } else if (map_late) {
-    char b[160];
-    std::snprintf(b, sizeof b,
-                  "no ObstacleMap for %.2f s: replanned at %s from the vehicle's motion "
-                  "through the map of ping %.2f s",
-                  map_age, config_rate().c_str(), map_->header().source_stamp_s());
-    map_note = b;
-  }
   if (!goal_ || !state_) {
     out.status(msg::PATH_NO_GOAL);
     out.reason(!goal_ ? "no MissionGoal received yet" : "no VehicleState received yet");
-    ctx.set_mode(!goal_ ? "NO_GOAL" : "NO_STATE");
+    ctx.set_mode(!goal_ ? PlannerMode::kNoGoal : PlannerMode::kNoState);
   } else if (goal_reached_) {
     // The mission is complete: drifting out of the tolerance afterwards does not restart it.
     out.status(msg::PATH_GOAL_REACHED);
@@ -118,66 +222,9 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
     out.start_m().y(state_->nav().y_m());
     out.goal_m(goal_->goal_m());
     out.desired_speed_mps(0.0);
-    ctx.set_mode("GOAL_REACHED");
+    ctx.set_mode(PlannerMode::kGoalReached);
   } else {
-    planning::Problem& pr = problem_;
-    pr.start = {state_->nav().x_m(), state_->nav().y_m()};
-    pr.goal = {goal_->goal_m().x(), goal_->goal_m().y()};
-    pr.c_u_mps = goal_->desired_speed_mps();
-    if (goal_->use_current_estimate()) {
-      pr.c_v_mps = std::hypot(state_->current_mps().x(), state_->current_mps().y());
-      pr.psi_c_rad = std::atan2(state_->current_mps().y(), state_->current_mps().x());
-    } else {
-      pr.c_v_mps = goal_->current_speed_mps();
-      pr.psi_c_rad = goal_->current_direction_rad();
-    }
-    pr.goal_tolerance_m = goal_->goal_tolerance_m();
-    const planning::Plan plan = planner_.plan(pr);
-    fill(out, plan);
-    if (plan.status == planning::Status::kGoalReached) {
-      goal_reached_ = true;
-      goal_reached_reason_ = reached_reason(geometry::bg::distance(pr.start, pr.goal));
-      out.reason(goal_reached_reason_);
-    }
-    out.start_m().x(pr.start.x());
-    out.start_m().y(pr.start.y());
-    out.goal_m(goal_->goal_m());
-    const bool moving = plan.status == planning::Status::kOk ||
-                        plan.status == planning::Status::kEscaping ||
-                        plan.status == planning::Status::kWallFollowing;
-    out.desired_speed_mps(moving ? goal_->desired_speed_mps() : 0.0);
-    std::string turn_note;
-    if (moving && params_.fly_turns) {
-      const auto& nav = state_->nav();
-      const auto& gv = state_->ground_velocity_mps();
-      const double course =
-          std::hypot(gv.x(), gv.y()) > 0.2 ? std::atan2(gv.y(), gv.x()) : nav.psi_rad();
-      planning::TurnLimits lim;
-      lim.turn_rate_max_radps = params_.turn_rate_max_deg_s * std::numbers::pi / 180.0;
-      lim.min_speed_mps = std::max(params_.turn_min_speed_mps, 1.5 * pr.c_v_mps);
-      lim.lag_s = params_.turn_lag_s;
-      lim.margin_m = params_.turn_margin_m;
-      lim.coast_length_m = params_.coast_length_m;
-      lim.full_rudder_radius_m = full_rudder_radius_m_;
-      const planning::TurnCommand tc = planning::fly_turns(plan, pr, course, state_->u_mps(), lim);
-      out.desired_speed_mps(tc.speed_mps);
-      out.desired_heading_rad(tc.course_rad);
-      turn_note = tc.note;
-    }
-    if (map_) out.map_version(map_->map_version());
-    if (plan.status == planning::Status::kNoPath)
-      ctx.set_counter(runtime::Counter::kNoPathCycles, ++no_path_);
-    if (map_late) ctx.set_counter(runtime::Counter::kMapLateCycles, ++map_late_);
-    // The clearance guard refused this cycle's path: counted and named (it must never happen).
-    if (!plan.refused.empty()) {
-      ctx.set_counter(runtime::Counter::kUnsafePathsRefused, ++unsafe_paths_);
-      ctx.set_note("unsafe_path", plan.refused);
-      runtime::warn("taut-planner: " + plan.refused);
-    }
-    if (!map_note.empty() && out.reason().empty()) out.reason(map_note);
-    ctx.set_mode(std::string(planning::status_name(plan.status)) + (map_late ? " MAP_LATE" : ""));
-    ctx.set_note("remark1", remark1_note_);
-    ctx.set_note("turns", turn_note);
+    plan_to_goal(ctx, map_late, map_note(now, map_late), out);
   }
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.planning_time_s(took);

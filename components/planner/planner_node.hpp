@@ -56,17 +56,55 @@ struct PlannerComponentParams {
   }
 };
 
+// The planner's modes (Health): before it can plan, and then the status of the last plan.
+enum class PlannerMode { kNoGoal, kNoState, kOk, kNoPath, kGoalReached, kEscaping, kWallFollowing };
+constexpr const char* mode_name(PlannerMode m) {
+  switch (m) {
+    case PlannerMode::kNoGoal:
+      return "NO_GOAL";
+    case PlannerMode::kNoState:
+      return "NO_STATE";
+    case PlannerMode::kOk:
+      return "OK";
+    case PlannerMode::kNoPath:
+      return "NO_PATH";
+    case PlannerMode::kGoalReached:
+      return "GOAL_REACHED";
+    case PlannerMode::kEscaping:
+      return "ESCAPING";
+    case PlannerMode::kWallFollowing:
+      return "WALL_FOLLOWING";
+  }
+  return "?";
+}
+PlannerMode mode_of(planning::Status s);
+
 class PlannerNode {
  public:
+  // What a cycle takes: the newest of each input that came since the last cycle.
+  struct Inputs {
+    std::optional<msg::MissionGoal> goal;
+    std::optional<msg::VehicleState> state;
+    std::optional<msg::ObstacleMap> map;
+  };
+
   explicit PlannerNode(const PlannerComponentParams& p);
   void start(runtime::Status& st);
+  // One cycle, the same in taut-planner and in `taut sim` (docs/architecture.md): takes the
+  // inputs, and plans on a fresh map, or at the rate once maps stop; a wake that brought no
+  // map plans nothing. The path goes to `emit`, with where its data came from (the ping of the
+  // map it used, none before the first map; the state it planned from), and the hop from the
+  // map's stamp to the path's is recorded. Returns whether a map came.
+  bool cycle(runtime::Status& st, double now, runtime::Wake why, Inputs in,
+             const Emit<msg::PlannedPath>& emit);
+
+  // The parts of a cycle, for tests.
   void on_goal(const msg::MissionGoal& g);
   void on_state(const msg::VehicleState& s) { state_ = s; }
-  void on_map(const msg::ObstacleMap& m);
-  // One plan at sim time `now`: the path to publish, and where its data came from (the ping
-  // of the map it used, none before the first map; the state it planned from).
+  void on_map(runtime::Status& st, msg::ObstacleMap m);
+  // One plan at sim time `now`: the path to publish, and where its data came from.
   msg::PlannedPath step(runtime::Status& st, double now, Provenance& from);
-  // When it steps: on each map, at least at rate_hz.
+  // When it cycles: on each map, at least at rate_hz.
   runtime::Schedule schedule() const { return {params_.rate_hz, true}; }
 
  private:
@@ -80,12 +118,21 @@ class PlannerNode {
   // cycle; the vehicle's position, the goal and the current are set on each.
   planning::Problem problem_;
   std::string config_rate() const;
-  std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0, unsafe_paths_ = 0;
+  std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0, unsafe_paths_ = 0,
+                invalid_map_shapes_ = 0;
   std::string remark1_note_;     // empty while d_c > 2 R_min (Remark 1) holds
   double full_rudder_radius_m_;  // REMUS's steady full-rudder turn (the same at every speed)
   bool goal_reached_ = false;    // latched until the next MissionGoal: the mission is complete
   std::string goal_reached_reason_;
   std::string reached_reason(double nav_distance_m) const;
+  // Why the path is planned without a fresh map ("" when one came).
+  std::string map_note(double now, bool map_late) const;
+  // Plans from the state to the goal into `out`, and reports it in `ctx`.
+  void plan_to_goal(runtime::Status& ctx, bool map_late, const std::string& map_note,
+                    msg::PlannedPath& out);
+  // The speed and course that make the plan's turns flyable; returns the turn note.
+  std::string fly_turns(const planning::Plan& plan, const planning::Problem& pr,
+                        msg::PlannedPath& out) const;
 };
 
 }  // namespace taut::components

@@ -5,6 +5,7 @@
 #include "common/dds/topics.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/util/data_path.hpp"
+#include "components/common/dds_binding.hpp"
 
 namespace taut::components {
 namespace {
@@ -27,15 +28,17 @@ void SonarComponent::configure(runtime::Context& ctx) {
                                                              dds::topics::kVehicleState);
   images_ =
       std::make_unique<dds::Writer<msg::SonarImage>>(ctx.participant(), dds::topics::kSonarImage);
-  ctx.set_mode("WAITING_FOR_STATE");
+  node_.start(ctx);
 }
 
 bool SonarComponent::cycle(runtime::Context& ctx, double now) {
-  msg::VehicleState s;
-  if (states_->take_latest(s, now)) node_.on_state(s);
-  msg::SonarImage img;
-  if (node_.step(ctx, now, img)) images_->write(img, now, now, node_.state_stamp_s());
-  return true;  // periodic: the ping is its own input
+  SonarNode::Inputs in;
+  take_latest(*states_, in.state, now);
+  // Stamped at the ping, `now`, not at the moment of writing.
+  return node_.cycle(ctx, now, std::move(in), [&](msg::SonarImage& img, const Provenance& from) {
+    images_->write(img, now, from.ping_or(now), from.nav_or(now));
+    return now;
+  });
 }
 
 }  // namespace taut::components

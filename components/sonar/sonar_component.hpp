@@ -16,7 +16,6 @@ class SonarComponent : public runtime::Component {
   explicit SonarComponent(const SonarComponentParams& p);
   runtime::Schedule schedule() const override { return {node_.ping_rate_hz(), false}; }
   void configure(runtime::Context& ctx) override;
-  void activate(runtime::Context& ctx) override { node_.start(ctx); }
   bool cycle(runtime::Context& ctx, double now_s) override;
 
  private:

@@ -29,7 +29,7 @@ SonarNode::SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygo
 }
 
 void SonarNode::start(runtime::Status& st) {
-  st.set_mode("WAITING_FOR_STATE");
+  st.set_mode(SonarMode::kWaitingForState);
   st.set_counter(runtime::Counter::kStalePoseSkips, 0);
   if (const double limit = emulator_.max_ping_rate_hz(); ping_rate_hz_ > limit) {
     char b[160];
@@ -39,17 +39,25 @@ void SonarNode::start(runtime::Status& st) {
   }
 }
 
+bool SonarNode::cycle(runtime::Status& st, double now, Inputs in,
+                      const Emit<msg::SonarImage>& emit) {
+  if (in.state) on_state(*in.state);
+  msg::SonarImage img;
+  if (step(st, now, img)) emit(img, {now, state_stamp_s()});
+  return true;
+}
+
 bool SonarNode::step(runtime::Status& ctx, double now, msg::SonarImage& out) {
   if (!have_state_) return false;
   const double age = now - state_.header().stamp_s();
   if (age > params_.max_state_age_s) {
     ctx.set_counter(runtime::Counter::kStalePoseSkips, ++stale_pose_skips_);
-    ctx.set_mode("STALE_STATE");
+    ctx.set_mode(SonarMode::kStaleState);
     ctx.set_degraded(true);
     return false;
   }
   ctx.set_degraded(false);
-  ctx.set_mode("PINGING");
+  ctx.set_mode(SonarMode::kPinging);
   // The true pose at the ping: the newest state dead-reckoned over its age.
   const double dt = std::max(0.0, age);
   const sonar::Pose pose{state_.truth().x_m() + (state_.ground_velocity_mps().x()) * dt,

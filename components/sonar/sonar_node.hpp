@@ -4,11 +4,13 @@
 // obstacles, giving the SonarImage to publish. taut-sonar wraps it with DDS; `taut sim`
 // calls it directly.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/sonar/sonar.hpp"
 #include "common/status/status.hpp"
+#include "components/common/provenance.hpp"
 #include "taut/msg/sonar_image.h"
 #include "taut/msg/vehicle_state.h"
 
@@ -45,12 +47,38 @@ struct SonarComponentParams {
   }
 };
 
+// The sonar's modes (Health).
+enum class SonarMode { kWaitingForState, kStaleState, kPinging };
+constexpr const char* mode_name(SonarMode m) {
+  switch (m) {
+    case SonarMode::kWaitingForState:
+      return "WAITING_FOR_STATE";
+    case SonarMode::kStaleState:
+      return "STALE_STATE";
+    case SonarMode::kPinging:
+      return "PINGING";
+  }
+  return "?";
+}
+
 class SonarNode {
  public:
+  // What a cycle takes: the newest VehicleState that came since the last cycle.
+  struct Inputs {
+    std::optional<msg::VehicleState> state;
+  };
+
   // `world`: the true obstacles.
   SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygon> world);
   double ping_rate_hz() const { return ping_rate_hz_; }
   void start(runtime::Status& st);
+  // One cycle (a ping at sim time `now`), the same in taut-sonar and in `taut sim`
+  // (docs/architecture.md): the image goes to `emit`, derived from the ping at `now` and placed
+  // from the newest state; nothing without a fresh enough state. Always true: the ping is its
+  // own input.
+  bool cycle(runtime::Status& st, double now, Inputs in, const Emit<msg::SonarImage>& emit);
+
+  // The parts of a cycle, for tests.
   void on_state(const msg::VehicleState& s) {
     state_ = s;
     have_state_ = true;

@@ -3,6 +3,7 @@
 #include "common/dds/topics.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/util/data_path.hpp"
+#include "components/common/dds_binding.hpp"
 #include "components/vehicle/checkpoint.hpp"
 
 #include <chrono>
@@ -59,26 +60,25 @@ void VehicleComponent::configure(runtime::Context& ctx) {
       std::make_unique<dds::Reader<msg::MissionGoal>>(ctx.participant(), dds::topics::kMissionGoal);
   states_ = std::make_unique<dds::Writer<msg::VehicleState>>(ctx.participant(),
                                                              dds::topics::kVehicleState);
-  ctx.set_mode("UNCOMMANDED");
 }
 
 bool VehicleComponent::cycle(runtime::Context& ctx, double now) {
-  // A command acts the moment it arrives; the state goes out at the plant's rate.
-  msg::ActuatorCommand latest;
-  const bool took = commands_->take_latest(latest, now);
-  if (took) node_.on_command(latest, ctx, now);
-  if (ctx.wake() == runtime::Wake::kRate) {
-    msg::MissionGoal goal;
-    if (goals_->take_latest(goal, now)) node_.on_goal(goal);
-    msg::VehicleState out = node_.step(ctx, now);
-    states_->write(out, now, now, now);
-    // At most 4 times a second of wall time: a save (write and rename) took 120 us median
-    // but up to 10-12 ms on this VM's ext4, too much for every 12.5 ms step at warp 4.
-    const auto wall = std::chrono::steady_clock::now();
-    if (!checkpoint_.file.empty() && wall - last_save_ >= std::chrono::milliseconds(250)) {
-      save_checkpoint(checkpoint_.file, node_.checkpoint());
-      last_save_ = wall;
-    }
+  VehicleNode::Inputs in;
+  take_latest(*commands_, in.command, now);
+  const bool plant_step = ctx.wake() == runtime::Wake::kRate;
+  if (plant_step) take_latest(*goals_, in.goal, now);  // else it waits in the reader
+  const bool took = node_.cycle(
+      ctx, now, ctx.wake(), std::move(in), [&](msg::VehicleState& s, const Provenance&) {
+        states_->write(s, now, now, now);  // stamped at the plant's time, `now`
+        return now;
+      });
+  // At most 4 times a second of wall time: a save (write and rename) took 120 us median
+  // but up to 10-12 ms on this VM's ext4, too much for every 12.5 ms step at warp 4.
+  const auto wall = std::chrono::steady_clock::now();
+  if (plant_step && !checkpoint_.file.empty() &&
+      wall - last_save_ >= std::chrono::milliseconds(250)) {
+    save_checkpoint(checkpoint_.file, node_.checkpoint());
+    last_save_ = wall;
   }
   return took;
 }

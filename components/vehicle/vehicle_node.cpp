@@ -18,7 +18,7 @@ vehicle::CurrentParams current_params(const VehicleParams::Current& c) {
   vehicle::CurrentParams p;
   p.speed_mps = c.speed_mps;
   p.direction_rad = c.direction_deg * kDegToRad;
-  p.gauss_markov = c.model == "gauss_markov";
+  p.kind = c.model;
   p.speed_sigma_mps = c.speed_sigma_mps;
   p.direction_sigma_rad = c.direction_sigma_deg * kDegToRad;
   p.time_constant_s = c.time_constant_s;
@@ -43,7 +43,7 @@ VehicleNode::VehicleNode(const VehicleParams& p, geometry::MultiPolygon true_obs
 
 void VehicleNode::start(runtime::Status& st, double now) {
   sim_s_ = now;
-  st.set_mode("UNCOMMANDED");
+  st.set_mode(VehicleMode::kUncommanded);
   st.set_counter(runtime::Counter::kStaleCommands, 0);
   st.set_counter(runtime::Counter::kCatchUpClamps, 0);
 }
@@ -56,7 +56,17 @@ void VehicleNode::on_command(const msg::ActuatorCommand& c, runtime::Status& ctx
     stale_ = false;
     ctx.set_degraded(false);
   }
-  ctx.set_mode("COMMANDED");
+  ctx.set_mode(VehicleMode::kCommanded);
+}
+
+bool VehicleNode::cycle(runtime::Status& st, double now, runtime::Wake why, Inputs in,
+                        const Emit<msg::VehicleState>& emit) {
+  if (in.command) on_command(*in.command, st, now);
+  if (why != runtime::Wake::kRate) return in.command.has_value();
+  if (in.goal) on_goal(*in.goal);
+  msg::VehicleState out = step(st, now);
+  emit(out, {now, now});
+  return in.command.has_value();
 }
 
 void VehicleNode::on_goal(const msg::MissionGoal& g) {
@@ -109,7 +119,7 @@ void VehicleNode::advance(runtime::Status& ctx, double now) {
     ++stale_events_;
     ctx.set_counter(runtime::Counter::kStaleCommands, stale_events_);
     ctx.set_degraded(true);
-    ctx.set_mode("STALE_COMMAND");
+    ctx.set_mode(VehicleMode::kStaleCommand);
   }
   const bool commanded = command_ && !stale_;
   const double thrust = commanded ? command_->thrust_n() : 0.0;

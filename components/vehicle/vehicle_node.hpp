@@ -13,6 +13,7 @@
 #include "common/vehicle/current_model.hpp"
 #include "common/vehicle/navigation.hpp"
 #include "common/vehicle/remus_model.hpp"
+#include "components/common/provenance.hpp"
 #include "taut/msg/actuator_command.h"
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/vehicle_state.h"
@@ -35,14 +36,14 @@ struct VehicleParams {
     }
   } start;
   struct Current {
-    std::string model = "constant";
+    vehicle::CurrentKind model = vehicle::CurrentKind::kConstant;
     double speed_mps = 0.0, direction_deg = 0.0;
     double speed_sigma_mps = 0.05, direction_sigma_deg = 5.0, time_constant_s = 60.0;
     int seed = 1;
     template <class V>
     void describe(V& v) {
       v.choice(
-          "model", model, {"constant", "gauss_markov"},
+          "model", model, vehicle::current_kind_names(),
           "constant (the paper's Assumption 2) or first-order Gauss-Markov speed and direction");
       v.number("speed_mps", speed_mps, 0.0, 3.0, "mean current speed [m/s]");
       v.number("direction_deg", direction_deg, -360.0, 360.0,
@@ -110,10 +111,36 @@ struct VehicleCheckpoint {
   scenario::MissionJudge::Record judge;
 };
 
+// The vehicle simulator's modes (Health).
+enum class VehicleMode { kUncommanded, kCommanded, kStaleCommand };
+constexpr const char* mode_name(VehicleMode m) {
+  switch (m) {
+    case VehicleMode::kUncommanded:
+      return "UNCOMMANDED";
+    case VehicleMode::kCommanded:
+      return "COMMANDED";
+    case VehicleMode::kStaleCommand:
+      return "STALE_COMMAND";
+  }
+  return "?";
+}
+
 class VehicleNode {
  public:
+  // What a cycle takes: the newest command and goal that came since the last cycle.
+  struct Inputs {
+    std::optional<msg::ActuatorCommand> command;
+    std::optional<msg::MissionGoal> goal;
+  };
+
   // `true_obstacles`: what the judge measures clearance and collisions against.
   explicit VehicleNode(const VehicleParams& p, geometry::MultiPolygon true_obstacles = {});
+  // One cycle, the same in taut-vehicle and in `taut sim` (docs/architecture.md): a command
+  // acts the moment it arrives (a wake on input); at the plant's rate the goal is taken and the
+  // state goes to `emit`, stamped `now`. The goal of an input wake is left to the caller to
+  // hand over at the next rate cycle. Returns whether a command came.
+  bool cycle(runtime::Status& st, double now, runtime::Wake why, Inputs in,
+             const Emit<msg::VehicleState>& emit);
   // A new mission: judged from the truth from now on (goal, tolerance; scenario/judge.hpp).
   void on_goal(const msg::MissionGoal& g);
   void start(runtime::Status& st, double now);

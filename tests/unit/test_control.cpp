@@ -558,7 +558,7 @@ TEST(CurrentModel, GaussMarkovCurrentMatchesItsConfiguredLaw) {
   vehicle::CurrentParams p;
   p.speed_mps = 0.5;
   p.direction_rad = kPi;
-  p.gauss_markov = true;
+  p.kind = vehicle::CurrentKind::kGaussMarkov;
   p.speed_sigma_mps = 0.05;
   p.direction_sigma_rad = 0.1;
   p.time_constant_s = 10.0;

@@ -2,6 +2,7 @@
 // shipped deploy/ files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <string_view>
@@ -226,7 +227,7 @@ TEST(PlannerNode, PathCarriesTheMapsPingAndTheStatesStampApart) {
   EXPECT_FALSE(from.ping_s) << "no map yet: derived from no ping";
   EXPECT_NE(before_map.reason().find("no ObstacleMap yet"), std::string::npos)
       << before_map.reason();
-  node.on_map(map_of_ping(10.0, 10.01));
+  node.on_map(st, map_of_ping(10.0, 10.01));
   const auto p = node.step(st, 10.07, from);
   EXPECT_EQ(p.status(), msg::PATH_OK);
   EXPECT_EQ(from.ping_s, 10.0);
@@ -240,7 +241,11 @@ TEST(PlannerNode, PathCarriesTheMapsPingAndTheStatesStampApart) {
   EXPECT_EQ(from.ping_s, 10.0);
   EXPECT_EQ(from.nav_s, 10.5);
   EXPECT_NE(late.reason().find("no ObstacleMap for 0.49 s"), std::string::npos) << late.reason();
-  EXPECT_NE(st.mode().find("MAP_LATE"), std::string::npos) << st.mode();
+  EXPECT_EQ(st.mode(), "OK") << "a late map is a note, not a mode";
+  const auto notes = st.notes();
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+    return n.find("no ObstacleMap for 0.49 s") != std::string::npos;
+  })) << ::testing::PrintToString(notes);
   EXPECT_EQ(st.counter(runtime::Counter::kMapLateCycles), 1u);
 }
 

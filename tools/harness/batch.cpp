@@ -147,7 +147,7 @@ scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double cl
   p.clearance_m = clearance_m;
   p.goal_tolerance_m = 5;
   p.collision_distance_m = 0.8;
-  p.current.model = "constant";
+  p.current.model = vehicle::CurrentKind::kConstant;
   p.current.use_estimate = false;
   if (family == BatchFamily::kRandom) {
     draw_random(m, rng, unit, seed);

@@ -29,7 +29,7 @@ YAML::Node mission_config(const std::string& name, const std::string& example_ya
     y["start"]["x_m"] = sc.start.x();
     y["start"]["y_m"] = sc.start.y();
     y["start"]["heading_deg"] = sc.start_heading_rad * 180.0 / std::numbers::pi;
-    y["current"]["model"] = p.current.model;
+    y["current"]["model"] = vehicle::name_of(p.current.model);
     y["current"]["speed_mps"] = p.current.speed_mps;
     y["current"]["direction_deg"] = p.current.direction_deg;
     y["navigation"]["position_noise_m"] = p.navigation.position_noise_m;

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "common/config/config.hpp"
 #include "common/runtime/component.hpp"
@@ -100,159 +102,245 @@ class ShapeCheck {
 
 }  // namespace
 
-SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
-  using namespace components;
-  const auto wall0 = std::chrono::steady_clock::now();
-  const auto& sc = mission.scenario;
-  std::vector<geometry::Polygon> world, known;
+namespace {
+
+std::vector<geometry::Polygon> shapes_of(const scenario::Scenario& sc, bool known_only) {
+  std::vector<geometry::Polygon> out;
   for (const auto& ob : sc.obstacles) {
-    world.push_back(ob.shape);
-    if (ob.known) known.push_back(ob.shape);
+    if (ob.known || !known_only) out.push_back(ob.shape);
   }
-  const auto vp = mission_params<VehicleParams>("vehicle", mission, o);
-  const auto sp = mission_params<SonarComponentParams>("sonar", mission, o);
-  const auto mp = mission_params<ModellerComponentParams>("modeller", mission, o);
-  const auto pp = mission_params<PlannerComponentParams>("planner", mission, o);
-  const auto ap = mission_params<AutopilotComponentParams>("autopilot", mission, o);
-  VehicleNode vehicle(vp, sc.obstacle_union());
-  SonarNode sonar(sp, world);
-  ModellerNode modeller(mp, known);
-  PlannerNode planner(pp);
-  AutopilotNode autopilot(ap);
-  runtime::Status vs, ss, ms, ps, as;
-  vehicle.start(vs, 0.0);
-  sonar.start(ss);
-  modeller.start(ms);
-  planner.start(ps);
-  autopilot.start(as);
+  return out;
+}
 
-  msg::MissionGoal goal = mission_goal(mission);
+// Takes what an inbox holds, leaving it empty.
+template <class T>
+T take(T& inbox) {
+  return std::exchange(inbox, T{});
+}
 
+// A tick by count, so that no time drifts from summing periods.
+struct Ticks {
+  double period;
+  std::uint64_t k = 0;
+  double next() const { return static_cast<double>(k) * period; }
+};
+
+// The five nodes bound in process (docs/architecture.md). Each node runs through the cycle()
+// its component runs, on the same Inputs; what it emits goes at once into the inboxes of the
+// nodes that read it (what their DDS readers would hold), and a node takes its inbox at its
+// next cycle. The vehicle and the sonar tick at their rates; the modeller cycles on each
+// frame, the planner on each map and the autopilot on each state and path, and both at their
+// rates once inputs stop (runtime/schedule.hpp), as their components do.
+class InProcess {
+ public:
+  InProcess(const scenario::Mission& m, const SimOptions& o, SimResult& r)
+      : vp_(mission_params<components::VehicleParams>("vehicle", m, o)),
+        sp_(mission_params<components::SonarComponentParams>("sonar", m, o)),
+        mp_(mission_params<components::ModellerComponentParams>("modeller", m, o)),
+        pp_(mission_params<components::PlannerComponentParams>("planner", m, o)),
+        ap_(mission_params<components::AutopilotComponentParams>("autopilot", m, o)),
+        vehicle_(vp_, m.scenario.obstacle_union()),
+        sonar_(sp_, shapes_of(m.scenario, false)),
+        modeller_(mp_, shapes_of(m.scenario, true)),
+        planner_(pp_),
+        autopilot_(ap_),
+        r_(r),
+        d_(r.data),
+        record_pings_(o.record_pings),
+        cv_{1.0 / vp_.rate_hz},
+        cs_{1.0 / sonar_.ping_rate_hz()},
+        tp_(planner_.schedule(), 0.0),
+        ta_(autopilot_.schedule(), 0.0) {
+    vehicle_.start(vs_, 0.0);
+    sonar_.start(ss_);
+    modeller_.start(ms_);
+    planner_.start(ps_);
+    autopilot_.start(as_);
+  }
+
+  // The next instant at which a node cycles.
+  double next_s() const { return std::min({cv_.next(), cs_.next(), tp_.next_s(), ta_.next_s()}); }
+
+  void send_goal(msg::MissionGoal goal, double now) {
+    stamp(goal, seq_goal_, now, now, now);
+    goal_to_vehicle_ = goal;
+    to_modeller_.goal = goal;
+    to_planner_.goal = goal;
+    to_autopilot_.goal = goal;
+    d_.goals.push_back(std::move(goal));
+  }
+
+  // The vehicle's plant step, if due at `now`: the state it published.
+  std::optional<msg::VehicleState> vehicle_step(double now) {
+    if (cv_.next() > now) return std::nullopt;
+    ++cv_.k;
+    std::optional<msg::VehicleState> out;
+    components::VehicleNode::Inputs in;
+    in.goal = take(goal_to_vehicle_);
+    vehicle_.cycle(vs_, now, runtime::Wake::kRate, std::move(in),
+                   [&](msg::VehicleState& s, const components::Provenance& from) {
+                     stamp(s, seq_state_, now, from);
+                     to_sonar_.state = s;
+                     to_modeller_.states.push_back(s);
+                     to_planner_.state = s;
+                     to_autopilot_.states.push_back(s);
+                     d_.states.push_back(s);
+                     out = std::move(s);
+                     return now;
+                   });
+    return out;
+  }
+
+  // The rest of the instant `now`: the sonar's ping and the map and path that follow from it,
+  // the planner at its rate, and the autopilot's command, which acts on the vehicle at once.
+  void rest_of_instant(double now, bool state_out) {
+    path_out_ = false;
+    if (cs_.next() <= now) ping(now);
+    if (tp_.due(now))
+      tp_.ran(now, runtime::Wake::kRate,
+              planner_.cycle(ps_, now, runtime::Wake::kRate, take(to_planner_), emit_path(now)));
+    const bool took = state_out || path_out_;
+    if (!took && !ta_.due(now)) return;
+    const runtime::Wake why = ta_.due(now) ? runtime::Wake::kRate : runtime::Wake::kInput;
+    autopilot_.cycle(as_, now, why, take(to_autopilot_),
+                     [&](msg::ActuatorCommand& c, const components::Provenance& from) {
+                       stamp(c, seq_cmd_, now, from);
+                       d_.commands.push_back(c);
+                       to_vehicle_.command = std::move(c);
+                       return now;
+                     });
+    ta_.ran(now, why, took);
+    if (to_vehicle_.command)
+      vehicle_.cycle(vs_, now, runtime::Wake::kInput, take(to_vehicle_),
+                     [](msg::VehicleState&, const components::Provenance&) { return 0.0; });
+  }
+
+  // Each node's Health at the end, and the sonar's fan for the plots.
+  void report(double now) {
+    const std::pair<const char*, const runtime::Status*> statuses[] = {{"vehicle", &vs_},
+                                                                       {"sonar", &ss_},
+                                                                       {"modeller", &ms_},
+                                                                       {"planner", &ps_},
+                                                                       {"autopilot", &as_}};
+    for (const auto& [name, st] : statuses) {
+      d_.health.push_back(health_of(name, *st, now));
+      d_.health_rx.push_back(now);
+    }
+    d_.sonar_range_m = sp_.sonar.range_max_m;
+    d_.sonar_fov_rad = sp_.sonar.fov_horizontal_deg * std::numbers::pi / 180.0;
+  }
+
+ private:
+  void ping(double now) {
+    ++cs_.k;
+    sonar_.cycle(ss_, now, take(to_sonar_),
+                 [&](msg::SonarImage& img, const components::Provenance& from) {
+                   stamp(img, seq_image_, now, from);
+                   if (record_pings_) d_.ping_stamps_s.push_back(img.ping_stamp_s());
+                   to_modeller_.images.push_back(std::move(img));
+                   return now;
+                 });
+    if (to_modeller_.images.empty()) return;
+    modeller_.cycle(ms_, take(to_modeller_),
+                    [&](msg::ObstacleMap& map, const components::Provenance& from) {
+                      stamp(map, seq_map_, now, from);
+                      if (record_pings_) d_.map_stamps.push_back({now, from.ping_or(now)});
+                      shapes_.check(map, r_);
+                      to_planner_.map = map;
+                      d_.last_map = std::move(map);
+                      return now;
+                    });
+    if (to_planner_.map)
+      tp_.ran(now, runtime::Wake::kInput,
+              planner_.cycle(ps_, now, runtime::Wake::kInput, take(to_planner_), emit_path(now)));
+  }
+
+  components::Emit<msg::PlannedPath> emit_path(double now) {
+    return [this, now](msg::PlannedPath& path, const components::Provenance& from) {
+      stamp(path, seq_path_, now, from);
+      to_autopilot_.paths.push_back(path);
+      d_.paths.push_back(std::move(path));
+      path_out_ = true;
+      return now;
+    };
+  }
+
+  const components::VehicleParams vp_;
+  const components::SonarComponentParams sp_;
+  const components::ModellerComponentParams mp_;
+  const components::PlannerComponentParams pp_;
+  const components::AutopilotComponentParams ap_;
+  components::VehicleNode vehicle_;
+  components::SonarNode sonar_;
+  components::ModellerNode modeller_;
+  components::PlannerNode planner_;
+  components::AutopilotNode autopilot_;
+  runtime::Status vs_, ss_, ms_, ps_, as_;
+  SimResult& r_;
+  analysis::RunData& d_;
+  const bool record_pings_;
+  Ticks cv_, cs_;
+  runtime::CycleTimer tp_, ta_;
+  // The inboxes. The vehicle takes a goal only at a plant step, and a command at once.
+  components::VehicleNode::Inputs to_vehicle_;
+  std::optional<msg::MissionGoal> goal_to_vehicle_;
+  components::SonarNode::Inputs to_sonar_;
+  components::ModellerNode::Inputs to_modeller_;
+  components::PlannerNode::Inputs to_planner_;
+  components::AutopilotNode::Inputs to_autopilot_;
+  bool path_out_ = false;  // a path went to the autopilot at this instant
+  std::uint64_t seq_state_ = 0, seq_image_ = 0, seq_map_ = 0, seq_path_ = 0, seq_cmd_ = 0,
+                seq_goal_ = 0;
+  ShapeCheck shapes_;
+};
+
+}  // namespace
+
+SimResult simulate(const scenario::Mission& mission, const SimOptions& o) {
+  const auto wall0 = std::chrono::steady_clock::now();
   SimResult r;
-  auto& d = r.data;
-  ShapeCheck shapes;
+  InProcess sim(mission, o, r);
+  const msg::MissionGoal goal = mission_goal(mission);
   std::optional<Judged> ended;  // as the vehicle judged the truth
   const double timeout = o.timeout_s > 0 ? o.timeout_s : mission.params.timeout_s;
-  // The vehicle and the sonar tick by count, so no time drifts from summing periods; the
-  // planner and the autopilot run as their components do (runtime/schedule.hpp): on each
-  // input, and at their rate once inputs stop. Every sample reaches its readers at once.
-  struct Ticks {
-    double period;
-    std::uint64_t k = 0;
-    double next() const { return static_cast<double>(k) * period; }
-  };
-  Ticks cv{1.0 / vp.rate_hz}, cs{1.0 / sonar.ping_rate_hz()};
-  runtime::CycleTimer tp(planner.schedule(), 0.0), ta(autopilot.schedule(), 0.0);
-  std::uint64_t seq_state = 0, seq_image = 0, seq_map = 0, seq_path = 0, seq_cmd = 0, seq_goal = 0;
   bool goal_sent = false;
   double now = 0.0;
-  // One instant's inputs make one step of each node, as a component's cycle takes every
-  // sample that is waiting.
-  auto plan = [&](runtime::Wake why, bool fresh_map) {
-    Provenance from;
-    msg::PlannedPath path = planner.step(ps, now, from);
-    stamp(path, seq_path, now, from);
-    tp.ran(now, why, fresh_map);
-    autopilot.on_path(path, now);
-    d.paths.push_back(std::move(path));
-  };
-  auto command = [&](runtime::Wake why, bool took_input, double path_stamp_s) {
-    Provenance from;
-    msg::ActuatorCommand cmd = autopilot.step(as, now, from);
-    stamp(cmd, seq_cmd, now, from);
-    autopilot.published(as, now, from, path_stamp_s);
-    ta.ran(now, why, took_input);
-    vehicle.on_command(cmd, vs, now);
-    d.commands.push_back(cmd);
-  };
   while (true) {
-    now = std::min({cv.next(), cs.next(), tp.next_s(), ta.next_s()});
+    now = sim.next_s();
     if (!goal_sent && now >= o.goal_at_s) {
-      stamp(goal, seq_goal, now, now, now);
-      vehicle.on_goal(goal);
-      modeller.on_goal(goal);
-      planner.on_goal(goal);
-      autopilot.on_goal(goal);
-      d.goals.push_back(goal);
+      sim.send_goal(goal, now);
       goal_sent = true;
     }
-    bool state_in = false;
-    double path_stamp = -1.0;  // a path went to the autopilot at this instant
-    if (cv.next() <= now) {
-      ++cv.k;
-      msg::VehicleState s = vehicle.step(vs, now);
-      stamp(s, seq_state, now, now, now);
-      sonar.on_state(s);
-      modeller.on_state(s);
-      planner.on_state(s);
-      autopilot.on_state(s);
-      d.states.push_back(s);
-      if (goal_sent) {
-        r.hold_m = s.goal_hold_m();
-        ended = o.hold_s > 0 ? judged_hold(s, goal.header().stamp_s(), mission.params, o.hold_s)
-                             : judged(s, goal.header().stamp_s(), mission.params);
-        if (ended) break;
-      }
-      state_in = true;
+    const auto state = sim.vehicle_step(now);
+    if (state && goal_sent) {
+      r.hold_m = state->goal_hold_m();
+      const double goal_s = r.data.goals.back().header().stamp_s();
+      ended = o.hold_s > 0 ? judged_hold(*state, goal_s, mission.params, o.hold_s)
+                           : judged(*state, goal_s, mission.params);
+      if (ended) break;
     }
-    if (cs.next() <= now) {
-      ++cs.k;
-      msg::SonarImage img;
-      if (sonar.step(ss, now, img)) {
-        stamp(img, seq_image, now, now, sonar.state_stamp_s());
-        if (o.record_pings) d.ping_stamps_s.push_back(img.ping_stamp_s());
-        msg::ObstacleMap map;
-        if (modeller.on_image(ms, img, map)) {
-          stamp(map, seq_map, now, img.ping_stamp_s(), img.ping_stamp_s());
-          if (o.record_pings) d.map_stamps.push_back({now, img.ping_stamp_s()});
-          shapes.check(map, r);
-          planner.on_map(map);
-          d.last_map = std::move(map);
-          plan(runtime::Wake::kInput, true);
-          path_stamp = now;
-        }
-      }
-    }
-    if (tp.due(now)) {
-      plan(runtime::Wake::kRate, false);
-      path_stamp = now;
-    }
-    const bool took = state_in || path_stamp >= 0.0;
-    if (took || ta.due(now))
-      command(ta.due(now) ? runtime::Wake::kRate : runtime::Wake::kInput, took, path_stamp);
+    sim.rest_of_instant(now, state.has_value());
     // The timeout bounds the way to the goal; a hold flies on after it.
     const bool holding = o.hold_s > 0 && r.hold_m >= 0;
     if (goal_sent && !holding && now - o.goal_at_s > timeout) break;
   }
-  const double goal_s = o.goal_at_s;
-  if (ended) {
-    r.outcome = ended->outcome;
-    r.reason = ended->reason;
-    now = ended->at_s;  // the step it happened at, not the state that carried it
-  } else {
-    const Judged j = timed_out(timeout, now);
-    r.outcome = j.outcome;
-    r.reason = j.reason;
-  }
-  r.sim_s = now - goal_s;
+  const Judged j = ended ? *ended : timed_out(timeout, now);
+  r.outcome = j.outcome;
+  r.reason = j.reason;
+  if (ended) now = ended->at_s;  // the step it happened at, not the state that carried it
+  r.sim_s = now - o.goal_at_s;
+  auto& d = r.data;
   d.meta["runner"] = "sim";
   d.meta["seed"] = std::to_string(o.seed);
   d.meta["outcome"] = std::string(to_string(r.outcome));
   d.meta["reason"] = r.reason;
   if (r.hold_m >= 0) d.meta["hold_m"] = config::format_number(r.hold_m);
   if (o.hold_s > 0) d.meta["hold_s"] = config::format_number(o.hold_s);
-  d.meta["goal_sim_s"] = config::format_number(goal_s);
+  d.meta["goal_sim_s"] = config::format_number(o.goal_at_s);
   d.meta["end_sim_s"] = config::format_number(now);
   d.meta["mission_file"] = mission.file;
   d.meta["scenario_file"] = mission.scenario_file;
-  const std::pair<const char*, const runtime::Status*> statuses[] = {
-      {"vehicle", &vs}, {"sonar", &ss}, {"modeller", &ms}, {"planner", &ps}, {"autopilot", &as}};
-  for (const auto& [name, st] : statuses) {
-    d.health.push_back(health_of(name, *st, now));
-    d.health_rx.push_back(now);
-  }
-  d.sonar_range_m = sp.sonar.range_max_m;
-  d.sonar_fov_rad = sp.sonar.fov_horizontal_deg * std::numbers::pi / 180.0;
+  sim.report(now);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }
