@@ -90,12 +90,8 @@ void Autopilot::enter(Mode m, double now) {
   mode_since_s_ = now;
 }
 
-AutopilotOutput Autopilot::update(double now) {
-  const double dt = last_update_s_ < 0.0 ? 0.0 : now - last_update_s_;
-  last_update_s_ = now;
-  AutopilotOutput out;
-
-  // Mode transitions. Navigation that stopped coming makes steering blind: stop.
+void Autopilot::transition(double now) {
+  // Navigation that stopped coming makes steering blind: stop.
   const bool fresh = path_fresh(now);
   const bool nav_fresh = have_nav_ && now - nav_s_ <= p_.max_nav_age_s;
   if (!nav_fresh && mode_ != Mode::kIdle) enter(Mode::kSafeStop, now);
@@ -136,6 +132,13 @@ AutopilotOutput Autopilot::update(double now) {
       }
       break;
   }
+}
+
+AutopilotOutput Autopilot::update(double now) {
+  const double dt = last_update_s_ < 0.0 ? 0.0 : now - last_update_s_;
+  last_update_s_ = now;
+  AutopilotOutput out;
+  transition(now);
   out.mode = mode_;
 
   // The current eq. 7 compensates for.

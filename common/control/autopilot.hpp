@@ -163,6 +163,8 @@ class Autopilot {
  private:
   bool path_fresh(double now) const;
   void enter(Mode m, double now);
+  // The mode transitions of one update (the fail-safe state machine, docs/commands.md).
+  void transition(double now);
   // Close enough to the goal in sight to start the station-keeping law (update() checks
   // TRACKING and the goal in sight).
   bool approaching(double cn, double ce) const;

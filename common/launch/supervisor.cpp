@@ -137,18 +137,71 @@ void Supervisor::start() {
   thread_ = std::thread([this] { run(); });
 }
 
-void Supervisor::spawn(Child& c) {
-  // Everything the child needs is built before fork(): after it, only async-signal-safe calls.
-  std::vector<std::string> env_strings;
+namespace {
+
+// The launcher's environment with the child's own entries in place of those of the same name.
+std::vector<std::string> child_environment(const std::vector<std::string>& own) {
+  std::vector<std::string> out;
   for (char** e = environ; *e; ++e) {
     const std::string entry = *e;
     const std::string key = entry.substr(0, entry.find('='));
-    const bool overridden = std::any_of(c.spec.env.begin(), c.spec.env.end(), [&](const auto& x) {
-      return x.substr(0, x.find('=')) == key;
-    });
-    if (!overridden) env_strings.push_back(entry);
+    const bool overridden = std::any_of(
+        own.begin(), own.end(), [&](const auto& x) { return x.substr(0, x.find('=')) == key; });
+    if (!overridden) out.push_back(entry);
   }
-  for (const auto& x : c.spec.env) env_strings.push_back(x);
+  for (const auto& x : own) out.push_back(x);
+  return out;
+}
+
+// The child's side of fork(): its own process group, dying with the launcher, default
+// signals, stdin from /dev/null and stdout and stderr into `out_fd`, nothing else open, its
+// niceness and priority, then exec. Only async-signal-safe calls.
+[[noreturn]] void exec_child(const char* program, char* const* argv, char* const* envp, int out_fd,
+                             pid_t parent, int nice, int rt_priority) {
+  ::setpgid(0, 0);
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) ::_exit(127);
+  sigset_t none;
+  sigemptyset(&none);
+  ::sigprocmask(SIG_SETMASK, &none, nullptr);
+  ::signal(SIGPIPE, SIG_DFL);
+  ::signal(SIGINT, SIG_DFL);
+  ::signal(SIGTERM, SIG_DFL);
+  const int devnull = ::open("/dev/null", O_RDONLY);
+  if (devnull >= 0) ::dup2(devnull, 0);
+  ::dup2(out_fd, 1);
+  ::dup2(out_fd, 2);
+  // Nothing else of ours crosses exec: not the launcher's DDS sockets (taut run's
+  // recorder), which the child would otherwise hold open for its whole life.
+  ::close_range(3, ~0U, 0);
+  if (nice != 0 && ::setpriority(PRIO_PROCESS, 0, nice) != 0) {
+    const char* msg =
+        "-- could not set the configured niceness (needs root or CAP_SYS_NICE); running at the "
+        "launcher's\n";
+    (void)!::write(2, msg, std::strlen(msg));
+  }
+  if (rt_priority > 0) {
+    // Its threads inherit the policy (and so would processes it forks: none do).
+    sched_param sp{};
+    sp.sched_priority = rt_priority;
+    if (::sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+      const char* msg =
+          "-- could not set the configured SCHED_FIFO priority (needs root or CAP_SYS_NICE); "
+          "running without it\n";
+      (void)!::write(2, msg, std::strlen(msg));
+    }
+  }
+  ::execve(program, argv, envp);
+  const char* msg = "exec failed\n";
+  (void)!::write(2, msg, std::strlen(msg));
+  ::_exit(127);
+}
+
+}  // namespace
+
+void Supervisor::spawn(Child& c) {
+  // Everything the child needs is built before fork(): after it, only async-signal-safe calls.
+  std::vector<std::string> env_strings = child_environment(c.spec.env);
   std::vector<char*> envp;
   for (auto& s : env_strings) envp.push_back(s.data());
   envp.push_back(nullptr);
@@ -164,8 +217,6 @@ void Supervisor::spawn(Child& c) {
     return;
   }
   const pid_t parent = ::getpid();
-  const int nice = c.spec.nice;
-  const int rt_priority = c.spec.rt_priority;
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -174,45 +225,9 @@ void Supervisor::spawn(Child& c) {
     c.gave_up = true;
     return;
   }
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (::getppid() != parent) ::_exit(127);
-    sigset_t none;
-    sigemptyset(&none);
-    ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    ::signal(SIGPIPE, SIG_DFL);
-    ::signal(SIGINT, SIG_DFL);
-    ::signal(SIGTERM, SIG_DFL);
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, 0);
-    ::dup2(fds[1], 1);
-    ::dup2(fds[1], 2);
-    // Nothing else of ours crosses exec: not the launcher's DDS sockets (taut run's
-    // recorder), which the child would otherwise hold open for its whole life.
-    ::close_range(3, ~0U, 0);
-    if (nice != 0 && ::setpriority(PRIO_PROCESS, 0, nice) != 0) {
-      const char* msg =
-          "-- could not set the configured niceness (needs root or CAP_SYS_NICE); running at the "
-          "launcher's\n";
-      (void)!::write(2, msg, std::strlen(msg));
-    }
-    if (rt_priority > 0) {
-      // Its threads inherit the policy (and so would processes it forks: none do).
-      sched_param sp{};
-      sp.sched_priority = rt_priority;
-      if (::sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
-        const char* msg =
-            "-- could not set the configured SCHED_FIFO priority (needs root or CAP_SYS_NICE); "
-            "running without it\n";
-        (void)!::write(2, msg, std::strlen(msg));
-      }
-    }
-    ::execve(c.program.c_str(), argv.data(), envp.data());
-    const char* msg = "exec failed\n";
-    (void)!::write(2, msg, std::strlen(msg));
-    ::_exit(127);
-  }
+  if (pid == 0)
+    exec_child(c.program.c_str(), argv.data(), envp.data(), fds[1], parent, c.spec.nice,
+               c.spec.rt_priority);
   ::setpgid(pid, pid);  // also here, so a signal to the group right after fork() finds it
   ::close(fds[1]);
   ::fcntl(fds[0], F_SETFL, O_NONBLOCK);

@@ -221,6 +221,48 @@ void McapWriter::flush_chunk() {
   chunk_index_.clear();
 }
 
+std::string McapWriter::statistics_record() const {
+  std::string s;
+  le<std::uint64_t>(s, message_count_);
+  le<std::uint16_t>(s, static_cast<std::uint16_t>(schema_records_.size()));
+  le<std::uint32_t>(s, static_cast<std::uint32_t>(channel_records_.size()));
+  le<std::uint32_t>(s, 0);  // attachments
+  le<std::uint32_t>(s, static_cast<std::uint32_t>(metadata_indexes_.size()));
+  le<std::uint32_t>(s, static_cast<std::uint32_t>(chunks_.size()));
+  le<std::uint64_t>(s, first_ns_);
+  le<std::uint64_t>(s, last_ns_);
+  std::string counts;
+  for (const auto& [channel, n] : channel_message_counts_) {
+    le<std::uint16_t>(counts, channel);
+    le<std::uint64_t>(counts, n);
+  }
+  str(s, counts);
+  return record(kStatistics, s);
+}
+
+std::vector<std::string> McapWriter::chunk_index_records() const {
+  std::vector<std::string> indexes;
+  for (const auto& c : chunks_) {
+    std::string s;
+    le<std::uint64_t>(s, c.start_ns);
+    le<std::uint64_t>(s, c.end_ns);
+    le<std::uint64_t>(s, c.chunk_offset);
+    le<std::uint64_t>(s, c.chunk_length);
+    std::string offsets;
+    for (const auto& [channel, at] : c.message_index_offsets) {
+      le<std::uint16_t>(offsets, channel);
+      le<std::uint64_t>(offsets, at);
+    }
+    str(s, offsets);
+    le<std::uint64_t>(s, c.message_index_length);
+    str(s, "");
+    le<std::uint64_t>(s, c.records_size);  // compressed size: as stored
+    le<std::uint64_t>(s, c.records_size);
+    indexes.push_back(record(kChunkIndex, s));
+  }
+  return indexes;
+}
+
 void McapWriter::close() {
   if (closed_) return;
   closed_ = true;
@@ -250,44 +292,8 @@ void McapWriter::close() {
   };
   group(kSchema, schema_records_);
   group(kChannel, channel_records_);
-  {
-    std::string s;
-    le<std::uint64_t>(s, message_count_);
-    le<std::uint16_t>(s, static_cast<std::uint16_t>(schema_records_.size()));
-    le<std::uint32_t>(s, static_cast<std::uint32_t>(channel_records_.size()));
-    le<std::uint32_t>(s, 0);  // attachments
-    le<std::uint32_t>(s, static_cast<std::uint32_t>(metadata_indexes_.size()));
-    le<std::uint32_t>(s, static_cast<std::uint32_t>(chunks_.size()));
-    le<std::uint64_t>(s, first_ns_);
-    le<std::uint64_t>(s, last_ns_);
-    std::string counts;
-    for (const auto& [channel, n] : channel_message_counts_) {
-      le<std::uint16_t>(counts, channel);
-      le<std::uint64_t>(counts, n);
-    }
-    str(s, counts);
-    group(kStatistics, {record(kStatistics, s)});
-  }
-  std::vector<std::string> indexes;
-  for (const auto& c : chunks_) {
-    std::string s;
-    le<std::uint64_t>(s, c.start_ns);
-    le<std::uint64_t>(s, c.end_ns);
-    le<std::uint64_t>(s, c.chunk_offset);
-    le<std::uint64_t>(s, c.chunk_length);
-    std::string offsets;
-    for (const auto& [channel, at] : c.message_index_offsets) {
-      le<std::uint16_t>(offsets, channel);
-      le<std::uint64_t>(offsets, at);
-    }
-    str(s, offsets);
-    le<std::uint64_t>(s, c.message_index_length);
-    str(s, "");
-    le<std::uint64_t>(s, c.records_size);  // compressed size: as stored
-    le<std::uint64_t>(s, c.records_size);
-    indexes.push_back(record(kChunkIndex, s));
-  }
-  group(kChunkIndex, indexes);
+  group(kStatistics, {statistics_record()});
+  group(kChunkIndex, chunk_index_records());
   group(kMetadataIndex, metadata_indexes_);
 
   const std::uint64_t offsets_start = offset_;

@@ -66,6 +66,9 @@ class McapWriter {
   };
   void emit(std::string_view bytes);  // to the file, into the data section CRC
   void flush_chunk();
+  // The summary section's Statistics record, and a Chunk Index record per chunk written.
+  std::string statistics_record() const;
+  std::vector<std::string> chunk_index_records() const;
 
   std::string path_;
   Options options_;

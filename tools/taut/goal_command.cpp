@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "commands.hpp"
 #include "common/clock/clock.hpp"
@@ -16,6 +17,58 @@
 #include "tool_support.hpp"
 
 namespace taut::cli {
+
+namespace {
+
+// The MissionGoal the options describe, or nullopt after saying on stderr what is wrong.
+std::optional<msg::MissionGoal> goal_of(const util::Args& a) {
+  double gx = 0, gy = 0, cv = 0, cdir = 0;
+  if (!a.has("to") || !parse_pair(a.get("to"), gx, gy)) {
+    std::fprintf(stderr, "taut goal: --to X,Y is required, in metres (got '%s')\n",
+                 a.get("to").c_str());
+    return std::nullopt;
+  }
+  if (!(std::abs(gx) <= scenario::kBound_m && std::abs(gy) <= scenario::kBound_m)) {
+    std::fprintf(stderr, "taut goal: --to %s is beyond the scenario bound of %g m\n",
+                 a.get("to").c_str(), scenario::kBound_m);
+    return std::nullopt;
+  }
+  if (!parse_pair(a.get("current"), cv, cdir) || cv < 0 || cv > 5 || std::abs(cdir) > 3600) {
+    std::fprintf(stderr,
+                 "taut goal: --current: expected SPEED,DIR_DEG with SPEED from 0 to 5 m/s and "
+                 "|DIR_DEG| up to 3600, got '%s'\n",
+                 a.get("current").c_str());
+    return std::nullopt;
+  }
+  double lat = 0, lon = 0;
+  const bool datum = !a.get("datum").empty();
+  if (datum &&
+      (!parse_pair(a.get("datum"), lat, lon) || std::abs(lat) > 90 || std::abs(lon) > 180)) {
+    std::fprintf(stderr,
+                 "taut goal: --datum: expected LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), "
+                 "got '%s'\n",
+                 a.get("datum").c_str());
+    return std::nullopt;
+  }
+  msg::MissionGoal g;
+  g.mission_id(a.get("mission"));
+  g.goal_m().x(gx);
+  g.goal_m().y(gy);
+  // Checked in range by the parser.
+  g.goal_tolerance_m(a.get_double("tolerance"));
+  g.desired_speed_mps(a.get_double("speed"));
+  g.clearance_m(a.get_double("clearance"));
+  g.current_speed_mps(cv);
+  g.current_direction_rad(cdir * std::numbers::pi / 180.0);
+  g.use_current_estimate(a.has("estimate-current"));
+  g.hold_station(a.has("hold-station"));
+  g.has_datum(datum);
+  g.datum_latitude_deg(lat);
+  g.datum_longitude_deg(lon);
+  return g;
+}
+
+}  // namespace
 
 int goal(const std::vector<std::string>& args) {
   util::Args a;
@@ -42,61 +95,21 @@ int goal(const std::vector<std::string>& args) {
       rc >= 0) {
     return rc;
   }
-  double gx = 0, gy = 0, cv = 0, cdir = 0;
-  if (!a.has("to") || !parse_pair(a.get("to"), gx, gy)) {
-    std::fprintf(stderr, "taut goal: --to X,Y is required, in metres (got '%s')\n",
-                 a.get("to").c_str());
-    return 2;
-  }
-  if (!(std::abs(gx) <= scenario::kBound_m && std::abs(gy) <= scenario::kBound_m)) {
-    std::fprintf(stderr, "taut goal: --to %s is beyond the scenario bound of %g m\n",
-                 a.get("to").c_str(), scenario::kBound_m);
-    return 2;
-  }
-  if (!parse_pair(a.get("current"), cv, cdir) || cv < 0 || cv > 5 || std::abs(cdir) > 3600) {
-    std::fprintf(stderr,
-                 "taut goal: --current: expected SPEED,DIR_DEG with SPEED from 0 to 5 m/s and "
-                 "|DIR_DEG| up to 3600, got '%s'\n",
-                 a.get("current").c_str());
-    return 2;
-  }
-  double lat = 0, lon = 0;
-  const bool datum = !a.get("datum").empty();
-  if (datum &&
-      (!parse_pair(a.get("datum"), lat, lon) || std::abs(lat) > 90 || std::abs(lon) > 180)) {
-    std::fprintf(stderr,
-                 "taut goal: --datum: expected LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), "
-                 "got '%s'\n",
-                 a.get("datum").c_str());
-    return 2;
-  }
-  // Checked in range by the parser.
-  const double speed = a.get_double("speed"), tolerance = a.get_double("tolerance"),
-               clearance = a.get_double("clearance"), seconds = a.get_double("for");
+  auto g = goal_of(a);
+  if (!g) return 2;
+  const double seconds = a.get_double("for");
   try {
     const auto opts = runtime::runtime_options(a);
     const runtime::Clock clock(opts.warp, opts.epoch_unix_s);
     auto participant = tool_participant(a, "taut-goal", nullptr, "mission");
     dds::Writer<msg::MissionGoal> writer(*participant, dds::topics::kMissionGoal);
-    msg::MissionGoal g;
-    g.mission_id(a.get("mission"));
-    g.goal_m().x(gx);
-    g.goal_m().y(gy);
-    g.goal_tolerance_m(tolerance);
-    g.desired_speed_mps(speed);
-    g.clearance_m(clearance);
-    g.current_speed_mps(cv);
-    g.current_direction_rad(cdir * std::numbers::pi / 180.0);
-    g.use_current_estimate(a.has("estimate-current"));
-    g.hold_station(a.has("hold-station"));
-    g.has_datum(datum);
-    g.datum_latitude_deg(lat);
-    g.datum_longitude_deg(lon);
-    writer.write(g, clock.now(), clock.now(), clock.now());
+    writer.write(*g, clock.now(), clock.now(), clock.now());
     std::printf(
         "MissionGoal '%s' published: goal (%g, %g), %g m/s, d_c %g m, current %g m/s toward %g "
         "deg\n",
-        g.mission_id().c_str(), gx, gy, speed, clearance, cv, cdir);
+        g->mission_id().c_str(), g->goal_m().x(), g->goal_m().y(), g->desired_speed_mps(),
+        g->clearance_m(), g->current_speed_mps(),
+        g->current_direction_rad() * 180.0 / std::numbers::pi);
     std::fflush(stdout);
     const auto until = std::chrono::system_clock::now() +
                        std::chrono::duration_cast<std::chrono::system_clock::duration>(

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <thread>
@@ -92,6 +93,65 @@ std::string csv_row(T sample, bool header) {
 
 }  // namespace
 
+namespace {
+
+// `taut export RUN --mcap FILE`: the whole recording as MCAP.
+int export_whole_mcap(const util::Args& a) {
+  if (a.has("topic") || a.has("csv") || a.has("json") || a.has("out")) {
+    std::fprintf(stderr,
+                 "taut export: --mcap writes every topic to its own FILE: drop --topic, "
+                 "--csv, --json and --out\n");
+    return 2;
+  }
+  try {
+    const auto db = recording::open_recording(db_path(a.positionals().at(0)));
+    const auto scene = bridge::mcap_scene(std::nullopt);
+    const auto r = recording::export_mcap(*db, a.get("mcap"), a.has("no-scene") ? nullptr : &scene);
+    std::printf("%s: %llu messages on %zu topics\n", a.get("mcap").c_str(),
+                static_cast<unsigned long long>(r.messages), r.per_topic.size());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taut export: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+// `taut export RUN --topic T`: one topic's samples as CSV or JSON lines, to `emit`.
+int export_topic(const util::Args& a, const dds::TopicSpec& spec,
+                 const std::function<void(const std::string&)>& emit) {
+  const auto db = recording::open_recording(db_path(a.positionals().at(0)));
+  const bool json = a.has("json");
+  std::uint64_t rows = 0, undecodable = 0;
+  dds::dispatch_type(spec.type_name, [&]<class T>(std::type_identity<T>) {
+    if (!json) emit("reception_s,writer," + csv_row(T{}, true));
+    db->for_each(std::string(spec.name), [&](const recording::Record& r) {
+      T s;
+      if (!dds::from_cdr(r.cdr, s)) {
+        ++undecodable;
+        return true;
+      }
+      char b[40];
+      std::snprintf(b, sizeof b, "%.6f", r.reception_s);
+      if (json) {
+        emit("{\"reception_s\":" + std::string(b) + ",\"writer\":\"" + r.writer +
+             "\",\"sample\":" + dds::to_json(s) + "}");
+      } else {
+        emit(std::string(b) + "," + r.writer + "," + csv_row(s, false));
+      }
+      ++rows;
+      return true;
+    });
+  });
+  std::fprintf(stderr, "taut export: %llu samples of %s\n", static_cast<unsigned long long>(rows),
+               std::string(spec.name).c_str());
+  if (undecodable == 0) return 0;
+  std::fprintf(stderr, "taut export: %llu recorded payloads did not decode as %s\n",
+               static_cast<unsigned long long>(undecodable), std::string(spec.type_name).c_str());
+  return 1;
+}
+
+}  // namespace
+
 int export_run(const std::vector<std::string>& args) {
   util::Args a;
   a.positional("RUN", "run folder, or a recording (recording.sqlite, or an MCAP file)")
@@ -117,26 +177,7 @@ int export_run(const std::vector<std::string>& args) {
     std::fprintf(stderr, "taut export: --no-scene is an option of --mcap FILE\n");
     return 2;
   }
-  if (a.has("mcap")) {
-    if (a.has("topic") || a.has("csv") || a.has("json") || a.has("out")) {
-      std::fprintf(stderr,
-                   "taut export: --mcap writes every topic to its own FILE: drop --topic, "
-                   "--csv, --json and --out\n");
-      return 2;
-    }
-    try {
-      const auto db = recording::open_recording(db_path(a.positionals().at(0)));
-      const auto scene = bridge::mcap_scene(std::nullopt);
-      const auto r =
-          recording::export_mcap(*db, a.get("mcap"), a.has("no-scene") ? nullptr : &scene);
-      std::printf("%s: %llu messages on %zu topics\n", a.get("mcap").c_str(),
-                  static_cast<unsigned long long>(r.messages), r.per_topic.size());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "taut export: %s\n", e.what());
-      return 2;
-    }
-    return 0;
-  }
+  if (a.has("mcap")) return export_whole_mcap(a);
   const std::string topic = a.get("topic");
   const auto* spec = dds::find_topic(topic);
   if (!spec) {
@@ -148,55 +189,23 @@ int export_run(const std::vector<std::string>& args) {
     return 2;
   }
   try {
-    const auto db = recording::open_recording(db_path(a.positionals().at(0)));
     std::ofstream file;
     if (a.has("out")) {
       file.open(a.get("out"));
       if (!file) throw std::runtime_error("cannot write " + a.get("out"));
     }
-    auto emit = [&](const std::string& line) {
+    return export_topic(a, *spec, [&](const std::string& line) {
       if (file.is_open()) {
         file << line << '\n';
       } else {
         std::fputs(line.c_str(), stdout);
         std::fputc('\n', stdout);
       }
-    };
-    const bool json = a.has("json");
-    std::uint64_t rows = 0, undecodable = 0;
-    dds::dispatch_type(spec->type_name, [&]<class T>(std::type_identity<T>) {
-      if (!json) emit("reception_s,writer," + csv_row(T{}, true));
-      db->for_each(topic, [&](const recording::Record& r) {
-        T s;
-        if (!dds::from_cdr(r.cdr, s)) {
-          ++undecodable;
-          return true;
-        }
-        char b[40];
-        std::snprintf(b, sizeof b, "%.6f", r.reception_s);
-        if (json) {
-          emit("{\"reception_s\":" + std::string(b) + ",\"writer\":\"" + r.writer +
-               "\",\"sample\":" + dds::to_json(s) + "}");
-        } else {
-          emit(std::string(b) + "," + r.writer + "," + csv_row(s, false));
-        }
-        ++rows;
-        return true;
-      });
     });
-    std::fprintf(stderr, "taut export: %llu samples of %s\n", static_cast<unsigned long long>(rows),
-                 topic.c_str());
-    if (undecodable) {
-      std::fprintf(stderr, "taut export: %llu recorded payloads did not decode as %s\n",
-                   static_cast<unsigned long long>(undecodable),
-                   std::string(spec->type_name).c_str());
-      return 1;
-    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "taut export: %s\n", e.what());
     return 2;
   }
-  return 0;
 }
 
 int replay_run(const std::vector<std::string>& args) {

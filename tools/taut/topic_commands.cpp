@@ -253,6 +253,72 @@ int topic_echo(const std::vector<std::string>& args) {
   return 0;
 }
 
+namespace {
+
+struct HzOptions {
+  long reports = 0;  // 0: until stopped
+  bool sim_time = false;
+  double timeout_s = 10;
+  std::size_t window = 100;
+};
+
+// Reads `topic` as T and prints its rate once a second over the window of periods; returns
+// how many samples came (0: none within the timeout).
+template <class T>
+std::uint64_t measure_hz(dds::Participant& participant, const std::string& topic,
+                         const std::string& type, const HzOptions& o) {
+  util::Window periods(std::max<std::size_t>(2, o.window));
+  double last_t = -1.0;
+  std::uint64_t received = 0;
+  DataSignal data;
+  typename dds::Reader<T>::Options opts;
+  opts.on_event = data.callback();
+  dds::Reader<T> reader(participant, monitor_spec(topic, type), opts);
+  std::vector<T> samples;
+  std::vector<dds::SampleMeta> meta;
+  auto drain = [&] {
+    data.clear();
+    samples.clear();
+    meta.clear();
+    reader.take(samples, 0.0, &meta);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      // Arrival times come from DDS's reception timestamps, not from when we woke up.
+      const double t = o.sim_time ? samples[i].header().stamp_s() : meta[i].reception_wall_s;
+      if (last_t >= 0.0) periods.add(t - last_t);
+      last_t = t;
+      ++received;
+    }
+  };
+  const auto start = steady_clock::now();
+  while (received == 0 && !runtime::StopSignal::requested() &&
+         std::chrono::duration<double>(steady_clock::now() - start).count() < o.timeout_s) {
+    drain();
+    if (received) break;
+    data.wait_for(std::chrono::milliseconds(200));
+  }
+  if (received == 0) return 0;
+  long reported = 0;
+  auto next_report = std::chrono::system_clock::now() + std::chrono::seconds(1);
+  while (!runtime::StopSignal::requested() && (o.reports == 0 || reported < o.reports)) {
+    data.wait_until(next_report);
+    drain();
+    if (std::chrono::system_clock::now() < next_report) continue;
+    next_report += std::chrono::seconds(1);
+    const auto st = periods.summary();
+    if (st.count == 0) {
+      std::printf("no new messages\n");
+    } else {
+      std::printf("average rate: %.3f\n\tmin: %.4fs max: %.4fs std dev: %.5fs window: %zu\n",
+                  st.mean > 0 ? 1.0 / st.mean : 0.0, st.min, st.max, st.stddev, st.count + 1);
+    }
+    std::fflush(stdout);
+    ++reported;
+  }
+  return received;
+}
+
+}  // namespace
+
 int topic_hz(const std::vector<std::string>& args) {
   util::Args a;
   a.positional("TOPIC", "topic name, e.g. taut/sonar_image")
@@ -272,63 +338,19 @@ int topic_hz(const std::vector<std::string>& args) {
   Discovery discovery;
   try {
     auto participant = tool_participant(a, "taut-topic-hz", &discovery);
-    const double timeout = a.get_double("timeout");
-    const std::string type = resolve_type(topic, discovery, timeout);
+    HzOptions o;
+    o.timeout_s = a.get_double("timeout");
+    o.reports = a.get_int("count");
+    o.sim_time = a.has("sim-time");
+    o.window = static_cast<std::size_t>(a.get_int("window"));
+    const std::string type = resolve_type(topic, discovery, o.timeout_s);
     if (type.empty()) {
       std::fprintf(stderr, "taut topic hz: no writer of '%s' found\n", topic.c_str());
       return 1;
     }
-    const long reports = a.get_int("count");
-    const bool sim_time = a.has("sim-time");
-    util::Window periods(static_cast<std::size_t>(std::max(2L, a.get_int("window"))));
-    double last_t = -1.0;
     std::uint64_t received = 0;
     const bool known = dds::dispatch_type(type, [&]<class T>(std::type_identity<T>) {
-      dds::TopicSpec spec = monitor_spec(topic, type);
-      DataSignal data;
-      typename dds::Reader<T>::Options opts;
-      opts.on_event = data.callback();
-      dds::Reader<T> reader(*participant, spec, opts);
-      std::vector<T> samples;
-      std::vector<dds::SampleMeta> meta;
-      auto drain = [&] {
-        data.clear();
-        samples.clear();
-        meta.clear();
-        reader.take(samples, 0.0, &meta);
-        for (std::size_t i = 0; i < samples.size(); ++i) {
-          // Arrival times come from DDS's reception timestamps, not from when we woke up.
-          const double t = sim_time ? samples[i].header().stamp_s() : meta[i].reception_wall_s;
-          if (last_t >= 0.0) periods.add(t - last_t);
-          last_t = t;
-          ++received;
-        }
-      };
-      const auto start = steady_clock::now();
-      while (received == 0 && !runtime::StopSignal::requested() &&
-             std::chrono::duration<double>(steady_clock::now() - start).count() < timeout) {
-        drain();
-        if (received) break;
-        data.wait_for(std::chrono::milliseconds(200));
-      }
-      if (received == 0) return;
-      long reported = 0;
-      auto next_report = std::chrono::system_clock::now() + std::chrono::seconds(1);
-      while (!runtime::StopSignal::requested() && (reports == 0 || reported < reports)) {
-        data.wait_until(next_report);
-        drain();
-        if (std::chrono::system_clock::now() < next_report) continue;
-        next_report += std::chrono::seconds(1);
-        const auto st = periods.summary();
-        if (st.count == 0) {
-          std::printf("no new messages\n");
-        } else {
-          std::printf("average rate: %.3f\n\tmin: %.4fs max: %.4fs std dev: %.5fs window: %zu\n",
-                      st.mean > 0 ? 1.0 / st.mean : 0.0, st.min, st.max, st.stddev, st.count + 1);
-        }
-        std::fflush(stdout);
-        ++reported;
-      }
+      received = measure_hz<T>(*participant, topic, type, o);
     });
     if (!known) {
       std::fprintf(stderr, "taut topic hz: %s carries %s, which is not a Taut type\n",
