@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <map>
+#include <optional>
+#include <string>
 #include <string_view>
 
 #include "common/cdr/cdr_header.hpp"
@@ -65,6 +68,37 @@ class Fields {
   std::size_t at_ = 0;
   bool bad_ = false;
 };
+
+// A Channel record after its id: topic, the schema's type name, the Taut writer.
+McapReader::ChannelInfo channel_of(Fields& f, const std::map<std::uint16_t, std::string>& schemas) {
+  const auto schema = f.le<std::uint16_t>();
+  McapReader::ChannelInfo c;
+  c.topic = std::string(f.str());
+  f.str();  // message encoding
+  const auto meta = f.map();
+  if (const auto w = meta.find("writer"); w != meta.end()) c.writer = w->second;
+  const auto s = schemas.find(schema);
+  c.type = s == schemas.end() ? std::string() : s->second;
+  return c;
+}
+
+// A Chunk record's records, read in place; nullopt if cut off. Throws McapError, naming
+// `path`, for a compressed chunk.
+std::optional<std::string_view> chunk_records(Fields& f, const std::string& path) {
+  f.le<std::uint64_t>();
+  f.le<std::uint64_t>();
+  f.le<std::uint64_t>();  // uncompressed size
+  f.le<std::uint32_t>();  // CRC
+  const std::string compression(f.str());
+  const auto size = f.le<std::uint64_t>();
+  const auto inner = f.bytes(size);
+  if (!f.ok()) return std::nullopt;
+  if (!compression.empty()) {
+    throw McapError(path + ": a chunk compressed with " + compression +
+                    ": only uncompressed chunks are read (re-export it uncompressed)");
+  }
+  return inner;
+}
 
 }  // namespace
 
@@ -133,14 +167,7 @@ void McapReader::scan(F&& on_message) const {
         }
         case 0x04: {  // Channel
           const auto id = f.le<std::uint16_t>();
-          const auto schema = f.le<std::uint16_t>();
-          ChannelInfo c;
-          c.topic = std::string(f.str());
-          f.str();  // message encoding
-          const auto meta = f.map();
-          if (const auto w = meta.find("writer"); w != meta.end()) c.writer = w->second;
-          const auto s = schemas_.find(schema);
-          c.type = s == schemas_.end() ? std::string() : s->second;
+          auto c = channel_of(f, schemas_);
           if (f.ok()) channels_[id] = std::move(c);
           break;
         }
@@ -154,22 +181,12 @@ void McapReader::scan(F&& on_message) const {
           break;
         }
         case 0x06: {  // Chunk
-          f.le<std::uint64_t>();
-          f.le<std::uint64_t>();
-          f.le<std::uint64_t>();  // uncompressed size
-          f.le<std::uint32_t>();  // CRC
-          const std::string compression(f.str());
-          const auto size = f.le<std::uint64_t>();
-          const auto inner = f.bytes(size);
-          if (!f.ok()) {
+          const auto inner = chunk_records(f, path_);
+          if (!inner) {
             truncated_ = true;
             return false;
           }
-          if (!compression.empty()) {
-            throw McapError(path_ + ": a chunk compressed with " + compression +
-                            ": only uncompressed chunks are read (re-export it uncompressed)");
-          }
-          if (!self(self, inner, false)) return false;
+          if (!self(self, *inner, false)) return false;
           break;
         }
         case 0x0C: {  // Metadata

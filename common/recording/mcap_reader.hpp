@@ -35,10 +35,12 @@ class McapReader final : public RecordingSource {
 
   bool truncated() const { return truncated_; }
 
- private:
+  // What a Channel record says: its topic, its schema's type name, the Taut writer.
   struct ChannelInfo {
     std::string topic, type, writer;
   };
+
+ private:
   // Calls on_message(channel, sequence, log_time, data, size) for every message in file order,
   // and collects schemas, channels and metadata; stops when it returns false.
   template <class F>

@@ -113,6 +113,67 @@ void empty_array(JsonWriter& w, std::string_view key) {
   w.end_array();
 }
 
+void arrow(JsonWriter& w, const Arrow& a) {
+  w.begin_object();
+  pose(w, a.at, a.yaw);
+  w.field("shaft_length", a.length * 0.75);
+  w.field("shaft_diameter", a.length * 0.06);
+  w.field("head_length", a.length * 0.25);
+  w.field("head_diameter", a.length * 0.16);
+  color(w, a.color);
+  w.end_object();
+}
+
+void sphere(JsonWriter& w, const Sphere& s) {
+  w.begin_object();
+  pose(w, s.at, 0.0);
+  vec3(w, "size", s.diameter, s.diameter, 0.2);
+  color(w, s.color);
+  w.end_object();
+}
+
+void line(JsonWriter& w, const Line& l) {
+  w.begin_object();
+  w.field("type", static_cast<std::int64_t>(l.type));
+  pose(w, {0, 0}, 0.0);
+  w.field("thickness", l.thickness);
+  w.field("scale_invariant", true);
+  w.key("points");
+  w.begin_array();
+  for (const Point& p : l.points) {
+    w.begin_object();
+    w.field("x", p.x);
+    w.field("y", p.y);
+    w.field("z", 0.0);
+    w.end_object();
+  }
+  w.end_array();
+  color(w, l.color);
+  empty_array(w, "colors");
+  empty_array(w, "indices");
+  w.end_object();
+}
+
+void text(JsonWriter& w, const Text& t) {
+  w.begin_object();
+  pose(w, t.at, 0.0);
+  w.field("billboard", true);
+  w.field("font_size", 14.0);
+  w.field("scale_invariant", true);
+  color(w, t.color);
+  w.field("text", t.text);
+  w.end_object();
+}
+
+// `key`: an array of `items`, each written by `one`.
+template <class T, class F>
+void array_of(JsonWriter& w, const char* key, const std::vector<T>& items, F one) {
+  w.key(key);
+  w.begin_array();
+  for (const T& item : items) one(w, item);
+  w.end_array();
+}
+
 std::string scene(const std::vector<Entity>& entities, std::uint64_t ns) {
   JsonWriter w;
   w.begin_object();
@@ -127,69 +188,13 @@ std::string scene(const std::vector<Entity>& entities, std::uint64_t ns) {
     time(w, "lifetime", 0);
     w.field("frame_locked", false);
     empty_array(w, "metadata");
-    w.key("arrows");
-    w.begin_array();
-    for (const Arrow& a : e.arrows) {
-      w.begin_object();
-      pose(w, a.at, a.yaw);
-      w.field("shaft_length", a.length * 0.75);
-      w.field("shaft_diameter", a.length * 0.06);
-      w.field("head_length", a.length * 0.25);
-      w.field("head_diameter", a.length * 0.16);
-      color(w, a.color);
-      w.end_object();
-    }
-    w.end_array();
+    array_of(w, "arrows", e.arrows, arrow);
     empty_array(w, "cubes");
-    w.key("spheres");
-    w.begin_array();
-    for (const Sphere& s : e.spheres) {
-      w.begin_object();
-      pose(w, s.at, 0.0);
-      vec3(w, "size", s.diameter, s.diameter, 0.2);
-      color(w, s.color);
-      w.end_object();
-    }
-    w.end_array();
+    array_of(w, "spheres", e.spheres, sphere);
     empty_array(w, "cylinders");
-    w.key("lines");
-    w.begin_array();
-    for (const Line& l : e.lines) {
-      w.begin_object();
-      w.field("type", static_cast<std::int64_t>(l.type));
-      pose(w, {0, 0}, 0.0);
-      w.field("thickness", l.thickness);
-      w.field("scale_invariant", true);
-      w.key("points");
-      w.begin_array();
-      for (const Point& p : l.points) {
-        w.begin_object();
-        w.field("x", p.x);
-        w.field("y", p.y);
-        w.field("z", 0.0);
-        w.end_object();
-      }
-      w.end_array();
-      color(w, l.color);
-      empty_array(w, "colors");
-      empty_array(w, "indices");
-      w.end_object();
-    }
-    w.end_array();
+    array_of(w, "lines", e.lines, line);
     empty_array(w, "triangles");
-    w.key("texts");
-    w.begin_array();
-    for (const Text& t : e.texts) {
-      w.begin_object();
-      pose(w, t.at, 0.0);
-      w.field("billboard", true);
-      w.field("font_size", 14.0);
-      w.field("scale_invariant", true);
-      color(w, t.color);
-      w.field("text", t.text);
-      w.end_object();
-    }
-    w.end_array();
+    array_of(w, "texts", e.texts, text);
     empty_array(w, "models");
     w.end_object();
   }
