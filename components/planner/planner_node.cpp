@@ -75,7 +75,8 @@ void PlannerNode::on_goal(const msg::MissionGoal& g) {
 void PlannerNode::on_map(runtime::Status& st, msg::ObstacleMap m) {
   // Reported, not refused: the modeller publishes only valid shapes (issue 33), but a map from
   // another publisher with a bow tie is counted and named in Health, and flown on.
-  if (std::string why = invalid_shapes(m); !why.empty()) {
+  if (std::string why = c_obstacle_shapes_.first_invalid(m.c_obstacles(), "c_obstacles");
+      !why.empty()) {
     st.set_counter(runtime::Counter::kInvalidMapShapes, ++invalid_map_shapes_);
     st.set_note("invalid_map_shape", "map " + std::to_string(m.map_version()) + ": " + why);
   }
@@ -194,7 +195,9 @@ void PlannerNode::plan_to_goal(runtime::Status& ctx, bool map_late, const std::s
     runtime::warn("taut-planner: " + plan.refused);
   }
   if (!map_note.empty() && out.reason().empty()) out.reason(map_note);
+  // A silent sonar is a fault: degraded, and the note says for how long.
   ctx.set_note("map_late", map_late ? map_note : "");
+  ctx.set_degraded(map_late);
   ctx.set_mode(mode_of(plan.status));
   ctx.set_note("remark1", remark1_note_);
   ctx.set_note("turns", turn_note);
@@ -210,6 +213,10 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
   // on from the vehicle's motion through the last one. Say so: a silent sonar is a fault.
   const bool map_late = map_ && !fresh_map_;
   fresh_map_ = false;
+  if (!goal_ || !state_ || goal_reached_) {
+    ctx.set_note("map_late", "");  // nothing is planned: no map is late
+    ctx.set_degraded(false);
+  }
   if (!goal_ || !state_) {
     out.status(msg::PATH_NO_GOAL);
     out.reason(!goal_ ? "no MissionGoal received yet" : "no VehicleState received yet");

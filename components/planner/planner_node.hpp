@@ -9,6 +9,7 @@
 #include "common/planning/planner.hpp"
 #include "common/status/schedule.hpp"
 #include "common/status/status.hpp"
+#include "components/common/polygon_msgs.hpp"
 #include "components/common/provenance.hpp"
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/obstacle_map.h"
@@ -117,6 +118,7 @@ class PlannerNode {
   // The problem planned every cycle. Its map part is set when a map comes, not copied each
   // cycle; the vehicle's position, the goal and the current are set on each.
   planning::Problem problem_;
+  ShapeMemo c_obstacle_shapes_;  // checked as each map comes
   std::string config_rate() const;
   std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0, unsafe_paths_ = 0,
                 invalid_map_shapes_ = 0;

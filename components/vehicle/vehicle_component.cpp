@@ -60,6 +60,7 @@ void VehicleComponent::configure(runtime::Context& ctx) {
       std::make_unique<dds::Reader<msg::MissionGoal>>(ctx.participant(), dds::topics::kMissionGoal);
   states_ = std::make_unique<dds::Writer<msg::VehicleState>>(ctx.participant(),
                                                              dds::topics::kVehicleState);
+  ctx.set_mode(VehicleMode::kUncommanded);  // until activate() starts the plant
 }
 
 bool VehicleComponent::cycle(runtime::Context& ctx, double now) {

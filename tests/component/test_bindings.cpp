@@ -15,8 +15,11 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/topics.hpp"
 #include "common/dds/writer.hpp"
+#include "common/scenario/scenario.hpp"
 #include "components/autopilot/autopilot_component.hpp"
+#include "components/modeller/modeller_component.hpp"
 #include "components/planner/planner_component.hpp"
+#include "components/sonar/sonar_component.hpp"
 #include "tests/component/dds_fixture.hpp"
 
 namespace taut {
@@ -59,6 +62,18 @@ msg::PlannedPath without_stamps(msg::PlannedPath p) {
   p.header(msg::SampleHeader{});
   p.planning_time_s(0.0);  // wall time of this cycle
   return p;
+}
+
+// The stamps the shell wrote where the node named a source: the ping and the state it derives
+// from (a stamp it has none of is the moment of writing, which only the shell's clock knows).
+template <class T>
+void expect_provenance(const T& over_dds, const Provenance& from, int step) {
+  if (from.ping_s) {
+    EXPECT_EQ(over_dds.header().source_stamp_s(), *from.ping_s) << "step " << step;
+  }
+  if (from.nav_s) {
+    EXPECT_EQ(over_dds.header().nav_stamp_s(), *from.nav_s) << "step " << step;
+  }
 }
 
 void expect_same_status(const runtime::Status& dds, const runtime::Status& sim, int step) {
@@ -193,9 +208,11 @@ TEST(Bindings, ThePlannerGivesTheSameOverDdsAndInProcess) {
     ctx.set_wake(step.wake);
     const bool shell_took = shell.cycle(ctx, step.now);
     std::optional<msg::PlannedPath> direct;
+    Provenance from;
     const bool node_took = node.cycle(st, step.now, step.wake, std::move(in),
-                                      [&](msg::PlannedPath& p, const Provenance&) {
+                                      [&](msg::PlannedPath& p, const Provenance& f) {
                                         direct = p;
+                                        from = f;
                                         return step.now;
                                       });
     EXPECT_EQ(shell_took, node_took) << "step " << k;
@@ -204,6 +221,7 @@ TEST(Bindings, ThePlannerGivesTheSameOverDdsAndInProcess) {
     if (direct) {
       EXPECT_EQ(without_stamps(*over_dds), without_stamps(*direct))
           << "step " << k << ": " << over_dds->reason() << " / " << direct->reason();
+      expect_provenance(*over_dds, from, k);
     }
     expect_same_status(ctx, st, k);
   }
@@ -268,8 +286,7 @@ TEST(Bindings, TheAutopilotGivesTheSameOverDdsAndInProcess) {
 
   int k = 0;
   double x = 0.0;
-  std::size_t modes_seen = 0;
-  std::string last_mode;
+  std::vector<std::string> modes;  // each mode as it came
   for (const auto& step : script) {
     ++k;
     components::AutopilotNode::Inputs in;
@@ -292,9 +309,11 @@ TEST(Bindings, TheAutopilotGivesTheSameOverDdsAndInProcess) {
     ctx.set_wake(step.wake);
     const bool shell_took = shell.cycle(ctx, step.now);
     std::optional<msg::ActuatorCommand> direct;
+    Provenance from;
     const bool node_took =
-        node.cycle(st, step.now, step.wake, in, [&](msg::ActuatorCommand& c, const Provenance&) {
+        node.cycle(st, step.now, step.wake, in, [&](msg::ActuatorCommand& c, const Provenance& f) {
           direct = c;
+          from = f;
           return step.now;
         });
     EXPECT_EQ(shell_took, node_took) << "step " << k;
@@ -302,13 +321,102 @@ TEST(Bindings, TheAutopilotGivesTheSameOverDdsAndInProcess) {
     ASSERT_EQ(over_dds.has_value(), direct.has_value()) << "step " << k;
     if (direct) {
       EXPECT_EQ(without_stamps(*over_dds), without_stamps(*direct)) << "step " << k;
+      expect_provenance(*over_dds, from, k);
     }
     expect_same_status(ctx, st, k);
-    if (st.mode() != last_mode) ++modes_seen;
-    last_mode = st.mode();
+    if (modes.empty() || st.mode() != modes.back()) modes.push_back(st.mode());
   }
-  // The script took the autopilot through its modes (tracking, the safe modes and back).
-  EXPECT_GE(modes_seen, 3u) << last_mode;
+  // The script took the autopilot through its modes: tracking, a safe mode, and back.
+  const auto tracking = std::find(modes.begin(), modes.end(), "TRACKING");
+  const auto safe = std::find_if(tracking, modes.end(),
+                                 [](const std::string& m) { return m.rfind("SAFE_", 0) == 0; });
+  EXPECT_TRUE(safe != modes.end() && modes.back() == "TRACKING") << ::testing::PrintToString(modes);
+}
+
+// The sonar pings the Fig. 6(a) world from a vehicle running past its first obstacle, and the
+// modeller maps each frame: the images from the sonar's shell equal its node's, and the maps
+// the modeller's shell makes of the sonar shell's frames, over DDS, equal its node's.
+TEST(Bindings, TheSonarAndTheModellerGiveTheSameOverDdsAndInProcess) {
+  const int domain = test::private_domain(43);
+  auto shell_side = test::test_participant(domain);
+  auto peer = test::test_participant(domain);
+  const runtime::Clock clock;
+  runtime::Context sonar_ctx(*shell_side, clock), modeller_ctx(*shell_side, clock);
+  components::SonarComponentParams sp;
+  sp.scenario = std::string(TAUT_SOURCE_DIR) + "/deploy/scenarios/fig6a.yaml";
+  const components::ModellerComponentParams mp;
+  components::SonarComponent sonar_shell(sp);
+  components::ModellerComponent modeller_shell(mp);
+  sonar_shell.configure(sonar_ctx);
+  modeller_shell.configure(modeller_ctx);
+  dds::Writer<msg::MissionGoal> goals(*peer, dds::topics::kMissionGoal);
+  dds::Writer<msg::VehicleState> states(*peer, dds::topics::kVehicleState);
+  dds::Reader<msg::SonarImage> images(*peer, dds::topics::kSonarImage);
+  dds::Reader<msg::ObstacleMap> maps(*peer, dds::topics::kObstacleMap);
+  wait_matched(goals);
+  wait_matched(images);
+  wait_matched(maps);
+  ASSERT_TRUE(test::wait_until([&] { return states.counters().matched.load() >= 2; }, 10.0));
+
+  std::vector<geometry::Polygon> world;
+  for (const auto& o : scenario::load_scenario(sp.scenario).obstacles) world.push_back(o.shape);
+  components::SonarNode sonar_node(sp, world);
+  components::ModellerNode modeller_node(mp, {});
+  runtime::Status sonar_st, modeller_st;
+  sonar_node.start(sonar_st);
+  modeller_node.start(modeller_st);
+  expect_same_status(sonar_ctx, sonar_st, 0);
+  expect_same_status(modeller_ctx, modeller_st, 0);
+
+  msg::MissionGoal g = goal_to(300, 0);
+  send(goals, g, 1000.0);
+  std::size_t maps_made = 0, obstacles_seen = 0;
+  for (int k = 1; k <= 30; ++k) {
+    const double t = 1000.0 + 0.0667 * k;
+    // A state, then a ping from it.
+    msg::VehicleState s = state_at(40.0 + 1.5 * 0.0667 * k, 0, 1.5);
+    send(states, s, t);
+    components::SonarNode::Inputs to_sonar;
+    to_sonar.state = s;
+    const double ping = t + 0.01;
+    std::optional<msg::SonarImage> frame;
+    modeller_ctx.consume_trigger();
+    sonar_shell.cycle(sonar_ctx, ping);
+    sonar_node.cycle(sonar_st, ping, to_sonar, [&](msg::SonarImage& img, const Provenance&) {
+      frame = img;
+      return ping;
+    });
+    ASSERT_TRUE(frame) << "step " << k << ": no ping";
+    const auto over_dds = received(images, true);
+    ASSERT_TRUE(over_dds) << "step " << k;
+    EXPECT_EQ(without_stamps(*over_dds), without_stamps(*frame)) << "step " << k;
+    expect_same_status(sonar_ctx, sonar_st, k);
+    // The modeller's shell has the sonar shell's frame when its reader wakes it; its node
+    // gets the same frame, stamped as it went out.
+    ASSERT_TRUE(test::wait_until([&] { return modeller_ctx.consume_trigger(); }, 5.0))
+        << "step " << k << ": the frame did not reach the modeller's shell";
+    components::ModellerNode::Inputs to_modeller;
+    if (k == 1) to_modeller.goal = g;
+    to_modeller.states.push_back(s);
+    to_modeller.images.push_back(*over_dds);
+    modeller_shell.cycle(modeller_ctx, ping + 0.005);
+    std::vector<msg::ObstacleMap> direct;
+    modeller_node.cycle(modeller_st, to_modeller, [&](msg::ObstacleMap& m, const Provenance&) {
+      direct.push_back(m);
+      return ping + 0.005;
+    });
+    std::vector<msg::ObstacleMap> got;
+    test::wait_until([&] { return maps.take(got, 0.0) > 0 && got.size() >= direct.size(); }, 5.0);
+    ASSERT_EQ(got.size(), direct.size()) << "step " << k;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(without_stamps(got[i]), without_stamps(direct[i])) << "step " << k;
+      obstacles_seen = std::max(obstacles_seen, direct[i].obstacles().size());
+    }
+    maps_made += direct.size();
+    expect_same_status(modeller_ctx, modeller_st, k);
+  }
+  EXPECT_EQ(maps_made, 30u);
+  EXPECT_GT(obstacles_seen, 0u) << "the run past the obstacle mapped nothing";
 }
 
 }  // namespace

@@ -67,15 +67,14 @@ void check_config_files(const ConfigFiles& files) {
 
 namespace {
 
-// Counts `map` in r.maps, and in r.invalid_maps if any of its shapes is not a valid polygon.
-// A shape equal to the one at its place in the last map, which passed, is not checked again
-// (most maps only add to the known area).
+// Counts `map` in r.maps, and in r.invalid_maps if any of its shapes is not a valid polygon
+// (shapes unchanged since the last map are not checked again).
 class ShapeCheck {
  public:
   void check(const msg::ObstacleMap& map, SimResult& r) {
     ++r.maps;
-    std::string why = first_invalid(map.obstacles(), passed_obstacles_, "obstacles");
-    const std::string c = first_invalid(map.c_obstacles(), passed_c_obstacles_, "c_obstacles");
+    std::string why = obstacles_.first_invalid(map.obstacles(), "obstacles");
+    const std::string c = c_obstacles_.first_invalid(map.c_obstacles(), "c_obstacles");
     if (why.empty()) why = c;
     if (why.empty()) return;
     if (r.invalid_maps++ == 0)
@@ -83,21 +82,7 @@ class ShapeCheck {
   }
 
  private:
-  template <class Items>
-  static std::string first_invalid(const Items& items, std::vector<msg::Polygon>& passed,
-                                   const char* what) {
-    std::string why;
-    passed.resize(items.size());
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const msg::Polygon& shape = items[i].shape();
-      if (shape == passed[i] && !shape.outer().points().empty()) continue;
-      const std::string w = components::invalid_shape(shape);
-      passed[i] = w.empty() ? shape : msg::Polygon{};
-      if (!w.empty() && why.empty()) why = std::string(what) + "[" + std::to_string(i) + "]: " + w;
-    }
-    return why;
-  }
-  std::vector<msg::Polygon> passed_obstacles_, passed_c_obstacles_;  // by place; empty: failed
+  components::ShapeMemo obstacles_, c_obstacles_;
 };
 
 }  // namespace

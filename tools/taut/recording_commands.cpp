@@ -117,14 +117,13 @@ int export_whole_mcap(const util::Args& a) {
 }
 
 // `taut export RUN --topic T`: one topic's samples as CSV or JSON lines, to `emit`.
-int export_topic(const util::Args& a, const dds::TopicSpec& spec,
-                 const std::function<void(const std::string&)>& emit) {
-  const auto db = recording::open_recording(db_path(a.positionals().at(0)));
+int export_topic(const recording::RecordingSource& db, const util::Args& a,
+                 const dds::TopicSpec& spec, const std::function<void(const std::string&)>& emit) {
   const bool json = a.has("json");
   std::uint64_t rows = 0, undecodable = 0;
   dds::dispatch_type(spec.type_name, [&]<class T>(std::type_identity<T>) {
     if (!json) emit("reception_s,writer," + csv_row(T{}, true));
-    db->for_each(std::string(spec.name), [&](const recording::Record& r) {
+    db.for_each(std::string(spec.name), [&](const recording::Record& r) {
       T s;
       if (!dds::from_cdr(r.cdr, s)) {
         ++undecodable;
@@ -189,12 +188,14 @@ int export_run(const std::vector<std::string>& args) {
     return 2;
   }
   try {
+    // The recording first: a RUN that cannot be read leaves an existing --out file alone.
+    const auto db = recording::open_recording(db_path(a.positionals().at(0)));
     std::ofstream file;
     if (a.has("out")) {
       file.open(a.get("out"));
       if (!file) throw std::runtime_error("cannot write " + a.get("out"));
     }
-    return export_topic(a, *spec, [&](const std::string& line) {
+    return export_topic(*db, a, *spec, [&](const std::string& line) {
       if (file.is_open()) {
         file << line << '\n';
       } else {
