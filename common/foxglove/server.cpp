@@ -47,24 +47,52 @@ bool offers_subprotocol(std::string_view header) {
   return false;
 }
 
+// Whether the Host header names this server by an address, not by a DNS name: a page of
+// another site can point its own name at this machine (DNS rebinding) and then be "same
+// origin" with it, but it cannot make the browser send an IP literal or localhost as its Host.
+// An IP literal (IPv4, or IPv6 in brackets) or localhost, with this server's port or none.
+bool host_allowed(std::string_view host, std::uint16_t port) {
+  std::string_view name = host;
+  std::string_view port_text;
+  if (name.starts_with('[')) {  // [v6]:port
+    const auto close = name.find(']');
+    if (close == std::string_view::npos) return false;
+    port_text = name.substr(close + 1);
+    name = name.substr(1, close - 1);
+    if (!port_text.empty() && !port_text.starts_with(':')) return false;
+    if (!port_text.empty()) port_text.remove_prefix(1);
+  } else if (const auto colon = name.rfind(':'); colon != std::string_view::npos) {
+    port_text = name.substr(colon + 1);
+    name = name.substr(0, colon);
+  }
+  if (!port_text.empty() && port_text != std::to_string(port)) return false;
+  if (name == "localhost") return true;
+  boost::system::error_code ec;
+  boost::asio::ip::make_address(std::string(name), ec);
+  return !ec && !name.empty();
+}
+
 // Whether a browser page at `origin` may open the WebSocket: none given (Foxglove's desktop
-// app, Node, tools), this server's own page (the same host and port), or Foxglove's web app.
-// Any other site's page in the operator's browser is refused, so it cannot read the mission.
+// app, Node, tools), this server's own page (the same host and port as the Host header,
+// which host_allowed() has checked), or Foxglove's web app over https. Any other site's page in
+// the operator's browser is refused, so it cannot read the mission; so are a sandboxed or
+// opaque origin ("null") and local files ("file://"), which any page can produce.
 bool origin_allowed(std::string_view origin, std::string_view host) {
-  if (origin.empty() || origin == "null" || origin.starts_with("file://")) return true;
+  if (origin.empty()) return true;
   std::string_view rest = origin;
+  const bool https = rest.starts_with("https://");
   if (rest.starts_with("http://")) {
     rest.remove_prefix(7);
-  } else if (rest.starts_with("https://")) {
+  } else if (https) {
     rest.remove_prefix(8);
   } else {
-    return false;
+    return false;  // "null", file://, and anything that is no web origin
   }
   if (const auto slash = rest.find('/'); slash != std::string_view::npos)
     rest = rest.substr(0, slash);
   if (rest == host) return true;
   const std::string_view site = rest.substr(0, rest.find(':'));
-  return site == "foxglove.dev" || site.ends_with(".foxglove.dev");
+  return https && (site == "foxglove.dev" || site.ends_with(".foxglove.dev"));
 }
 
 }  // namespace
@@ -282,6 +310,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (websocket::is_upgrade(req_)) {
       const auto origin = req_[http::field::origin];
       const auto host = req_[http::field::host];
+      if (!host_allowed(std::string_view(host.data(), host.size()), s_.port)) {
+        ++s_.clients_refused;
+        return respond(http::status::forbidden,
+                       "Host " + std::string(host) +
+                           ": connect by this server's address or localhost and its port "
+                           "(a DNS name may have been pointed here by another site)\n");
+      }
       if (!origin_allowed(std::string_view(origin.data(), origin.size()),
                           std::string_view(host.data(), host.size()))) {
         ++s_.clients_refused;

@@ -178,9 +178,13 @@ TEST(Bridge, ServesThePageAndRefusesWhatItDoesNotOffer) {
   EXPECT_EQ(http(port, "POST / HTTP/1.1\r\nHost: t\r\nContent-Length: 0\r\n\r\n")
                 .rfind("HTTP/1.1 405", 0),
             0u);
-  const std::string upgrade =
-      "GET / HTTP/1.1\r\nHost: t\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-      "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n";
+  const std::string self = "127.0.0.1:" + std::to_string(port);
+  auto upgrade_to = [](const std::string& host) {
+    return "GET / HTTP/1.1\r\nHost: " + host +
+           "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+           "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n";
+  };
+  const std::string upgrade = upgrade_to(self);
   const std::string plain = http(port, upgrade + "\r\n");
   EXPECT_EQ(plain.rfind("HTTP/1.1 400", 0), 0u) << plain;
   EXPECT_NE(plain.find("foxglove.websocket.v1 only"), std::string::npos) << plain;
@@ -189,6 +193,21 @@ TEST(Bridge, ServesThePageAndRefusesWhatItDoesNotOffer) {
   const std::string with_protocol = upgrade + "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n";
   const std::string foreign = http(port, with_protocol + "Origin: http://evil.example\r\n\r\n");
   EXPECT_EQ(foreign.rfind("HTTP/1.1 403", 0), 0u) << foreign;
+  // A sandboxed iframe on any page ("null"), a local file, and Foxglove's name over plain http.
+  for (const char* origin :
+       {"null", "file://", "file:///home/op/x.html", "http://app.foxglove.dev"}) {
+    const std::string r = http(port, with_protocol + "Origin: " + origin + "\r\n\r\n");
+    EXPECT_EQ(r.rfind("HTTP/1.1 403", 0), 0u) << origin << ": " << r;
+  }
+  // DNS rebinding: another site's name pointed at this machine is "same origin" with itself,
+  // but its Host is a name, not this server's address.
+  for (const std::string& host : {"evil.example:" + std::to_string(port), std::string("t"),
+                                  "127.0.0.1:" + std::to_string(port + 1)}) {
+    const std::string r =
+        http(port, upgrade_to(host) + "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n" +
+                       "Origin: http://" + host + "\r\n\r\n");
+    EXPECT_EQ(r.rfind("HTTP/1.1 403", 0), 0u) << host << ": " << r;
+  }
   const int own = ::socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
