@@ -23,8 +23,8 @@ void AutopilotComponent::configure(runtime::Context& ctx) {
 bool AutopilotComponent::cycle(runtime::Context& ctx, double now) {
   AutopilotNode::Inputs in;
   take_latest(*goals_, in.goal, now);
-  take_all(*states_, in.states, now);
-  take_all(*paths_, in.paths, now);
+  states_->take(in.states, now);  // every one, oldest first
+  paths_->take(in.paths, now);    // every one, oldest first
   return node_.cycle(ctx, now, ctx.wake(), in, write_to(*commands_, ctx));
 }
 

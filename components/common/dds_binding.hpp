@@ -3,7 +3,6 @@
 // Inputs, and the node's outputs to a writer (docs/architecture.md).
 
 #include <optional>
-#include <vector>
 
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
@@ -19,14 +18,6 @@ bool take_latest(dds::Reader<T>& reader, std::optional<T>& into, double now_s) {
   if (!reader.take_latest(sample, now_s)) return false;
   into = std::move(sample);
   return true;
-}
-
-// Every sample waiting at `reader`, oldest first, appended to `into`; true if any came.
-template <class T>
-bool take_all(dds::Reader<T>& reader, std::vector<T>& into, double now_s) {
-  const std::size_t before = into.size();
-  reader.take(into, now_s);
-  return into.size() > before;
 }
 
 // An Emit that writes to `writer`, stamped with the executor's clock at the moment it goes out.

@@ -37,8 +37,8 @@ void ModellerComponent::configure(runtime::Context& ctx) {
 bool ModellerComponent::cycle(runtime::Context& ctx, double now) {
   ModellerNode::Inputs in;
   take_latest(*goals_, in.goal, now);
-  take_all(*states_, in.states, now);
-  take_all(*images_, in.images, now);
+  states_->take(in.states, now);  // every one, oldest first
+  images_->take(in.images, now);  // every one, oldest first
   return node_.cycle(ctx, in, write_to(*maps_, ctx));
 }
 

@@ -13,22 +13,6 @@
 
 namespace taut::components {
 
-PlannerMode mode_of(planning::Status s) {
-  switch (s) {
-    case planning::Status::kOk:
-      return PlannerMode::kOk;
-    case planning::Status::kNoPath:
-      return PlannerMode::kNoPath;
-    case planning::Status::kGoalReached:
-      return PlannerMode::kGoalReached;
-    case planning::Status::kEscaping:
-      return PlannerMode::kEscaping;
-    case planning::Status::kWallFollowing:
-      return PlannerMode::kWallFollowing;
-  }
-  return PlannerMode::kNoPath;
-}
-
 PlannerNode::PlannerNode(const PlannerComponentParams& p)
     : params_(p),
       planner_(p.planner),
@@ -198,7 +182,7 @@ void PlannerNode::plan_to_goal(runtime::Status& ctx, bool map_late, const std::s
   // A silent sonar is a fault: degraded, and the note says for how long.
   ctx.set_note("map_late", map_late ? map_note : "");
   ctx.set_degraded(map_late);
-  ctx.set_mode(mode_of(plan.status));
+  ctx.set_mode(planning::status_name(plan.status));
   ctx.set_note("remark1", remark1_note_);
   ctx.set_note("turns", turn_note);
 }
@@ -229,7 +213,7 @@ msg::PlannedPath PlannerNode::step(runtime::Status& ctx, double now, Provenance&
     out.start_m().y(state_->nav().y_m());
     out.goal_m(goal_->goal_m());
     out.desired_speed_mps(0.0);
-    ctx.set_mode(PlannerMode::kGoalReached);
+    ctx.set_mode(planning::status_name(planning::Status::kGoalReached));
   } else {
     plan_to_goal(ctx, map_late, map_note(now, map_late), out);
   }

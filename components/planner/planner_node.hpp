@@ -57,28 +57,12 @@ struct PlannerComponentParams {
   }
 };
 
-// The planner's modes (Health): before it can plan, and then the status of the last plan.
-enum class PlannerMode { kNoGoal, kNoState, kOk, kNoPath, kGoalReached, kEscaping, kWallFollowing };
+// The planner's modes (Health) before it can plan; once it plans, its mode is the status of
+// the last plan (planning::status_name: OK, NO_PATH, GOAL_REACHED, ESCAPING, WALL_FOLLOWING).
+enum class PlannerMode { kNoGoal, kNoState };
 constexpr const char* mode_name(PlannerMode m) {
-  switch (m) {
-    case PlannerMode::kNoGoal:
-      return "NO_GOAL";
-    case PlannerMode::kNoState:
-      return "NO_STATE";
-    case PlannerMode::kOk:
-      return "OK";
-    case PlannerMode::kNoPath:
-      return "NO_PATH";
-    case PlannerMode::kGoalReached:
-      return "GOAL_REACHED";
-    case PlannerMode::kEscaping:
-      return "ESCAPING";
-    case PlannerMode::kWallFollowing:
-      return "WALL_FOLLOWING";
-  }
-  return "?";
+  return m == PlannerMode::kNoGoal ? "NO_GOAL" : "NO_STATE";
 }
-PlannerMode mode_of(planning::Status s);
 
 class PlannerNode {
  public:

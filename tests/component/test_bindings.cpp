@@ -21,6 +21,7 @@
 #include "components/planner/planner_component.hpp"
 #include "components/sonar/sonar_component.hpp"
 #include "tests/component/dds_fixture.hpp"
+#include "tests/support/msg_polygon.hpp"
 
 namespace taut {
 namespace {
@@ -113,16 +114,7 @@ msg::VehicleState state_at(double x, double y, double u) {
   return s;
 }
 
-msg::Polygon polygon_of(std::initializer_list<std::array<double, 2>> points) {
-  msg::Polygon p;
-  for (const auto& [x, y] : points) {
-    msg::Vec2 v;
-    v.x(x);
-    v.y(y);
-    p.outer().points().push_back(v);
-  }
-  return p;
-}
+using test::polygon_of;
 
 // A map with one square obstacle across the way, grown by d_c; `bow_tie` adds a self-crossing
 // C-obstacle further on (a map from another publisher: counted and named, flown on).

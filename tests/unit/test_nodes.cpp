@@ -16,6 +16,7 @@
 #include "components/modeller/modeller_node.hpp"
 #include "components/planner/conversions.hpp"
 #include "components/planner/planner_node.hpp"
+#include "tests/support/msg_polygon.hpp"
 
 namespace taut::components {
 namespace {
@@ -183,16 +184,7 @@ msg::ObstacleMap map_of_ping(double ping_s, double stamp_s) {
 
 // A path carries the ping of the map it was planned on, unchanged, and the stamp of the state
 // it started from: the two ages are traced apart (before, the older of the two stood for both).
-msg::Polygon polygon_of(std::initializer_list<std::array<double, 2>> points) {
-  msg::Polygon p;
-  for (const auto& [x, y] : points) {
-    msg::Vec2 v;
-    v.x(x);
-    v.y(y);
-    p.outer().points().push_back(v);
-  }
-  return p;
-}
+using test::polygon_of;
 
 // A map whose C-obstacles are not polygons the geometry can trust (a bow tie from another
 // publisher, a ring of 2 points) is named, the first bad shape given; taut-planner counts it.
