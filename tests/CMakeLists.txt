@@ -20,6 +20,7 @@ add_executable(taut-cyclone-peer support/cyclone_peer.c)
 target_link_libraries(taut-cyclone-peer PRIVATE taut_cyclone_types CycloneDDS::ddsc)
 
 # unit: pure, fast, table-driven.
+find_package(OpenSSL REQUIRED)  # the TLS client of test_foxglove_server.cpp
 add_executable(taut_unit_tests
   unit/test_config.cpp
   unit/test_stats.cpp
@@ -48,15 +49,17 @@ add_executable(taut_unit_tests
   unit/test_harness.cpp
   unit/test_mcap.cpp
   unit/test_security.cpp
-  unit/test_foxglove.cpp)
+  unit/test_foxglove.cpp
+  unit/test_foxglove_server.cpp)
 target_link_libraries(taut_unit_tests PRIVATE taut::harness taut::summaries taut::config taut::util taut::clock taut::dds
   taut::vehicle taut::control taut::geometry taut::scenario taut::sonar taut::mapping
   taut::planning taut::nodes taut::launch taut::status taut::recording taut::analysis
-  taut::security taut::foxglove taut::bridge taut_test_support GTest::gtest_main taut::warnings)
+  taut::security taut::foxglove taut::bridge taut_test_support GTest::gtest_main taut::warnings
+  OpenSSL::SSL)
 find_package(nlohmann_json 3.11 REQUIRED)
 target_link_libraries(taut_unit_tests PRIVATE nlohmann_json::nlohmann_json)
 # Asio's scheduler, inlined into the test's WebSocket client (as in common/foxglove).
-set_source_files_properties(unit/test_foxglove.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(unit/test_foxglove.cpp unit/test_foxglove_server.cpp PROPERTIES COMPILE_OPTIONS
   $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
 gtest_discover_tests(taut_unit_tests PROPERTIES LABELS unit RESOURCE_GROUPS cpu:100
   DISCOVERY_TIMEOUT 30)
@@ -116,7 +119,7 @@ add_dependencies(taut_component_tests taut-test-peer taut-cyclone-peer taut taut
 # Timed: false deadline misses, liveliness within the lease, a path per map at 15 Hz, a command
 # at once, the bridge's forwarding rates, `taut topic hz`, rates under warp.
 set(timed_component "Deadline.*:Liveliness.*:PlannerProcess.OnePathPerMap*:Autopilot.EachFresh*:\
-Bridge.Advertises*:Bridge.SlowClient*:MonitorCli.HzMeasuresTheRate:Binaries.TimeWarpScalesEveryRate")
+Bridge.Advertises*:Bridge.SlowClient*:Bridge.HostileClients*:MonitorCli.HzMeasuresTheRate:Binaries.TimeWarpScalesEveryRate")
 set(shm_component "Binaries.EachRunsAloneOnItsExampleConfigAndStopsCleanly:\
 VehicleAutopilot.KilledAutopilot*")
 taut_discover(taut_component_tests "${timed_component}" LABELS component RESOURCE_LOCK dds_host

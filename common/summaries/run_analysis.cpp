@@ -181,7 +181,9 @@ Verdict judge(const RunSummary& s, const Budget& b) {
     fail(buf);
   }
   for (const auto& [name, n] : s.restarts) {
-    if (n > 0) fail(name + " restarted " + std::to_string(n) + " times");
+    // The live view's bridge (taut run --view) is a viewer, not part of the mission: its
+    // restarts are listed with the others and never fail the verdict.
+    if (n > 0 && name != "bridge") fail(name + " restarted " + std::to_string(n) + " times");
   }
   v.pass = v.failures.empty();
   return v;

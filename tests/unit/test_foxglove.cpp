@@ -144,16 +144,23 @@ TEST(FoxgloveServer, AClientThatDoesNotReadGetsOnlyTheNewest) {
   c.read();
   c.read();
   c.send(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":1}]})");
-  // 400 messages of 256 kB (100 MB) to a client that reads none of them yet.
+  // Subscribed once a message of the channel comes (one published before would be latched).
   const std::string big(256 * 1024, 'x');
+  for (int tries = 0; tries < 1000 && server.stats().messages_sent == 0; ++tries) {
+    server.publish(1, 0, text(big + "-1"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  while (!c.read().ends_with("x-1")) {
+  }
+  const std::uint64_t before = server.stats().messages_sent + server.stats().messages_dropped;
+  // 400 messages of 256 kB (100 MB) to a client that reads none of them yet.
   for (int i = 0; i < 400; ++i)
     server.publish(1, static_cast<std::uint64_t>(i), text(big + std::to_string(i)));
-  // Every message is handed out (sent, or replaced while waiting) on the server's thread.
+  // Every message is handed out on the server's thread: sent, replaced while waiting, or
+  // one of two not counted yet (one in the client's full socket, one waiting for it).
   for (int i = 0; i < 1000; ++i) {
     const auto s = server.stats();
-    if (s.messages_dropped + s.messages_sent + (s.messages_dropped + s.messages_sent > 0 ? 1 : 0) >=
-        400)
-      break;
+    if (s.messages_dropped + s.messages_sent >= before + 398) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   const auto s = server.stats();
@@ -163,6 +170,7 @@ TEST(FoxgloveServer, AClientThatDoesNotReadGetsOnlyTheNewest) {
   std::string last;
   while (!last.ends_with("x399") && read < 100) {
     last = c.read();
+    if (last.ends_with("x-1")) continue;  // a second one of the warm-up, still waiting
     const int n = std::stoi(last.substr(13 + big.size()));
     EXPECT_GT(n, previous);
     previous = n;

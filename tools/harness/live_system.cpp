@@ -445,9 +445,18 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
     // A reader like any monitor: the components' domain, QoS and security, its own process.
     launch::ChildSpec b;
     b.name = Impl::kBridge;
-    b.argv = {util::exe_dir() + "/taut",   "bridge", "--port",
-              std::to_string(o.view_port), "--bind", o.view_bind};
+    b.argv = {util::exe_dir() + "/taut",
+              "bridge",
+              "--port",
+              std::to_string(o.view_port),
+              "--bind",
+              o.view_bind,
+              "--max-clients",
+              std::to_string(o.view_max_clients)};
+    if (o.view_no_auth) b.argv.push_back("--no-auth");
     b.env = children.back().env;
+    // In the environment, not the command line that every user of the host can read.
+    if (!o.view_token.empty()) b.env.push_back("TAUT_BRIDGE_TOKEN=" + o.view_token);
     b.log_file = o.dir + "/logs/bridge.log";
     children.push_back(std::move(b));
   }

@@ -52,6 +52,9 @@ class LiveSystem {
     // at view_bind:view_port (-1: no bridge).
     int view_port = -1;
     std::string view_bind = "127.0.0.1";
+    int view_max_clients = 16;
+    std::string view_token;     // the bridge's token (beyond loopback); passed in its environment
+    bool view_no_auth = false;  // beyond loopback without a token
     // Fault injection: the recorder takes nothing for this long [s, sim] from this long after
     // the goal (0: never).
     double pause_recorder_at_s = 0, pause_recorder_for_s = 0;

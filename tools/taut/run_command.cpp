@@ -1,11 +1,18 @@
 // taut run MISSION.yaml: launch the whole system here, fly the mission, record, summarize.
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <spawn.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include "commands.hpp"
+#include "common/foxglove/access.hpp"
 #include "common/launch/shm.hpp"
 #include "common/launch/supervisor.hpp"
 #include "common/recording/mcap_export.hpp"
@@ -20,13 +27,35 @@
 namespace taut::cli {
 
 namespace {
+// Why the live view cannot listen on bind:port ("" when it can): checked before the flight,
+// since the bridge, a process of its own, would only say so in its log.
+std::string view_port_taken(const std::string& bind, int port) {
+  in_addr ip{};
+  if (::inet_pton(AF_INET, bind == "localhost" ? "127.0.0.1" : bind.c_str(), &ip) != 1)
+    return "--view-bind " + bind + ": expected an IPv4 address";
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  const int on = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);  // as the bridge does
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  addr.sin_addr = ip;
+  std::string why;
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 1) != 0)
+    why = "--view-port " + std::to_string(port) + ": cannot listen on " + bind + ":" +
+          std::to_string(port) + " (" + std::strerror(errno) + "); choose another port";
+  ::close(fd);
+  return why;
+}
+
 // Prints the live map's address, and opens it with xdg-open when there is a display (no shell:
 // the program is run directly, and not waited for).
-void open_view(const std::string& bind, int port) {
+void open_view(const std::string& bind, int port, const std::string& token) {
+  const std::string query = token.empty() ? "" : "?token=" + token;
   const std::string url = "http://" + (bind == "0.0.0.0" ? std::string("127.0.0.1") : bind) + ":" +
-                          std::to_string(port) + "/";
-  std::printf("  live map at %s (Foxglove: ws://%s:%d; logs/bridge.log)\n", url.c_str(),
-              bind.c_str(), port);
+                          std::to_string(port) + "/" + query;
+  std::printf("  live map at %s (Foxglove: ws://%s:%d/%s; logs/bridge.log)\n", url.c_str(),
+              bind.c_str(), port, query.c_str());
   std::fflush(stdout);
   const std::string opener = launch::find_program("xdg-open", {});
   if (opener.empty() || (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))) return;
@@ -88,8 +117,12 @@ util::Args run_options() {
             "address (opened in a browser when there is a display)")
       .integer("view-port", "N", "--view: port of the live map and of Foxglove's WebSocket", "8765",
                1, 65535)
-      .option("view-bind", "ADDR", "--view: address to serve on (0.0.0.0: every interface)",
+      .option("view-bind", "ADDR",
+              "--view: address to serve on (0.0.0.0: every interface; beyond loopback a token "
+              "is made and printed in the address)",
               "127.0.0.1")
+      .integer("view-max-clients", "N", "--view: viewers served at once", "16", 1, 1024)
+      .flag("view-no-auth", "--view: serve beyond loopback without a token")
       .flag("mcap",
             "also write the recording as recording.mcap in the run folder, with the scene, for "
             "Foxglove (as `taut export --mcap`; about 0.8 times the SQLite file's size)");
@@ -114,9 +147,13 @@ harness::Outcome fly_live(const util::Args& a, const scenario::Mission& mission,
   if (a.has("view")) {
     lo.view_port = static_cast<int>(a.get_int("view-port"));
     lo.view_bind = a.get("view-bind");
+    lo.view_max_clients = static_cast<int>(a.get_int("view-max-clients"));
+    if (!foxglove::is_loopback(lo.view_bind) && !a.has("view-no-auth"))
+      lo.view_token = foxglove::make_token();
+    if (a.has("view-no-auth")) lo.view_no_auth = true;
   }
   harness::LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
-  if (a.has("view")) open_view(lo.view_bind, lo.view_port);
+  if (a.has("view")) open_view(lo.view_bind, lo.view_port, lo.view_token);
   std::string reason = sys.wait_ready(a.get_double("start-timeout"));
   if (!reason.empty()) {
     outcome = runtime::StopSignal::requested() ? harness::Outcome::kInterrupted
@@ -201,6 +238,14 @@ int run_mission(const std::vector<std::string>& args) {
   } catch (const std::exception& e) {  // std::invalid_argument, config::ConfigError
     std::fprintf(stderr, "taut run: %s\n", e.what());
     return 2;
+  }
+  if (a.has("view")) {
+    if (const std::string why =
+            view_port_taken(a.get("view-bind"), static_cast<int>(a.get_int("view-port")));
+        !why.empty()) {
+      std::fprintf(stderr, "taut run: %s\n", why.c_str());
+      return 2;
+    }
   }
   const double timeout_s = a.get_double("timeout") > 0 ? a.get_double("timeout") : mp.timeout_s;
   const std::string dir =

@@ -164,14 +164,20 @@ function showHealth(table) {
 
 function connect() {
   const status = document.getElementById("status");
-  const ws = new WebSocket(`ws://${location.host}/`, ["foxglove.websocket.v1"]);
+  // Over TLS when the page came over it; the token (beyond loopback) as the page was given it.
+  const scheme = location.protocol === "https:" ? "wss" : "ws";
+  const ws = new WebSocket(`${scheme}://${location.host}/${location.search}`,
+                           ["foxglove.websocket.v1"]);
   ws.binaryType = "arraybuffer";
   const topics = {};  // subscription id -> topic
   const decoder = new TextDecoder();
   ws.onopen = () => { status.textContent = "connected"; status.className = ""; };
-  ws.onclose = () => {
-    status.textContent = "disconnected: retrying"; status.className = "down";
-    setTimeout(connect, 1000);
+  ws.onclose = (ev) => {
+    // 1013 (try again later): the bridge serves as many viewers as it may.
+    status.textContent = ev.code === 1013 ? `${ev.reason || "server full"}: retrying`
+                                          : "disconnected: retrying";
+    status.className = "down";
+    setTimeout(connect, ev.code === 1013 ? 5000 : 1000);
   };
   ws.onmessage = (ev) => {
     if (typeof ev.data === "string") {
