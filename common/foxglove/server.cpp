@@ -55,6 +55,8 @@ class WsClient {
   virtual ~WsClient() = default;
   virtual void offer(std::uint32_t channel, std::uint64_t ns,
                      const std::shared_ptr<const std::string>& payload) = 0;
+  // Sends what waits, then closes with 1001 and `reason`.
+  virtual void finish(const std::string& reason) = 0;
 };
 
 // An HTTP connection being read, as Server::Impl holds it to crowd out the oldest.
@@ -119,6 +121,11 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
     ws_.read_message_max(64 * 1024);  // a client's requests are small
     ws_.async_accept(req,
                      [self = this->shared_from_this()](error_code ec) { self->on_accept(ec); });
+  }
+
+  void finish(const std::string& reason) override {
+    closing_ = reason.empty() ? "closing" : reason;
+    write();
   }
 
   // A new message of `channel` for its subscription: the newest replaces one waiting.
@@ -326,6 +333,14 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
       });
       return;
     }
+    if (!closing_.empty() && !throttled_) {  // nothing waits: say goodbye
+      writing_ = true;
+      ws_.async_close({websocket::close_code::going_away, closing_},
+                      [self = this->shared_from_this()](error_code) {
+                        self->writing_ = false;
+                        self->close();
+                      });
+    }
   }
 
   void start_write() {
@@ -358,6 +373,7 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
 
   websocket::stream<Stream> ws_;
   Server::Impl& s_;
+  std::string closing_;  // finish()'s reason: close once nothing waits
   net::steady_timer watchdog_, watchdog_rate_{ws_.get_executor()};
   beast::flat_buffer in_;
   std::map<std::uint32_t, Slot> subs_;                 // subscription id -> its slot
@@ -629,6 +645,20 @@ void Server::publish(std::uint32_t channel, std::uint64_t receive_ns,
     --m.posted;
     m.offer(channel, receive_ns, p);
   });
+}
+
+void Server::shutdown(const std::string& reason, double timeout_s) {
+  Impl& m = *impl_;
+  net::post(m.ioc, [&m, reason] {
+    error_code ignored;
+    m.acceptor.close(ignored);
+    for (const auto& w : m.sessions) {
+      if (auto s = w.lock()) s->finish(reason);
+    }
+  });
+  const auto deadline = Clock::now() + seconds(timeout_s);
+  while (m.clients.load() > 0 && Clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
 }
 
 ServerStats Server::stats() const {

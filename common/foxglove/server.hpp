@@ -77,6 +77,10 @@ class Server {
   void publish(std::uint32_t channel, std::uint64_t receive_ns,
                std::shared_ptr<const std::string> payload);
   ServerStats stats() const;
+  // Sends each client what waits for it, then closes it with code 1001 (going away) and
+  // `reason`; returns when every client is closed or after `timeout_s`. Nothing is accepted
+  // after it.
+  void shutdown(const std::string& reason, double timeout_s);
 
   struct Impl;
 

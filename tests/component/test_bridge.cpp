@@ -97,9 +97,10 @@ TEST(Bridge, AdvertisesEveryTopicAndForwardsItAtThePublishedRate) {
     EXPECT_GT(rate, 6.0) << c.dump();
     EXPECT_LT(rate, 14.0) << c.dump();
   }
-  for (const char* topic : {"/scene/obstacles", "/scene/c_obstacles", "/scene/known_area",
-                            "/scene/sonar_fan", "/scene/path", "/scene/goal", "/scene/vehicle",
-                            "/scene/track", "/scene/current", "/tf", "/location", "/health"}) {
+  for (const char* topic :
+       {"/scene/obstacles", "/scene/c_obstacles", "/scene/known_area", "/scene/sonar_fan",
+        "/scene/path", "/scene/goal", "/scene/vehicle", "/scene/track", "/scene/current", "/tf",
+        "/location", "/health", "/status"}) {
     SCOPED_TRACE(topic);
     ASSERT_TRUE(got["channels"].contains(topic));
     const json& c = got["channels"][topic];
@@ -265,7 +266,7 @@ TEST(Bridge, BeyondLoopbackItNeedsTheTokenItPrints) {
       0u);
   // Foxglove's own client with the printed address gets the advertisement; without, nothing.
   const json with = run_client_at("ws://127.0.0.1:" + std::to_string(port) + "/?token=" + token, 2);
-  EXPECT_TRUE(with.contains("channels") && with["channels"].size() == 19u) << with.dump();
+  EXPECT_TRUE(with.contains("channels") && with["channels"].size() == 20u) << with.dump();
   const json without = run_client_at("ws://127.0.0.1:" + std::to_string(port) + "/", 2);
   EXPECT_TRUE(without["channels"].empty()) << without.dump();
   bridge.signal(SIGTERM);
@@ -415,7 +416,7 @@ TEST(Bridge, HostileClientsLeaveANormalOneItsRateAndTheBridgeItsMemory) {
   const int never = raw_websocket(port);
   ASSERT_GE(never, 0);
   subs.clear();
-  for (int id = 1; id <= 19; ++id)
+  for (int id = 1; id <= 20; ++id)
     subs += (subs.empty() ? "" : ",") + std::string("{\"id\":") + std::to_string(id) +
             ",\"channelId\":" + std::to_string(id) + "}";
   ASSERT_TRUE(test::send_all(

@@ -427,9 +427,10 @@ TEST(Run, Fig6aReachesTheGoalWithClearanceAndStopsClean) {
   // The bridge's scene beside the samples, as Foxglove's 3D and Map panels read it (fig6a has
   // a datum, so /location too).
   double scene = 0;
-  for (const char* t : {"/scene/obstacles", "/scene/c_obstacles", "/scene/known_area",
-                        "/scene/sonar_fan", "/scene/path", "/scene/goal", "/scene/vehicle",
-                        "/scene/track", "/scene/current", "/tf", "/location", "/health"}) {
+  for (const char* t :
+       {"/scene/obstacles", "/scene/c_obstacles", "/scene/known_area", "/scene/sonar_fan",
+        "/scene/path", "/scene/goal", "/scene/vehicle", "/scene/track", "/scene/current", "/tf",
+        "/location", "/health", "/status"}) {
     SCOPED_TRACE(t);
     EXPECT_GE(json_number(check.out, "messages", t), 1) << check.out;
     EXPECT_EQ(json_number(check.out, "decodeFailures", t), 0);
@@ -585,12 +586,6 @@ TEST(Run, Fig6aLiveViewInABrowserShowsTheVehicleMovingAndEveryComponent) {
       << run_proc.out() << run_proc.err();
   const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/";
   EXPECT_NE(run_proc.out().find("live map at " + url), std::string::npos) << run_proc.out();
-  const auto page = run(
-      {"/usr/bin/env", "node", std::string(TAUT_JS_DIR) + "/live_page_check.mjs", url, dir, "5"},
-      180);
-  ASSERT_EQ(page.code, 0) << page.err;
-  const auto got = nlohmann::json::parse(page.out);
-  std::printf("live page: %s\n", page.out.c_str());
   // Foxglove's Map panel: the vehicle's LocationFix from the mission's datum (43.05 N, 5.95 E),
   // within a kilometre of it.
   const auto fox = run({"/usr/bin/env", "node", std::string(TAUT_JS_DIR) + "/bridge_client.mjs",
@@ -601,6 +596,13 @@ TEST(Run, Fig6aLiveViewInABrowserShowsTheVehicleMovingAndEveryComponent) {
   ASSERT_TRUE(location.contains("last")) << location.dump();
   EXPECT_NEAR(location["last"]["latitude"].get<double>(), 43.05, 0.01);
   EXPECT_NEAR(location["last"]["longitude"].get<double>(), 5.95, 0.01);
+  // The page, until it says the mission ended.
+  const auto page = run(
+      {"/usr/bin/env", "node", std::string(TAUT_JS_DIR) + "/live_page_check.mjs", url, dir, "5"},
+      300);
+  ASSERT_EQ(page.code, 0) << page.err;
+  const auto got = nlohmann::json::parse(page.out);
+  std::printf("live page: %s\n", page.out.c_str());
   EXPECT_TRUE(got["errors"].empty()) << got["errors"].dump();
   std::set<std::string> components;
   for (const auto& c : got["components"]) components.insert(c.get<std::string>());
@@ -619,6 +621,33 @@ TEST(Run, Fig6aLiveViewInABrowserShowsTheVehicleMovingAndEveryComponent) {
   EXPECT_GT(moved_px, 3.0) << "the marker did not move on the screen";
   EXPECT_GT(b["frames"].get<int>(), a["frames"].get<int>());
   EXPECT_GT(a["inked"].get<int>(), 1000) << "the map drew nothing";
+  // The status strip mid-flight, read from the DOM, against the status the page was sent.
+  const auto& strip = b["strip"];
+  const auto& m = b["mission"];
+  ASSERT_TRUE(m.is_object()) << b.dump();
+  EXPECT_NEAR(m["warp"].get<double>(), 4.0, 1.0) << strip.dump();
+  EXPECT_GT(m["sog_mps"].get<double>(), 0.8) << strip.dump();
+  EXPECT_LT(m["sog_mps"].get<double>(), 2.5) << strip.dump();
+  EXPECT_GT(m["stw_mps"].get<double>(), 1.0) << strip.dump();
+  EXPECT_GE(m["heading_deg"].get<double>(), 0.0);
+  EXPECT_LT(m["heading_deg"].get<double>(), 360.0);
+  EXPECT_GT(m["goal_distance_m"].get<double>(), 10.0);
+  EXPECT_GT(m["eta_s"].get<double>(), 1.0);
+  EXPECT_EQ(m["outcome"], "flying");
+  EXPECT_NE(strip["planner"].get<std::string>().find("OK"), std::string::npos) << strip.dump();
+  EXPECT_NE(strip["sog"].get<std::string>().find(" m/s"), std::string::npos) << strip.dump();
+  EXPECT_NE(strip["time"].get<std::string>().find("since the goal"), std::string::npos);
+  EXPECT_EQ(strip["outcome"], "flying");
+  // The side panel holds the Health table at 1400 and 1024 px.
+  EXPECT_FALSE(got["clipped1400"].get<bool>());
+  EXPECT_FALSE(got["clipped1024"].get<bool>());
+  // At the end: the outcome, and every row greyed once Health stopped.
+  const auto& end = got["end"];
+  EXPECT_EQ(end["status"].get<std::string>().rfind("mission ended: goal reached", 0), 0u)
+      << end.dump();
+  EXPECT_EQ(end["strip"]["outcome"].get<std::string>().rfind("mission ended: goal reached", 0), 0u)
+      << end.dump();
+  EXPECT_EQ(end["stale"].size(), 5u) << end.dump();
   for (const auto& shot : got["screenshots"]) {
     EXPECT_GT(fs::file_size(shot.get<std::string>()), 10000u) << shot;
   }

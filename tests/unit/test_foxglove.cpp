@@ -246,7 +246,58 @@ TEST(BridgeScene, EveryChannelHasAParsableSchema) {
       EXPECT_NO_THROW(parsed = json::parse(c.schema));
     }
   }
-  EXPECT_EQ(channels.size(), dds::topics::kAll.size() + 12);
+  EXPECT_EQ(channels.size(), dds::topics::kAll.size() + 13);
+}
+
+TEST(BridgeScene, MissionStatusFromTheVehicleTheGoalAndThePath) {
+  EXPECT_EQ(json::parse(bridge::mission_status(nullptr, nullptr, nullptr, {}, 0))["outcome"],
+            "no goal");
+  msg::VehicleState v;
+  v.header().stamp_s(130.0);
+  v.nav().x_m(100.0);
+  v.nav().y_m(0.0);
+  v.nav().psi_rad(-M_PI / 2);  // west
+  v.u_mps(1.5);
+  v.v_mps(0.2);
+  v.ground_velocity_mps().x(0.3);
+  v.ground_velocity_mps().y(-1.2);
+  v.goal_stamp_s(10.0);
+  v.goal_reached_s(-1);
+  v.collided_s(-1);
+  v.min_clearance_m(-1);
+  msg::MissionGoal g;
+  g.goal_m().x(400.0);
+  g.goal_m().y(400.0);
+  msg::PlannedPath p;
+  p.header().stamp_s(128.0);
+  p.status(msg::PathStatus::PATH_OK);
+  p.cost_s(300.0);
+  p.segments().resize(1);
+  json j = json::parse(bridge::mission_status(&v, &g, &p, 4.0, 0));
+  EXPECT_DOUBLE_EQ(j["mission_s"].get<double>(), 120.0);
+  EXPECT_DOUBLE_EQ(j["warp"].get<double>(), 4.0);
+  EXPECT_NEAR(j["sog_mps"].get<double>(), std::hypot(0.3, 1.2), 1e-12);
+  EXPECT_NEAR(j["stw_mps"].get<double>(), std::hypot(1.5, 0.2), 1e-12);
+  EXPECT_NEAR(j["heading_deg"].get<double>(), 270.0, 1e-9);
+  EXPECT_NEAR(j["goal_distance_m"].get<double>(), 500.0, 1e-9);
+  EXPECT_NEAR(j["eta_s"].get<double>(), 298.0, 1e-9);  // planned 2 s ago
+  EXPECT_EQ(j["planner_status"], "PATH_OK");
+  EXPECT_EQ(j["outcome"], "flying");
+  EXPECT_TRUE(j["min_clearance_m"].is_null());
+  EXPECT_TRUE(j["outcome_s"].is_null());
+  v.goal_reached_s(250.0);
+  v.min_clearance_m(12.5);
+  p.status(msg::PathStatus::PATH_NO_PATH);
+  p.reason("boxed in");
+  j = json::parse(bridge::mission_status(&v, &g, &p, std::nullopt, 0));
+  EXPECT_EQ(j["outcome"], "goal reached");
+  EXPECT_DOUBLE_EQ(j["outcome_s"].get<double>(), 240.0);
+  EXPECT_DOUBLE_EQ(j["min_clearance_m"].get<double>(), 12.5);
+  EXPECT_TRUE(j["warp"].is_null());
+  EXPECT_TRUE(j["eta_s"].is_null()) << "no path, no time to the goal";
+  EXPECT_EQ(j["planner_reason"], "boxed in");
+  v.collided_s(200.0);
+  EXPECT_EQ(json::parse(bridge::mission_status(&v, &g, &p, {}, 0))["outcome"], "collision");
 }
 
 }  // namespace
@@ -279,6 +330,28 @@ TEST(SceneStream, RateLimitsAndPublishesOnlyWhatChanged) {
   EXPECT_NEAR(by_topic["/scene/track"], 10, 1);
   EXPECT_EQ(by_topic["/location"], 0) << "no datum";
   EXPECT_EQ(by_topic["/scene/goal"], 0) << "no goal";
+}
+
+// The status's warp: sim seconds per second of the clock take() is given, over the last 5 s.
+TEST(SceneStream, TheWarpIsSimTimeOverTheTakersClock) {
+  bridge::SceneStream scene(std::nullopt, 10.0, 1000);
+  auto vs = dds::filled_sample<msg::VehicleState>(1);
+  std::vector<bridge::SceneStream::Message> out;
+  const auto status = std::find_if(bridge::scene_channels().begin(), bridge::scene_channels().end(),
+                                   [](const auto& c) { return std::string(c.topic) == "/status"; });
+  ASSERT_NE(status, bridge::scene_channels().end());
+  json last;
+  for (int i = 0; i < 800; ++i) {  // 8 s of the clock, sim time at 3 times its rate
+    const double t = 0.01 * i;
+    vs.header().stamp_s(100.0 + 3.0 * t);
+    scene.on(vs);
+    out.clear();
+    scene.take(t, 0, out);
+    for (const auto& m : out)
+      if (m.channel == status->id) last = json::parse(m.json);
+  }
+  ASSERT_TRUE(last.contains("warp"));
+  EXPECT_NEAR(last["warp"].get<double>(), 3.0, 0.1) << last.dump();
 }
 }  // namespace
 }  // namespace taut

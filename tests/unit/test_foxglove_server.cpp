@@ -302,6 +302,27 @@ TEST(FoxgloveServer, AClientsByteRateIsCapped) {
   EXPECT_GT(server.stats().messages_dropped, 0u);
 }
 
+TEST(FoxgloveServer, ShutdownSendsWhatWaitsThenSaysWhy) {
+  foxglove::Server server(options(), kChannels);
+  Client c(server.port(), "/");
+  c.read();
+  c.read();
+  c.send(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":1}]})");
+  server.publish(1, 1, text("first"));
+  EXPECT_EQ(c.read().substr(13), "first");  // subscribed
+  server.publish(1, 2, text("last"));
+  std::thread stop([&] { server.shutdown("the bridge stopped", 5.0); });
+  EXPECT_EQ(c.read().substr(13), "last");
+  beast::error_code ec;
+  c.read(ec);
+  stop.join();
+  EXPECT_EQ(ec, websocket::error::closed) << ec.message();
+  EXPECT_EQ(c.ws.reason().code, websocket::close_code::going_away);
+  EXPECT_EQ(std::string(c.ws.reason().reason.data(), c.ws.reason().reason.size()),
+            "the bridge stopped");
+  EXPECT_EQ(server.stats().clients, 0u);
+}
+
 TEST(FoxgloveServer, HttpClientsThatTrickleAreDroppedAndBodiesNeverRead) {
   auto o = options();
   o.max_http = 8;

@@ -115,6 +115,19 @@ void Bridge::poll() {
   }
 }
 
+void Bridge::finish() {
+  State& s = *s_;
+  std::apply([&](auto&... t) { (s.take(t), ...); }, s.topics);
+  s.due.clear();
+  const std::uint64_t ns = wall_ns();
+  s.scene.flush(ns, s.due);
+  for (auto& m : s.due) {
+    ++s.scene_messages;
+    s.server.publish(m.channel, ns, std::make_shared<const std::string>(std::move(m.json)));
+  }
+  s.server.shutdown("the bridge stopped", 1.0);
+}
+
 std::uint16_t Bridge::port() const { return s_->server.port(); }
 
 BridgeStats Bridge::stats() const {

@@ -52,6 +52,9 @@ class Bridge {
 
   // Takes every waiting sample, forwards it, and publishes the scene channels that are due.
   void poll();
+  // The last of everything to each client (the scene flushed), then every client closed with
+  // "the bridge stopped" (within a second).
+  void finish();
   std::uint16_t port() const;
   BridgeStats stats() const;
 

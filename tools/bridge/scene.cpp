@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "common/dds/reflect.hpp"
@@ -411,6 +412,55 @@ std::string health_table(const std::map<std::string, msg::Health>& latest, doubl
   return w.str();
 }
 
+std::string mission_status(const msg::VehicleState* vehicle, const msg::MissionGoal* goal,
+                           const msg::PlannedPath* path, std::optional<double> warp,
+                           std::uint64_t ns) {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();  // written as null
+  const bool has_goal = goal && vehicle && vehicle->goal_stamp_s() >= 0;
+  const double now = vehicle ? vehicle->header().stamp_s() : kNone;
+  std::string outcome = "no goal";
+  double outcome_s = kNone;
+  if (has_goal) {
+    outcome = "flying";
+    if (vehicle->collided_s() >= 0) {
+      outcome = "collision";
+      outcome_s = vehicle->collided_s() - vehicle->goal_stamp_s();
+    } else if (vehicle->goal_reached_s() >= 0) {
+      outcome = "goal reached";
+      outcome_s = vehicle->goal_reached_s() - vehicle->goal_stamp_s();
+    }
+  }
+  JsonWriter w;
+  w.begin_object();
+  time(w, "timestamp", ns);
+  w.field("sim_s", now);
+  w.field("mission_s", has_goal ? now - vehicle->goal_stamp_s() : kNone);
+  w.field("warp", warp.value_or(kNone));
+  w.field("sog_mps", vehicle ? std::hypot(vehicle->ground_velocity_mps().x(),
+                                          vehicle->ground_velocity_mps().y())
+                             : kNone);
+  w.field("stw_mps", vehicle ? std::hypot(vehicle->u_mps(), vehicle->v_mps()) : kNone);
+  double heading = vehicle ? vehicle->nav().psi_rad() * 180.0 / std::numbers::pi : kNone;
+  if (heading < 0) heading += 360.0;
+  w.field("heading_deg", heading);
+  w.field("goal_distance_m", goal && vehicle ? std::hypot(goal->goal_m().x() - vehicle->nav().x_m(),
+                                                          goal->goal_m().y() - vehicle->nav().y_m())
+                                             : kNone);
+  const bool has_path = path && vehicle && path->status() != msg::PathStatus::PATH_NO_PATH &&
+                        path->status() != msg::PathStatus::PATH_NO_GOAL &&
+                        !path->segments().empty();
+  w.field("eta_s",
+          has_path ? std::max(0.0, path->cost_s() - (now - path->header().stamp_s())) : kNone);
+  w.field("planner_status", path ? std::string(msg::enum_name(path->status())) : std::string());
+  w.field("planner_reason", path ? path->reason() : std::string());
+  w.field("outcome", outcome);
+  w.field("outcome_s", outcome_s);
+  w.field("min_clearance_m",
+          vehicle && vehicle->min_clearance_m() >= 0 ? vehicle->min_clearance_m() : kNone);
+  w.end_object();
+  return w.str();
+}
+
 std::string json_schema(const std::string& name) {
   const auto object = [](std::string_view title, std::string_view properties) {
     return std::string(R"({"$schema":"https://json-schema.org/draft/2020-12/schema","title":")") +
@@ -461,6 +511,16 @@ std::string json_schema(const std::string& name) {
                       R"("cycle_p99_ms":{"type":"number"},"deadline_misses":{"type":"integer"},)"
                       R"("errors":{"type":"integer"},"last_error":{"type":"string"},)"
                       R"("age_s":{"type":"number"}}}})");
+  }
+  if (name == "taut.MissionStatus") {
+    constexpr std::string_view number = R"({"type":["number","null"]})";
+    std::string props = R"("timestamp":)" + std::string(time);
+    for (const char* k : {"sim_s", "mission_s", "warp", "sog_mps", "stw_mps", "heading_deg",
+                          "goal_distance_m", "eta_s", "outcome_s", "min_clearance_m"})
+      props += ",\"" + std::string(k) + "\":" + std::string(number);
+    for (const char* k : {"planner_status", "planner_reason", "outcome"})
+      props += ",\"" + std::string(k) + "\":{\"type\":\"string\"}";
+    return object(name, props);
   }
   throw std::invalid_argument("no JSON schema for '" + name + "'");
 }

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,15 @@ std::string location_fix(const msg::VehicleState& s, const Datum& datum, std::ui
 // misses (offered and requested, over its endpoints), errors, and the age of its Health.
 std::string health_table(const std::map<std::string, msg::Health>& latest, double now_s,
                          std::uint64_t ns);
+
+// taut.MissionStatus, the page's status strip: sim time and time since the goal, the warp
+// (sim seconds per wall second, when known), speed over ground and through water, heading,
+// the distance to the goal and the time to it (the newest path's travel time less the time
+// since it was planned), the planner's status and reason, and the outcome the vehicle judged
+// ("flying", "goal reached", "collision"; "no goal" before one). What is unknown is null.
+std::string mission_status(const msg::VehicleState* vehicle, const msg::MissionGoal* goal,
+                           const msg::PlannedPath* path, std::optional<double> warp,
+                           std::uint64_t ns);
 
 // The JSON Schema text of each scene schema name ("foxglove.SceneUpdate", ...).
 std::string json_schema(const std::string& schema_name);

@@ -24,6 +24,7 @@ const std::vector<SceneChannel>& scene_channels() {
       {25, "/tf", "foxglove.FrameTransform"},
       {26, "/location", "foxglove.LocationFix"},
       {27, "/health", "taut.HealthTable"},
+      {28, "/status", "taut.MissionStatus"},
   };
   return kChannels;
 }
@@ -48,7 +49,7 @@ std::optional<Datum> SceneStream::datum() const {
 void SceneStream::on(const msg::VehicleState& s) {
   newest_stamp_s_ = std::max(newest_stamp_s_, s.header().stamp_s());
   vehicle_ = s;
-  mark({kVehicle, kCurrent, kTf, kLocation});
+  mark({kVehicle, kCurrent, kTf, kLocation, kStatus});
   // The track: a point each 0.5 m, thinned to every other one beyond track_points.
   if (!track_.empty() &&
       std::hypot(s.truth().x_m() - track_.back().x(), s.truth().y_m() - track_.back().y()) < 0.5) {
@@ -79,13 +80,13 @@ void SceneStream::on(const msg::ObstacleMap& m) {
 
 void SceneStream::on(const msg::PlannedPath& p) {
   path_ = p;
-  mark({kPath});
+  mark({kPath, kStatus});
 }
 
 void SceneStream::on(const msg::MissionGoal& g) {
   if (!goal_ || goal_->header().stamp_s() != g.header().stamp_s()) track_.clear();  // a new leg
   goal_ = g;
-  mark({kGoal, kTrack, kLocation});
+  mark({kGoal, kTrack, kLocation, kStatus});
 }
 
 void SceneStream::on(const msg::Health& h) {
@@ -120,6 +121,16 @@ std::string SceneStream::build(Layer l, std::uint64_t ns) const {
       return vehicle_ && datum() ? location_fix(*vehicle_, *datum(), ns) : "";
     case kHealth:
       return health_table(health_, newest_stamp_s_, ns);
+    case kStatus: {
+      std::optional<double> warp;
+      if (clock_pairs_.size() >= 2) {
+        const auto& [c0, s0] = clock_pairs_.front();
+        const auto& [c1, s1] = clock_pairs_.back();
+        if (c1 - c0 > 0.5 && s1 > s0) warp = (s1 - s0) / (c1 - c0);
+      }
+      return mission_status(vehicle_ ? &*vehicle_ : nullptr, goal_ ? &*goal_ : nullptr,
+                            path_ ? &*path_ : nullptr, warp, ns);
+    }
     case kEnd:
       break;
   }
@@ -127,6 +138,13 @@ std::string SceneStream::build(Layer l, std::uint64_t ns) const {
 }
 
 void SceneStream::take(double now_s, std::uint64_t stamp_ns, std::vector<Message>& out) {
+  // The warp over the last 5 s: a pair a second (sim time stands still when nothing comes).
+  if (!flushing_ && (clock_pairs_.empty() || now_s - clock_pairs_.back().first >= 1.0)) {
+    if (!clock_pairs_.empty() && newest_stamp_s_ <= clock_pairs_.back().second)
+      clock_pairs_.clear();
+    clock_pairs_.emplace_back(now_s, newest_stamp_s_);
+    if (clock_pairs_.size() > 6) clock_pairs_.erase(clock_pairs_.begin());
+  }
   for (const auto& c : scene_channels()) {
     const auto l = static_cast<Layer>(c.id);
     if (!dirty_[l]) continue;

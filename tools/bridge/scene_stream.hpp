@@ -23,7 +23,7 @@ struct SceneChannel {
   const char* schema_name;  // its JSON Schema: json_schema(schema_name)
 };
 // /scene/{obstacles, c_obstacles, known_area, sonar_fan, path, goal, vehicle, track,
-// current}, /tf, /location and /health; ids from 16, after the Taut topics'.
+// current}, /tf, /location, /health and /status; ids from 16, after the Taut topics'.
 const std::vector<SceneChannel>& scene_channels();
 
 class SceneStream {
@@ -63,6 +63,7 @@ class SceneStream {
     kTf,
     kLocation,
     kHealth,
+    kStatus,
     kEnd
   };
   void mark(std::initializer_list<Layer> layers);
@@ -80,6 +81,8 @@ class SceneStream {
   std::map<std::string, msg::Health> health_;
   std::vector<msg::Vec2> track_;
   double newest_stamp_s_ = 0;
+  // (clock at take(), newest sim stamp) once a second, the last few: the warp.
+  std::vector<std::pair<double, double>> clock_pairs_;
   bool dirty_[kEnd] = {};
   double last_s_[kEnd] = {};
   bool sent_[kEnd] = {};

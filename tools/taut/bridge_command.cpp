@@ -130,6 +130,7 @@ int bridge_run(const std::vector<std::string>& args) {
       }
       data.wait_for(tick);
     }
+    b.finish();
     print_stats(b.stats());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "taut bridge: %s\n", e.what());

@@ -6,7 +6,11 @@
 const SCENE_ORDER = ["/scene/known_area", "/scene/c_obstacles", "/scene/obstacles",
   "/scene/sonar_fan", "/scene/track", "/scene/path", "/scene/goal", "/scene/current",
   "/scene/vehicle"];
-const FILLS = { "/scene/known_area": "rgba(89,153,230,0.10)", "/scene/c_obstacles": "rgba(230,26,26,0.10)" };
+const FILLS = { "/scene/known_area": "rgba(89,153,230,0.10)", "/scene/c_obstacles": "rgba(230,26,26,0.10)",
+  "/scene/sonar_fan": "rgba(242,204,26,0.22)" };
+// Drawn as one filled area, without outlines: its tiles touch, and outlines would draw seams.
+const AREAS = new Set(["/scene/known_area"]);
+const STALE_S = 3;  // a component whose newest Health is older than this is greyed
 
 const canvas = document.getElementById("canvas");
 const ctx = canvas.getContext("2d");
@@ -14,6 +18,9 @@ const view = { cx: 0, cy: 0, scale: 2, fitted: false };  // world centre [m], pi
 const layers = {};     // topic -> entities of its newest SceneUpdate
 let vehicle = null;    // {x, y, yaw} from /tf
 let messages = 0;
+let mission = null;    // the newest /status (taut.MissionStatus)
+let liveTrack = [];    // /tf positions since the newest /scene/track: the track up to now
+let healthAt = 0;      // performance.now() when the newest /health came
 let scheduled = false;  // a frame is requested
 let frames = 0;
 
@@ -31,7 +38,23 @@ function yawOf(q) { return 2 * Math.atan2(q.z, q.w); }
 // From 1 px per km to 1,000 px per metre: the grid stays finite and the view recoverable.
 function clampScale(s) { return Math.min(1000, Math.max(0.001, s)); }
 
+function drawArea(topic, entities) {
+  ctx.beginPath();
+  for (const e of entities) {
+    for (const l of e.lines) {
+      l.points.forEach((p, i) => {
+        const [sx, sy] = toScreen(p.x, p.y);
+        if (i === 0) ctx.moveTo(sx, sy); else ctx.lineTo(sx, sy);
+      });
+      ctx.closePath();
+    }
+  }
+  ctx.fillStyle = FILLS[topic];
+  ctx.fill("nonzero");
+}
+
 function drawEntities(topic, entities) {
+  if (AREAS.has(topic)) return drawArea(topic, entities);
   for (const e of entities) {
     for (const l of e.lines) {
       if (l.points.length < 2) continue;
@@ -108,16 +131,76 @@ function draw() {
     const [, sy] = toScreen(0, y); ctx.moveTo(0, sy); ctx.lineTo(w, sy);
   }
   ctx.stroke();
-  for (const topic of SCENE_ORDER) if (layers[topic]) drawEntities(topic, layers[topic]);
-  if (vehicle) {  // a marker of fixed size, seen at any zoom
+  for (const topic of SCENE_ORDER) {
+    if (layers[topic]) drawEntities(topic, layers[topic]);
+    if (topic === "/scene/track") drawLiveTrack();
+  }
+  if (vehicle) {  // a glyph of fixed size pointing along the heading, seen at any zoom
     const [sx, sy] = toScreen(vehicle.x, vehicle.y);
+    const c = Math.cos(vehicle.yaw), s = -Math.sin(vehicle.yaw);  // screen y is down
+    const at = (f, l) => [sx + f * c - l * s, sy + f * s + l * c];
     ctx.beginPath();
-    ctx.arc(sx, sy, 5, 0, 2 * Math.PI);
-    ctx.strokeStyle = "#111";
-    ctx.lineWidth = 2;
+    ctx.moveTo(...at(12, 0)); ctx.lineTo(...at(-7, 6)); ctx.lineTo(...at(-4, 0)); ctx.lineTo(...at(-7, -6));
+    ctx.closePath();
+    ctx.fillStyle = "#111";
+    ctx.fill();
+    ctx.strokeStyle = "#fff";
+    ctx.lineWidth = 1;
     ctx.stroke();
   }
 }
+
+// The track's newest points come once a second; /tf (10 Hz) carries it on to the vehicle.
+function drawLiveTrack() {
+  const lines = ((layers["/scene/track"] || [])[0] || {}).lines || [];
+  const last = lines.length ? lines[0].points[lines[0].points.length - 1] : null;
+  const pts = (last ? [last] : []).concat(liveTrack);
+  if (pts.length < 2) return;
+  ctx.beginPath();
+  pts.forEach((p, i) => {
+    const [sx, sy] = toScreen(p.x, p.y);
+    if (i === 0) ctx.moveTo(sx, sy); else ctx.lineTo(sx, sy);
+  });
+  ctx.strokeStyle = "rgba(51,51,179,1)";
+  ctx.lineWidth = 1.5;
+  ctx.stroke();
+}
+
+const fmt = (v, digits, unit) => (v === null || v === undefined ? "-" : v.toFixed(digits) + unit);
+function clock(s) {
+  if (s === null || s === undefined) return "-";
+  const m = Math.floor(s / 60);
+  return `${m}:${String(Math.floor(s - 60 * m)).padStart(2, "0")}`;
+}
+
+// The status strip from taut.MissionStatus.
+function showStatus(m) {
+  mission = m;
+  const set = (id, text) => { document.getElementById(id).textContent = text; };
+  set("s-time", m.mission_s !== null ? `${clock(m.mission_s)} since the goal` : fmt(m.sim_s, 1, " s"));
+  set("s-warp", fmt(m.warp, 1, "x"));
+  set("s-sog", fmt(m.sog_mps, 2, " m/s"));
+  set("s-stw", fmt(m.stw_mps, 2, " m/s"));
+  set("s-heading", fmt(m.heading_deg, 0, "\u00b0"));
+  set("s-dist", fmt(m.goal_distance_m, 0, " m"));
+  set("s-eta", m.eta_s === null ? "-" : clock(m.eta_s));
+  set("s-planner", m.planner_status.replace("PATH_", "") + (m.planner_reason ? ": " + m.planner_reason : ""));
+  const outcome = document.getElementById("s-outcome");
+  const ended = m.outcome === "goal reached" || m.outcome === "collision";
+  outcome.textContent = ended ? `mission ended: ${m.outcome} at ${clock(m.outcome_s)}` : m.outcome;
+  outcome.className = m.outcome === "collision" ? "collision" : ended ? "ended" : "";
+}
+
+// Greys the rows of components whose Health is older than STALE_S, counting the time since it came.
+function markStale() {
+  const since = healthAt ? (performance.now() - healthAt) / 1000 : 0;
+  for (const tr of document.querySelectorAll("#health tbody tr")) {
+    const age = Number(tr.dataset.age) + since;
+    tr.classList.toggle("stale", age > STALE_S);
+    tr.lastChild.textContent = age.toFixed(1);
+  }
+}
+setInterval(markStale, 1000);
 function redraw() {
   if (!scheduled) { scheduled = true; requestAnimationFrame(draw); }
 }
@@ -149,8 +232,9 @@ function showHealth(table) {
   body.replaceChildren(...table.components.map((c) => {
     const tr = document.createElement("tr");
     tr.dataset.component = c.component;
+    tr.dataset.age = c.age_s;
     const state = c.state.replace("STATE_", "");
-    const cells = [[c.component + (c.host ? "@" + c.host : ""), ""], [state, state],
+    const cells = [[c.component.replace(/^taut-/, "") + (c.host ? "@" + c.host : ""), ""], [state, state],
       [c.mode, ""], [c.cycle_p99_ms.toFixed(2), "n"], [String(c.deadline_misses), "n"], [c.age_s.toFixed(1), "n"]];
     for (const [text, cls] of cells) {
       const td = document.createElement("td");
@@ -158,6 +242,7 @@ function showHealth(table) {
       if (cls) td.className = cls;
       tr.appendChild(td);
     }
+    tr.firstChild.title = cells[0][0];  // the whole name and host, when it is cut
     return tr;
   }));
 }
@@ -171,12 +256,24 @@ function connect() {
   ws.binaryType = "arraybuffer";
   const topics = {};  // subscription id -> topic
   const decoder = new TextDecoder();
-  ws.onopen = () => { status.textContent = "connected"; status.className = ""; };
+  let opened = false;
+  ws.onopen = () => { opened = true; status.textContent = "connected"; status.className = ""; };
   ws.onclose = (ev) => {
-    // 1013 (try again later): the bridge serves as many viewers as it may.
-    status.textContent = ev.code === 1013 ? `${ev.reason || "server full"}: retrying`
-                                          : "disconnected: retrying";
-    status.className = "down";
+    // 1013 (try again later): the bridge serves as many viewers as it may. 1001: it stopped.
+    const ended = mission && (mission.outcome === "goal reached" || mission.outcome === "collision");
+    if (!opened && status.textContent !== "connecting") {  // a retry that failed: the last word stays
+      setTimeout(connect, 2000);
+      return;
+    }
+    if (ev.code === 1013) {
+      status.textContent = `${ev.reason || "server full"}: retrying`;
+    } else if (ended) {
+      status.textContent = `mission ended: ${mission.outcome}; ${ev.reason || "disconnected"}`;
+    } else {
+      status.textContent = (ev.code === 1001 && ev.reason ? ev.reason : "disconnected") + ": retrying";
+    }
+    status.className = ended ? "" : "down";
+    markStale();
     setTimeout(connect, ev.code === 1013 ? 5000 : 1000);
   };
   ws.onmessage = (ev) => {
@@ -203,12 +300,18 @@ function connect() {
     ++messages;
     if (topic === "/tf") {
       vehicle = { x: msg.translation.x, y: msg.translation.y, yaw: yawOf(msg.rotation) };
+      liveTrack.push({ x: vehicle.x, y: vehicle.y });
       document.getElementById("vehicle-pos").textContent =
         `vehicle: N ${vehicle.y.toFixed(1)} m, E ${vehicle.x.toFixed(1)} m`;
     } else if (topic === "/health") {
+      healthAt = performance.now();
       showHealth(msg);
+      markStale();
+    } else if (topic === "/status") {
+      showStatus(msg);
     } else if (topic && topic.startsWith("/scene/")) {
       layers[topic] = msg.entities;
+      if (topic === "/scene/track") liveTrack = [];
       if (!view.fitted && layers["/scene/goal"] && layers["/scene/vehicle"]) view.fitted = fit();
     }
     status.textContent = `connected: ${messages} messages`;
@@ -254,5 +357,10 @@ window.tautMap = {
     return n;
   },
   components: () => [...document.querySelectorAll("#health tbody tr")].map((tr) => tr.dataset.component),
+  staleComponents: () => [...document.querySelectorAll("#health tbody tr.stale")].map((tr) => tr.dataset.component),
+  // The status strip as shown, and the connection line.
+  strip: () => Object.fromEntries([...document.querySelectorAll("#strip span[id]")].map((e) => [e.id.slice(2), e.textContent])),
+  status: () => document.getElementById("status").textContent,
+  mission: () => mission,
 };
 connect();
