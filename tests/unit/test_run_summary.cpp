@@ -42,6 +42,20 @@ TEST(RunSummary, AFlightWithoutJumpsPasses) {
   EXPECT_TRUE(s.verdict.pass) << (s.verdict.failures.empty() ? "" : s.verdict.failures[0]);
 }
 
+// The live view's bridge is a viewer: its restarts are listed, a component's fail the run.
+TEST(RunSummary, TheBridgesRestartsAreListedAndNeverFailTheRun) {
+  RunData d = flown(500);
+  d.meta["restarts.bridge"] = "3";
+  d.meta["restarts.taut-planner"] = "0";
+  RunSummary s = summarize_run(d, straight_mission(), Budget{});
+  EXPECT_EQ(s.restarts["bridge"], 3u);
+  EXPECT_TRUE(s.verdict.pass) << (s.verdict.failures.empty() ? "" : s.verdict.failures[0]);
+  EXPECT_NE(summary_text(s).find("restarts: bridge 3"), std::string::npos) << summary_text(s);
+  d.meta["restarts.taut-planner"] = "1";
+  s = summarize_run(d, straight_mission(), Budget{});
+  EXPECT_FALSE(s.verdict.pass);
+}
+
 // A restarted vehicle simulator starts again at the scenario's start: the track jumps, the
 // run fails and says so, and the jump is not counted as path.
 TEST(RunSummary, ATrueTrackThatJumpsFailsTheRun) {
