@@ -1,9 +1,11 @@
 #include "common/launch/system.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 
+#include "common/util/data_path.hpp"
 #include "common/util/text.hpp"
 
 namespace taut::launch {
@@ -43,9 +45,28 @@ void SystemParams::validate(config::Checker& c) const {
 }
 
 namespace {
+// Where a relative path of a system file may be: beside the file, then where the shipped
+// system files are (share/taut/systems), so that a shipped file copied elsewhere (to
+// /etc/taut/system.yaml, say) still finds ../config/vehicle.yaml in share/taut/config.
+std::vector<std::string> places_of(const System& s, const std::string& p) {
+  if (p.empty() || p.front() == '/') return {p};
+  std::vector<std::string> out{std::filesystem::path(s.dir + "/" + p).lexically_normal().string()};
+  if (const std::string data = util::data_dir(); !data.empty()) {
+    const std::string shipped =
+        std::filesystem::path(data + "/systems/" + p).lexically_normal().string();
+    if (shipped != out.front()) out.push_back(shipped);
+  }
+  return out;
+}
+
+// The first of places_of() that exists, else the first (whose error names them all).
 std::string resolve(const System& s, const std::string& p) {
-  if (p.empty() || p.front() == '/') return p;
-  return s.dir + "/" + p;
+  const auto places = places_of(s, p);
+  std::error_code ec;
+  for (const auto& place : places) {
+    if (std::filesystem::exists(place, ec)) return place;
+  }
+  return places.front();
 }
 }  // namespace
 
@@ -61,8 +82,10 @@ System load_system(const std::string& path) {
   auto check_file = [&](const std::string& key, const std::string& name) {
     if (name.empty()) return;
     if (const std::string why = config::check_regular_file(resolve(s, name)); !why.empty()) {
+      std::string looked;
+      for (const auto& place : places_of(s, name)) looked += (looked.empty() ? "" : ", ") + place;
       problems.push_back(path + ":" + std::to_string(source.line_of(key)) + ": " + key + ": '" +
-                         name + "' " + why);
+                         name + "' " + why + " (looked at " + looked + ")");
     }
   };
   check_file("qos_file", s.params.qos_file);

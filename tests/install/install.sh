@@ -8,6 +8,8 @@
 # 3. A downstream CMake project finds the package (find_package(taut)), links taut::msgs and
 #    taut::geometry, and publishes VehicleState with Taut's QoS profile; the installed
 #    `taut topic echo` reads it back.
+# 4. docs/install.md's service recipe as written: a shipped system file copied to
+#    etc/taut/system.yaml (its domain edited) starts all five components with `taut launch`.
 set -euo pipefail
 build=$1
 src=$2
@@ -56,3 +58,24 @@ kill $publisher 2>/dev/null || true
 wait $publisher 2>/dev/null || true
 echo "$echo_out" | grep -Eq '"x_m":50(\.0*)?[,}]' || fail "unexpected sample: $echo_out"
 echo "install.sh: downstream VehicleState read back: ok"
+
+# 4. The service recipe: cp share/taut/systems/local.yaml /etc/taut/system.yaml, then the
+#    unit's command line (taut launch $TAUT_SYSTEM --machine local).
+mkdir -p "$work/etc/taut"
+cp "$prefix/share/taut/systems/local.yaml" "$work/etc/taut/system.yaml"
+sed -i 's/^domain: 0$/domain: 88/' "$work/etc/taut/system.yaml"
+grep -q '^domain: 88$' "$work/etc/taut/system.yaml" || fail "could not set the domain"
+cd /
+"$prefix/bin/taut" launch "$work/etc/taut/system.yaml" --machine local --quiet --for 60 \
+  >"$work/launch.log" 2>&1 &
+launcher=$!
+health=$("$prefix/bin/taut" health --domain 88 --wait 40 \
+  --expect taut-vehicle,taut-sonar,taut-modeller,taut-planner,taut-autopilot 2>&1) || {
+  kill -TERM $launcher 2>/dev/null || true
+  wait $launcher 2>/dev/null || true
+  cat "$work/launch.log"
+  fail "the copied system file did not start all five components: $health"
+}
+kill -TERM $launcher
+wait $launcher || { cat "$work/launch.log"; fail "taut launch did not stop cleanly"; }
+echo "install.sh: the service recipe's system file started all five components"

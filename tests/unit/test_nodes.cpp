@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string_view>
 
@@ -11,6 +12,7 @@
 #include "common/launch/system.hpp"
 #include "common/scenario/mission.hpp"
 #include "common/status/schedule.hpp"
+#include "common/util/data_path.hpp"
 #include "components/autopilot/autopilot_node.hpp"
 #include "components/common/polygon_msgs.hpp"
 #include "components/modeller/modeller_node.hpp"
@@ -384,6 +386,46 @@ TEST(ShippedFiles, SystemsAndMissionsLoad) {
   }
   EXPECT_GE(systems, 2);
   EXPECT_GE(missions, 7);
+}
+
+// docs/install.md's service recipe: a shipped system file copied elsewhere still finds its
+// configs, in share/taut; a path found nowhere is refused naming every place looked at.
+TEST(ShippedFiles, ASystemFileCopiedElsewhereFindsTheShippedConfigs) {
+  namespace fs = std::filesystem;
+  const fs::path etc = fs::temp_directory_path() / ("taut-etc-" + std::to_string(::getpid()));
+  fs::create_directories(etc);
+  fs::copy_file(std::string(TAUT_SOURCE_DIR) + "/deploy/systems/local.yaml", etc / "system.yaml",
+                fs::copy_options::overwrite_existing);
+  const auto s = launch::load_system((etc / "system.yaml").string());
+  launch::LaunchOptions o;
+  o.machine = "local";
+  const auto children = launch::machine_children(s, o);
+  ASSERT_EQ(children.size(), 5u);
+  const auto& argv = children[0].argv;
+  const auto at = std::find(argv.begin(), argv.end(), "--config");
+  ASSERT_NE(at, argv.end());
+  const std::string config = *std::next(at);
+  EXPECT_EQ(config,
+            fs::path(util::data_dir() + "/config/vehicle.yaml").lexically_normal().string());
+  EXPECT_TRUE(fs::exists(config));
+  // One that is nowhere.
+  std::ifstream in(etc / "system.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("../config/sonar.yaml"), 20, "../config/nope.yaml");
+  std::ofstream(etc / "broken.yaml") << text;
+  try {
+    launch::load_system((etc / "broken.yaml").string());
+    ADD_FAILURE() << "a missing config was taken";
+  } catch (const config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("machines[0].components[1].config: '../config/nope.yaml' cannot read it"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find((etc.parent_path() / "config/nope.yaml").string()), std::string::npos)
+        << what;
+    EXPECT_NE(what.find(util::data_dir() + "/config/nope.yaml"), std::string::npos) << what;
+  }
+  fs::remove_all(etc);
 }
 }  // namespace
 }  // namespace taut
