@@ -126,7 +126,10 @@ RunData load_run(const std::string& db_path) {
         } else if (r.topic == dds::topics::kActuatorCommand.name) {
           decode_into(r, d.commands, d);
         } else if (r.topic == dds::topics::kHealth.name) {
-          if (decode_into(r, d.health, d)) d.health_rx.push_back(r.reception_s);
+          if (decode_into(r, d.health, d)) {
+            d.health_rx.push_back(r.reception_s);
+            d.health_writer.push_back(r.writer);
+          }
         } else if (r.topic == dds::topics::kMissionGoal.name) {
           decode_into(r, d.goals, d);
         } else if (r.topic == dds::topics::kObstacleMap.name) {
@@ -171,6 +174,7 @@ Verdict judge(const RunSummary& s, const Budget& b) {
     }
     if (s.samples_lost > 0)
       fail(std::to_string(s.samples_lost) + " data samples missing from the recording");
+    for (const auto& u : s.unrecorded) fail("not in the recording: " + u);
   }
   if (s.safe_hold_entries > 0) fail(std::to_string(s.safe_hold_entries) + " SAFE_HOLD entries");
   if (s.track_jumps > 0) {
@@ -319,6 +323,45 @@ void summarize_health(const RunData& d, const Window& w, RunSummary& s) {
   for (const auto& [name, pct] : s.cpu_percent) s.cpu_percent_total += pct;
 }
 
+// What the components' Health says went over the domain and the recording has nothing of.
+// A writer is known by its participant: the first 12 bytes of its GUID (24 hex digits) are
+// the participant's, which also wrote the component's Health.
+void summarize_unrecorded(const RunData& d, RunSummary& s) {
+  if (s.runner == "sim" || d.health.size() != d.health_writer.size()) return;
+  for (const auto& w : d.health_writer) {
+    if (w.size() < 24) return;  // a recording without writers' GUIDs (e.g. another tool's)
+  }
+  constexpr std::size_t kPrefix = 24;
+  std::map<std::string, std::set<std::string>> recorded;  // topic -> participants it came from
+  for (const auto& [topic, writers] : d.streams) {
+    for (const auto& [writer, st] : writers) recorded[topic].insert(writer.substr(0, kPrefix));
+  }
+  // The newest Health of each participant.
+  std::map<std::string, const msg::Health*> newest;
+  for (std::size_t i = 0; i < d.health.size(); ++i)
+    newest[d.health_writer[i].substr(0, kPrefix)] = &d.health[i];
+  std::map<std::string, std::pair<std::uint64_t, std::string>> received;  // topic -> most, by
+  for (const auto& [participant, h] : newest) {
+    for (const auto& t : h->topics()) {
+      if (t.samples() == 0 || !dds::find_topic(t.topic())) continue;
+      if (t.is_writer()) {
+        if (recorded[t.topic()].count(participant)) continue;
+        s.samples_unrecorded += t.samples();
+        s.unrecorded.push_back(t.topic() + ": " + std::to_string(t.samples()) + " written by " +
+                               h->component_name() + ", whose writer the recording never saw");
+      } else if (auto& r = received[t.topic()]; t.samples() > r.first) {
+        r = {t.samples(), h->component_name()};
+      }
+    }
+  }
+  for (const auto& [topic, r] : received) {
+    if (!recorded[topic].empty()) continue;
+    s.samples_unrecorded += r.first;
+    s.unrecorded.push_back(topic + ": " + std::to_string(r.first) + " received by " + r.second +
+                           ", none recorded");
+  }
+}
+
 void summarize_recording(const RunData& d, const Window& w, RunSummary& s) {
   const double goal_wall = w.goal_wall;
   const double end_wall = w.end_wall;
@@ -424,6 +467,7 @@ RunSummary summarize_run(const RunData& d, const scenario::Mission& mission, con
 
   summarize_health(d, w, s);
   summarize_recording(d, w, s);
+  summarize_unrecorded(d, s);
   summarize_latencies(d, w, s);
   for (const auto& [k, v] : d.meta) {
     if (k.rfind("restarts.", 0) == 0) s.restarts[k.substr(9)] = std::stoull(v);
@@ -498,6 +542,7 @@ std::string summary_json(const RunSummary& s) {
   w.field("deadline_samples", s.deadline_samples);
   w.field("misses_per_10k", s.misses_per_10k);
   w.field("samples_lost", s.samples_lost);
+  w.field("samples_unrecorded", s.samples_unrecorded);
   w.key("verdict");
   w.begin_object();
   w.field("pass", s.verdict.pass);
@@ -623,8 +668,9 @@ void dds_text(const RunSummary& s, std::ostringstream& o) {
       "endpoint, none excused): %.1f per 10,000; data samples missing from the recording: %llu\n",
       static_cast<unsigned long long>(s.deadline_misses_total),
       static_cast<unsigned long long>(s.deadline_samples), s.misses_per_10k,
-      static_cast<unsigned long long>(s.samples_lost));
+      static_cast<unsigned long long>(s.samples_lost + s.samples_unrecorded));
   o << b;
+  for (const auto& u : s.unrecorded) o << "  not in the recording: " << u << "\n";
   o << host_profile(s.host_wakeups, s.host_stalls, s.host_stall_worst_s);
   if (!s.stall_monitor.empty()) o << "  host stall monitor: " << s.stall_monitor << "\n";
   for (const auto& [topic, n] : s.undecodable) {

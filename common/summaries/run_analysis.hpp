@@ -27,9 +27,10 @@ struct RunData {
   std::vector<msg::PlannedPath> paths;
   std::vector<msg::ActuatorCommand> commands;
   std::vector<msg::Health> health;
-  std::vector<double> health_rx;  // [s, Unix wall] reception of each Health sample
-  std::string stall_monitor;      // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
-  int stall_monitor_cpus = 0;     // CPUs it watched with a pinned thread each (0: one unpinned)
+  std::vector<double> health_rx;           // [s, Unix wall] reception of each Health sample
+  std::vector<std::string> health_writer;  // the writer (GUID, hex) of each Health sample
+  std::string stall_monitor;   // how the monitor ran ("2 CPUs pinned, SCHED_FIFO 31", ...)
+  int stall_monitor_cpus = 0;  // CPUs it watched with a pinned thread each (0: one unpinned)
   std::vector<HostStall> host_stalls;         // seen by the run's monitor threads, merged
   std::vector<WakeupHistogram> host_wakeups;  // per CPU: its monitor thread's late wake-ups
   std::vector<msg::MissionGoal> goals;
@@ -100,11 +101,16 @@ struct RunSummary {
   double goal_hold_m = -1;  // [m] largest true distance from the goal since the true position
                             // first came within its tolerance (station keeping); -1: never
   std::map<std::string, TopicMisses> topics;
-  std::uint64_t deadline_misses_total = 0;           // offered + requested over all topics (Health)
-  std::uint64_t deadline_samples = 0;                // samples of the topics with a deadline
-  double misses_per_10k = 0;                         // deadline_misses_total per 10,000 of them
-  std::uint64_t samples_lost = 0;                    // data topics: missing by seq in the recording
-  double mission_wall_s = 0;                         // [s, wall] goal published to end
+  std::uint64_t deadline_misses_total = 0;  // offered + requested over all topics (Health)
+  std::uint64_t deadline_samples = 0;       // samples of the topics with a deadline
+  double misses_per_10k = 0;                // deadline_misses_total per 10,000 of them
+  std::uint64_t samples_lost = 0;           // data topics: missing by seq in the recording
+  // Samples the components' Health counts and the recording has none of: a topic components
+  // received that the recorder never got, and a component's writer it never saw (each counted
+  // once per topic and participant, with its samples). Part of the verdict; 0 for taut sim.
+  std::uint64_t samples_unrecorded = 0;
+  std::vector<std::string> unrecorded;  // "taut/mission_goal: 1 received by taut-planner, ..."
+  double mission_wall_s = 0;            // [s, wall] goal published to end
   std::map<std::string, std::uint64_t> undecodable;  // per topic (RunData::undecodable)
   std::map<std::string, std::uint64_t> invalid;      // per topic (RunData::invalid)
   std::uint64_t host_stalls = 0;  // wake-ups of a monitor thread late by > 20 ms (merged)

@@ -475,6 +475,18 @@
         <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
       </times>
     </data_reader>
+    <!-- The recorder's MissionGoal reader: durable, so a goal sent before the recorder matched
+         its writer (DDS Security's handshakes can take seconds) is still recorded once it does:
+         the writer keeps it for late joiners. -->
+    <data_reader profile_name="taut.recorder.durable">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
     <!-- `taut health`: like taut.monitor, but reliable and durable, so the last Health of
          every component arrives at once. -->
     <data_reader profile_name="taut.monitor.durable">

@@ -110,13 +110,19 @@ namespace {
 
 TEST(GoalCli, PublishesADurableMissionGoalForLateJoiners) {
   const std::string domain = std::to_string(test::private_domain(25));
+  // The goal goes out once a reader has matched (this first one)...
+  test::Process first({test::bin("taut"), "topic", "echo", "taut/mission_goal", "--count", "1",
+                       "--timeout", "20", "--json", "--qos-profile", "taut.monitor.durable",
+                       "--domain", domain});
   test::Process goal({test::bin("taut"), "goal", "--to", "120,-30", "--clearance", "12",
                       "--current", "0.5,90", "--mission", "by-hand", "--for", "20", "--domain",
                       domain});
-  // A reader that joins after the goal was written still receives it (transient local).
   ASSERT_TRUE(
-      test::wait_until([&] { return goal.out().find("published") != std::string::npos; }, 10.0))
+      test::wait_until([&] { return goal.out().find("published") != std::string::npos; }, 20.0))
       << goal.err();
+  EXPECT_EQ(first.wait(20), 0) << first.err();
+  EXPECT_NE(first.out().find(R"("mission_id":"by-hand")"), std::string::npos) << first.out();
+  // ... and a reader that joins after it was written still receives it (transient local).
   const auto r = test::run(
       {test::bin("taut"), "topic", "echo", "taut/mission_goal", "--count", "1", "--timeout", "10",
        "--json", "--qos-profile", "taut.monitor.durable", "--domain", domain},
@@ -130,6 +136,27 @@ TEST(GoalCli, PublishesADurableMissionGoalForLateJoiners) {
   const auto bad = test::run({test::bin("taut"), "goal", "--to", "north", "--domain", domain});
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(bad.err, "taut goal: --to X,Y is required, in metres (got 'north')\n");
+}
+
+// On a domain where nothing listens (or a secure one, to a tool without --security) the tools
+// say so and exit 1, instead of printing nothing, or "published", with exit 0.
+TEST(GoalCli, NothingOnTheDomainIsSaidAndFailsTheCommand) {
+  const std::string domain = std::to_string(test::private_domain(26));
+  const std::string nothing =
+      "nothing found on domain " + domain + " in 1 s; is it secured (--security)?\n";
+  const auto goal = test::run(
+      {test::bin("taut"), "goal", "--to", "10,0", "--match-timeout", "1", "--domain", domain}, 30);
+  EXPECT_EQ(goal.code, 1);
+  EXPECT_EQ(goal.err, "taut goal: no reader matched: " + nothing);
+  EXPECT_EQ(goal.out.find("published"), std::string::npos) << goal.out;
+  const auto health =
+      test::run({test::bin("taut"), "health", "--wait", "1", "--domain", domain}, 30);
+  EXPECT_EQ(health.code, 1);
+  EXPECT_EQ(health.err, "taut health: no Health: " + nothing);
+  const auto list =
+      test::run({test::bin("taut"), "topic", "list", "--wait", "1", "--domain", domain}, 30);
+  EXPECT_EQ(list.code, 1);
+  EXPECT_EQ(list.err, "taut topic list: " + nothing);
 }
 
 }  // namespace

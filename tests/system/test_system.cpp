@@ -568,6 +568,52 @@ TEST(Run, Fig6aWithSecurityReachesTheGoalAndRecordsEveryTopic) {
   fs::remove_all(material);
 }
 
+// A secure recording is the audit trail of what the vehicle was told: every goal is in it, the
+// one `taut run` sends at the start and one `taut goal --security` sends mid-flight, although
+// the handshakes of DDS Security can take seconds (before the recorder's goal reader was made
+// durable and the goal waited for its readers, 3 of 3 secure runs recorded no goal). Runs:
+// TAUT_SECURE_GOAL_RUNS (1 in the suite; 20 by hand for docs/results-recorder.md).
+TEST(Run, SecureRecordingsHoldEveryGoalSent) {
+  const char* env = std::getenv("TAUT_SECURE_GOAL_RUNS");
+  const int runs = env ? std::max(1, std::atoi(env)) : 1;
+  const std::string base = temp_dir("secure-goals");
+  const std::string material = base + "-security";
+  fs::remove_all(material);
+  ASSERT_EQ(run({bin("taut"), "security", "init", material, "--days", "2"}).code, 0);
+  const std::string domain = std::to_string(private_domain(14));
+  int complete = 0;
+  for (int i = 0; i < runs; ++i) {
+    SCOPED_TRACE("run " + std::to_string(i + 1));
+    const std::string dir = base + "/" + std::to_string(i);
+    Process flight({bin("taut"), "run", mission("fig6a"), "--warp", "8", "--timeout", "200",
+                    "--domain", domain, "--out", dir, "--no-plots", "--security", material});
+    ASSERT_TRUE(wait_until(
+        [&] { return flight.out().find("sent at sim") != std::string::npos || !flight.running(); },
+        90))
+        << flight.out() << flight.err();
+    // A new goal mid-flight, kept for late joiners while it runs.
+    Process turn({bin("taut"), "goal", "--to", "150,-150", "--mission", "turn", "--for", "30",
+                  "--domain", domain, "--warp", "8", "--security", material});
+    const int code = flight.wait(120);
+    turn.signal(SIGINT);
+    turn.wait(10);
+    EXPECT_TRUE(code == 0 || code == 4) << code << flight.out() << flight.err();
+    const auto goals =
+        run({"/usr/bin/sqlite3", dir + "/recording.sqlite",
+             "select g.writer || ' ' || length(g.cdr) from samples g join topics t on "
+             "g.topic_id = t.id where t.name = 'taut/mission_goal'"});
+    std::set<std::string> writers;
+    std::istringstream lines(goals.out);
+    for (std::string line; std::getline(lines, line);)
+      writers.insert(line.substr(0, line.find(' ')));
+    EXPECT_EQ(writers.size(), 2u) << "goals recorded: " << goals.out << goals.err;
+    complete += writers.size() == 2u;
+  }
+  std::printf("[ measure ] secure runs with both goals recorded: %d of %d\n", complete, runs);
+  fs::remove_all(base);
+  fs::remove_all(material);
+}
+
 // The live view of a flying mission in a real browser: `taut run --view` starts the bridge
 // beside the components; Debian's headless Chromium (puppeteer-core, tests/js/
 // live_page_check.mjs) loads the page, sees the five components in the Health table and the

@@ -42,6 +42,53 @@ TEST(RunSummary, AFlightWithoutJumpsPasses) {
   EXPECT_TRUE(s.verdict.pass) << (s.verdict.failures.empty() ? "" : s.verdict.failures[0]);
 }
 
+// What the components' Health counts and the recording has none of is missing: the goal the
+// planner received when the recorder never matched its writer, and a writer of a component
+// the recording never saw. (Secure runs recorded no goal and said nothing was missing.)
+TEST(RunSummary, WhatComponentsCountAndTheRecordingLacksIsMissing) {
+  const std::string planner(24, 'a'), autopilot(24, 'b');
+  RunData d = flown(500);
+  auto health = [&](const std::string& name, const std::string& topic, bool writer,
+                    std::uint64_t samples) {
+    msg::Health h;
+    h.component_name(name);
+    msg::TopicHealth t;
+    t.topic(topic);
+    t.is_writer(writer);
+    t.samples(samples);
+    h.topics().push_back(t);
+    d.health.push_back(h);
+    d.health_rx.push_back(150);
+    d.health_writer.push_back((name == "taut-planner" ? planner : autopilot) + "00000102");
+  };
+  health("taut-planner", "taut/mission_goal", false, 1);
+  health("taut-autopilot", "taut/actuator_command", true, 700);
+  d.streams["taut/vehicle_state"][std::string(24, 'c') + "00000102"] = {};
+  d.samples_per_topic["taut/vehicle_state"] = 500;
+  RunSummary s = summarize_run(d, straight_mission(), Budget{});
+  EXPECT_EQ(s.samples_unrecorded, 701u);
+  ASSERT_EQ(s.unrecorded.size(), 2u);
+  EXPECT_FALSE(s.verdict.pass);
+  const std::string text = summary_text(s);
+  EXPECT_NE(text.find("not in the recording: taut/mission_goal: 1 received by taut-planner, none "
+                      "recorded"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("taut/actuator_command: 700 written by taut-autopilot, whose writer the "
+                      "recording never saw"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("data samples missing from the recording: 701"), std::string::npos) << text;
+  // Recorded (the goal from any writer; the commands from the autopilot's participant): nothing.
+  d.streams["taut/mission_goal"][std::string(24, 'd') + "00000103"] = {};
+  d.streams["taut/actuator_command"][autopilot + "00000203"] = {};
+  d.samples_per_topic["taut/mission_goal"] = 1;
+  d.samples_per_topic["taut/actuator_command"] = 700;
+  s = summarize_run(d, straight_mission(), Budget{});
+  EXPECT_EQ(s.samples_unrecorded, 0u);
+  EXPECT_TRUE(s.verdict.pass) << (s.verdict.failures.empty() ? "" : s.verdict.failures[0]);
+}
+
 // The live view's bridge is a viewer: its restarts are listed, a component's fail the run.
 TEST(RunSummary, TheBridgesRestartsAreListedAndNeverFailTheRun) {
   RunData d = flown(500);

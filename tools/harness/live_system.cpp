@@ -314,6 +314,27 @@ struct LiveSystem::Impl {
     return {};
   }
   static constexpr const char* kBridge = "bridge";
+  // The goal goes out once every reader of it has matched its writer: the recorder's and each
+  // component's that its Health lists (under DDS Security the handshakes can take seconds).
+  // Bounded: past it the goal goes anyway (the durable readers still get it) with a warning.
+  void wait_for_goal_readers() {
+    std::uint32_t expected = recorder ? 1 : 0;
+    for (const auto& [name, h] : watch.health) {
+      for (const auto& t : h.topics()) {
+        if (!t.is_writer() && t.topic() == dds::topics::kMissionGoal.name) ++expected;
+      }
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (goal_writer->counters().matched.load() < expected &&
+           std::chrono::steady_clock::now() < deadline && !runtime::StopSignal::requested()) {
+      pump();
+    }
+    if (const auto matched = goal_writer->counters().matched.load(); matched < expected) {
+      std::fprintf(stderr,
+                   "taut %s: warning: the goal goes out matched with %u of its %u readers\n",
+                   o.runner.c_str(), matched, expected);
+    }
+  }
   // The new file is complete before the recorder moves to it, and the old one is closed only
   // after: a failure here leaves the recorder on a live database.
   void open(const std::string& path) {
@@ -505,6 +526,7 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   m.watch.params = mp;
   m.watch.ended.reset();
   msg::MissionGoal g = mission_goal(leg);
+  m.wait_for_goal_readers();
   m.goal_writer->write(g, r.goal_sim_s, r.goal_sim_s, r.goal_sim_s);
   m.watch.flying = true;
   m.db->set_meta("goal_sim_s", config::format_number(r.goal_sim_s));

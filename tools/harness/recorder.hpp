@@ -75,7 +75,9 @@ class Recorder {
   template <class T>
   static Topic<T> make(dds::Participant& p, const dds::TopicSpec& spec) {
     dds::TopicSpec rec = spec;
-    rec.qos_profile = "taut.recorder";
+    // The goal durable: one sent before the recorder matched its writer still comes.
+    rec.qos_profile =
+        spec.name == dds::topics::kMissionGoal.name ? "taut.recorder.durable" : "taut.recorder";
     const auto qos = p.reader_qos(rec);
     return {dds::RawReader::of<T>(p, spec, {nullptr, &qos})};
   }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <thread>
 
 #include "commands.hpp"
 #include "common/clock/clock.hpp"
@@ -87,11 +88,15 @@ int goal(const std::vector<std::string>& args) {
             "hold the goal once reached: arrive into the current (default: on the planned course)")
       .option("datum", "LAT,LON",
               "latitude and longitude [deg, WGS 84] of the NED origin, for charts (default: none)")
-      .number("for", "S", "stop after S wall seconds (default: until SIGINT)", "0", 0.0,
-              1000000000.0);
+      .number("for", "S", "stop after S wall seconds (0: until SIGINT)", "0", 0.0, 1000000000.0)
+      .number("match-timeout", "S",
+              "exit 1 if no reader of MissionGoal (a planner, a vehicle, a recorder) has matched "
+              "within S wall seconds",
+              "30", 0.1, 3600.0);
   if (int rc = parse_or_exit(a, args, "taut goal --to X,Y [options]",
-                             "Publishes a MissionGoal on the domain and keeps it available to late "
-                             "joiners until stopped.");
+                             "Publishes a MissionGoal on the domain, once at least one reader "
+                             "has matched, and keeps it available to late joiners until stopped. "
+                             "Exit 0, 1 when no reader matched in time, 2 bad input.");
       rc >= 0) {
     return rc;
   }
@@ -103,6 +108,18 @@ int goal(const std::vector<std::string>& args) {
     const runtime::Clock clock(opts.warp, opts.epoch_unix_s);
     auto participant = tool_participant(a, "taut-goal", nullptr, "mission");
     dds::Writer<msg::MissionGoal> writer(*participant, dds::topics::kMissionGoal);
+    const double match_s = a.get_double("match-timeout");
+    const auto match_by = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(match_s));
+    while (writer.counters().matched.load() == 0 && !runtime::StopSignal::requested() &&
+           std::chrono::steady_clock::now() < match_by) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (writer.counters().matched.load() == 0) {
+      std::fprintf(stderr, "taut goal: no reader matched: %s\n", nothing_found(a, match_s).c_str());
+      return 1;
+    }
     writer.write(*g, clock.now(), clock.now(), clock.now());
     std::printf(
         "MissionGoal '%s' published: goal (%g, %g), %g m/s, d_c %g m, current %g m/s toward %g "

@@ -132,6 +132,11 @@ int health(const std::vector<std::string>& args) {
       data.wait_until(deadline);
     }
     const bool ok = expected.empty() || all_expected();
+    if (latest.empty() && !a.has("watch")) {
+      std::fprintf(stderr, "taut health: no Health: %s\n",
+                   nothing_found(a, a.get_double("wait")).c_str());
+      return 1;
+    }
     while (true) {
       if (a.has("json")) {
         for (const auto& [k, h] : latest) std::printf("%s\n", dds::to_json(h).c_str());

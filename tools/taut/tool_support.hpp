@@ -92,6 +92,19 @@ inline std::unique_ptr<dds::Participant> tool_participant(
   return std::make_unique<dds::Participant>(o.participant);
 }
 
+// What a tool says when it found nothing on the domain: a secure system is invisible to a
+// participant without (or with other) security material, which is the usual reason.
+inline std::string nothing_found(const util::Args& a, double waited_s) {
+  const auto o = runtime::runtime_options(a);
+  char b[64];
+  std::snprintf(b, sizeof b, "%g", waited_s);
+  std::string why =
+      "nothing found on domain " + std::to_string(o.participant.domain_id) + " in " + b + " s; ";
+  if (o.participant.security_dir.empty()) return why + "is it secured (--security)?";
+  return why + "is it secured with this material (" + o.participant.security_dir +
+         "), and is anything running?";
+}
+
 // A warp the QoS file cannot run at is refused before anything starts: prints which duration
 // limits it, and returns false (the caller exits 2).
 inline bool warp_supported(const char* command, const runtime::ExecutorOptions& o) {

@@ -149,6 +149,14 @@ int topic_list(const std::vector<std::string>& args) {
       return true;
     });
     const auto topics = discovery.snapshot();
+    const bool any = std::any_of(topics.begin(), topics.end(), [](const auto& t) {
+      return t.first.rfind("_fastdds", 0) != 0 &&
+             !(t.second.writers.empty() && t.second.readers.empty());
+    });
+    if (!any) {
+      std::fprintf(stderr, "taut topic list: %s\n", nothing_found(a, a.get_double("wait")).c_str());
+      return 1;
+    }
     std::size_t width = 5;
     for (const auto& [name, t] : topics) width = std::max(width, name.size());
     std::printf("%-*s  %-28s  %7s  %7s\n", static_cast<int>(width), "TOPIC", "TYPE", "WRITERS",
