@@ -203,9 +203,31 @@ void check_certificate(X509* cert, const std::string& path, X509* ca, const std:
   }
 }
 
+// The readable copy beside a signed document (permissions.xml beside permissions.p7s) must say
+// what is signed: only the signed one is used, so an edited copy would mislead its reader.
+// (`taut security check` only: a component starts on the signed document alone.)
+void check_readable_copy(const std::string& xml, const std::string& p7s,
+                         const std::string& signed_content, const std::string& fix) {
+  struct stat st {};
+  if (::stat(xml.c_str(), &st) != 0) return;  // none beside it: nothing to mislead
+  // S/MIME signs text in canonical form (CRLF line ends): compared without the CRs.
+  auto text = [](std::string t) {
+    std::erase(t, '\r');
+    while (!t.empty() && (t.back() == '\n' || t.back() == ' ')) t.pop_back();
+    return t;
+  };
+  if (text(detail::read_file(xml)) != text(signed_content)) {
+    throw SecurityError(xml + ": differs from what " + p7s +
+                        " signs; only the signed document is used, so edits here take no effect "
+                        "(" +
+                        fix + ")");
+  }
+}
+
 void check_governance(const Files& f, X509* ca) {
   const std::string content =
       detail::smime_verify(detail::read_file(f.governance_p7s), f.governance_p7s, ca, f.ca_cert);
+
   try {
     documents::read_governance(content);
   } catch (const std::exception& e) {
@@ -429,6 +451,10 @@ CheckReport check_all(const std::string& dir) {
   }
   try {
     check_governance(f, ca.get());
+    check_readable_copy(f.governance_xml, f.governance_p7s,
+                        detail::smime_verify(detail::read_file(f.governance_p7s), f.governance_p7s,
+                                             ca.get(), f.ca_cert),
+                        "init a new directory to change the rules");
     add(true, "governance",
         f.governance_p7s + "  signed by the CA (its rules, readable: " + f.governance_xml + ")");
   } catch (const SecurityError& e) {
@@ -437,6 +463,10 @@ CheckReport check_all(const std::string& dir) {
   for (const auto& role : roles()) {
     try {
       const Checked c = check_role(f, role, ca.get(), false);
+      check_readable_copy(f.role_file(role.name, "permissions.xml"), c.files.permissions,
+                          detail::smime_verify(detail::read_file(c.files.permissions),
+                                               c.files.permissions, ca.get(), f.ca_cert),
+                          "taut security issue " + f.dir + " " + role.name + " writes both anew");
       add(true, role.name,
           c.subject + ", valid until " + utc_text(c.cert_not_after) +
               "  publishes: " + join_list(c.grant.publishes, "nothing") +

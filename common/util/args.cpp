@@ -167,7 +167,9 @@ std::string Args::help() const {
     std::string left = "  --" + name + (o.value_name.empty() ? "" : " " + o.value_name);
     left.resize(std::max<std::size_t>(left.size() + 2, 30), ' ');
     out << left << o.help;
-    if (!o.default_value.empty()) out << " (default " << o.default_value << ")";
+    // One default: the help's own words when it gives them, else the value.
+    if (!o.default_value.empty() && o.help.find("(default") == std::string::npos)
+      out << " (default " << o.default_value << ")";
     if (o.kind != Kind::kText) {
       char range[96];
       std::snprintf(range, sizeof range, o.kind == Kind::kInteger ? " [%.0f..%.0f]" : " [%g..%g]",

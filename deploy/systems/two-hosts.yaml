@@ -1,4 +1,4 @@
-# One system on two machines (see README, "Several machines"): A runs the vehicle simulator,
+# One system on two machines (see docs/machines.md): A runs the vehicle simulator,
 # the sonar emulator and the discovery server; B the modeller, planner and autopilot.
 #   taut launch deploy/systems/two-hosts.yaml --machine a --epoch E   (on A, address 10.0.0.1)
 #   taut launch deploy/systems/two-hosts.yaml --machine b --epoch E   (on B)

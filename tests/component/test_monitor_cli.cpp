@@ -37,13 +37,21 @@ class MonitorCli : public ::testing::Test {
 };
 
 TEST_F(MonitorCli, TopicListShowsTypesAndCounts) {
+  // --expect waits for writers: a topic only read (actuator_command, here) is not "there".
+  const auto only_read =
+      taut({"topic", "list", "--expect", "taut/actuator_command", "--wait", "2"});
+  EXPECT_EQ(only_read.code, 1) << only_read.out;
+  EXPECT_NE(only_read.err.find("not all of 'taut/actuator_command' seen within 2 s"),
+            std::string::npos)
+      << only_read.err;
+  // It is listed with its reader, once the vehicle's endpoints are all known.
+  EXPECT_TRUE(std::regex_search(
+      only_read.out, std::regex(R"(taut/actuator_command\s+taut::msg::ActuatorCommand\s+0\s+1)")))
+      << only_read.out;
   const auto r = taut({"topic", "list", "--expect",
-                       "taut/health,taut/sonar_image,taut/actuator_command", "--wait", "15"});
+                       "taut/health,taut/sonar_image,taut/vehicle_state", "--wait", "15"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(taut/health\s+taut::msg::Health\s+1\s+0)")))
-      << r.out;
-  EXPECT_TRUE(std::regex_search(
-      r.out, std::regex(R"(taut/actuator_command\s+taut::msg::ActuatorCommand\s+0\s+1)")))
       << r.out;
   EXPECT_TRUE(
       std::regex_search(r.out, std::regex(R"(taut/sonar_image\s+taut::msg::SonarImage\s+1)")))
@@ -123,10 +131,10 @@ TEST(GoalCli, PublishesADurableMissionGoalForLateJoiners) {
   EXPECT_EQ(first.wait(20), 0) << first.err();
   EXPECT_NE(first.out().find(R"("mission_id":"by-hand")"), std::string::npos) << first.out();
   // ... and a reader that joins after it was written still receives it (transient local).
-  const auto r = test::run(
-      {test::bin("taut"), "topic", "echo", "taut/mission_goal", "--count", "1", "--timeout", "10",
-       "--json", "--qos-profile", "taut.monitor.durable", "--domain", domain},
-      30.0);
+  // (taut topic echo's default for the goal is durable: the current goal shows at once.)
+  const auto r = test::run({test::bin("taut"), "topic", "echo", "taut/mission_goal", "--count", "1",
+                            "--timeout", "10", "--json", "--domain", domain},
+                           30.0);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find(R"("mission_id":"by-hand")"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(R"("goal_m":{"x":120,"y":-30})"), std::string::npos) << r.out;

@@ -564,6 +564,7 @@ TEST(Run, Fig6aWithSecurityReachesTheGoalAndRecordsEveryTopic) {
             std::string::npos)
       << bad.err;
   EXPECT_FALSE(fs::exists(dir + "/recording.sqlite"));
+  EXPECT_EQ(bad.out.find("run folder"), std::string::npos) << "a folder it never made: " << bad.out;
   fs::remove_all(dir);
   fs::remove_all(material);
 }

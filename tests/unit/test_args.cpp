@@ -47,6 +47,16 @@ TEST(Args, ErrorsAreSpecific) {
 
 #include "common/util/text.hpp"
 
+// A help text that names its default is not followed by a second one.
+TEST(Args, HelpShowsOneDefault) {
+  Args a;
+  a.option("from", "X", "start (default: the scenario's)", "0")
+      .option("speed", "V", "speed", "1.5");
+  const std::string h = a.help();
+  EXPECT_NE(h.find("start (default: the scenario's)\n"), std::string::npos) << h;
+  EXPECT_NE(h.find("speed (default 1.5)"), std::string::npos) << h;
+}
+
 TEST(Text, SplitAndClosest) {
   EXPECT_EQ(taut::util::split("a,b,,c", ','), (std::vector<std::string>{"a", "b", "", "c"}));
   EXPECT_TRUE(taut::util::split("", ',').empty());

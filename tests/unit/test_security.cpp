@@ -224,6 +224,31 @@ TEST_F(Security, ATamperedGovernanceIsRefused) {
   EXPECT_NE(check_all(dir_).text.find("FAIL  governance"), std::string::npos);
 }
 
+// The readable copies beside the signed documents must say what is signed: an edited
+// permissions.xml (which nothing uses) is named by `taut security check`; a component still
+// starts on the signed document.
+TEST_F(Security, AnEditedReadableCopyIsNamedByTheCheck) {
+  init(dir_, Validity{});
+  EXPECT_TRUE(check_all(dir_).ok) << check_all(dir_).text;
+  const std::string xml = file("planner/permissions.xml");
+  std::string text = slurp(xml);
+  const auto at = text.find("<topic>taut/planned_path</topic>");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("<topic>taut/planned_path</topic>").size(),
+               "<topic>taut/actuator_command</topic>");
+  spill(xml, text);
+  const CheckReport report = check_all(dir_);
+  EXPECT_FALSE(report.ok);
+  EXPECT_NE(report.text.find("FAIL  planner"), std::string::npos) << report.text;
+  EXPECT_NE(
+      report.text.find(xml + ": differs from what " + file("planner/permissions.p7s") + " signs"),
+      std::string::npos)
+      << report.text;
+  EXPECT_NO_THROW(check_identity(dir_, "planner"));
+  spill(file("governance.xml"), "<edited/>");
+  EXPECT_NE(check_all(dir_).text.find("FAIL  governance"), std::string::npos);
+}
+
 TEST_F(Security, ACertificateOfAnotherCaIsRefused) {
   const std::string other = (root_ / "other").string();
   init(dir_, Validity{});

@@ -139,10 +139,25 @@ struct Watch {
     if (on_health) on_health(h);
   }
 
-  std::uint64_t deadline_misses() const {
+  static std::uint64_t misses_of(const msg::Health& h) {
+    std::uint64_t n = 0;
+    for (const auto& t : h.topics()) n += t.deadline_misses();
+    return n;
+  }
+  // Each component's misses when the goal went out: the progress line counts from there, as
+  // the summary does (a restarted component counts from 0 again).
+  std::map<std::string, std::uint64_t> misses_at_goal;
+  void mark_goal() {
+    misses_at_goal.clear();
+    for (const auto& [name, h] : health) misses_at_goal[name] = misses_of(h);
+  }
+  std::uint64_t misses_since_goal() const {
     std::uint64_t n = 0;
     for (const auto& [name, h] : health) {
-      for (const auto& t : h.topics()) n += t.deadline_misses();
+      const std::uint64_t now = misses_of(h);
+      const auto at = misses_at_goal.find(name);
+      const std::uint64_t base = at == misses_at_goal.end() ? 0 : at->second;
+      n += now >= base ? now - base : now;
     }
     return n;
   }
@@ -528,6 +543,7 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
   msg::MissionGoal g = mission_goal(leg);
   m.wait_for_goal_readers();
   m.goal_writer->write(g, r.goal_sim_s, r.goal_sim_s, r.goal_sim_s);
+  m.watch.mark_goal();
   m.watch.flying = true;
   m.db->set_meta("goal_sim_s", config::format_number(r.goal_sim_s));
   m.db->set_meta("goal_wall_s", std::to_string(wall_now()));
@@ -588,8 +604,9 @@ LegResult LiveSystem::fly(const scenario::Mission& leg, double timeout_sim_s) {
           "plan %5.2f ms  %s%s",
           tty ? "\r\033[K  " : "  ", m.o.label.c_str(), m.o.label.empty() ? "" : "  ", t, dist,
           s.u_mps(), s.truth().psi_rad() / kDeg,
-          static_cast<unsigned long long>(m.watch.deadline_misses()), m.watch.planner_time_s * 1e3,
-          std::string(msg::enum_name(m.watch.status)).c_str(), tty ? "" : "\n");
+          static_cast<unsigned long long>(m.watch.misses_since_goal()),
+          m.watch.planner_time_s * 1e3, std::string(msg::enum_name(m.watch.status)).c_str(),
+          tty ? "" : "\n");
       std::fflush(stdout);
     }
   }

@@ -154,7 +154,7 @@ int export_topic(const recording::RecordingSource& db, const util::Args& a,
 int export_run(const std::vector<std::string>& args) {
   util::Args a;
   a.positional("RUN", "run folder, or a recording (recording.sqlite, or an MCAP file)")
-      .option("topic", "T", "topic to export, e.g. taut/vehicle_state (required)")
+      .option("topic", "T", "topic to export, e.g. taut/vehicle_state (required unless --mcap)")
       .flag("csv", "comma-separated values with a header row (the default)")
       .flag("json", "one JSON object per line instead")
       .option("out", "FILE", "write here instead of stdout")

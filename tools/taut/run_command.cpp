@@ -73,7 +73,7 @@ util::Args run_options() {
   util::Args a;
   a.positional("MISSION", "mission file, e.g. deploy/missions/fig6a.yaml")
       .option("out", "DIR", "run folder (default: runs/MISSION-YYYYmmdd-HHMMSS)")
-      .number("timeout", "S", "end the run after S seconds of sim time (default: the mission's)",
+      .number("timeout", "S", "end the run after S seconds of sim time (0: the mission's timeout)",
               "0", 0.0, 1000000.0)
       .number("start-timeout", "S", "wall seconds to wait for every component's first Health", "30",
               0.01, 3600.0)
@@ -153,6 +153,8 @@ harness::Outcome fly_live(const util::Args& a, const scenario::Mission& mission,
     if (a.has("view-no-auth")) lo.view_no_auth = true;
   }
   harness::LiveSystem sys(a, mission, lo, dir + "/recording.sqlite");
+  std::printf("  run folder %s\n", dir.c_str());  // made: the start was not refused
+  std::fflush(stdout);
   if (a.has("view")) open_view(lo.view_bind, lo.view_port, lo.view_token);
   std::string reason = sys.wait_ready(a.get_double("start-timeout"));
   if (!reason.empty()) {
@@ -250,9 +252,8 @@ int run_mission(const std::vector<std::string>& args) {
   const double timeout_s = a.get_double("timeout") > 0 ? a.get_double("timeout") : mp.timeout_s;
   const std::string dir =
       a.get("out").empty() ? "runs/" + mp.name + "-" + local_timestamp() : a.get("out");
-  std::printf("taut run: mission %s (%s), warp %g, DDS domain %d\n  run folder %s\n",
-              mp.name.c_str(), mp.description.c_str(), warp, opts.participant.domain_id,
-              dir.c_str());
+  std::printf("taut run: mission %s (%s), warp %g, DDS domain %d\n", mp.name.c_str(),
+              mp.description.c_str(), warp, opts.participant.domain_id);
   std::fflush(stdout);
 
   const auto shm_before = launch::fastdds_shm_files();

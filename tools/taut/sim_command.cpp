@@ -46,8 +46,8 @@ util::Args sim_options() {
                "errors (0: the configs' own)",
                "0", 0, 4294967295L)
       .option("out", "DIR", "run folder (default: runs/MISSION-sim-YYYYmmdd-HHMMSS)")
-      .number("timeout", "S", "end after S seconds of sim time (default: the mission's)", "0", 0.0,
-              1000000.0)
+      .number("timeout", "S", "end after S seconds of sim time (0: the mission's timeout)", "0",
+              0.0, 1000000.0)
       .number("hold-s", "S",
               "after the goal is reached, fly on S seconds of sim time holding station, then "
               "judge from the truth whether the vehicle stayed within the goal tolerance "

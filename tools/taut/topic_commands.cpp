@@ -51,9 +51,12 @@ class Discovery : public dds::fdds::DomainParticipantListener {
     std::lock_guard lock(mutex_);
     return topics_;
   }
+  // Whether the topic has a writer now (a topic only read, or whose writers left, is not
+  // there to be listed as expected).
   bool present(const std::string& topic) const {
     std::lock_guard lock(mutex_);
-    return topics_.count(topic) > 0;
+    const auto it = topics_.find(topic);
+    return it != topics_.end() && !it->second.writers.empty();
   }
   std::string type_of(const std::string& topic) const {
     std::lock_guard lock(mutex_);
@@ -130,7 +133,8 @@ dds::TopicSpec monitor_spec(const std::string& topic, const std::string& type) {
 int topic_list(const std::vector<std::string>& args) {
   util::Args a;
   a.number("wait", "S", "listen for discovery this long, seconds", "1.5", 0.0, 3600.0)
-      .option("expect", "TOPIC[,TOPIC]", "return as soon as these topics have been discovered")
+      .option("expect", "TOPIC[,TOPIC]",
+              "return as soon as each of these topics has a writer (exit 1 if not within --wait)")
       .flag("all", "also list Fast DDS internal topics");
   if (int rc = parse_or_exit(a, args, "taut topic list [options]",
                              "Lists the topics on the DDS domain with writer and reader counts.");
@@ -188,7 +192,10 @@ int topic_echo(const std::vector<std::string>& args) {
       .number("timeout", "S", "give up (exit 1) if no sample arrives within S seconds (0: wait)",
               "0", 0.0, 1000000.0)
       .integer("max-array", "N", "readable text: show at most N array elements", "16", 0, 1000000)
-      .option("qos-profile", "NAME", "data_reader profile for the subscription", "taut.monitor");
+      .option("qos-profile", "NAME",
+              "data_reader profile for the subscription (default: taut.monitor.durable for "
+              "taut/mission_goal and taut/health, whose writers keep their newest for late "
+              "joiners, so the current goal shows at once; taut.monitor otherwise)");
   if (int rc = parse_or_exit(a, args, "taut topic echo TOPIC [options]",
                              "Prints the samples of a topic as they arrive.");
       rc >= 0) {
@@ -213,8 +220,13 @@ int topic_echo(const std::vector<std::string>& args) {
     bool broken_pipe = false;
     const bool known = dds::dispatch_type(type, [&]<class T>(std::type_identity<T>) {
       dds::TopicSpec spec = monitor_spec(topic, type);
-      auto qos = participant->reader_qos(
-          dds::TopicSpec{spec.name, spec.type_name, a.get("qos-profile"), 0.0});
+      std::string profile = a.get("qos-profile");
+      if (profile.empty()) {
+        const bool durable =
+            spec.name == dds::topics::kMissionGoal.name || spec.name == dds::topics::kHealth.name;
+        profile = durable ? "taut.monitor.durable" : "taut.monitor";
+      }
+      auto qos = participant->reader_qos(dds::TopicSpec{spec.name, spec.type_name, profile, 0.0});
       DataSignal data;
       typename dds::Reader<T>::Options opts;
       opts.on_event = data.callback();
