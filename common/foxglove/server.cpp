@@ -57,6 +57,8 @@ class WsClient {
                      const std::shared_ptr<const std::string>& payload) = 0;
   // Sends what waits, then closes with 1001 and `reason`.
   virtual void finish(const std::string& reason) = 0;
+  // Closed, or closing: no longer one of the clients served (max_clients).
+  virtual bool done() const = 0;
 };
 
 // An HTTP connection being read, as Server::Impl holds it to crowd out the oldest.
@@ -90,8 +92,12 @@ struct Server::Impl {
   void admit(tcp::socket socket);
   void offer(std::uint32_t channel, std::uint64_t ns,
              const std::shared_ptr<const std::string>& payload);
+  bool stopping = false;  // shutdown() began: no new clients (I/O thread only)
   std::size_t live_sessions() {
-    std::erase_if(sessions, [](const std::weak_ptr<WsClient>& w) { return w.expired(); });
+    std::erase_if(sessions, [](const std::weak_ptr<WsClient>& w) {
+      const auto s = w.lock();
+      return !s || s->done();
+    });
     return sessions.size();
   }
 };
@@ -124,9 +130,9 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
   }
 
   void finish(const std::string& reason) override {
-    closing_ = reason.empty() ? "closing" : reason;
-    write();
+    say_goodbye(websocket::close_code::going_away, reason);
   }
+  bool done() const override { return done_; }
 
   // A new message of `channel` for its subscription: the newest replaces one waiting.
   void offer(std::uint32_t channel, std::uint64_t ns,
@@ -155,6 +161,7 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
   void on_accept(error_code ec) {
     if (ec) return;
     if (full_) {
+      done_ = true;
       ++s_.clients_refused;
       const std::string why = "server full: at most " + std::to_string(s_.options.max_clients) +
                               " clients (taut bridge --max-clients)";
@@ -185,7 +192,7 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
   void watch() {
     watchdog_.expires_after(std::chrono::seconds(1));
     watchdog_.async_wait([self = this->shared_from_this()](error_code ec) {
-      if (ec || !self->open_) return;
+      if (ec || !self->open_ || !self->closing_.empty()) return;  // a close is under way
       const auto limit = seconds(self->s_.options.client_timeout_s);
       const auto now = Clock::now();
       if (self->writing_ && now - self->write_started_ > limit) {
@@ -197,9 +204,7 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
       }
       if (self->subs_.empty() && now - self->idle_since_ > limit) {
         ++self->s_.timed_out;
-        self->close();
-        self->ws_.async_close({websocket::close_code::policy_error, "no subscription"},
-                              [self](error_code) {});
+        self->say_goodbye(websocket::close_code::policy_error, "no subscription");
         return;
       }
       self->watch();
@@ -334,13 +339,24 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
       return;
     }
     if (!closing_.empty() && !throttled_) {  // nothing waits: say goodbye
-      writing_ = true;
-      ws_.async_close({websocket::close_code::going_away, closing_},
-                      [self = this->shared_from_this()](error_code) {
-                        self->writing_ = false;
-                        self->close();
-                      });
+      start_write();
+      ws_.async_close({close_code_, closing_}, [self = this->shared_from_this()](error_code) {
+        self->writing_ = false;
+        self->close();
+      });
     }
+  }
+
+  // Closes with `code` and `reason` once what waits is sent (or at once for an idle client);
+  // the client stops counting as served now.
+  void say_goodbye(websocket::close_code code, std::string reason) {
+    if (!closing_.empty()) return;
+    if (reason.empty()) reason = "closing";
+    if (reason.size() > 120) reason.resize(120);  // a close frame's reason holds 123 bytes
+    close_code_ = code;
+    closing_ = std::move(reason);
+    done_ = true;
+    write();
   }
 
   void start_write() {
@@ -362,6 +378,7 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
   void close() {
     if (open_) --s_.clients;
     open_ = false;
+    done_ = true;
     subs_.clear();
     by_channel_.clear();
     ready_.clear();
@@ -373,7 +390,9 @@ class WsSession : public WsClient, public std::enable_shared_from_this<WsSession
 
   websocket::stream<Stream> ws_;
   Server::Impl& s_;
-  std::string closing_;  // finish()'s reason: close once nothing waits
+  std::string closing_;  // say_goodbye()'s reason: close once nothing waits
+  websocket::close_code close_code_ = websocket::close_code::going_away;
+  bool done_ = false;
   net::steady_timer watchdog_, watchdog_rate_{ws_.get_executor()};
   beast::flat_buffer in_;
   std::map<std::uint32_t, Slot> subs_;                 // subscription id -> its slot
@@ -459,7 +478,8 @@ class HttpSession : public HttpClient, public std::enable_shared_from_this<HttpS
     // A page opened with ?token= keeps the token as a cookie for what it loads next.
     std::string cookie;
     if (!s_.options.token.empty())
-      cookie = "taut_token=" + s_.options.token + "; Path=/; HttpOnly; SameSite=Strict";
+      cookie = "taut_token=" + s_.options.token + "; Path=/; HttpOnly; SameSite=Strict" +
+               (s_.tls ? "; Secure" : "");
     respond(http::status::ok, std::string(it->second.body), it->second.content_type, cookie);
   }
 
@@ -491,6 +511,9 @@ class HttpSession : public HttpClient, public std::enable_shared_from_this<HttpS
       ++s_.clients_refused;
       return respond(http::status::bad_request, "this server speaks the WebSocket subprotocol " +
                                                     std::string(kSubprotocol) + " only\n");
+    }
+    if (s_.stopping) {
+      return respond(http::status::service_unavailable, "the server is stopping\n");
     }
     const bool full = s_.live_sessions() >= s_.options.max_clients;
     auto ws = std::make_shared<WsSession<Stream>>(std::move(stream_), s_);
@@ -535,7 +558,7 @@ void Server::Impl::admit(tcp::socket socket) {
   std::erase_if(http, [](const std::weak_ptr<HttpClient>& w) { return w.expired(); });
   // At the cap the oldest connection still being read goes: a client that sends its request
   // at once is never the oldest for long, one that trickles it is.
-  while (http.size() >= options.max_http) {
+  while (!http.empty() && http.size() >= std::max<std::size_t>(options.max_http, 1)) {
     if (auto oldest = http.front().lock()) oldest->drop();
     http.pop_front();
   }
@@ -650,6 +673,7 @@ void Server::publish(std::uint32_t channel, std::uint64_t receive_ns,
 void Server::shutdown(const std::string& reason, double timeout_s) {
   Impl& m = *impl_;
   net::post(m.ioc, [&m, reason] {
+    m.stopping = true;
     error_code ignored;
     m.acceptor.close(ignored);
     for (const auto& w : m.sessions) {

@@ -323,34 +323,46 @@ void summarize_health(const RunData& d, const Window& w, RunSummary& s) {
   for (const auto& [name, pct] : s.cpu_percent) s.cpu_percent_total += pct;
 }
 
-// What the components' Health says went over the domain and the recording has nothing of.
-// A writer is known by its participant: the first 12 bytes of its GUID (24 hex digits) are
-// the participant's, which also wrote the component's Health.
+// What the components' Health says went over the domain while this recording was open and
+// the recording has nothing of. A writer is known by its participant: the first 12 bytes of
+// its GUID (24 hex digits) are the participant's, which also wrote the component's Health.
+// Counted from each participant's first Health in the file to its newest (the counts run from
+// process start; a soak leg's file starts with the previous leg's newest Health).
 void summarize_unrecorded(const RunData& d, RunSummary& s) {
   if (s.runner == "sim" || d.health.size() != d.health_writer.size()) return;
-  for (const auto& w : d.health_writer) {
-    if (w.size() < 24) return;  // a recording without writers' GUIDs (e.g. another tool's)
-  }
   constexpr std::size_t kPrefix = 24;
+  for (const auto& w : d.health_writer) {
+    if (w.size() < kPrefix) return;  // a recording without writers' GUIDs (e.g. another tool's)
+  }
   std::map<std::string, std::set<std::string>> recorded;  // topic -> participants it came from
   for (const auto& [topic, writers] : d.streams) {
     for (const auto& [writer, st] : writers) recorded[topic].insert(writer.substr(0, kPrefix));
   }
-  // The newest Health of each participant.
-  std::map<std::string, const msg::Health*> newest;
-  for (std::size_t i = 0; i < d.health.size(); ++i)
-    newest[d.health_writer[i].substr(0, kPrefix)] = &d.health[i];
+  std::map<std::string, std::pair<const msg::Health*, const msg::Health*>> span;  // first, newest
+  for (std::size_t i = 0; i < d.health.size(); ++i) {
+    auto& [first, newest] = span[d.health_writer[i].substr(0, kPrefix)];
+    if (!first) first = &d.health[i];
+    newest = &d.health[i];
+  }
+  auto samples_in = [](const msg::Health& h, const msg::TopicHealth& like) -> std::uint64_t {
+    for (const auto& t : h.topics())
+      if (t.topic() == like.topic() && t.is_writer() == like.is_writer()) return t.samples();
+    return 0;
+  };
   std::map<std::string, std::pair<std::uint64_t, std::string>> received;  // topic -> most, by
-  for (const auto& [participant, h] : newest) {
-    for (const auto& t : h->topics()) {
-      if (t.samples() == 0 || !dds::find_topic(t.topic())) continue;
+  for (const auto& [participant, h] : span) {
+    for (const auto& t : h.second->topics()) {
+      const std::uint64_t before = samples_in(*h.first, t);
+      const std::uint64_t n = t.samples() > before ? t.samples() - before : 0;
+      if (n == 0 || !dds::find_topic(t.topic())) continue;
       if (t.is_writer()) {
         if (recorded[t.topic()].count(participant)) continue;
-        s.samples_unrecorded += t.samples();
-        s.unrecorded.push_back(t.topic() + ": " + std::to_string(t.samples()) + " written by " +
-                               h->component_name() + ", whose writer the recording never saw");
-      } else if (auto& r = received[t.topic()]; t.samples() > r.first) {
-        r = {t.samples(), h->component_name()};
+        s.samples_unrecorded += n;
+        s.unrecorded.push_back(t.topic() + ": " + std::to_string(n) + " written by " +
+                               h.second->component_name() +
+                               ", whose writer the recording never saw");
+      } else if (auto& r = received[t.topic()]; n > r.first) {
+        r = {n, h.second->component_name()};
       }
     }
   }

@@ -19,6 +19,7 @@
 #include "components/planner/conversions.hpp"
 #include "components/planner/planner_node.hpp"
 #include "tests/support/msg_polygon.hpp"
+#include "tests/support/process.hpp"
 
 namespace taut::components {
 namespace {
@@ -409,8 +410,7 @@ TEST(ShippedFiles, ASystemFileCopiedElsewhereFindsTheShippedConfigs) {
             fs::path(util::data_dir() + "/config/vehicle.yaml").lexically_normal().string());
   EXPECT_TRUE(fs::exists(config));
   // One that is nowhere.
-  std::ifstream in(etc / "system.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = test::slurp((etc / "system.yaml").string());
   text.replace(text.find("../config/sonar.yaml"), 20, "../config/nope.yaml");
   std::ofstream(etc / "broken.yaml") << text;
   try {

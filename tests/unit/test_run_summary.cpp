@@ -61,8 +61,11 @@ TEST(RunSummary, WhatComponentsCountAndTheRecordingLacksIsMissing) {
     d.health_rx.push_back(150);
     d.health_writer.push_back((name == "taut-planner" ? planner : autopilot) + "00000102");
   };
+  // Counted from each participant's first Health in the file.
+  health("taut-planner", "taut/mission_goal", false, 0);
+  health("taut-autopilot", "taut/actuator_command", true, 100);
   health("taut-planner", "taut/mission_goal", false, 1);
-  health("taut-autopilot", "taut/actuator_command", true, 700);
+  health("taut-autopilot", "taut/actuator_command", true, 800);
   d.streams["taut/vehicle_state"][std::string(24, 'c') + "00000102"] = {};
   d.samples_per_topic["taut/vehicle_state"] = 500;
   RunSummary s = summarize_run(d, straight_mission(), Budget{});
@@ -87,6 +90,11 @@ TEST(RunSummary, WhatComponentsCountAndTheRecordingLacksIsMissing) {
   s = summarize_run(d, straight_mission(), Budget{});
   EXPECT_EQ(s.samples_unrecorded, 0u);
   EXPECT_TRUE(s.verdict.pass) << (s.verdict.failures.empty() ? "" : s.verdict.failures[0]);
+  RunData baseline = flown(500);
+  baseline.health = {d.health[2]};
+  baseline.health_rx = {150};
+  baseline.health_writer = {d.health_writer[2]};
+  EXPECT_EQ(summarize_run(baseline, straight_mission(), Budget{}).samples_unrecorded, 0u);
 }
 
 // The live view's bridge is a viewer: its restarts are listed, a component's fail the run.

@@ -339,12 +339,18 @@ struct LiveSystem::Impl {
         if (!t.is_writer() && t.topic() == dds::topics::kMissionGoal.name) ++expected;
       }
     }
+    // The count of matched readers may include viewers (taut bridge, taut topic echo), so the
+    // recorder's own side is asked too.
+    const auto ready = [&] {
+      return goal_writer->counters().matched.load() >= expected &&
+             (!recorder || recorder->goal_writers_matched() > 0);
+    };
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (goal_writer->counters().matched.load() < expected &&
-           std::chrono::steady_clock::now() < deadline && !runtime::StopSignal::requested()) {
+    while (!ready() && std::chrono::steady_clock::now() < deadline &&
+           !runtime::StopSignal::requested()) {
       pump();
     }
-    if (const auto matched = goal_writer->counters().matched.load(); matched < expected) {
+    if (const auto matched = goal_writer->counters().matched.load(); !ready()) {
       std::fprintf(stderr,
                    "taut %s: warning: the goal goes out matched with %u of its %u readers\n",
                    o.runner.c_str(), matched, expected);

@@ -58,6 +58,10 @@ class Recorder {
     return n;
   }
   std::uint64_t recorded() const { return recorded_; }
+  // MissionGoal writers the recorder's goal reader has matched now.
+  std::uint32_t goal_writers_matched() const {
+    return std::get<Topic<msg::MissionGoal>>(readers_).reader->counters().matched.load();
+  }
 
   // Records into `db` from now on, starting with the latest Health of every component seen
   // (its counts from process start are the new recording's baseline).

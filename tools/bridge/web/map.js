@@ -300,7 +300,12 @@ function connect() {
     ++messages;
     if (topic === "/tf") {
       vehicle = { x: msg.translation.x, y: msg.translation.y, yaw: yawOf(msg.rotation) };
-      liveTrack.push({ x: vehicle.x, y: vehicle.y });
+      // A point each 0.5 m, as the track itself (a vehicle holding still adds none), at most 2000.
+      const lastLive = liveTrack[liveTrack.length - 1];
+      if (!lastLive || Math.hypot(vehicle.x - lastLive.x, vehicle.y - lastLive.y) >= 0.5) {
+        liveTrack.push({ x: vehicle.x, y: vehicle.y });
+        if (liveTrack.length > 2000) liveTrack.splice(0, liveTrack.length - 2000);
+      }
       document.getElementById("vehicle-pos").textContent =
         `vehicle: N ${vehicle.y.toFixed(1)} m, E ${vehicle.x.toFixed(1)} m`;
     } else if (topic === "/health") {
