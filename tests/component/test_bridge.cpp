@@ -374,7 +374,9 @@ TEST(Bridge, HostileClientsLeaveANormalOneItsRateAndTheBridgeItsMemory) {
   for (int i = 0; i < 400; ++i) {
     const int fd = test::connect_loopback(port);
     ASSERT_GE(fd, 0);
-    if (i % 2) ASSERT_TRUE(test::send_all(fd, "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-a: "));
+    if (i % 2) {
+      ASSERT_TRUE(test::send_all(fd, "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-a: "));
+    }
     held.push_back(fd);
   }
   beside("400 idle and slow HTTP connections");
