@@ -188,8 +188,10 @@ TEST_F(HostileInputs, ContentsThatContradictOrOverflowNameFileLineAndKey) {
       file("no-qos.yaml", replaced(local, "qos_file: \"\"", "qos_file: \"nowhere.xml\""));
   expect_refused({
       {{"taut", "launch", no_qos}, "no-qos.yaml:5: qos_file: 'nowhere.xml' cannot read it"},
+      // Copied away from share/taut/systems, its ../config/ files are still found there: only
+      // the QoS file is refused, naming where it was looked for.
       {{"taut", "launch", no_qos},
-       "machines[0].components[0].config: '../config/vehicle.yaml' cannot read it"},
+       "nowhere.xml' cannot read it: No such file or directory (looked at "},
       {{"taut-sonar", "--validate-config", two_docs}, ": a second YAML document: a file holds one"},
       {{"taut-modeller", "--validate-config", many}, "and 4980 more problems"},
       {{"taut-modeller", "--validate-config", many}, "junk_key_0: unknown key"},

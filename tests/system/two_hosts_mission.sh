@@ -148,9 +148,16 @@ if [ "$secure" = 1 ]; then
   out=$(ip netns exec "$a" "$bin/taut" topic list "${tool[@]}" --wait 3)
   echo "== taut topic list from $a as monitor"; echo "$out"
   echo "$out" | grep -q 'taut/vehicle_state'
-  out=$(ip netns exec "$a" env -u TAUT_SECURITY_DIR "$bin/taut" topic list "${tool[@]}" --wait 3)
+  # It finds nothing, says that the domain may be secured, and exits 1.
+  if out=$(ip netns exec "$a" env -u TAUT_SECURITY_DIR "$bin/taut" topic list "${tool[@]}" \
+    --wait 3 2>&1); then
+    echo "== taut topic list from $a without an identity"; echo "$out"
+    echo "the outsider's topic list succeeded"; exit 1
+  fi
   echo "== taut topic list from $a without an identity"; echo "$out"
   if echo "$out" | grep -q 'taut/'; then echo "an outsider discovered Taut topics"; exit 1; fi
+  echo "$out" | grep -q 'is it secured (--security)?' ||
+    { echo "the outsider was not told the domain may be secured"; exit 1; }
 else
   grep -q 'discovery-server' "$work/a.out"
 fi
