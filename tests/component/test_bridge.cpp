@@ -66,12 +66,30 @@ long rss_kb(int pid) {
   return -1;
 }
 
+// taut-test-peer publishing every topic on `domain` (`extra`: its rate and sizes), once it says so.
+std::unique_ptr<Process> start_peer(int domain, std::vector<std::string> extra) {
+  std::vector<std::string> argv = {test::bin("taut-test-peer"), "publish-all", "--domain",
+                                   std::to_string(domain)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  auto p = std::make_unique<Process>(argv);
+  EXPECT_TRUE(
+      test::wait_until([&] { return p->out().find("publishing") != std::string::npos; }, 20));
+  return p;
+}
+
+// The bridge's newest line matching `re` (its counters, printed each --stats-every and at
+// exit): the match, or none.
+std::smatch last_match(const std::string& out, const std::regex& re) {
+  std::smatch last;
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), re); it != std::sregex_iterator();
+       ++it)
+    last = *it;
+  return last;
+}
+
 TEST(Bridge, AdvertisesEveryTopicAndForwardsItAtThePublishedRate) {
   const int domain = test::private_domain(31);
-  Process peer({test::bin("taut-test-peer"), "publish-all", "--rate", "10", "--domain",
-                std::to_string(domain)});
-  ASSERT_TRUE(
-      test::wait_until([&] { return peer.out().find("publishing") != std::string::npos; }, 20));
+  const auto peer = start_peer(domain, {"--rate", "10"});
   auto bridge = start_bridge(domain, {"--datum", "43.1,5.9"});
   const int port = bridge_port(*bridge);
   ASSERT_GT(port, 0);
@@ -119,10 +137,7 @@ TEST(Bridge, AdvertisesEveryTopicAndForwardsItAtThePublishedRate) {
 TEST(Bridge, SlowClientDoesNotGrowTheBridgeAndAFastOneKeepsItsRate) {
   const int domain = test::private_domain(32);
   // Sonar images of about 100 kB at 30 Hz (3 MB/s): a queue per client would grow by that.
-  Process peer({test::bin("taut-test-peer"), "publish-all", "--rate", "30", "--sonar-bins", "25000",
-                "--domain", std::to_string(domain)});
-  ASSERT_TRUE(
-      test::wait_until([&] { return peer.out().find("publishing") != std::string::npos; }, 20));
+  const auto peer = start_peer(domain, {"--rate", "30", "--sonar-bins", "25000"});
   auto bridge = start_bridge(domain);
   const int port = bridge_port(*bridge);
   ASSERT_GT(port, 0);
@@ -206,12 +221,7 @@ TEST(Bridge, ServesThePageAndRefusesWhatItDoesNotOffer) {
   addr.sin_port = htons(static_cast<std::uint16_t>(port));
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   ASSERT_EQ(::connect(own, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-  const std::string same = "GET / HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
-                           "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-                           "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: "
-                           "13\r\nSec-WebSocket-Protocol: foxglove.websocket.v1\r\nOrigin: "
-                           "http://127.0.0.1:" +
-                           std::to_string(port) + "\r\n\r\n";
+  const std::string same = with_protocol + "Origin: http://" + self + "\r\n\r\n";
   ASSERT_EQ(::send(own, same.data(), same.size(), 0), static_cast<ssize_t>(same.size()));
   char reply[512] = {};
   ASSERT_GT(::recv(own, reply, sizeof reply - 1, 0), 12);
@@ -322,13 +332,10 @@ int raw_websocket(int port) {
 
 // The bridge's "clients N now" from its last --stats-every line, or -1.
 long clients_now(const Process& bridge) {
-  const std::string out = bridge.out();
   static const std::regex kNow("clients ([0-9]+) now");
-  long n = -1;
-  for (auto it = std::sregex_iterator(out.begin(), out.end(), kNow); it != std::sregex_iterator();
-       ++it)
-    n = std::stol((*it)[1]);
-  return n;
+  const std::string out = bridge.out();  // the match points into it
+  const std::smatch m = last_match(out, kNow);
+  return m.empty() ? -1 : std::stol(m[1]);
 }
 
 // The rate [Hz] at which a normal client got /tf (published at 10 Hz) over `seconds`.
@@ -344,10 +351,7 @@ double tf_rate(int port, double seconds) {
 // must keep the rate it has alone, with the bridge inside its memory bound all along.
 TEST(Bridge, HostileClientsLeaveANormalOneItsRateAndTheBridgeItsMemory) {
   const int domain = test::private_domain(34);
-  Process peer({test::bin("taut-test-peer"), "publish-all", "--rate", "10", "--domain",
-                std::to_string(domain)});
-  ASSERT_TRUE(
-      test::wait_until([&] { return peer.out().find("publishing") != std::string::npos; }, 20));
+  const auto peer = start_peer(domain, {"--rate", "10"});
   auto bridge = start_bridge(domain, {"--client-timeout", "2", "--stats-every", "0.25"});
   const int port = bridge_port(*bridge);
   ASSERT_GT(port, 0);
@@ -434,12 +438,9 @@ TEST(Bridge, HostileClientsLeaveANormalOneItsRateAndTheBridgeItsMemory) {
   // The counters at exit: the last line.
   const std::string out = bridge->out();
   static const std::regex kCounts("([0-9]+) refused, ([0-9]+) timed out");
-  long refused = -1, timed_out = -1;
-  for (auto it = std::sregex_iterator(out.begin(), out.end(), kCounts);
-       it != std::sregex_iterator(); ++it) {
-    refused = std::stol((*it)[1]);
-    timed_out = std::stol((*it)[2]);
-  }
+  const std::smatch m = last_match(out, kCounts);
+  const long refused = m.empty() ? -1 : std::stol(m[1]);
+  const long timed_out = m.empty() ? -1 : std::stol(m[2]);
   EXPECT_GE(refused, 4) << "server full: " << out.substr(out.size() > 400 ? out.size() - 400 : 0);
   EXPECT_GE(timed_out, 18) << "16 silent, and the two that never read";
 }
