@@ -229,6 +229,13 @@ add_test(NAME bench_security
 set_tests_properties(bench_security PROPERTIES LABELS perf RESOURCE_LOCK dds_host RUN_SERIAL TRUE
   TIMEOUT 900)
 
+# perf: a monitor joining a secure system (issue 35's budget: time to every component's Health
+# p99 under 5 s over 20 joins, on one host and across two); about 2 minutes.
+add_test(NAME bench_secure_join
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perf/secure_join.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench_secure_join PROPERTIES LABELS perf RESOURCE_LOCK dds_host RUN_SERIAL TRUE
+  TIMEOUT 900)
+
 # perf: the highest warp at which Fig. 6(a) holds its contract (issue 15's budget: warp 10).
 add_test(NAME bench_warp
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perf/warp.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})

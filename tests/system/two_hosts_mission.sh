@@ -85,44 +85,32 @@ export TAUT_QOS_FILE="$src/deploy/qos/taut_qos.xml"
 if [ "$secure" = 1 ]; then export TAUT_SECURITY_DIR="$security"; else export ROS_DISCOVERY_SERVER=$ipa:11811; fi
 tool=(--participant-profile taut.participant.lan.udp --domain "$domain" --warp 4 --epoch "$epoch")
 all=taut-vehicle,taut-sonar,taut-modeller,taut-planner,taut-autopilot
-# A fresh participant's view of the system, tried up to 3 times, each with a new participant:
-# with DDS Security, Fast DDS 2.9 now and then never authenticates a new participant with one
-# of the remote ones (a monitor on B saw four of the five components for the whole 60 s in
-# 5 of 8 runs here under load; the components among themselves, and the same command run
-# again, were fine). Every attempt is printed: a second attempt is that limitation, a third
-# failure is the system's.
-#   attempt NS WHAT COMMAND...   (the command's output must match WHAT, an extended regex)
-attempt() {
+# A fresh participant's view of the system, once: under DDS Security the tools themselves
+# join again when Fast DDS 2.9 stalls a handshake (docs/security.md, "Joining";
+# tests/perf/secure_join.sh measures it), so a view that fails is the system's.
+#   view NS WHAT COMMAND...   (the command's output must match WHAT, an extended regex)
+view() {
   local ns="$1" what="$2"; shift 2
   local out
-  for try in 1 2 3; do
-    out=$(ip netns exec "$ns" "$@" 2>&1) && echo "$out" | grep -Eq "$what" && { echo "$out"; return 0; }
-    echo "== attempt $try from $ns failed: $*"; echo "$out" | tail -8
-  done
+  out=$(ip netns exec "$ns" "$@" 2>&1) && echo "$out" | grep -Eq "$what" && { echo "$out"; return 0; }
+  echo "== from $ns failed: $*"; echo "$out" | tail -12
   cat "$work"/*.out; return 1
 }
 for ns in "$a" "$b"; do
   echo "== taut health from $ns"
-  attempt "$ns" 'taut-autopilot' "$bin/taut" health "${tool[@]}" --expect "$all" --wait 45
+  view "$ns" 'taut-autopilot' "$bin/taut" health "${tool[@]}" --expect "$all" --wait 45
 done
 # The planner runs on B; its paths reach A (and the vehicle's states reach B).
 echo "== taut topic hz taut/planned_path from $a"
-attempt "$a" '^average rate: ' "$bin/taut" topic hz taut/planned_path "${tool[@]}" --count 2 --timeout 45
+view "$a" '^average rate: ' "$bin/taut" topic hz taut/planned_path "${tool[@]}" --count 2 --timeout 45
 echo "== taut topic hz taut/vehicle_state from $b"
-attempt "$b" '^average rate: ' "$bin/taut" topic hz taut/vehicle_state "${tool[@]}" --count 2 --timeout 45
+view "$b" '^average rate: ' "$bin/taut" topic hz taut/vehicle_state "${tool[@]}" --count 2 --timeout 45
 
-# The mission: Fig. 6(a)'s obstacles (the sonar's default scenario), goal (300, 0), from B.
-# The goal's sender is a new participant too: if the planner still has no goal after 40 s,
-# a new sender is started (at most twice), and said so.
-send_goal() {
-  [ -n "${goal_pid:-}" ] && kill -INT "$goal_pid" 2>/dev/null || true
-  ip netns exec "$b" "$bin/taut" goal --to 300,0 --clearance 10 --mission two-hosts "${tool[@]}" >> "$work/goal.out" 2>&1 &
-  goal_pid=$!
-  pids+=($goal_pid)
-  goal_sent=$(date +%s)
-}
-send_goal
-senders=1
+# The mission: Fig. 6(a)'s obstacles (the sonar's default scenario), goal (300, 0), from B,
+# sent once (the sender, a new participant too, stays and joins again itself if a handshake
+# stalls).
+ip netns exec "$b" "$bin/taut" goal --to 300,0 --clearance 10 --mission two-hosts "${tool[@]}" >> "$work/goal.out" 2>&1 &
+pids+=($!)
 start=$(date +%s)
 reached=no
 while [ $(( $(date +%s) - start )) -lt 200 ]; do
@@ -132,9 +120,6 @@ while [ $(( $(date +%s) - start )) -lt 200 ]; do
            | grep -o '"truth":{"x_m":[-0-9.e]*,"y_m":[-0-9.e]*' || true)
   echo "  $(( $(date +%s) - start )) s: $state $status"
   if [ "$status" = '"status":"PATH_GOAL_REACHED"' ]; then reached=yes; break; fi
-  if [ "$status" = '"status":"PATH_NO_GOAL"' ] && [ $(( $(date +%s) - goal_sent )) -ge 40 ] && [ "$senders" -lt 3 ]; then
-    senders=$(( senders + 1 )); echo "  the planner has no goal after 40 s: sender $senders"; send_goal
-  fi
   sleep 3
 done
 echo "goal reached: $reached"

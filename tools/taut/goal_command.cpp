@@ -106,21 +106,41 @@ int goal(const std::vector<std::string>& args) {
   try {
     const auto opts = runtime::runtime_options(a);
     const runtime::Clock clock(opts.warp, opts.epoch_unix_s);
-    auto participant = tool_participant(a, "taut-goal", nullptr, "mission");
-    dds::Writer<msg::MissionGoal> writer(*participant, dds::topics::kMissionGoal);
+    // A secure handshake that stalls leaves a reader without the goal: the sender then joins
+    // again as a new participant and publishes the goal anew (JoinLog::stalled).
+    JoinLog joins;
+    auto participant = tool_participant(a, "taut-goal", &joins, "mission");
+    auto writer =
+        std::make_unique<dds::Writer<msg::MissionGoal>>(*participant, dds::topics::kMissionGoal);
+    const bool is_secure = secure(a);
+    int rejoins = 0;
+    auto stalled = [&] {
+      return is_secure && rejoins < kMaxRejoins ? joins.stalled(kHandshakeStallS) : std::string();
+    };
+    auto rejoin = [&](const std::string& who) {
+      say_rejoin("taut goal", who);
+      writer.reset();
+      participant.reset();
+      joins.forget();
+      participant = tool_participant(a, "taut-goal", &joins, "mission");
+      writer =
+          std::make_unique<dds::Writer<msg::MissionGoal>>(*participant, dds::topics::kMissionGoal);
+      ++rejoins;
+    };
     const double match_s = a.get_double("match-timeout");
     const auto match_by = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(match_s));
-    while (writer.counters().matched.load() == 0 && !runtime::StopSignal::requested() &&
+    while (writer->counters().matched.load() == 0 && !runtime::StopSignal::requested() &&
            std::chrono::steady_clock::now() < match_by) {
+      if (const std::string who = stalled(); !who.empty()) rejoin(who);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    if (writer.counters().matched.load() == 0) {
+    if (writer->counters().matched.load() == 0) {
       std::fprintf(stderr, "taut goal: no reader matched: %s\n", nothing_found(a, match_s).c_str());
       return 1;
     }
-    writer.write(*g, clock.now(), clock.now(), clock.now());
+    writer->write(*g, clock.now(), clock.now(), clock.now());
     std::printf(
         "MissionGoal '%s' published: goal (%g, %g), %g m/s, d_c %g m, current %g m/s toward %g "
         "deg\n",
@@ -133,10 +153,16 @@ int goal(const std::vector<std::string>& args) {
                            std::chrono::duration<double>(seconds > 0 ? seconds : 1e9));
     while (!runtime::StopSignal::requested() && std::chrono::system_clock::now() < until) {
       runtime::StopSignal::wait_until(
-          std::min(until, std::chrono::system_clock::now() + std::chrono::seconds(1)),
+          std::min(until, std::chrono::system_clock::now() + std::chrono::milliseconds(250)),
           [] { return false; });
+      if (const std::string who = stalled(); !who.empty()) {
+        rejoin(who);
+        // The goal is kept for late joiners (durable): written once, each reader gets it as it
+        // matches.
+        writer->write(*g, clock.now(), clock.now(), clock.now());
+      }
     }
-    writer.flush(0.5);
+    writer->flush(0.5);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "taut goal: %s\n", e.what());
     return 2;

@@ -91,21 +91,34 @@ int health(const std::vector<std::string>& args) {
     return rc;
   }
   try {
-    auto participant = tool_participant(a, "taut-health");
-    std::map<std::string, msg::Health> latest;
-    // Reliable and durable, without deadline or lease: matches every Health writer whatever
-    // its warp, and hands over each one's last sample at once.
-    const auto qos = participant->reader_qos(dds::TopicSpec{
-        dds::topics::kHealth.name, dds::topics::kHealth.type_name, "taut.monitor.durable", 0.0});
+    // A participant, its listener and its Health reader: made again as a new participant
+    // when a secure handshake stalls (JoinLog::stalled), keeping what was already received.
+    struct Session {
+      JoinLog joins;
+      std::unique_ptr<dds::Participant> participant;
+      std::unique_ptr<dds::Reader<msg::Health>> reader;
+    };
     DataSignal data;
-    dds::Reader<msg::Health>::Options opts;
-    opts.on_event = data.callback();
-    opts.qos = &qos;
-    dds::Reader<msg::Health> reader(*participant, dds::topics::kHealth, opts);
+    auto join = [&] {
+      auto s = std::make_unique<Session>();
+      s->participant = tool_participant(a, "taut-health", &s->joins);
+      // Reliable and durable, without deadline or lease: matches every Health writer whatever
+      // its warp, and hands over each one's last sample at once.
+      const auto qos = s->participant->reader_qos(dds::TopicSpec{
+          dds::topics::kHealth.name, dds::topics::kHealth.type_name, "taut.monitor.durable", 0.0});
+      dds::Reader<msg::Health>::Options opts;
+      opts.on_event = data.callback();
+      opts.qos = &qos;
+      s->reader =
+          std::make_unique<dds::Reader<msg::Health>>(*s->participant, dds::topics::kHealth, opts);
+      return s;
+    };
+    auto session = join();
+    std::map<std::string, msg::Health> latest;
     auto drain = [&] {
       data.clear();
       std::vector<msg::Health> samples;
-      reader.take(samples, 0.0);
+      session->reader->take(samples, 0.0);
       for (auto& h : samples) latest[key_of(h)] = std::move(h);
     };
     const auto expected_list = util::split(a.get("expect"), ',');
@@ -124,12 +137,25 @@ int health(const std::vector<std::string>& args) {
       }
       return true;
     };
+    const bool is_secure = secure(a);
+    int rejoins = 0;
     const auto deadline = std::chrono::system_clock::now() +
                           std::chrono::milliseconds(static_cast<long>(a.get_double("wait") * 1e3));
     while (!runtime::StopSignal::requested()) {
       drain();
       if (all_expected() || std::chrono::system_clock::now() >= deadline) break;
-      data.wait_until(deadline);
+      if (const std::string who = is_secure && rejoins < kMaxRejoins
+                                      ? session->joins.stalled(kHandshakeStallS)
+                                      : std::string();
+          !who.empty()) {
+        say_rejoin("taut health", who);
+        session.reset();
+        session = join();
+        ++rejoins;
+        continue;
+      }
+      data.wait_until(
+          std::min(deadline, std::chrono::system_clock::now() + std::chrono::milliseconds(250)));
     }
     const bool ok = expected.empty() || all_expected();
     if (latest.empty() && !a.has("watch")) {
@@ -154,6 +180,14 @@ int health(const std::vector<std::string>& args) {
     if (!ok) {
       std::fprintf(stderr, "taut health: not every one of '%s' reported within %s s\n",
                    a.get("expect").c_str(), a.get("wait").c_str());
+      for (const auto& n : expected) {
+        bool seen = false;
+        for (const auto& [k, h] : latest) seen = seen || h.component_name() == n;
+        if (!seen) {
+          std::fprintf(stderr, "  %s: no Health; %s\n", n.c_str(),
+                       session->joins.explain(n, std::string(dds::topics::kHealth.name)).c_str());
+        }
+      }
       return 1;
     }
   } catch (const std::exception& e) {

@@ -8,9 +8,15 @@
 #include <cstdio>
 #include <ctime>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
+
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 
 #include "common/dds/participant.hpp"
 #include "common/runtime/main.hpp"
@@ -80,6 +86,143 @@ inline std::string local_timestamp() {
   char b[32];
   std::strftime(b, sizeof b, "%Y%m%d-%H%M%S", std::localtime(&t));
   return b;
+}
+
+// A secure handshake that has not finished this long has stalled: a fresh one takes 0.2-1.3 s
+// on one host or two (tests/perf/secure_join.sh). A tool then joins again as a new participant,
+// at most this many times.
+inline constexpr double kHandshakeStallS = 2.5;
+inline constexpr int kMaxRejoins = 3;
+
+// What a monitor saw of the others joining, by participant name: when each was discovered,
+// authenticated (DDS Security) and when its writers were; so that a tool can say at which step
+// something it waited for stopped, instead of only that it did not come.
+class JoinLog : public dds::fdds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(
+      dds::fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+    std::lock_guard lock(mutex_);
+    auto& p = by_prefix_[info.info.m_guid.guidPrefix];
+    p.name = info.info.m_participantName.to_string();
+    if (info.status == S::DISCOVERED_PARTICIPANT && p.discovered_s < 0) p.discovered_s = now_s();
+    if (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT) {
+      p.left_s = now_s();
+    }
+  }
+#if HAVE_SECURITY
+  void onParticipantAuthentication(
+      dds::fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHENTICATION_STATUS;
+    std::lock_guard lock(mutex_);
+    auto& p = by_prefix_[info.guid.guidPrefix];
+    if (info.status == S::AUTHORIZED_PARTICIPANT) {
+      p.authenticated_s = now_s();
+    } else {
+      p.refused_s = now_s();
+    }
+  }
+#endif
+  void on_publisher_discovery(dds::fdds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    std::lock_guard lock(mutex_);
+    auto& p = by_prefix_[info.info.guid().guidPrefix];
+    p.writers.emplace(info.info.topicName().to_string(), now_s());
+  }
+  // Before joining again as a new participant: what the old one saw no longer applies.
+  void forget() {
+    std::lock_guard lock(mutex_);
+    by_prefix_.clear();
+  }
+
+  // The name of a participant discovered at least AFTER_S seconds ago whose authentication
+  // neither succeeded nor failed (and which has not left), or "" if there is none. Under DDS
+  // Security that is a stalled handshake: Fast DDS 2.9 now and then never completes one
+  // between a new participant and one of those already there (docs/security.md, "Joining").
+  std::string stalled(double after_s) const {
+    std::lock_guard lock(mutex_);
+    const double now = now_s();
+    for (const auto& [prefix, p] : by_prefix_) {
+      if (p.discovered_s >= 0 && now - p.discovered_s >= after_s && p.authenticated_s < 0 &&
+          p.refused_s < 0 && p.left_s < 0) {
+        return p.name.empty() ? "a participant" : p.name;
+      }
+    }
+    return "";
+  }
+
+  // Where the participant NAME stands, for an error line: "never discovered", or the times
+  // (seconds since this monitor started) of each step it made towards a writer of TOPIC.
+  std::string explain(const std::string& name, const std::string& topic) const {
+    std::lock_guard lock(mutex_);
+    std::string out;
+    for (const auto& [prefix, p] : by_prefix_) {
+      if (p.name != name) continue;
+      char b[160];
+      std::snprintf(b, sizeof b, "%sparticipant discovered at %.2f s", out.empty() ? "" : "; ",
+                    p.discovered_s);
+      out += b;
+      if (p.authenticated_s >= 0) {
+        std::snprintf(b, sizeof b, ", authenticated at %.2f s", p.authenticated_s);
+        out += b;
+      }
+      if (p.refused_s >= 0) {
+        std::snprintf(b, sizeof b, ", refused authentication at %.2f s", p.refused_s);
+        out += b;
+      }
+      const auto w = p.writers.find(topic);
+      if (w != p.writers.end()) {
+        std::snprintf(b, sizeof b, ", its %s writer discovered at %.2f s", topic.c_str(),
+                      w->second);
+      } else {
+        std::snprintf(b, sizeof b, ", no %s writer discovered (%zu others)", topic.c_str(),
+                      p.writers.size());
+      }
+      out += b;
+      if (p.left_s >= 0) {
+        std::snprintf(b, sizeof b, ", left at %.2f s", p.left_s);
+        out += b;
+      }
+    }
+    if (out.empty()) {
+      std::size_t authenticated = 0;
+      for (const auto& [prefix, p] : by_prefix_) authenticated += p.authenticated_s >= 0;
+      char b[160];
+      std::snprintf(b, sizeof b,
+                    "no participant of that name discovered (%zu others seen, %zu authenticated)",
+                    by_prefix_.size(), authenticated);
+      out = b;
+    }
+    return out;
+  }
+
+ private:
+  struct Remote {
+    std::string name;
+    double discovered_s = -1, authenticated_s = -1, refused_s = -1, left_s = -1;
+    std::map<std::string, double> writers;  // topic -> first discovered
+  };
+  double now_s() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  mutable std::mutex mutex_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, Remote> by_prefix_;
+};
+
+// Whether this tool joins with DDS Security (and so may meet a stalled handshake).
+inline bool secure(const util::Args& a) {
+  return !runtime::runtime_options(a).participant.security_dir.empty();
+}
+
+// The line a tool prints when it joins again (tests/perf/secure_join.sh counts it).
+inline void say_rejoin(const char* tool, const std::string& who) {
+  std::fprintf(stderr,
+               "%s: the DDS Security handshake with %s has not finished in %g s; joining again "
+               "as a new participant\n",
+               tool, who.c_str(), kHandshakeStallS);
 }
 
 inline std::unique_ptr<dds::Participant> tool_participant(

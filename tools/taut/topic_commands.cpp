@@ -26,7 +26,7 @@ using eprosima::fastrtps::rtps::GUID_t;
 using std::chrono::steady_clock;
 
 // Remote endpoints by topic, from the participant's discovery callbacks.
-class Discovery : public dds::fdds::DomainParticipantListener {
+class Discovery : public JoinLog {
  public:
   struct Topic {
     std::string type;
@@ -34,9 +34,10 @@ class Discovery : public dds::fdds::DomainParticipantListener {
     std::set<GUID_t> readers;
   };
 
-  void on_publisher_discovery(dds::fdds::DomainParticipant*,
+  void on_publisher_discovery(dds::fdds::DomainParticipant* p,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+    JoinLog::on_publisher_discovery(p, eprosima::fastrtps::rtps::WriterDiscoveryInfo(info));
     update(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
            true, info.status != S::REMOVED_WRITER);
   }
@@ -231,13 +232,15 @@ int topic_echo(const std::vector<std::string>& args) {
       typename dds::Reader<T>::Options opts;
       opts.on_event = data.callback();
       opts.qos = &qos;
-      dds::Reader<T> reader(*participant, spec, opts);
+      auto reader = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
       const auto start = steady_clock::now();
+      const bool is_secure = secure(a);
+      int rejoins = 0;
       std::vector<T> samples;
       while (!runtime::StopSignal::requested()) {
         data.clear();
         samples.clear();
-        reader.take(samples, 0.0);
+        reader->take(samples, 0.0);
         for (auto& s : samples) {
           if (count > 0 && printed >= count) break;
           const std::string out =
@@ -252,6 +255,19 @@ int topic_echo(const std::vector<std::string>& args) {
         if (printed == 0 && timeout > 0 &&
             std::chrono::duration<double>(steady_clock::now() - start).count() > timeout) {
           break;
+        }
+        if (const std::string who = printed == 0 && is_secure && rejoins < kMaxRejoins
+                                        ? discovery.stalled(kHandshakeStallS)
+                                        : std::string();
+            !who.empty()) {
+          say_rejoin("taut topic echo", who);
+          reader.reset();
+          participant.reset();
+          discovery.forget();
+          participant = tool_participant(a, "taut-topic-echo", &discovery);
+          reader = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
+          ++rejoins;
+          continue;
         }
         data.wait_for(std::chrono::milliseconds(200));
       }
@@ -280,27 +296,30 @@ struct HzOptions {
   bool sim_time = false;
   double timeout_s = 10;
   std::size_t window = 100;
+  bool secure = false;  // joins again when a handshake stalls before the first sample
 };
 
 // Reads `topic` as T and prints its rate once a second over the window of periods; returns
 // how many samples came (0: none within the timeout).
 template <class T>
-std::uint64_t measure_hz(dds::Participant& participant, const std::string& topic,
-                         const std::string& type, const HzOptions& o) {
+std::uint64_t measure_hz(std::unique_ptr<dds::Participant>& participant,
+                         const std::function<void()>& rejoin, Discovery& discovery,
+                         const std::string& topic, const std::string& type, const HzOptions& o) {
   util::Window periods(std::max<std::size_t>(2, o.window));
   double last_t = -1.0;
   std::uint64_t received = 0;
   DataSignal data;
   typename dds::Reader<T>::Options opts;
   opts.on_event = data.callback();
-  dds::Reader<T> reader(participant, monitor_spec(topic, type), opts);
+  const dds::TopicSpec spec = monitor_spec(topic, type);
+  auto reader = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
   std::vector<T> samples;
   std::vector<dds::SampleMeta> meta;
   auto drain = [&] {
     data.clear();
     samples.clear();
     meta.clear();
-    reader.take(samples, 0.0, &meta);
+    reader->take(samples, 0.0, &meta);
     for (std::size_t i = 0; i < samples.size(); ++i) {
       // Arrival times come from DDS's reception timestamps, not from when we woke up.
       const double t = o.sim_time ? samples[i].header().stamp_s() : meta[i].reception_wall_s;
@@ -310,10 +329,21 @@ std::uint64_t measure_hz(dds::Participant& participant, const std::string& topic
     }
   };
   const auto start = steady_clock::now();
+  int rejoins = 0;
   while (received == 0 && !runtime::StopSignal::requested() &&
          std::chrono::duration<double>(steady_clock::now() - start).count() < o.timeout_s) {
     drain();
     if (received) break;
+    if (const std::string who =
+            o.secure && rejoins < kMaxRejoins ? discovery.stalled(kHandshakeStallS) : std::string();
+        !who.empty()) {
+      say_rejoin("taut topic hz", who);
+      reader.reset();
+      rejoin();
+      reader = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
+      ++rejoins;
+      continue;
+    }
     data.wait_for(std::chrono::milliseconds(200));
   }
   if (received == 0) return 0;
@@ -363,6 +393,7 @@ int topic_hz(const std::vector<std::string>& args) {
     o.reports = a.get_int("count");
     o.sim_time = a.has("sim-time");
     o.window = static_cast<std::size_t>(a.get_int("window"));
+    o.secure = secure(a);
     const std::string type = resolve_type(topic, discovery, o.timeout_s);
     if (type.empty()) {
       std::fprintf(stderr, "taut topic hz: no writer of '%s' found\n", topic.c_str());
@@ -370,7 +401,14 @@ int topic_hz(const std::vector<std::string>& args) {
     }
     std::uint64_t received = 0;
     const bool known = dds::dispatch_type(type, [&]<class T>(std::type_identity<T>) {
-      received = measure_hz<T>(*participant, topic, type, o);
+      received = measure_hz<T>(
+          participant,
+          [&] {
+            participant.reset();
+            discovery.forget();
+            participant = tool_participant(a, "taut-topic-hz", &discovery);
+          },
+          discovery, topic, type, o);
     });
     if (!known) {
       std::fprintf(stderr, "taut topic hz: %s carries %s, which is not a Taut type\n",
