@@ -38,6 +38,7 @@ add_executable(taut_unit_tests
   unit/test_vehicle_model.cpp
   unit/test_control.cpp
   unit/test_geometry.cpp
+  unit/test_moving_obstacles.cpp
   unit/test_sonar_mapping.cpp
   unit/test_evidence_grid.cpp
   unit/test_modeller_parts.cpp

@@ -99,6 +99,14 @@ std::string Loader::path(std::string_view key) const {
 
 int Loader::line(const YAML::Node& n) { return n.Mark().line + 1; }
 
+bool Loader::present(std::string_view key, std::string_view /*doc*/) {
+  for (auto it = map_.begin(); it != map_.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) return true;  // find() asks it
+  }
+  asked_.emplace_back(key);  // a known key, not given
+  return false;
+}
+
 YAML::Node Loader::find(std::string_view key, std::string_view expected) {
   asked_.emplace_back(key);
   // Iterate rather than map_[key]: the key's own line is what messages should name (an
@@ -245,11 +253,19 @@ void Loader::numbers(std::string_view key, std::vector<double>& out, std::size_t
   out = std::move(values);
 }
 
-void Loader::points(std::string_view key, std::vector<std::array<double, 2>>& out,
+namespace {
+// "[a, b] pair", "[a, b, c] triple"
+std::string tuple_name(std::size_t n) {
+  return n == 2 ? "[a, b] pair" : n == 3 ? "[a, b, c] triple" : std::to_string(n) + "-tuple";
+}
+}  // namespace
+
+template <std::size_t N>
+void Loader::tuples(std::string_view key, std::vector<std::array<double, N>>& out,
                     std::size_t min_len, std::size_t max_len, double min, double max,
                     std::string_view /*doc*/) {
   const std::string expected = "a list of " + std::to_string(min_len) + " to " +
-                               std::to_string(max_len) + " [a, b] pairs, each number " +
+                               std::to_string(max_len) + " " + tuple_name(N) + "s, each " +
                                describe_number(min, max).substr(2);
   YAML::Node n = find(key, expected);
   if (!n) return;
@@ -257,16 +273,16 @@ void Loader::points(std::string_view key, std::vector<std::array<double, 2>>& ou
     wrong(n, key, expected);
     return;
   }
-  std::vector<std::array<double, 2>> values;
+  std::vector<std::array<double, N>> values;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string at = path(key) + "[" + std::to_string(i) + "]";
     state_->source.lines[at] = line(n[i]);
-    if (!n[i].IsSequence() || n[i].size() != 2) {
-      state_->problem(line(n[i]), at, "expected an [a, b] pair, got " + shown(n[i]));
+    if (!n[i].IsSequence() || n[i].size() != N) {
+      state_->problem(line(n[i]), at, "expected an " + tuple_name(N) + ", got " + shown(n[i]));
       return;
     }
-    std::array<double, 2> pt{};
-    for (std::size_t j = 0; j < 2; ++j) {
+    std::array<double, N> pt{};
+    for (std::size_t j = 0; j < N; ++j) {
       if (!parse_number(n[i][j], pt[j]) || pt[j] < min || pt[j] > max) {
         state_->problem(line(n[i][j]), at,
                         "expected " + describe_number(min, max) + ", got " + shown(n[i][j]));
@@ -277,6 +293,10 @@ void Loader::points(std::string_view key, std::vector<std::array<double, 2>>& ou
   }
   out = std::move(values);
 }
+template void Loader::tuples<2>(std::string_view, std::vector<std::array<double, 2>>&, std::size_t,
+                                std::size_t, double, double, std::string_view);
+template void Loader::tuples<3>(std::string_view, std::vector<std::array<double, 3>>&, std::size_t,
+                                std::size_t, double, double, std::string_view);
 
 void Loader::finish() {
   std::map<std::string, int> first_line;
@@ -356,18 +376,25 @@ void ExamplePrinter::numbers(std::string_view key, std::vector<double>& v, std::
            " numbers, each " + describe_number(min, max).substr(2));
 }
 
-void ExamplePrinter::points(std::string_view key, std::vector<std::array<double, 2>>& v,
+template <std::size_t N>
+void ExamplePrinter::tuples(std::string_view key, std::vector<std::array<double, N>>& v,
                             std::size_t min_len, std::size_t max_len, double min, double max,
                             std::string_view doc) {
   std::string value = "[";
   for (std::size_t i = 0; i < v.size(); ++i) {
-    value += (i ? ", [" : "[") + format_number(v[i][0]) + ", " + format_number(v[i][1]) + "]";
+    value += i ? ", [" : "[";
+    for (std::size_t j = 0; j < N; ++j) value += (j ? ", " : "") + format_number(v[i][j]);
+    value += "]";
   }
   value += "]";
   line(key, value, doc,
-       std::to_string(min_len) + " to " + std::to_string(max_len) + " [a, b] pairs, each " +
-           describe_number(min, max).substr(2));
+       std::to_string(min_len) + " to " + std::to_string(max_len) + " " + tuple_name(N) +
+           "s, each " + describe_number(min, max).substr(2));
 }
+template void ExamplePrinter::tuples<2>(std::string_view, std::vector<std::array<double, 2>>&,
+                                        std::size_t, std::size_t, double, double, std::string_view);
+template void ExamplePrinter::tuples<3>(std::string_view, std::vector<std::array<double, 3>>&,
+                                        std::size_t, std::size_t, double, double, std::string_view);
 
 std::string ExamplePrinter::dash_item(const std::string& body) const {
   // Mark the first key line of a list item with "- ", two columns left of its keys.

@@ -9,8 +9,10 @@
 //
 // and optionally cross-checks them in `void validate(taut::config::Checker& c) const`.
 // The same list drives loading (Loader), the printed example (ExamplePrinter) and the
-// documentation. Every key is required; unknown keys, wrong types, out-of-range values and
-// missing keys are errors naming the file, the line, the key and what was expected.
+// documentation. Every key is required, except those a describe() asks about first with
+// `if (v.present("key", "doc")) ...` (the example shows them as a comment); unknown keys, wrong
+// types, out-of-range values and missing keys are errors naming the file, the line, the key and
+// what was expected.
 
 #include <yaml-cpp/yaml.h>
 
@@ -119,7 +121,14 @@ class Loader {
   // A list of [a, b] pairs (e.g. polygon vertices [north, east]) of length in
   // [min_len, max_len], each number in [min, max]; source lines are kept per point.
   void points(std::string_view key, std::vector<std::array<double, 2>>& out, std::size_t min_len,
-              std::size_t max_len, double min, double max, std::string_view doc);
+              std::size_t max_len, double min, double max, std::string_view doc) {
+    tuples(key, out, min_len, max_len, min, max, doc);
+  }
+  // The same with [a, b, c] triples (e.g. a track's [t_s, north, east]).
+  void triples(std::string_view key, std::vector<std::array<double, 3>>& out, std::size_t min_len,
+               std::size_t max_len, double min, double max, std::string_view doc) {
+    tuples(key, out, min_len, max_len, min, max, doc);
+  }
   // A list of numbers of length in [min_len, max_len], each in [min, max].
   void numbers(std::string_view key, std::vector<double>& out, std::size_t min_len,
                std::size_t max_len, double min, double max, std::string_view doc);
@@ -169,10 +178,16 @@ class Loader {
     }
   }
 
+  // Whether an optional key is in the mapping (describe() then reads it as any other).
+  bool present(std::string_view key, std::string_view doc);
+
   // Reports keys present in the mapping that describe() did not ask for.
   void finish();
 
  private:
+  template <std::size_t N>
+  void tuples(std::string_view key, std::vector<std::array<double, N>>& out, std::size_t min_len,
+              std::size_t max_len, double min, double max, std::string_view doc);
   void integer_impl(std::string_view key, std::int64_t& out, std::int64_t min, std::int64_t max,
                     std::string_view doc);
   YAML::Node find(std::string_view key, std::string_view expected);
@@ -211,7 +226,13 @@ class ExamplePrinter {
   void numbers(std::string_view key, std::vector<double>& v, std::size_t min_len,
                std::size_t max_len, double min, double max, std::string_view doc);
   void points(std::string_view key, std::vector<std::array<double, 2>>& v, std::size_t min_len,
-              std::size_t max_len, double min, double max, std::string_view doc);
+              std::size_t max_len, double min, double max, std::string_view doc) {
+    tuples(key, v, min_len, max_len, min, max, doc);
+  }
+  void triples(std::string_view key, std::vector<std::array<double, 3>>& v, std::size_t min_len,
+               std::size_t max_len, double min, double max, std::string_view doc) {
+    tuples(key, v, min_len, max_len, min, max, doc);
+  }
   template <class P>
   void section(std::string_view key, P& sub, std::string_view doc) {
     comment(doc);
@@ -233,8 +254,16 @@ class ExamplePrinter {
     }
   }
   std::string str() const { return out_.str(); }
+  // An optional key: shown as a comment, not as a value.
+  bool present(std::string_view key, std::string_view doc) {
+    comment(std::string(key) + " (optional): " + std::string(doc));
+    return false;
+  }
 
  private:
+  template <std::size_t N>
+  void tuples(std::string_view key, std::vector<std::array<double, N>>& v, std::size_t min_len,
+              std::size_t max_len, double min, double max, std::string_view doc);
   void line(std::string_view key, const std::string& value, std::string_view doc,
             const std::string& expected);
   void comment(std::string_view doc);

@@ -1,8 +1,13 @@
 #include "common/scenario/judge.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace taut::scenario {
+
+TrueObstacles TrueObstacles::of(const Scenario& s) {
+  return TrueObstacles(geometry::unite(s.still_shapes()), s.moving_obstacles());
+}
 
 void MissionJudge::set_goal(const geometry::Point& goal, double tolerance_m) {
   r_ = Record{};
@@ -14,8 +19,10 @@ void MissionJudge::set_goal(const geometry::Point& goal, double tolerance_m) {
 void MissionJudge::check(double x_m, double y_m, double t_s) {
   if (!r_.has_goal) return;
   const geometry::Point p(x_m, y_m);
-  if (!obstacles_.empty()) {
-    const double c = geometry::distance(p, obstacles_);
+  if (!obstacles_.empty() || !moving_.empty()) {
+    double c = obstacles_.empty() ? std::numeric_limits<double>::infinity()
+                                  : geometry::distance(p, obstacles_);
+    for (const auto& o : moving_) c = std::min(c, geometry::bg::distance(p, o.shape_at(t_s)));
     r_.min_clearance_m = std::min(r_.min_clearance_m.value_or(c), c);
     if (c <= collision_m_ && !r_.collided_s) r_.collided_s = t_s;
   }

@@ -71,6 +71,22 @@ Scenario random_field(const RandomFieldParams& p) {
                                " (field too crowded for these sizes and gaps)");
     }
   }
+  if (p.moving < 0 || p.moving > p.obstacles) {
+    throw std::runtime_error("random field: " + std::to_string(p.moving) + " moving obstacles of " +
+                             std::to_string(p.obstacles));
+  }
+  std::mt19937 motion_rng(p.seed + 1u);
+  std::uniform_real_distribution<double> motion_unit(0.0, 1.0);
+  for (int i = p.obstacles - p.moving; i < p.obstacles; ++i) {
+    auto& m = s.obstacles[static_cast<std::size_t>(i)].motion;
+    const double speed =
+        p.moving_speed_min_mps +
+        (p.moving_speed_max_mps - p.moving_speed_min_mps) * motion_unit(motion_rng);
+    const double dir = 2.0 * std::numbers::pi * motion_unit(motion_rng);
+    m.velocity_mps = {speed * std::cos(dir), speed * std::sin(dir)};
+    m.moving = true;
+  }
+  if (p.moving > 0) s.description += ", " + std::to_string(p.moving) + " of them moving";
   return s;
 }
 
@@ -90,6 +106,19 @@ std::string scenario_yaml(const Scenario& s) {
         << std::round(ring[i].y() * 100) / 100 << "]";
     }
     o << "]\n    known: " << (ob.known ? "true" : "false") << "\n";
+    if (!ob.moving()) continue;
+    o << "    motion:\n";
+    if (ob.motion.track.empty()) {
+      o << "      velocity_mps: [" << ob.motion.velocity_mps[0] << ", " << ob.motion.velocity_mps[1]
+        << "]\n";
+    } else {
+      o << "      track: [";
+      for (std::size_t i = 0; i < ob.motion.track.size(); ++i) {
+        const auto& t = ob.motion.track[i];
+        o << (i ? ", " : "") << "[" << t[0] << ", " << t[1] << ", " << t[2] << "]";
+      }
+      o << "]\n";
+    }
   }
   return o.str();
 }

@@ -22,9 +22,16 @@ struct RandomFieldParams {
   int vertices_max = 8;
   double keep_clear_m = 40;  // no obstacle within this of the start or the goal
   double min_gap_m = 15;     // between obstacles' circumscribed circles
+  // The last `moving` of the obstacles move at constant velocities: speed uniform in
+  // [speed_min, speed_max], direction uniform, from their own generator (seed + 1), so the
+  // outlines are those of the same seed without moving ones.
+  int moving = 0;
+  double moving_speed_min_mps = 0.3;
+  double moving_speed_max_mps = 1.5;
 };
 
-// Throws std::runtime_error if the obstacles cannot be placed (field too crowded).
+// Throws std::runtime_error if the obstacles cannot be placed (field too crowded) or `moving`
+// is more than `obstacles`.
 Scenario random_field(const RandomFieldParams& p);
 
 // A scenario as a scenario file (loads back with load_scenario).

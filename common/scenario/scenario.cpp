@@ -1,5 +1,6 @@
 #include "common/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -13,6 +14,79 @@ namespace taut::scenario {
 namespace {
 
 constexpr double kMinArea = 1e-6;
+
+// Checks an obstacle's motion keys into `out`; false (with the problems added) if they are
+// not a motion.
+template <class At>
+bool motion_of(const ObstacleParams& o, const std::string& key, const At& at, Motion& out,
+               std::vector<std::string>& problems) {
+  const auto& m = o.motion;
+  const std::string mkey = key + ".motion";
+  const std::size_t before = problems.size();
+  char b[200];
+  if (!o.has_motion) return true;
+  if (m.velocity_mps.empty() == m.track.empty()) {
+    problems.push_back(at(mkey) + "obstacle '" + o.name +
+                       "': give velocity_mps or track (exactly one)");
+    return false;
+  }
+  if (!m.velocity_mps.empty()) {
+    if (m.velocity_mps.size() != 2) {
+      problems.push_back(at(mkey + ".velocity_mps") + "expected [north, east] in m/s, got " +
+                         std::to_string(m.velocity_mps.size()) + " number(s)");
+      return false;
+    }
+    const double speed = std::hypot(m.velocity_mps[0], m.velocity_mps[1]);
+    if (speed > kMaxObstacleSpeed_mps) {
+      std::snprintf(b, sizeof b, "obstacle '%s' moves at %g m/s, above the %g m/s an obstacle may",
+                    o.name.c_str(), speed, kMaxObstacleSpeed_mps);
+      problems.push_back(at(mkey + ".velocity_mps") + b);
+      return false;
+    }
+    out.velocity_mps = {m.velocity_mps[0], m.velocity_mps[1]};
+    out.moving = speed > 0.0;
+  }
+  if (!m.track.empty()) {
+    const std::string tkey = mkey + ".track";
+    if (m.track.size() < 2) {
+      problems.push_back(at(tkey) + "obstacle '" + o.name +
+                         "': a track needs at least two [t_s, north_m, east_m] points");
+      return false;
+    }
+    for (std::size_t i = 0; i < m.track.size(); ++i) {
+      const auto& p = m.track[i];
+      const std::string pkey = tkey + "[" + std::to_string(i) + "]";
+      if (p[0] < 0.0 || p[0] > kMaxTrackTime_s) {
+        std::snprintf(b, sizeof b, "t_s %g is outside [0, %g] s", p[0], kMaxTrackTime_s);
+        problems.push_back(at(pkey) + b);
+        continue;
+      }
+      if (i == 0) continue;
+      const auto& q = m.track[i - 1];
+      if (p[0] <= q[0]) {
+        std::snprintf(b, sizeof b, "t_s %g does not come after the previous point's %g", p[0],
+                      q[0]);
+        problems.push_back(at(pkey) + b);
+        continue;
+      }
+      const double speed = std::hypot(p[1] - q[1], p[2] - q[2]) / (p[0] - q[0]);
+      if (speed > kMaxObstacleSpeed_mps) {
+        std::snprintf(b, sizeof b,
+                      "obstacle '%s' would move at %g m/s from the previous point, above the %g "
+                      "m/s an obstacle may",
+                      o.name.c_str(), speed, kMaxObstacleSpeed_mps);
+        problems.push_back(at(pkey) + b);
+      }
+    }
+    out.track = m.track;
+    out.moving = true;
+  }
+  if (out.moving && o.known) {
+    problems.push_back(at(key + ".known") + "obstacle '" + o.name +
+                       "' moves, so it cannot be on the prior map (known: true)");
+  }
+  return problems.size() == before;
+}
 
 Scenario build(const ScenarioParams& p, const config::Source& src) {
   Scenario s;
@@ -57,7 +131,9 @@ Scenario build(const ScenarioParams& p, const config::Source& src) {
       s.notes.push_back(at(pts_key) + "note: obstacle '" + o.name +
                         "' is listed clockwise in (north, east); its vertex order was reversed");
     }
-    s.obstacles.push_back({o.name, std::move(poly), o.known});
+    Motion motion;
+    if (!motion_of(o, key, at, motion, problems)) continue;
+    s.obstacles.push_back({o.name, std::move(poly), o.known, std::move(motion)});
   }
   for (const auto& o : s.obstacles) {
     if (!boost::geometry::disjoint(s.start, o.shape)) {
@@ -72,6 +148,74 @@ Scenario build(const ScenarioParams& p, const config::Source& src) {
 }
 
 }  // namespace
+
+std::array<double, 2> Motion::offset_at(double t_s) const {
+  if (!moving) return {0, 0};
+  if (track.empty()) return {velocity_mps[0] * t_s, velocity_mps[1] * t_s};
+  if (t_s <= track.front()[0]) return {track.front()[1], track.front()[2]};
+  if (t_s >= track.back()[0]) return {track.back()[1], track.back()[2]};
+  // The segment [a, b] holding t_s (times strictly increase).
+  const auto b =
+      std::upper_bound(track.begin(), track.end(), t_s,
+                       [](double t, const std::array<double, 3>& p) { return t < p[0]; });
+  const auto a = b - 1;
+  const double f = (t_s - (*a)[0]) / ((*b)[0] - (*a)[0]);
+  return {(*a)[1] + f * ((*b)[1] - (*a)[1]), (*a)[2] + f * ((*b)[2] - (*a)[2])};
+}
+
+std::array<double, 2> Motion::velocity_at(double t_s) const {
+  if (!moving) return {0, 0};
+  if (track.empty()) return velocity_mps;
+  if (t_s < track.front()[0] || t_s >= track.back()[0]) return {0, 0};
+  const auto b =
+      std::upper_bound(track.begin(), track.end(), t_s,
+                       [](double t, const std::array<double, 3>& p) { return t < p[0]; });
+  const auto a = b - 1;
+  const double dt = (*b)[0] - (*a)[0];
+  return {((*b)[1] - (*a)[1]) / dt, ((*b)[2] - (*a)[2]) / dt};
+}
+
+geometry::Polygon Obstacle::shape_at(double t_s) const {
+  if (!moving()) return shape;
+  const auto [dn, de] = motion.offset_at(t_s);
+  geometry::Polygon out = shape;
+  auto shift = [&](geometry::Ring& r) {
+    for (auto& p : r) p = geometry::Point(p.x() + dn, p.y() + de);
+  };
+  shift(out.outer());
+  for (auto& h : out.inners()) shift(h);
+  return out;
+}
+
+bool Scenario::has_moving() const {
+  for (const auto& o : obstacles) {
+    if (o.moving()) return true;
+  }
+  return false;
+}
+
+std::vector<geometry::Polygon> Scenario::still_shapes() const {
+  std::vector<geometry::Polygon> out;
+  for (const auto& o : obstacles) {
+    if (!o.moving()) out.push_back(o.shape);
+  }
+  return out;
+}
+
+std::vector<Obstacle> Scenario::moving_obstacles() const {
+  std::vector<Obstacle> out;
+  for (const auto& o : obstacles) {
+    if (o.moving()) out.push_back(o);
+  }
+  return out;
+}
+
+std::vector<geometry::Polygon> Scenario::shapes_at(double t_s) const {
+  std::vector<geometry::Polygon> out;
+  out.reserve(obstacles.size());
+  for (const auto& o : obstacles) out.push_back(o.shape_at(t_s));
+  return out;
+}
 
 geometry::MultiPolygon Scenario::obstacle_union() const {
   std::vector<geometry::Polygon> shapes;

@@ -10,18 +10,19 @@
 namespace taut::components {
 namespace {
 
-std::vector<geometry::Polygon> true_obstacles(const std::string& path) {
-  const auto s = scenario::load_scenario(util::find_data_file(path));
+scenario::Scenario true_world(const std::string& path) {
+  auto s = scenario::load_scenario(util::find_data_file(path));
   for (const auto& n : s.notes) std::fprintf(stderr, "%s\n", n.c_str());
-  std::vector<geometry::Polygon> out;
-  for (const auto& o : s.obstacles) out.push_back(o.shape);
-  return out;
+  return s;
 }
 
 }  // namespace
 
 SonarComponent::SonarComponent(const SonarComponentParams& p)
-    : node_(p, true_obstacles(p.scenario)) {}
+    : SonarComponent(p, true_world(p.scenario)) {}
+
+SonarComponent::SonarComponent(const SonarComponentParams& p, const scenario::Scenario& world)
+    : node_(p, world.still_shapes(), world.moving_obstacles()) {}
 
 void SonarComponent::configure(runtime::Context& ctx) {
   states_ = std::make_unique<dds::Reader<msg::VehicleState>>(ctx.participant(),

@@ -7,6 +7,7 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/runtime/component.hpp"
+#include "common/scenario/scenario.hpp"
 #include "components/sonar/sonar_node.hpp"
 
 namespace taut::components {
@@ -14,6 +15,8 @@ namespace taut::components {
 class SonarComponent : public runtime::Component {
  public:
   explicit SonarComponent(const SonarComponentParams& p);
+  // With the true obstacles given (`p.scenario` is not read).
+  SonarComponent(const SonarComponentParams& p, const scenario::Scenario& world);
   runtime::Schedule schedule() const override { return {node_.ping_rate_hz(), false}; }
   void configure(runtime::Context& ctx) override;
   bool cycle(runtime::Context& ctx, double now_s) override;

@@ -7,8 +7,14 @@
 
 namespace taut::components {
 
-SonarNode::SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygon> world)
-    : params_(p), emulator_(p.sonar), world_(std::move(world)), ping_rate_hz_(p.rate_hz) {
+SonarNode::SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygon> world,
+                     std::vector<scenario::Obstacle> moving)
+    : params_(p),
+      emulator_(p.sonar),
+      world_(world),
+      still_(moving.empty() ? std::vector<geometry::Polygon>{} : std::move(world)),
+      moving_(std::move(moving)),
+      ping_rate_hz_(p.rate_hz) {
   const double limit = emulator_.max_ping_rate_hz();
   if (p.rate_hz > limit) {
     char b[320];
@@ -63,6 +69,12 @@ bool SonarNode::step(runtime::Status& ctx, double now, msg::SonarImage& out) {
   const sonar::Pose pose{state_.truth().x_m() + (state_.ground_velocity_mps().x()) * dt,
                          state_.truth().y_m() + (state_.ground_velocity_mps().y()) * dt,
                          state_.truth().psi_rad() + state_.r_radps() * dt};
+  if (!moving_.empty()) {
+    // Every obstacle where it is at the ping (the edges are few: rebuilt per ping).
+    std::vector<geometry::Polygon> shapes = still_;
+    for (const auto& o : moving_) shapes.push_back(o.shape_at(now));
+    world_ = sonar::World(shapes);
+  }
   const sonar::Frame f = emulator_.ping(pose, now, world_);
   out = to_msg(f, params_.sonar);
   return true;

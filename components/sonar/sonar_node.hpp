@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/scenario/scenario.hpp"
 #include "common/sonar/sonar.hpp"
 #include "common/status/status.hpp"
 #include "components/common/provenance.hpp"
@@ -68,8 +69,10 @@ class SonarNode {
     std::optional<msg::VehicleState> state;
   };
 
-  // `world`: the true obstacles.
-  SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygon> world);
+  // `world`: the true obstacles that stand still; `moving`: those that move, rendered where
+  // they are at each ping's time.
+  SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygon> world,
+            std::vector<scenario::Obstacle> moving = {});
   double ping_rate_hz() const { return ping_rate_hz_; }
   void start(runtime::Status& st);
   // One cycle (a ping at sim time `now`), the same in taut-sonar and in `taut sim`
@@ -92,6 +95,8 @@ class SonarNode {
   SonarComponentParams params_;
   sonar::Emulator emulator_;
   sonar::World world_;
+  std::vector<geometry::Polygon> still_;  // kept to rebuild world_ when something moves
+  std::vector<scenario::Obstacle> moving_;
   double ping_rate_hz_;
   bool have_state_ = false;
   msg::VehicleState state_;

@@ -12,9 +12,9 @@
 namespace taut::components {
 namespace {
 
-geometry::MultiPolygon true_obstacles(const std::string& path) {
+scenario::TrueObstacles true_obstacles(const std::string& path) {
   if (path.empty()) return {};
-  return scenario::load_scenario(util::find_data_file(path)).obstacle_union();
+  return scenario::TrueObstacles::of(scenario::load_scenario(util::find_data_file(path)));
 }
 
 }  // namespace

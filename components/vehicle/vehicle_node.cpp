@@ -28,7 +28,7 @@ vehicle::CurrentParams current_params(const VehicleParams::Current& c) {
 
 }  // namespace
 
-VehicleNode::VehicleNode(const VehicleParams& p, geometry::MultiPolygon true_obstacles)
+VehicleNode::VehicleNode(const VehicleParams& p, scenario::TrueObstacles true_obstacles)
     : params_(p),
       current_(current_params(p.current)),
       nav_(p.navigation),

@@ -134,7 +134,7 @@ class VehicleNode {
   };
 
   // `true_obstacles`: what the judge measures clearance and collisions against.
-  explicit VehicleNode(const VehicleParams& p, geometry::MultiPolygon true_obstacles = {});
+  explicit VehicleNode(const VehicleParams& p, scenario::TrueObstacles true_obstacles = {});
   // One cycle, the same in taut-vehicle and in `taut sim` (docs/architecture.md): a command
   // acts the moment it arrives (a wake on input); at the plant's rate the goal is taken and the
   // state goes to `emit`, stamped `now`. The goal of an input wake is left to the caller to

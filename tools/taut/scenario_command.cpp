@@ -23,6 +23,11 @@ int scenario_random(const std::vector<std::string>& args) {
               config::format_number(d.keep_clear_m), 0.0, 10000.0)
       .number("gap", "M", "least gap between obstacles [m]", config::format_number(d.min_gap_m),
               0.0, 10000.0)
+      .integer("moving", "N", "of the obstacles, this many move at constant velocities",
+               std::to_string(d.moving), 0, 10000)
+      .option("moving-speed", "MIN,MAX", "speed range of the moving ones [m/s]",
+              config::format_number(d.moving_speed_min_mps) + "," +
+                  config::format_number(d.moving_speed_max_mps))
       .option("out", "FILE", "write here instead of stdout");
   if (int rc = parse_or_exit(a, args, "taut scenario random [options]",
                              "Writes a random field of convex obstacles between a start and a goal "
@@ -48,6 +53,23 @@ int scenario_random(const std::vector<std::string>& args) {
   }
   p.size_min_m = smin;
   p.size_max_m = smax;
+  p.moving = static_cast<int>(a.get_int("moving"));
+  double vmin = 0, vmax = 0;
+  if (!parse_pair(a.get("moving-speed"), vmin, vmax) || vmin < 0 || vmax < vmin ||
+      vmax > scenario::kMaxObstacleSpeed_mps) {
+    std::fprintf(stderr,
+                 "taut scenario random: --moving-speed: expected MIN,MAX in m/s with 0 <= MIN <= "
+                 "MAX <= %g, got '%s'\n",
+                 scenario::kMaxObstacleSpeed_mps, a.get("moving-speed").c_str());
+    return 2;
+  }
+  if (p.moving > p.obstacles) {
+    std::fprintf(stderr, "taut scenario random: --moving %d is more than --obstacles %d\n",
+                 p.moving, p.obstacles);
+    return 2;
+  }
+  p.moving_speed_min_mps = vmin;
+  p.moving_speed_max_mps = vmax;
   try {
     const std::string text = scenario::scenario_yaml(scenario::random_field(p));
     scenario::load_scenario_text(text, "<generated>");  // it must load back
