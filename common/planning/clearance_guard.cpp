@@ -50,4 +50,32 @@ ClearanceVerdict check_clearance(const Plan& plan, const geometry::MultiPolygon&
   return v;
 }
 
+ClearanceVerdict check_moving_clearance(const Plan& plan, const std::vector<MovingObstacle>& moving,
+                                        double d_c, double now_s, const MovingParams& p) {
+  ClearanceVerdict v;
+  if (moving.empty() || !(d_c > 0.0)) return v;
+  const double tol = clearance_tolerance(d_c);
+  double t = now_s;
+  for (std::size_t i = 0; i < plan.segments.size(); ++i) {
+    const auto& seg = plan.segments[i];
+    const double t1 = t + seg.travel_time_s;
+    for (const auto& o : moving) {
+      double required =
+          std::max(required_distance(o, d_c, t, p), required_distance(o, d_c, t1, p)) - tol;
+      if (i == 0)
+        required = std::min(required, closest_approach(o, seg.start, seg.start, t, t) - tol);
+      const double d = closest_approach(o, seg.start, seg.end, t, t1);
+      if (d < required) return {false, i, d, std::max(0.0, required)};
+    }
+    t = t1;
+  }
+  return v;
+}
+
+ClearanceVerdict check_clearance(const Plan& plan, const Problem& pr) {
+  const ClearanceVerdict v = check_clearance(plan, pr.obstacles, pr.clearance_m);
+  if (!v.ok) return v;
+  return check_moving_clearance(plan, pr.moving, pr.clearance_m, pr.now_s, pr.moving_params);
+}
+
 }  // namespace taut::planning

@@ -132,7 +132,7 @@ Plan Planner::guard(const Problem& in, Plan p) {
     if (p.status == Status::kGoalReached) last_valid_.reset();
     return p;
   }
-  const ClearanceVerdict v = check_clearance(p, in.obstacles, in.clearance_m);
+  const ClearanceVerdict v = check_clearance(p, in);
   if (v.ok) {
     last_valid_ = p;
     return p;
@@ -141,7 +141,7 @@ Plan Planner::guard(const Problem& in, Plan p) {
   const std::string refused = "the planned path was refused: " + v.why();
   if (last_valid_) {
     Plan old = continued(*last_valid_, in);
-    if (!old.segments.empty() && check_clearance(old, in.obstacles, in.clearance_m).ok) {
+    if (!old.segments.empty() && check_clearance(old, in).ok) {
       old.refused = refused;
       old.reason = refused + "; flying the last valid path";
       return old;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/geometry/geometry.hpp"
+#include "common/planning/moving.hpp"
 
 namespace taut::planning {
 
@@ -24,6 +25,13 @@ struct Problem {
   double c_v_mps = 0.0;               // current speed
   double psi_c_rad = 0.0;             // direction the current flows toward, NED
   double goal_tolerance_m = 5.0;      // q(t) this near the goal: reached (the mission's)
+  // Obstacles that move (moving.hpp), on the clock of now_s, the time the vehicle is at
+  // `start`. Each link is checked against where they will be when it is flown, a link may be
+  // flown slower to let one pass, and the plan states each leg's duration. Empty: the static
+  // VRBVG, unchanged.
+  std::vector<MovingObstacle> moving;
+  double now_s = 0.0;
+  MovingParams moving_params;
 };
 
 struct PlannerParams {
@@ -78,6 +86,9 @@ struct Segment {
   bool along_obstacle = false;
   bool in_unknown = false;  // some of it lies outside the known area
   double unknown_length_m = 0;
+  // Through-water speed the leg is planned at [m/s]: c_u, or lower where a moving obstacle is
+  // let pass (travel_time_s is then that of the slower leg).
+  double speed_mps = 0;
 };
 
 struct Plan {
@@ -105,6 +116,9 @@ struct Plan {
 // there is none.
 struct Search {
   std::vector<geometry::Point> points;
+  // Per leg (points[i] to points[i + 1]): its planned duration, with moving obstacles (a leg
+  // flown slower than full speed is longer than eq. 6's time); empty without them.
+  std::vector<double> leg_s;
   double cost_s = std::numeric_limits<double>::infinity();
   std::size_t nodes = 0, edges = 0, expansions = 0;  // edges: links tested for free space
 };

@@ -30,8 +30,13 @@ class CycleSearch {
 
   CornerGraph& graph_;
   const Problem& pr_;
+  bool is_corner(std::uint32_t node) const;
   // Corners whose line toward q_init is tangent there (the candidates out of q_init).
   std::vector<std::uint32_t> from_start_;
+  // With moving obstacles: waypoints to pass them by (moving.hpp), nodes after the corners,
+  // linked to every node (to a corner where the link is tangent there).
+  std::vector<geometry::Point> waypoints_;
+  std::uint32_t first_waypoint_ = 0;
   // Verdicts on links with an end at q_init or q_goal, shared by the cycle's searches.
   std::unordered_map<std::uint64_t, bool> free_;
 };

@@ -25,6 +25,12 @@ Plan to_plan(const Problem& pr, const Search& s, const FreeSpace& space, double 
     seg.end = s.points[i + 1];
     seg.length_m = bg::distance(seg.start, seg.end);
     seg.travel_time_s = edge_time(pr, seg.start, seg.end);
+    seg.speed_mps = pr.c_u_mps;
+    if (i < s.leg_s.size() && s.leg_s[i] > seg.travel_time_s) {  // slowed for a moving obstacle
+      seg.travel_time_s = s.leg_s[i];
+      seg.speed_mps =
+          water_speed_for(seg.start, seg.end, seg.travel_time_s, pr.c_v_mps, pr.psi_c_rad);
+    }
     // Along an obstacle: the segment lies on CB's boundary (its middle does).
     const Point mid((seg.start.x() + seg.end.x()) / 2, (seg.start.y() + seg.end.y()) / 2);
     seg.along_obstacle = space.on_boundary(mid, 1e-6) && space.on_boundary(seg.start, 1e-6) &&
