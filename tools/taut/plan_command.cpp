@@ -1,5 +1,6 @@
 // taut plan: one-shot planning on a scenario's obstacles, treated as fully known: grown by
-// d_c into C-obstacles, then the same planner taut-planner runs each cycle.
+// d_c into C-obstacles, then the same planner taut-planner runs each cycle. Moving obstacles
+// are planned against where they will be (planning/moving.hpp), from t = 0.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -124,6 +125,16 @@ void print_json(const scenario::Scenario& sc, const planning::Problem& pr, const
   if (!p.segments.empty()) point(p.segments.front().start);
   for (const auto& s : p.segments) point(s.end);
   j.end_array();
+  j.key("legs");  // per segment: its planned duration and through-water speed
+  j.begin_array();
+  for (const auto& s : p.segments) {
+    j.begin_object();
+    j.field("travel_time_s", s.travel_time_s);
+    j.field("speed_mps", s.speed_mps);
+    j.end_object();
+  }
+  j.end_array();
+  j.field("moving_obstacles", static_cast<std::uint64_t>(pr.moving.size()));
   j.end_object();
   std::printf("%s\n", j.str().c_str());
 }
@@ -137,8 +148,12 @@ void print_text(const scenario::Scenario& sc, const planning::Problem& pr, const
     std::printf("path (north, east) [m]:\n  %.2f, %.2f\n", p.segments.front().start.x(),
                 p.segments.front().start.y());
     for (const auto& s : p.segments) {
-      std::printf("  %.2f, %.2f   (%.1f m, %.1f s%s)\n", s.end.x(), s.end.y(), s.length_m,
-                  s.travel_time_s, s.along_obstacle ? ", along an obstacle" : "");
+      char slow[64] = "";
+      if (s.speed_mps > 0 && s.speed_mps < pr.c_u_mps - 1e-6) {
+        std::snprintf(slow, sizeof slow, ", slowed to %.2f m/s", s.speed_mps);
+      }
+      std::printf("  %.2f, %.2f   (%.1f m, %.1f s%s%s)\n", s.end.x(), s.end.y(), s.length_m,
+                  s.travel_time_s, s.along_obstacle ? ", along an obstacle" : "", slow);
     }
   }
   if (!p.segments.empty()) {
@@ -151,6 +166,10 @@ void print_text(const scenario::Scenario& sc, const planning::Problem& pr, const
   }
   std::printf("graph: %zu nodes, %zu links evaluated; C-obstacles: %zu vertices (d_c %g m)\n",
               p.graph_nodes, p.graph_edges, geometry::vertex_count(pr.cb), clearance);
+  if (!pr.moving.empty()) {
+    std::printf("moving obstacles: %zu, planned against where they will be from t = 0\n",
+                pr.moving.size());
+  }
   std::printf("time: planning %.3f ms, growth %.3f ms\n", plan_s * 1e3, grow_s * 1e3);
 }
 
@@ -185,9 +204,20 @@ int plan(const std::vector<std::string>& args) {
   const double clearance = a.get_double("clearance");  // in range: the parser checked it
   Timed t;
   const auto t0 = std::chrono::steady_clock::now();
-  pr.obstacles = sc.obstacle_shapes();
-  pr.cb = clearance > 0 ? geometry::grow(pr.obstacles, clearance) : sc.obstacle_union();
+  // Still obstacles grown into CB; moving ones planned against where they will be, from t = 0
+  // (their track's velocity at 0; the plan is for a vehicle leaving the start then).
+  pr.obstacles = geometry::MultiPolygon();
+  for (const auto& o : sc.still_shapes()) pr.obstacles.push_back(o);
+  pr.cb =
+      clearance > 0 ? geometry::grow(pr.obstacles, clearance) : geometry::unite(sc.still_shapes());
   pr.clearance_m = clearance;
+  for (const auto& o : sc.moving_obstacles()) {
+    planning::MovingObstacle m;
+    m.shape = o.shape_at(0.0);
+    m.stamp_s = 0.0;
+    m.velocity_mps = o.motion.velocity_at(0.0);
+    pr.moving.push_back(std::move(m));
+  }
   const auto t1 = std::chrono::steady_clock::now();
   planning::Planner planner;
   t.plan = planner.plan(pr);
