@@ -1,7 +1,7 @@
 # Each component is a node (its logic on Taut's samples, no DDS) and a thin DDS shell.
 # The nodes, with the IDL <-> library conversions, form one library that `taut sim` also
 # links, so a mission flown in one process runs the same code as one flown over DDS.
-add_library(taut_polygon_msgs STATIC common/polygon_msgs.cpp)
+add_library(taut_polygon_msgs STATIC common/polygon_msgs.cpp common/contacts.cpp)
 add_library(taut::polygon_msgs ALIAS taut_polygon_msgs)
 target_include_directories(taut_polygon_msgs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taut_polygon_msgs PUBLIC taut::msgs taut::geometry PRIVATE taut::warnings)

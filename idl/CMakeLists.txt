@@ -10,7 +10,8 @@ set(TAUT_IDL_FILES
   planned_path
   actuator_command
   mission_goal
-  health)
+  health
+  contact)
 
 set(gen_dir ${CMAKE_BINARY_DIR}/generated/taut/msg)
 file(MAKE_DIRECTORY ${gen_dir})

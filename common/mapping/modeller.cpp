@@ -60,6 +60,29 @@ Modeller::Modeller(ModellerParams p, std::vector<Polygon> known)
   }
 }
 
+std::size_t Modeller::drop_masked(Detections& d, const std::vector<geometry::Polygon>& masks) {
+  std::vector<geometry::Box> boxes;
+  boxes.reserve(masks.size());
+  for (const auto& m : masks) boxes.push_back(bg::return_envelope<geometry::Box>(m));
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    bool inside = false;
+    for (std::size_t k = 0; k < masks.size() && !inside; ++k) {
+      inside = bg::covered_by(d.points[i], boxes[k]) && bg::covered_by(d.points[i], masks[k]);
+    }
+    if (inside) continue;
+    d.points[kept] = d.points[i];
+    d.beams[kept] = d.beams[i];
+    d.ranges_m[kept] = d.ranges_m[i];
+    ++kept;
+  }
+  const std::size_t dropped = d.size() - kept;
+  d.points.resize(kept);
+  d.beams.resize(kept);
+  d.ranges_m.resize(kept);
+  return dropped;
+}
+
 bool Modeller::near_known(const Point& p) const {
   for (std::size_t i = 0; i < known_.size(); ++i) {
     const auto& b = known_boxes_[i];
@@ -72,10 +95,12 @@ bool Modeller::near_known(const Point& p) const {
   return false;
 }
 
-UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t) {
+UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t,
+                             const std::vector<geometry::Polygon>& moving) {
   UpdateStats st;
   detect(p_, scan, pose, detections_);
   st.detections = detections_.size();
+  if (!moving.empty()) st.masked = drop_masked(detections_, moving);
   FrameView view(p_, scan, pose);
   bool changed = false;
   const auto hit = grid_.update(

@@ -65,6 +65,7 @@ struct Map {
 
 struct UpdateStats {
   std::size_t detections = 0;
+  std::size_t masked = 0;  // echoes inside a moving obstacle's mask, not taken as evidence
   std::size_t cells = 0;
   bool changed = false;
 };
@@ -73,8 +74,13 @@ class Modeller {
  public:
   Modeller(ModellerParams p, std::vector<geometry::Polygon> known_obstacles = {});
 
-  // One sonar frame taken at `pose` (the navigation pose at the ping) at time t.
-  UpdateStats update(const SonarScan& scan, const Pose& pose, double t_s);
+  // One sonar frame taken at `pose` (the navigation pose at the ping) at time t. `moving`: where
+  // obstacles known to move (contacts) are at t, grown by their uncertainty; echoes inside
+  // are theirs and add no evidence, so a contact leaves no trail of static cells.
+  UpdateStats update(const SonarScan& scan, const Pose& pose, double t_s,
+                     const std::vector<geometry::Polygon>& moving = {});
+  // Removes the detections inside any of `masks`; returns how many.
+  static std::size_t drop_masked(Detections& d, const std::vector<geometry::Polygon>& masks);
   const Map& map() const { return map_; }
   // A new d_c (e.g. from the MissionGoal): regrows every C-obstacle.
   void set_clearance(double clearance_m);

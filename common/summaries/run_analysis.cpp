@@ -16,6 +16,7 @@
 #include "common/dds/msg_codec.hpp"
 #include "common/dds/topics.hpp"
 #include "common/geometry/geometry.hpp"
+#include "common/scenario/judge.hpp"
 #include "common/status/counters.hpp"
 #include "common/util/json.hpp"
 #include "common/util/text.hpp"
@@ -207,7 +208,9 @@ void summarize_track(const RunData& d, const scenario::Mission& mission, const W
   const double end_sim = w.end_sim;
   const auto& sc = mission.scenario;
   s.straight_line_m = geometry::bg::distance(sc.start, sc.goal);
-  const auto obstacles = sc.obstacle_union();
+  // Still obstacles as they are, moving ones where they are at each state's time.
+  const auto truth = scenario::TrueObstacles::of(sc);
+  const bool any_obstacle = !truth.still.empty() || !truth.moving.empty();
   s.min_clearance_m = std::numeric_limits<double>::infinity();
   bool have_prev = false;
   geometry::Point prev;
@@ -231,12 +234,16 @@ void summarize_track(const RunData& d, const scenario::Mission& mission, const W
     prev = p;
     prev_stamp_s = st.header().stamp_s();
     have_prev = true;
-    if (!obstacles.empty())
-      s.min_clearance_m = std::min(s.min_clearance_m, geometry::distance(p, obstacles));
+    if (!truth.still.empty())
+      s.min_clearance_m = std::min(s.min_clearance_m, geometry::distance(p, truth.still));
+    for (const auto& o : truth.moving) {
+      s.min_clearance_m = std::min(s.min_clearance_m, static_cast<double>(geometry::bg::distance(
+                                                          p, o.shape_at(st.header().stamp_s()))));
+    }
     s.nav_error_max_m = std::max(s.nav_error_max_m, st.nav_error_m());
     s.final_distance_m = geometry::bg::distance(p, sc.goal);
   }
-  if (!std::isfinite(s.min_clearance_m)) s.min_clearance_m = obstacles.empty() ? 1e9 : 0;
+  if (!std::isfinite(s.min_clearance_m)) s.min_clearance_m = any_obstacle ? 0 : 1e9;
   // The vehicle judged the truth at every integration step, and carries it latched in every
   // later state: that holds even where the recording lost states.
   for (const auto& st : d.states) {

@@ -79,8 +79,24 @@ std::vector<std::string> draw_run_plots(const RunData& d, const scenario::Missio
   Box box;
   box.add(en(sc.start.x(), sc.start.y()));
   box.add(en(sc.goal.x(), sc.goal.y()));
+  // A moving obstacle is drawn where it was every 20 s of the mission (a trail, fading into
+  // the past) and where it was at the end.
+  std::vector<double> trail_times;
+  const double trail_end = end_sim < 1e17  ? end_sim
+                           : track.empty() ? goal_sim
+                                           : track.back()->header().stamp_s();
+  if (sc.has_moving()) {
+    for (double t = goal_sim; t < trail_end; t += 20.0) trail_times.push_back(t);
+    trail_times.push_back(trail_end);
+  }
   for (const auto& o : sc.obstacles) {
-    for (const auto& p : ring_points(o.shape.outer())) box.add(p);
+    if (!o.moving()) {
+      for (const auto& p : ring_points(o.shape.outer())) box.add(p);
+      continue;
+    }
+    for (double t : trail_times) {
+      for (const auto& p : ring_points(o.shape_at(t).outer())) box.add(p);
+    }
   }
   for (const auto* s : track) box.add(en(s->truth().x_m(), s->truth().y_m()));
   const double pad = std::max(20.0, 0.08 * std::max(box.x1 - box.x0, box.y1 - box.y0));
@@ -105,7 +121,20 @@ std::vector<std::string> draw_run_plots(const RunData& d, const scenario::Missio
                          d.sonar_fov_rad / 2, 1.0, d.sonar_range_m, 12);
     map.polygon(ring_points(sec.outer()), sonar);
   }
-  for (const auto& o : sc.obstacles) map.polygon(ring_points(o.shape.outer()), truth_obstacle);
+  for (const auto& o : sc.obstacles) {
+    if (!o.moving()) {
+      map.polygon(ring_points(o.shape.outer()), truth_obstacle);
+      continue;
+    }
+    for (std::size_t i = 0; i < trail_times.size(); ++i) {
+      // Older positions fainter; the last as solid as a still obstacle.
+      const double f = static_cast<double>(i + 1) / static_cast<double>(trail_times.size());
+      Style faded = truth_obstacle;
+      faded.stroke.a = 0.15 + 0.85 * f;
+      faded.fill.a = 0.05 + 0.5 * f;
+      map.polygon(ring_points(o.shape_at(trail_times[i]).outer()), faded);
+    }
+  }
   for (const auto& c : d.last_map.c_obstacles())
     map.polygon(ring_points(c.shape().outer()), c_obstacle);
   for (const auto& o : d.last_map.obstacles())

@@ -1,5 +1,7 @@
 #include "components/modeller/modeller_node.hpp"
 
+#include <cmath>
+
 #include "components/modeller/conversions.hpp"
 
 namespace taut::components {
@@ -25,8 +27,31 @@ void ModellerNode::on_state(const msg::VehicleState& s) {
   poses_.add(s.header().stamp_s(), {s.nav().x_m(), s.nav().y_m(), s.nav().psi_rad()});
 }
 
+std::vector<geometry::Polygon> ModellerNode::contact_masks(double t) const {
+  std::vector<geometry::Polygon> out;
+  for (const auto& [id, c] : contacts_.contacts()) {
+    const double dt = t - c.header().stamp_s();
+    geometry::Polygon shape = contact_shape(c);
+    for (auto& q : shape.outer()) {
+      q = geometry::Point(q.x() + c.velocity_mps().x() * dt, q.y() + c.velocity_mps().y() * dt);
+    }
+    const double grow =
+        kContactMaskMargin_m + 2.0 * (c.position_sigma_m() + c.velocity_sigma_mps() * std::abs(dt));
+    for (auto& g : geometry::grow(shape, grow)) out.push_back(std::move(g));
+  }
+  return out;
+}
+
 bool ModellerNode::cycle(runtime::Status& st, const Inputs& in,
                          const Emit<msg::ObstacleMap>& emit) {
+  for (const auto& c : in.contacts) {
+    if (std::string why = invalid_contact(c); !why.empty()) {
+      st.set_counter(runtime::Counter::kContactsRejected, ++contacts_rejected_);
+      st.set_note("contact_rejected", "contact '" + c.id().substr(0, 64) + "': " + why);
+      continue;
+    }
+    contacts_.take(c);
+  }
   if (in.goal) on_goal(*in.goal);
   for (const auto& s : in.states) on_state(s);
   msg::ObstacleMap out;
@@ -54,7 +79,16 @@ bool ModellerNode::on_image(runtime::Status& ctx, const msg::SonarImage& img,
     ctx.set_mode(ModellerMode::kNoPose);
     return false;
   }
-  modeller_.update(scan_of(img), pose, img.ping_stamp_s());
+  contacts_.expire(img.ping_stamp_s());
+  const auto st = modeller_.update(
+      scan_of(img), pose, img.ping_stamp_s(),
+      contacts_.empty() ? std::vector<geometry::Polygon>{} : contact_masks(img.ping_stamp_s()));
+  masked_echoes_ += st.masked;
+  if (!contacts_.empty() || masked_echoes_ > 0) {
+    ctx.set_note("contacts", std::to_string(contacts_.contacts().size()) + " contacts; " +
+                                 std::to_string(masked_echoes_) +
+                                 " echoes taken as theirs, not as obstacles");
+  }
   out = to_msg(modeller_.map());
   ctx.set_counter(runtime::Counter::kFrames, ++frames_);
   ctx.set_counter(runtime::Counter::kRepairedShapes, modeller_.repaired_shapes());

@@ -10,6 +10,7 @@
 
 #include "common/mapping/modeller.hpp"
 #include "common/status/status.hpp"
+#include "components/common/contacts.hpp"
 #include "components/common/provenance.hpp"
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/obstacle_map.h"
@@ -17,6 +18,10 @@
 #include "taut/msg/vehicle_state.h"
 
 namespace taut::components {
+
+// A contact's echoes: those within its predicted outline grown by this (and by 2 sigma of the
+// prediction) [m]: the sonar's range and bearing error and the evidence grid's cells.
+inline constexpr double kContactMaskMargin_m = 3.0;
 
 struct ModellerComponentParams {
   std::string known_obstacles_scenario = "";
@@ -55,6 +60,7 @@ class ModellerNode {
     std::optional<msg::MissionGoal> goal;
     std::vector<msg::VehicleState> states;
     std::vector<msg::SonarImage> images;
+    std::vector<msg::Contact> contacts;  // every report since the last cycle
   };
 
   // `known`: obstacles on the prior map.
@@ -76,7 +82,11 @@ class ModellerNode {
   ModellerComponentParams params_;
   mapping::Modeller modeller_;
   mapping::PoseHistory poses_;
-  std::uint64_t frames_ = 0, no_pose_ = 0, overwritten_ = 0, last_seq_ = 0;
+  ContactBook contacts_;  // their echoes are masked at each frame
+  std::uint64_t frames_ = 0, no_pose_ = 0, overwritten_ = 0, last_seq_ = 0, contacts_rejected_ = 0,
+                masked_echoes_ = 0;
+  // Where each contact is at t, grown by 2 sigma of its prediction and kContactMaskMargin_m.
+  std::vector<geometry::Polygon> contact_masks(double t) const;
 };
 
 }  // namespace taut::components

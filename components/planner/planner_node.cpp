@@ -25,6 +25,7 @@ void PlannerNode::start(runtime::Status& st) {
   st.set_counter(runtime::Counter::kNoPathCycles, 0);
   st.set_counter(runtime::Counter::kMapLateCycles, 0);
   st.set_counter(runtime::Counter::kUnsafePathsRefused, 0);
+  st.set_counter(runtime::Counter::kContactsRejected, 0);
 }
 
 std::string PlannerNode::config_rate() const {
@@ -69,8 +70,18 @@ void PlannerNode::on_map(runtime::Status& st, msg::ObstacleMap m) {
   fresh_map_ = true;
 }
 
+void PlannerNode::on_contact(runtime::Status& st, const msg::Contact& c) {
+  if (std::string why = invalid_contact(c); !why.empty()) {
+    st.set_counter(runtime::Counter::kContactsRejected, ++contacts_rejected_);
+    st.set_note("contact_rejected", "contact '" + c.id().substr(0, 64) + "': " + why);
+    return;
+  }
+  contacts_.take(c);
+}
+
 bool PlannerNode::cycle(runtime::Status& st, double now, runtime::Wake why, Inputs in,
                         const Emit<msg::PlannedPath>& emit) {
+  for (const auto& c : in.contacts) on_contact(st, c);
   if (in.goal) on_goal(*in.goal);
   if (in.state) on_state(*in.state);
   const bool fresh = in.map.has_value();
@@ -153,6 +164,19 @@ void PlannerNode::plan_to_goal(runtime::Status& ctx, bool map_late, const std::s
     pr.psi_c_rad = goal_->current_direction_rad();
   }
   pr.goal_tolerance_m = goal_->goal_tolerance_m();
+  // Contacts: planned against where they will be from the state's time on.
+  pr.now_s = state_->header().stamp_s();
+  contacts_.expire(pr.now_s);
+  pr.moving.clear();
+  for (const auto& [id, c] : contacts_.contacts()) {
+    planning::MovingObstacle m;
+    m.shape = contact_shape(c);
+    m.stamp_s = c.header().stamp_s();
+    m.velocity_mps = {c.velocity_mps().x(), c.velocity_mps().y()};
+    m.position_sigma_m = c.position_sigma_m();
+    m.velocity_sigma_mps = c.velocity_sigma_mps();
+    pr.moving.push_back(std::move(m));
+  }
   const planning::Plan plan = planner_.plan(pr);
   fill(out, plan);
   if (plan.status == planning::Status::kGoalReached) {
@@ -166,7 +190,12 @@ void PlannerNode::plan_to_goal(runtime::Status& ctx, bool map_late, const std::s
   const bool moving = plan.status == planning::Status::kOk ||
                       plan.status == planning::Status::kEscaping ||
                       plan.status == planning::Status::kWallFollowing;
-  out.desired_speed_mps(moving ? goal_->desired_speed_mps() : 0.0);
+  double speed = goal_->desired_speed_mps();
+  // A first leg planned slower to let a contact pass is flown at that speed.
+  if (!plan.segments.empty() && plan.segments.front().speed_mps > 0) {
+    speed = std::min(speed, plan.segments.front().speed_mps);
+  }
+  out.desired_speed_mps(moving ? speed : 0.0);
   const std::string turn_note = moving && params_.fly_turns ? fly_turns(plan, pr, out) : "";
   if (map_) out.map_version(map_->map_version());
   if (plan.status == planning::Status::kNoPath)

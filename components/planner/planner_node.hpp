@@ -9,6 +9,7 @@
 #include "common/planning/planner.hpp"
 #include "common/status/schedule.hpp"
 #include "common/status/status.hpp"
+#include "components/common/contacts.hpp"
 #include "components/common/polygon_msgs.hpp"
 #include "components/common/provenance.hpp"
 #include "taut/msg/mission_goal.h"
@@ -71,6 +72,7 @@ class PlannerNode {
     std::optional<msg::MissionGoal> goal;
     std::optional<msg::VehicleState> state;
     std::optional<msg::ObstacleMap> map;
+    std::vector<msg::Contact> contacts;  // every report since the last cycle
   };
 
   explicit PlannerNode(const PlannerComponentParams& p);
@@ -87,6 +89,8 @@ class PlannerNode {
   void on_goal(const msg::MissionGoal& g);
   void on_state(const msg::VehicleState& s) { state_ = s; }
   void on_map(runtime::Status& st, msg::ObstacleMap m);
+  // A contact report: kept (the newest per id), or refused and counted.
+  void on_contact(runtime::Status& st, const msg::Contact& c);
   // One plan at sim time `now`: the path to publish, and where its data came from.
   msg::PlannedPath step(runtime::Status& st, double now, Provenance& from);
   // When it cycles: on each map, at least at rate_hz.
@@ -103,6 +107,8 @@ class PlannerNode {
   // cycle; the vehicle's position, the goal and the current are set on each.
   planning::Problem problem_;
   ShapeMemo c_obstacle_shapes_;  // checked as each map comes
+  ContactBook contacts_;         // planned against where they will be (planning/moving.hpp)
+  std::uint64_t contacts_rejected_ = 0;
   std::string config_rate() const;
   std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0, unsafe_paths_ = 0,
                 invalid_map_shapes_ = 0;

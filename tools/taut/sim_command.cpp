@@ -53,6 +53,9 @@ util::Args sim_options() {
               "judge from the truth whether the vehicle stayed within the goal tolerance "
               "(exit 6 if not; 0: end when the goal is reached; not with --batch)",
               "0", 0.0, 1000000.0)
+      .flag("contacts",
+            "the scenario's moving obstacles report themselves once a second (as AIS would: "
+            "true outline, position and velocity) to the modeller and the planner")
       .option("config", "COMPONENT=FILE[,...]",
               "start a component's config from FILE instead of the built-in defaults (the "
               "mission's values still go on top: scenario, start, current, navigation errors, "
@@ -66,6 +69,12 @@ util::Args sim_options() {
 int sim_batch(const util::Args& a, const harness::ConfigFiles& config_files) {
   if (a.get_double("hold-s") > 0) {
     std::fprintf(stderr, "taut sim: --hold-s: not with --batch (one mission only)\n");
+    return 2;
+  }
+  if (a.has("contacts")) {
+    std::fprintf(stderr,
+                 "taut sim: --contacts: not with --batch (no batch family has moving obstacles "
+                 "yet)\n");
     return 2;
   }
   harness::BatchOptions b;
@@ -118,6 +127,7 @@ int sim_one(const util::Args& a, const harness::ConfigFiles& config_files) {
   o.seed = static_cast<std::uint32_t>(a.get_int("seed"));  // in range: the parser checked
   o.timeout_s = a.get_double("timeout");
   o.hold_s = a.get_double("hold-s");
+  o.contacts = a.has("contacts");
   if (o.hold_s > 0) mission.params.hold_station = true;  // a hold is judged: fly the approach
   o.config_files = config_files;
   std::string dir = a.get("out");
