@@ -149,16 +149,23 @@ Scenario build(const ScenarioParams& p, const config::Source& src) {
 
 }  // namespace
 
+namespace {
+// The track's segment [a, b] holding t_s, for a t_s within the track (times strictly increase).
+std::pair<const std::array<double, 3>*, const std::array<double, 3>*> segment_at(
+    const std::vector<std::array<double, 3>>& track, double t_s) {
+  const auto b =
+      std::upper_bound(track.begin(), track.end(), t_s,
+                       [](double t, const std::array<double, 3>& p) { return t < p[0]; });
+  return {&*(b - 1), &*b};
+}
+}  // namespace
+
 std::array<double, 2> Motion::offset_at(double t_s) const {
   if (!moving) return {0, 0};
   if (track.empty()) return {velocity_mps[0] * t_s, velocity_mps[1] * t_s};
   if (t_s <= track.front()[0]) return {track.front()[1], track.front()[2]};
   if (t_s >= track.back()[0]) return {track.back()[1], track.back()[2]};
-  // The segment [a, b] holding t_s (times strictly increase).
-  const auto b =
-      std::upper_bound(track.begin(), track.end(), t_s,
-                       [](double t, const std::array<double, 3>& p) { return t < p[0]; });
-  const auto a = b - 1;
+  const auto [a, b] = segment_at(track, t_s);
   const double f = (t_s - (*a)[0]) / ((*b)[0] - (*a)[0]);
   return {(*a)[1] + f * ((*b)[1] - (*a)[1]), (*a)[2] + f * ((*b)[2] - (*a)[2])};
 }
@@ -167,10 +174,7 @@ std::array<double, 2> Motion::velocity_at(double t_s) const {
   if (!moving) return {0, 0};
   if (track.empty()) return velocity_mps;
   if (t_s < track.front()[0] || t_s >= track.back()[0]) return {0, 0};
-  const auto b =
-      std::upper_bound(track.begin(), track.end(), t_s,
-                       [](double t, const std::array<double, 3>& p) { return t < p[0]; });
-  const auto a = b - 1;
+  const auto [a, b] = segment_at(track, t_s);
   const double dt = (*b)[0] - (*a)[0];
   return {((*b)[1] - (*a)[1]) / dt, ((*b)[2] - (*a)[2]) / dt};
 }

@@ -8,15 +8,17 @@
 namespace taut::sonar {
 
 World::World(const std::vector<geometry::Polygon>& obstacles) {
+  for (const auto& p : obstacles) add(p);
+}
+
+void World::add(const geometry::Polygon& obstacle) {
   auto add_ring = [&](const geometry::Ring& r) {
     for (std::size_t i = 0; i + 1 < r.size(); ++i) {
       edges_.push_back({r[i].x(), r[i].y(), r[i + 1].x(), r[i + 1].y()});
     }
   };
-  for (const auto& p : obstacles) {
-    add_ring(p.outer());
-    for (const auto& h : p.inners()) add_ring(h);
-  }
+  add_ring(obstacle.outer());
+  for (const auto& h : obstacle.inners()) add_ring(h);
 }
 
 void World::edges_near(double x, double y, double radius, std::vector<const Edge*>& out) const {

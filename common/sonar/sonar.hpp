@@ -88,6 +88,8 @@ class World {
  public:
   World() = default;
   explicit World(const std::vector<geometry::Polygon>& obstacles);
+  // One more obstacle's edges (a moving one, placed for this ping).
+  void add(const geometry::Polygon& obstacle);
   struct Edge {
     double ax, ay, bx, by;
   };

@@ -53,9 +53,20 @@ geometry::Polygon contact_shape(const msg::Contact& c) {
   return geometry::make_polygon(pts);
 }
 
-void ContactBook::take(const msg::Contact& c) {
+geometry::Polygon contact_shape_at(const msg::Contact& c, double t_s) {
+  const double dt = t_s - c.header().stamp_s();
+  geometry::Polygon shape = contact_shape(c);
+  for (auto& q : shape.outer()) {
+    q = geometry::Point(q.x() + c.velocity_mps().x() * dt, q.y() + c.velocity_mps().y() * dt);
+  }
+  return shape;
+}
+
+std::string ContactBook::take(const msg::Contact& c) {
+  if (std::string why = invalid_contact(c); !why.empty()) return why;
   auto [it, fresh] = by_id_.try_emplace(c.id(), c);
   if (!fresh && c.header().stamp_s() >= it->second.header().stamp_s()) it->second = c;
+  return "";
 }
 
 void ContactBook::expire(double now_s) {

@@ -21,13 +21,15 @@ std::string invalid_contact(const msg::Contact& c);
 
 // Its outline at its stamp: the given ring, or a 16-gon of radius_m around position_m.
 geometry::Polygon contact_shape(const msg::Contact& c);
+// Its outline where its velocity puts it at t_s.
+geometry::Polygon contact_shape_at(const msg::Contact& c, double t_s);
 
 // The newest report per id, forgotten past its timeout.
 class ContactBook {
  public:
-  // Takes a report (valid ones only: check with invalid_contact first). An older report of a
-  // known id does not replace a newer one.
-  void take(const msg::Contact& c);
+  // Takes a report, or refuses it: returns why (invalid_contact), "" when taken. An older
+  // report of a known id does not replace a newer one.
+  std::string take(const msg::Contact& c);
   // Forgets the contacts whose last report is older than their timeout at `now_s`.
   void expire(double now_s);
   const std::map<std::string, msg::Contact>& contacts() const { return by_id_; }

@@ -31,10 +31,7 @@ std::vector<geometry::Polygon> ModellerNode::contact_masks(double t) const {
   std::vector<geometry::Polygon> out;
   for (const auto& [id, c] : contacts_.contacts()) {
     const double dt = t - c.header().stamp_s();
-    geometry::Polygon shape = contact_shape(c);
-    for (auto& q : shape.outer()) {
-      q = geometry::Point(q.x() + c.velocity_mps().x() * dt, q.y() + c.velocity_mps().y() * dt);
-    }
+    const geometry::Polygon shape = contact_shape_at(c, t);
     const double grow =
         kContactMaskMargin_m + 2.0 * (c.position_sigma_m() + c.velocity_sigma_mps() * std::abs(dt));
     for (auto& g : geometry::grow(shape, grow)) out.push_back(std::move(g));
@@ -45,12 +42,10 @@ std::vector<geometry::Polygon> ModellerNode::contact_masks(double t) const {
 bool ModellerNode::cycle(runtime::Status& st, const Inputs& in,
                          const Emit<msg::ObstacleMap>& emit) {
   for (const auto& c : in.contacts) {
-    if (std::string why = invalid_contact(c); !why.empty()) {
+    if (std::string why = contacts_.take(c); !why.empty()) {
       st.set_counter(runtime::Counter::kContactsRejected, ++contacts_rejected_);
       st.set_note("contact_rejected", "contact '" + c.id().substr(0, 64) + "': " + why);
-      continue;
     }
-    contacts_.take(c);
   }
   if (in.goal) on_goal(*in.goal);
   for (const auto& s : in.states) on_state(s);

@@ -71,12 +71,10 @@ void PlannerNode::on_map(runtime::Status& st, msg::ObstacleMap m) {
 }
 
 void PlannerNode::on_contact(runtime::Status& st, const msg::Contact& c) {
-  if (std::string why = invalid_contact(c); !why.empty()) {
+  if (std::string why = contacts_.take(c); !why.empty()) {
     st.set_counter(runtime::Counter::kContactsRejected, ++contacts_rejected_);
     st.set_note("contact_rejected", "contact '" + c.id().substr(0, 64) + "': " + why);
-    return;
   }
-  contacts_.take(c);
 }
 
 bool PlannerNode::cycle(runtime::Status& st, double now, runtime::Wake why, Inputs in,

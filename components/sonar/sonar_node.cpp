@@ -7,12 +7,12 @@
 
 namespace taut::components {
 
-SonarNode::SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygon> world,
+SonarNode::SonarNode(const SonarComponentParams& p, const std::vector<geometry::Polygon>& world,
                      std::vector<scenario::Obstacle> moving)
     : params_(p),
       emulator_(p.sonar),
       world_(world),
-      still_(moving.empty() ? std::vector<geometry::Polygon>{} : std::move(world)),
+      still_(moving.empty() ? sonar::World() : world_),
       moving_(std::move(moving)),
       ping_rate_hz_(p.rate_hz) {
   const double limit = emulator_.max_ping_rate_hz();
@@ -70,10 +70,9 @@ bool SonarNode::step(runtime::Status& ctx, double now, msg::SonarImage& out) {
                          state_.truth().y_m() + (state_.ground_velocity_mps().y()) * dt,
                          state_.truth().psi_rad() + state_.r_radps() * dt};
   if (!moving_.empty()) {
-    // Every obstacle where it is at the ping (the edges are few: rebuilt per ping).
-    std::vector<geometry::Polygon> shapes = still_;
-    for (const auto& o : moving_) shapes.push_back(o.shape_at(now));
-    world_ = sonar::World(shapes);
+    // Every obstacle where it is at the ping: the still ones' edges, and the moving ones'.
+    world_ = still_;
+    for (const auto& o : moving_) world_.add(o.shape_at(now));
   }
   const sonar::Frame f = emulator_.ping(pose, now, world_);
   out = to_msg(f, params_.sonar);

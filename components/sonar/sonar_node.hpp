@@ -71,7 +71,7 @@ class SonarNode {
 
   // `world`: the true obstacles that stand still; `moving`: those that move, rendered where
   // they are at each ping's time.
-  SonarNode(const SonarComponentParams& p, std::vector<geometry::Polygon> world,
+  SonarNode(const SonarComponentParams& p, const std::vector<geometry::Polygon>& world,
             std::vector<scenario::Obstacle> moving = {});
   double ping_rate_hz() const { return ping_rate_hz_; }
   void start(runtime::Status& st);
@@ -95,7 +95,7 @@ class SonarNode {
   SonarComponentParams params_;
   sonar::Emulator emulator_;
   sonar::World world_;
-  std::vector<geometry::Polygon> still_;  // kept to rebuild world_ when something moves
+  sonar::World still_;  // the still obstacles' edges, which world_ adds the moving ones to
   std::vector<scenario::Obstacle> moving_;
   double ping_rate_hz_;
   bool have_state_ = false;

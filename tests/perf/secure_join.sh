@@ -32,13 +32,8 @@ ipa=10.231.9.1; ipb=10.231.9.2
 domain=$(( 40 + ($$ * 7) % 190 ))
 work=$(mktemp -d /tmp/taut-secure-join.XXXXXX)
 pids=()
-stop_all() {
-  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
-  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
-  pids=()
-}
 cleanup() {
-  stop_all
+  stop_pids
   ip netns del "$a" 2>/dev/null || true
   ip netns del "$b" 2>/dev/null || true
   rm -rf "$work"
@@ -120,6 +115,6 @@ for layout in $layouts; do
   echo "  all: $(echo $sorted)"
   echo "  joins that met a stalled handshake and joined again (diagnostic): $rejoined"
   [ "$p99" -lt 5000 ] || { echo "  over budget: p99 $p99 ms >= 5000 ms"; failed=$(( failed + 1 )); }
-  stop_all
+  stop_pids
 done
 [ "$failed" = 0 ] && echo "PASS" || { echo "FAIL"; exit 1; }

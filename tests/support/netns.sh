@@ -15,3 +15,11 @@ two_hosts_netns() {
   ip -n "$a" link set "${tag}a" up
   ip -n "$b" link set "${tag}b" up
 }
+
+# Stops the processes of the caller's `pids` array (SIGINT, then waits for each) and empties it.
+stop_pids() {
+  local p
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
+  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
+  pids=()
+}

@@ -24,8 +24,7 @@ domain=$(( 40 + ($$ * 3) % 190 ))
 work=$(mktemp -d /tmp/taut-two-hosts.XXXXXX)
 pids=()
 cleanup() {
-  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
-  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
+  stop_pids
   ip netns del "$a" 2>/dev/null || true
   ip netns del "$b" 2>/dev/null || true
   rm -rf "$work"

@@ -11,6 +11,7 @@
 #include "common/scenario/scenario.hpp"
 #include "tests/support/clearance_oracle.hpp"
 #include "tests/support/hostile_maps.hpp"
+#include "tests/support/scenario_text.hpp"
 
 namespace taut {
 namespace {
@@ -286,20 +287,8 @@ obstacles:
     known: true
 )";
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return s.replace(at, from.size(), to);
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    scenario::load_scenario_text(text, "s.yaml");
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::replace;
+std::string error_of(const std::string& text) { return test::scenario_error(text, "s.yaml"); }
 
 TEST(Scenario, LoadsAndCorrectsOrientationWithANote) {
   const auto s = scenario::load_scenario_text(kScenario, "s.yaml");

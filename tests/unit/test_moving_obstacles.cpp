@@ -10,6 +10,7 @@
 #include "common/scenario/judge.hpp"
 #include "common/scenario/scenario.hpp"
 #include "components/sonar/sonar_node.hpp"
+#include "tests/support/scenario_text.hpp"
 
 namespace taut {
 namespace {
@@ -34,19 +35,12 @@ obstacles:
       velocity_mps: [0.0, 1.2]
 )";
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return s.replace(at, from.size(), to);
-}
+using test::replace;
 
-std::string error_of(const std::string& text) {
-  try {
-    scenario::load_scenario_text(text, "m.yaml");
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
+// Loading kCrossing with `from` replaced by `to` is refused, saying `says`.
+void expect_refused(const std::string& from, const std::string& to, const std::string& says) {
+  const std::string e = test::scenario_error(replace(kCrossing, from, to), "m.yaml");
+  EXPECT_NE(e.find(says), std::string::npos) << e;
 }
 
 TEST(MovingObstacles, AVelocityTranslatesTheOutlineFromItsPlaceAtZero) {
@@ -95,51 +89,29 @@ TEST(MovingObstacles, ATrackIsLinearBetweenItsPointsAndHeldOutside) {
 }
 
 TEST(MovingObstacles, BadMotionKeysAreRefusedWithFileLineAndKey) {
-  EXPECT_NE(error_of(replace(kCrossing, "velocity_mps: [0.0, 1.2]",
-                             "velocity_mps: [0.0, 1.2]\n      track: [[0, 0, 0], [1, 0, 1]]"))
-                .find("obstacles[1].motion: obstacle 'FERRY': give velocity_mps or track "
-                      "(exactly one)"),
-            std::string::npos);
-  EXPECT_NE(error_of(replace(kCrossing, "[0.0, 1.2]", "[1.2]"))
-                .find("obstacles[1].motion.velocity_mps: expected [north, east] in m/s"),
-            std::string::npos);
-  EXPECT_NE(error_of(replace(kCrossing, "[0.0, 1.2]", "[25, 25]"))
-                .find("obstacle 'FERRY' moves at 35.3553 m/s, above the 30 m/s"),
-            std::string::npos);
-  EXPECT_NE(error_of(replace(kCrossing, "[0.0, 1.2]", "[0.0, .nan]")).find("velocity_mps"),
-            std::string::npos);
-  const std::string unordered = error_of(
-      replace(kCrossing, "velocity_mps: [0.0, 1.2]", "track: [[0, 0, 0], [20, 0, 5], [20, 0, 9]]"));
-  EXPECT_NE(unordered.find("obstacles[1].motion.track[2]: t_s 20 does not come after the "
-                           "previous point's 20"),
-            std::string::npos)
-      << unordered;
-  EXPECT_NE(
-      error_of(replace(kCrossing, "velocity_mps: [0.0, 1.2]", "track: [[0, 0, 0], [1, 0, 100]]"))
-          .find("would move at 100 m/s from the previous point"),
-      std::string::npos);
-  EXPECT_NE(error_of(replace(kCrossing, "velocity_mps: [0.0, 1.2]", "track: [[0, 0, 0]]"))
-                .find("a track needs at least two"),
-            std::string::npos);
-  EXPECT_NE(error_of(replace(kCrossing, "velocity_mps: [0.0, 1.2]", "track: [[0, 0], [1, 0]]"))
-                .find("obstacles[1].motion.track[0]: expected an [a, b, c] triple, got"),
-            std::string::npos);
-  EXPECT_NE(
-      error_of(replace(kCrossing, "velocity_mps: [0.0, 1.2]", "track: [[-1, 0, 0], [1, 0, 1]]"))
-          .find("t_s -1 is outside [0, 1e+06] s"),
-      std::string::npos);
-  EXPECT_NE(error_of(replace(kCrossing, "    known: false\n    motion:\n",
-                             "    known: true\n    motion:\n"))
-                .find("obstacles[1].known: obstacle 'FERRY' moves, so it cannot be on the prior "
-                      "map"),
-            std::string::npos);
-  EXPECT_NE(error_of(replace(kCrossing, "velocity_mps: [0.0, 1.2]", "speed: 3"))
-                .find("obstacles[1].motion.speed"),
-            std::string::npos);
-  EXPECT_NE(error_of(replace(kCrossing, "velocity_mps: [0.0, 1.2]", "velocity_mps: []"))
-                .find("m.yaml:13: obstacles[1].motion: obstacle 'FERRY': give velocity_mps or "
-                      "track (exactly one)"),
-            std::string::npos);
+  const std::string v = "velocity_mps: [0.0, 1.2]";
+  expect_refused(v, v + "\n      track: [[0, 0, 0], [1, 0, 1]]",
+                 "obstacles[1].motion: obstacle 'FERRY': give velocity_mps or track (exactly one)");
+  expect_refused("[0.0, 1.2]", "[1.2]",
+                 "obstacles[1].motion.velocity_mps: expected [north, east] in m/s");
+  expect_refused("[0.0, 1.2]", "[25, 25]",
+                 "obstacle 'FERRY' moves at 35.3553 m/s, above the 30 m/s");
+  expect_refused("[0.0, 1.2]", "[0.0, .nan]", "velocity_mps");
+  expect_refused(
+      v, "track: [[0, 0, 0], [20, 0, 5], [20, 0, 9]]",
+      "obstacles[1].motion.track[2]: t_s 20 does not come after the previous point's 20");
+  expect_refused(v, "track: [[0, 0, 0], [1, 0, 100]]",
+                 "would move at 100 m/s from the previous point");
+  expect_refused(v, "track: [[0, 0, 0]]", "a track needs at least two");
+  expect_refused(v, "track: [[0, 0], [1, 0]]",
+                 "obstacles[1].motion.track[0]: expected an [a, b, c] triple, got");
+  expect_refused(v, "track: [[-1, 0, 0], [1, 0, 1]]", "t_s -1 is outside [0, 1e+06] s");
+  expect_refused("    known: false\n    motion:\n", "    known: true\n    motion:\n",
+                 "obstacles[1].known: obstacle 'FERRY' moves, so it cannot be on the prior map");
+  expect_refused(v, "speed: 3", "obstacles[1].motion.speed");
+  expect_refused(v, "velocity_mps: []",
+                 "m.yaml:13: obstacles[1].motion: obstacle 'FERRY': give velocity_mps or track "
+                 "(exactly one)");
   // A velocity of zero stands still.
   const auto s = scenario::load_scenario_text(replace(kCrossing, "[0.0, 1.2]", "[0, 0]"), "m.yaml");
   EXPECT_FALSE(s.obstacles[1].moving());

@@ -9,6 +9,7 @@
 #include "common/planning/clearance_guard.hpp"
 #include "common/planning/moving.hpp"
 #include "common/planning/planner.hpp"
+#include "tests/support/clearance_oracle.hpp"
 
 namespace taut::planning {
 namespace {
@@ -22,20 +23,21 @@ geometry::Polygon box(double n0, double e0, double n1, double e1) {
 }
 
 // The oracle: the least distance over `samples` instants between the vehicle flying a -> b
-// from t0 to t1 and the obstacle translated to where its velocity puts it.
+// from t0 to t1 and the obstacle translated to where its velocity puts it, measured with the
+// plain geometry of tests/support/clearance_oracle.hpp (no Boost.Geometry).
 double sampled_min(const MovingObstacle& o, const Point& a, const Point& b, double t0, double t1,
                    int samples) {
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k <= samples; ++k) {
     const double f = static_cast<double>(k) / samples;
     const double t = t0 + f * (t1 - t0);
-    const Point p(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()));
-    geometry::Polygon moved = o.shape;
-    for (auto& q : moved.outer()) {
-      q = Point(q.x() + o.velocity_mps[0] * (t - o.stamp_s),
-                q.y() + o.velocity_mps[1] * (t - o.stamp_s));
+    const oracle::Pt p{a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y())};
+    std::vector<oracle::Pt> ring;
+    for (const auto& q : o.shape.outer()) {
+      ring.push_back({q.x() + o.velocity_mps[0] * (t - o.stamp_s),
+                      q.y() + o.velocity_mps[1] * (t - o.stamp_s)});
     }
-    best = std::min(best, static_cast<double>(bg::distance(p, moved)));
+    best = std::min(best, oracle::point_shape(p, oracle::Shape{ring}));
   }
   return best;
 }

@@ -112,20 +112,14 @@ int goal(const std::vector<std::string>& args) {
     auto participant = tool_participant(a, "taut-goal", &joins, "mission");
     auto writer =
         std::make_unique<dds::Writer<msg::MissionGoal>>(*participant, dds::topics::kMissionGoal);
-    const bool is_secure = secure(a);
-    int rejoins = 0;
-    auto stalled = [&] {
-      return is_secure && rejoins < kMaxRejoins ? joins.stalled(kHandshakeStallS) : std::string();
-    };
-    auto rejoin = [&](const std::string& who) {
-      say_rejoin("taut goal", who);
+    Rejoins rejoins("taut goal", a);
+    auto rejoin = [&] {
       writer.reset();
       participant.reset();
       joins.forget();
       participant = tool_participant(a, "taut-goal", &joins, "mission");
       writer =
           std::make_unique<dds::Writer<msg::MissionGoal>>(*participant, dds::topics::kMissionGoal);
-      ++rejoins;
     };
     const double match_s = a.get_double("match-timeout");
     const auto match_by = std::chrono::steady_clock::now() +
@@ -133,7 +127,7 @@ int goal(const std::vector<std::string>& args) {
                               std::chrono::duration<double>(match_s));
     while (writer->counters().matched.load() == 0 && !runtime::StopSignal::requested() &&
            std::chrono::steady_clock::now() < match_by) {
-      if (const std::string who = stalled(); !who.empty()) rejoin(who);
+      if (rejoins.due(joins)) rejoin();
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     if (writer->counters().matched.load() == 0) {
@@ -155,8 +149,8 @@ int goal(const std::vector<std::string>& args) {
       runtime::StopSignal::wait_until(
           std::min(until, std::chrono::system_clock::now() + std::chrono::milliseconds(250)),
           [] { return false; });
-      if (const std::string who = stalled(); !who.empty()) {
-        rejoin(who);
+      if (rejoins.due(joins)) {
+        rejoin();
         // The goal is kept for late joiners (durable): written once, each reader gets it as it
         // matches.
         writer->write(*g, clock.now(), clock.now(), clock.now());

@@ -137,21 +137,15 @@ int health(const std::vector<std::string>& args) {
       }
       return true;
     };
-    const bool is_secure = secure(a);
-    int rejoins = 0;
+    Rejoins rejoins("taut health", a);
     const auto deadline = std::chrono::system_clock::now() +
                           std::chrono::milliseconds(static_cast<long>(a.get_double("wait") * 1e3));
     while (!runtime::StopSignal::requested()) {
       drain();
       if (all_expected() || std::chrono::system_clock::now() >= deadline) break;
-      if (const std::string who = is_secure && rejoins < kMaxRejoins
-                                      ? session->joins.stalled(kHandshakeStallS)
-                                      : std::string();
-          !who.empty()) {
-        say_rejoin("taut health", who);
+      if (rejoins.due(session->joins)) {
         session.reset();
         session = join();
-        ++rejoins;
         continue;
       }
       data.wait_until(

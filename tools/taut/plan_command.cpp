@@ -206,10 +206,9 @@ int plan(const std::vector<std::string>& args) {
   const auto t0 = std::chrono::steady_clock::now();
   // Still obstacles grown into CB; moving ones planned against where they will be, from t = 0
   // (their track's velocity at 0; the plan is for a vehicle leaving the start then).
-  pr.obstacles = geometry::MultiPolygon();
-  for (const auto& o : sc.still_shapes()) pr.obstacles.push_back(o);
-  pr.cb =
-      clearance > 0 ? geometry::grow(pr.obstacles, clearance) : geometry::unite(sc.still_shapes());
+  const auto still = sc.still_shapes();
+  pr.obstacles.assign(still.begin(), still.end());
+  pr.cb = clearance > 0 ? geometry::grow(pr.obstacles, clearance) : geometry::unite(still);
   pr.clearance_m = clearance;
   for (const auto& o : sc.moving_obstacles()) {
     planning::MovingObstacle m;

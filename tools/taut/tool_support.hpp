@@ -127,9 +127,12 @@ class JoinLog : public dds::fdds::DomainParticipantListener {
 #endif
   void on_publisher_discovery(dds::fdds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    saw_writer(info.info);
+  }
+  // A writer discovered (for listeners that override on_publisher_discovery themselves).
+  void saw_writer(const eprosima::fastrtps::rtps::WriterProxyData& w) {
     std::lock_guard lock(mutex_);
-    auto& p = by_prefix_[info.info.guid().guidPrefix];
-    p.writers.emplace(info.info.topicName().to_string(), now_s());
+    by_prefix_[w.guid().guidPrefix].writers.emplace(w.topicName().to_string(), now_s());
   }
   // Before joining again as a new participant: what the old one saw no longer applies.
   void forget() {
@@ -212,18 +215,31 @@ class JoinLog : public dds::fdds::DomainParticipantListener {
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, Remote> by_prefix_;
 };
 
-// Whether this tool joins with DDS Security (and so may meet a stalled handshake).
-inline bool secure(const util::Args& a) {
-  return !runtime::runtime_options(a).participant.security_dir.empty();
-}
+// When a tool joins again as a new participant: under DDS Security, once a handshake has
+// stalled (JoinLog::stalled), at most kMaxRejoins times, each said on stderr (the line
+// tests/perf/secure_join.sh counts).
+class Rejoins {
+ public:
+  Rejoins(const char* tool, const util::Args& a)
+      : tool_(tool), secure_(!runtime::runtime_options(a).participant.security_dir.empty()) {}
+  // Whether to join again now, given what `joins` saw; says so and counts it when it is.
+  bool due(const JoinLog& joins) {
+    if (!secure_ || done_ >= kMaxRejoins) return false;
+    const std::string who = joins.stalled(kHandshakeStallS);
+    if (who.empty()) return false;
+    std::fprintf(stderr,
+                 "%s: the DDS Security handshake with %s has not finished in %g s; joining "
+                 "again as a new participant\n",
+                 tool_, who.c_str(), kHandshakeStallS);
+    ++done_;
+    return true;
+  }
 
-// The line a tool prints when it joins again (tests/perf/secure_join.sh counts it).
-inline void say_rejoin(const char* tool, const std::string& who) {
-  std::fprintf(stderr,
-               "%s: the DDS Security handshake with %s has not finished in %g s; joining again "
-               "as a new participant\n",
-               tool, who.c_str(), kHandshakeStallS);
-}
+ private:
+  const char* tool_;
+  bool secure_;
+  int done_ = 0;
+};
 
 inline std::unique_ptr<dds::Participant> tool_participant(
     const util::Args& a, const std::string& name,

@@ -34,10 +34,10 @@ class Discovery : public JoinLog {
     std::set<GUID_t> readers;
   };
 
-  void on_publisher_discovery(dds::fdds::DomainParticipant* p,
+  void on_publisher_discovery(dds::fdds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
-    JoinLog::on_publisher_discovery(p, eprosima::fastrtps::rtps::WriterDiscoveryInfo(info));
+    saw_writer(info.info);
     update(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
            true, info.status != S::REMOVED_WRITER);
   }
@@ -234,8 +234,7 @@ int topic_echo(const std::vector<std::string>& args) {
       opts.qos = &qos;
       auto reader = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
       const auto start = steady_clock::now();
-      const bool is_secure = secure(a);
-      int rejoins = 0;
+      Rejoins rejoins("taut topic echo", a);
       std::vector<T> samples;
       while (!runtime::StopSignal::requested()) {
         data.clear();
@@ -256,17 +255,12 @@ int topic_echo(const std::vector<std::string>& args) {
             std::chrono::duration<double>(steady_clock::now() - start).count() > timeout) {
           break;
         }
-        if (const std::string who = printed == 0 && is_secure && rejoins < kMaxRejoins
-                                        ? discovery.stalled(kHandshakeStallS)
-                                        : std::string();
-            !who.empty()) {
-          say_rejoin("taut topic echo", who);
+        if (printed == 0 && rejoins.due(discovery)) {
           reader.reset();
           participant.reset();
           discovery.forget();
           participant = tool_participant(a, "taut-topic-echo", &discovery);
           reader = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
-          ++rejoins;
           continue;
         }
         data.wait_for(std::chrono::milliseconds(200));
@@ -296,14 +290,14 @@ struct HzOptions {
   bool sim_time = false;
   double timeout_s = 10;
   std::size_t window = 100;
-  bool secure = false;  // joins again when a handshake stalls before the first sample
 };
 
 // Reads `topic` as T and prints its rate once a second over the window of periods; returns
 // how many samples came (0: none within the timeout).
+// `rejoin` replaces `participant` with a new one (Rejoins: a secure handshake stalled).
 template <class T>
-std::uint64_t measure_hz(std::unique_ptr<dds::Participant>& participant,
-                         const std::function<void()>& rejoin, Discovery& discovery,
+std::uint64_t measure_hz(std::unique_ptr<dds::Participant>& participant, Rejoins& rejoins,
+                         const std::function<void()>& rejoin, const Discovery& discovery,
                          const std::string& topic, const std::string& type, const HzOptions& o) {
   util::Window periods(std::max<std::size_t>(2, o.window));
   double last_t = -1.0;
@@ -329,19 +323,14 @@ std::uint64_t measure_hz(std::unique_ptr<dds::Participant>& participant,
     }
   };
   const auto start = steady_clock::now();
-  int rejoins = 0;
   while (received == 0 && !runtime::StopSignal::requested() &&
          std::chrono::duration<double>(steady_clock::now() - start).count() < o.timeout_s) {
     drain();
     if (received) break;
-    if (const std::string who =
-            o.secure && rejoins < kMaxRejoins ? discovery.stalled(kHandshakeStallS) : std::string();
-        !who.empty()) {
-      say_rejoin("taut topic hz", who);
+    if (rejoins.due(discovery)) {
       reader.reset();
       rejoin();
       reader = std::make_unique<dds::Reader<T>>(*participant, spec, opts);
-      ++rejoins;
       continue;
     }
     data.wait_for(std::chrono::milliseconds(200));
@@ -393,16 +382,16 @@ int topic_hz(const std::vector<std::string>& args) {
     o.reports = a.get_int("count");
     o.sim_time = a.has("sim-time");
     o.window = static_cast<std::size_t>(a.get_int("window"));
-    o.secure = secure(a);
     const std::string type = resolve_type(topic, discovery, o.timeout_s);
     if (type.empty()) {
       std::fprintf(stderr, "taut topic hz: no writer of '%s' found\n", topic.c_str());
       return 1;
     }
     std::uint64_t received = 0;
+    Rejoins rejoins("taut topic hz", a);
     const bool known = dds::dispatch_type(type, [&]<class T>(std::type_identity<T>) {
       received = measure_hz<T>(
-          participant,
+          participant, rejoins,
           [&] {
             participant.reset();
             discovery.forget();
