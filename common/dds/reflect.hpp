@@ -162,6 +162,18 @@ void visit(V& v, MissionGoal& m) {
   v.field("hold_station", m.hold_station());
 }
 template <class V>
+void visit(V& v, Contact& m) {
+  v.field("header", m.header());
+  v.field("id", m.id());
+  v.field("position_m", m.position_m());
+  v.field("velocity_mps", m.velocity_mps());
+  v.field("radius_m", m.radius_m());
+  v.field("outline", m.outline());
+  v.field("position_sigma_m", m.position_sigma_m());
+  v.field("velocity_sigma_mps", m.velocity_sigma_mps());
+  v.field("timeout_s", m.timeout_s());
+}
+template <class V>
 void visit(V& v, TopicHealth& m) {
   v.field("topic", m.topic());
   v.field("is_writer", m.is_writer());

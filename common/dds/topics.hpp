@@ -30,9 +30,11 @@ inline constexpr TopicSpec kActuatorCommand{"taut/actuator_command", "taut::msg:
 inline constexpr TopicSpec kMissionGoal{"taut/mission_goal", "taut::msg::MissionGoal",
                                         "taut.mission_goal", 0.0};
 inline constexpr TopicSpec kHealth{"taut/health", "taut::msg::Health", "taut.health", 1.0};
+inline constexpr TopicSpec kContacts{"taut/contacts", "taut::msg::Contact", "taut.contacts", 0.0};
 
+// In this order for good: a topic's place here is its channel id in `taut bridge`.
 inline constexpr std::array kAll{kVehicleState,    kSonarImage,  kObstacleMap, kPlannedPath,
-                                 kActuatorCommand, kMissionGoal, kHealth};
+                                 kActuatorCommand, kMissionGoal, kHealth,      kContacts};
 }  // namespace topics
 
 // Names on the wire: Taut's own, or ROS 2's (the "rt/" prefix of ROS 2 topics, and the

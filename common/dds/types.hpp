@@ -7,6 +7,8 @@
 
 #include "taut/msg/actuator_command.h"
 #include "taut/msg/actuator_commandPubSubTypes.h"
+#include "taut/msg/contact.h"
+#include "taut/msg/contactPubSubTypes.h"
 #include "taut/msg/health.h"
 #include "taut/msg/healthPubSubTypes.h"
 #include "taut/msg/mission_goal.h"
@@ -60,6 +62,11 @@ struct MsgTraits<msg::Health> {
   using PubSub = msg::HealthPubSubType;
   static constexpr std::string_view name = "taut::msg::Health";
 };
+template <>
+struct MsgTraits<msg::Contact> {
+  using PubSub = msg::ContactPubSubType;
+  static constexpr std::string_view name = "taut::msg::Contact";
+};
 
 template <class T>
 concept Message = requires {
@@ -80,7 +87,7 @@ bool dispatch_type(std::string_view type_name, F&& f) {
          try_one(std::type_identity<msg::PlannedPath>{}) ||
          try_one(std::type_identity<msg::ActuatorCommand>{}) ||
          try_one(std::type_identity<msg::MissionGoal>{}) ||
-         try_one(std::type_identity<msg::Health>{});
+         try_one(std::type_identity<msg::Health>{}) || try_one(std::type_identity<msg::Contact>{});
 }
 
 // Calls f(std::type_identity<T>{}) for every message type.
@@ -93,6 +100,7 @@ void for_each_type(F&& f) {
   f(std::type_identity<msg::ActuatorCommand>{});
   f(std::type_identity<msg::MissionGoal>{});
   f(std::type_identity<msg::Health>{});
+  f(std::type_identity<msg::Contact>{});
 }
 
 }  // namespace taut::dds

@@ -33,6 +33,7 @@ constexpr const char* kPlannedPath = "taut/planned_path";
 constexpr const char* kActuatorCommand = "taut/actuator_command";
 constexpr const char* kMissionGoal = "taut/mission_goal";
 constexpr const char* kHealth = "taut/health";
+constexpr const char* kContacts = "taut/contacts";
 
 constexpr const char* kCaName = "Taut CA";
 constexpr int kMaxDays = 3650;
@@ -314,18 +315,19 @@ Checked check_role(const Files& f, const Role& role, X509* ca, bool with_governa
 const std::vector<Role>& roles() {
   static const std::vector<Role> table = {
       {"vehicle",
-       "the vehicle (or its simulation): writes its state, follows actuator commands",
-       {kVehicleState, kHealth},
+       "the vehicle (or its simulation): writes its state (and, simulated, the world's "
+       "contacts), follows actuator commands",
+       {kVehicleState, kHealth, kContacts},
        {kActuatorCommand, kMissionGoal}},
       {"sonar", "the sonar emulator: writes sonar images", {kSonarImage, kHealth}, {kVehicleState}},
       {"modeller",
        "the obstacle modeller: sonar images to an obstacle map",
        {kObstacleMap, kHealth},
-       {kSonarImage, kVehicleState, kMissionGoal}},
+       {kSonarImage, kVehicleState, kMissionGoal, kContacts}},
       {"planner",
        "the path planner: obstacle map and goal to a planned path",
        {kPlannedPath, kHealth},
-       {kObstacleMap, kVehicleState, kMissionGoal}},
+       {kObstacleMap, kVehicleState, kMissionGoal, kContacts}},
       {"autopilot",
        "the autopilot: planned path to actuator commands",
        {kActuatorCommand, kHealth},
@@ -334,13 +336,17 @@ const std::vector<Role>& roles() {
        "the recorder: reads every topic",
        {},
        {kVehicleState, kSonarImage, kObstacleMap, kPlannedPath, kActuatorCommand, kMissionGoal,
-        kHealth}},
+        kHealth, kContacts}},
       {"monitor",
        "read-only monitoring tools: read every topic, write nothing",
        {},
        {kVehicleState, kSonarImage, kObstacleMap, kPlannedPath, kActuatorCommand, kMissionGoal,
-        kHealth}},
+        kHealth, kContacts}},
       {"mission", "the mission sender: writes the MissionGoal, reads nothing", {kMissionGoal}, {}},
+      {"contacts",
+       "a contact source (an AIS receiver, `taut contact`): writes contacts, reads nothing",
+       {kContacts},
+       {}},
   };
   return table;
 }

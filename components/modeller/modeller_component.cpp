@@ -30,6 +30,7 @@ void ModellerComponent::configure(runtime::Context& ctx) {
   images_ = std::make_unique<dds::Reader<msg::SonarImage>>(p, dds::topics::kSonarImage, wake);
   states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState);
   goals_ = std::make_unique<dds::Reader<msg::MissionGoal>>(p, dds::topics::kMissionGoal);
+  contacts_ = std::make_unique<dds::Reader<msg::Contact>>(p, dds::topics::kContacts);
   maps_ = std::make_unique<dds::Writer<msg::ObstacleMap>>(p, dds::topics::kObstacleMap);
   node_.start(ctx);
 }
@@ -39,6 +40,7 @@ bool ModellerComponent::cycle(runtime::Context& ctx, double now) {
   take_latest(*goals_, in.goal, now);
   states_->take(in.states, now);  // every one, oldest first
   images_->take(in.images, now);  // every one, oldest first
+  contacts_->take(in.contacts, now);
   return node_.cycle(ctx, in, write_to(*maps_, ctx));
 }
 

@@ -24,6 +24,7 @@ class ModellerComponent : public runtime::Component {
   std::unique_ptr<dds::Reader<msg::SonarImage>> images_;
   std::unique_ptr<dds::Reader<msg::VehicleState>> states_;
   std::unique_ptr<dds::Reader<msg::MissionGoal>> goals_;
+  std::unique_ptr<dds::Reader<msg::Contact>> contacts_;
   std::unique_ptr<dds::Writer<msg::ObstacleMap>> maps_;
 };
 

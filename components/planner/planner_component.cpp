@@ -12,6 +12,7 @@ void PlannerComponent::configure(runtime::Context& ctx) {
   maps_ = std::make_unique<dds::Reader<msg::ObstacleMap>>(p, dds::topics::kObstacleMap, wake);
   states_ = std::make_unique<dds::Reader<msg::VehicleState>>(p, dds::topics::kVehicleState);
   goals_ = std::make_unique<dds::Reader<msg::MissionGoal>>(p, dds::topics::kMissionGoal);
+  contacts_ = std::make_unique<dds::Reader<msg::Contact>>(p, dds::topics::kContacts);
   paths_ = std::make_unique<dds::Writer<msg::PlannedPath>>(p, dds::topics::kPlannedPath);
   node_.start(ctx);
 }
@@ -21,6 +22,7 @@ bool PlannerComponent::cycle(runtime::Context& ctx, double now) {
   take_latest(*goals_, in.goal, now);
   take_latest(*states_, in.state, now);
   take_latest(*maps_, in.map, now);
+  contacts_->take(in.contacts, now);  // every report, oldest first
   return node_.cycle(ctx, now, ctx.wake(), std::move(in), write_to(*paths_, ctx));
 }
 

@@ -27,6 +27,7 @@ class PlannerComponent : public runtime::Component {
   std::unique_ptr<dds::Reader<msg::ObstacleMap>> maps_;
   std::unique_ptr<dds::Reader<msg::VehicleState>> states_;
   std::unique_ptr<dds::Reader<msg::MissionGoal>> goals_;
+  std::unique_ptr<dds::Reader<msg::Contact>> contacts_;
   std::unique_ptr<dds::Writer<msg::PlannedPath>> paths_;
 };
 

@@ -20,7 +20,9 @@ scenario::TrueObstacles true_obstacles(const std::string& path) {
 }  // namespace
 
 VehicleComponent::VehicleComponent(const VehicleParams& p)
-    : checkpoint_(p.checkpoint), node_(p, true_obstacles(p.judge.scenario)) {}
+    : checkpoint_(p.checkpoint),
+      contacts_report_(p.contacts.report),
+      node_(p, true_obstacles(p.judge.scenario)) {}
 
 void VehicleComponent::activate(runtime::Context& ctx) {
   const double now = ctx.now();
@@ -60,6 +62,9 @@ void VehicleComponent::configure(runtime::Context& ctx) {
       std::make_unique<dds::Reader<msg::MissionGoal>>(ctx.participant(), dds::topics::kMissionGoal);
   states_ = std::make_unique<dds::Writer<msg::VehicleState>>(ctx.participant(),
                                                              dds::topics::kVehicleState);
+  if (contacts_report_)
+    contacts_ =
+        std::make_unique<dds::Writer<msg::Contact>>(ctx.participant(), dds::topics::kContacts);
   ctx.set_mode(VehicleMode::kUncommanded);  // until activate() starts the plant
 }
 
@@ -73,6 +78,9 @@ bool VehicleComponent::cycle(runtime::Context& ctx, double now) {
         states_->write(s, now, now, now);  // stamped at the plant's time, `now`
         return now;
       });
+  if (plant_step && contacts_) {
+    for (auto& c : node_.contacts_due(now)) contacts_->write(c, now, now, now);
+  }
   // At most 4 times a second of wall time: a save (write and rename) took 120 us median
   // but up to 10-12 ms on this VM's ext4, too much for every 12.5 ms step at warp 4.
   const auto wall = std::chrono::steady_clock::now();

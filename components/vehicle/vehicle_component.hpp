@@ -24,11 +24,13 @@ class VehicleComponent : public runtime::Component {
 
  private:
   VehicleParams::Checkpoint checkpoint_;
+  bool contacts_report_;
   std::chrono::steady_clock::time_point last_save_{};
   VehicleNode node_;
   std::unique_ptr<dds::Reader<msg::ActuatorCommand>> commands_;
   std::unique_ptr<dds::Reader<msg::MissionGoal>> goals_;
   std::unique_ptr<dds::Writer<msg::VehicleState>> states_;
+  std::unique_ptr<dds::Writer<msg::Contact>> contacts_;  // contacts.report only
 };
 
 }  // namespace taut::components

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <utility>
 
+#include "components/common/polygon_msgs.hpp"
 #include "components/vehicle/conversions.hpp"
 
 namespace taut::components {
@@ -32,7 +33,9 @@ VehicleNode::VehicleNode(const VehicleParams& p, scenario::TrueObstacles true_ob
     : params_(p),
       current_(current_params(p.current)),
       nav_(p.navigation),
-      judge_(std::move(true_obstacles), p.judge.collision_distance_m) {
+      judge_(true_obstacles, p.judge.collision_distance_m),
+      moving_(p.contacts.report ? std::move(true_obstacles.moving)
+                                : std::vector<scenario::Obstacle>{}) {
   vehicle::VehicleState s;
   s.x_m = p.start.x_m;
   s.y_m = p.start.y_m;
@@ -141,6 +144,28 @@ void VehicleNode::advance(runtime::Status& ctx, double now) {
     integrated_s_ += params_.step_s;
     judge_.check(model_.state().x_m, model_.state().y_m, now - pending_s_);
   }
+}
+
+std::vector<msg::Contact> VehicleNode::contacts_due(double now) {
+  std::vector<msg::Contact> out;
+  if (moving_.empty() || now < next_contacts_s_) return out;
+  next_contacts_s_ = now + params_.contacts.period_s;
+  for (const auto& o : moving_) {
+    msg::Contact c;
+    c.id(o.name);
+    const geometry::Polygon shape = o.shape_at(now);
+    geometry::Point centre;
+    geometry::bg::centroid(shape, centre);
+    c.position_m().x(centre.x());
+    c.position_m().y(centre.y());
+    const auto v = o.motion.velocity_at(now);
+    c.velocity_mps().x(v[0]);
+    c.velocity_mps().y(v[1]);
+    c.outline(to_msg(shape).outer());
+    c.timeout_s(10.0 * params_.contacts.period_s);
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 }  // namespace taut::components

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/scenario/judge.hpp"
 #include "common/status/schedule.hpp"
@@ -15,6 +16,7 @@
 #include "common/vehicle/remus_model.hpp"
 #include "components/common/provenance.hpp"
 #include "taut/msg/actuator_command.h"
+#include "taut/msg/contact.h"
 #include "taut/msg/mission_goal.h"
 #include "taut/msg/vehicle_state.h"
 
@@ -84,6 +86,20 @@ struct VehicleParams {
     }
   } checkpoint;
 
+  // An AIS receiver in the simulated world: the judge's scenario's moving obstacles, reported
+  // on taut/contacts as where they truly are (their outline's centroid, velocity and outline).
+  struct Contacts {
+    bool report = false;
+    double period_s = 1.0;
+    template <class V>
+    void describe(V& v) {
+      v.flag("report", report,
+             "report every moving obstacle of judge.scenario on taut/contacts (true positions)");
+      v.number("period_s", period_s, 0.1, 60.0,
+               "between reports, sim time; each is forgotten after 10 periods [s]");
+    }
+  } contacts;
+
   template <class V>
   void describe(V& v) {
     v.number("rate_hz", rate_hz, 1.0, 200.0, "VehicleState publishing rate, sim time [Hz]");
@@ -97,6 +113,7 @@ struct VehicleParams {
     v.section("judge", judge,
               "the mission judged from the truth at every step, carried in VehicleState");
     v.section("checkpoint", checkpoint, "continuing a flight after a restart");
+    v.section("contacts", contacts, "moving obstacles reported as contacts (simulated AIS)");
   }
 };
 
@@ -153,6 +170,9 @@ class VehicleNode {
   // Continues from `c` instead of the start: the time since it was saved is integrated at
   // the next step with no command (the vehicle coasted while no simulator ran).
   void resume(const VehicleCheckpoint& c);
+  // The contact reports due at `now` (contacts.report): one per moving obstacle of the
+  // judge's scenario, where it is at `now`, every contacts.period_s; none otherwise.
+  std::vector<msg::Contact> contacts_due(double now);
   // The plant steps at rate_hz; each command acts as it arrives.
   runtime::Schedule schedule() const { return {params_.rate_hz, true, false}; }
 
@@ -170,6 +190,8 @@ class VehicleNode {
   double integrated_s_ = 0.0;  // integrated since the last published state (for the nav model)
   scenario::MissionJudge judge_;
   double goal_stamp_s_ = -1.0;
+  std::vector<scenario::Obstacle> moving_;  // reported as contacts
+  double next_contacts_s_ = 0.0;
   void advance(runtime::Status& st, double now);
 };
 

@@ -32,3 +32,7 @@ judge:
 checkpoint:
   file: ""  # the true state is saved here 4 times a second (wall time); a restarted simulator continues the flight from it, coasting up to 2 s of the gap (empty: off; `taut run` sets it in the run folder and removes an old one first); a string
   max_age_s: 60  # a checkpoint older than this (sim time), or from the future, is not resumed from: the simulator starts at `start` [s]; a number in [0, 1000000]
+# moving obstacles reported as contacts (simulated AIS)
+contacts:
+  report: false  # report every moving obstacle of judge.scenario on taut/contacts (true positions); true or false
+  period_s: 1  # between reports, sim time; each is forgotten after 10 periods [s]; a number in [0.1, 60]

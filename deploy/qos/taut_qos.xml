@@ -411,6 +411,38 @@
       </times>
     </data_reader>
 
+    <!-- Contact: event-driven reports (an AIS receiver, another vehicle, `taut contact`), no
+         deadline and volatile: a report older than its timeout is forgotten anyway, and a
+         reader that joins late has the next one within a report period. The depth holds a
+         burst of one report per contact for 64 contacts. -->
+    <data_writer profile_name="taut.contacts">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <liveliness><kind>AUTOMATIC</kind></liveliness>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
+    </data_writer>
+    <data_reader profile_name="taut.contacts">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <liveliness><kind>AUTOMATIC</kind></liveliness>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
+    </data_reader>
+
     <!-- Health, 1 Hz: deadline 1.5 s, lease 3 s; the last sample of each component is
          kept for late joiners (`taut health`). -->
     <data_writer profile_name="taut.health">

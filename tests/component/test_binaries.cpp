@@ -89,7 +89,8 @@ TEST(Binaries, BadConfigIsRefusedWithTheExactError) {
       u.err,
       unknown + ":" + std::to_string(example_lines + 1) +
           ": rate: unknown key (did you mean 'rate_hz'?); known keys here: rate_hz, "
-          "step_s, command_timeout_s, depth_m, start, current, navigation, judge, checkpoint\n");
+          "step_s, command_timeout_s, depth_m, start, current, navigation, judge, checkpoint, "
+          "contacts\n");
   const std::string missing = test::write_temp("missing.yaml", "{}\n");
   const auto m = test::run({test::bin("taut-sonar"), "--config", missing});
   EXPECT_EQ(m.code, 2);

@@ -276,7 +276,8 @@ TEST(Bridge, BeyondLoopbackItNeedsTheTokenItPrints) {
       0u);
   // Foxglove's own client with the printed address gets the advertisement; without, nothing.
   const json with = run_client_at("ws://127.0.0.1:" + std::to_string(port) + "/?token=" + token, 2);
-  EXPECT_TRUE(with.contains("channels") && with["channels"].size() == 20u) << with.dump();
+  EXPECT_TRUE(with.contains("channels") && with["channels"].size() == dds::topics::kAll.size() + 13)
+      << with.dump();
   const json without = run_client_at("ws://127.0.0.1:" + std::to_string(port) + "/", 2);
   EXPECT_TRUE(without["channels"].empty()) << without.dump();
   bridge.signal(SIGTERM);

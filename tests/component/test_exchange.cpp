@@ -40,9 +40,11 @@ TEST(Exchange, EveryTypeArrivesIntactFromAnotherProcess) {
   Check<msg::ActuatorCommand> c5(*p);
   Check<msg::MissionGoal> c6(*p);
   Check<msg::Health> c7(*p);
+  Check<msg::Contact> c8(*p);
   Process peer({test::bin("taut-test-peer"), "publish-all", "--domain", std::to_string(domain),
                 "--seed", "42", "--rate", "20"});
-  const bool all = test::wait_until([&] { return every_polled(c1, c2, c3, c4, c5, c6, c7); }, 20.0);
+  const bool all =
+      test::wait_until([&] { return every_polled(c1, c2, c3, c4, c5, c6, c7, c8); }, 20.0);
   ASSERT_TRUE(all) << "not every topic delivered a sample; peer stderr:\n" << peer.err();
   auto expect_intact = [](const auto& check, auto expected, const char* name) {
     for (const auto& s : check.got) {
@@ -59,6 +61,7 @@ TEST(Exchange, EveryTypeArrivesIntactFromAnotherProcess) {
   expect_intact(c5, dds::filled_sample<msg::ActuatorCommand>(42), "ActuatorCommand");
   expect_intact(c6, dds::filled_sample<msg::MissionGoal>(42), "MissionGoal");
   expect_intact(c7, dds::filled_sample<msg::Health>(42), "Health");
+  expect_intact(c8, dds::filled_sample<msg::Contact>(42), "Contact");
   peer.signal(SIGTERM);
   EXPECT_EQ(peer.wait(5.0), 0) << peer.err();
 }
@@ -102,9 +105,11 @@ TEST(Exchange, PassThroughReadersGetTheWritersBytes) {
   RawCheck<msg::ActuatorCommand> c5(*p);
   RawCheck<msg::MissionGoal> c6(*p);
   RawCheck<msg::Health> c7(*p);
+  RawCheck<msg::Contact> c8(*p);
   Process peer({test::bin("taut-test-peer"), "publish-all", "--domain", std::to_string(domain),
                 "--seed", "42", "--rate", "20"});
-  const bool all = test::wait_until([&] { return every_polled(c1, c2, c3, c4, c5, c6, c7); }, 20.0);
+  const bool all =
+      test::wait_until([&] { return every_polled(c1, c2, c3, c4, c5, c6, c7, c8); }, 20.0);
   ASSERT_TRUE(all) << "not every topic delivered a sample; peer stderr:\n" << peer.err();
   c1.expect_intact("VehicleState");
   c2.expect_intact("SonarImage");
@@ -113,6 +118,7 @@ TEST(Exchange, PassThroughReadersGetTheWritersBytes) {
   c5.expect_intact("ActuatorCommand");
   c6.expect_intact("MissionGoal");
   c7.expect_intact("Health");
+  c8.expect_intact("Contact");
   peer.signal(SIGTERM);
   EXPECT_EQ(peer.wait(5.0), 0) << peer.err();
 }

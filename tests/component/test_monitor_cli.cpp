@@ -1,6 +1,7 @@
 // `taut topic list|echo|hz` and `taut health` observe running processes from another process.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
@@ -165,6 +166,52 @@ TEST(GoalCli, NothingOnTheDomainIsSaidAndFailsTheCommand) {
       test::run({test::bin("taut"), "topic", "list", "--wait", "1", "--domain", domain}, 30);
   EXPECT_EQ(list.code, 1);
   EXPECT_EQ(list.err, "taut topic list: " + nothing);
+}
+
+}  // namespace
+}  // namespace taut
+
+namespace taut {
+namespace {
+
+// `taut contact` reports a moving obstacle on taut/contacts, again every --every seconds where
+// its velocity took it (dead reckoning), and refuses what the planner would refuse.
+TEST(ContactCli, ReportsAContactAgainWhereItsVelocityTookIt) {
+  const std::string domain = std::to_string(test::private_domain(66));
+  test::Process echo({test::bin("taut"), "topic", "echo", "taut/contacts", "--count", "2",
+                      "--timeout", "20", "--json", "--domain", domain});
+  test::Process contact({test::bin("taut"), "contact", "FERRY", "--at", "100,-50", "--velocity",
+                         "0,1.2", "--radius", "8", "--every", "0.5", "--for", "20", "--domain",
+                         domain});
+  ASSERT_EQ(echo.wait(30), 0) << echo.err() << contact.err();
+  contact.signal(SIGINT);
+  EXPECT_EQ(contact.wait(5.0), 0) << contact.err();
+  const std::string out = echo.out();
+  const auto second = out.find('\n') + 1;
+  ASSERT_GT(second, 0u) << out;
+  const auto one = nlohmann::json::parse(out.substr(0, second - 1));
+  const auto two = nlohmann::json::parse(out.substr(second, out.find('\n', second) - second));
+  EXPECT_EQ(one["id"], "FERRY");
+  EXPECT_EQ(one["radius_m"], 8);
+  EXPECT_EQ(one["position_m"]["y"], -50);
+  const double dt = two["header"]["stamp_s"].get<double>() - one["header"]["stamp_s"].get<double>();
+  EXPECT_GE(dt, 0.5);
+  EXPECT_NEAR(two["position_m"]["y"].get<double>(), -50 + 1.2 * dt, 1e-6) << out;
+  EXPECT_EQ(two["position_m"]["x"], 100);
+
+  const auto fast = test::run(
+      {test::bin("taut"), "contact", "X", "--at", "0,0", "--velocity", "40,0", "--domain", domain});
+  EXPECT_EQ(fast.code, 2);
+  EXPECT_EQ(fast.err, "taut contact: velocity_mps: 40 m/s, above the 30 m/s a contact may move\n");
+  const auto bowtie = test::run({test::bin("taut"), "contact", "X", "--at", "0,0", "--outline",
+                                 "0,0;1,1;0,1;1,0", "--domain", domain});
+  EXPECT_EQ(bowtie.code, 2);
+  EXPECT_NE(bowtie.err.find("taut contact: outline: "), std::string::npos) << bowtie.err;
+  // Given clockwise, an outline is turned round, not refused.
+  const auto clockwise =
+      test::run({test::bin("taut"), "contact", "X", "--at", "0,0", "--outline",
+                 "0,0;0,10;10,10;10,0", "--match-timeout", "0.5", "--domain", domain});
+  EXPECT_EQ(clockwise.code, 1) << clockwise.err;  // valid; nothing listens any more
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ void take(const std::vector<std::uint8_t>& bytes) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   const std::vector<std::uint8_t> bytes(data + 1, data + size);
-  switch (data[0] % 7) {
+  switch (data[0] % 8) {
     case 0:
       take<taut::msg::VehicleState>(bytes);
       break;
@@ -44,6 +44,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       break;
     case 6:
       take<taut::msg::Health>(bytes);
+      break;
+    case 7:
+      take<taut::msg::Contact>(bytes);
       break;
   }
   return 0;

@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
   samples<taut::msg::ActuatorCommand>(out / "samples", 4, "actuator_command");
   samples<taut::msg::MissionGoal>(out / "samples", 5, "mission_goal");
   samples<taut::msg::Health>(out / "samples", 6, "health");
+  samples<taut::msg::Contact>(out / "samples", 7, "contact");
   std::printf("seeds written to %s\n", out.c_str());
   return 0;
 }

@@ -47,6 +47,7 @@ int publish_all(dds::Participant& p, std::uint64_t seed, double rate, long sonar
   dds::Writer<msg::ActuatorCommand> w5(p, dds::topics::kActuatorCommand);
   dds::Writer<msg::MissionGoal> w6(p, dds::topics::kMissionGoal);
   dds::Writer<msg::Health> w7(p, dds::topics::kHealth);
+  dds::Writer<msg::Contact> w8(p, dds::topics::kContacts);
   auto s1 = dds::filled_sample<msg::VehicleState>(seed);
   auto s2 = dds::filled_sample<msg::SonarImage>(seed);
   if (sonar_bins > 0) {
@@ -58,6 +59,7 @@ int publish_all(dds::Participant& p, std::uint64_t seed, double rate, long sonar
   auto s5 = dds::filled_sample<msg::ActuatorCommand>(seed);
   auto s6 = dds::filled_sample<msg::MissionGoal>(seed);
   auto s7 = dds::filled_sample<msg::Health>(seed);
+  auto s8 = dds::filled_sample<msg::Contact>(seed);
   std::printf("publishing\n");
   std::fflush(stdout);
   Pacer pacer(rate);
@@ -69,6 +71,7 @@ int publish_all(dds::Participant& p, std::uint64_t seed, double rate, long sonar
     w5.write_as_is(s5, 0);
     w6.write_as_is(s6, 0);
     w7.write_as_is(s7, 0);
+    w8.write_as_is(s8, 0);
   } while (pacer.next());
   return 0;
 }

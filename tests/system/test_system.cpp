@@ -519,6 +519,31 @@ TEST(Run, Fig6aAtTenPercentLossReachesTheGoalAndLosesNoData) {
   fs::remove_all(dir);
 }
 
+// Issue 36: a crossing encounter over DDS at warp 4. taut-vehicle reports the vessel on
+// taut/contacts (contacts.report, as AIS would), the modeller and the planner take it, and the
+// vehicle reaches the goal with the clearance, every contact recorded and nothing missing.
+// (Flown on the sonar alone, `taut sim` of the same mission comes within 6.3 m and fails.)
+TEST(Run, CrossingWithContactsAtWarpFourPassesAndRecordsEveryContact) {
+  const std::string dir = temp_dir("crossing");
+  const auto r = run({bin("taut"), "run", mission("crossing"), "--contacts", "--warp", "4",
+                      "--domain", std::to_string(private_domain(67)), "--out", dir, "--no-plots"},
+                     280);
+  std::printf("%s", r.out.c_str());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const std::string json = slurp(dir + "/summary.json");
+  EXPECT_EQ(json_text(json, "outcome"), "goal_reached");
+  EXPECT_NE(json.find("\"clearance_ok\":true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"verdict\":{\"pass\":true"), std::string::npos) << json;
+  // 300 s of flight, a report a second.
+  EXPECT_GT(json_number(json, "samples", "taut/contacts"), 250) << json;
+  EXPECT_EQ(json_number(json, "samples_missing_by_seq", "taut/contacts"), 0) << json;
+  expect_every_data_topic_recorded(json);
+  std::printf("[ measure ] crossing with contacts at warp 4: %.1f s, clearance %.2f m\n",
+              json_number(json, "travel_time_s"), json_number(json, "min_clearance_m"));
+  EXPECT_TRUE(pids_with(dir).empty());
+  fs::remove_all(dir);
+}
+
 // Fig. 6(a) at warp 4 with DDS Security: `taut security init` makes the material, and `taut run
 // --security` hands each of the seven participants (five components, the recorder, the goal
 // sender) its own identity. The goal is reached with the clearance and every data topic is

@@ -10,6 +10,7 @@
 #include "common/scenario/mission.hpp"
 #include "common/summaries/run_analysis.hpp"
 #include "components/common/contacts.hpp"
+#include "components/vehicle/vehicle_node.hpp"
 #include "tools/harness/simulation.hpp"
 
 namespace taut {
@@ -122,6 +123,52 @@ TEST(Contacts, ACrossingFlownWithTheVesselsReportsKeepsTheClearance) {
   // No confirmed obstacle in the last map where the vessel went (it is the only obstacle).
   EXPECT_TRUE(r.data.last_map.obstacles().empty())
       << r.data.last_map.obstacles().size() << " obstacles modelled";
+}
+
+}  // namespace
+}  // namespace taut
+
+namespace taut {
+namespace {
+
+// The simulated AIS receiver (taut-vehicle's contacts.report, and `taut sim --contacts`): each
+// moving obstacle where it truly is, every period, a report the planner takes; nothing when
+// off, and nothing of the obstacles that stand still.
+TEST(Contacts, TheVehicleSimulatorReportsEachMovingObstacleWhereItIs) {
+  const auto m =
+      scenario::load_mission(std::string(TAUT_SOURCE_DIR) + "/deploy/missions/crossing.yaml");
+  components::VehicleParams p;
+  components::VehicleNode off(p, scenario::TrueObstacles::of(m.scenario));
+  EXPECT_TRUE(off.contacts_due(0.0).empty());
+  p.contacts.report = true;
+  p.contacts.period_s = 2.0;
+  components::VehicleNode on(p, scenario::TrueObstacles::of(m.scenario));
+  const auto moving = m.scenario.moving_obstacles();
+  ASSERT_EQ(moving.size(), 1u);
+  std::vector<double> reported_at;
+  for (int step = 0; step <= 201; ++step) {  // 0 to 10.05 s at 20 Hz
+    const double t = step * 0.05;
+    for (const auto& c : on.contacts_due(t)) {
+      reported_at.push_back(t);
+      EXPECT_EQ(c.id(), moving[0].name);
+      EXPECT_EQ(components::invalid_contact(c), "");
+      EXPECT_DOUBLE_EQ(c.timeout_s(), 20.0);
+      // Its outline is the true one at t; its velocity the truth's.
+      const auto truth = moving[0].shape_at(t);
+      EXPECT_NEAR(bg::area(components::contact_shape(c)), bg::area(truth), 1e-9);
+      geometry::Point centre;
+      bg::centroid(truth, centre);
+      EXPECT_NEAR(c.position_m().x(), centre.x(), 1e-9);
+      EXPECT_NEAR(c.position_m().y(), centre.y(), 1e-9);
+      const auto v = moving[0].motion.velocity_at(t);
+      EXPECT_EQ(c.velocity_mps().x(), v[0]);
+      EXPECT_EQ(c.velocity_mps().y(), v[1]);
+    }
+  }
+  ASSERT_EQ(reported_at.size(), 6u);  // t = 0, 2, 4, 6, 8, 10
+  for (std::size_t i = 1; i < reported_at.size(); ++i) {
+    EXPECT_NEAR(reported_at[i] - reported_at[i - 1], 2.0, 0.051);
+  }
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ namespace {
 std::map<std::string, std::vector<std::string>> idl_members() {
   std::map<std::string, std::vector<std::string>> out;
   for (const char* f : {"common", "vehicle_state", "sonar_image", "obstacle_map", "planned_path",
-                        "actuator_command", "mission_goal", "health"}) {
+                        "actuator_command", "mission_goal", "health", "contact"}) {
     std::ifstream in(std::string(TAUT_SOURCE_DIR) + "/idl/" + f + ".idl");
     EXPECT_TRUE(in) << f;
     std::string line, current;
@@ -82,6 +82,7 @@ TEST(Reflect, VisitListsEveryIdlMemberInOrder) {
       {"Counter", visited_names<msg::Counter>()},
       {"Latency", visited_names<msg::Latency>()},
       {"Health", visited_names<msg::Health>()},
+      {"Contact", visited_names<msg::Contact>()},
   };
   EXPECT_EQ(idl.size(), cpp.size()) << "a struct in the IDL has no visit() (or the reverse)";
   for (const auto& [name, members] : idl) {
@@ -95,7 +96,7 @@ template <class T>
 class EveryType : public ::testing::Test {};
 using Types =
     ::testing::Types<msg::VehicleState, msg::SonarImage, msg::ObstacleMap, msg::PlannedPath,
-                     msg::ActuatorCommand, msg::MissionGoal, msg::Health>;
+                     msg::ActuatorCommand, msg::MissionGoal, msg::Health, msg::Contact>;
 TYPED_TEST_SUITE(EveryType, Types);
 
 TYPED_TEST(EveryType, CdrRoundTripKeepsEveryField) {
@@ -272,7 +273,7 @@ TEST(Types, DispatchFindsEveryRegisteredName) {
       ++found;
     }));
   }
-  EXPECT_EQ(found, 7);
+  EXPECT_EQ(found, static_cast<int>(dds::topics::kAll.size()));
   EXPECT_FALSE(dds::dispatch_type("taut::msg::Nope", [](auto) {}));
 }
 

@@ -99,6 +99,7 @@ TEST(SecurityRoles, EachTopicHasExactlyTheExpectedWriters) {
   EXPECT_EQ(writers["taut/actuator_command"], S{"autopilot"});
   EXPECT_EQ(writers["taut/mission_goal"], S{"mission"});
   EXPECT_EQ(writers["taut/health"], (S{"vehicle", "sonar", "modeller", "planner", "autopilot"}));
+  EXPECT_EQ(writers["taut/contacts"], (S{"vehicle", "contacts"}));
 }
 
 TEST_F(Security, InitThenEveryRoleChecksOk) {

@@ -45,7 +45,7 @@ struct Bridge::State {
   SceneStream scene;
   std::tuple<Topic<msg::VehicleState>, Topic<msg::SonarImage>, Topic<msg::ObstacleMap>,
              Topic<msg::PlannedPath>, Topic<msg::ActuatorCommand>, Topic<msg::MissionGoal>,
-             Topic<msg::Health>>
+             Topic<msg::Health>, Topic<msg::Contact>>
       topics;
   std::vector<SceneStream::Message> due;
   const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
@@ -89,7 +89,7 @@ Bridge::Bridge(dds::Participant& p, BridgeOptions o, std::function<void()> on_da
     }
     t.reader = dds::RawReader::of<T>(p, spec, {on_data, &qos});
   };
-  auto& [vs, si, om, pp, ac, mg, he] = s_->topics;
+  auto& [vs, si, om, pp, ac, mg, he, co] = s_->topics;
   make(vs, dds::topics::kVehicleState);
   make(si, dds::topics::kSonarImage);
   make(om, dds::topics::kObstacleMap);
@@ -97,6 +97,7 @@ Bridge::Bridge(dds::Participant& p, BridgeOptions o, std::function<void()> on_da
   make(ac, dds::topics::kActuatorCommand);
   make(mg, dds::topics::kMissionGoal);
   make(he, dds::topics::kHealth);
+  make(co, dds::topics::kContacts);
 }
 
 Bridge::~Bridge() = default;

@@ -42,6 +42,7 @@ class SceneStream {
   void on(const msg::ActuatorCommand&) {}
   void on(const msg::MissionGoal& g);
   void on(const msg::Health& h);
+  void on(const msg::Contact&) {}  // shown as its CDR channel; not drawn in the scene yet
 
   // Appends the messages due at `now_s` (any clock in seconds: wall time live, reception time
   // in a recording), stamped `stamp_ns`.

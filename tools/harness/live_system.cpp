@@ -49,7 +49,7 @@ std::string example_config(const std::string& program) {
 // The components' configs for this mission: each binary's complete example, with the
 // mission's values put in.
 void write_configs(const std::string& dir, const scenario::Mission& m, std::uint32_t seed,
-                   const std::string& runner, const ConfigFiles& files) {
+                   const std::string& runner, const ConfigFiles& files, bool contacts) {
   // A checkpoint of an earlier run in this folder is not this flight's.
   std::error_code ec;
   std::filesystem::remove(dir + "/vehicle.checkpoint", ec);
@@ -61,6 +61,7 @@ void write_configs(const std::string& dir, const scenario::Mission& m, std::uint
     // A restarted simulator continues the flight from its last state, not from the start.
     if (std::string_view(c) == "vehicle") {
       config["checkpoint"]["file"] = absolute(dir) + "/vehicle.checkpoint";
+      if (contacts) config["contacts"]["report"] = true;
     }
     YAML::Emitter e;
     e << config;
@@ -437,7 +438,7 @@ LiveSystem::LiveSystem(const util::Args& a, const scenario::Mission& mission, co
   m.domain = opts.participant.domain_id;
   std::filesystem::create_directories(o.dir + "/config");
   std::filesystem::create_directories(o.dir + "/logs");
-  write_configs(o.dir, mission, o.seed, o.runner, o.config_files);
+  write_configs(o.dir, mission, o.seed, o.runner, o.config_files, o.contacts);
   const std::string qos = opts.participant.qos_file.empty() ? dds::default_qos_file()
                                                             : absolute(opts.participant.qos_file);
   write_file(o.dir + "/system.yaml",

@@ -48,6 +48,7 @@ class LiveSystem {
     std::string recorder_profile;  // participant profile of the recorder (empty: the system's)
     bool shared_domain = false;    // skip the check that no other Taut system flies there
     ConfigFiles config_files;      // --config: files the components' configs start from
+    bool contacts = false;         // --contacts: the vehicle simulator reports moving obstacles
     // The live view: `taut bridge` beside the components, serving the map page and Foxglove
     // at view_bind:view_port (-1: no bridge).
     int view_port = -1;

@@ -40,7 +40,8 @@ class Recorder {
                  make<msg::PlannedPath>(p, dds::topics::kPlannedPath),
                  make<msg::ActuatorCommand>(p, dds::topics::kActuatorCommand),
                  make<msg::MissionGoal>(p, dds::topics::kMissionGoal),
-                 make<msg::Health>(p, dds::topics::kHealth)) {}
+                 make<msg::Health>(p, dds::topics::kHealth),
+                 make<msg::Contact>(p, dds::topics::kContacts)) {}
 
   // Records every waiting sample; hands observer(sample) each one of a type it takes.
   // Returns how many were recorded.
@@ -124,7 +125,7 @@ class Recorder {
   recording::RunDb* db_;
   std::tuple<Topic<msg::VehicleState>, Topic<msg::SonarImage>, Topic<msg::ObstacleMap>,
              Topic<msg::PlannedPath>, Topic<msg::ActuatorCommand>, Topic<msg::MissionGoal>,
-             Topic<msg::Health>>
+             Topic<msg::Health>, Topic<msg::Contact>>
       readers_;
   recording::Record record_;                              // reused: its buffer keeps its capacity
   std::map<std::string, recording::Record> last_health_;  // per host/component: its newest process

@@ -28,6 +28,13 @@ P mission_params(const char* name, const scenario::Mission& m, const SimOptions&
       std::string("<taut sim: ") + name + " config>");
 }
 
+// --contacts: the vehicle simulator reports the scenario's moving obstacles (contacts.report).
+components::VehicleParams vehicle_params(const scenario::Mission& m, const SimOptions& o) {
+  auto p = mission_params<components::VehicleParams>("vehicle", m, o);
+  if (o.contacts) p.contacts.report = true;
+  return p;
+}
+
 // Stamps a sample's header as a Writer would.
 template <class T>
 void stamp(T& sample, std::uint64_t& seq, double now, double ping, double nav) {
@@ -119,7 +126,7 @@ struct Ticks {
 class InProcess {
  public:
   InProcess(const scenario::Mission& m, const SimOptions& o, SimResult& r)
-      : vp_(mission_params<components::VehicleParams>("vehicle", m, o)),
+      : vp_(vehicle_params(m, o)),
         sp_(mission_params<components::SonarComponentParams>("sonar", m, o)),
         mp_(mission_params<components::ModellerComponentParams>("modeller", m, o)),
         pp_(mission_params<components::PlannerComponentParams>("planner", m, o)),
@@ -135,10 +142,7 @@ class InProcess {
         cv_{1.0 / vp_.rate_hz},
         cs_{1.0 / sonar_.ping_rate_hz()},
         tp_(planner_.schedule(), 0.0),
-        ta_(autopilot_.schedule(), 0.0),
-        moving_(m.scenario.moving_obstacles()),
-        contacts_(o.contacts && !moving_.empty()),
-        contact_period_s_(o.contact_period_s) {
+        ta_(autopilot_.schedule(), 0.0) {
     vehicle_.start(vs_, 0.0);
     sonar_.start(ss_);
     modeller_.start(ms_);
@@ -176,6 +180,11 @@ class InProcess {
                      out = std::move(s);
                      return now;
                    });
+    for (auto& c : vehicle_.contacts_due(now)) {  // as taut-vehicle writes them
+      stamp(c, seq_contact_, now, now, now);
+      to_modeller_.contacts.push_back(c);
+      to_planner_.contacts.push_back(std::move(c));
+    }
     return out;
   }
 
@@ -183,7 +192,6 @@ class InProcess {
   // the planner at its rate, and the autopilot's command, which acts on the vehicle at once.
   void rest_of_instant(double now, bool state_out) {
     path_out_ = false;
-    if (contacts_ && now >= next_contacts_s_) report_contacts(now);
     if (cs_.next() <= now) ping(now);
     if (tp_.due(now))
       tp_.ran(now, runtime::Wake::kRate,
@@ -220,28 +228,6 @@ class InProcess {
   }
 
  private:
-  // Each moving obstacle's report at `now`, as an AIS receiver would pass it on.
-  void report_contacts(double now) {
-    next_contacts_s_ = now + contact_period_s_;
-    for (const auto& o : moving_) {
-      msg::Contact c;
-      stamp(c, seq_contact_, now, now, now);
-      c.id(o.name);
-      const geometry::Polygon shape = o.shape_at(now);
-      geometry::Point centre;
-      geometry::bg::centroid(shape, centre);
-      c.position_m().x(centre.x());
-      c.position_m().y(centre.y());
-      const auto v = o.motion.velocity_at(now);
-      c.velocity_mps().x(v[0]);
-      c.velocity_mps().y(v[1]);
-      c.outline(components::to_msg(shape).outer());
-      c.timeout_s(10.0 * contact_period_s_);
-      to_modeller_.contacts.push_back(c);
-      to_planner_.contacts.push_back(std::move(c));
-    }
-  }
-
   void ping(double now) {
     ++cs_.k;
     sonar_.cycle(ss_, now, take(to_sonar_),
@@ -300,11 +286,6 @@ class InProcess {
   components::PlannerNode::Inputs to_planner_;
   components::AutopilotNode::Inputs to_autopilot_;
   bool path_out_ = false;  // a path went to the autopilot at this instant
-  // --contacts: the scenario's moving obstacles, reported every contact_period_s_.
-  const std::vector<scenario::Obstacle> moving_;
-  const bool contacts_;
-  const double contact_period_s_;
-  double next_contacts_s_ = 0;
   std::uint64_t seq_state_ = 0, seq_image_ = 0, seq_map_ = 0, seq_path_ = 0, seq_cmd_ = 0,
                 seq_goal_ = 0, seq_contact_ = 0;
   ShapeCheck shapes_;

@@ -21,9 +21,9 @@ struct SimOptions {
   double hold_s = 0;         // fly on this long after the goal is reached and judge the hold
                              // (judged_hold); 0: end when it is reached
   // The scenario's moving obstacles report themselves (as AIS would: their true outline,
-  // position and velocity) every contact_period_s to the modeller and the planner.
+  // position and velocity) to the modeller and the planner: the vehicle simulator's
+  // contacts.report, every contacts.period_s of its config.
   bool contacts = false;
-  double contact_period_s = 1.0;
 };
 
 struct SimResult {

@@ -14,6 +14,7 @@ int topic_hz(const std::vector<std::string>& args);
 int health(const std::vector<std::string>& args);
 int plan(const std::vector<std::string>& args);
 int goal(const std::vector<std::string>& args);
+int contact(const std::vector<std::string>& args);
 int launch_system(const std::vector<std::string>& args);
 int run_mission(const std::vector<std::string>& args);
 int plot_run(const std::vector<std::string>& args);

@@ -36,6 +36,7 @@ Planning:
   taut plan --scenario FILE    plan once on a scenario's obstacles, treated as fully known
   taut scenario random         write a random obstacle field (seeded) as a scenario file
   taut goal --to X,Y           publish a MissionGoal on the domain (kept for late joiners)
+  taut contact ID --at N,E     publish a moving obstacle on taut/contacts, again every second
 
 Security (DDS Security: authentication, access control, encryption):
   taut security init DIR       a CA, every role's identity and signed permissions, the
@@ -78,6 +79,7 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "health") return taut::cli::health({args.begin() + 1, args.end()});
   if (cmd == "plan") return taut::cli::plan({args.begin() + 1, args.end()});
   if (cmd == "goal") return taut::cli::goal({args.begin() + 1, args.end()});
+  if (cmd == "contact") return taut::cli::contact({args.begin() + 1, args.end()});
   if (cmd == "launch") return taut::cli::launch_system({args.begin() + 1, args.end()});
   if (cmd == "run") return taut::cli::run_mission({args.begin() + 1, args.end()});
   if (cmd == "plot") return taut::cli::plot_run({args.begin() + 1, args.end()});

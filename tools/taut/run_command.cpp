@@ -110,6 +110,10 @@ util::Args run_options() {
               "mission's values still go on top: scenario, start, current, navigation errors, "
               "seeds), e.g. sonar=harsh-sonar.yaml",
               "")
+      .flag("contacts",
+            "the vehicle simulator reports the scenario's moving obstacles on taut/contacts "
+            "(contacts.report: as AIS would, true outline, position and velocity, once a "
+            "second) to the modeller and the planner")
       .flag("show-logs", "also copy the components' output to stdout (always in DIR/logs)")
       .flag("no-plots", "do not draw the plots")
       .flag("view",
@@ -142,6 +146,7 @@ harness::Outcome fly_live(const util::Args& a, const scenario::Mission& mission,
   harness::LiveSystem::Options lo = harness::live_options(a, dir, "run");
   lo.show_logs = a.has("show-logs");
   lo.config_files = config_files;
+  lo.contacts = a.has("contacts");
   lo.pause_recorder_at_s = pause.at_s;
   lo.pause_recorder_for_s = pause.for_s;
   if (a.has("view")) {

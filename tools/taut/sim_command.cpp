@@ -54,8 +54,9 @@ util::Args sim_options() {
               "(exit 6 if not; 0: end when the goal is reached; not with --batch)",
               "0", 0.0, 1000000.0)
       .flag("contacts",
-            "the scenario's moving obstacles report themselves once a second (as AIS would: "
-            "true outline, position and velocity) to the modeller and the planner")
+            "the vehicle simulator reports the scenario's moving obstacles (contacts.report: as "
+            "AIS would, true outline, position and velocity, once a second) to the modeller "
+            "and the planner")
       .option("config", "COMPONENT=FILE[,...]",
               "start a component's config from FILE instead of the built-in defaults (the "
               "mission's values still go on top: scenario, start, current, navigation errors, "
