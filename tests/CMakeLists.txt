@@ -140,7 +140,7 @@ target_compile_definitions(taut_system_tests PRIVATE TAUT_JS_DIR="${CMAKE_BINARY
 configure_file(js/mcap_check.mjs ${CMAKE_BINARY_DIR}/js/mcap_check.mjs COPYONLY)
 configure_file(js/live_page_check.mjs ${CMAKE_BINARY_DIR}/js/live_page_check.mjs COPYONLY)
 target_link_libraries(taut_system_tests PRIVATE taut_test_support GTest::gtest_main
-  nlohmann_json::nlohmann_json taut::warnings)
+  nlohmann_json::nlohmann_json taut::scenario taut::warnings)
 add_dependencies(taut_system_tests taut taut-sonar taut-modeller taut-planner taut-autopilot
   taut-vehicle)
 # Alone: every whole mission. Beside the others: `taut sim` (in-process, judged in sim time)

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/scenario/scenario.hpp"
 #include "tests/support/process.hpp"
 
 namespace taut::test {
@@ -1029,6 +1030,55 @@ TEST(Sim, BatchesOfRandomFieldsAndWallsComplete) {
     EXPECT_GE(std::stod(m[1].str()), 1.0);
     EXPECT_LT(std::stod(m[4].str()), 9.0);
   }
+  fs::remove_all(dir);
+}
+
+// The encounter family (issue 36), one of each geometry (seeds 1-5: speed ratio 0.5, offset
+// 0), the vessel reporting itself. Checked apart from the generator: each scenario written is
+// a collision course for a vehicle that flew straight at its speed over ground (the vessel's
+// true outline comes within 1 m of it), and every flight keeps the required clearance from it.
+TEST(Sim, EncountersOfEveryGeometryKeepTheClearanceFromTheVessel) {
+  const std::string dir = temp_dir("encounters");
+  const auto r = run({bin("taut"), "sim", "--batch", "5", "--family", "encounters", "--contacts",
+                      "--jobs", "2", "--out", dir},
+                     280);
+  std::printf("%s", r.out.c_str());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(
+      r.out.find("success 5 (100.0 %), collisions 0, timeouts 0, below the required clearance 0"),
+      std::string::npos);
+  std::set<std::string> geometries;
+  for (const auto& e : fs::directory_iterator(dir + "/scenarios")) {
+    const auto sc = scenario::load_scenario(e.path().string());
+    const auto moving = sc.moving_obstacles();
+    ASSERT_EQ(moving.size(), 1u) << e.path();
+    geometries.insert(sc.name.substr(0, sc.name.find("-r0.5")));
+    double closest = 1e9;
+    const double ground = 1.5 - 0.5144;  // against the 1-knot current
+    for (double t = 2.0; t <= 2.0 + 300.0 / ground; t += 0.1) {
+      const geometry::Point vehicle(ground * (t - 2.0), 0.0);
+      closest = std::min(closest, boost::geometry::distance(vehicle, moving[0].shape_at(t)));
+    }
+    EXPECT_LT(closest, 1.0) << sc.name << ": not on a collision course";
+  }
+  EXPECT_EQ(geometries,
+            (std::set<std::string>{"encounter-head-on", "encounter-crossing-from-starboard",
+                                   "encounter-crossing-from-port", "encounter-overtaking",
+                                   "encounter-overtaken"}));
+  std::istringstream rows(slurp(dir + "/encounters.csv"));
+  std::string line;
+  std::getline(rows, line);
+  int n = 0;
+  while (std::getline(rows, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 9u) << line;
+    EXPECT_EQ(f[3], "goal_reached") << line;
+    EXPECT_GE(std::stod(f[4]), std::stod(f[5])) << "CPA below the required clearance: " << line;
+    ++n;
+  }
+  EXPECT_EQ(n, 5);
   fs::remove_all(dir);
 }
 

@@ -134,14 +134,94 @@ void draw_wall(scenario::Mission& m, std::mt19937& rng, Unit& unit) {
   m.scenario.obstacles.push_back(wall);
 }
 
+// The encounter family (issue 36): the vehicle flies 300 m north against the paper's 1-knot
+// current (about 0.99 m/s over ground), and one vessel, 20 m long and 8 m wide, is set to meet
+// it at the track's middle (150 m, at t_m = 2 s + 150 m / 0.986 m/s) with a lateral offset.
+// By (seed - 1) mod 45: the geometry (mod 5), the speed ratio r (0.5, 1, 1.5 by the next 3)
+// and the offset (0, 20, 40 m by the next 3); the seed moves the meeting time by U(-3, 3) s
+// and the vessel's speed by U(-5, 5) %. The vessel's speed: r x 1.5 m/s head-on and crossing;
+// r/2 x the vehicle's speed over ground when overtaken by it; (1 + r/2) x it when overtaking
+// the vehicle from astern.
+constexpr const char* kEncounterNames[] = {"head-on", "crossing-from-starboard",
+                                           "crossing-from-port", "overtaking", "overtaken"};
+constexpr double kEncounterRatios[] = {0.5, 1.0, 1.5};
+constexpr double kEncounterOffsets_m[] = {0.0, 20.0, 40.0};
+
+void draw_encounter(scenario::Mission& m, std::mt19937& rng, Unit& unit, std::uint32_t seed) {
+  auto& p = m.params;
+  const std::uint32_t k = (seed + 44) % 45;  // seed 1: combination 0
+  const std::uint32_t geometry_i = k % 5;
+  const double r = kEncounterRatios[(k / 5) % 3], offset = kEncounterOffsets_m[k / 15];
+  p.current.speed_mps = 0.5144;  // the paper's 1 knot, against the way
+  p.current.direction_deg = 180;
+  p.timeout_s = 1200;
+  m.scenario.name = p.name;
+  m.scenario.start = geometry::Point(0, 0);
+  m.scenario.goal = geometry::Point(300, 0);
+  const double ground_mps = p.speed_mps - p.current.speed_mps;
+  const double t_meet = 2.0 + 150.0 / ground_mps + 6.0 * (unit(rng) - 0.5);
+  const double jitter = 1.0 + 0.1 * (unit(rng) - 0.5);
+  double speed = r * p.speed_mps * jitter, vn = 0, ve = 0, meet_n = 150, meet_e = offset;
+  switch (geometry_i) {
+    case 0:  // head-on: southward, offset to the east
+      vn = -speed;
+      break;
+    case 1:  // from starboard (east), westward, crossing the track `offset` ahead of the vehicle
+      ve = -speed;
+      meet_n = 150 + offset;
+      meet_e = 0;
+      break;
+    case 2:  // from port (west), eastward
+      ve = speed;
+      meet_n = 150 + offset;
+      meet_e = 0;
+      break;
+    case 3:  // the vehicle overtakes it: northward, slower
+      speed = 0.5 * r * ground_mps * jitter;
+      vn = speed;
+      break;
+    default:  // it overtakes the vehicle from astern: northward, faster
+      speed = (1.0 + 0.5 * r) * ground_mps * jitter;
+      vn = speed;
+      break;
+  }
+  // Its outline at t = 0: 20 m along its way, 8 m across, centred where it will be at t_meet
+  // less its way there.
+  const double cn = meet_n - vn * t_meet, ce = meet_e - ve * t_meet;
+  const double half_n = vn != 0 ? 10.0 : 4.0, half_e = vn != 0 ? 4.0 : 10.0;
+  scenario::Obstacle vessel;
+  vessel.name = "VESSEL";
+  vessel.shape = geometry::make_polygon({{cn - half_n, ce - half_e},
+                                         {cn + half_n, ce - half_e},
+                                         {cn + half_n, ce + half_e},
+                                         {cn - half_n, ce + half_e}});
+  vessel.motion.moving = true;
+  vessel.motion.velocity_mps = {vn, ve};
+  m.scenario.obstacles.push_back(vessel);
+  char name[96];
+  std::snprintf(name, sizeof name, "encounter-%s-r%g-o%g-%u", kEncounterNames[geometry_i], r,
+                offset, seed);
+  p.name = name;
+  m.scenario.name = name;
+}
+
+// The geometry of an encounter mission from its name ("" for other families).
+std::string encounter_of(const std::string& mission_name) {
+  for (const char* g : kEncounterNames) {
+    if (mission_name.rfind(std::string("encounter-") + g + "-r", 0) == 0) return g;
+  }
+  return "";
+}
+
 scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double clearance_m) {
   std::mt19937 rng(seed * 2654435761u + 1);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   scenario::Mission m;
   auto& p = m.params;
-  p.name = std::string(family == BatchFamily::kWall    ? "wall-"
-                       : family == BatchFamily::kWalls ? "walls-"
-                                                       : "random-") +
+  p.name = std::string(family == BatchFamily::kWall         ? "wall-"
+                       : family == BatchFamily::kWalls      ? "walls-"
+                       : family == BatchFamily::kEncounters ? "encounter-"
+                                                            : "random-") +
            std::to_string(seed);
   p.speed_mps = 1.5;
   p.clearance_m = clearance_m;
@@ -153,6 +233,8 @@ scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double cl
     draw_random(m, rng, unit, seed);
   } else if (family == BatchFamily::kWalls) {
     draw_walls(m, rng, unit, seed, clearance_m);
+  } else if (family == BatchFamily::kEncounters) {
+    draw_encounter(m, rng, unit, seed);
   } else {
     draw_wall(m, rng, unit);
   }
@@ -163,12 +245,14 @@ scenario::Mission draw_mission(BatchFamily family, std::uint32_t seed, double cl
 }
 
 // The optimal travel time in the fully known map: the same planner, given the true obstacles
-// grown by d_c.
+// that stand still grown by d_c (a moving one's optimum is the way without it: the
+// encounters' time lost is against that).
 double optimal_time(const scenario::Mission& m) {
   planning::Problem pr;
   pr.start = m.scenario.start;
   pr.goal = m.scenario.goal;
-  pr.obstacles = m.scenario.obstacle_shapes();
+  const auto still = m.scenario.still_shapes();
+  pr.obstacles.assign(still.begin(), still.end());
   pr.cb = geometry::grow(pr.obstacles, m.params.clearance_m);
   pr.clearance_m = m.params.clearance_m;
   pr.c_u_mps = m.params.speed_mps;
@@ -273,6 +357,9 @@ struct BatchPlan {
   // file), and the offline optimum (it depends on the mission, not the level).
   std::vector<scenario::Mission> missions;
   std::vector<double> optimal;
+  // Encounters: the travel time of the same mission flown without the vessel (one flight: every
+  // encounter has the same start, goal and current).
+  double baseline_s = 0;
 };
 
 BatchPlan plan_batch(const BatchOptions& o) {
@@ -291,6 +378,19 @@ BatchPlan plan_batch(const BatchOptions& o) {
     std::ofstream(m.scenario_file) << scenario::scenario_yaml(m.scenario);
     b.missions.push_back(std::move(m));
   }
+  if (o.family == BatchFamily::kEncounters && !b.missions.empty()) {
+    scenario::Mission open = b.missions.front();
+    open.scenario.obstacles.clear();
+    SimOptions so;
+    so.seed = o.seed;
+    so.record_pings = false;
+    so.config_files = o.config_files;
+    const SimResult sr = simulate(open, so);
+    if (sr.outcome != Outcome::kGoalReached)
+      throw std::runtime_error("the encounters' open-water baseline did not reach the goal: " +
+                               sr.reason);
+    b.baseline_s = summarize_run(sr.data, open).travel_time_s;
+  }
   return b;
 }
 
@@ -307,6 +407,8 @@ struct Row {
   double wall_s = 0;
   std::size_t maps = 0, invalid_maps = 0;  // maps the modeller gave; with an invalid shape
   std::string first_invalid;
+  std::string encounter;  // the encounter family's geometry, "" otherwise
+  std::string mission;
 };
 
 // One flight of the batch: mission `task % count` at level `task / count`.
@@ -331,6 +433,7 @@ Row fly(const BatchOptions& o, const BatchPlan& b, int task) {
   so.seed = seed;
   so.record_pings = false;
   so.config_files = b.level_configs[noise_i];
+  so.contacts = o.contacts;
   const SimResult sr = simulate(m, so);
   const RunSummary s = summarize_run(sr.data, m);
   if (o.plots) {
@@ -356,6 +459,8 @@ Row fly(const BatchOptions& o, const BatchPlan& b, int task) {
   r.maps = sr.maps;
   r.invalid_maps = sr.invalid_maps;
   r.first_invalid = sr.first_invalid;
+  r.encounter = encounter_of(m.params.name);
+  r.mission = m.params.name;
   return r;
 }
 
@@ -457,9 +562,59 @@ void write_csv(const std::string& path, const std::vector<Row>& rows) {
 }
 
 std::string family_name(BatchFamily f) {
-  return f == BatchFamily::kWall    ? "long-wall family (Fig. 5)"
-         : f == BatchFamily::kWalls ? "thin walls and bays"
-                                    : "random obstacle fields";
+  return f == BatchFamily::kWall         ? "long-wall family (Fig. 5)"
+         : f == BatchFamily::kWalls      ? "thin walls and bays"
+         : f == BatchFamily::kEncounters ? "encounters with a moving vessel"
+                                         : "random obstacle fields";
+}
+
+// The encounter table: per geometry, how the encounters went, their closest points of approach
+// (the judge's minimum true distance to the vessel) and the time they cost against the flight
+// without the vessel; and encounters.csv, a row per flight.
+std::string encounter_table(const BatchOptions& o, const BatchPlan& b,
+                            const std::vector<Row>& rows) {
+  if (o.family != BatchFamily::kEncounters) return "";
+  std::ofstream csv(o.out_dir + "/encounters.csv");
+  csv << "mission,geometry,seed,outcome,cpa_m,required_m,cpa_ok,travel_time_s,time_lost_s\n";
+  char b_text[400];
+  std::snprintf(b_text, sizeof b_text,
+                "  encounters (%s; CPA: closest true distance to the vessel; time lost against "
+                "the flight without it, %.1f s):\n"
+                "    geometry                  flights  success  collisions  CPA p5 m  CPA p50 m  "
+                "CPA >= required  lost p50 s  lost p90 s\n",
+                o.contacts ? "the vessel reports itself on taut/contacts" : "sonar only",
+                b.baseline_s);
+  std::string text = b_text;
+  for (const char* g : kEncounterNames) {
+    int n = 0, success = 0, collisions = 0, ok = 0;
+    std::vector<double> cpa, lost;
+    for (const Row& r : rows) {
+      if (r.encounter != g) continue;
+      ++n;
+      const bool cpa_ok = r.clearance_ok && r.outcome != "collision";
+      success += r.outcome == "goal_reached" && cpa_ok;
+      collisions += r.outcome == "collision";
+      ok += cpa_ok;
+      cpa.push_back(r.clearance_m);
+      if (r.outcome == "goal_reached") lost.push_back(r.travel_s - b.baseline_s);
+      char line[300];
+      std::snprintf(line, sizeof line, "%s,%s,%u,%s,%.3f,%.3f,%d,%.3f,%.3f\n", r.mission.c_str(), g,
+                    r.seed, r.outcome.c_str(), r.clearance_m, r.required_m, cpa_ok ? 1 : 0,
+                    r.travel_s, r.travel_s - b.baseline_s);
+      csv << line;
+    }
+    if (n == 0) continue;
+    std::sort(cpa.begin(), cpa.end());
+    std::sort(lost.begin(), lost.end());
+    char line[300];
+    std::snprintf(line, sizeof line,
+                  "    %-25s %7d %8d %11d %9.2f %10.2f %9d (%3.0f %%) %11.1f %11.1f\n", g, n,
+                  success, collisions, util::percentile(cpa, 0.05), util::percentile(cpa, 0.5), ok,
+                  100.0 * ok / n, lost.empty() ? 0.0 : util::percentile(lost, 0.5),
+                  lost.empty() ? 0.0 : util::percentile(lost, 0.9));
+    text += line;
+  }
+  return text;
 }
 
 std::string distributions(BatchFamily f) {
@@ -467,6 +622,12 @@ std::string distributions(BatchFamily f) {
              ? "  distributions: wall 100 m ahead across the way, short end U(40, 300) m on a "
                "random side, long end U(400, 2000) m; c_u 1.5 m/s, current 0.5144 m/s toward 180 "
                "deg\n"
+         : f == BatchFamily::kEncounters
+             ? "  distributions: by (seed - 1) mod 45: head-on, crossing from starboard, from "
+               "port, overtaking, overtaken; speed ratio 0.5, 1, 1.5; lateral offset 0, 20, 40 m; "
+               "a 20 x 8 m vessel set to meet the vehicle 150 m along its 300 m way, the "
+               "meeting time U(-3, 3) s and the speed U(-5, 5) % off; current 0.5144 m/s "
+               "toward 180 deg; c_u 1.5 m/s\n"
          : f == BatchFamily::kWalls
              ? "  distributions: by seed mod 3, 0.4 m walls turned U(-5, 5) deg: a channel "
                "3 d_c wide, 200 m long, converging by U(0, 2) m; a wall across the way with "
@@ -541,7 +702,7 @@ int run_batch(const BatchOptions& o) {
   text += "  maps with an invalid obstacle or C-obstacle (Boost.Geometry is_valid): " +
           std::to_string(all.invalid_maps) + " of " + std::to_string(all.maps) +
           (all.first_invalid.empty() ? "" : ", first " + all.first_invalid) + "\n";
-  text += level_table(o, by_level) + distributions(o.family);
+  text += level_table(o, by_level) + encounter_table(o, b, rows) + distributions(o.family);
   for (const auto& w : warnings) text += "  (every mission) " + w + "\n";
   std::ofstream(o.out_dir + "/batch.txt") << text;
   std::printf("%s  written: %s/batch.csv, batch.txt, ratio_histogram.png/.svg, scenarios/\n",

@@ -1,10 +1,10 @@
 #pragma once
 // `taut sim --batch N`: N missions drawn from stated distributions (random obstacle fields,
-// Fig. 5's long-wall family, or thin walls and bays), each flown by taut sim and compared with
-// the optimal travel time in the fully known map (the same planner given the true
-// C-obstacles). `--noise` and `--nav-noise` sweep the sonar's noise and the navigation's:
-// every mission is flown at every level, and the summary has a row per level. Writes a CSV,
-// a summary and a histogram of the competitive ratio.
+// Fig. 5's long-wall family, thin walls and bays, or encounters with one moving vessel), each flown
+// by taut sim and compared with the optimal travel time in the fully known map (the same planner
+// given the true C-obstacles). `--noise` and `--nav-noise` sweep the sonar's noise and the
+// navigation's: every mission is flown at every level, and the summary has a row per level. Writes
+// a CSV, a summary and a histogram of the competitive ratio.
 
 #include <cstdint>
 #include <string>
@@ -14,7 +14,7 @@
 
 namespace taut::harness {
 
-enum class BatchFamily { kRandom, kWall, kWalls };
+enum class BatchFamily { kRandom, kWall, kWalls, kEncounters };
 
 struct BatchOptions {
   int count = 10;
@@ -25,6 +25,7 @@ struct BatchOptions {
   bool plots = false;        // also each mission's summary and plots in DIR/SEED/
   double clearance_m = 0;    // d_c; 0: 10 m for random fields, 40 m (> 2 R_min, Remark 1) for walls
   ConfigFiles config_files;  // --config: files the components' configs start from
+  bool contacts = false;     // --contacts: moving obstacles report themselves (SimOptions)
   // The sweep: multiples of the sonar config's Rayleigh noise sigma, and navigation position
   // noise per axis [m] (also the modeller's stated position error, and 2 sigma of it added to
   // the stated navigation tolerance of the clearance check).

@@ -24,8 +24,9 @@ util::Args sim_options() {
                "fly N missions drawn at random instead (see --family); 0: one mission", "0", 0,
                100000)
       .option("family", "F",
-              "--batch: random (obstacle fields), wall (Fig. 5's long wall) or walls (thin "
-              "walls and bays)",
+              "--batch: random (obstacle fields), wall (Fig. 5's long wall), walls (thin "
+              "walls and bays) or encounters (a moving vessel: head-on, crossing from starboard "
+              "and port, overtaking, overtaken; 45 kinds, --batch 360 for 8 of each)",
               "random")
       .option("noise", "F[,F...]",
               "--batch: fly every mission at each sonar noise level, F x the sonar config's "
@@ -72,25 +73,22 @@ int sim_batch(const util::Args& a, const harness::ConfigFiles& config_files) {
     std::fprintf(stderr, "taut sim: --hold-s: not with --batch (one mission only)\n");
     return 2;
   }
-  if (a.has("contacts")) {
-    std::fprintf(stderr,
-                 "taut sim: --contacts: not with --batch (no batch family has moving obstacles "
-                 "yet)\n");
-    return 2;
-  }
   harness::BatchOptions b;
   b.count = static_cast<int>(a.get_int("batch"));
   b.seed = a.get_int("seed") > 0 ? static_cast<std::uint32_t>(a.get_int("seed")) : 1u;
   b.jobs = static_cast<int>(a.get_int("jobs"));  // 1 to 64: the parser checked
   const std::string family = a.get("family");
-  if (family != "random" && family != "wall" && family != "walls") {
-    std::fprintf(stderr, "taut sim: --family: expected random, wall or walls, got '%s'\n",
+  if (family != "random" && family != "wall" && family != "walls" && family != "encounters") {
+    std::fprintf(stderr,
+                 "taut sim: --family: expected random, wall, walls or encounters, got '%s'\n",
                  family.c_str());
     return 2;
   }
-  b.family = family == "wall"    ? harness::BatchFamily::kWall
-             : family == "walls" ? harness::BatchFamily::kWalls
-                                 : harness::BatchFamily::kRandom;
+  b.family = family == "wall"         ? harness::BatchFamily::kWall
+             : family == "walls"      ? harness::BatchFamily::kWalls
+             : family == "encounters" ? harness::BatchFamily::kEncounters
+                                      : harness::BatchFamily::kRandom;
+  b.contacts = a.has("contacts");
   try {
     b.noise_factors = harness::parse_levels("--noise", a.get("noise"), 0.0, 12.0);
     b.nav_noise_m = harness::parse_levels("--nav-noise", a.get("nav-noise"), 0.0, 4.0);
