@@ -41,6 +41,7 @@ add_executable(taut_unit_tests
   unit/test_moving_obstacles.cpp
   unit/test_moving_planning.cpp
   unit/test_contacts.cpp
+  unit/test_tracker.cpp
   unit/test_sonar_mapping.cpp
   unit/test_evidence_grid.cpp
   unit/test_modeller_parts.cpp
