@@ -90,6 +90,13 @@ void visit(V& v, Obstacle& m) {
   v.field("known_a_priori", m.known_a_priori());
   v.field("first_seen_s", m.first_seen_s());
   v.field("last_seen_s", m.last_seen_s());
+  v.field("moving", m.moving());
+  v.field("velocity_mps", m.velocity_mps());
+  v.field("velocity_cov_nn", m.velocity_cov_nn());
+  v.field("velocity_cov_ne", m.velocity_cov_ne());
+  v.field("velocity_cov_ee", m.velocity_cov_ee());
+  v.field("position_sigma_m", m.position_sigma_m());
+  v.field("stamp_s", m.stamp_s());
 }
 template <class V>
 void visit(V& v, CObstacle& m) {

@@ -59,6 +59,15 @@ void EvidenceGrid::erase(std::int64_t k) {
   cells.erase(k);
 }
 
+bool EvidenceGrid::forget(std::int64_t k) {
+  const Cell* cell = find(k);
+  if (!cell) return false;
+  const bool changes = cell->confirmed || cell->id != 0;
+  if (cell->id != 0) dirty_ids.insert(cell->id);
+  erase(k);
+  return changes;
+}
+
 EvidenceGrid::Cell* EvidenceGrid::find(std::int64_t k) {
   auto it = cells.find(k);
   return it == cells.end() ? nullptr : &it->second;

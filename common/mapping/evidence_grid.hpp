@@ -87,6 +87,9 @@ class EvidenceGrid {
   Cell* find(std::int64_t k);
   const Cell* find(std::int64_t k) const;
   void erase(std::int64_t k);
+  // Takes a cell's evidence away (a moving track's past echoes: they were never a standing
+  // obstacle); true when that changes an obstacle (the cell was confirmed or labelled).
+  bool forget(std::int64_t k);
 
   std::unordered_map<std::int64_t, Cell> cells;
   std::uint64_t frame = 0;

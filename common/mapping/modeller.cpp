@@ -35,8 +35,8 @@ Modeller::Modeller(ModellerParams p, std::vector<Polygon> known)
     : p_(std::move(p)),
       grid_(p_),
       c_obstacles_(p_.clearance_m, p_.points_per_circle),
-      known_area_(
-          {p_.known_area_simplify_m, p_.known_area_min_move_m, p_.known_area_min_turn_deg}) {
+      known_area_({p_.known_area_simplify_m, p_.known_area_min_move_m, p_.known_area_min_turn_deg}),
+      tracker_(p_.tracking) {
   map_.clearance_m = p_.clearance_m;
   for (auto& k : known) {
     ModelledObstacle o;
@@ -101,8 +101,8 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t,
   detect(p_, scan, pose, detections_);
   st.detections = detections_.size();
   if (!moving.empty()) st.masked = drop_masked(detections_, moving);
+  bool changed = p_.track_moving && track(scan, pose, t, st);
   FrameView view(p_, scan, pose);
-  bool changed = false;
   const auto hit = grid_.update(
       detections_, view, t, [this](const Point& q) { return near_known(q); }, changed);
   st.cells = grid_.cells.size();
@@ -112,6 +112,90 @@ UpdateStats Modeller::update(const SonarScan& scan, const Pose& pose, double t,
   add_footprint(scan, pose);
   st.changed = map_.version != before;
   return st;
+}
+
+// The tracker on this frame's echoes: a moving track's echoes leave the detections (they are
+// not evidence of a standing obstacle), and the moving tracks become map_.moving.
+bool Modeller::track(const SonarScan& scan, const Pose& pose, double t, UpdateStats& st) {
+  const int nb = scan.beams;
+  if (nb <= 0) return false;
+  const float* angles = scan.beam_angles_rad;
+  Tracker::View view;
+  view.in_view = [&](const Point& q) {
+    const double dx = q.x() - pose.x_m, dy = q.y() - pose.y_m, r = std::hypot(dx, dy);
+    const auto rel = static_cast<float>(
+        std::remainder(std::atan2(dy, dx) - pose.psi_rad, 2.0 * std::numbers::pi));
+    return r >= scan.range_min_m && r <= scan.range_max_m && rel >= angles[0] &&
+           rel <= angles[nb - 1];
+  };
+  // Empty now, by the evidence so far: no cell within a cell of it holds the evidence of an
+  // obstacle (the beams that saw past it took it away, or it aged out unconfirmed). A face
+  // that is still there keeps its cells however its seen part shifts.
+  const double c = p_.cell_m;
+  const double credible = grid_.half_confirmed();
+  view.held = [&](const Point& q) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        const auto* cell = grid_.find(cell_key(q.x() + dx * c, q.y() + dy * c, c));
+        if (cell && cell->log_odds >= credible) return true;
+      }
+    }
+    return false;
+  };
+  view.seen_through = [&](const Point& q) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        const auto* cell = grid_.find(cell_key(q.x() + dx * c, q.y() + dy * c, c));
+        if (cell && cell->log_odds >= p_.release_log_odds) return false;
+      }
+    }
+    return true;
+  };
+  const std::vector<std::uint32_t> ids = tracker_.update(detections_.points, t, view);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (ids[i] != 0) continue;
+    detections_.points[kept] = detections_.points[i];
+    detections_.beams[kept] = detections_.beams[i];
+    detections_.ranges_m[kept] = detections_.ranges_m[i];
+    ++kept;
+  }
+  st.tracked = ids.size() - kept;
+  detections_.points.resize(kept);
+  detections_.beams.resize(kept);
+  detections_.ranges_m.resize(kept);
+  const bool had = !map_.moving.empty();
+  map_.moving.clear();
+  bool forgot = false;
+  for (const Track& tr : tracker_.tracks()) {
+    if (!tr.moving) continue;
+    if (tr.first_moving_s == t) {
+      // Called moving now: the evidence its echoes left while it was not yet is no standing
+      // obstacle (no trail behind it).
+      for (const auto& [at, points] : tr.history) {
+        for (const Point& q : points) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            for (int dy = -1; dy <= 1; ++dy)
+              forgot |= grid_.forget(cell_key(q.x() + dx * c, q.y() + dy * c, c));
+          }
+        }
+      }
+    }
+    ModelledObstacle o;
+    o.id = tr.id;
+    o.shape = tr.shape;
+    o.hits = static_cast<std::uint32_t>(tr.hits);
+    o.confirmed = true;
+    o.first_seen_s = tr.born_s;
+    o.last_seen_s = o.stamp_s = tr.last_hit_s;
+    o.moving = true;
+    o.velocity_mps = {tr.x[2], tr.x[3]};
+    o.velocity_cov = {tr.P[10], tr.P[11], tr.P[15]};
+    o.position_sigma_m = tr.position_sigma_m();
+    map_.moving.push_back(std::move(o));
+  }
+  if (had || !map_.moving.empty()) ++map_.version;
+  return forgot;
 }
 
 // Per-obstacle detection counts, by the cells' ids from the last labelling.

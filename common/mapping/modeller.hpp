@@ -17,11 +17,13 @@
 //   c_obstacles.hpp    each polygon grown by d_c, then the union of overlapping ones (Fig. 2)
 //   known_area.hpp     the union of the sonar footprints seen so far, kept by tile
 //   pose_history.hpp   the navigation pose at a ping's time
-// Tracking moving obstacles (velocity from the labelled clusters' ids over time) belongs in a
-// part of its own beside the labelling, fed by the clusters rebuild_obstacles() labels.
+//   tracker.hpp        what the sonar sees move: blobs of each frame's echoes, associated
+//                      across frames, a constant-velocity Kalman filter per track; a moving
+//                      track's echoes are taken out before the evidence grid (no trail).
 //
 // Known-a-priori obstacles are given at construction and kept forever.
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -37,6 +39,7 @@
 #include "common/mapping/known_area.hpp"
 #include "common/mapping/modeller_params.hpp"
 #include "common/mapping/pose_history.hpp"
+#include "common/mapping/tracker.hpp"
 
 namespace taut::mapping {
 
@@ -50,13 +53,22 @@ struct ModelledObstacle {
   bool convex = false;             // modelled as its convex hull
   double outline_tolerance_m = 0;  // the outline may lie this far inside the evidence (its
                                    // simplification); C-obstacles grow by d_c plus this
+  // A moving track (Map::moving): its velocity, its covariance (nn, ne, ee) and the position's
+  // 1-sigma, at stamp_s, the time of `shape`.
+  bool moving = false;
+  std::array<double, 2> velocity_mps{};
+  std::array<double, 3> velocity_cov{};
+  double position_sigma_m = 0, stamp_s = 0;
 };
 
 struct Map {
   std::uint64_t version = 0;
   double clearance_m = 0;
   std::vector<ModelledObstacle> obstacles;
-  std::vector<CObstacle> c_obstacles;
+  std::vector<CObstacle> c_obstacles;  // of `obstacles` only
+  // What the sonar sees move (the tracker's moving tracks): their echoes are not evidence, and
+  // they are not grown into c_obstacles; the planner plans against where they will be.
+  std::vector<ModelledObstacle> moving;
   // The union of the sonar footprints seen so far, as pieces cut to 128 m tiles: pieces of
   // neighbouring tiles share their border (lengths and areas add up; the pieces are not one
   // valid multipolygon, so take them one at a time).
@@ -65,7 +77,8 @@ struct Map {
 
 struct UpdateStats {
   std::size_t detections = 0;
-  std::size_t masked = 0;  // echoes inside a moving obstacle's mask, not taken as evidence
+  std::size_t masked = 0;   // echoes inside a moving obstacle's mask, not taken as evidence
+  std::size_t tracked = 0;  // echoes of moving tracks, not taken as evidence
   std::size_t cells = 0;
   bool changed = false;
 };
@@ -82,6 +95,7 @@ class Modeller {
   // Removes the detections inside any of `masks`; returns how many.
   static std::size_t drop_masked(Detections& d, const std::vector<geometry::Polygon>& masks);
   const Map& map() const { return map_; }
+  const Tracker& tracker() const { return tracker_; }
   // A new d_c (e.g. from the MissionGoal): regrows every C-obstacle.
   void set_clearance(double clearance_m);
   const ModellerParams& params() const { return p_; }
@@ -128,6 +142,9 @@ class Modeller {
   std::unordered_map<std::uint32_t, std::uint32_t> owner_;        // piece id -> cluster id
   CObstacleBuilder c_obstacles_;
   KnownArea known_area_;
+  Tracker tracker_;
+  // Returns whether it took evidence away (a track called moving takes its past echoes').
+  bool track(const SonarScan& scan, const Pose& pose, double t, UpdateStats& st);
 };
 
 }  // namespace taut::mapping

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/geometry/geometry.hpp"
+#include "common/mapping/tracker.hpp"
 
 namespace taut::mapping {
 
@@ -36,6 +37,11 @@ struct ModellerParams {
   double known_area_simplify_m = 1.0;
   double known_area_min_move_m = 1.0;    // add a footprint after this much motion...
   double known_area_min_turn_deg = 3.0;  // ...or this much turn
+  // The tracker (tracker.hpp) on. Off by default: on 24 random fields of standing obstacles
+  // it called 3 of them moving (0.3-0.6 m/s along the vehicle's way), and one mission came
+  // within 7.1 m with 9 m required (docs/moving-obstacles.md, "Tracks").
+  bool track_moving = false;
+  TrackerParams tracking;
 
   template <class V>
   void describe(V& v) {
@@ -76,6 +82,11 @@ struct ModellerParams {
              "add a footprint to the known area after this much motion [m]");
     v.number("known_area_min_turn_deg", known_area_min_turn_deg, 0.0, 90.0,
              "... or this much turn [deg]");
+    v.flag("track_moving", track_moving,
+           "track what the sonar sees move: its echoes leave the evidence, and it goes to the "
+           "planner with its velocity (tracking; off: it can take a standing obstacle for a "
+           "moving one, docs/moving-obstacles.md)");
+    v.section("tracking", tracking, "tracks of moving obstacles (docs/moving-obstacles.md)");
   }
 };
 

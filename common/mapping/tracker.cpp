@@ -1,6 +1,7 @@
 #include "common/mapping/tracker.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <tuple>
@@ -24,6 +25,31 @@ struct Sets {
 };
 
 std::int64_t cell_key(std::int64_t x, std::int64_t y) { return (x << 32) ^ (y & 0xffffffff); }
+
+// The box round the echoes, half a metre out (4 vertices: the planner tests every link
+// against it at each instant, and a hull of many echoes cost it 15 times the time).
+geometry::Polygon hull_of(const std::vector<Point>& points) {
+  double lo_x = points[0].x(), hi_x = lo_x, lo_y = points[0].y(), hi_y = lo_y;
+  for (const Point& p : points) {
+    lo_x = std::min(lo_x, p.x());
+    hi_x = std::max(hi_x, p.x());
+    lo_y = std::min(lo_y, p.y());
+    hi_y = std::max(hi_y, p.y());
+  }
+  return geometry::make_polygon({{lo_x - 0.5, lo_y - 0.5},
+                                 {hi_x + 0.5, lo_y - 0.5},
+                                 {hi_x + 0.5, hi_y + 0.5},
+                                 {lo_x - 0.5, hi_y + 0.5}});
+}
+
+// The echoes where the evidence holds an obstacle (those whose emptiness later says it moved).
+std::vector<Point> held_points(const std::vector<Point>& points, const Tracker::View& view) {
+  std::vector<Point> out;
+  for (const Point& p : points) {
+    if (view.held(p)) out.push_back(p);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -148,11 +174,32 @@ bool Tracker::is_moving(const Track& t) const {
   if (!t.confirmed) return false;
   const double v = t.speed_mps(), sigma = t.velocity_sigma_mps();
   if (t.moving) return v > 0.5 * p_.moving_speed_mps;
-  return v > p_.moving_speed_mps && v > 3.0 * sigma;
+  return v > p_.moving_speed_mps && v > 3.0 * sigma && std::popcount(t.vacated_bits & 0x3ff) >= 6;
+}
+
+bool Tracker::vacated(const Track& t, const View& view) const {
+  // Its echoes of when it was vacated_m back at its speed (1 to 10 s ago).
+  const double v = std::max(t.speed_mps(), 1e-3);
+  const double age = std::clamp(p_.vacated_m / v, 1.0, 10.0);
+  const std::vector<Point>* then = nullptr;
+  for (const auto& [at, points] : t.history) {
+    if (t.t_s - at >= age) then = &points;  // the newest old enough
+  }
+  // Else the oldest, once a second old.
+  if (!then && !t.history.empty() && t.t_s - t.history.front().first >= 1.0)
+    then = &t.history.front().second;
+  if (!then) return false;
+  int seen = 0, through = 0;
+  for (const Point& p : *then) {
+    if (!view.in_view(p)) continue;
+    ++seen;
+    through += view.seen_through(p) ? 1 : 0;
+  }
+  return through >= 3 && through >= p_.vacated_share * seen;
 }
 
 std::vector<std::uint32_t> Tracker::update(const std::vector<Point>& echoes, double t_s,
-                                           const InView& in_view) {
+                                           const View& view) {
   std::vector<std::size_t> blob_of_echo;  // to hand back the moving tracks' echoes
   std::vector<Blob> blobs = blobs_of(echoes, p_.link_m, &blob_of_echo);
   for (Track& t : tracks_) predict(t, t_s);
@@ -181,7 +228,7 @@ std::vector<std::uint32_t> Tracker::update(const std::vector<Point>& echoes, dou
   for (std::size_t ti = 0; ti < tracks_.size(); ++ti) {
     Track& t = tracks_[ti];
     if (!track_hit[ti]) {
-      if (in_view(Point(t.x[0], t.x[1]))) ++t.misses;
+      if (view.in_view(Point(t.x[0], t.x[1]))) ++t.misses;
       continue;
     }
     const std::size_t bi = static_cast<std::size_t>(
@@ -191,9 +238,13 @@ std::vector<std::uint32_t> Tracker::update(const std::vector<Point>& echoes, dou
     t.misses = 0;
     t.last_hit_s = t_s;
     t.points = blobs[bi].points;
-    bg::model::multi_point<Point> mp(t.points.begin(), t.points.end());
-    bg::convex_hull(mp, t.shape);
+    t.shape = hull_of(t.points);
     t.confirmed = t.confirmed || t.hits >= p_.confirm_hits;
+    t.vacated_bits = (t.vacated_bits << 1) | (vacated(t, view) ? 1u : 0u);
+    if (t.history.empty() || t_s - t.history.back().first >= 0.5)
+      t.history.emplace_back(t_s, t.points);
+    while (!t.history.empty() && t_s - t.history.front().first > 10.5)
+      t.history.erase(t.history.begin());
     const bool was = t.moving;
     t.moving = is_moving(t);
     if (t.moving && !was && t.first_moving_s < 0) t.first_moving_s = t_s;
@@ -217,13 +268,30 @@ std::vector<std::uint32_t> Tracker::update(const std::vector<Point>& echoes, dou
     t.hits = 1;
     t.born_s = t.last_hit_s = t.t_s = t_s;
     t.points = b.points;
-    bg::model::multi_point<Point> mp(t.points.begin(), t.points.end());
-    bg::convex_hull(mp, t.shape);
+    t.shape = hull_of(t.points);
+    t.history.emplace_back(t_s, held_points(t.points, view));
     tracks_.push_back(std::move(t));
   }
   // The echoes of moving tracks' blobs.
   std::vector<std::uint32_t> out(echoes.size(), 0);
   for (std::size_t i = 0; i < echoes.size(); ++i) out[i] = blob_moving_id[blob_of_echo[i]];
+  // And every echo within link_m of a moving track's box where its velocity puts it now: a
+  // vessel seen close splits into blobs, and its other pieces are not standing obstacles.
+  for (const Track& t : tracks_) {
+    if (!t.moving) continue;
+    geometry::Box box;
+    bg::envelope(t.shape, box);
+    const double dt = t_s - t.last_hit_s;
+    const double lo_x = box.min_corner().x() + t.x[2] * dt - p_.link_m;
+    const double hi_x = box.max_corner().x() + t.x[2] * dt + p_.link_m;
+    const double lo_y = box.min_corner().y() + t.x[3] * dt - p_.link_m;
+    const double hi_y = box.max_corner().y() + t.x[3] * dt + p_.link_m;
+    for (std::size_t i = 0; i < echoes.size(); ++i) {
+      const Point& e = echoes[i];
+      if (out[i] == 0 && e.x() >= lo_x && e.x() <= hi_x && e.y() >= lo_y && e.y() <= hi_y)
+        out[i] = t.id;
+    }
+  }
   return out;
 }
 

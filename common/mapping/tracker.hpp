@@ -9,8 +9,14 @@
 //   born      from a blob no track claimed (at least min_echoes echoes, at most max_extent_m
 //             across: a wall is never a track);
 //   confirmed after confirm_hits frames with a blob;
-//   moving    once confirmed, while its speed is above moving_speed_mps by 3 sigma (and then
-//             until it falls below half of it): only moving tracks leave the tracker;
+//   moving    once confirmed, when its speed is above moving_speed_mps by 3 sigma and where
+//             it was is seen empty: of its echoes of a while ago (long enough to have moved
+//             6 m, 1 to 10 s) where the evidence then held an obstacle, at least 3 and a
+//             tenth of those in view are empty now
+//             (the beams reach past them), in 6 of the last 10 frames; then until its speed
+//             falls below half of moving_speed_mps. A face seen from a moving vehicle shifts
+//             as the view changes, but what is behind it is never seen: it does not move.
+//             Only moving tracks leave the tracker;
 //   coasted   through frames without a blob, on its velocity: a frame whose fan holds its
 //             predicted position counts as a miss, one that does not (out of the fan, beyond
 //             range) does not, for at most coast_s;
@@ -36,6 +42,34 @@ struct TrackerParams {
   double moving_speed_mps = 0.3;     // slower (or within 3 sigma of 0) is standing still
   int drop_misses = 8;               // misses in view in a row before a track goes
   double coast_s = 15.0;             // longest without a blob
+  double vacated_m = 6.0;            // the test of where it was: echoes this far back...
+  double vacated_share = 0.1;        // ...of which this share seen through now
+
+  template <class V>
+  void describe(V& v) {
+    v.number("link_m", link_m, 0.1, 20.0, "echoes this close are one blob [m]");
+    v.integer("min_echoes", min_echoes, 1, 1000, "a smaller blob is not tracked");
+    v.number("max_extent_m", max_extent_m, 1.0, 1000.0,
+             "a blob longer than this is a wall, never a track [m]");
+    v.number("gate_m", gate_m, 0.5, 100.0,
+             "a blob within this of a track's prediction (plus 3 sigma) is the track's [m]");
+    v.number("measurement_sigma_m", measurement_sigma_m, 0.01, 20.0,
+             "1-sigma of a blob's centroid as a position fix [m]");
+    v.number("accel_sigma_mps2", accel_sigma_mps2, 0.0, 10.0,
+             "the constant-velocity model's process noise (acceleration) [m/s^2]");
+    v.integer("confirm_hits", confirm_hits, 1, 1000,
+              "frames with a blob before a track is trusted");
+    v.number("moving_speed_mps", moving_speed_mps, 0.01, 30.0,
+             "a confirmed track moves above this speed, by 3 sigma [m/s]");
+    v.integer("drop_misses", drop_misses, 1, 1000,
+              "frames in a row whose fan holds a track without its blob, before it goes");
+    v.number("coast_s", coast_s, 0.1, 600.0, "longest a track lives without a blob [s]");
+    v.number("vacated_m", vacated_m, 0.5, 100.0,
+             "a track moves only where its echoes of when it was this far back (1 to 10 s "
+             "ago) are seen through now [m]");
+    v.number("vacated_share", vacated_share, 0.01, 1.0,
+             "... at least this share of those in view (and 3), in 6 of the last 10 frames");
+  }
 };
 
 struct Blob {
@@ -53,7 +87,12 @@ struct Track {
   bool confirmed = false, moving = false;
   double first_moving_s = -1;           // when it was first called moving
   std::vector<geometry::Point> points;  // the last blob's echoes (world NED)
-  geometry::Polygon shape;              // their outline (hull), at last_hit_s
+  geometry::Polygon shape;              // the box round them, 0.5 m out, at last_hit_s
+  // Its echoes every half second over the last 10 s (time, echoes where the evidence held an
+  // obstacle then), oldest first, and the outcome of the last 10 tests of where it was (bit
+  // 0: the last).
+  std::vector<std::pair<double, std::vector<geometry::Point>>> history;
+  std::uint32_t vacated_bits = 0;
 
   double speed_mps() const;
   // 1-sigma of the position and of each velocity component (the larger axis).
@@ -69,12 +108,17 @@ std::vector<Blob> blobs_of(const std::vector<geometry::Point>& echoes, double li
 class Tracker {
  public:
   explicit Tracker(TrackerParams p = {}) : p_(p) {}
-  // Whether the frame's fan holds a point (its position could have been seen).
-  using InView = std::function<bool(const geometry::Point&)>;
+  // What the frame saw of a point: whether its fan holds it (it could have been seen), whether
+  // the evidence so far holds an obstacle there, and whether it is empty now.
+  struct View {
+    std::function<bool(const geometry::Point&)> in_view;
+    std::function<bool(const geometry::Point&)> held;
+    std::function<bool(const geometry::Point&)> seen_through;
+  };
   // One frame at t_s: its echoes (world NED). Returns, per echo, the id of the track whose
   // blob it is in when that track is moving (0 otherwise).
   std::vector<std::uint32_t> update(const std::vector<geometry::Point>& echoes, double t_s,
-                                    const InView& in_view);
+                                    const View& view);
   const std::vector<Track>& tracks() const { return tracks_; }
   const TrackerParams& params() const { return p_; }
 
@@ -82,6 +126,7 @@ class Tracker {
   void predict(Track& t, double to_s) const;
   void correct(Track& t, const geometry::Point& z) const;
   bool is_moving(const Track& t) const;
+  bool vacated(const Track& t, const View& view) const;
   TrackerParams p_;
   std::vector<Track> tracks_;
   std::uint32_t next_id_ = 1;

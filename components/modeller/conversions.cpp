@@ -19,7 +19,7 @@ msg::ObstacleMap to_msg(const mapping::Map& m) {
   msg::ObstacleMap out;
   out.map_version(m.version);
   out.clearance_m(m.clearance_m);
-  for (const auto& o : m.obstacles) {
+  const auto add = [&](const mapping::ModelledObstacle& o) {
     msg::Obstacle mo;
     mo.id(o.id);
     mo.shape(to_msg(o.shape));
@@ -28,8 +28,19 @@ msg::ObstacleMap to_msg(const mapping::Map& m) {
     mo.known_a_priori(o.known_a_priori);
     mo.first_seen_s(o.first_seen_s);
     mo.last_seen_s(o.last_seen_s);
+    mo.moving(o.moving);
+    mo.velocity_mps().x(o.velocity_mps[0]);
+    mo.velocity_mps().y(o.velocity_mps[1]);
+    mo.velocity_cov_nn(o.velocity_cov[0]);
+    mo.velocity_cov_ne(o.velocity_cov[1]);
+    mo.velocity_cov_ee(o.velocity_cov[2]);
+    mo.position_sigma_m(o.position_sigma_m);
+    mo.stamp_s(o.moving ? o.stamp_s : o.last_seen_s);
     out.obstacles().push_back(std::move(mo));
-  }
+  };
+  for (const auto& o : m.obstacles) add(o);
+  // Moving tracks after the standing obstacles; their ids are the tracker's (another series).
+  for (const auto& o : m.moving) add(o);
   for (const auto& c : m.c_obstacles) {
     msg::CObstacle mc;
     mc.shape(to_msg(c.shape));

@@ -1,25 +1,58 @@
 #include "components/planner/conversions.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace taut::components {
 
-void from_msg(const msg::ObstacleMap& m, planning::Problem& pr) {
+void from_msg(const msg::ObstacleMap& m, planning::Problem& pr,
+              std::vector<planning::MovingObstacle>& moving) {
   // The C-obstacles arrive united (ObstacleMap's contract, the modeller's output): taken
   // as they are, not united again on every map.
   pr.cb.clear();
   for (const auto& c : m.c_obstacles()) pr.cb.push_back(from_msg(c.shape()));
   pr.obstacles.clear();
-  for (const auto& o : m.obstacles()) pr.obstacles.push_back(from_msg(o.shape()));
+  moving.clear();
+  for (const auto& o : m.obstacles()) {
+    if (!o.moving()) {
+      pr.obstacles.push_back(from_msg(o.shape()));
+      continue;
+    }
+    if (!moving_problem(o).empty()) continue;  // counted by the node (invalid_shapes)
+    planning::MovingObstacle mo;
+    mo.shape = from_msg(o.shape());
+    mo.stamp_s = o.stamp_s();
+    mo.velocity_mps = {o.velocity_mps().x(), o.velocity_mps().y()};
+    mo.position_sigma_m = o.position_sigma_m();
+    mo.velocity_sigma_mps = std::sqrt(std::max(o.velocity_cov_nn(), o.velocity_cov_ee()));
+    moving.push_back(std::move(mo));
+  }
   pr.clearance_m = m.clearance_m();
   pr.known_area.clear();
   for (const auto& k : m.known_area()) pr.known_area.push_back(from_msg(k));
+}
+
+std::string moving_problem(const msg::Obstacle& o) {
+  const double v = std::hypot(o.velocity_mps().x(), o.velocity_mps().y());
+  if (!(v <= kMaxContactSpeed_mps)) return "a speed above 30 m/s or not a number";
+  if (!(o.velocity_cov_nn() >= 0 && o.velocity_cov_ee() >= 0 && o.position_sigma_m() >= 0 &&
+        std::isfinite(o.velocity_cov_ne()) && std::isfinite(o.stamp_s()) &&
+        o.velocity_cov_ne() * o.velocity_cov_ne() <=
+            o.velocity_cov_nn() * o.velocity_cov_ee() * (1 + 1e-9)))
+    return "a covariance or sigma that is not one, or no stamp";
+  if (std::string why = invalid_shape(o.shape()); !why.empty()) return why;
+  return {};
 }
 
 std::string invalid_shapes(const msg::ObstacleMap& m) {
   for (std::size_t i = 0; i < m.c_obstacles().size(); ++i) {
     const std::string why = invalid_shape(m.c_obstacles()[i].shape());
     if (!why.empty()) return "c_obstacles[" + std::to_string(i) + "].shape: " + why;
+  }
+  for (std::size_t i = 0; i < m.obstacles().size(); ++i) {
+    if (!m.obstacles()[i].moving()) continue;
+    const std::string why = moving_problem(m.obstacles()[i]);
+    if (!why.empty()) return "obstacles[" + std::to_string(i) + "] (moving): " + why;
   }
   return {};
 }

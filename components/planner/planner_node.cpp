@@ -65,7 +65,15 @@ void PlannerNode::on_map(runtime::Status& st, msg::ObstacleMap m) {
     st.set_counter(runtime::Counter::kInvalidMapShapes, ++invalid_map_shapes_);
     st.set_note("invalid_map_shape", "map " + std::to_string(m.map_version()) + ": " + why);
   }
-  from_msg(m, problem_);
+  for (std::size_t i = 0; i < m.obstacles().size(); ++i) {
+    if (!m.obstacles()[i].moving()) continue;
+    if (std::string why = moving_problem(m.obstacles()[i]); !why.empty()) {
+      st.set_counter(runtime::Counter::kInvalidMapShapes, ++invalid_map_shapes_);
+      st.set_note("invalid_map_shape", "map " + std::to_string(m.map_version()) + ": obstacles[" +
+                                           std::to_string(i) + "] (moving), left out: " + why);
+    }
+  }
+  from_msg(m, problem_, map_moving_);
   map_ = std::move(m);
   fresh_map_ = true;
 }
@@ -165,7 +173,7 @@ void PlannerNode::plan_to_goal(runtime::Status& ctx, bool map_late, const std::s
   // Contacts: planned against where they will be from the state's time on.
   pr.now_s = state_->header().stamp_s();
   contacts_.expire(pr.now_s);
-  pr.moving.clear();
+  pr.moving = map_moving_;  // the modeller's tracks
   for (const auto& [id, c] : contacts_.contacts()) {
     planning::MovingObstacle m;
     m.shape = contact_shape(c);

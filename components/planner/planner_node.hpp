@@ -108,6 +108,7 @@ class PlannerNode {
   planning::Problem problem_;
   ShapeMemo c_obstacle_shapes_;  // checked as each map comes
   ContactBook contacts_;         // planned against where they will be (planning/moving.hpp)
+  std::vector<planning::MovingObstacle> map_moving_;  // the last map's moving tracks
   std::uint64_t contacts_rejected_ = 0;
   std::string config_rate() const;
   std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0, unsafe_paths_ = 0,

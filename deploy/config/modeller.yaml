@@ -25,3 +25,18 @@ modeller:
   known_area_simplify_m: 1  # known-area simplification tolerance [m]; a number in [0, 20]
   known_area_min_move_m: 1  # add a footprint to the known area after this much motion [m]; a number in [0, 50]
   known_area_min_turn_deg: 3  # ... or this much turn [deg]; a number in [0, 90]
+  track_moving: false  # track what the sonar sees move: its echoes leave the evidence, and it goes to the planner with its velocity (tracking; off: it can take a standing obstacle for a moving one, docs/moving-obstacles.md); true or false
+  # tracks of moving obstacles (docs/moving-obstacles.md)
+  tracking:
+    link_m: 3  # echoes this close are one blob [m]; a number in [0.1, 20]
+    min_echoes: 3  # a smaller blob is not tracked; an integer in [1, 1000]
+    max_extent_m: 40  # a blob longer than this is a wall, never a track [m]; a number in [1, 1000]
+    gate_m: 6  # a blob within this of a track's prediction (plus 3 sigma) is the track's [m]; a number in [0.5, 100]
+    measurement_sigma_m: 1  # 1-sigma of a blob's centroid as a position fix [m]; a number in [0.01, 20]
+    accel_sigma_mps2: 0.05  # the constant-velocity model's process noise (acceleration) [m/s^2]; a number in [0, 10]
+    confirm_hits: 6  # frames with a blob before a track is trusted; an integer in [1, 1000]
+    moving_speed_mps: 0.3  # a confirmed track moves above this speed, by 3 sigma [m/s]; a number in [0.01, 30]
+    drop_misses: 8  # frames in a row whose fan holds a track without its blob, before it goes; an integer in [1, 1000]
+    coast_s: 15  # longest a track lives without a blob [s]; a number in [0.1, 600]
+    vacated_m: 6  # a track moves only where its echoes of when it was this far back (1 to 10 s ago) are seen through now [m]; a number in [0.5, 100]
+    vacated_share: 0.1  # ... at least this share of those in view (and 3), in 6 of the last 10 frames; a number in [0.01, 1]

@@ -10,6 +10,7 @@
 #include "common/scenario/mission.hpp"
 #include "common/summaries/run_analysis.hpp"
 #include "components/common/contacts.hpp"
+#include "components/planner/conversions.hpp"
 #include "components/vehicle/vehicle_node.hpp"
 #include "tools/harness/simulation.hpp"
 
@@ -169,6 +170,72 @@ TEST(Contacts, TheVehicleSimulatorReportsEachMovingObstacleWhereItIs) {
   for (std::size_t i = 1; i < reported_at.size(); ++i) {
     EXPECT_NEAR(reported_at[i] - reported_at[i - 1], 2.0, 0.051);
   }
+}
+
+}  // namespace
+}  // namespace taut
+
+namespace taut {
+namespace {
+
+// The same crossing on the sonar alone, with the modeller's tracker on (track_moving): the
+// vessel becomes a moving track, is planned against where it will be, and the clearance holds.
+// (Without the tracker: 849.6 s, 6.26 m, FAIL.) Not yet held: a piece of its echoes the track
+// did not claim (its trailing end, seen close) is left as a standing obstacle; counted here.
+TEST(Contacts, ACrossingFlownOnTheSonarWithTheTrackerKeepsTheClearance) {
+  const auto m =
+      scenario::load_mission(std::string(TAUT_SOURCE_DIR) + "/deploy/missions/crossing.yaml");
+  harness::SimOptions o;
+  o.record_pings = false;
+  o.config_files["modeller"] =
+      std::string(TAUT_SOURCE_DIR) + "/deploy/config/modeller-track-moving.yaml";
+  const harness::SimResult r = harness::simulate(m, o);
+  ASSERT_EQ(r.outcome, harness::Outcome::kGoalReached) << r.reason;
+  const auto s = analysis::summarize_run(r.data, m);
+  int standing = 0;
+  for (const auto& ob : r.data.last_map.obstacles()) standing += ob.moving() ? 0 : 1;
+  std::printf(
+      "[ measure ] crossing on the sonar, tracked: %.1f s, %.1f m, clearance %.2f m; %d standing "
+      "obstacles left in the last map (the vessel is the only obstacle)\n",
+      s.travel_time_s, s.path_length_m, s.min_clearance_m, standing);
+  EXPECT_TRUE(s.clearance_ok);
+  EXPECT_GE(s.min_clearance_m, s.required_clearance_m);
+  // The flight without the tracker chased the smear for 1,023 m.
+  EXPECT_LT(s.path_length_m, 450.0);
+}
+
+// A map's moving obstacles go to the planner as moving (with their velocity and sigmas), not
+// as standing ones; one with a speed no contact may have is left out, and said why.
+TEST(Contacts, AMapsMovingObstaclesArePlannedAsMovingAndBadOnesAreLeftOut) {
+  msg::ObstacleMap map;
+  msg::Obstacle still, moving;
+  still.shape(components::to_msg(geometry::make_polygon({{50, -5}, {60, -5}, {60, 5}, {50, 5}})));
+  moving = still;
+  moving.moving(true);
+  moving.velocity_mps().y(1.2);
+  moving.velocity_cov_nn(0.01);
+  moving.velocity_cov_ee(0.04);
+  moving.position_sigma_m(0.5);
+  moving.stamp_s(12.0);
+  map.obstacles({still, moving});
+  planning::Problem pr;
+  std::vector<planning::MovingObstacle> tracks;
+  components::from_msg(map, pr, tracks);
+  EXPECT_EQ(pr.obstacles.size(), 1u);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].velocity_mps[1], 1.2);
+  EXPECT_DOUBLE_EQ(tracks[0].velocity_sigma_mps, 0.2);
+  EXPECT_EQ(tracks[0].stamp_s, 12.0);
+  EXPECT_EQ(tracks[0].position_sigma_m, 0.5);
+  moving.velocity_mps().y(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(components::moving_problem(moving), "a speed above 30 m/s or not a number");
+  moving.velocity_mps().y(1.0);
+  moving.velocity_cov_ne(1.0);  // |cov_ne| above sqrt(nn ee): not a covariance
+  EXPECT_NE(components::moving_problem(moving).find("covariance"), std::string::npos);
+  map.obstacles({still, moving});
+  components::from_msg(map, pr, tracks);
+  EXPECT_TRUE(tracks.empty());
+  EXPECT_EQ(pr.obstacles.size(), 1u);
 }
 
 }  // namespace

@@ -23,42 +23,68 @@ std::vector<Point> face(double n0, double e0, std::mt19937& rng, double noise_m 
   return out;
 }
 
-const auto kEverywhere = [](const Point&) { return true; };
-const auto kNowhere = [](const Point&) { return false; };
+// What a frame with these echoes saw: everything in view, and empty where no echo is within
+// 2 m (the beams past a vacated place reach beyond it).
+Tracker::View view_of(const std::vector<Point>& echoes) {
+  Tracker::View v;
+  v.in_view = [](const Point&) { return true; };
+  v.held = [](const Point&) { return true; };
+  v.seen_through = [echoes](const Point& q) {
+    for (const Point& e : echoes) {
+      if (std::hypot(e.x() - q.x(), e.y() - q.y()) < 2.0) return false;
+    }
+    return true;
+  };
+  return v;
+}
+Tracker::View nowhere() {
+  Tracker::View v;
+  v.in_view = [](const Point&) { return false; };
+  v.held = [](const Point&) { return false; };
+  v.seen_through = [](const Point&) { return false; };
+  return v;
+}
 
+// A vessel crossing broadside, its face sliding along itself (the hardest case for telling it
+// from a face whose seen part slides, below): its velocity is within issue 36's budget 3 s
+// after its first echoes, and it is a moving track once where it was is seen empty.
 TEST(Tracker, AVesselsEchoesBecomeAMovingTrackWithItsVelocity) {
   std::mt19937 rng(3);
   Tracker tracker;
-  const double vn = 0.0, ve = 1.2;  // crossing east at 1.2 m/s
-  double first_moving = -1;
-  for (int k = 0; k <= 15 * 3; ++k) {  // 3 s at 15 Hz
+  const double ve = 1.2;  // crossing east at 1.2 m/s
+  double first_moving = -1, speed_3s = 0, course_3s = 0, sigma_3s = 0;
+  for (int k = 0; k <= 15 * 8; ++k) {  // 8 s at 15 Hz
     const double t = k / 15.0;
-    const auto echoes = face(80 + vn * t, -40 + ve * t, rng);
-    const auto ids = tracker.update(echoes, t, kEverywhere);
+    const auto echoes = face(80, -40 + ve * t, rng);
+    const auto ids = tracker.update(echoes, t, view_of(echoes));
     if (first_moving < 0 && ids[0] != 0) first_moving = t;
+    if (k == 15 * 3) {
+      ASSERT_EQ(tracker.tracks().size(), 1u);
+      const Track& tr = tracker.tracks()[0];
+      speed_3s = tr.speed_mps();
+      course_3s = std::atan2(tr.x[3], tr.x[2]) * 180.0 / std::numbers::pi;
+      sigma_3s = tr.velocity_sigma_mps();
+    }
   }
-  ASSERT_GE(first_moving, 0) << "never called moving";
-  EXPECT_LT(first_moving, 2.5);
-  ASSERT_EQ(tracker.tracks().size(), 1u);
-  const Track& tr = tracker.tracks()[0];
-  EXPECT_TRUE(tr.moving);
-  // The velocity within 0.2 m/s and 10 deg (issue 36's budget, 3 s after the first detection).
-  const double speed = tr.speed_mps();
-  const double course = std::atan2(tr.x[3], tr.x[2]) * 180.0 / std::numbers::pi;
   std::printf(
-      "[ measure ] track of a 1.2 m/s vessel after 3 s: %.3f m/s toward %.2f deg, "
-      "sigma %.3f m/s; moving from %.2f s\n",
-      speed, course, tr.velocity_sigma_mps(), first_moving);
-  EXPECT_NEAR(speed, 1.2, 0.2);
-  EXPECT_NEAR(course, 90.0, 10.0);
-  EXPECT_LT(tr.velocity_sigma_mps(), 0.2);
+      "[ measure ] track of a 1.2 m/s vessel 3 s after its first echoes: %.3f m/s toward %.2f "
+      "deg, sigma %.3f m/s; a moving track from %.2f s\n",
+      speed_3s, course_3s, sigma_3s, first_moving);
+  EXPECT_NEAR(speed_3s, 1.2, 0.2);
+  EXPECT_NEAR(course_3s, 90.0, 10.0);
+  EXPECT_LT(sigma_3s, 0.2);
+  ASSERT_GE(first_moving, 0) << "never called moving";
+  EXPECT_LT(first_moving, 6.0);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_TRUE(tracker.tracks()[0].moving);
 }
 
 TEST(Tracker, AStandingObstacleSeenWithNoiseNeverMoves) {
   std::mt19937 rng(5);
   Tracker tracker;
   for (int k = 0; k <= 15 * 60; ++k) {  // a minute
-    const auto ids = tracker.update(face(60, 10, rng, 0.5), k / 15.0, kEverywhere);
+    const auto echoes = face(60, 10, rng, 0.5);
+    const auto ids = tracker.update(echoes, k / 15.0, view_of(echoes));
     for (auto id : ids) ASSERT_EQ(id, 0u) << "called moving at t " << k / 15.0;
   }
   ASSERT_EQ(tracker.tracks().size(), 1u);
@@ -67,12 +93,31 @@ TEST(Tracker, AStandingObstacleSeenWithNoiseNeverMoves) {
   EXPECT_LT(tracker.tracks()[0].speed_mps(), 0.1);
 }
 
+// The part of a long face the fan sees slides along it as the vehicle turns (Fig. 6(a)'s first
+// obstacle read 0.56 m/s east this way): the blob's centroid moves, but where it was is never
+// seen empty (the face is still there), so it is no moving track.
+TEST(Tracker, AFaceWhoseSeenPartSlidesAsTheViewChangesDoesNotMove) {
+  std::mt19937 rng(11);
+  Tracker tracker;
+  Tracker::View v;
+  v.in_view = [](const Point&) { return true; };
+  v.held = [](const Point&) { return true; };
+  v.seen_through = [](const Point& q) { return std::abs(q.x() - 60.0) > 1.5; };  // the face
+  for (int k = 0; k <= 15 * 30; ++k) {
+    const double t = k / 15.0;
+    const auto echoes = face(60, -30 + 0.6 * t, rng);  // 20 m of it, sliding east at 0.6 m/s
+    for (auto id : tracker.update(echoes, t, v)) ASSERT_EQ(id, 0u) << "moving at t " << t;
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_GT(tracker.tracks()[0].speed_mps(), 0.3) << "the test must slide the face";
+}
+
 TEST(Tracker, AWallIsNeverATrackAndTinyBlobsAreNot) {
   Tracker tracker;
   std::vector<Point> wall;
   for (int i = 0; i < 200; ++i) wall.emplace_back(50, -50 + 0.5 * i);  // 100 m long
   wall.emplace_back(20, 20);                                           // a lone false echo
-  for (int k = 0; k < 30; ++k) tracker.update(wall, k / 15.0, kEverywhere);
+  for (int k = 0; k < 30; ++k) tracker.update(wall, k / 15.0, view_of(wall));
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
@@ -80,25 +125,28 @@ TEST(Tracker, ATrackCoastsOutOfTheFanAndGoesAfterMissesInIt) {
   std::mt19937 rng(7);
   Tracker tracker;
   double t = 0;
-  for (int k = 0; k < 30; ++k, t += 1.0 / 15)
-    tracker.update(face(80, 0.5 * t, rng), t, kEverywhere);
+  for (int k = 0; k < 30; ++k, t += 1.0 / 15) {
+    const auto echoes = face(80, 0.5 * t, rng);
+    tracker.update(echoes, t, view_of(echoes));
+  }
   ASSERT_EQ(tracker.tracks().size(), 1u);
   const auto id = tracker.tracks()[0].id;
   // Out of the fan for 5 s: coasted, not missed.
-  for (int k = 0; k < 75; ++k, t += 1.0 / 15) tracker.update({}, t, kNowhere);
+  for (int k = 0; k < 75; ++k, t += 1.0 / 15) tracker.update({}, t, nowhere());
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_EQ(tracker.tracks()[0].misses, 0);
   // Back in view where its velocity took it: the same track.
-  tracker.update(face(80, 0.5 * t, rng), t, kEverywhere);
+  const auto back = face(80, 0.5 * t, rng);
+  tracker.update(back, t, view_of(back));
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_EQ(tracker.tracks()[0].id, id);
   // In view and not there: gone after drop_misses frames.
   for (int k = 0; k < tracker.params().drop_misses - 1; ++k, t += 1.0 / 15) {
     t += 1.0 / 15;
-    tracker.update({}, t, kEverywhere);
+    tracker.update({}, t, view_of({}));
   }
   EXPECT_EQ(tracker.tracks().size(), 1u);
-  tracker.update({}, t + 0.1, kEverywhere);
+  tracker.update({}, t + 0.1, view_of({}));
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
