@@ -132,25 +132,20 @@ bool Modeller::track(const SonarScan& scan, const Pose& pose, double t, UpdateSt
   // obstacle (the beams that saw past it took it away, or it aged out unconfirmed). A face
   // that is still there keeps its cells however its seen part shifts.
   const double c = p_.cell_m;
+  // The strongest evidence within a cell of q (0 where there is none).
+  const auto evidence_near = [&](const Point& q) {
+    double most = 0.0;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (const auto* cell = grid_.find(cell_key(q.x() + dx * c, q.y() + dy * c, c)))
+          most = std::max(most, cell->log_odds);
+      }
+    }
+    return most;
+  };
   const double credible = grid_.half_confirmed();
-  view.held = [&](const Point& q) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        const auto* cell = grid_.find(cell_key(q.x() + dx * c, q.y() + dy * c, c));
-        if (cell && cell->log_odds >= credible) return true;
-      }
-    }
-    return false;
-  };
-  view.seen_through = [&](const Point& q) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        const auto* cell = grid_.find(cell_key(q.x() + dx * c, q.y() + dy * c, c));
-        if (cell && cell->log_odds >= p_.release_log_odds) return false;
-      }
-    }
-    return true;
-  };
+  view.held = [&](const Point& q) { return evidence_near(q) >= credible; };
+  view.seen_through = [&](const Point& q) { return evidence_near(q) < p_.release_log_odds; };
   const std::vector<std::uint32_t> ids = tracker_.update(detections_.points, t, view);
   std::size_t kept = 0;
   for (std::size_t i = 0; i < ids.size(); ++i) {

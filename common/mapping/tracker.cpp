@@ -203,6 +203,9 @@ std::vector<std::uint32_t> Tracker::update(const std::vector<Point>& echoes, dou
   std::vector<std::size_t> blob_of_echo;  // to hand back the moving tracks' echoes
   std::vector<Blob> blobs = blobs_of(echoes, p_.link_m, &blob_of_echo);
   for (Track& t : tracks_) predict(t, t_s);
+  const auto trackable = [&](const Blob& b) {
+    return static_cast<int>(b.points.size()) >= p_.min_echoes && b.extent_m <= p_.max_extent_m;
+  };
   // Candidate pairs within the gate, nearest first; each track and blob taken once.
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
   for (std::size_t ti = 0; ti < tracks_.size(); ++ti) {
@@ -210,29 +213,27 @@ std::vector<std::uint32_t> Tracker::update(const std::vector<Point>& echoes, dou
     const double gate = p_.gate_m + 3.0 * t.position_sigma_m();
     for (std::size_t bi = 0; bi < blobs.size(); ++bi) {
       const Blob& b = blobs[bi];
-      if (static_cast<int>(b.points.size()) < p_.min_echoes || b.extent_m > p_.max_extent_m)
-        continue;
+      if (!trackable(b)) continue;
       const double d = std::hypot(b.centroid.x() - t.x[0], b.centroid.y() - t.x[1]);
       if (d <= gate) pairs.emplace_back(d, ti, bi);
     }
   }
   std::sort(pairs.begin(), pairs.end());
   std::vector<int> blob_track(blobs.size(), -1);
-  std::vector<bool> track_hit(tracks_.size(), false);
+  std::vector<int> track_blob(tracks_.size(), -1);
   std::vector<std::uint32_t> blob_moving_id(blobs.size(), 0);
   for (const auto& [d, ti, bi] : pairs) {
-    if (track_hit[ti] || blob_track[bi] >= 0) continue;
-    track_hit[ti] = true;
+    if (track_blob[ti] >= 0 || blob_track[bi] >= 0) continue;
+    track_blob[ti] = static_cast<int>(bi);
     blob_track[bi] = static_cast<int>(ti);
   }
   for (std::size_t ti = 0; ti < tracks_.size(); ++ti) {
     Track& t = tracks_[ti];
-    if (!track_hit[ti]) {
+    if (track_blob[ti] < 0) {
       if (view.in_view(Point(t.x[0], t.x[1]))) ++t.misses;
       continue;
     }
-    const std::size_t bi = static_cast<std::size_t>(
-        std::find(blob_track.begin(), blob_track.end(), static_cast<int>(ti)) - blob_track.begin());
+    const auto bi = static_cast<std::size_t>(track_blob[ti]);
     correct(t, blobs[bi].centroid);
     ++t.hits;
     t.misses = 0;
@@ -256,9 +257,7 @@ std::vector<std::uint32_t> Tracker::update(const std::vector<Point>& echoes, dou
   // Births: the blobs no track took.
   for (std::size_t bi = 0; bi < blobs.size(); ++bi) {
     const Blob& b = blobs[bi];
-    if (blob_track[bi] >= 0 || static_cast<int>(b.points.size()) < p_.min_echoes ||
-        b.extent_m > p_.max_extent_m)
-      continue;
+    if (blob_track[bi] >= 0 || !trackable(b)) continue;
     Track t;
     t.id = next_id_++;
     t.x = {b.centroid.x(), b.centroid.y(), 0, 0};
