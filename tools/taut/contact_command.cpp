@@ -144,19 +144,20 @@ int contact(const std::vector<std::string>& args) {
     auto participant = tool_participant(a, "taut-contact", &joins, "contacts");
     auto writer = std::make_unique<dds::Writer<msg::Contact>>(*participant, dds::topics::kContacts);
     Rejoins rejoins("taut contact", a);
+    auto rejoin = [&] {
+      writer.reset();
+      participant.reset();
+      joins.forget();
+      participant = tool_participant(a, "taut-contact", &joins, "contacts");
+      writer = std::make_unique<dds::Writer<msg::Contact>>(*participant, dds::topics::kContacts);
+    };
     const double match_s = a.get_double("match-timeout");
     const auto match_by = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(match_s));
     while (writer->counters().matched.load() == 0 && !runtime::StopSignal::requested() &&
            std::chrono::steady_clock::now() < match_by) {
-      if (rejoins.due(joins)) {
-        writer.reset();
-        participant.reset();
-        joins.forget();
-        participant = tool_participant(a, "taut-contact", &joins, "contacts");
-        writer = std::make_unique<dds::Writer<msg::Contact>>(*participant, dds::topics::kContacts);
-      }
+      if (rejoins.due(joins)) rejoin();
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     if (writer->counters().matched.load() == 0) {
