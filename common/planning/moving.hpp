@@ -37,6 +37,16 @@ struct MovingParams {
   // Slower legs tried, as durations 1 + i x this of the fastest (i = 1, 2, ...), while the
   // through-water speed stays at or above min_speed_mps.
   double slow_step = 0.1;
+  // The search keeps this much more than the required distance [m], so that a vehicle off its
+  // path by a speed change or a late turn still keeps what is required.
+  double plan_margin_m = 2.0;
+  // When no path keeps clear (evade.hpp): straight legs this long [s] on headings this far
+  // apart [deg] are weighed, margins within evade_tie_m [m] of the best count as equal, and
+  // those that have the vehicle outside every required distance evade_out_s [s] on come first.
+  double evade_horizon_s = 30.0;
+  double evade_out_s = 10.0;
+  double evade_step_deg = 5.0;
+  double evade_tie_m = 0.5;
 };
 
 // The distance required from `o` at time t: d_c + k (sigma_p + sigma_v |t - stamp|).

@@ -7,6 +7,7 @@
 
 #include "common/planning/clearance_guard.hpp"
 #include "common/planning/escape.hpp"
+#include "common/planning/evade.hpp"
 #include "common/planning/search.hpp"
 #include "common/planning/shaping.hpp"
 
@@ -86,6 +87,7 @@ void Planner::reset() {
   last_side_ = Side::kStraight;
   wall_.reset();
   last_valid_.reset();
+  last_evasion_rad_.reset();
 }
 
 namespace {
@@ -125,7 +127,24 @@ Plan continued(const Plan& old, const Problem& pr) {
 }
 }  // namespace
 
-Plan Planner::plan(const Problem& in) { return guard(in, plan_unchecked(in)); }
+Plan Planner::plan(const Problem& in) {
+  Plan p = guard(in, plan_unchecked(in));
+  // No path (or none that passed the guard) with a vessel about: the defined manoeuvre, if
+  // the stop would not keep clear of it (evade.hpp).
+  if (p.status == Status::kNoPath && !in.moving.empty() &&
+      bg::distance(in.start, in.goal) > in.goal_tolerance_m) {
+    if (std::optional<Plan> e = evade(in, graph_.space(), last_evasion_rad_)) {
+      if (!p.refused.empty()) e->refused = p.refused;
+      e->graph_nodes = p.graph_nodes;
+      e->graph_edges = p.graph_edges;
+      last_evasion_rad_ = e->first_heading_rad;
+      if (e->segments.empty()) last_evasion_rad_.reset();
+      return *e;
+    }
+  }
+  last_evasion_rad_.reset();
+  return p;
+}
 
 Plan Planner::guard(const Problem& in, Plan p) {
   if (!moving(p.status)) {

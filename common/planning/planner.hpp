@@ -51,7 +51,8 @@ class Planner {
   // `problem.obstacles` at `problem.clearance_m` (clearance_guard.hpp) before it is returned;
   // one that fails is refused (Plan::refused says why, refusals() counts them) and replaced
   // by the last valid path continued from q(t) if that still passes the check, else by
-  // NO_PATH, on which the autopilot stops (SAFE_STOP).
+  // NO_PATH, on which the autopilot stops (SAFE_STOP). When there is no path and stopping
+  // would not keep clear of a moving obstacle, the plan is the evasion of evade.hpp instead.
   Plan plan(const Problem& problem);
   void reset();
   std::uint64_t refusals() const { return refusals_; }
@@ -71,7 +72,8 @@ class Planner {
   WallFollower wall_;
   // The corner graph, reused while the map changes little from one cycle to the next.
   CornerGraph graph_;
-  std::optional<Plan> last_valid_;  // the last path that passed the clearance guard
+  std::optional<Plan> last_valid_;          // the last path that passed the clearance guard
+  std::optional<double> last_evasion_rad_;  // last cycle's evasion course (evade.hpp)
   std::uint64_t refusals_ = 0;
 };
 

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,12 @@ struct Problem {
   std::vector<MovingObstacle> moving;
   double now_s = 0.0;
   MovingParams moving_params;
+  // The vehicle's course over ground now and its turning radius: a first leg that turns by
+  // delta from it sweeps sideways by about R (1 - cos delta) before it is on the leg, so that
+  // leg keeps that much more from moving obstacles (a torpedo-type AUV does not turn on the
+  // spot beside a vessel). None: the legs are flown as if turned on the spot.
+  std::optional<double> course_rad;
+  double turn_radius_m = 0.0;
 };
 
 struct PlannerParams {
@@ -103,6 +110,9 @@ struct Plan {
   // Set when this cycle's path was refused by the clearance guard (why); the plan is then the
   // last valid path continued from q(t), or NO_PATH.
   std::string refused;
+  // An evasion (evade.hpp): no path keeps clear of a moving obstacle, and this leg is the
+  // defined manoeuvre; the guard checks it against static obstacles only.
+  bool evasion = false;
   double first_heading_rad = 0;  // psi_d: from q(t) toward the first node past the capture radius
   // Flyability: the largest circular arc tangent to both segments at a corner, within half
   // of the shorter one (so neighbouring corners' arcs never overlap), has radius

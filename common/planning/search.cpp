@@ -33,11 +33,19 @@ CycleSearch::CycleSearch(CornerGraph& graph, const Problem& pr) : graph_(graph),
     // The straight line's ground speed, for where the vehicle meets each obstacle.
     const double t = edge_time(pr, pr.start, pr.goal);
     const double gs = std::isfinite(t) && t > 0 ? bg::distance(pr.start, pr.goal) / t : pr.c_u_mps;
-    for (const Point& w : pass_waypoints(pr.moving, pr.start, pr.goal, pr.now_s, gs, pr.clearance_m,
-                                         pr.moving_params)) {
+    for (const Point& w :
+         pass_waypoints(pr.moving, pr.start, pr.goal, pr.now_s, gs,
+                        pr.clearance_m + pr.moving_params.plan_margin_m, pr.moving_params)) {
       if (pr.cb.empty() || bg::disjoint(w, pr.cb)) waypoints_.push_back(w);
     }
   }
+}
+
+double CycleSearch::turn_sweep(const Point& to) const {
+  if (!pr_.course_rad || !(pr_.turn_radius_m > 0.0)) return 0.0;
+  const double course = std::atan2(to.y() - pr_.start.y(), to.x() - pr_.start.x());
+  const double delta = std::abs(std::remainder(course - *pr_.course_rad, 2.0 * M_PI));
+  return pr_.turn_radius_m * (1.0 - std::cos(delta));
 }
 
 bool CycleSearch::is_corner(std::uint32_t node) const {
@@ -98,10 +106,12 @@ Search CycleSearch::run(Side restrict_to, double f_limit) {
       if (!link_free(e.parent, e.node)) continue;
       if (moving) {
         // Flown from when the vehicle reaches the parent (closed: its time is final).
+        // With the planning margin, and the first leg with its turn's sweep (problem.hpp).
         const double t0 = pr_.now_s + g[e.parent];
-        const auto d =
-            clear_duration(pr_.moving, point(e.parent), point(e.node), t0, e.c, pr_.clearance_m,
-                           pr_.c_u_mps, pr_.c_v_mps, pr_.psi_c_rad, pr_.moving_params);
+        double need = pr_.clearance_m + pr_.moving_params.plan_margin_m;
+        if (e.parent == kStart) need += turn_sweep(point(e.node));
+        const auto d = clear_duration(pr_.moving, point(e.parent), point(e.node), t0, e.c, need,
+                                      pr_.c_u_mps, pr_.c_v_mps, pr_.psi_c_rad, pr_.moving_params);
         if (!d) continue;
         if (*d > e.c) {  // a slower leg: back in the queue at its later arrival
           open.push({e.f + (*d - e.c), e.g + (*d - e.c), e.node, e.parent, *d, true});

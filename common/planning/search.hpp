@@ -31,6 +31,8 @@ class CycleSearch {
   CornerGraph& graph_;
   const Problem& pr_;
   bool is_corner(std::uint32_t node) const;
+  // The extra distance a first leg from q_init toward `to` keeps (problem.hpp: the turn's sweep).
+  double turn_sweep(const geometry::Point& to) const;
   // Corners whose line toward q_init is tangent there (the candidates out of q_init).
   std::vector<std::uint32_t> from_start_;
   // With moving obstacles: waypoints to pass them by (moving.hpp), nodes after the corners,

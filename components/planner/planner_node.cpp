@@ -174,6 +174,15 @@ void PlannerNode::plan_to_goal(runtime::Status& ctx, bool map_late, const std::s
   pr.now_s = state_->header().stamp_s();
   contacts_.expire(pr.now_s);
   pr.moving = map_moving_;  // the modeller's tracks
+  {
+    // For the first leg's turn beside a vessel (problem.hpp): the course now and the radius
+    // of a turn at the turn rate the planner assumes.
+    const auto& gv = state_->ground_velocity_mps();
+    pr.course_rad =
+        std::hypot(gv.x(), gv.y()) > 0.2 ? std::atan2(gv.y(), gv.x()) : state_->nav().psi_rad();
+    pr.turn_radius_m =
+        std::max(state_->u_mps(), 0.3) / (params_.turn_rate_max_deg_s * std::numbers::pi / 180.0);
+  }
   for (const auto& [id, c] : contacts_.contacts()) {
     planning::MovingObstacle m;
     m.shape = contact_shape(c);

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "common/planning/clearance_guard.hpp"
+#include "common/planning/evade.hpp"
 #include "common/planning/moving.hpp"
 #include "common/planning/planner.hpp"
 #include "tests/support/clearance_oracle.hpp"
@@ -188,6 +189,161 @@ TEST(MovingPlanning, WithoutMovingObstaclesThePlanIsTheStaticOne) {
     EXPECT_TRUE(bg::equals(pa.segments[i].end, pb.segments[i].end));
     EXPECT_DOUBLE_EQ(pa.segments[i].speed_mps, pr.c_u_mps);
   }
+}
+
+// A vessel 20 x 8 m coming up from astern at 1.6 m/s over ground on the vehicle's own line,
+// `gap_m` from its stern to the vehicle's position at now_s = 0: the overtaken encounter.
+Problem overtaken(double gap_m) {
+  Problem pr = crossing();
+  pr.moving.clear();
+  MovingObstacle v;
+  v.shape = box(-gap_m - 20, -4, -gap_m, 4);
+  v.velocity_mps = {1.6, 0.0};
+  pr.moving.push_back(v);
+  return pr;
+}
+
+// The oracle's least distance over the leg start -> end flown in `duration_s` from now_s.
+double leg_min(const Problem& pr, const Point& end, double duration_s) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& o : pr.moving)
+    best = std::min(best, sampled_min(o, pr.start, end, pr.now_s, pr.now_s + duration_s, 600));
+  return best;
+}
+
+TEST(MovingPlanning, AVehicleTooNearAClosingVesselEvadesAsWellAsAnyHeading) {
+  Problem pr = overtaken(6.0);  // inside its 10 m and closing: no leg from here keeps it
+  Planner planner;
+  const Plan p = planner.plan(pr);
+  ASSERT_EQ(p.status, Status::kEscaping) << p.reason;
+  EXPECT_TRUE(p.evasion);
+  ASSERT_EQ(p.segments.size(), 1u);
+  EXPECT_NE(p.reason.find("evading on course"), std::string::npos) << p.reason;
+  const auto& s = p.segments.front();
+  EXPECT_DOUBLE_EQ(s.travel_time_s, pr.moving_params.evade_horizon_s);
+  // Stopping would be run down (the oracle, apart from the planner's geometry) ...
+  const double h = pr.moving_params.evade_horizon_s;
+  const Point drift(pr.c_v_mps * std::cos(pr.psi_c_rad) * h,
+                    pr.c_v_mps * std::sin(pr.psi_c_rad) * h);
+  EXPECT_LT(leg_min(pr, drift, h), 0.5);
+  // ... the evasion does as well as the best of every whole degree at full speed, less the
+  // tie and the 5 degree step, and turns aside rather than back.
+  double best = 0;
+  for (int deg = 0; deg < 360; ++deg) {
+    const double psi = deg * M_PI / 180;
+    const Point end(drift.x() + pr.c_u_mps * std::cos(psi) * h,
+                    drift.y() + pr.c_u_mps * std::sin(psi) * h);
+    best = std::max(best, leg_min(pr, end, h));
+  }
+  EXPECT_GT(best, 1.0);
+  EXPECT_GE(leg_min(pr, s.end, h), best - pr.moving_params.evade_tie_m - 0.5);
+  EXPECT_GT(leg_min(pr, s.end, h), leg_min(pr, drift, h) + 0.5);
+  EXPECT_LT(std::abs(std::atan2(s.end.y(), s.end.x())), 100 * M_PI / 180);
+  EXPECT_GT(std::abs(s.end.y()), 10.0);
+}
+
+TEST(MovingPlanning, AnEvasionKeepsItsSideFromOneCycleToTheNext) {
+  Problem pr = overtaken(6.0);  // symmetric: east and west are equal
+  Planner planner;
+  const Plan first = planner.plan(pr);
+  ASSERT_TRUE(first.evasion) << first.reason;
+  for (int k = 1; k <= 10; ++k) {
+    // The vehicle flew 1/15 s on; the vessel too.
+    const double dt = 1.0 / 15;
+    const auto& s0 = first.segments.front();
+    const double f = k * dt / s0.travel_time_s;
+    pr.start = Point(s0.start.x() + f * (s0.end.x() - s0.start.x()),
+                     s0.start.y() + f * (s0.end.y() - s0.start.y()));
+    pr.now_s = k * dt;
+    const Plan p = planner.plan(pr);
+    ASSERT_TRUE(p.evasion) << "cycle " << k << ": " << p.reason;
+    EXPECT_GT(p.segments.front().end.y() * s0.end.y(), 0.0) << "cycle " << k;
+  }
+}
+
+TEST(MovingPlanning, AnEvasionNeverComesNearerAStaticObstacleThanDc) {
+  Problem pr = overtaken(6.0);
+  // A wall 15 m to the east, 400 m long: east is shut, so the evasion goes west.
+  pr.obstacles.push_back(box(-200, 15, 200, 17));
+  pr.cb.push_back(box(-210, 5, 210, 27));
+  Planner planner;
+  const Plan p = planner.plan(pr);
+  ASSERT_TRUE(p.evasion) << p.reason;
+  ASSERT_EQ(p.segments.size(), 1u);
+  EXPECT_LT(p.segments.front().end.y(), 0.0);
+  EXPECT_TRUE(check_clearance(p, pr.obstacles, pr.clearance_m).ok);
+}
+
+TEST(MovingPlanning, NoEvasionWhenStoppingKeepsClear) {
+  Problem pr = crossing();
+  pr.moving.front().velocity_mps = {0.0, -1.2};  // it runs away to the west
+  EXPECT_FALSE(evade(pr, FreeSpace(pr.cb)).has_value());
+  // Against random vessels: an evasion is never worse than stopping, by the oracle.
+  std::mt19937 rng(3636);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int evaded = 0;
+  for (int k = 0; k < 500; ++k) {
+    Problem q = overtaken(0.0);
+    MovingObstacle& o = q.moving.front();
+    const double cn = 40 * u(rng), ce = 40 * u(rng), dir = M_PI * u(rng);
+    const double speed = 0.2 + 1.8 * (u(rng) + 1) / 2;
+    o.shape = box(cn - 4, ce - 10, cn + 4, ce + 10);
+    o.velocity_mps = {speed * std::cos(dir), speed * std::sin(dir)};
+    const std::optional<Plan> e = evade(q, FreeSpace(q.cb));
+    const double h = q.moving_params.evade_horizon_s;
+    const Point drift(q.c_v_mps * std::cos(q.psi_c_rad) * h, q.c_v_mps * std::sin(q.psi_c_rad) * h);
+    if (!e) {
+      // Stopping keeps the required distance throughout.
+      EXPECT_GE(leg_min(q, drift, h),
+                required_distance(o, q.clearance_m, h, q.moving_params) - 1e-3)
+          << "case " << k;
+      continue;
+    }
+    if (e->segments.empty()) continue;  // stopping came off best
+    ++evaded;
+    EXPECT_GE(leg_min(q, e->segments.front().end, h),
+              std::min(leg_min(q, drift, h) - q.moving_params.evade_tie_m,
+                       required_distance(o, q.clearance_m, h, q.moving_params)) -
+                  1e-2)
+        << "case " << k;
+  }
+  EXPECT_GT(evaded, 50);
+}
+
+TEST(MovingPlanning, NoFirstLegTurnsAboutBesideAVessel) {
+  // Heading north with a slower vessel 14 m to the west, the goal astern: turned on the spot,
+  // the way back south keeps 14 m; a torpedo-type AUV turning about sweeps up to 2 R sideways.
+  Problem pr = crossing();
+  pr.goal = {-150, 0};
+  pr.moving.clear();
+  MovingObstacle v;
+  v.shape = box(-10, -22, 10, -14);
+  v.velocity_mps = {0.7, 0.0};
+  pr.moving.push_back(v);
+  Planner on_the_spot;
+  const Plan back = on_the_spot.plan(pr);
+  ASSERT_EQ(back.status, Status::kOk) << back.reason;
+  const auto course = [](const Plan& p) {
+    const auto& s = p.segments.front();
+    return std::atan2(s.end.y() - s.start.y(), s.end.x() - s.start.x());
+  };
+  EXPECT_GT(std::abs(course(back)), M_PI / 2);
+  pr.course_rad = 0.0;
+  pr.turn_radius_m = 17.2;
+  Planner turning;
+  const Plan p = turning.plan(pr);
+  ASSERT_EQ(p.status, Status::kOk) << p.reason;
+  // It goes on first, and the leg keeps the margin with its turn's sweep (R (1 - cos delta)).
+  const double delta = std::abs(course(p));
+  EXPECT_LT(delta, M_PI / 2);
+  EXPECT_GE(plan_min(p, v, pr.now_s), pr.clearance_m + pr.moving_params.plan_margin_m +
+                                          pr.turn_radius_m * (1 - std::cos(delta)) - 1e-3);
+  // Far from any vessel the turn costs nothing.
+  pr.moving.front().shape = box(-10, -222, 10, -214);
+  Planner far;
+  const Plan free = far.plan(pr);
+  ASSERT_EQ(free.status, Status::kOk) << free.reason;
+  EXPECT_EQ(free.segments.size(), 1u);
 }
 
 }  // namespace
