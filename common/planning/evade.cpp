@@ -32,7 +32,8 @@ double moving_margin(const Problem& pr, const Point& end, double duration_s, std
     const auto& o = pr.moving[i];
     const double d = at_end_only ? closest_approach(o, end, end, t1, t1)
                                  : closest_approach(o, pr.start, end, pr.now_s, t1);
-    const double m = d - required_distance(o, pr.clearance_m, t1, pr.moving_params);
+    const double m = d - required_distance(o, pr.clearance_m + pr.moving_params.plan_margin_m, t1,
+                                           pr.moving_params);
     if (m < best) {
       best = m;
       if (worst) *worst = i;
@@ -114,7 +115,8 @@ std::optional<Plan> evade(const Problem& pr, const FreeSpace& space,
   // The drift is always a candidate, so one is chosen.
   const auto& o = pr.moving[chosen->worst];
   const double now_m = closest_approach(o, pr.start, pr.start, pr.now_s, pr.now_s);
-  const double need = required_distance(o, pr.clearance_m, pr.now_s + horizon, mp);
+  const double need =
+      required_distance(o, pr.clearance_m + mp.plan_margin_m, pr.now_s + horizon, mp);
   char why[240];
   std::snprintf(why, sizeof why,
                 "no path keeps clear of moving obstacle %zu (%.1f m away now, %.1f m required; "

@@ -5,7 +5,8 @@
 // be, or when the vehicle is already within a vessel's required distance (every leg from
 // there starts too near). NO_PATH stops the vehicle, and a stopped vehicle drifts with the
 // current: safe from a wall, not from a vessel coming at it. So when the drift would bring a
-// moving obstacle within its required distance over the horizon, the planner evades instead:
+// moving obstacle within its required distance and the planning margin (moving.hpp: what the
+// search keeps; every distance below counts it too) over the horizon, the planner evades:
 //
 // - Candidates: full speed through water on each heading (every `evade_step_deg`), flown
 //   straight for `evade_horizon_s` over ground under the current, and the drift (stop).
