@@ -212,6 +212,9 @@ void summarize_track(const RunData& d, const scenario::Mission& mission, const W
   const auto truth = scenario::TrueObstacles::of(sc);
   const bool any_obstacle = !truth.still.empty() || !truth.moving.empty();
   s.min_clearance_m = std::numeric_limits<double>::infinity();
+  s.moving_cpa.clear();
+  for (const auto& o : truth.moving)
+    s.moving_cpa.push_back({o.name, std::numeric_limits<double>::infinity(), 0.0});
   bool have_prev = false;
   geometry::Point prev;
   double prev_stamp_s = 0;
@@ -236,14 +239,17 @@ void summarize_track(const RunData& d, const scenario::Mission& mission, const W
     have_prev = true;
     if (!truth.still.empty())
       s.min_clearance_m = std::min(s.min_clearance_m, geometry::distance(p, truth.still));
-    for (const auto& o : truth.moving) {
-      s.min_clearance_m = std::min(s.min_clearance_m, static_cast<double>(geometry::bg::distance(
-                                                          p, o.shape_at(st.header().stamp_s()))));
+    for (std::size_t i = 0; i < truth.moving.size(); ++i) {
+      const double t = st.header().stamp_s();
+      const double dist = geometry::bg::distance(p, truth.moving[i].shape_at(t));
+      s.min_clearance_m = std::min(s.min_clearance_m, dist);
+      if (dist < s.moving_cpa[i].cpa_m)
+        s.moving_cpa[i] = {truth.moving[i].name, dist, t - goal_sim};
     }
     s.nav_error_max_m = std::max(s.nav_error_max_m, st.nav_error_m());
     s.final_distance_m = geometry::bg::distance(p, sc.goal);
   }
-  if (!std::isfinite(s.min_clearance_m)) s.min_clearance_m = any_obstacle ? 0 : 1e9;
+  if (!std::isfinite(s.min_clearance_m) && any_obstacle) s.min_clearance_m = 0;  // no states
   // The vehicle judged the truth at every integration step, and carries it latched in every
   // later state: that holds even where the recording lost states.
   for (const auto& st : d.states) {
@@ -551,6 +557,16 @@ std::string summary_json(const RunSummary& s) {
     w.field("min_clearance_m", s.min_clearance_m);
     w.field("required_clearance_m", s.required_clearance_m);
     w.field("clearance_ok", s.clearance_ok);
+    w.key("moving_obstacles");
+    w.begin_array();
+    for (const auto& a : s.moving_cpa) {
+      w.begin_object();
+      w.field("name", a.name);
+      w.field("cpa_m", a.cpa_m);
+      w.field("at_s", a.at_s);
+      w.end_object();
+    }
+    w.end_array();
     w.field("nav_error_max_m", s.nav_error_max_m);
     w.field("navigation_tolerance_m", s.navigation_tolerance_m);
     if (s.goal_hold_m >= 0) {
@@ -627,12 +643,25 @@ void flight_text(const RunSummary& s, std::ostringstream& o) {
                   s.path_length_m, s.straight_line_m, s.final_distance_m);
   }
   o << b;
-  std::snprintf(b, sizeof b,
-                "  minimum clearance %.2f m to the true obstacles (required %.2f m: %s); "
-                "navigation error max %.2f m\n",
-                s.min_clearance_m, s.required_clearance_m, s.clearance_ok ? "ok" : "VIOLATED",
-                s.nav_error_max_m);
+  if (std::isfinite(s.min_clearance_m)) {
+    std::snprintf(b, sizeof b,
+                  "  minimum clearance %.2f m to the true obstacles (required %.2f m: %s); "
+                  "navigation error max %.2f m\n",
+                  s.min_clearance_m, s.required_clearance_m, s.clearance_ok ? "ok" : "VIOLATED",
+                  s.nav_error_max_m);
+  } else {
+    std::snprintf(b, sizeof b,
+                  "  minimum clearance: no obstacles (required %.2f m); navigation error max "
+                  "%.2f m\n",
+                  s.required_clearance_m, s.nav_error_max_m);
+  }
   o << b;
+  for (const auto& a : s.moving_cpa) {
+    if (!std::isfinite(a.cpa_m)) continue;
+    std::snprintf(b, sizeof b, "  moving obstacle %s: closest approach %.2f m at %.1f s\n",
+                  a.name.substr(0, 64).c_str(), a.cpa_m, a.at_s);
+    o << b;
+  }
   if (s.goal_hold_m >= 0) {
     std::snprintf(b, sizeof b,
                   "  goal: the planner declares it reached by the navigation estimate (stated "

@@ -87,12 +87,22 @@ struct RunSummary {
                          // components never started)
   bool complete = true;  // the recording has the run's end (not when the runner was killed)
   double warp = 1;
-  double travel_time_s = 0;         // [s, sim] goal published to end (0 when not complete)
-  double path_length_m = 0;         // [m] true track length
-  double straight_line_m = 0;       // [m] start to goal
-  double min_clearance_m = 0;       // [m] closest approach of the true position to a true obstacle
+  double travel_time_s = 0;    // [s, sim] goal published to end (0 when not complete)
+  double path_length_m = 0;    // [m] true track length
+  double straight_line_m = 0;  // [m] start to goal
+  // [m] closest approach of the true position to a true obstacle; +inf with no obstacles
+  // (summary.json: null, summary.txt: "no obstacles")
+  double min_clearance_m = 0;
   double required_clearance_m = 0;  // d_c minus the navigation tolerance
   bool clearance_ok = false;
+  // Each moving obstacle's closest point of approach: the least distance from the true
+  // position to its true outline where it was at that instant, and when [s, sim, since the
+  // goal], in the scenario's order.
+  struct Approach {
+    std::string name;
+    double cpa_m = 0, at_s = 0;
+  };
+  std::vector<Approach> moving_cpa;
   double final_distance_m = 0;  // [m] true position to goal at the end
   double nav_error_max_m = 0;
   // The goal is declared reached from the navigation estimate, which may be off the truth by

@@ -2,6 +2,11 @@
 // nothing is computed from what a recording lacks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
 #include "common/status/counters.hpp"
 #include "common/summaries/run_analysis.hpp"
 
@@ -172,6 +177,61 @@ TEST(RunSummary, CountersOfARestartedProcessAddUpOverItsLifetimes) {
   const RunSummary s = summarize_run(d, straight_mission(), Budget{});
   EXPECT_EQ(s.safe_hold_entries, 4u);
   EXPECT_FALSE(s.verdict.pass);
+}
+
+TEST(RunSummary, WithoutObstaclesTheClearanceIsNoneNotAHugeNumber) {
+  const RunSummary s = summarize_run(flown(500), straight_mission(), Budget{});
+  EXPECT_FALSE(std::isfinite(s.min_clearance_m));
+  EXPECT_TRUE(s.clearance_ok);
+  EXPECT_NE(summary_text(s).find("minimum clearance: no obstacles"), std::string::npos)
+      << summary_text(s);
+  EXPECT_EQ(summary_text(s).find("1000000000"), std::string::npos);
+  EXPECT_NE(summary_json(s).find("\"min_clearance_m\":null"), std::string::npos) << summary_json(s);
+}
+
+// The plain distance from (x, y) to the box [x0, x1] x [y0, y1] (no Boost.Geometry).
+double to_box(double x, double y, double x0, double x1, double y0, double y1) {
+  const double dx = std::max({x0 - x, 0.0, x - x1}), dy = std::max({y0 - y, 0.0, y - y1});
+  return std::hypot(dx, dy);
+}
+
+TEST(RunSummary, EachMovingObstaclesClosestApproachAndItsTime) {
+  scenario::Mission m = straight_mission();
+  // FERRY closes on the track from the east at 0.1 m/s; BUOY drifts far off, north-west.
+  scenario::Obstacle ferry;
+  ferry.name = "FERRY";
+  ferry.shape = geometry::make_polygon(
+      std::vector<std::array<double, 2>>{{60, 8}, {62, 8}, {62, 10}, {60, 10}});
+  ferry.motion.moving = true;
+  ferry.motion.velocity_mps = {0.0, -0.1};
+  scenario::Obstacle buoy = ferry;
+  buoy.name = "BUOY";
+  buoy.shape = geometry::make_polygon(
+      std::vector<std::array<double, 2>>{{200, -50}, {201, -50}, {201, -49}, {200, -49}});
+  buoy.motion.velocity_mps = {0.05, -0.05};
+  m.scenario.obstacles = {ferry, buoy};
+  const RunSummary s = summarize_run(flown(500), m, Budget{});
+  ASSERT_EQ(s.moving_cpa.size(), 2u);
+  // The oracle: the vehicle (1.5 m/s along x from t = 10 s) and FERRY sampled every 1 ms.
+  double best = 1e18, at = 0;
+  for (double t = 10; t <= 59.9; t += 0.001) {
+    const double x = 1.5 * (t - 10), dy = -0.1 * t;
+    const double d = to_box(x, 0, 60, 62, 8 + dy, 10 + dy);
+    if (d < best) best = d, at = t - 10;
+  }
+  EXPECT_EQ(s.moving_cpa[0].name, "FERRY");
+  EXPECT_NEAR(s.moving_cpa[0].cpa_m, best, 0.02);  // the states are 0.1 s apart
+  EXPECT_NEAR(s.moving_cpa[0].at_s, at, 0.1);
+  EXPECT_GT(s.moving_cpa[1].cpa_m, 100.0);
+  EXPECT_DOUBLE_EQ(s.min_clearance_m, s.moving_cpa[0].cpa_m);
+  const std::string text = summary_text(s);
+  char line[96];
+  std::snprintf(line, sizeof line, "moving obstacle FERRY: closest approach %.2f m at %.1f s",
+                s.moving_cpa[0].cpa_m, s.moving_cpa[0].at_s);
+  EXPECT_NE(text.find(line), std::string::npos) << text;
+  EXPECT_NE(summary_json(s).find("\"moving_obstacles\":[{\"name\":\"FERRY\",\"cpa_m\":"),
+            std::string::npos)
+      << summary_json(s);
 }
 
 }  // namespace
