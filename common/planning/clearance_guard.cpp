@@ -55,16 +55,24 @@ ClearanceVerdict check_moving_clearance(const Plan& plan, const std::vector<Movi
   ClearanceVerdict v;
   if (moving.empty() || !(d_c > 0.0)) return v;
   const double tol = clearance_tolerance(d_c);
+  const double until = now_s + p.horizon_s;  // predictions are used this far ahead only
   double t = now_s;
-  for (std::size_t i = 0; i < plan.segments.size(); ++i) {
+  for (std::size_t i = 0; i < plan.segments.size() && t < until; ++i) {
     const auto& seg = plan.segments[i];
-    const double t1 = t + seg.travel_time_s;
+    double t1 = t + seg.travel_time_s;
+    geometry::Point end = seg.end;
+    if (t1 > until) {
+      const double f = (until - t) / (t1 - t);
+      end = geometry::Point(seg.start.x() + f * (seg.end.x() - seg.start.x()),
+                            seg.start.y() + f * (seg.end.y() - seg.start.y()));
+      t1 = until;
+    }
     for (const auto& o : moving) {
       double required =
           std::max(required_distance(o, d_c, t, p), required_distance(o, d_c, t1, p)) - tol;
       if (i == 0)
         required = std::min(required, closest_approach(o, seg.start, seg.start, t, t) - tol);
-      const double d = closest_approach(o, seg.start, seg.end, t, t1);
+      const double d = closest_approach(o, seg.start, end, t, t1);
       if (d < required) return {false, i, d, std::max(0.0, required)};
     }
     t = t1;

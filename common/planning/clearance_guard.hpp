@@ -32,7 +32,8 @@ ClearanceVerdict check_clearance(const Plan& plan, const geometry::MultiPolygon&
                                  double d_c);
 
 // The same against the moving obstacles, each segment flown in its travel_time_s from now_s on:
-// every one keeps the required distance (moving.hpp) throughout, less the tolerance. A first
+// every one keeps the required distance (moving.hpp) throughout, less the tolerance, as far
+// as predictions are used (MovingParams::horizon_s from now_s). A first
 // segment that starts nearer (the vehicle is already there) must come no nearer than it starts.
 ClearanceVerdict check_moving_clearance(const Plan& plan, const std::vector<MovingObstacle>& moving,
                                         double d_c, double now_s, const MovingParams& p);

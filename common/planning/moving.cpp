@@ -24,13 +24,43 @@ double closest_approach(const MovingObstacle& o, const Point& a, const Point& b,
   return bg::distance(s, o.shape);
 }
 
+namespace {
+// A lower bound of closest_approach: the gap between the boxes of the relative segment and of
+// the outline (the broad phase; exact geometry only where the boxes come within `need`).
+bool boxes_apart(const MovingObstacle& o, const Point& a, const Point& b, double t0_s, double t1_s,
+                 double need) {
+  const double d0 = t0_s - o.stamp_s, d1 = t1_s - o.stamp_s;
+  const double an = a.x() - o.velocity_mps[0] * d0, ae = a.y() - o.velocity_mps[1] * d0;
+  const double bn = b.x() - o.velocity_mps[0] * d1, be = b.y() - o.velocity_mps[1] * d1;
+  double n0 = std::numeric_limits<double>::infinity(), n1 = -n0, e0 = n0, e1 = -n0;
+  for (const Point& q : o.shape.outer()) {
+    n0 = std::min(n0, q.x()), n1 = std::max(n1, q.x());
+    e0 = std::min(e0, q.y()), e1 = std::max(e1, q.y());
+  }
+  const double gn = std::max({n0 - std::max(an, bn), std::min(an, bn) - n1, 0.0});
+  const double ge = std::max({e0 - std::max(ae, be), std::min(ae, be) - e1, 0.0});
+  return gn * gn + ge * ge >= need * need;
+}
+}  // namespace
+
 bool leg_clear(const std::vector<MovingObstacle>& moving, const Point& a, const Point& b,
                double t0_s, double t1_s, double d_c, const MovingParams& p,
-               std::size_t* first_conflict) {
-  for (std::size_t i = 0; i < moving.size(); ++i) {
+               std::size_t* first_conflict, double until_s) {
+  if (!(t0_s < until_s) && t1_s > t0_s) return true;  // all of it beyond the horizon
+  if (t1_s > until_s) {                               // only its part within the horizon
+    const double f = (until_s - t0_s) / (t1_s - t0_s);
+    const Point end(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()));
+    return leg_clear(moving, a, end, t0_s, until_s, d_c, p, first_conflict);
+  }
+  // The last conflict first: a slower try of the same leg most often fails on it again.
+  const std::size_t n = moving.size();
+  const std::size_t first = first_conflict && *first_conflict < n ? *first_conflict : 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = (first + k) % n;
     const auto& o = moving[i];
     const double need =
         std::max(required_distance(o, d_c, t0_s, p), required_distance(o, d_c, t1_s, p));
+    if (boxes_apart(o, a, b, t0_s, t1_s, need)) continue;
     if (closest_approach(o, a, b, t0_s, t1_s) < need) {
       if (first_conflict) *first_conflict = i;
       return false;
@@ -53,9 +83,10 @@ double water_speed_for(const Point& a, const Point& b, double duration_s, double
 std::optional<double> clear_duration(const std::vector<MovingObstacle>& moving, const Point& a,
                                      const Point& b, double t0_s, double fastest_s, double d_c,
                                      double c_u_mps, double c_v_mps, double psi_c_rad,
-                                     const MovingParams& p) {
+                                     const MovingParams& p, double until_s) {
   if (!std::isfinite(fastest_s)) return std::nullopt;
-  if (leg_clear(moving, a, b, t0_s, t0_s + fastest_s, d_c, p)) return fastest_s;
+  std::size_t conflict = moving.size();
+  if (leg_clear(moving, a, b, t0_s, t0_s + fastest_s, d_c, p, &conflict, until_s)) return fastest_s;
   if (!(p.slow_step > 0.0) || !(fastest_s > 0.0)) return std::nullopt;
   // Slower: the through-water speed falls as the leg lengthens, until min_speed_mps, or rises
   // again once the current carries the vehicle faster than asked (a following current).
@@ -63,7 +94,7 @@ std::optional<double> clear_duration(const std::vector<MovingObstacle>& moving, 
     const double d = fastest_s * (1.0 + p.slow_step * i);
     const double w = water_speed_for(a, b, d, c_v_mps, psi_c_rad);
     if (w < p.min_speed_mps || w > c_u_mps * (1.0 + 1e-9)) break;
-    if (leg_clear(moving, a, b, t0_s, t0_s + d, d_c, p)) return d;
+    if (leg_clear(moving, a, b, t0_s, t0_s + d, d_c, p, &conflict, until_s)) return d;
   }
   return std::nullopt;
 }
@@ -89,6 +120,7 @@ std::vector<Point> pass_waypoints(const std::vector<MovingObstacle>& moving, con
     double tc = w2 > 0 ? -(rn * wn + re * we) / w2 : 0.0;  // time of closest approach from now
     tc = std::clamp(tc, 0.0, horizon);
     for (const double f : {1.0, 0.75, 1.25}) {
+      if (f * tc > p.horizon_s) continue;  // no prediction that far ahead
       const double t = now_s + f * tc;
       const double r = required_distance(o, d_c, t, p) + margin_m;
       const double dn = o.velocity_mps[0] * (t - o.stamp_s);

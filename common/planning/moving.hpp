@@ -13,6 +13,7 @@
 // leg is the distance from that segment to the outline as stamped. Pure (geometry only).
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -40,6 +41,11 @@ struct MovingParams {
   // The search keeps this much more than the required distance [m], so that a vehicle off its
   // path by a speed change or a late turn still keeps what is required.
   double plan_margin_m = 2.0;
+  // Predictions are used this far ahead of now [s]: a leg is checked against the moving
+  // obstacles over its part within the horizon only. A constant-velocity guess minutes ahead
+  // is no guide (its required distance grows by 2 sigma_v per second), the plan is made again
+  // 15 times a second, and the horizon bounds the cost of a field of vessels.
+  double horizon_s = 120.0;
   // When no path keeps clear (evade.hpp): straight legs this long [s] on headings this far
   // apart [deg] are weighed, margins within evade_tie_m [m] of the best count as equal, and
   // those that have the vehicle outside every required distance evade_out_s [s] on come first.
@@ -58,10 +64,13 @@ double closest_approach(const MovingObstacle& o, const geometry::Point& a, const
                         double t0_s, double t1_s);
 
 // Whether the leg a -> b flown from t0 to t1 keeps the required distance from every moving
-// obstacle throughout; `first_conflict` (if given) gets the index of the first that it does not.
+// obstacle throughout; `first_conflict` (if given) gets the index of the first that it does not,
+// and if it holds an index on entry, that obstacle is checked first.
+// Only the part of the leg flown before `until_s` is checked (none if t0 is past it).
 bool leg_clear(const std::vector<MovingObstacle>& moving, const geometry::Point& a,
                const geometry::Point& b, double t0_s, double t1_s, double d_c,
-               const MovingParams& p, std::size_t* first_conflict = nullptr);
+               const MovingParams& p, std::size_t* first_conflict = nullptr,
+               double until_s = std::numeric_limits<double>::infinity());
 
 // The through-water speed [m/s] that flies a -> b in `duration_s` over ground under the current
 // (c_v toward psi_c); +inf for a leg of zero length or a duration of zero.
@@ -70,17 +79,19 @@ double water_speed_for(const geometry::Point& a, const geometry::Point& b, doubl
 
 // The shortest duration, from `fastest_s` (the leg at full speed) up through slower legs
 // (MovingParams::slow_step), at which a -> b from t0 keeps clear of every moving obstacle with
-// a through-water speed within [min_speed_mps, c_u]; none if no such duration.
+// a through-water speed within [min_speed_mps, c_u]; none if no such duration. `until_s` as
+// for leg_clear.
 std::optional<double> clear_duration(const std::vector<MovingObstacle>& moving,
                                      const geometry::Point& a, const geometry::Point& b,
                                      double t0_s, double fastest_s, double d_c, double c_u_mps,
-                                     double c_v_mps, double psi_c_rad, const MovingParams& p);
+                                     double c_v_mps, double psi_c_rad, const MovingParams& p,
+                                     double until_s = std::numeric_limits<double>::infinity());
 
 // Waypoints to pass a moving obstacle by, for the search: the vertices of its outline grown by
 // the required distance (and `margin_m`), placed where it is predicted to be when the vehicle,
 // flying straight from `start` to `goal` at `ground_speed_mps` from now_s, comes closest to
-// it; and where it is a quarter of that time earlier and later. Ahead of its bow or astern of
-// its stern, the search picks.
+// it; and where it is a quarter of that time earlier and later, within the prediction
+// horizon. Ahead of its bow or astern of its stern, the search picks.
 std::vector<geometry::Point> pass_waypoints(const std::vector<MovingObstacle>& moving,
                                             const geometry::Point& start,
                                             const geometry::Point& goal, double now_s,

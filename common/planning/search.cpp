@@ -36,7 +36,7 @@ CycleSearch::CycleSearch(CornerGraph& graph, const Problem& pr) : graph_(graph),
     for (const Point& w :
          pass_waypoints(pr.moving, pr.start, pr.goal, pr.now_s, gs,
                         pr.clearance_m + pr.moving_params.plan_margin_m, pr.moving_params)) {
-      if (pr.cb.empty() || bg::disjoint(w, pr.cb)) waypoints_.push_back(w);
+      if (!graph_.space().strictly_inside(w)) waypoints_.push_back(w);
     }
   }
 }
@@ -111,7 +111,8 @@ Search CycleSearch::run(Side restrict_to, double f_limit) {
         double need = pr_.clearance_m + pr_.moving_params.plan_margin_m;
         if (e.parent == kStart) need += turn_sweep(point(e.node));
         const auto d = clear_duration(pr_.moving, point(e.parent), point(e.node), t0, e.c, need,
-                                      pr_.c_u_mps, pr_.c_v_mps, pr_.psi_c_rad, pr_.moving_params);
+                                      pr_.c_u_mps, pr_.c_v_mps, pr_.psi_c_rad, pr_.moving_params,
+                                      pr_.now_s + pr_.moving_params.horizon_s);
         if (!d) continue;
         if (*d > e.c) {  // a slower leg: back in the queue at its later arrival
           open.push({e.f + (*d - e.c), e.g + (*d - e.c), e.node, e.parent, *d, true});

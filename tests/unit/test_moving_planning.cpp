@@ -105,6 +105,8 @@ Problem crossing() {
   v.stamp_s = 0;
   v.velocity_mps = {0.0, 1.2};
   pr.moving.push_back(v);
+  // They meet about 140 s on: predictions are used all the way, as the oracle checks.
+  pr.moving_params.horizon_s = 1e9;
   return pr;
 }
 
@@ -344,6 +346,26 @@ TEST(MovingPlanning, NoFirstLegTurnsAboutBesideAVessel) {
   const Plan free = far.plan(pr);
   ASSERT_EQ(free.status, Status::kOk) << free.reason;
   EXPECT_EQ(free.segments.size(), 1u);
+}
+
+TEST(MovingPlanning, PredictionsAreUsedAsFarAsTheHorizonOnly) {
+  Problem pr = crossing();  // the vessel meets the straight line about 140 s on
+  pr.moving_params.horizon_s = 60;
+  Planner planner;
+  const Plan p = planner.plan(pr);
+  ASSERT_EQ(p.status, Status::kOk) << p.reason;
+  ASSERT_EQ(p.segments.size(), 1u);  // straight on: nothing within 60 s
+  const auto& s = p.segments.front();
+  const double f = 60 / s.travel_time_s;
+  const Point at60(s.start.x() + f * (s.end.x() - s.start.x()),
+                   s.start.y() + f * (s.end.y() - s.start.y()));
+  // The oracle: clear for the first 60 s, not after.
+  EXPECT_GE(sampled_min(pr.moving[0], s.start, at60, 0, 60, 600), 10.0);
+  EXPECT_LT(plan_min(p, pr.moving[0], 0), 10.0);
+  EXPECT_TRUE(check_clearance(p, pr).ok);
+  pr.moving_params.horizon_s = 200;
+  Planner farther;
+  EXPECT_GE(plan_min(farther.plan(pr), pr.moving[0], 0), 10.0 - 1e-3);
 }
 
 }  // namespace
