@@ -42,10 +42,11 @@ struct MovingParams {
   // path by a speed change or a late turn still keeps what is required.
   double plan_margin_m = 2.0;
   // Predictions are used this far ahead of now [s]: a leg is checked against the moving
-  // obstacles over its part within the horizon only. A constant-velocity guess minutes ahead
-  // is no guide (its required distance grows by 2 sigma_v per second), the plan is made again
-  // 15 times a second, and the horizon bounds the cost of a field of vessels.
-  double horizon_s = 120.0;
+  // obstacles over its part within the horizon only (+inf: all of it). A finite horizon bounds
+  // the cost of a field of vessels, but the search may then put off a conflict past it: at
+  // 120 s it ran head-on encounters alongside the vessel away from the goal until the timeout
+  // (13 of 72), so it is off by default.
+  double horizon_s = std::numeric_limits<double>::infinity();
   // When no path keeps clear (evade.hpp): straight legs this long [s] on headings this far
   // apart [deg] are weighed, margins within evade_tie_m [m] of the best count as equal, and
   // those that have the vehicle outside every required distance evade_out_s [s] on come first.

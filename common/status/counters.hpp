@@ -29,6 +29,7 @@ enum class Counter : std::uint8_t {
   kMapLateCycles,       // cycles planned on a map older than its deadline
   kInvalidMapShapes,    // maps with a C-obstacle the geometry calls invalid (a bow tie, ...)
   kUnsafePathsRefused,  // paths the clearance guard refused (nearer an obstacle than d_c)
+  kEvasionCycles,       // cycles evading a moving obstacle: no path kept clear (evade.hpp)
   // planner and modeller
   kContactsRejected,  // Contact samples refused (a NaN, an absurd speed, no extent, ...)
   // autopilot
@@ -70,6 +71,8 @@ constexpr std::string_view to_string(Counter c) {
       return "invalid_map_shapes";
     case Counter::kUnsafePathsRefused:
       return "unsafe_paths_refused";
+    case Counter::kEvasionCycles:
+      return "evasion_cycles";
     case Counter::kContactsRejected:
       return "contacts_rejected";
     case Counter::kSafeHoldEntries:

@@ -1,5 +1,6 @@
 #include "components/modeller/modeller_node.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "components/modeller/conversions.hpp"
@@ -83,6 +84,15 @@ bool ModellerNode::on_image(runtime::Status& ctx, const msg::SonarImage& img,
     ctx.set_note("contacts", std::to_string(contacts_.contacts().size()) + " contacts; " +
                                  std::to_string(masked_echoes_) +
                                  " echoes taken as theirs, not as obstacles");
+  }
+  // The tracker's tracks now (a gauge, so a note): how many, how many confirmed moving.
+  const auto& tracks = modeller_.tracker().tracks();
+  if (!tracks.empty() || tracks_noted_) {
+    tracks_noted_ = true;
+    const auto moving = std::count_if(tracks.begin(), tracks.end(),
+                                      [](const mapping::Track& t) { return t.moving; });
+    ctx.set_note("tracks", std::to_string(tracks.size()) + " sonar tracks, " +
+                               std::to_string(moving) + " moving");
   }
   out = to_msg(modeller_.map());
   ctx.set_counter(runtime::Counter::kFrames, ++frames_);

@@ -85,6 +85,7 @@ class ModellerNode {
   ContactBook contacts_;  // their echoes are masked at each frame
   std::uint64_t frames_ = 0, no_pose_ = 0, overwritten_ = 0, last_seq_ = 0, contacts_rejected_ = 0,
                 masked_echoes_ = 0;
+  bool tracks_noted_ = false;  // the "tracks" note was set once: it is kept up to date
   // Where each contact is at t, grown by 2 sigma of its prediction and kContactMaskMargin_m.
   std::vector<geometry::Polygon> contact_masks(double t) const;
 };

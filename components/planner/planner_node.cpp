@@ -25,6 +25,7 @@ void PlannerNode::start(runtime::Status& st) {
   st.set_counter(runtime::Counter::kNoPathCycles, 0);
   st.set_counter(runtime::Counter::kMapLateCycles, 0);
   st.set_counter(runtime::Counter::kUnsafePathsRefused, 0);
+  st.set_counter(runtime::Counter::kEvasionCycles, 0);
   st.set_counter(runtime::Counter::kContactsRejected, 0);
 }
 
@@ -170,6 +171,9 @@ void PlannerNode::plan_to_goal(runtime::Status& ctx, bool map_late, const std::s
     pr.psi_c_rad = goal_->current_direction_rad();
   }
   pr.goal_tolerance_m = goal_->goal_tolerance_m();
+  // d_c comes with each map (what its C-obstacles were grown by); before the first, the goal's
+  // holds, for the contacts planned against meanwhile.
+  if (!map_) pr.clearance_m = goal_->clearance_m();
   // Contacts: planned against where they will be from the state's time on.
   pr.now_s = state_->header().stamp_s();
   contacts_.expire(pr.now_s);
@@ -222,6 +226,9 @@ void PlannerNode::plan_to_goal(runtime::Status& ctx, bool map_late, const std::s
     ctx.set_note("unsafe_path", plan.refused);
     runtime::warn("taut-planner: " + plan.refused);
   }
+  // No path kept clear of a vessel: the evasion, counted, and why in a note while it lasts.
+  if (plan.evasion) ctx.set_counter(runtime::Counter::kEvasionCycles, ++evasions_);
+  ctx.set_note("evasion", plan.evasion ? plan.reason : "");
   if (!map_note.empty() && out.reason().empty()) out.reason(map_note);
   // A silent sonar is a fault: degraded, and the note says for how long.
   ctx.set_note("map_late", map_late ? map_note : "");

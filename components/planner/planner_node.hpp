@@ -112,7 +112,7 @@ class PlannerNode {
   std::uint64_t contacts_rejected_ = 0;
   std::string config_rate() const;
   std::uint64_t over_budget_ = 0, no_path_ = 0, map_late_ = 0, unsafe_paths_ = 0,
-                invalid_map_shapes_ = 0;
+                invalid_map_shapes_ = 0, evasions_ = 0;
   std::string remark1_note_;     // empty while d_c > 2 R_min (Remark 1) holds
   double full_rudder_radius_m_;  // REMUS's steady full-rudder turn (the same at every speed)
   bool goal_reached_ = false;    // latched until the next MissionGoal: the mission is complete

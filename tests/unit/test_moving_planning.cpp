@@ -105,8 +105,6 @@ Problem crossing() {
   v.stamp_s = 0;
   v.velocity_mps = {0.0, 1.2};
   pr.moving.push_back(v);
-  // They meet about 140 s on: predictions are used all the way, as the oracle checks.
-  pr.moving_params.horizon_s = 1e9;
   return pr;
 }
 

@@ -90,6 +90,48 @@ TEST(PlannerNode, Remark1IsANoteNotAMode) {
   EXPECT_TRUE(st.notes().empty()) << st.notes()[0];
 }
 
+// A vessel closing from astern, already within d_c: no path keeps clear, stopping would be
+// run down, so the planner evades at full speed, and Health counts it and says why.
+TEST(PlannerNode, AnEvasionIsCountedAndNamedInHealth) {
+  PlannerNode node(PlannerComponentParams{});
+  runtime::Status st;
+  node.start(st);
+  msg::MissionGoal g = goal_to(300, 0);
+  g.clearance_m(10);
+  node.on_goal(g);
+  msg::VehicleState s = state_at(0, 0, 10);
+  s.ground_velocity_mps().x(1.0);
+  s.u_mps(1.5);
+  node.on_state(s);
+  msg::Contact c;
+  c.header().stamp_s(10);
+  c.id("FERRY");
+  c.position_m().x(-9);  // its centre 9 m astern, a 4 m disc: 5 m from the vehicle
+  c.velocity_mps().x(1.6);
+  c.radius_m(4);
+  c.timeout_s(10);
+  node.on_contact(st, c);
+  Provenance source;
+  const auto out = node.step(st, 10, source);
+  EXPECT_EQ(out.status(), msg::PATH_ESCAPING) << out.reason();
+  EXPECT_NE(out.reason().find("evading on course"), std::string::npos) << out.reason();
+  EXPECT_GT(out.desired_speed_mps(), 1.0);
+  EXPECT_EQ(st.mode(), "ESCAPING");
+  bool counted = false, noted = false;
+  for (const auto& [name, value] : st.counters())
+    counted = counted || (name == "evasion_cycles" && value == 1);
+  for (const auto& n : st.notes())
+    noted = noted || n.find("evading on course") != std::string::npos;
+  EXPECT_TRUE(counted);
+  EXPECT_TRUE(noted);
+  // The vessel gone, the note goes too; the count stays.
+  c.position_m().x(-400);
+  c.header().stamp_s(10.05);
+  node.on_contact(st, c);
+  node.step(st, 10.1, source);
+  for (const auto& n : st.notes()) EXPECT_EQ(n.find("evading"), std::string::npos) << n;
+}
+
 TEST(Status, NotesAreKeyedReplacedAndRemoved) {
   runtime::Status st;
   st.set_note("a", "first");
