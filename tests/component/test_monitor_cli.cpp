@@ -193,10 +193,20 @@ TEST(ContactCli, ReportsAContactAgainWhereItsVelocityTookIt) {
   const auto two = nlohmann::json::parse(out.substr(second, out.find('\n', second) - second));
   EXPECT_EQ(one["id"], "FERRY");
   EXPECT_EQ(one["radius_m"], 8);
-  EXPECT_EQ(one["position_m"]["y"], -50);
+  // The first report is where --at put it; the echo may have joined after it (the topic is
+  // volatile), and then the first it saw is where 0.5 s a report took it.
+  const auto seq = one["header"]["seq"].get<std::uint64_t>();
+  const double y1 = one["position_m"]["y"].get<double>();
+  if (seq == 1) {
+    EXPECT_EQ(y1, -50) << out;
+  } else {
+    EXPECT_NEAR((y1 + 50) / 1.2, 0.5 * static_cast<double>(seq - 1),
+                0.25 * static_cast<double>(seq - 1))
+        << out;
+  }
   const double dt = two["header"]["stamp_s"].get<double>() - one["header"]["stamp_s"].get<double>();
   EXPECT_GE(dt, 0.5);
-  EXPECT_NEAR(two["position_m"]["y"].get<double>(), -50 + 1.2 * dt, 1e-6) << out;
+  EXPECT_NEAR(two["position_m"]["y"].get<double>(), y1 + 1.2 * dt, 1e-6) << out;
   EXPECT_EQ(two["position_m"]["x"], 100);
 
   const auto fast = test::run(
