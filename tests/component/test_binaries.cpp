@@ -193,11 +193,13 @@ TEST(Binaries, EachRunsAloneOnItsExampleConfigAndStopsCleanly) {
 }
 
 TEST(Binaries, TimeWarpScalesEveryRate) {
-  // Health is 1 Hz of sim time: at warp 4 it comes at 4 Hz of wall time.
+  // Health is 1 Hz of sim time: at warp 4 it comes at 4 Hz of wall time. Health is transient
+  // local, so the reader may get the last one written before it joined at once, beside the
+  // first live one (an interval of 0.3 ms, seen in CI): over 6 s that adds at most 1/6 Hz.
   const std::string domain = std::to_string(test::private_domain(13));
   Process proc({test::bin("taut-vehicle"), "--domain", domain, "--warp", "4"});
   const auto r = test::run({test::bin("taut"), "topic", "hz", "taut/health", "--domain", domain,
-                            "--count", "3", "--timeout", "15"},
+                            "--count", "6", "--timeout", "15"},
                            30.0);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto at = r.out.rfind("average rate: ");
