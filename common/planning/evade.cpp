@@ -124,7 +124,6 @@ std::optional<Plan> evade(const Problem& pr, const FreeSpace& space,
                 chosen->worst, now_m, need, need + drift.margin, horizon);
   Plan p;
   p.evasion = true;
-  p.graph_nodes = 0;
   if (chosen->speed_mps == 0.0) {
     p.status = Status::kNoPath;
     p.reason = std::string(why) + "stopping comes off best";

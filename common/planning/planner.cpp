@@ -137,8 +137,8 @@ Plan Planner::plan(const Problem& in) {
       if (!p.refused.empty()) e->refused = p.refused;
       e->graph_nodes = p.graph_nodes;
       e->graph_edges = p.graph_edges;
-      last_evasion_rad_ = e->first_heading_rad;
-      if (e->segments.empty()) last_evasion_rad_.reset();
+      last_evasion_rad_ =
+          e->segments.empty() ? std::nullopt : std::optional<double>(e->first_heading_rad);
       return *e;
     }
   }
